@@ -1,0 +1,71 @@
+"""Shared pieces of the algorithms: translation, RPC loading, error mapping."""
+import os
+
+from qgis.core import QgsProcessingAlgorithm, QgsProcessingException
+from qgis.PyQt.QtCore import QCoreApplication
+from qgis.PyQt.QtGui import QIcon
+
+from ..engine.errors import EngineError
+from ..engine.rpc import RPCModel
+
+README_URL = "https://github.com/tcsatmvs/tcsatmvs-qgis#"
+ICON = os.path.join(os.path.dirname(os.path.dirname(__file__)), "icon.png")
+
+
+class BaseAlgorithm(QgsProcessingAlgorithm):
+    """Common identity and helpers; subclasses set ``NAME``, ``LABEL``, ``GROUP``, ``HELP``."""
+
+    NAME = ""
+    LABEL = ""
+    GROUP = "RPC geometry"
+    GROUP_ID = "rpc"
+    HELP = ""
+    ANCHOR = ""
+
+    def tr(self, text):
+        return QCoreApplication.translate("TCSatMVS", text)
+
+    def createInstance(self):  # noqa: N802 (QGIS API name)
+        return type(self)()
+
+    def name(self):
+        return self.NAME
+
+    def displayName(self):  # noqa: N802
+        return self.tr(self.LABEL)
+
+    def group(self):
+        return self.tr(self.GROUP)
+
+    def groupId(self):  # noqa: N802
+        return self.GROUP_ID
+
+    def shortHelpString(self):  # noqa: N802
+        return self.tr(self.HELP)
+
+    def helpUrl(self):  # noqa: N802
+        return README_URL + self.ANCHOR
+
+    def icon(self):
+        return QIcon(ICON)
+
+    # --------------------------------------------------------------- helpers
+    def load_rpc(self, layer, rpc_file, name="INPUT"):
+        """RPC of a raster layer (read with GDAL from its source), or of ``rpc_file``."""
+        if layer is None:
+            raise QgsProcessingException(self.tr("No raster layer given for {}").format(name))
+        source = layer.source().split("|")[0]
+        path = rpc_file or source
+        try:
+            rpc = RPCModel.from_file(path)
+        except EngineError as exc:
+            raise QgsProcessingException(
+                self.tr("Layer '{}': {}").format(layer.name(), str(exc))) from None
+        if rpc_file:
+            # the layer may be a warped VRT: take the image size from the file itself
+            from osgeo import gdal
+
+            ds = gdal.OpenEx(source, gdal.OF_RASTER)
+            if ds is not None:
+                rpc.image_size = (ds.RasterXSize, ds.RasterYSize)
+        return rpc

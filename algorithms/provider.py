@@ -1,0 +1,29 @@
+"""The TC-SatMVS Processing provider (id ``tcsatmvs``)."""
+import os
+
+from qgis.core import QgsProcessingProvider
+from qgis.PyQt.QtCore import QCoreApplication
+from qgis.PyQt.QtGui import QIcon
+
+from .rpc_footprint import RpcFootprintAlgorithm
+from .rpc_project import RpcProjectAlgorithm
+
+ICON = os.path.join(os.path.dirname(os.path.dirname(__file__)), "icon.png")
+
+
+class TCSatMVSProvider(QgsProcessingProvider):
+    def loadAlgorithms(self):  # noqa: N802 (QGIS API name)
+        for alg in (RpcFootprintAlgorithm(), RpcProjectAlgorithm()):
+            self.addAlgorithm(alg)
+
+    def id(self):
+        return "tcsatmvs"
+
+    def name(self):
+        return QCoreApplication.translate("TCSatMVSProvider", "TC-SatMVS")
+
+    def longName(self):  # noqa: N802
+        return self.name()
+
+    def icon(self):
+        return QIcon(ICON)

@@ -1,0 +1,192 @@
+"""tcsatmvs:rpcproject — ground points to image coordinates, and back."""
+import numpy as np
+from qgis.core import (
+    QgsCoordinateReferenceSystem, QgsCoordinateTransform, QgsFeature, QgsFeatureSink,
+    QgsField, QgsFields, QgsGeometry, QgsPointXY, QgsProcessing, QgsProcessingException,
+    QgsProcessingParameterEnum, QgsProcessingParameterFeatureSink,
+    QgsProcessingParameterFeatureSource, QgsProcessingParameterField, QgsProcessingParameterFile,
+    QgsProcessingParameterNumber, QgsProcessingParameterRasterLayer, QgsWkbTypes,
+)
+from qgis.PyQt.QtCore import QVariant
+
+from .base import BaseAlgorithm
+
+BATCH = 10000
+
+
+class RpcProjectAlgorithm(BaseAlgorithm):
+    NAME = "rpcproject"
+    LABEL = "RPC project points"
+    ANCHOR = "rpc-project-points"
+    DIRECTIONS = ("Ground to image (adds col, row)", "Image to ground (adds lon, lat, height)")
+    CONVENTIONS = ("Pixel centre: (0, 0) is the centre of the top-left pixel (RPC)",
+                   "Pixel corner: (0, 0) is the top-left corner of the image (GDAL)")
+    HELP = (
+        "Projects points through an image's RPC camera model.<br><br>"
+        "<b>Ground to image</b>: points in any CRS, with a height (metres above the WGS84 "
+        "ellipsoid) from HEIGHT_FIELD or the constant HEIGHT (default HEIGHT_OFF), get the "
+        "image coordinates <i>col</i> (sample, to the right) and <i>row</i> (line, down) in "
+        "pixels, and <i>in_image</i>.<br>"
+        "<b>Image to ground</b>: image coordinates from COL_FIELD / ROW_FIELD (default: the point "
+        "geometry's x and y) at the height from HEIGHT_FIELD or HEIGHT are localized to "
+        "WGS84; the output points are in EPSG:4326 with <i>lon</i>, <i>lat</i> (degrees) and "
+        "<i>height</i> (m).<br>"
+        "<b>Pixel convention</b>: RPC centre convention by default; the corner convention equals "
+        "the centre convention + 0.5 px on both axes.<br>"
+        "<b>RPC file</b> (optional) overrides the image's own RPC (.RPB, _RPC.TXT, WHU-TLC .rpc, "
+        "DIMAP .XML)."
+    )
+
+    def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
+        self.addParameter(QgsProcessingParameterFeatureSource(
+            "INPUT", self.tr("Points"), [QgsProcessing.TypeVectorPoint]))
+        self.addParameter(QgsProcessingParameterRasterLayer("IMAGE", self.tr("Image with RPC")))
+        self.addParameter(QgsProcessingParameterFile(
+            "RPC_FILE", self.tr("RPC file (overrides the image's RPC)"), optional=True))
+        self.addParameter(QgsProcessingParameterEnum(
+            "DIRECTION", self.tr("Direction"), [self.tr(d) for d in self.DIRECTIONS], defaultValue=0))
+        self.addParameter(QgsProcessingParameterField(
+            "HEIGHT_FIELD", self.tr("Height field (m above the ellipsoid)"), parentLayerParameterName="INPUT",
+            type=QgsProcessingParameterField.Numeric, optional=True))
+        self.addParameter(QgsProcessingParameterNumber(
+            "HEIGHT", self.tr("Constant height (m); default HEIGHT_OFF"),
+            QgsProcessingParameterNumber.Double, optional=True))
+        self.addParameter(QgsProcessingParameterField(
+            "COL_FIELD", self.tr("Column field (image to ground; default geometry x)"),
+            parentLayerParameterName="INPUT", type=QgsProcessingParameterField.Numeric, optional=True))
+        self.addParameter(QgsProcessingParameterField(
+            "ROW_FIELD", self.tr("Row field (image to ground; default geometry y)"),
+            parentLayerParameterName="INPUT", type=QgsProcessingParameterField.Numeric, optional=True))
+        self.addParameter(QgsProcessingParameterEnum(
+            "PIXEL_CONVENTION", self.tr("Pixel convention"), [self.tr(c) for c in self.CONVENTIONS],
+            defaultValue=0))
+        self.addParameter(QgsProcessingParameterFeatureSink("OUTPUT", self.tr("Projected points")))
+
+    # ------------------------------------------------------------------ helpers
+    @staticmethod
+    def _point(feature):
+        geom = feature.geometry()
+        if geom is None or geom.isEmpty():
+            return None
+        if geom.isMultipart():
+            parts = geom.asMultiPoint()
+            if len(parts) != 1:
+                raise QgsProcessingException(
+                    "Feature {}: multipoint with {} parts; split it first".format(feature.id(), len(parts)))
+            return parts[0]
+        return geom.asPoint()
+
+    def _height(self, feature, field, constant):
+        if not field:
+            return constant
+        value = feature[field]
+        try:
+            return float(value)
+        except (TypeError, ValueError):
+            return float("nan")
+
+    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+        source = self.parameterAsSource(parameters, "INPUT", context)
+        if source is None:
+            raise QgsProcessingException(self.invalidSourceError(parameters, "INPUT"))
+        layer = self.parameterAsRasterLayer(parameters, "IMAGE", context)
+        rpc = self.load_rpc(layer, self.parameterAsFile(parameters, "RPC_FILE", context), "IMAGE")
+        to_image = self.parameterAsEnum(parameters, "DIRECTION", context) == 0
+        shift = 0.5 if self.parameterAsEnum(parameters, "PIXEL_CONVENTION", context) == 1 else 0.0
+        height_field = self.parameterAsString(parameters, "HEIGHT_FIELD", context)
+        col_field = self.parameterAsString(parameters, "COL_FIELD", context)
+        row_field = self.parameterAsString(parameters, "ROW_FIELD", context)
+        if parameters.get("HEIGHT") in (None, ""):
+            constant = rpc.height_off
+        else:
+            constant = self.parameterAsDouble(parameters, "HEIGHT", context)
+        for name, field in (("HEIGHT_FIELD", height_field), ("COL_FIELD", col_field),
+                            ("ROW_FIELD", row_field)):
+            if field and source.fields().indexOf(field) < 0:
+                raise QgsProcessingException(
+                    self.tr("{}: the input has no field '{}'").format(name, field))
+
+        fields = QgsFields(source.fields())
+        new = ("col", "row", "height", "in_image") if to_image else ("lon", "lat", "height")
+        for name in new:
+            if fields.indexOf(name) >= 0:
+                raise QgsProcessingException(
+                    self.tr("The input already has a field '{}'; rename it first").format(name))
+            fields.append(QgsField(name, QVariant.Bool if name == "in_image" else QVariant.Double))
+        wgs84 = QgsCoordinateReferenceSystem("EPSG:4326")
+        out_crs = source.sourceCrs() if to_image else wgs84
+        sink, dest = self.parameterAsSink(parameters, "OUTPUT", context, fields,
+                                          QgsWkbTypes.Point, out_crs)
+        if sink is None:
+            raise QgsProcessingException(self.invalidSinkError(parameters, "OUTPUT"))
+        transform = None
+        if to_image and source.sourceCrs().isValid() and source.sourceCrs() != wgs84:
+            transform = QgsCoordinateTransform(source.sourceCrs(), wgs84, context.transformContext())
+
+        total = max(source.featureCount(), 1)
+        done = 0
+        features = source.getFeatures()
+        while True:
+            batch = []
+            for feature in features:
+                batch.append(feature)
+                if len(batch) == BATCH:
+                    break
+            if not batch:
+                break
+            if feedback.isCanceled():
+                return {}
+            self._process_batch(batch, rpc, to_image, shift, height_field, col_field, row_field,
+                                constant, transform, fields, sink, feedback)
+            done += len(batch)
+            feedback.setProgress(100.0 * done / total)
+        return {"OUTPUT": dest}
+
+    def _process_batch(self, batch, rpc, to_image, shift, height_field, col_field, row_field,
+                       constant, transform, fields, sink, feedback):
+        n = len(batch)
+        a = np.full(n, np.nan)
+        b = np.full(n, np.nan)
+        h = np.array([self._height(f, height_field, constant) for f in batch], dtype=float)
+        for i, f in enumerate(batch):
+            if not to_image and col_field and row_field:
+                try:
+                    a[i], b[i] = float(f[col_field]), float(f[row_field])
+                except (TypeError, ValueError):
+                    pass
+                continue
+            pt = self._point(f)
+            if pt is None:
+                continue
+            if transform is not None:
+                pt = transform.transform(pt)
+            a[i], b[i] = pt.x(), pt.y()
+        if to_image:
+            col, row = rpc.project(a, b, h)
+            c0, c1, r0, r1 = rpc.image_domain()
+            inside = (col >= c0 - 0.5) & (col <= c1 + 0.5) & (row >= r0 - 0.5) & (row <= r1 + 0.5)
+            for i, f in enumerate(batch):
+                out = QgsFeature(fields)
+                out.setGeometry(f.geometry())
+                ok = np.isfinite(col[i])
+                out.setAttributes(f.attributes() + [
+                    float(col[i] + shift) if ok else None, float(row[i] + shift) if ok else None,
+                    float(h[i]) if np.isfinite(h[i]) else None, bool(inside[i])])
+                sink.addFeature(out, QgsFeatureSink.FastInsert)
+            return
+        lon, lat = rpc.localize(a - shift, b - shift, h)
+        missing = 0
+        for i, f in enumerate(batch):
+            out = QgsFeature(fields)
+            ok = np.isfinite(lon[i]) and np.isfinite(lat[i])
+            if ok:
+                out.setGeometry(QgsGeometry.fromPointXY(QgsPointXY(float(lon[i]), float(lat[i]))))
+            else:
+                missing += 1
+            out.setAttributes(f.attributes() + [
+                float(lon[i]) if ok else None, float(lat[i]) if ok else None,
+                float(h[i]) if np.isfinite(h[i]) else None])
+            sink.addFeature(out, QgsFeatureSink.FastInsert)
+        if missing:
+            feedback.pushWarning(self.tr(
+                "{} point(s) had no valid image coordinates or height and have no geometry").format(missing))

@@ -1,0 +1,31 @@
+"""WGS84 geodesy helpers (numpy): geodetic to ECEF and local ENU vectors."""
+from __future__ import annotations
+
+import numpy as np
+
+WGS84_A = 6378137.0
+WGS84_F = 1.0 / 298.257223563
+WGS84_E2 = WGS84_F * (2.0 - WGS84_F)
+
+
+def geodetic_to_ecef(lon: np.ndarray, lat: np.ndarray, h: np.ndarray) -> tuple[np.ndarray, ...]:
+    """ECEF x, y, z in metres of lon, lat (degrees) and ellipsoidal height h (metres)."""
+    lam, phi = np.radians(lon), np.radians(lat)
+    n = WGS84_A / np.sqrt(1.0 - WGS84_E2 * np.sin(phi) ** 2)
+    x = (n + h) * np.cos(phi) * np.cos(lam)
+    y = (n + h) * np.cos(phi) * np.sin(lam)
+    z = (n * (1.0 - WGS84_E2) + h) * np.sin(phi)
+    return x, y, z
+
+
+def enu_vector(lon0, lat0, h0, lon1, lat1, h1) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """East, north, up components (metres) of point 1 minus point 0, at point 0."""
+    x0, y0, z0 = geodetic_to_ecef(lon0, lat0, h0)
+    x1, y1, z1 = geodetic_to_ecef(lon1, lat1, h1)
+    dx, dy, dz = x1 - x0, y1 - y0, z1 - z0
+    lam, phi = np.radians(lon0), np.radians(lat0)
+    sl, cl, sp, cp = np.sin(lam), np.cos(lam), np.sin(phi), np.cos(phi)
+    e = -sl * dx + cl * dy
+    n = -sp * cl * dx - sp * sl * dy + cp * dz
+    u = cp * cl * dx + cp * sl * dy + sp * dz
+    return e, n, u
