@@ -1,0 +1,55 @@
+"""Test set-up: import the checkout as the package ``tcsatmvs`` wherever it lies."""
+import importlib.util
+import os
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def _register_package() -> None:
+    if "tcsatmvs" in sys.modules:
+        return
+    spec = importlib.util.spec_from_file_location(
+        "tcsatmvs", ROOT / "__init__.py", submodule_search_locations=[str(ROOT)])
+    module = importlib.util.module_from_spec(spec)
+    sys.modules["tcsatmvs"] = module
+    spec.loader.exec_module(module)
+
+
+_register_package()
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+SHARED_DATA = Path(os.environ.get("TCSATMVS_SHARED_DATA", ROOT.parent / "shared" / "data"))
+REAL_IMAGES = sorted(SHARED_DATA.glob("pleiades_*/img_*.tif")) if SHARED_DATA.is_dir() else []
+
+
+@pytest.fixture(scope="session")
+def real_images():
+    """The real Pléiades crops of ../shared/data (skips where absent)."""
+    if not REAL_IMAGES:
+        pytest.skip(f"real Pléiades data not found under {SHARED_DATA}")
+    return REAL_IMAGES
+
+
+@pytest.fixture(scope="session")
+def qgis_app():
+    """A headless QGIS application with Processing and the provider registered."""
+    os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+    os.environ.setdefault("XDG_RUNTIME_DIR", f"/tmp/runtime-{os.getuid()}")
+    qgis_core = pytest.importorskip("qgis.core", reason="QGIS Python bindings not installed")
+    sys.path.append("/usr/share/qgis/python/plugins")
+    from qgis.testing import start_app
+
+    app = start_app()
+    from processing.core.Processing import Processing
+
+    Processing.initialize()
+    from tcsatmvs.algorithms.provider import TCSatMVSProvider
+
+    registry = qgis_core.QgsApplication.processingRegistry()
+    if registry.providerById("tcsatmvs") is None:
+        registry.addProvider(TCSatMVSProvider())
+    return app
