@@ -18,7 +18,7 @@ class RpcProjectAlgorithm(BaseAlgorithm):
     NAME = "rpcproject"
     LABEL = "RPC project points"
     ANCHOR = "rpc-project-points"
-    DIRECTIONS = ("Ground to image (adds col, row)", "Image to ground (adds lon, lat, height)")
+    DIRECTIONS = ("Ground to image (adds col, row, in_image)", "Image to ground (adds lon, lat, height)")
     CONVENTIONS = ("Pixel centre: (0, 0) is the centre of the top-left pixel (RPC)",
                    "Pixel corner: (0, 0) is the top-left corner of the image (GDAL)")
     HELP = (
@@ -26,7 +26,7 @@ class RpcProjectAlgorithm(BaseAlgorithm):
         "<b>Ground to image</b>: points in any CRS, with a height (metres above the WGS84 "
         "ellipsoid) from HEIGHT_FIELD or the constant HEIGHT (default HEIGHT_OFF), get the "
         "image coordinates <i>col</i> (sample, to the right) and <i>row</i> (line, down) in "
-        "pixels, and <i>in_image</i>.<br>"
+        "pixels, and <i>in_image</i>. Field names that exist in the input get a suffix (col_2).<br>"
         "<b>Image to ground</b>: image coordinates from COL_FIELD / ROW_FIELD (default: the point "
         "geometry's x and y) at the height from HEIGHT_FIELD or HEIGHT are localized to "
         "WGS84; the output points are in EPSG:4326 with <i>lon</i>, <i>lat</i> (degrees) and "
@@ -107,12 +107,14 @@ class RpcProjectAlgorithm(BaseAlgorithm):
                     self.tr("{}: the input has no field '{}'").format(name, field))
 
         fields = QgsFields(source.fields())
-        new = ("col", "row", "height", "in_image") if to_image else ("lon", "lat", "height")
+        new = ("col", "row", "in_image") if to_image else ("lon", "lat", "height")
         for name in new:
-            if fields.indexOf(name) >= 0:
-                raise QgsProcessingException(
-                    self.tr("The input already has a field '{}'; rename it first").format(name))
-            fields.append(QgsField(name, QVariant.Bool if name == "in_image" else QVariant.Double))
+            unique, k = name, 2
+            while fields.indexOf(unique) >= 0:  # keep input fields; suffix ours, as QGIS does
+                unique, k = f"{name}_{k}", k + 1
+            if unique != name:
+                feedback.pushInfo(self.tr("Field '{}' exists in the input: writing '{}'").format(name, unique))
+            fields.append(QgsField(unique, QVariant.Bool if name == "in_image" else QVariant.Double))
         wgs84 = QgsCoordinateReferenceSystem("EPSG:4326")
         out_crs = source.sourceCrs() if to_image else wgs84
         sink, dest = self.parameterAsSink(parameters, "OUTPUT", context, fields,
@@ -171,7 +173,7 @@ class RpcProjectAlgorithm(BaseAlgorithm):
                 ok = np.isfinite(col[i])
                 out.setAttributes(f.attributes() + [
                     float(col[i] + shift) if ok else None, float(row[i] + shift) if ok else None,
-                    float(h[i]) if np.isfinite(h[i]) else None, bool(inside[i])])
+                    bool(inside[i]) if ok else False])
                 sink.addFeature(out, QgsFeatureSink.FastInsert)
             return
         lon, lat = rpc.localize(a - shift, b - shift, h)

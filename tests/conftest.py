@@ -51,5 +51,9 @@ def qgis_app():
 
     registry = qgis_core.QgsApplication.processingRegistry()
     if registry.providerById("tcsatmvs") is None:
-        registry.addProvider(TCSatMVSProvider())
+        _KEEP.append(TCSatMVSProvider())  # the registry does not own the Python object
+        registry.addProvider(_KEEP[-1])
     return app
+
+
+_KEEP: list = []

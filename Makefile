@@ -1,0 +1,71 @@
+# TC-SatMVS for QGIS — the two commands of the README: `make demo` and `make test`.
+SHELL := /bin/bash
+.DEFAULT_GOAL := help
+
+VENV        := .venv
+PY          := $(VENV)/bin/python
+BENCH_VENV  := .bench-venv
+QGIS_PROCESS := /usr/bin/qgis_process.bin
+DEB_PACKAGES := qgis python3-qgis qgis-providers gdal-bin python3-gdal python3-pyproj python3-venv
+BENCH_DEB    := libtiff-dev pkg-config
+PROFILE_DIR ?= $(HOME)/.local/share/QGIS/QGIS3/profiles/default
+SUDO        := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+
+export QT_QPA_PLATFORM := offscreen
+export XDG_RUNTIME_DIR ?= /tmp/runtime-$(shell id -un)
+
+.PHONY: help setup debian-packages install test demo bench clean
+
+help:
+	@echo "make demo   set up, then run the RPC tools through qgis_process on a generated image"
+	@echo "make test   set up, then run the whole test suite"
+	@echo "make setup | install | bench | clean"
+
+# Installs only what is missing, so it is cheap to run again (idempotent).
+debian-packages:
+	@missing=""; for p in $(DEB_PACKAGES) $(EXTRA_DEB); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "Installing Debian packages:$$missing"; \
+	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq $$missing; \
+	fi
+
+$(VENV)/.installed: requirements.txt | debian-packages
+	@test -x $(PY) || /usr/bin/python3 -m venv --system-site-packages $(VENV)
+	@# keep Debian's numpy: GDAL's bindings are built against it
+	@/usr/bin/python3 -c "import numpy; print('numpy==' + numpy.__version__)" > $(VENV)/constraints.txt
+	$(PY) -m pip install -q --disable-pip-version-check -r requirements.txt -c $(VENV)/constraints.txt
+	@touch $@
+
+setup: debian-packages $(VENV)/.installed
+	@mkdir -p $(XDG_RUNTIME_DIR) && chmod 700 $(XDG_RUNTIME_DIR)
+
+# Link this checkout into the default QGIS profile as plugin `tcsatmvs`, and enable it.
+install: setup
+	@dest="$(PROFILE_DIR)/python/plugins/tcsatmvs"; mkdir -p "$$(dirname "$$dest")"; \
+	if [ -e "$$dest" ] && [ ! -L "$$dest" ]; then \
+	  echo "error: $$dest exists and is not a link; move it away first"; exit 1; fi; \
+	ln -sfn "$(CURDIR)" "$$dest"; echo "linked $$dest -> $(CURDIR)"
+	@out=$$($(QGIS_PROCESS) plugins enable tcsatmvs 2>&1) || echo "$$out" | grep -q "already enabled" \
+	  || { echo "$$out"; exit 1; }
+	@echo "enabled plugin tcsatmvs in $(PROFILE_DIR)"
+
+test: setup
+	$(PY) -m pytest -q tests
+
+demo: install
+	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" $(PY) scripts/demo.py --qgis-process $(QGIS_PROCESS) --out demo_output
+
+$(BENCH_VENV)/.installed: benchmarks/requirements.txt
+	@$(MAKE) --no-print-directory debian-packages EXTRA_DEB="$(BENCH_DEB)"
+	@test -x $(BENCH_VENV)/bin/python || /usr/bin/python3 -m venv $(BENCH_VENV)
+	$(BENCH_VENV)/bin/pip install -q --disable-pip-version-check -r benchmarks/requirements.txt
+	@touch $@
+
+bench: setup $(BENCH_VENV)/.installed
+	$(BENCH_VENV)/bin/python benchmarks/bench_rpc.py
+
+clean:
+	rm -rf demo_output .pytest_cache
+	find . -name __pycache__ -prune -exec rm -rf {} +

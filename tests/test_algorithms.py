@@ -1,0 +1,182 @@
+"""The Processing algorithms, driven through processing.run in a headless QGIS."""
+import numpy as np
+import pytest
+from helpers import synthetic_rpc, write_image
+
+
+@pytest.fixture(scope="module")
+def processing(qgis_app):
+    import processing as proc
+
+    return proc
+
+
+@pytest.fixture(scope="module")
+def image(tmp_path_factory):
+    cam, rpc = synthetic_rpc()
+    path = tmp_path_factory.mktemp("img") / "view.tif"
+    write_image(path, rpc, 1200, 1000)
+    return str(path), cam, rpc
+
+
+def features(layer):
+    return list(layer.getFeatures())
+
+
+def test_provider_lists_algorithms(qgis_app):
+    from qgis.core import QgsApplication
+
+    provider = QgsApplication.processingRegistry().providerById("tcsatmvs")
+    assert provider is not None and provider.name() == "TC-SatMVS"
+    ids = {a.id() for a in provider.algorithms()}
+    assert {"tcsatmvs:rpcfootprint", "tcsatmvs:rpcproject"} <= ids
+    for alg in provider.algorithms():
+        assert alg.shortHelpString() and alg.helpUrl().startswith("https://")
+
+
+def test_footprint(processing, image, tmp_path):
+    path, cam, rpc = image
+    out = str(tmp_path / "fp.gpkg")
+    res = processing.run("tcsatmvs:rpcfootprint", {"INPUT": path, "HEIGHT": 250.0, "OUTPUT": out})
+    from qgis.core import QgsVectorLayer
+
+    layer = QgsVectorLayer(res["OUTPUT"], "fp", "ogr")
+    assert layer.isValid() and layer.crs().authid() == "EPSG:4326"
+    (f,) = features(layer)
+    assert f["file"] == "view.tif" and f["height"] == pytest.approx(250.0)
+    assert 20.0 < f["zenith"] < 28.0
+    ring = np.array([(p.x(), p.y()) for p in f.geometry().asPolygon()[0]])
+    np.testing.assert_allclose(ring, rpc.footprint(250.0), atol=1e-9)
+    lon, lat, _ = cam.localize(-0.5, -0.5, 250.0)
+    assert ring[0] == pytest.approx([float(lon), float(lat)], abs=1e-7)
+
+
+def test_footprint_default_height_is_height_off(processing, image):
+    path, _, rpc = image
+    res = processing.run("tcsatmvs:rpcfootprint", {"INPUT": path, "OUTPUT": "memory:"})
+    (f,) = features(res["OUTPUT"])
+    assert f["height"] == pytest.approx(rpc.height_off)
+
+
+def test_footprint_from_rpc_sidecar(processing, image, tmp_path):
+    from osgeo import gdal
+
+    path, _, rpc = image
+    plain = str(tmp_path / "plain.tif")
+    gdal.GetDriverByName("GTiff").Create(plain, 1200, 1000, 1)
+    from tcsatmvs.engine.rpc import write_whu_tlc
+
+    side = str(tmp_path / "plain.rpc")
+    write_whu_tlc(rpc, side)
+    res = processing.run("tcsatmvs:rpcfootprint",
+                         {"INPUT": plain, "RPC_FILE": side, "HEIGHT": 100.0, "OUTPUT": "memory:"})
+    (f,) = features(res["OUTPUT"])
+    ring = np.array([(p.x(), p.y()) for p in f.geometry().asPolygon()[0]])
+    np.testing.assert_allclose(ring, rpc.footprint(100.0), atol=1e-7)
+
+
+def test_footprint_without_rpc_names_the_layer(processing, tmp_path):
+    from osgeo import gdal
+    from qgis.core import QgsProcessingException
+
+    plain = str(tmp_path / "norpc.tif")
+    gdal.GetDriverByName("GTiff").Create(plain, 10, 10, 1)
+    with pytest.raises(QgsProcessingException, match=r"norpc.*no RPC found"):
+        processing.run("tcsatmvs:rpcfootprint", {"INPUT": plain, "OUTPUT": "memory:"})
+
+
+def point_layer(points, heights, crs="EPSG:4326", extra=None):
+    from qgis.core import QgsFeature, QgsField, QgsGeometry, QgsPointXY, QgsVectorLayer
+    from qgis.PyQt.QtCore import QVariant
+
+    layer = QgsVectorLayer(f"Point?crs={crs}", "pts", "memory")
+    pr = layer.dataProvider()
+    fields = [QgsField("name", QVariant.String), QgsField("z", QVariant.Double)]
+    for name in extra or ():
+        fields.append(QgsField(name, QVariant.Double))
+    pr.addAttributes(fields)
+    layer.updateFields()
+    feats = []
+    for i, ((x, y), h) in enumerate(zip(points, heights)):
+        f = QgsFeature(layer.fields())
+        f.setGeometry(QgsGeometry.fromPointXY(QgsPointXY(float(x), float(y))))
+        attrs = [f"p{i}", None if h is None else float(h)]
+        if extra:
+            attrs += [float(v) for v in extra_values(extra, i)]
+        f.setAttributes(attrs)
+        feats.append(f)
+    pr.addFeatures(feats)
+    return layer
+
+
+_EXTRA = {}
+
+
+def extra_values(names, i):
+    return [_EXTRA[n][i] for n in names]
+
+
+def test_ground_to_image(processing, image):
+    path, cam, rpc = image
+    c = np.array([10.0, 600.0, 1150.0, 5000.0])
+    r = np.array([20.0, 500.0, 980.0, 10.0])
+    h = np.array([0.0, 300.0, 1100.0, 50.0])
+    lon, lat = rpc.localize(c, r, h)
+    layer = point_layer(zip(lon, lat), h)
+    res = processing.run("tcsatmvs:rpcproject", {
+        "INPUT": layer, "IMAGE": path, "DIRECTION": 0, "HEIGHT_FIELD": "z", "OUTPUT": "memory:"})
+    out = features(res["OUTPUT"])
+    np.testing.assert_allclose([f["col"] for f in out], c, atol=1e-6)
+    np.testing.assert_allclose([f["row"] for f in out], r, atol=1e-6)
+    assert [f["in_image"] for f in out] == [True, True, True, False]
+    # the corner convention adds half a pixel
+    res = processing.run("tcsatmvs:rpcproject", {
+        "INPUT": layer, "IMAGE": path, "DIRECTION": 0, "HEIGHT_FIELD": "z",
+        "PIXEL_CONVENTION": 1, "OUTPUT": "memory:"})
+    np.testing.assert_allclose([f["col"] for f in features(res["OUTPUT"])], c + 0.5, atol=1e-6)
+
+
+def test_ground_to_image_from_projected_crs(processing, image):
+    from pyproj import Transformer
+
+    path, _, rpc = image
+    lon, lat = rpc.localize(np.array([100.0, 900.0]), np.array([50.0, 700.0]), 200.0)
+    x, y = Transformer.from_crs("EPSG:4326", "EPSG:32650", always_xy=True).transform(lon, lat)
+    layer = point_layer(zip(x, y), [None, None], crs="EPSG:32650")
+    res = processing.run("tcsatmvs:rpcproject", {
+        "INPUT": layer, "IMAGE": path, "DIRECTION": 0, "HEIGHT": 200.0, "OUTPUT": "memory:"})
+    out = features(res["OUTPUT"])
+    np.testing.assert_allclose([f["col"] for f in out], [100.0, 900.0], atol=1e-5)
+    assert res["OUTPUT"].crs().authid() == "EPSG:32650"
+
+
+def test_image_to_ground(processing, image):
+    path, cam, rpc = image
+    c = np.array([10.0, 600.0, 1150.0])
+    r = np.array([20.0, 500.0, 980.0])
+    h = np.array([0.0, 300.0, 1100.0])
+    _EXTRA.update({"c": c, "r": r})
+    layer = point_layer(zip(c * 0, r * 0), h, extra=["c", "r"])
+    res = processing.run("tcsatmvs:rpcproject", {
+        "INPUT": layer, "IMAGE": path, "DIRECTION": 1, "HEIGHT_FIELD": "z",
+        "COL_FIELD": "c", "ROW_FIELD": "r", "OUTPUT": "memory:"})
+    out = features(res["OUTPUT"])
+    lon, lat = rpc.localize(c, r, h)
+    np.testing.assert_allclose([f["lon"] for f in out], lon, atol=1e-10)
+    np.testing.assert_allclose([f.geometry().asPoint().y() for f in out], lat, atol=1e-10)
+    assert res["OUTPUT"].crs().authid() == "EPSG:4326"
+    # geometry x / y as col / row when no fields are given
+    layer = point_layer(zip(c, r), h)
+    res = processing.run("tcsatmvs:rpcproject", {
+        "INPUT": layer, "IMAGE": path, "DIRECTION": 1, "HEIGHT_FIELD": "z", "OUTPUT": "memory:"})
+    np.testing.assert_allclose([f["lat"] for f in features(res["OUTPUT"])], lat, atol=1e-10)
+
+
+def test_project_bad_field(processing, image):
+    from qgis.core import QgsProcessingException
+
+    path, _, _ = image
+    layer = point_layer([(114.3, 30.5)], [1.0])
+    with pytest.raises(QgsProcessingException):
+        processing.run("tcsatmvs:rpcproject", {
+            "INPUT": layer, "IMAGE": path, "HEIGHT_FIELD": "nosuchfield", "OUTPUT": "memory:"})

@@ -1,0 +1,73 @@
+"""The plugin as qgis_process sees it: an isolated profile, the plugin enabled, a real run."""
+import json
+import os
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+from helpers import synthetic_rpc, write_image
+
+QGIS_PROCESS = shutil.which("qgis_process.bin") or "/usr/bin/qgis_process.bin"
+ROOT = Path(__file__).resolve().parent.parent
+
+pytestmark = pytest.mark.skipif(not os.path.exists(QGIS_PROCESS), reason="qgis_process.bin not installed")
+
+
+@pytest.fixture(scope="module")
+def profile(tmp_path_factory):
+    """QGIS_CUSTOM_CONFIG_PATH with the checkout linked as plugin 'tcsatmvs', enabled."""
+    base = tmp_path_factory.mktemp("qgis-config")
+    plugins = base / "profiles" / "default" / "python" / "plugins"
+    plugins.mkdir(parents=True)
+    (plugins / "tcsatmvs").symlink_to(ROOT, target_is_directory=True)
+    env = dict(os.environ, QGIS_CUSTOM_CONFIG_PATH=str(base), QT_QPA_PLATFORM="offscreen",
+               XDG_RUNTIME_DIR=f"/tmp/runtime-{os.getuid()}")
+    run([QGIS_PROCESS, "plugins", "enable", "tcsatmvs"], env)
+    return env
+
+
+def run(cmd, env):
+    proc = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    return proc.stdout
+
+
+def parse_json(text):
+    return json.loads(text[text.index("{"):])
+
+
+def test_list_shows_the_provider(profile):
+    out = run([QGIS_PROCESS, "list"], profile)
+    assert "tcsatmvs:rpcfootprint" in out and "tcsatmvs:rpcproject" in out, out[-2000:]
+
+
+def test_footprint_from_the_command_line(profile, tmp_path):
+    cam, rpc = synthetic_rpc()
+    img = write_image(tmp_path / "view.tif", rpc, 1200, 1000)
+    out = tmp_path / "footprint.geojson"
+    text = run([QGIS_PROCESS, "--json", "run", "tcsatmvs:rpcfootprint", "--",
+                f"INPUT={img}", "HEIGHT=300", f"OUTPUT={out}"], profile)
+    result = parse_json(text)
+    assert Path(result["results"]["OUTPUT"]).exists()
+    geo = json.loads(out.read_text())
+    (feature,) = geo["features"]
+    ring = np.array(feature["geometry"]["coordinates"][0])
+    np.testing.assert_allclose(ring, rpc.footprint(300.0), atol=1e-6)
+    assert feature["properties"]["file"] == "view.tif"
+
+
+def test_bad_input_fails_cleanly(profile, tmp_path):
+    from osgeo import gdal
+
+    plain = tmp_path / "norpc.tif"
+    gdal.GetDriverByName("GTiff").Create(str(plain), 8, 8, 1)
+    out = tmp_path / "never.geojson"
+    proc = subprocess.run([QGIS_PROCESS, "run", "tcsatmvs:rpcfootprint", "--",
+                           f"INPUT={plain}", f"OUTPUT={out}"], env=profile, capture_output=True,
+                          text=True, timeout=300)
+    assert proc.returncode != 0
+    assert "no RPC found" in proc.stdout + proc.stderr
+    assert "Traceback" not in proc.stdout + proc.stderr
+    assert not out.exists()
