@@ -42,6 +42,7 @@ class PushbroomCamera:
         gsd: ground sampling distance at nadir, metres.  pitch, roll: look
         angles, degrees (pitch > 0 looks forward).  altitude: metres.
         drift: linear attitude drift of pitch and roll, microradians per 1000 lines.
+        target_height: ellipsoidal height (m) at which the image centre sees (lon, lat).
     """
 
     lon: float
@@ -54,13 +55,16 @@ class PushbroomCamera:
     heading: float = 190.0
     altitude: float = 500_000.0
     drift: float = 0.0
+    target_height: float = 0.0
 
     def __post_init__(self) -> None:
-        rs = EARTH_RADIUS + self.altitude
+        rs = EARTH_RADIUS + self.altitude  # orbit radius
         self.ifov = self.gsd / self.altitude  # radians per detector (and per line)
         # orbit plane: through the Earth's centre, the scene's geocentric direction and heading
-        lam, phi = np.radians(self.lon), np.radians(self.lat)
-        up = np.array([np.cos(phi) * np.cos(lam), np.cos(phi) * np.sin(lam), np.sin(phi)])
+        lam = np.radians(self.lon)
+        # geocentric direction of the scene centre: the orbit at s = 0 is right above it
+        centre = np.array(geodetic_to_ecef(self.lon, self.lat, self.target_height))
+        up = centre / np.linalg.norm(centre)
         east = np.array([-np.sin(lam), np.cos(lam), 0.0])
         north = np.cross(up, east)
         psi = np.radians(self.heading)
@@ -68,12 +72,13 @@ class PushbroomCamera:
         # central angles that bring the looked-at point onto the scene centre
         def central(angle_deg: float) -> float:
             a = np.radians(angle_deg)
-            return float(np.arcsin(np.clip(rs / EARTH_RADIUS * np.sin(a), -1, 1)) - a)
+            r = float(np.linalg.norm(centre))
+            return float(np.arcsin(np.clip(rs / r * np.sin(a), -1, 1)) - a)
 
-        cross = np.cross(up, along)  # to the left of the track... sign fixed by roll below
+        cross = np.cross(up, along)  # a positive roll looks towards -cross: move the orbit to +cross
         g_roll = central(self.roll)
         # orbit plane rotated about the along-track axis by the cross-track central angle
-        e1 = np.cos(g_roll) * up - np.sin(g_roll) * cross
+        e1 = np.cos(g_roll) * up + np.sin(g_roll) * cross
         e2 = along
         self._e1, self._e2, self._rs = e1, e2, rs
         self._s_mid = -central(self.pitch)
