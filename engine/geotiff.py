@@ -1,0 +1,74 @@
+"""Writing GeoTIFFs: tiled, DEFLATE-compressed, with nodata, written atomically."""
+from __future__ import annotations
+
+import os
+import tempfile
+from typing import Optional
+
+import numpy as np
+
+_GDAL_TYPES = {
+    np.dtype(np.uint8): 1, np.dtype(np.uint16): 2, np.dtype(np.int16): 3,
+    np.dtype(np.int32): 5, np.dtype(np.float32): 6, np.dtype(np.float64): 7,
+}
+
+
+def write_geotiff(
+    path: str,
+    array: np.ndarray,
+    geotransform: Optional[tuple] = None,
+    epsg: Optional[int] = None,
+    rpc: Optional[dict] = None,
+    nodata: Optional[float] = None,
+    overviews: bool = False,
+    predictor: Optional[int] = None,
+) -> None:
+    """Write a single-band GeoTIFF to ``path`` through a temporary file and a rename.
+
+    Args:
+        array: (rows, cols) of uint8, uint16, int16, int32, float32 or float64.
+        geotransform: GDAL geotransform (map geometry) or None (image geometry).
+        epsg: CRS of the geotransform.
+        rpc: GDAL ``RPC`` metadata dictionary to store in the TIFF RPC tag.
+        nodata: nodata value; overviews: build internal overviews (average).
+    """
+    from osgeo import gdal, osr
+
+    gdal.UseExceptions()
+    array = np.asarray(array)
+    if array.dtype not in _GDAL_TYPES:
+        raise TypeError(f"unsupported raster dtype {array.dtype}")
+    folder = os.path.dirname(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(dir=folder, prefix=".tmp-", suffix=".tif")
+    os.close(fd)
+    try:
+        pred = predictor or (3 if array.dtype.kind == "f" else 2)
+        opts = ["TILED=YES", "COMPRESS=DEFLATE", f"PREDICTOR={pred}", "BIGTIFF=IF_SAFER"]
+        ds = gdal.GetDriverByName("GTiff").Create(tmp, array.shape[1], array.shape[0], 1,
+                                                  _GDAL_TYPES[array.dtype], opts)
+        if geotransform is not None:
+            ds.SetGeoTransform(tuple(float(v) for v in geotransform))
+        if epsg is not None:
+            srs = osr.SpatialReference()
+            srs.ImportFromEPSG(int(epsg))
+            ds.SetProjection(srs.ExportToWkt())
+        if rpc is not None:
+            ds.SetMetadata(rpc, "RPC")
+        band = ds.GetRasterBand(1)
+        if nodata is not None:
+            band.SetNoDataValue(float(nodata))
+        band.WriteArray(array)
+        if overviews:
+            factors = [f for f in (2, 4, 8, 16, 32) if min(array.shape) // f >= 64]
+            if factors:
+                ds.BuildOverviews("AVERAGE", factors)
+        ds.FlushCache()
+        ds = None
+        if os.path.exists(tmp + ".aux.xml"):  # metadata GDAL could not put into the TIFF
+            os.replace(tmp + ".aux.xml", path + ".aux.xml")
+        os.replace(tmp, path)
+    except BaseException:
+        for leftover in (tmp, tmp + ".aux.xml"):
+            if os.path.exists(leftover):
+                os.unlink(leftover)
+        raise

@@ -1,0 +1,308 @@
+"""``make_scene``: a multi-view satellite scene with exact ground truth.
+
+Pipeline: pushbroom cameras (ZY-3-like look angles) → world bounds from their
+footprints → world (terrain, water, roads, buildings, trees, albedo) → sun
+radiance with cast shadows → ray casting of every view (true occlusion) →
+point-spread blur, photon and read noise, per-view gain and offset → RPCs
+fitted to each camera → ground truth (DSM, per-view seen heights, visibility)
+→ GeoTIFFs, ``scene.json`` and ``preview.png``, written into a temporary folder
+that is renamed into place at the end (complete or absent).
+"""
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import tempfile
+import time
+from typing import Callable, Optional, Sequence
+
+import numpy as np
+from pyproj import Transformer
+from scipy import ndimage
+
+from ..errors import EngineError
+from ..geotiff import write_geotiff
+from ..rpc import RPCModel
+from ..sensor import PushbroomCamera
+from .preview import write_preview
+from .render import RayCaster
+from .shading import radiance as sun_radiance
+from .world import CLASS_NAMES, STYLES, make_world, nominal_height_range
+
+TERRAINS = ("hills", "mountains", "urban", "mixed")
+NODATA = -9999.0
+GENERATOR_VERSION = 1
+#: 3-D distance (in GSDs) within which another view's hit counts as the same surface point
+VISIBILITY_TOLERANCE = 1.5
+#: codes of mask_<i>.tif
+MASK_NONE, MASK_STEEP, MASK_SMOOTH = 0, 1, 2
+
+
+class SceneError(EngineError, ValueError):
+    """Bad parameters for the scene generator."""
+
+
+def view_angles(views: int, roll: float = 0.0) -> list[tuple[float, float]]:
+    """(pitch, roll) in degrees: forward, nadir, backward as ZY-3, then cross-track views."""
+    base = [(22.0, roll), (0.0, roll), (-22.0, roll)]
+    if views == 2:
+        return [(22.0, roll), (-22.0, roll)]
+    extra = []
+    k = 0
+    while len(base) + len(extra) < views:
+        sign = 1.0 if k % 2 == 0 else -1.0
+        extra.append((sign * 11.0, roll + sign * (10.0 + 4.0 * (k // 2))))
+        k += 1
+    return (base + extra)[:views]
+
+
+def utm_epsg(lon: float, lat: float) -> int:
+    zone = int(np.floor((lon + 180.0) / 6.0)) % 60 + 1
+    return (32600 if lat >= 0 else 32700) + zone
+
+
+def make_scene(
+    out_dir: str,
+    seed: int,
+    size: Sequence[int] = (1024, 1024),
+    terrain: str = "mixed",
+    views: int = 3,
+    gsd: float = 2.1,
+    center: tuple[float, float] = (114.35, 30.52),
+    roll: float = 0.0,
+    overwrite: bool = False,
+    progress: Optional[Callable[[float, str], None]] = None,
+    is_canceled: Optional[Callable[[], bool]] = None,
+) -> dict:
+    """Generate a scene into ``out_dir`` and return its ``scene.json`` content.
+
+    Args:
+        out_dir: output folder (must not exist, or be empty, unless ``overwrite``).
+        seed: random seed; the same seed and parameters give byte-identical files.
+        size: (width, height) of every view, pixels.
+        terrain: "hills", "mountains", "urban" or "mixed".
+        views: number of views (≥ 2): forward +22°, nadir, backward −22°, then
+            cross-track views.
+        gsd: ground sampling distance at nadir, metres; the world grid is gsd / 2.
+        center: (lon, lat) of the scene centre, degrees.
+        roll: cross-track roll added to every view, degrees.
+        progress: callback(fraction 0-1, message); is_canceled: callback → bool.
+    """
+    width, height = (int(v) for v in size)
+    if terrain not in TERRAINS:
+        raise SceneError(f"terrain must be one of {', '.join(TERRAINS)}; got {terrain!r}")
+    if views < 2:
+        raise SceneError(f"a multi-view scene needs at least 2 views; got {views}")
+    if not (64 <= width <= 20000 and 64 <= height <= 20000):
+        raise SceneError(f"size must be between 64 and 20000 pixels per side; got {width} x {height}")
+    if not (0.1 <= gsd <= 50.0):
+        raise SceneError(f"gsd must be between 0.1 and 50 m; got {gsd}")
+    out_dir = os.path.abspath(out_dir)
+    if os.path.exists(out_dir) and os.listdir(out_dir) and not overwrite:
+        raise SceneError(f"{out_dir}: folder exists and is not empty")
+    report = progress or (lambda f, m: None)
+    canceled = is_canceled or (lambda: False)
+    parent = os.path.dirname(out_dir)
+    os.makedirs(parent, exist_ok=True)
+    tmp = tempfile.mkdtemp(dir=parent, prefix=".tmp-scene-")
+    timings: dict[str, float] = {}
+    try:
+        info = _generate(tmp, seed, width, height, terrain, views, gsd, center, roll, report,
+                         canceled, timings)
+        if os.path.exists(out_dir):
+            shutil.rmtree(out_dir)
+        os.replace(tmp, out_dir)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    info["timings_s"] = timings  # returned, not stored: the files stay byte-identical
+    return info
+
+
+def _check(canceled: Callable[[], bool]) -> None:
+    if canceled():
+        raise InterruptedError("scene generation canceled")
+
+
+def _generate(tmp, seed, width, height, terrain, views, gsd, center, roll, report, canceled,
+              timings) -> dict:
+    t0 = time.perf_counter()
+    rng = np.random.default_rng([int(seed), 20241])
+    style = STYLES[terrain]
+    base = float(rng.uniform(*style.base))
+    h_lo, h_hi = nominal_height_range(style, base)
+    heading = float(rng.uniform(185.0, 195.0))
+    sun_az, sun_el = float(rng.uniform(120.0, 165.0)), float(rng.uniform(38.0, 62.0))
+    angles = view_angles(views, roll)
+    cams = [PushbroomCamera(lon=center[0], lat=center[1], width=width, height=height, gsd=gsd,
+                            pitch=p, roll=r, heading=heading, drift=float(rng.normal(0, 20)),
+                            target_height=base + style.relief / 2) for p, r in angles]
+
+    # world bounds: union of the footprints at the lowest and highest heights
+    epsg = utm_epsg(*center)
+    to_utm = Transformer.from_crs("EPSG:4326", f"EPSG:{epsg}", always_xy=True)
+    border = _border(width, height)
+    es, ns = [], []
+    for cam in cams:
+        for h in (h_lo, h_hi):
+            lon, lat, _ = cam.localize(border[0], border[1], np.full(border.shape[1], h))
+            e, n = to_utm.transform(lon, lat)
+            es.append(e)
+            ns.append(n)
+    es, ns = np.concatenate(es), np.concatenate(ns)
+    cell = gsd / 2.0
+    margin = 20 * cell
+    bounds = (np.floor((es.min() - margin) / cell) * cell, np.floor((ns.min() - margin) / cell) * cell,
+              np.ceil((es.max() + margin) / cell) * cell, np.ceil((ns.max() + margin) / cell) * cell)
+    report(0.02, "world")
+    world = make_world(rng, terrain, bounds, cell, epsg, base,
+                       progress=lambda f, m: report(0.02 + 0.2 * f, m))
+    _check(canceled)
+    timings["world"] = time.perf_counter() - t0
+
+    t1 = time.perf_counter()
+    report(0.22, "sun and shadows")
+    rad, shadow, slope = sun_radiance(world.albedo, world.dsm, cell, sun_az, sun_el)
+    rad = ndimage.gaussian_filter(rad, 0.6)  # pixel integration at the world-grid scale
+    caster = RayCaster(world, rad, slope)
+    del rad
+    timings["shading"] = time.perf_counter() - t1
+    _check(canceled)
+
+    renders, rpcs, fits, lattices = [], [], [], []
+    t2 = time.perf_counter()
+    for i, cam in enumerate(cams):
+        def sub(f, i=i):
+            report(0.25 + 0.5 * (i + f) / len(cams), f"rendering view {i}")
+        lattices.append(caster.ray_lattice(cam))
+        renders.append(caster.render(cam, lattice=lattices[-1], progress=sub, is_canceled=canceled))
+        ground, image = cam.control_points(world.height_range[0] - 10.0,
+                                           world.height_range[1] + 10.0, n_xy=25, n_h=7)
+        rpc = RPCModel.fit(ground, image, image_size=(width, height), source=f"view_{i}")
+        rpcs.append(rpc)
+        fits.append(rpc.fit_report.as_dict())
+    timings["render"] = time.perf_counter() - t2
+
+    t3 = time.perf_counter()
+    report(0.78, "visibility")
+    to_geo = Transformer.from_crs(f"EPSG:{epsg}", "EPSG:4326", always_xy=True)
+    visibility = [_visibility(i, renders, rpcs, lattices, caster, world, to_geo, gsd)
+                  for i in range(len(cams))]
+    timings["visibility"] = time.perf_counter() - t3
+    _check(canceled)
+
+    report(0.85, "writing")
+    t4 = time.perf_counter()
+    view_info = []
+    for i, (cam, r, rpc, vis) in enumerate(zip(cams, renders, rpcs, visibility)):
+        img = _sensor(r.radiance, np.random.default_rng([int(seed), 7, i]))
+        md = rpc.to_gdal_metadata()
+        write_geotiff(os.path.join(tmp, f"view_{i}.tif"), img, rpc=md)
+        valid = np.isfinite(r.height) & (vis > 0)
+        gt = np.where(valid, r.height, NODATA).astype(np.float32)
+        mask = np.where(valid, np.where(r.wall, MASK_STEEP, MASK_SMOOTH), MASK_NONE).astype(np.uint8)
+        write_geotiff(os.path.join(tmp, f"height_{i}.tif"), gt, rpc=md, nodata=NODATA)
+        write_geotiff(os.path.join(tmp, f"mask_{i}.tif"), mask, rpc=md)
+        write_geotiff(os.path.join(tmp, f"visibility_{i}.tif"), vis, rpc=md)
+        lon, lat = rpc.localize((width - 1) / 2, (height - 1) / 2, base + style.relief / 2)
+        zen, az = rpc.incidence_angles(lon, lat, base + style.relief / 2)
+        view_info.append({
+            "file": f"view_{i}.tif", "height_map": f"height_{i}.tif",
+            "visibility": f"visibility_{i}.tif", "mask": f"mask_{i}.tif", "pitch_deg": cam.pitch, "roll_deg": cam.roll,
+            "heading_deg": round(cam.heading, 6), "zenith_deg": round(float(zen), 4),
+            "azimuth_deg": round(float(az), 4), "drift_urad_per_1000_lines": round(cam.drift, 6),
+            "rpc_fit_px": {k: (round(v, 12) if isinstance(v, float) else v) for k, v in fits[i].items()},
+            "valid_ground_truth": round(float(valid.mean()), 6),
+            "steep_ground_truth": round(float((valid & r.wall).mean()), 6),
+        })
+    write_geotiff(os.path.join(tmp, "dsm.tif"), world.dsm, geotransform=world.geotransform(),
+                  epsg=epsg, nodata=NODATA, overviews=True)
+    write_geotiff(os.path.join(tmp, "classes.tif"), world.classes, geotransform=world.geotransform(),
+                  epsg=epsg, nodata=0)
+    nadir = int(np.argmin([abs(v["zenith_deg"]) for v in view_info]))
+    positions = [cam.satellite_position((height - 1) / 2) for cam in cams]
+    b_over_h = {f"{i}-{j}": round(float(np.linalg.norm(positions[i] - positions[j]) / cams[0].altitude), 6)
+                for i in range(len(cams)) for j in range(i + 1, len(cams))}
+    info = {
+        "generator": "tcsatmvs.engine.synthetic", "version": GENERATOR_VERSION,
+        "seed": int(seed), "terrain": terrain, "size": [width, height], "views": len(cams),
+        "gsd_m": gsd, "world_cell_m": cell, "center_lonlat": [float(center[0]), float(center[1])],
+        "crs": f"EPSG:{epsg}", "world_bounds": [float(b) for b in bounds],
+        "height_range_m": [round(world.height_range[0], 4), round(world.height_range[1], 4)],
+        "sun": {"azimuth_deg": round(sun_az, 6), "elevation_deg": round(sun_el, 6)},
+        "orbit_altitude_m": cams[0].altitude, "nadir_view": nadir,
+        "base_to_height": b_over_h, "view": view_info,
+        "classes": {str(k): v for k, v in CLASS_NAMES.items()},
+        "nodata": NODATA,
+        "mask_codes": {str(MASK_NONE): "no ground truth (occluded in every other view, or no hit)",
+                       str(MASK_STEEP): "ground truth on a steep or vertical surface (|grad z| > 3)",
+                       str(MASK_SMOOTH): "ground truth on a smooth surface"},
+        "files": {"dsm": "dsm.tif", "classes": "classes.tif", "preview": "preview.png"},
+    }
+    with open(os.path.join(tmp, "scene.json"), "w", encoding="utf-8") as f:
+        json.dump(info, f, indent=2, sort_keys=True)
+    write_preview(os.path.join(tmp, "preview.png"), [os.path.join(tmp, v["file"]) for v in view_info],
+                  world.dsm, cell)
+    timings["write"] = time.perf_counter() - t4
+    report(1.0, "done")
+    return info
+
+
+def _border(width: int, height: int, n: int = 32) -> np.ndarray:
+    t = np.linspace(0.0, 1.0, n)
+    c = np.concatenate([t * width, np.full(n, width), (1 - t) * width, np.zeros(n)]) - 0.5
+    r = np.concatenate([np.zeros(n), t * height, np.full(n, height), (1 - t) * height]) - 0.5
+    return np.stack([c, r])
+
+
+def _visibility(i, renders, rpcs, lattices, caster, world, to_geo, gsd) -> np.ndarray:
+    """Number of other views that see the surface point of each pixel of view ``i`` (uint8).
+
+    The point is projected into view j through j's RPC.  j sees it when the
+    point that j's rays hit there (bilinear between j's pixels) lies within
+    ``VISIBILITY_TOLERANCE`` · GSD of it in 3-D; where that quick test fails
+    (occlusion, or interpolation across an occlusion edge), a ray is cast from
+    the point towards j's sensor: j sees it when the surface does not block it.
+    """
+    r = renders[i]
+    ok = np.isfinite(r.height)
+    gr, gc = r.grid_row[ok].astype(np.float64), r.grid_col[ok].astype(np.float64)
+    e = world.x0 + (gc + 0.5) * world.cell
+    n = world.y0 - (gr + 0.5) * world.cell
+    lon, lat = to_geo.transform(e, n)
+    h = r.height[ok].astype(np.float64)
+    flat = np.zeros(h.size, dtype=np.uint8)
+    limit2 = (VISIBILITY_TOLERANCE * gsd) ** 2
+    for j, other in enumerate(renders):
+        if j == i:
+            continue
+        col, row = rpcs[j].project(np.asarray(lon), np.asarray(lat), h)
+        rows_j, cols_j = other.height.shape
+        inside = (col >= -0.5) & (col <= cols_j - 0.5) & (row >= -0.5) & (row <= rows_j - 0.5)
+        coords = [row, col]
+        hj = ndimage.map_coordinates(np.nan_to_num(other.height, nan=-1e6), coords, order=1,
+                                     mode="nearest")
+        rj = ndimage.map_coordinates(other.grid_row, coords, order=1, mode="nearest")
+        cj = ndimage.map_coordinates(other.grid_col, coords, order=1, mode="nearest")
+        seen = ((rj - gr) ** 2 + (cj - gc) ** 2) * world.cell**2 + (hj - h) ** 2 < limit2
+        doubt = np.flatnonzero(inside & ~seen)
+        if doubt.size:
+            d = caster.directions(lattices[j], row[doubt], col[doubt])
+            start = np.stack([gr[doubt], gc[doubt]])
+            seen[doubt] = ~caster.occluded(start, h[doubt], d)
+        flat += (inside & seen).astype(np.uint8)
+    count = np.zeros(r.height.shape, dtype=np.uint8)
+    count[ok] = flat
+    return count
+
+
+def _sensor(radiance: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+    """Optics and detector: Gaussian PSF, photon and read noise, gain and offset, uint16."""
+    blurred = ndimage.gaussian_filter(radiance, 0.55)
+    full_well = 24000.0 * float(rng.uniform(0.93, 1.07))  # electrons at radiance 1, per view
+    electrons = np.clip(blurred, 0, None) * full_well
+    noisy = electrons + rng.normal(0.0, 1.0, radiance.shape) * np.sqrt(electrons + 12.0**2)
+    offset = float(rng.uniform(80.0, 140.0))
+    dn = noisy / 4.0 + offset  # 4 electrons per DN
+    return np.clip(np.round(dn), 0, 65535).astype(np.uint16)
