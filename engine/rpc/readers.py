@@ -76,9 +76,14 @@ def read_gdal(path: str) -> RPCModel:
     size = (ds.RasterXSize, ds.RasterYSize)
     ds = None
     if not md:
+        sidecar = os.path.splitext(path)[0] + ".rpc"  # WHU-TLC full scenes: NAME.tif + NAME.rpc
+        if os.path.exists(sidecar):
+            model = read_rpc(sidecar)
+            model.image_size = size
+            return model
         raise RPCError(
             f"{path}: no RPC found (GDAL's RPC metadata domain is empty: no GeoTIFF RPC tag, "
-            "no .RPB or _RPC.TXT sidecar, no NITF RPC00B)"
+            "no .RPB or _RPC.TXT sidecar, no NITF RPC00B; no WHU-TLC .rpc beside it)"
         )
     return model_from_flat_dict(md, path, image_size=size)
 

@@ -164,7 +164,7 @@ def _generate(tmp, seed, width, height, terrain, views, gsd, center, roll, repor
     t1 = time.perf_counter()
     report(0.22, "sun and shadows")
     rad, shadow, slope = sun_radiance(world.albedo, world.dsm, cell, sun_az, sun_el)
-    rad = ndimage.gaussian_filter(rad, 0.6)  # pixel integration at the world-grid scale
+    rad = ndimage.gaussian_filter(rad, 0.5)  # pixel integration at the world-grid scale
     caster = RayCaster(world, rad, slope)
     del rad
     timings["shading"] = time.perf_counter() - t1
@@ -299,7 +299,7 @@ def _visibility(i, renders, rpcs, lattices, caster, world, to_geo, gsd) -> np.nd
 
 def _sensor(radiance: np.ndarray, rng: np.random.Generator) -> np.ndarray:
     """Optics and detector: Gaussian PSF, photon and read noise, gain and offset, uint16."""
-    blurred = ndimage.gaussian_filter(radiance, 0.55)
+    blurred = ndimage.gaussian_filter(radiance, 0.5)
     full_well = 24000.0 * float(rng.uniform(0.93, 1.07))  # electrons at radiance 1, per view
     electrons = np.clip(blurred, 0, None) * full_well
     noisy = electrons + rng.normal(0.0, 1.0, radiance.shape) * np.sqrt(electrons + 12.0**2)

@@ -187,8 +187,12 @@ def _ground_albedo(rng, shape, cell, ee, nn) -> np.ndarray:
     pu = np.floor(u / size).astype(np.int64)
     pv = np.floor(v / (size * rng.uniform(0.4, 0.9))).astype(np.int64)
     parcel = ((pu * 73856093) ^ (pv * 19349663)) % 1000 / 1000.0  # a value per parcel
-    fine = texture(rng, shape, (1, 2.5 / cell, 8 / cell, 30 / cell), (0.3, 0.3, 0.25, 0.15))
-    return (0.16 + 0.12 * parcel + 0.035 * fine).astype(np.float32)
+    # grass, soil and crop rows: most of the variance at 1-3 m, the scale of a pixel
+    fine = texture(rng, shape, (1, 2.5 / cell, 8 / cell, 30 / cell), (0.35, 0.45, 0.15, 0.05))
+    # clutter: bushes, rocks, vehicles — sparse dark and bright spots of 1-3 m
+    spots = ndimage.grey_dilation(rng.normal(0.0, 1.0, shape).astype(np.float32), size=(2, 2))
+    clutter = np.where(spots > 2.6, -0.07, 0.0) + np.where(spots < -2.9, 0.06, 0.0)
+    return (0.17 + 0.08 * parcel + 0.075 * fine + clutter).astype(np.float32)
 
 
 def _city(rng, dsm, terrain, classes, albedo, ee, nn, zone, cell, angle) -> None:
