@@ -7,13 +7,14 @@ from qgis.PyQt.QtGui import QIcon
 
 from .rpc_footprint import RpcFootprintAlgorithm
 from .rpc_project import RpcProjectAlgorithm
+from .synthetic_scene import SyntheticSceneAlgorithm
 
 ICON = os.path.join(os.path.dirname(os.path.dirname(__file__)), "icon.png")
 
 
 class TCSatMVSProvider(QgsProcessingProvider):
     def loadAlgorithms(self):  # noqa: N802 (QGIS API name)
-        for alg in (RpcFootprintAlgorithm(), RpcProjectAlgorithm()):
+        for alg in (RpcFootprintAlgorithm(), RpcProjectAlgorithm(), SyntheticSceneAlgorithm()):
             self.addAlgorithm(alg)
 
     def id(self):

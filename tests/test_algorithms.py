@@ -29,7 +29,7 @@ def test_provider_lists_algorithms(qgis_app):
     provider = QgsApplication.processingRegistry().providerById("tcsatmvs")
     assert provider is not None and provider.name() == "TC-SatMVS"
     ids = {a.id() for a in provider.algorithms()}
-    assert {"tcsatmvs:rpcfootprint", "tcsatmvs:rpcproject"} <= ids
+    assert {"tcsatmvs:rpcfootprint", "tcsatmvs:rpcproject", "tcsatmvs:syntheticscene"} <= ids
     for alg in provider.algorithms():
         assert alg.shortHelpString() and alg.helpUrl().startswith("https://")
 
@@ -180,3 +180,24 @@ def test_project_bad_field(processing, image):
     with pytest.raises(QgsProcessingException):
         processing.run("tcsatmvs:rpcproject", {
             "INPUT": layer, "IMAGE": path, "HEIGHT_FIELD": "nosuchfield", "OUTPUT": "memory:"})
+
+
+def test_synthetic_scene_algorithm(processing, tmp_path):
+    import json
+
+    out = tmp_path / "scene"
+    res = processing.run("tcsatmvs:syntheticscene", {
+        "SEED": 3, "WIDTH": 128, "HEIGHT": 96, "TERRAIN": 2, "VIEWS": 3, "GSD": 2.1,
+        "OUTPUT_FOLDER": str(out)})
+    meta = json.loads((out / "scene.json").read_text())
+    assert meta["terrain"] == "urban" and meta["size"] == [128, 96] and meta["seed"] == 3
+    assert res["DSM"].endswith("dsm.tif") and len(res["VIEW_LAYERS"]) == 3
+
+
+def test_synthetic_scene_refuses_a_full_folder(processing, tmp_path):
+    from qgis.core import QgsProcessingException
+
+    (tmp_path / "keep.txt").write_text("x")
+    with pytest.raises(QgsProcessingException, match="not empty"):
+        processing.run("tcsatmvs:syntheticscene", {"WIDTH": 64, "HEIGHT": 64,
+                                                   "OUTPUT_FOLDER": str(tmp_path)})

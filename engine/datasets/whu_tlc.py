@@ -116,8 +116,11 @@ class WHUTLCDataset(_torch_dataset_base()):
         self.root = Path(root)
         self.split = split
         self.ref_view = int(ref_view)
-        all_views = sorted(int(p.name) for p in (self.root / split / "image").glob("*") if p.is_dir()) \
-            if (self.root / split / "image").is_dir() else []
+        image_root = self.root / split / "image"
+        if not image_root.is_dir():
+            raise DatasetError(f"{self.root / split}: no image/ folder (expected the WHU-TLC layout "
+                               "image/{v}/NAME.png, rpc/{v}/NAME.rpc, height/{v}/NAME.pfm)")
+        all_views = sorted(int(p.name) for p in image_root.glob("*") if p.is_dir() and p.name.isdigit())
         self.src_views = list(src_views) if src_views is not None else \
             [v for v in all_views if v != self.ref_view]
         self.views = [self.ref_view] + self.src_views

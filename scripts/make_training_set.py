@@ -1,0 +1,60 @@
+"""Make a synthetic WHU-TLC-format training set: one command, any size.
+
+Example: ``python scripts/make_training_set.py --out data/synthetic --seeds 1000-1299 --split train``
+(300 scenes of 1536 x 1152 px, cycling hills / mountains / urban / mixed, 12 crops each).
+"""
+from __future__ import annotations
+
+import argparse
+import importlib.util
+import os
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def _import_package():
+    spec = importlib.util.spec_from_file_location(
+        "tcsatmvs", ROOT / "__init__.py", submodule_search_locations=[str(ROOT)])
+    module = importlib.util.module_from_spec(spec)
+    sys.modules["tcsatmvs"] = module
+    spec.loader.exec_module(module)
+
+
+def parse_seeds(text: str) -> list[int]:
+    seeds = []
+    for part in text.split(","):
+        if "-" in part:
+            a, b = part.split("-")
+            seeds += list(range(int(a), int(b) + 1))
+        elif part:
+            seeds.append(int(part))
+    return seeds
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", required=True, help="dataset root (ROOT/{split}/image/{v}/...)")
+    ap.add_argument("--seeds", required=True, help="e.g. 1-100 or 1,5,9")
+    ap.add_argument("--split", default="train")
+    ap.add_argument("--size", default="1536x1152", help="scene size WIDTHxHEIGHT in pixels")
+    ap.add_argument("--terrains", default="hills,mountains,urban,mixed")
+    ap.add_argument("--keep-scenes", action="store_true", help="keep the full scenes in ROOT/scenes")
+    args = ap.parse_args()
+    _import_package()
+    from tcsatmvs.engine.datasets.training_set import make_training_set
+
+    w, h = (int(v) for v in args.size.lower().split("x"))
+    os.makedirs(args.out, exist_ok=True)
+    t = time.perf_counter()
+    names = make_training_set(args.out, parse_seeds(args.seeds), split=args.split,
+                              terrains=args.terrains.split(","), size=(w, h),
+                              keep_scenes=args.keep_scenes,
+                              progress=lambda f, m: print(f"[{100 * f:5.1f}%] {m}", flush=True))
+    print(f"{len(names)} crops in {args.out}/{args.split} ({time.perf_counter() - t:.0f} s)")
+
+
+if __name__ == "__main__":
+    main()
