@@ -13,7 +13,6 @@ projection <= 0.5 x rpcm; localization <= 0.1 x rpcm and <= 1.0 x GDAL at a
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import sys
 import time
 from pathlib import Path
@@ -21,12 +20,10 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
-spec = importlib.util.spec_from_file_location(
-    "tcsatmvs", ROOT / "__init__.py", submodule_search_locations=[str(ROOT)])
-_pkg = importlib.util.module_from_spec(spec)
-sys.modules["tcsatmvs"] = _pkg
-spec.loader.exec_module(_pkg)
+sys.path.insert(0, str(ROOT / "scripts"))
+from _package import import_package  # noqa: E402
 
+import_package()
 from tcsatmvs.engine.rpc import RPCModel  # noqa: E402
 
 

@@ -1,4 +1,4 @@
-"""Writing GeoTIFFs: tiled, DEFLATE-compressed, with nodata, written atomically."""
+"""Writing rasters atomically: GeoTIFFs (tiled, DEFLATE, nodata, overviews) and PNGs."""
 from __future__ import annotations
 
 import os
@@ -71,4 +71,28 @@ def write_geotiff(
         for leftover in (tmp, tmp + ".aux.xml"):
             if os.path.exists(leftover):
                 os.unlink(leftover)
+        raise
+
+
+def write_png(path: str, array: np.ndarray) -> None:
+    """Write a (rows, cols) or (rows, cols, 3) uint8 array as PNG, atomically."""
+    from osgeo import gdal
+
+    gdal.UseExceptions()
+    a = np.asarray(array, dtype=np.uint8)
+    bands = 1 if a.ndim == 2 else a.shape[2]
+    mem = gdal.GetDriverByName("MEM").Create("", a.shape[1], a.shape[0], bands, gdal.GDT_Byte)
+    for b in range(bands):
+        mem.GetRasterBand(b + 1).WriteArray(a if a.ndim == 2 else a[:, :, b])
+    folder = os.path.dirname(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(dir=folder, prefix=".tmp-", suffix=".png")
+    os.close(fd)
+    try:
+        gdal.GetDriverByName("PNG").CreateCopy(tmp, mem)
+        if os.path.exists(tmp + ".aux.xml"):
+            os.unlink(tmp + ".aux.xml")
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
         raise

@@ -12,7 +12,6 @@ Until the DSM pipeline lands, this is the main job the plugin can show.
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import json
 import os
 import subprocess
@@ -21,15 +20,8 @@ from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parent.parent
-
-
-def _import_package():
-    spec = importlib.util.spec_from_file_location(
-        "tcsatmvs", ROOT / "__init__.py", submodule_search_locations=[str(ROOT)])
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["tcsatmvs"] = module
-    spec.loader.exec_module(module)
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _package import ROOT, import_package  # noqa: E402
 
 
 def make_views(out: Path, size: int = 1024) -> list[Path]:
@@ -76,7 +68,7 @@ def main() -> None:
     args = ap.parse_args()
     out = Path(args.out).resolve()
     out.mkdir(parents=True, exist_ok=True)
-    _import_package()
+    import_package()
 
     print("1. Generating three views with RPCs fitted to pushbroom cameras")
     views = make_views(out)

@@ -6,21 +6,13 @@ Example: ``python scripts/make_training_set.py --out data/synthetic --seeds 1000
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import os
 import sys
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
-
-
-def _import_package():
-    spec = importlib.util.spec_from_file_location(
-        "tcsatmvs", ROOT / "__init__.py", submodule_search_locations=[str(ROOT)])
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["tcsatmvs"] = module
-    spec.loader.exec_module(module)
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _package import import_package  # noqa: E402
 
 
 def parse_seeds(text: str) -> list[int]:
@@ -43,7 +35,7 @@ def main() -> None:
     ap.add_argument("--terrains", default="hills,mountains,urban,mixed")
     ap.add_argument("--keep-scenes", action="store_true", help="keep the full scenes in ROOT/scenes")
     args = ap.parse_args()
-    _import_package()
+    import_package()
     from tcsatmvs.engine.datasets.training_set import make_training_set
 
     w, h = (int(v) for v in args.size.lower().split("x"))

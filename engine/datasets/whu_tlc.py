@@ -18,13 +18,13 @@ from __future__ import annotations
 import json
 import os
 import shutil
-import tempfile
 from pathlib import Path
 from typing import Optional, Sequence
 
 import numpy as np
 
 from ..errors import EngineError
+from ..geotiff import write_png
 from ..rpc import RPCModel, write_whu_tlc
 from .pfm import read_pfm, write_pfm
 
@@ -178,24 +178,6 @@ def _to_8bit(img: np.ndarray, lo: float, hi: float) -> np.ndarray:
     return np.clip(np.round((img.astype(np.float64) - lo) / max(hi - lo, 1e-6) * 255), 0, 255).astype(np.uint8)
 
 
-def _write_png(path: Path, img8: np.ndarray) -> None:
-    from osgeo import gdal
-
-    mem = gdal.GetDriverByName("MEM").Create("", img8.shape[1], img8.shape[0], 1, gdal.GDT_Byte)
-    mem.GetRasterBand(1).WriteArray(img8)
-    fd, tmp = tempfile.mkstemp(dir=str(path.parent), prefix=".tmp-", suffix=".png")
-    os.close(fd)
-    try:
-        gdal.GetDriverByName("PNG").CreateCopy(tmp, mem)
-        if os.path.exists(tmp + ".aux.xml"):
-            os.unlink(tmp + ".aux.xml")
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-
-
 def crop_windows(size: int, crop: int, overlap: float) -> list[int]:
     """Start offsets covering [0, size) with crops of ``crop`` pixels overlapping by ``overlap``."""
     if size < crop:
@@ -274,7 +256,7 @@ def export_whu_tlc(scene_dir: str, out_root: str, split: str = "train", crop_hw=
                     vr0 = int(np.clip(round(float(rr) - (ch - 1) / 2), 0, vh - ch))
                 f = order[v]
                 crop = img[vr0:vr0 + ch, vc0:vc0 + cw]
-                _write_png(base / "image" / str(f) / f"{name}{IMAGE_EXT}", _to_8bit(crop, *stretch[v]))
+                write_png(str(base / "image" / str(f) / f"{name}{IMAGE_EXT}"), _to_8bit(crop, *stretch[v]))
                 write_whu_tlc(rpc.crop(vc0, vr0, cw, ch), str(base / "rpc" / str(f) / f"{name}.rpc"))
                 hcrop = hgt[vr0:vr0 + ch, vc0:vc0 + cw]
                 write_pfm(str(base / "height" / str(f) / f"{name}.pfm"),

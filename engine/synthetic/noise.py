@@ -53,11 +53,14 @@ def texture(rng: np.random.Generator, shape: tuple[int, int], scales: tuple[floa
     out = np.zeros(shape, dtype=np.float32)
     for s, w in zip(scales, weights):
         if s <= 1:
-            layer = rng.normal(0.0, 1.0, shape).astype(np.float32)
+            layer = rng.standard_normal(shape, dtype=np.float32)
         else:
             small = (max(2, int(np.ceil(shape[0] / s)) + 1), max(2, int(np.ceil(shape[1] / s)) + 1))
-            layer = upsample(rng.normal(0.0, 1.0, small).astype(np.float32), shape, order=1)
-            layer /= max(float(layer.std()), 1e-6)
-        out += w * layer
-    out -= out.mean()
-    return out / max(float(out.std()), 1e-6)
+            layer = upsample(rng.standard_normal(small, dtype=np.float32), shape, order=1)
+            layer /= max(float(layer[::4, ::4].std()), 1e-6)
+        layer *= np.float32(w)
+        out += layer
+        del layer
+    out -= np.float32(out[::4, ::4].mean())
+    out /= np.float32(max(float(out[::4, ::4].std()), 1e-6))
+    return out

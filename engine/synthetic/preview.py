@@ -1,11 +1,10 @@
 """``preview.png``: the views side by side and the DSM as a coloured hillshade."""
 from __future__ import annotations
 
-import os
-import tempfile
-
 import numpy as np
 from scipy import ndimage
+
+from ..geotiff import write_png
 
 
 def _stretch(a: np.ndarray) -> np.ndarray:
@@ -33,6 +32,8 @@ def write_preview(path: str, view_paths: list[str], dsm: np.ndarray, cell: float
     from matplotlib import colormaps
     from osgeo import gdal
 
+    gdal.UseExceptions()
+
     panels = []
     for p in view_paths:
         img = gdal.Open(p).ReadAsArray().astype(np.float32)
@@ -50,19 +51,4 @@ def write_preview(path: str, view_paths: list[str], dsm: np.ndarray, cell: float
         pad = np.full((hmax, p.shape[1], 3), 255, np.uint8)
         pad[: p.shape[0]] = p
         row += [pad, gap]
-    mosaic = np.concatenate(row[:-1], axis=1)
-    mem = gdal.GetDriverByName("MEM").Create("", mosaic.shape[1], mosaic.shape[0], 3, gdal.GDT_Byte)
-    for b in range(3):
-        mem.GetRasterBand(b + 1).WriteArray(mosaic[:, :, b])
-    folder = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(dir=folder, prefix=".tmp-", suffix=".png")
-    os.close(fd)
-    try:
-        gdal.GetDriverByName("PNG").CreateCopy(tmp, mem)
-        if os.path.exists(tmp + ".aux.xml"):
-            os.unlink(tmp + ".aux.xml")
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    write_png(path, np.concatenate(row[:-1], axis=1))

@@ -163,10 +163,11 @@ def _generate(tmp, seed, width, height, terrain, views, gsd, center, roll, repor
 
     t1 = time.perf_counter()
     report(0.22, "sun and shadows")
-    rad, shadow, slope = sun_radiance(world.albedo, world.dsm, cell, sun_az, sun_el)
-    rad = ndimage.gaussian_filter(rad, 0.5)  # pixel integration at the world-grid scale
+    rad, slope = sun_radiance(world.albedo, world.dsm, cell, sun_az, sun_el)
+    world.albedo = None  # not needed past this point: keep memory bounded
+    ndimage.gaussian_filter(rad, 0.5, output=rad)  # pixel integration at the world-grid scale
     caster = RayCaster(world, rad, slope)
-    del rad
+    del rad, slope
     timings["shading"] = time.perf_counter() - t1
     _check(canceled)
 
@@ -183,6 +184,7 @@ def _generate(tmp, seed, width, height, terrain, views, gsd, center, roll, repor
         rpcs.append(rpc)
         fits.append(rpc.fit_report.as_dict())
     timings["render"] = time.perf_counter() - t2
+    caster.radiance = caster.slope = None
 
     t3 = time.perf_counter()
     report(0.78, "visibility")
@@ -256,7 +258,8 @@ def _border(width: int, height: int, n: int = 32) -> np.ndarray:
     return np.stack([c, r])
 
 
-def _visibility(i, renders, rpcs, lattices, caster, world, to_geo, gsd) -> np.ndarray:
+def _visibility(i, renders, rpcs, lattices, caster, world, to_geo, gsd,
+                chunk: int = 1 << 21) -> np.ndarray:
     """Number of other views that see the surface point of each pixel of view ``i`` (uint8).
 
     The point is projected into view j through j's RPC.  j sees it when the
@@ -264,36 +267,40 @@ def _visibility(i, renders, rpcs, lattices, caster, world, to_geo, gsd) -> np.nd
     ``VISIBILITY_TOLERANCE`` · GSD of it in 3-D; where that quick test fails
     (occlusion, or interpolation across an occlusion edge), a ray is cast from
     the point towards j's sensor: j sees it when the surface does not block it.
+    Pixels are processed in chunks (bounded memory).
     """
     r = renders[i]
-    ok = np.isfinite(r.height)
-    gr, gc = r.grid_row[ok].astype(np.float64), r.grid_col[ok].astype(np.float64)
-    e = world.x0 + (gc + 0.5) * world.cell
-    n = world.y0 - (gr + 0.5) * world.cell
-    lon, lat = to_geo.transform(e, n)
-    h = r.height[ok].astype(np.float64)
-    flat = np.zeros(h.size, dtype=np.uint8)
-    limit2 = (VISIBILITY_TOLERANCE * gsd) ** 2
-    for j, other in enumerate(renders):
-        if j == i:
-            continue
-        col, row = rpcs[j].project(np.asarray(lon), np.asarray(lat), h)
-        rows_j, cols_j = other.height.shape
-        inside = (col >= -0.5) & (col <= cols_j - 0.5) & (row >= -0.5) & (row <= rows_j - 0.5)
-        coords = [row, col]
-        hj = ndimage.map_coordinates(np.nan_to_num(other.height, nan=-1e6), coords, order=1,
-                                     mode="nearest")
-        rj = ndimage.map_coordinates(other.grid_row, coords, order=1, mode="nearest")
-        cj = ndimage.map_coordinates(other.grid_col, coords, order=1, mode="nearest")
-        seen = ((rj - gr) ** 2 + (cj - gc) ** 2) * world.cell**2 + (hj - h) ** 2 < limit2
-        doubt = np.flatnonzero(inside & ~seen)
-        if doubt.size:
-            d = caster.directions(lattices[j], row[doubt], col[doubt])
-            start = np.stack([gr[doubt], gc[doubt]])
-            seen[doubt] = ~caster.occluded(start, h[doubt], d)
-        flat += (inside & seen).astype(np.uint8)
     count = np.zeros(r.height.shape, dtype=np.uint8)
-    count[ok] = flat
+    flat_count = count.reshape(-1)
+    heights = r.height.reshape(-1)
+    limit2 = (VISIBILITY_TOLERANCE * gsd) ** 2
+    for s0 in range(0, heights.size, chunk):
+        idx = s0 + np.flatnonzero(np.isfinite(heights[s0:s0 + chunk]))
+        gr = r.grid_row.reshape(-1)[idx].astype(np.float64)
+        gc = r.grid_col.reshape(-1)[idx].astype(np.float64)
+        h = heights[idx].astype(np.float64)
+        lon, lat = to_geo.transform(world.x0 + (gc + 0.5) * world.cell,
+                                    world.y0 - (gr + 0.5) * world.cell)
+        lon, lat = np.asarray(lon), np.asarray(lat)
+        seen_by = np.zeros(idx.size, dtype=np.uint8)
+        for j, other in enumerate(renders):
+            if j == i:
+                continue
+            col, row = rpcs[j].project(lon, lat, h)
+            rows_j, cols_j = other.height.shape
+            inside = (col >= -0.5) & (col <= cols_j - 0.5) & (row >= -0.5) & (row <= rows_j - 0.5)
+            coords = [row, col]
+            hj = ndimage.map_coordinates(other.height, coords, order=1, mode="nearest", cval=np.nan)
+            rj = ndimage.map_coordinates(other.grid_row, coords, order=1, mode="nearest")
+            cj = ndimage.map_coordinates(other.grid_col, coords, order=1, mode="nearest")
+            seen = ((rj - gr) ** 2 + (cj - gc) ** 2) * world.cell**2 + (hj - h) ** 2 < limit2
+            doubt = np.flatnonzero(inside & ~seen)
+            if doubt.size:
+                d = caster.directions(lattices[j], row[doubt], col[doubt])
+                start = np.stack([gr[doubt], gc[doubt]])
+                seen[doubt] = ~caster.occluded(start, h[doubt], d)
+            seen_by += (inside & seen).astype(np.uint8)
+        flat_count[idx] = seen_by
     return count
 
 

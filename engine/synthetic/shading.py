@@ -15,13 +15,25 @@ def sun_vector(azimuth: float, elevation: float) -> np.ndarray:
     return np.array([np.sin(a) * np.cos(e), np.cos(a) * np.cos(e), np.sin(e)])
 
 
-def lambert(dsm: np.ndarray, cell: float, sun: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """cos(incidence) clipped at 0, and the slope magnitude |∇z| (float32, rows x cols)."""
-    dz_drow, dz_dcol = np.gradient(dsm.astype(np.float32), cell)
-    dz_de, dz_dn = dz_dcol, -dz_drow  # rows run southwards
-    norm = np.sqrt(dz_de * dz_de + dz_dn * dz_dn + 1.0)
-    cos_i = (-dz_de * sun[0] - dz_dn * sun[1] + sun[2]) / norm
-    return np.clip(cos_i, 0.0, 1.0).astype(np.float32), np.sqrt(dz_de**2 + dz_dn**2).astype(np.float32)
+def lambert(dsm: np.ndarray, cell: float, sun: np.ndarray,
+            chunk: int = 1024) -> tuple[np.ndarray, np.ndarray]:
+    """cos(incidence) clipped at 0, and the slope magnitude |∇z| (float32, rows x cols).
+
+    Central differences, computed in row strips with a one-row halo (bounded memory).
+    """
+    rows = dsm.shape[0]
+    cos_out = np.empty(dsm.shape, np.float32)
+    slope_out = np.empty(dsm.shape, np.float32)
+    for r0 in range(0, rows, chunk):
+        r1 = min(rows, r0 + chunk)
+        a, b = max(0, r0 - 1), min(rows, r1 + 1)
+        dz_drow, dz_dcol = np.gradient(dsm[a:b].astype(np.float32), cell)
+        dz_de, dz_dn = dz_dcol[r0 - a:r0 - a + r1 - r0], -dz_drow[r0 - a:r0 - a + r1 - r0]
+        norm = np.sqrt(dz_de * dz_de + dz_dn * dz_dn + 1.0)
+        cos_i = (-dz_de * sun[0] - dz_dn * sun[1] + sun[2]) / norm
+        cos_out[r0:r1] = np.clip(cos_i, 0.0, 1.0)
+        slope_out[r0:r1] = np.sqrt(dz_de**2 + dz_dn**2)
+    return cos_out, slope_out
 
 
 def cast_shadows(dsm: np.ndarray, cell: float, azimuth: float, elevation: float,
@@ -63,10 +75,12 @@ def cast_shadows(dsm: np.ndarray, cell: float, azimuth: float, elevation: float,
 
 
 def radiance(albedo: np.ndarray, dsm: np.ndarray, cell: float, azimuth: float, elevation: float,
-             ambient: float = 0.22) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Radiance (albedo · (ambient + (1 − ambient) · cos i · lit)), shadow share, slope."""
+             ambient: float = 0.22) -> tuple[np.ndarray, np.ndarray]:
+    """Radiance albedo · (ambient + (1 − ambient) · cos i · lit), and the slope |∇z| (float32)."""
     sun = sun_vector(azimuth, elevation)
-    cos_i, slope = lambert(dsm, cell, sun)
-    shadow = cast_shadows(dsm, cell, azimuth, elevation)
-    light = ambient + (1.0 - ambient) * cos_i * (1.0 - shadow)
-    return (albedo * light).astype(np.float32), shadow, slope
+    light, slope = lambert(dsm, cell, sun)
+    light *= 1.0 - cast_shadows(dsm, cell, azimuth, elevation)
+    light *= np.float32(1.0 - ambient)
+    light += np.float32(ambient)
+    light *= albedo
+    return light, slope

@@ -121,25 +121,26 @@ def make_world(
     city_f = upsample(city_smooth, shape) > 0.5
     del t
 
-    # one coordinate pair per cell (float32, metres from the west / north edges)
-    e = (np.arange(cols, dtype=np.float32) + 0.5) * cell
-    n = -(np.arange(rows, dtype=np.float32) + 0.5) * cell
-    ee, nn = np.meshgrid(e, n)
+    # cell-centre coordinates (float32 metres from the west / north edges): 1-D vectors,
+    # broadcast per window or row chunk so that no full-size coordinate grid is held
+    e = (np.arange(cols, dtype=np.float32) + 0.5) * np.float32(cell)
+    n = -(np.arange(rows, dtype=np.float32) + 0.5) * np.float32(cell)
 
     classes = np.full(shape, GROUND, dtype=np.uint8)
-    albedo = _ground_albedo(rng, shape, cell, ee, nn)
+    albedo = _ground_albedo(rng, shape, cell, e, n)
 
     # ---- water: the lowest, flattest ground ------------------------------------
     report(0.15, "water")
     if style.water > 0:
         smooth = ndimage.gaussian_filter(terrain_h, 30.0 / cell)
-        level = float(np.quantile(smooth, style.water))
+        level = float(np.quantile(smooth[::4, ::4], style.water))
         water = ndimage.binary_opening(smooth <= level, iterations=2)
+        del smooth
         if style.urban < 1:
             water &= ~city_f  # lakes lie outside the built-up district
-        terrain_h = np.where(water, np.float32(level), terrain_h)
+        terrain_h[water] = np.float32(level)
         # banks rise from the water level rather than diving under it
-        terrain_h = np.maximum(terrain_h, np.float32(level))
+        np.maximum(terrain_h, np.float32(level), out=terrain_h)
         classes[water] = WATER
         albedo[water] = 0.045 + 0.004 * texture(rng, shape, (3, 9), (0.5, 0.5))[water]
     else:
@@ -150,22 +151,25 @@ def make_world(
     dsm = terrain_h.copy()
     angle = float(rng.uniform(0, np.pi / 2))
     if city_f.any():
-        _city(rng, dsm, terrain_h, classes, albedo, ee, nn, city_f & ~water, cell, angle)
+        _city(rng, dsm, terrain_h, classes, albedo, e, n, city_f & ~water, cell, angle)
     if style.village > 0:
-        _villages(rng, dsm, terrain_h, classes, albedo, ee, nn, ~city_f & ~water, cell, style.village)
+        _villages(rng, dsm, terrain_h, classes, albedo, e, n, ~city_f & ~water, cell, style.village)
+    del terrain_h
 
     # ---- trees -----------------------------------------------------------------
     report(0.6, "trees")
     forest = upsample(fbm(rng, cshape, beta=2.5), shape)
-    threshold = np.quantile(forest, 1.0 - style.forest) if style.forest > 0 else np.inf
+    threshold = np.quantile(forest[::4, ::4], 1.0 - style.forest) if style.forest > 0 else np.inf
     canopy_zone = (forest > threshold) & (classes == GROUND)
     if style.urban > 0:  # parks and street trees
         canopy_zone |= (classes == GROUND) & city_f & (rng.random(shape, dtype=np.float32) < 0.002)
-    _trees(rng, dsm, classes, albedo, ee, nn, canopy_zone, cell, tall=terrain == "mountains")
+    del forest
+    _trees(rng, dsm, classes, albedo, e, n, canopy_zone, cell, tall=terrain == "mountains")
 
     report(0.9, "world done")
     lo, hi = float(dsm.min()), float(dsm.max())
-    return World(dsm=dsm.astype(np.float32), albedo=np.clip(albedo, 0.01, 1.0).astype(np.float32),
+    np.clip(albedo, 0.01, 1.0, out=albedo)
+    return World(dsm=dsm, albedo=albedo,
                  classes=classes, x0=float(x0), y0=float(y0), cell=float(cell), epsg=int(epsg),
                  height_range=(lo, hi))
 
@@ -179,34 +183,53 @@ def _district_mask(rng: np.random.Generator, shape: tuple[int, int], share: floa
     return blob > np.quantile(blob, 1.0 - share)
 
 
-def _ground_albedo(rng, shape, cell, ee, nn) -> np.ndarray:
-    """Fields and meadows: parcels of different brightness with fine texture."""
+ROW_CHUNK = 1024
+
+
+def _ground_albedo(rng, shape, cell, e, n) -> np.ndarray:
+    """Fields and meadows: parcels of different brightness with fine texture (float32)."""
     angle = float(rng.uniform(0, np.pi))
-    u, v = _rotated(ee, nn, angle)
     size = float(rng.uniform(60, 140))
-    pu = np.floor(u / size).astype(np.int64)
-    pv = np.floor(v / (size * rng.uniform(0.4, 0.9))).astype(np.int64)
-    parcel = ((pu * 73856093) ^ (pv * 19349663)) % 1000 / 1000.0  # a value per parcel
+    aspect = float(rng.uniform(0.4, 0.9))
     # grass, soil and crop rows: most of the variance at 1-3 m, the scale of a pixel
-    fine = texture(rng, shape, (1, 2.5 / cell, 8 / cell, 30 / cell), (0.35, 0.45, 0.15, 0.05))
+    albedo = texture(rng, shape, (1, 2.5 / cell, 8 / cell, 30 / cell), (0.35, 0.45, 0.15, 0.05))
+    albedo *= np.float32(0.075)
+    for r0 in range(0, shape[0], ROW_CHUNK):
+        r1 = min(shape[0], r0 + ROW_CHUNK)
+        u, v = _rotated(e[None, :], n[r0:r1, None], angle)
+        pu = np.floor(u / size).astype(np.int32)
+        pv = np.floor(v / (size * aspect)).astype(np.int32)
+        parcel = ((pu * 7919 + pv * 104729) % 1000).astype(np.float32) / 1000.0  # a value per parcel
+        albedo[r0:r1] += 0.17 + 0.08 * parcel
     # clutter: bushes, rocks, vehicles — sparse dark and bright spots of 1-3 m
-    spots = ndimage.grey_dilation(rng.normal(0.0, 1.0, shape).astype(np.float32), size=(2, 2))
-    clutter = np.where(spots > 2.6, -0.07, 0.0) + np.where(spots < -2.9, 0.06, 0.0)
-    return (0.17 + 0.08 * parcel + 0.075 * fine + clutter).astype(np.float32)
+    spots = ndimage.grey_dilation(rng.standard_normal(shape, dtype=np.float32), size=(2, 2))
+    albedo[spots > 2.6] -= 0.07
+    albedo[spots < -2.9] += 0.06
+    return albedo
 
 
-def _city(rng, dsm, terrain, classes, albedo, ee, nn, zone, cell, angle) -> None:
+def _window(e, n, angle, r_lo, r_hi, c_lo, c_hi):
+    """Rotated coordinates (u, v) of a window of cells."""
+    return _rotated(e[None, c_lo:c_hi], n[r_lo:r_hi, None], angle)
+
+
+def _city(rng, dsm, terrain, classes, albedo, e, n, zone, cell, angle) -> None:
     """Road grid and blocks of buildings inside ``zone``."""
-    u, v = _rotated(ee, nn, angle)
     su, sv = float(rng.uniform(90, 150)), float(rng.uniform(70, 130))
     width = float(rng.uniform(9, 15))
     ou, ov = float(rng.uniform(0, su)), float(rng.uniform(0, sv))
-    road = zone & ((np.mod(u - ou, su) < width) | (np.mod(v - ov, sv) < width))
-    classes[road] = ROAD
-    albedo[road] = 0.11 + 0.012 * texture(rng, dsm.shape, (1, 3), (0.5, 0.5))[road]
-    # blocks: lots inside each road-grid cell
-    umin, umax = float(u.min()), float(u.max())
-    vmin, vmax = float(v.min()), float(v.max())
+    rows, cols = dsm.shape
+    road_noise = texture(rng, dsm.shape, (1, 3), (0.5, 0.5))
+    for r0 in range(0, rows, ROW_CHUNK):
+        r1 = min(rows, r0 + ROW_CHUNK)
+        u, v = _window(e, n, angle, r0, r1, 0, cols)
+        road = zone[r0:r1] & ((np.mod(u - ou, su) < width) | (np.mod(v - ov, sv) < width))
+        classes[r0:r1][road] = ROAD
+        albedo[r0:r1][road] = 0.11 + 0.012 * road_noise[r0:r1][road]
+    del road_noise
+    # extent of the grid in (u, v): from the corners of the world
+    cu_, cv_ = _rotated(np.array([e[0], e[-1], e[0], e[-1]]), np.array([n[0], n[0], n[-1], n[-1]]), angle)
+    umin, umax, vmin, vmax = float(cu_.min()), float(cu_.max()), float(cv_.min()), float(cv_.max())
     for bu in np.arange(np.floor((umin - ou) / su), np.ceil((umax - ou) / su)):
         for bv in np.arange(np.floor((vmin - ov) / sv), np.ceil((vmax - ov) / sv)):
             u0, v0 = ou + bu * su + width, ov + bv * sv + width
@@ -231,12 +254,12 @@ def _city(rng, dsm, terrain, classes, albedo, ee, nn, zone, cell, angle) -> None
                         height = min(height, 25.0)
                     if roof == "courtyard" and min(fu, fv) < 30:
                         roof = "flat"
-                    _building(rng, dsm, terrain, classes, albedo, u, v, zone, cell,
+                    _building(rng, dsm, terrain, classes, albedo, e, n, zone, cell,
                               (cu, cv, fu, fv), height, str(roof), angle)
 
 
-def _villages(rng, dsm, terrain, classes, albedo, ee, nn, zone, cell, density) -> None:
-    """Clusters of small gabled houses, axis-aligned with a per-village orientation."""
+def _villages(rng, dsm, terrain, classes, albedo, e, n, zone, cell, density) -> None:
+    """Clusters of small gabled houses, with a per-village orientation."""
     area = dsm.size * cell * cell
     n_villages = int(rng.poisson(density * area / 1.5e6))
     h_extent = dsm.shape[1] * cell
@@ -244,58 +267,55 @@ def _villages(rng, dsm, terrain, classes, albedo, ee, nn, zone, cell, density) -
     for _ in range(n_villages):
         ce, cn = float(rng.uniform(0, h_extent)), -float(rng.uniform(0, v_extent))
         angle = float(rng.uniform(0, np.pi / 2))
-        u, v = _rotated(ee, nn, angle)
-        cu, cv = _rotated(np.float32(ce), np.float32(cn), angle)
+        cu, cv = _rotated(np.float64(ce), np.float64(cn), angle)
         for _ in range(int(rng.integers(5, 30))):
             hu = float(cu + rng.normal(0, 70))
             hv = float(cv + rng.normal(0, 70))
             fu, fv = float(rng.uniform(8, 16)), float(rng.uniform(8, 13))
             height = float(rng.uniform(5.0, 11.0))
             roof = "gabled" if rng.random() < 0.75 else "flat"
-            _building(rng, dsm, terrain, classes, albedo, u, v, zone, cell, (hu, hv, fu, fv),
+            _building(rng, dsm, terrain, classes, albedo, e, n, zone, cell, (hu, hv, fu, fv),
                       height, roof, angle)
 
 
-def _building(rng, dsm, terrain, classes, albedo, u, v, zone, cell, rect, height, roof,
+def _building(rng, dsm, terrain, classes, albedo, e, n, zone, cell, rect, height, roof,
               angle) -> None:
     """Rasterize one building (rotated rectangle in (u, v)) on a flattened platform."""
     cu, cv, fu, fv = rect
-    # bounding box in grid indices, from the rectangle's corners
     rows, cols = dsm.shape
-    r_lo, r_hi, c_lo, c_hi = _bbox(u, v, cu, cv, fu, fv, cell, rows, cols, angle)
+    r_lo, r_hi, c_lo, c_hi = _bbox(cu, cv, fu, fv, cell, rows, cols, angle)
     if r_lo >= r_hi or c_lo >= c_hi:
         return
-    su = u[r_lo:r_hi, c_lo:c_hi] - cu
-    sv = v[r_lo:r_hi, c_lo:c_hi] - cv
+    u, v = _window(e, n, angle, r_lo, r_hi, c_lo, c_hi)
+    su, sv = u - cu, v - cv
     inside = (np.abs(su) <= fu / 2) & (np.abs(sv) <= fv / 2)
-    z = zone[r_lo:r_hi, c_lo:c_hi]
-    if not inside.any() or not z[inside].all():
+    win = (slice(r_lo, r_hi), slice(c_lo, c_hi))
+    if not inside.any() or not zone[win][inside].all():
         return  # only where the whole footprint is in the zone (no buildings in water or roads)
-    if (classes[r_lo:r_hi, c_lo:c_hi][inside] == BUILDING).any():
+    if (classes[win][inside] == BUILDING).any():
         return  # no overlaps
-    platform = float(terrain[r_lo:r_hi, c_lo:c_hi][inside].min())
+    platform = float(terrain[win][inside].min())
     if roof == "gabled":
         # ridge along the longer axis; eaves at 70% of the height
         across = np.abs(sv) / (fv / 2) if fu >= fv else np.abs(su) / (fu / 2)
         top = platform + height * (0.7 + 0.3 * (1.0 - np.clip(across, 0, 1)))
     else:
         top = np.full(su.shape, platform + height, dtype=np.float32)
+    block = dsm[win]
     if roof == "courtyard":
         wing = float(rng.uniform(8, 14))
         yard = (np.abs(su) <= fu / 2 - wing) & (np.abs(sv) <= fv / 2 - wing)
         inside = inside & ~yard
-        block = dsm[r_lo:r_hi, c_lo:c_hi]
         block[yard] = platform  # the courtyard floor
-    block = dsm[r_lo:r_hi, c_lo:c_hi]
     block[inside] = top[inside].astype(np.float32)
-    terrain[r_lo:r_hi, c_lo:c_hi][inside] = platform
-    classes[r_lo:r_hi, c_lo:c_hi][inside] = BUILDING
+    terrain[win][inside] = platform
+    classes[win][inside] = BUILDING
     tone = float(rng.choice([0.55, 0.42, 0.32, 0.22, 0.62]))
     noise = rng.normal(0.0, 0.02, int(inside.sum())).astype(np.float32)
-    albedo[r_lo:r_hi, c_lo:c_hi][inside] = tone + noise
+    albedo[win][inside] = tone + noise
 
 
-def _bbox(u, v, cu, cv, fu, fv, cell, rows, cols, angle):
+def _bbox(cu, cv, fu, fv, cell, rows, cols, angle):
     """Grid index window (r_lo, r_hi, c_lo, c_hi) containing a rotated rectangle."""
     ca, sa = np.cos(angle), np.sin(angle)
     du = np.array([-1, 1, 1, -1]) * fu / 2 + cu
@@ -307,9 +327,9 @@ def _bbox(u, v, cu, cv, fu, fv, cell, rows, cols, angle):
     return max(0, r_lo), min(rows, r_hi), max(0, c_lo), min(cols, c_hi)
 
 
-def _trees(rng, dsm, classes, albedo, ee, nn, zone, cell, tall: bool) -> None:
+def _trees(rng, dsm, classes, albedo, e, n, zone, cell, tall: bool) -> None:
     """Rounded crowns on a jittered lattice (one candidate tree per lattice cell)."""
-    spacing = 7.0
+    spacing = np.float32(7.0)
     rows, cols = dsm.shape
     lr = int(np.ceil(rows * cell / spacing)) + 2
     lc = int(np.ceil(cols * cell / spacing)) + 2
@@ -317,34 +337,37 @@ def _trees(rng, dsm, classes, albedo, ee, nn, zone, cell, tall: bool) -> None:
     jitter_n = rng.uniform(0.2, 0.8, (lr, lc)).astype(np.float32) * spacing
     radius = rng.uniform(3.0, 5.0, (lr, lc)).astype(np.float32)
     top = rng.uniform(6.0, 22.0 if tall else 15.0, (lr, lc)).astype(np.float32)
-    li = np.clip((-nn / spacing).astype(np.int64), 0, lr - 1)
-    lj = np.clip((ee / spacing).astype(np.int64), 0, lc - 1)
     # a tree stands where its lattice cell's centre lies in the zone
-    zone_lattice = np.zeros((lr, lc), dtype=bool)
     zr = np.clip(((np.arange(lr) + 0.5) * spacing / cell).astype(np.int64), 0, rows - 1)
     zc = np.clip(((np.arange(lc) + 0.5) * spacing / cell).astype(np.int64), 0, cols - 1)
-    zone_lattice[:, :] = zone[np.ix_(zr, zc)]
-    # only cells whose lattice neighbourhood holds a tree need the crown computation
-    near = ndimage.binary_dilation(zone_lattice, iterations=1)[li, lj]
-    k = np.flatnonzero(near)
-    e_k, n_k = ee.ravel()[k], nn.ravel()[k]
-    li_k, lj_k = li.ravel()[k], lj.ravel()[k]
-    canopy_k = np.zeros(k.size, dtype=np.float32)
-    for di in (-1, 0, 1):
-        for dj in (-1, 0, 1):
-            ti = np.clip(li_k + di, 0, lr - 1)
-            tj = np.clip(lj_k + dj, 0, lc - 1)
-            te = tj.astype(np.float32) * np.float32(spacing) + jitter_e[ti, tj]
-            tn = -(ti.astype(np.float32) * np.float32(spacing) + jitter_n[ti, tj])
-            d2 = (e_k - te) ** 2 + (n_k - tn) ** 2
-            rad = radius[ti, tj]
-            crown = top[ti, tj] * np.sqrt(np.clip(1.0 - d2 / (rad * rad), 0.0, 1.0))
-            crown *= zone_lattice[ti, tj]
-            np.maximum(canopy_k, crown, out=canopy_k)
-    canopy = np.zeros((rows, cols), dtype=np.float32)
-    canopy.ravel()[k] = canopy_k
-    trees = (canopy > 0.3) & (classes != BUILDING) & (classes != WATER)
-    dsm[trees] += canopy[trees]
-    classes[trees] = TREE
+    zone_lattice = zone[np.ix_(zr, zc)]
+    near_lattice = ndimage.binary_dilation(zone_lattice, iterations=1)
+    lj_all = np.clip((e / spacing).astype(np.int32), 0, lc - 1)
     leaves = texture(rng, dsm.shape, (1, 1.5 / cell, 4 / cell), (0.4, 0.35, 0.25))
-    albedo[trees] = 0.085 + 0.03 * leaves[trees] + 0.004 * canopy[trees]
+    for r0 in range(0, rows, ROW_CHUNK):
+        r1 = min(rows, r0 + ROW_CHUNK)
+        li_rows = np.clip((-n[r0:r1] / spacing).astype(np.int32), 0, lr - 1)
+        near = near_lattice[li_rows[:, None], lj_all[None, :]]
+        rr, cc = np.nonzero(near)
+        if rr.size == 0:
+            continue
+        e_k, n_k = e[cc], n[r0 + rr]
+        li_k, lj_k = li_rows[rr], lj_all[cc]
+        canopy = np.zeros(rr.size, dtype=np.float32)
+        for di in (-1, 0, 1):
+            for dj in (-1, 0, 1):
+                ti = np.clip(li_k + di, 0, lr - 1)
+                tj = np.clip(lj_k + dj, 0, lc - 1)
+                te = tj.astype(np.float32) * spacing + jitter_e[ti, tj]
+                tn = -(ti.astype(np.float32) * spacing + jitter_n[ti, tj])
+                d2 = (e_k - te) ** 2 + (n_k - tn) ** 2
+                rad = radius[ti, tj]
+                crown = top[ti, tj] * np.sqrt(np.clip(1.0 - d2 / (rad * rad), 0.0, 1.0))
+                crown *= zone_lattice[ti, tj]
+                np.maximum(canopy, crown, out=canopy)
+        cls = classes[r0 + rr, cc]
+        ok = (canopy > 0.3) & (cls != BUILDING) & (cls != WATER)
+        rk, ck = r0 + rr[ok], cc[ok]
+        dsm[rk, ck] += canopy[ok]
+        classes[rk, ck] = TREE
+        albedo[rk, ck] = 0.085 + 0.03 * leaves[rk, ck] + 0.004 * canopy[ok]
