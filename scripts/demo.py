@@ -1,8 +1,9 @@
-"""`make demo`: RPC tools through qgis_process on generated tri-view images.
+"""`make demo`: the plugin's tools through qgis_process on a generated tri-view scene.
 
-1. Three pushbroom views (forward +22°, nadir, backward −22°, ZY-3-like, 2.1 m GSD)
-   of one place; each view's RPC is fitted to its physical camera (Tao & Hu) and
-   stored in the GeoTIFF RPC tag; the fit residuals are printed.
+1. `tcsatmvs:syntheticscene`: a 1024 x 1024 "mixed" scene seen by three pushbroom
+   views (forward +22°, nadir, backward −22°, ZY-3-like, 2.1 m GSD) with exact
+   ground truth; each view's RPC is fitted to its physical camera (Tao & Hu); the
+   fit residuals are printed.
 2. `tcsatmvs:rpcfootprint` for every view (and for the real Pléiades triplet in
    ../shared/data where present), printing the viewing angles.
 3. `tcsatmvs:rpcproject` ground -> image -> ground on the nadir view, printing
@@ -13,7 +14,7 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -22,35 +23,6 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _package import ROOT, import_package  # noqa: E402
-
-
-def make_views(out: Path, size: int = 1024) -> list[Path]:
-    from osgeo import gdal
-
-    from tcsatmvs.engine.rpc import RPCModel
-    from tcsatmvs.engine.sensor import PushbroomCamera
-
-    gdal.UseExceptions()
-    rng = np.random.default_rng(2024)
-    paths = []
-    for name, pitch in (("forward", 22.0), ("nadir", 0.0), ("backward", -22.0)):
-        cam = PushbroomCamera(lon=114.35, lat=30.52, width=size, height=size, pitch=pitch,
-                              roll=1.5, drift=20.0)
-        ground, image = cam.control_points(0.0, 600.0)
-        rpc = RPCModel.fit(ground, image, image_size=(size, size), source=name)
-        r = rpc.fit_report
-        print(f"  {name:8s} pitch {pitch:+5.1f}°  RPC fit on {r.n_points} virtual control points: "
-              f"RMS {r.rms:.2e} px, max {r.max:.2e} px")
-        path = out / f"view_{name}.tif"
-        tmp = out / f".tmp_view_{name}.tif"
-        ds = gdal.GetDriverByName("GTiff").Create(str(tmp), size, size, 1, gdal.GDT_UInt16,
-                                                   ["COMPRESS=DEFLATE", "TILED=YES"])
-        ds.GetRasterBand(1).WriteArray(rng.integers(200, 4000, (size, size), dtype=np.uint16))
-        ds.SetMetadata(rpc.to_gdal_metadata(), "RPC")
-        ds = None
-        os.replace(tmp, path)
-        paths.append(path)
-    return paths
 
 
 def qgis_run(qgis_process: str, alg: str, **params) -> dict:
@@ -70,8 +42,19 @@ def main() -> None:
     out.mkdir(parents=True, exist_ok=True)
     import_package()
 
-    print("1. Generating three views with RPCs fitted to pushbroom cameras")
-    views = make_views(out)
+    print("1. tcsatmvs:syntheticscene through qgis_process (1024 x 1024, three views)")
+    scene = out / "scene"
+    if scene.exists():
+        shutil.rmtree(scene)  # the demo's own previous output
+    res = qgis_run(args.qgis_process, "tcsatmvs:syntheticscene", SEED=1, WIDTH=1024, HEIGHT=1024,
+                   TERRAIN=3, VIEWS=3, GSD=2.1, OUTPUT_FOLDER=scene)
+    meta = json.loads((scene / "scene.json").read_text())
+    for v in meta["view"]:
+        print(f"  {v['file']}: pitch {v['pitch_deg']:+5.1f}°, RPC fit RMS {v['rpc_fit_px']['rms']:.1e} px, "
+              f"max {v['rpc_fit_px']['max']:.1e} px, ground truth for {100 * v['valid_ground_truth']:.1f}% "
+              "of pixels")
+    print(f"  DSM {res['results']['DSM']}, preview {scene / 'preview.png'}")
+    views = [scene / v["file"] for v in meta["view"]]
 
     print("2. tcsatmvs:rpcfootprint through qgis_process")
     real = sorted((ROOT.parent / "shared" / "data").glob("pleiades_*/img_*.tif"))
@@ -89,7 +72,7 @@ def main() -> None:
     nadir = views[1]
     rpc = RPCModel.from_file(str(nadir))
     cols, rows = np.meshgrid(np.linspace(0, 1023, 4), np.linspace(0, 1023, 4))
-    heights = np.linspace(0, 600, cols.size)
+    heights = np.linspace(*meta["height_range_m"], cols.size)
     lon, lat = rpc.localize(cols.ravel(), rows.ravel(), heights)
     pts = out / "ground_points.geojson"
     pts.write_text(json.dumps({"type": "FeatureCollection", "features": [

@@ -41,7 +41,7 @@ def write_preview(path: str, view_paths: list[str], dsm: np.ndarray, cell: float
         panels.append(np.repeat(g[:, :, None], 3, axis=2))
     small = _fit(dsm, tile)
     norm = (small - small.min()) / max(float(np.ptp(small)), 1e-6)
-    rgb = colormaps["terrain"](0.15 + 0.8 * norm)[:, :, :3]
+    rgb = colormaps["terrain"](0.25 + 0.72 * norm)[:, :, :3]  # land colours, no sea blue
     shade = hillshade(small, cell * dsm.shape[1] / small.shape[1])[:, :, None]
     panels.append((rgb * (0.35 + 0.65 * shade) * 255).astype(np.uint8))
     hmax = max(p.shape[0] for p in panels)
