@@ -5,6 +5,7 @@ from qgis.core import QgsProcessingProvider
 from qgis.PyQt.QtCore import QCoreApplication
 from qgis.PyQt.QtGui import QIcon
 
+from .dsm_accuracy import DsmAccuracyAlgorithm
 from .rpc_footprint import RpcFootprintAlgorithm
 from .rpc_project import RpcProjectAlgorithm
 from .synthetic_scene import SyntheticSceneAlgorithm
@@ -14,7 +15,8 @@ ICON = os.path.join(os.path.dirname(os.path.dirname(__file__)), "icon.png")
 
 class TCSatMVSProvider(QgsProcessingProvider):
     def loadAlgorithms(self):  # noqa: N802 (QGIS API name)
-        for alg in (RpcFootprintAlgorithm(), RpcProjectAlgorithm(), SyntheticSceneAlgorithm()):
+        for alg in (RpcFootprintAlgorithm(), RpcProjectAlgorithm(), SyntheticSceneAlgorithm(),
+                    DsmAccuracyAlgorithm()):
             self.addAlgorithm(alg)
 
     def id(self):

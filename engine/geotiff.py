@@ -22,13 +22,14 @@ def write_geotiff(
     nodata: Optional[float] = None,
     overviews: bool = False,
     predictor: Optional[int] = None,
+    wkt: Optional[str] = None,
 ) -> None:
     """Write a single-band GeoTIFF to ``path`` through a temporary file and a rename.
 
     Args:
         array: (rows, cols) of uint8, uint16, int16, int32, float32 or float64.
         geotransform: GDAL geotransform (map geometry) or None (image geometry).
-        epsg: CRS of the geotransform.
+        epsg: CRS of the geotransform (or ``wkt``, its WKT).
         rpc: GDAL ``RPC`` metadata dictionary to store in the TIFF RPC tag.
         nodata: nodata value; overviews: build internal overviews (average).
     """
@@ -52,6 +53,8 @@ def write_geotiff(
             srs = osr.SpatialReference()
             srs.ImportFromEPSG(int(epsg))
             ds.SetProjection(srs.ExportToWkt())
+        elif wkt:
+            ds.SetProjection(wkt)
         if rpc is not None:
             ds.SetMetadata(rpc, "RPC")
         band = ds.GetRasterBand(1)

@@ -29,7 +29,8 @@ def test_provider_lists_algorithms(qgis_app):
     provider = QgsApplication.processingRegistry().providerById("tcsatmvs")
     assert provider is not None and provider.name() == "TC-SatMVS"
     ids = {a.id() for a in provider.algorithms()}
-    assert {"tcsatmvs:rpcfootprint", "tcsatmvs:rpcproject", "tcsatmvs:syntheticscene"} <= ids
+    assert {"tcsatmvs:rpcfootprint", "tcsatmvs:rpcproject", "tcsatmvs:syntheticscene",
+            "tcsatmvs:dsmaccuracy"} <= ids
     for alg in provider.algorithms():
         assert alg.shortHelpString() and alg.helpUrl().startswith("https://")
 
@@ -201,3 +202,37 @@ def test_synthetic_scene_refuses_a_full_folder(processing, tmp_path):
     with pytest.raises(QgsProcessingException, match="not empty"):
         processing.run("tcsatmvs:syntheticscene", {"WIDTH": 64, "HEIGHT": 64,
                                                    "OUTPUT_FOLDER": str(tmp_path)})
+
+
+def test_dsm_accuracy_algorithm(processing, tmp_path):
+    import json
+
+    from test_accuracy import grid_xy, surface, write
+
+    x, y = grid_xy(2.0, (200, 200))
+    ref = write(tmp_path / "ref.tif", surface(x, y), 2.0)
+    dsm = write(tmp_path / "dsm.tif", surface(x - 2.0, y) + 0.5, 2.0)
+    res = processing.run("tcsatmvs:dsmaccuracy", {
+        "DSM": dsm, "REFERENCE": ref, "COREGISTER": True, "EVALUATION_GRID": 0,
+        "OUTPUT_HTML": str(tmp_path / "r.html"), "OUTPUT_JSON": str(tmp_path / "r.json"),
+        "OUTPUT_DIFFERENCE": str(tmp_path / "diff.tif")})
+    data = json.loads((tmp_path / "r.json").read_text())
+    assert res["MAE"] == pytest.approx(data["mae"]) and res["SHIFT_DX"] == pytest.approx(-2.0, abs=0.2)
+    assert res["COREGISTERED_RMSE"] < 0.1 < res["RMSE"]
+    assert (tmp_path / "r.html").exists() and (tmp_path / "diff.tif").exists()
+
+
+def test_dsm_accuracy_no_overlap_is_a_clear_error(processing, tmp_path):
+    from qgis.core import QgsProcessingException
+
+    from test_accuracy import X0, grid_xy, surface, write
+
+    x, y = grid_xy(2.0, (50, 50))
+    ref = write(tmp_path / "ref.tif", surface(x, y), 2.0)
+    x2, y2 = grid_xy(2.0, (50, 50), x0=X0 + 10_000)
+    far = write(tmp_path / "far.tif", surface(x2, y2), 2.0, x0=X0 + 10_000)
+    with pytest.raises(QgsProcessingException, match="do not overlap|no valid cell"):
+        processing.run("tcsatmvs:dsmaccuracy", {
+            "DSM": far, "REFERENCE": ref, "OUTPUT_HTML": str(tmp_path / "r.html"),
+            "OUTPUT_JSON": str(tmp_path / "r.json")})
+    assert not (tmp_path / "r.html").exists() and not (tmp_path / "r.json").exists()

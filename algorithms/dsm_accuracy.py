@@ -1,0 +1,118 @@
+"""tcsatmvs:dsmaccuracy — a DSM against a reference: metrics, co-registration, report."""
+from qgis.core import (
+    QgsProcessingException, QgsProcessingOutputNumber, QgsProcessingParameterBoolean,
+    QgsProcessingParameterEnum, QgsProcessingParameterFileDestination,
+    QgsProcessingParameterRasterDestination, QgsProcessingParameterRasterLayer,
+)
+
+from ..engine.errors import EngineError
+from .base import BaseAlgorithm
+
+GRIDS = ("DSM grid (resample the reference)", "Reference grid (resample the DSM)")
+VERTICAL = ("ellipsoid", "egm96", "egm2008")
+VERTICAL_LABELS = ("Ellipsoidal heights", "EGM96 geoid heights", "EGM2008 geoid heights")
+FIGURES = ("mae", "rmse", "within_2_5m", "within_7_5m", "completeness", "bias", "nmad", "le90")
+
+
+class DsmAccuracyAlgorithm(BaseAlgorithm):
+    NAME = "dsmaccuracy"
+    LABEL = "DSM accuracy report"
+    GROUP = "Accuracy"
+    GROUP_ID = "accuracy"
+    ANCHOR = "dsm-accuracy"
+    HELP = (
+        "Compares a DSM with a reference (LiDAR, a national DEM, another pipeline's DSM) on cells "
+        "valid in both; differences are DSM minus reference, in metres.<br><br>"
+        "<b>Figures</b>: MAE, RMSE, share within 2.5 m and 7.5 m, completeness (valid DSM cells "
+        "over valid reference cells) after Zhao et al. 2024, Eq. 12-15; mean (bias), median, "
+        "standard deviation, NMAD (1.4826 · median |d − median d|), LE90, max |d|, shares < 2 m, "
+        "2-5 m, > 5 m; per class (optional class raster, integers > 0) and per slope bin of the "
+        "reference.<br>"
+        "<b>Co-registration</b> (default on): the horizontal and vertical shift by Nuth & Kääb "
+        "(2011), iterated to convergence, is reported in metres (the translation that moves the "
+        "DSM onto the reference) and applied before the co-registered figures; raw figures are "
+        "always reported too.<br>"
+        "<b>Evaluation grid</b>: the DSM's (the reference is resampled bilinearly, nodata-aware) "
+        "or the reference's.<br>"
+        "<b>Vertical datum</b>: ellipsoidal unless flagged as EGM96 / EGM2008 (PROJ's geoid grids; "
+        "a clear error when missing).<br>"
+        "<b>Outputs</b>: a self-contained HTML report (difference map, histogram, hillshades, error "
+        "against slope, provenance), a JSON file with every figure (shares as fractions 0-1), an "
+        "optional difference raster, and the main figures as algorithm outputs."
+    )
+
+    def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
+        self.addParameter(QgsProcessingParameterRasterLayer("DSM", self.tr("DSM to evaluate")))
+        self.addParameter(QgsProcessingParameterRasterLayer("REFERENCE", self.tr("Reference DSM")))
+        self.addParameter(QgsProcessingParameterRasterLayer(
+            "CLASSES", self.tr("Class raster (optional)"), optional=True))
+        self.addParameter(QgsProcessingParameterBoolean(
+            "COREGISTER", self.tr("Co-register (Nuth & Kääb)"), defaultValue=True))
+        self.addParameter(QgsProcessingParameterEnum(
+            "EVALUATION_GRID", self.tr("Evaluation grid"), [self.tr(g) for g in GRIDS], defaultValue=0))
+        self.addParameter(QgsProcessingParameterEnum(
+            "DSM_VERTICAL", self.tr("DSM heights"), [self.tr(v) for v in VERTICAL_LABELS], defaultValue=0))
+        self.addParameter(QgsProcessingParameterEnum(
+            "REFERENCE_VERTICAL", self.tr("Reference heights"), [self.tr(v) for v in VERTICAL_LABELS],
+            defaultValue=0))
+        self.addParameter(QgsProcessingParameterFileDestination(
+            "OUTPUT_HTML", self.tr("HTML report"), self.tr("HTML files (*.html)")))
+        self.addParameter(QgsProcessingParameterFileDestination(
+            "OUTPUT_JSON", self.tr("JSON figures"), self.tr("JSON files (*.json)")))
+        self.addParameter(QgsProcessingParameterRasterDestination(
+            "OUTPUT_DIFFERENCE", self.tr("Difference raster (DSM − reference)"), optional=True,
+            createByDefault=False))
+        for key in FIGURES:
+            self.addOutput(QgsProcessingOutputNumber(key.upper(), key))
+            self.addOutput(QgsProcessingOutputNumber(f"COREGISTERED_{key.upper()}", f"co-registered {key}"))
+        for key in ("DX", "DY", "DZ"):
+            self.addOutput(QgsProcessingOutputNumber(f"SHIFT_{key}", f"shift {key.lower()} (m)"))
+
+    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+        from ..engine.accuracy import evaluate_dsm, write_report
+
+        def source(name):
+            layer = self.parameterAsRasterLayer(parameters, name, context)
+            return None if layer is None else layer.source().split("|")[0]
+
+        dsm, ref = source("DSM"), source("REFERENCE")
+        if dsm is None or ref is None:
+            raise QgsProcessingException(self.tr("Both a DSM and a reference raster are needed"))
+        html_path = self.parameterAsFileOutput(parameters, "OUTPUT_HTML", context)
+        json_path = self.parameterAsFileOutput(parameters, "OUTPUT_JSON", context)
+        diff_path = None
+        if parameters.get("OUTPUT_DIFFERENCE"):
+            diff_path = self.parameterAsOutputLayer(parameters, "OUTPUT_DIFFERENCE", context)
+
+        def progress(fraction, message):
+            feedback.setProgress(90.0 * fraction)
+            feedback.setProgressText(message)
+
+        try:
+            ev = evaluate_dsm(
+                dsm, ref, classes=source("CLASSES"),
+                coregister=self.parameterAsBool(parameters, "COREGISTER", context),
+                grid=("dsm", "reference")[self.parameterAsEnum(parameters, "EVALUATION_GRID", context)],
+                dsm_vertical=VERTICAL[self.parameterAsEnum(parameters, "DSM_VERTICAL", context)],
+                reference_vertical=VERTICAL[self.parameterAsEnum(parameters, "REFERENCE_VERTICAL", context)],
+                progress=progress)
+            if feedback.isCanceled():
+                return {}
+            write_report(ev, html_path, json_path, diff_path)
+        except EngineError as exc:
+            raise QgsProcessingException(str(exc)) from None
+        s = ev.summary
+        feedback.pushInfo(self.tr("MAE {:.3f} m, RMSE {:.3f} m, completeness {:.1f}%").format(
+            s["mae"], s["rmse"], 100 * s["completeness"]))
+        out = {"OUTPUT_HTML": html_path, "OUTPUT_JSON": json_path}
+        if diff_path:
+            out["OUTPUT_DIFFERENCE"] = diff_path
+        for key in FIGURES:
+            out[key.upper()] = s[key]
+            if "coregistered" in s:
+                out[f"COREGISTERED_{key.upper()}"] = s["coregistered"][key]
+        if "shift" in s:
+            for key in ("dx", "dy", "dz"):
+                out[f"SHIFT_{key.upper()}"] = s["shift"][key]
+        feedback.setProgress(100)
+        return out

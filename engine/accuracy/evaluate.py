@@ -1,0 +1,115 @@
+"""``evaluate_dsm``: every accuracy figure of a DSM against a reference.
+
+Stages: open both rasters (CRS and geotransform required) → one evaluation
+grid (the DSM's by default) → vertical datum to ellipsoidal → raw metrics,
+per class, per slope bin → Nuth & Kääb co-registration → co-registered
+metrics.  Returns the JSON-ready result and the arrays the report plots.
+"""
+from __future__ import annotations
+
+import dataclasses
+import datetime
+from typing import Callable, Optional
+
+import numpy as np
+
+from .coregister import apply_shift, gradients, nuth_kaab
+from .grids import open_raster, read_on_grid, geoid_to_ellipsoid
+from .metrics import MetricsError, by_class, by_slope, height_metrics
+
+VERTICAL = ("ellipsoid", "egm96", "egm2008")
+
+
+@dataclasses.dataclass
+class Evaluation:
+    """The result (``summary``, JSON-ready) and the arrays behind the plots."""
+
+    summary: dict
+    estimate: np.ndarray
+    reference: np.ndarray
+    coregistered: Optional[np.ndarray]
+    slope: np.ndarray
+    geotransform: tuple
+    wkt: str
+
+
+def evaluate_dsm(
+    dsm: str,
+    reference: str,
+    classes: Optional[str] = None,
+    class_names: Optional[dict] = None,
+    coregister: bool = True,
+    grid: str = "dsm",
+    dsm_vertical: str = "ellipsoid",
+    reference_vertical: str = "ellipsoid",
+    progress: Optional[Callable[[float, str], None]] = None,
+) -> Evaluation:
+    """Compare ``dsm`` with ``reference`` (paths of single-band rasters, heights in metres).
+
+    Args:
+        classes: optional class raster (integers > 0; resampled by nearest neighbour).
+        class_names: {value: name} for the class blocks.
+        coregister: estimate and apply the Nuth & Kääb shift (raw figures are kept too).
+        grid: "dsm" (resample the reference onto the DSM's grid) or "reference".
+        dsm_vertical, reference_vertical: "ellipsoid", "egm96" or "egm2008".
+    """
+    report = progress or (lambda f, m: None)
+    for name, v in (("dsm_vertical", dsm_vertical), ("reference_vertical", reference_vertical)):
+        if v not in VERTICAL:
+            raise MetricsError(f"{name} must be one of {', '.join(VERTICAL)}; got {v!r}")
+    if grid not in ("dsm", "reference"):
+        raise MetricsError(f"grid must be 'dsm' or 'reference'; got {grid!r}")
+    est_r, ref_r = open_raster(dsm), open_raster(reference)
+    target = est_r.grid if grid == "dsm" else ref_r.grid
+    report(0.05, "resampling onto the evaluation grid")
+    est = read_on_grid(est_r, target)
+    ref = read_on_grid(ref_r, target)
+    if not np.isfinite(est).any():
+        raise MetricsError(f"{dsm}: no valid cell (all nodata) on the evaluation grid")
+    if not np.isfinite(ref).any():
+        raise MetricsError(f"{reference}: no valid cell (all nodata) on the evaluation grid")
+    if not (np.isfinite(est) & np.isfinite(ref)).any():
+        raise MetricsError(f"{dsm} and {reference} do not overlap (no cell valid in both)")
+    if dsm_vertical != "ellipsoid":
+        est = geoid_to_ellipsoid(est, target, dsm_vertical)
+    if reference_vertical != "ellipsoid":
+        ref = geoid_to_ellipsoid(ref, target, reference_vertical)
+    cell = target.cell
+    north_up = target.geotransform[5] < 0
+    report(0.2, "metrics")
+    tan_slope, aspect = gradients(ref, cell, north_up)
+    slope = np.degrees(np.arctan(tan_slope)).astype(np.float32)
+    cls = None
+    if classes:
+        cls_r = open_raster(classes)
+        cls = read_on_grid(cls_r, target, resampling="near")
+        cls = np.where(np.isfinite(cls), cls, 0).astype(np.int32)
+    summary = height_metrics(est, ref)
+    if cls is not None:
+        summary["classes"] = by_class(est, ref, cls, class_names)
+    summary["slope_bins"] = by_slope(est, ref, slope)
+    moved = None
+    if coregister:
+        report(0.4, "co-registration (Nuth & Kääb)")
+        shift = nuth_kaab(est, ref, cell, north_up=north_up, tan_slope=tan_slope, aspect=aspect)
+        moved = apply_shift(est, shift, cell, north_up=north_up)
+        co = height_metrics(moved, ref)
+        if cls is not None:
+            co["classes"] = by_class(moved, ref, cls, class_names)
+        co["slope_bins"] = by_slope(moved, ref, slope)
+        summary["coregistered"] = co
+        summary["shift"] = shift.as_dict()
+    summary["provenance"] = {
+        "dsm": {"path": dsm, "crs": est_r.crs_name, "cell_m": list(est_r.grid.cell),
+                "size": [est_r.grid.width, est_r.grid.height], "vertical": dsm_vertical},
+        "reference": {"path": reference, "crs": ref_r.crs_name, "cell_m": list(ref_r.grid.cell),
+                      "size": [ref_r.grid.width, ref_r.grid.height], "vertical": reference_vertical},
+        "classes": classes,
+        "evaluation_grid": grid,
+        "evaluation_cell_m": list(cell),
+        "difference": "DSM minus reference (positive: the DSM is higher)",
+        "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+    }
+    report(0.7, "done")
+    return Evaluation(summary=summary, estimate=est, reference=ref, coregistered=moved, slope=slope,
+                      geotransform=target.geotransform, wkt=target.wkt)
