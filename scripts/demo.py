@@ -94,7 +94,41 @@ def main() -> None:
                           f["properties"]["lat"] - y) * 111_319.5
                  for f, x, y in zip(feats, lon, lat))
     print(f"  localized back: max ground error = {metres:.2e} m -> {back.name}")
+
+    print("4. tcsatmvs:dsmaccuracy: a 5 m DSM rasterized from the scene's ground-truth height maps")
+    print("   (the best any matcher can deliver on this grid) against the 1.05 m ground truth")
+    gt_dsm = rasterize_ground_truth(scene, meta, out / "dsm_from_true_heights.tif")
+    res = qgis_run(args.qgis_process, "tcsatmvs:dsmaccuracy", DSM=gt_dsm, REFERENCE=scene / "dsm.tif",
+                   CLASSES=scene / "classes.tif", COREGISTER="true", EVALUATION_GRID=0,
+                   OUTPUT_HTML=out / "accuracy_report.html", OUTPUT_JSON=out / "accuracy_report.json")
+    r = res["results"]
+    print(f"  MAE {r['MAE']:.2f} m, RMSE {r['RMSE']:.2f} m, < 2.5 m {100 * r['WITHIN_2_5M']:.1f}%, "
+          f"completeness {100 * r['COMPLETENESS']:.1f}%, shift ({r['SHIFT_DX']:.2f}, {r['SHIFT_DY']:.2f}, "
+          f"{r['SHIFT_DZ']:.2f}) m")
+    print(f"  report: {out / 'accuracy_report.html'}")
     print(f"Outputs in {out}")
+
+
+def rasterize_ground_truth(scene: Path, meta: dict, dest: Path) -> Path:
+    """All views' ground-truth heights as points, binned (max) on a 2.5 x GSD grid."""
+    from osgeo import gdal
+
+    from tcsatmvs.engine.fusion import heightmap_to_points, rasterize
+    from tcsatmvs.engine.geotiff import write_geotiff
+    from tcsatmvs.engine.rpc import RPCModel
+
+    epsg = int(meta["crs"].split(":")[1])
+    xs, ys, zs = [], [], []
+    for v in meta["view"]:
+        h = gdal.Open(str(scene / v["height_map"])).ReadAsArray().astype(np.float64)
+        h[h == meta["nodata"]] = np.nan
+        x, y, z = heightmap_to_points(h, RPCModel.from_file(str(scene / v["file"])), epsg)
+        xs.append(x), ys.append(y), zs.append(z)
+    dsm, grid = rasterize(np.concatenate(xs), np.concatenate(ys), np.concatenate(zs),
+                          2.5 * meta["gsd_m"], "max")
+    write_geotiff(str(dest), np.where(np.isfinite(dsm), dsm, -9999.0).astype(np.float32),
+                  geotransform=grid.geotransform(), epsg=epsg, nodata=-9999.0)
+    return dest
 
 
 if __name__ == "__main__":

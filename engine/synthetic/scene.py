@@ -28,7 +28,7 @@ from ..sensor import PushbroomCamera
 from .preview import write_preview
 from .render import RayCaster
 from .shading import radiance as sun_radiance
-from .world import CLASS_NAMES, STYLES, make_world, nominal_height_range
+from .world import CLASS_NAMES, STYLES, effective_relief, make_world, nominal_height_range
 
 TERRAINS = ("hills", "mountains", "urban", "mixed")
 NODATA = -9999.0
@@ -131,13 +131,14 @@ def _generate(tmp, seed, width, height, terrain, views, gsd, center, roll, repor
     rng = np.random.default_rng([int(seed), 20241])
     style = STYLES[terrain]
     base = float(rng.uniform(*style.base))
-    h_lo, h_hi = nominal_height_range(style, base)
+    relief = effective_relief(style, max(width, height) * gsd)
+    h_lo, h_hi = nominal_height_range(relief, base)
     heading = float(rng.uniform(185.0, 195.0))
     sun_az, sun_el = float(rng.uniform(120.0, 165.0)), float(rng.uniform(38.0, 62.0))
     angles = view_angles(views, roll)
     cams = [PushbroomCamera(lon=center[0], lat=center[1], width=width, height=height, gsd=gsd,
                             pitch=p, roll=r, heading=heading, drift=float(rng.normal(0, 20)),
-                            target_height=base + style.relief / 2) for p, r in angles]
+                            target_height=base + relief / 2) for p, r in angles]
 
     # world bounds: union of the footprints at the lowest and highest heights
     epsg = utm_epsg(*center)
@@ -156,7 +157,7 @@ def _generate(tmp, seed, width, height, terrain, views, gsd, center, roll, repor
     bounds = (np.floor((es.min() - margin) / cell) * cell, np.floor((ns.min() - margin) / cell) * cell,
               np.ceil((es.max() + margin) / cell) * cell, np.ceil((ns.max() + margin) / cell) * cell)
     report(0.02, "world")
-    world = make_world(rng, terrain, bounds, cell, epsg, base,
+    world = make_world(rng, terrain, bounds, cell, epsg, base, relief,
                        progress=lambda f, m: report(0.02 + 0.2 * f, m))
     _check(canceled)
     timings["world"] = time.perf_counter() - t0
@@ -207,8 +208,8 @@ def _generate(tmp, seed, width, height, terrain, views, gsd, center, roll, repor
         write_geotiff(os.path.join(tmp, f"height_{i}.tif"), gt, rpc=md, nodata=NODATA)
         write_geotiff(os.path.join(tmp, f"mask_{i}.tif"), mask, rpc=md)
         write_geotiff(os.path.join(tmp, f"visibility_{i}.tif"), vis, rpc=md)
-        lon, lat = rpc.localize((width - 1) / 2, (height - 1) / 2, base + style.relief / 2)
-        zen, az = rpc.incidence_angles(lon, lat, base + style.relief / 2)
+        lon, lat = rpc.localize((width - 1) / 2, (height - 1) / 2, base + relief / 2)
+        zen, az = rpc.incidence_angles(lon, lat, base + relief / 2)
         view_info.append({
             "file": f"view_{i}.tif", "height_map": f"height_{i}.tif",
             "visibility": f"visibility_{i}.tif", "mask": f"mask_{i}.tif", "pitch_deg": cam.pitch, "roll_deg": cam.roll,
@@ -231,6 +232,7 @@ def _generate(tmp, seed, width, height, terrain, views, gsd, center, roll, repor
         "seed": int(seed), "terrain": terrain, "size": [width, height], "views": len(cams),
         "gsd_m": gsd, "world_cell_m": cell, "center_lonlat": [float(center[0]), float(center[1])],
         "crs": f"EPSG:{epsg}", "world_bounds": [float(b) for b in bounds],
+        "terrain_relief_m": round(relief, 4),
         "height_range_m": [round(world.height_range[0], 4), round(world.height_range[1], 4)],
         "sun": {"azimuth_deg": round(sun_az, 6), "elevation_deg": round(sun_el, 6)},
         "orbit_altitude_m": cams[0].altitude, "nadir_view": nadir,

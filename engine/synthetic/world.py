@@ -72,9 +72,22 @@ class World:
         return (self.y0 - n) / self.cell - 0.5, (e - self.x0) / self.cell - 0.5
 
 
-def nominal_height_range(style: TerrainStyle, base: float) -> tuple[float, float]:
+#: scene extent (m) at which a style's relief applies; relief scales as extent^0.7 (fBm)
+REFERENCE_EXTENT = 2500.0
+
+
+def effective_relief(style: TerrainStyle, extent: float) -> float:
+    """Terrain relief (m) of a scene ``extent`` metres wide.
+
+    Height differences of fractal terrain grow with distance (∝ distance^H, H ≈ 0.7), so a
+    small scene gets less relief than a large one and slopes stay realistic at every size.
+    """
+    return float(style.relief * np.clip((extent / REFERENCE_EXTENT) ** 0.7, 0.1, 3.0))
+
+
+def nominal_height_range(relief: float, base: float) -> tuple[float, float]:
     """Heights the world can take: terrain base to top plus the tallest object."""
-    return base, base + style.relief + MAX_OBJECT_HEIGHT
+    return base, base + relief + MAX_OBJECT_HEIGHT
 
 
 def _coarse_cell(extent: float) -> float:
@@ -93,9 +106,13 @@ def make_world(
     cell: float,
     epsg: int,
     base: float,
+    relief: float,
     progress: Optional[Callable[[float, str], None]] = None,
 ) -> World:
-    """Build the world over UTM ``bounds`` (xmin, ymin, xmax, ymax) at ``cell`` metres."""
+    """Build the world over UTM ``bounds`` (xmin, ymin, xmax, ymax) at ``cell`` metres.
+
+    ``base`` is the lowest terrain height and ``relief`` the terrain's height range (m).
+    """
     style = STYLES[terrain]
     report = progress or (lambda f, m: None)
     xmin, ymin, xmax, ymax = bounds
@@ -117,7 +134,7 @@ def make_world(
     city = _district_mask(rng, cshape, style.urban)
     city_smooth = ndimage.gaussian_filter(city.astype(np.float32), 6)
     t = t * (1.0 - 0.85 * city_smooth) + 0.85 * city_smooth * float(np.median(t))
-    terrain_h = upsample(t * style.relief, shape) + np.float32(base)
+    terrain_h = upsample(t * relief, shape) + np.float32(base)
     city_f = upsample(city_smooth, shape) > 0.5
     del t
 

@@ -1,0 +1,89 @@
+"""Rasterization of 3-D points onto a regular DSM grid (the paper's section 2.5).
+
+Points (UTM easting, northing, height) are binned into cells of ``resolution``
+metres; each cell keeps the maximum (as the paper does), the median or the
+mean of its points; cells without a point are NaN (nodata): no interpolation.
+Grid convention: GDAL geotransform (x0, res, 0, y0, 0, −res), north up; cell
+(r, c) covers [x0 + c·res, x0 + (c+1)·res) × (y0 − (r+1)·res, y0 − r·res].
+"""
+from __future__ import annotations
+
+import dataclasses
+from typing import Optional
+
+import numpy as np
+
+from ..errors import EngineError
+
+AGGREGATIONS = ("max", "median", "mean")
+
+
+class RasterizeError(EngineError, ValueError):
+    """Bad rasterization parameters or no point to rasterize."""
+
+
+@dataclasses.dataclass
+class DSMGrid:
+    """A north-up grid: origin (x0, y0) of the top-left corner, cell size, shape (rows, cols)."""
+
+    x0: float
+    y0: float
+    resolution: float
+    rows: int
+    cols: int
+
+    def geotransform(self) -> tuple[float, ...]:
+        return (self.x0, self.resolution, 0.0, self.y0, 0.0, -self.resolution)
+
+    @classmethod
+    def covering(cls, x: np.ndarray, y: np.ndarray, resolution: float) -> "DSMGrid":
+        """The grid aligned on multiples of ``resolution`` that covers all points."""
+        if not resolution > 0:
+            raise RasterizeError(f"resolution must be positive, got {resolution}")
+        x0 = np.floor(np.min(x) / resolution) * resolution
+        y0 = (np.floor(np.max(y) / resolution) + 1) * resolution
+        cols = int(np.floor((np.max(x) - x0) / resolution)) + 1
+        rows = int(np.floor((y0 - np.min(y)) / resolution)) + 1
+        return cls(float(x0), float(y0), float(resolution), rows, cols)
+
+
+def rasterize(x: np.ndarray, y: np.ndarray, z: np.ndarray, resolution: float,
+              aggregation: str = "max", grid: Optional[DSMGrid] = None) -> tuple[np.ndarray, DSMGrid]:
+    """Bin points into a DSM.
+
+    Args:
+        x, y: (N,) easting and northing in metres; z: (N,) heights in metres.
+        resolution: cell size in metres; aggregation: "max", "median" or "mean".
+        grid: a given grid (points outside it are dropped), else one covering the points.
+    Returns:
+        ((rows, cols) float32 DSM with NaN where no point fell, the grid).
+    """
+    if aggregation not in AGGREGATIONS:
+        raise RasterizeError(f"aggregation must be one of {', '.join(AGGREGATIONS)}; got {aggregation!r}")
+    x, y, z = (np.asarray(v, dtype=np.float64).ravel() for v in (x, y, z))
+    ok = np.isfinite(x) & np.isfinite(y) & np.isfinite(z)
+    x, y, z = x[ok], y[ok], z[ok]
+    if x.size == 0:
+        raise RasterizeError("no valid point to rasterize")
+    grid = grid or DSMGrid.covering(x, y, resolution)
+    c = np.floor((x - grid.x0) / grid.resolution).astype(np.int64)
+    r = np.floor((grid.y0 - y) / grid.resolution).astype(np.int64)
+    inside = (r >= 0) & (r < grid.rows) & (c >= 0) & (c < grid.cols)
+    idx = r[inside] * grid.cols + c[inside]
+    z = z[inside]
+    out = np.full(grid.rows * grid.cols, np.nan)
+    if aggregation == "max":
+        np.fmax.at(out, idx, z)
+    elif aggregation == "mean":
+        total = np.bincount(idx, weights=z, minlength=out.size)
+        count = np.bincount(idx, minlength=out.size)
+        has = count > 0
+        out[has] = total[has] / count[has]
+    else:  # median: sort by cell then height, take the middle of each run
+        order = np.lexsort((z, idx))
+        idx_s, z_s = idx[order], z[order]
+        starts = np.flatnonzero(np.r_[True, idx_s[1:] != idx_s[:-1]])
+        ends = np.r_[starts[1:], idx_s.size]
+        lo, hi = (starts + ends - 1) // 2, (starts + ends) // 2
+        out[idx_s[starts]] = 0.5 * (z_s[lo] + z_s[hi])
+    return out.reshape(grid.rows, grid.cols).astype(np.float32), grid

@@ -1,0 +1,65 @@
+"""Rasterization: a known point lands in the right cell; aggregation; nodata; ground truth."""
+import json
+
+import numpy as np
+import pytest
+from osgeo import gdal
+
+from tcsatmvs.engine.fusion import DSMGrid, RasterizeError, heightmap_to_points, rasterize
+from tcsatmvs.engine.rpc import RPCModel
+
+
+def test_known_point_in_the_right_cell():
+    grid = DSMGrid(x0=1000.0, y0=2000.0, resolution=5.0, rows=4, cols=6)
+    dsm, g = rasterize([1012.4], [1986.0], [42.0], 5.0, grid=grid)
+    # x 1012.4 → column 2 (1010-1015); y 1986 → row 2 (1990-1985)
+    assert dsm[2, 2] == 42.0 and np.isnan(np.delete(dsm.ravel(), 2 * 6 + 2)).all()
+    assert g.geotransform() == (1000.0, 5.0, 0.0, 2000.0, 0.0, -5.0)
+
+
+@pytest.mark.parametrize("agg,expected", [("max", 9.0), ("mean", 5.0), ("median", 4.5)])
+def test_aggregations(agg, expected):
+    z = [1.0, 4.0, 5.0, 9.0, 6.0, 5.0][:4]
+    dsm, _ = rasterize([0.5, 1.5, 2.5, 3.5], [-0.5, -1.5, -2.5, -3.5], z, 5.0, agg,
+                       grid=DSMGrid(0.0, 0.0, 5.0, 1, 1))
+    assert dsm[0, 0] == pytest.approx({"max": 9.0, "mean": 4.75, "median": 4.5}[agg])
+
+
+def test_covering_grid_and_errors():
+    dsm, g = rasterize([3.0, 27.0], [-1.0, -14.0], [1.0, 2.0], 5.0)
+    assert (g.x0, g.y0, g.rows, g.cols) == (0.0, 0.0, 3, 6)
+    assert dsm[0, 0] == 1.0 and dsm[2, 5] == 2.0 and np.isnan(dsm).sum() == 16
+    with pytest.raises(RasterizeError, match="aggregation must be one of"):
+        rasterize([0.0], [0.0], [0.0], 5.0, "sum")
+    with pytest.raises(RasterizeError, match="no valid point"):
+        rasterize([np.nan], [0.0], [0.0], 5.0)
+
+
+def test_ground_truth_height_maps_rasterize_onto_the_dsm(tmp_path):
+    from tcsatmvs.engine.synthetic import make_scene
+
+    make_scene(str(tmp_path / "s"), seed=4, size=(160, 160), terrain="hills")
+    meta = json.loads((tmp_path / "s" / "scene.json").read_text())
+    epsg = int(meta["crs"].split(":")[1])
+    h = gdal.Open(str(tmp_path / "s" / "height_1.tif")).ReadAsArray().astype(np.float64)
+    h[h == -9999] = np.nan
+    h[gdal.Open(str(tmp_path / "s" / "mask_1.tif")).ReadAsArray() != 2] = np.nan  # smooth surfaces
+    rpc = RPCModel.from_file(str(tmp_path / "s" / "view_1.tif"))
+    x, y, z = heightmap_to_points(h, rpc, epsg)
+    ds = gdal.Open(str(tmp_path / "s" / "dsm.tif"))
+    gt = ds.GetGeoTransform()
+    truth = ds.ReadAsArray()
+    from scipy import ndimage
+
+    fc, fr = (x - gt[0]) / gt[1] - 0.5, (y - gt[3]) / gt[5] - 0.5
+    # each point lies on the true surface (bilinear DSM there), on open ground
+    cls = gdal.Open(str(tmp_path / "s" / "classes.tif")).ReadAsArray()[fr.round().astype(int),
+                                                                      fc.round().astype(int)]
+    err = np.abs(ndimage.map_coordinates(truth, [fr, fc], order=1) - z)[cls == 1]
+    assert np.median(err) < 0.05 and np.quantile(err, 0.95) < 0.5
+    # and the points rasterized at 5 m give a DSM close to the truth at the cell centres
+    dsm, grid = rasterize(x, y, z, 5.0, "median")
+    rr, cc = np.nonzero(np.isfinite(dsm))
+    ex, ny = grid.x0 + (cc + 0.5) * 5.0, grid.y0 - (rr + 0.5) * 5.0
+    t = ndimage.map_coordinates(truth, [(ny - gt[3]) / gt[5] - 0.5, (ex - gt[0]) / gt[1] - 0.5], order=1)
+    assert np.median(np.abs(dsm[rr, cc] - t)) < 1.0
