@@ -69,3 +69,17 @@ class BaseAlgorithm(QgsProcessingAlgorithm):
             if ds is not None:
                 rpc.image_size = (ds.RasterXSize, ds.RasterYSize)
         return rpc
+
+
+def require_torch(tr) -> None:
+    """Raise a QgsProcessingException that says how to install PyTorch for this QGIS."""
+    import importlib.util
+    import sys
+
+    if importlib.util.find_spec("torch") is not None:
+        return
+    python = os.path.join(sys.base_prefix, "bin", f"python{sys.version_info.major}.{sys.version_info.minor}")
+    raise QgsProcessingException(tr(
+        "This algorithm needs PyTorch, which the Python of this QGIS ({}) cannot import. Install it "
+        "with: {} -m pip install torch (or run 'make setup' in the plugin's checkout).").format(
+            sys.base_prefix, python))

@@ -6,6 +6,7 @@ from qgis.PyQt.QtCore import QCoreApplication
 from qgis.PyQt.QtGui import QIcon
 
 from .dsm_accuracy import DsmAccuracyAlgorithm
+from .reconstruct_dsm import ReconstructDsmAlgorithm
 from .rpc_footprint import RpcFootprintAlgorithm
 from .rpc_project import RpcProjectAlgorithm
 from .synthetic_scene import SyntheticSceneAlgorithm
@@ -16,7 +17,7 @@ ICON = os.path.join(os.path.dirname(os.path.dirname(__file__)), "icon.png")
 class TCSatMVSProvider(QgsProcessingProvider):
     def loadAlgorithms(self):  # noqa: N802 (QGIS API name)
         for alg in (RpcFootprintAlgorithm(), RpcProjectAlgorithm(), SyntheticSceneAlgorithm(),
-                    DsmAccuracyAlgorithm()):
+                    DsmAccuracyAlgorithm(), ReconstructDsmAlgorithm()):
             self.addAlgorithm(alg)
 
     def id(self):

@@ -30,7 +30,7 @@ def test_provider_lists_algorithms(qgis_app):
     assert provider is not None and provider.name() == "TC-SatMVS"
     ids = {a.id() for a in provider.algorithms()}
     assert {"tcsatmvs:rpcfootprint", "tcsatmvs:rpcproject", "tcsatmvs:syntheticscene",
-            "tcsatmvs:dsmaccuracy"} <= ids
+            "tcsatmvs:dsmaccuracy", "tcsatmvs:reconstructdsm"} <= ids
     for alg in provider.algorithms():
         assert alg.shortHelpString() and alg.helpUrl().startswith("https://")
 
@@ -236,3 +236,29 @@ def test_dsm_accuracy_no_overlap_is_a_clear_error(processing, tmp_path):
             "DSM": far, "REFERENCE": ref, "OUTPUT_HTML": str(tmp_path / "r.html"),
             "OUTPUT_JSON": str(tmp_path / "r.json")})
     assert not (tmp_path / "r.html").exists() and not (tmp_path / "r.json").exists()
+
+
+def test_reconstruct_dsm_algorithm(processing, tmp_path):
+    from tcsatmvs.engine.synthetic import make_scene
+
+    make_scene(str(tmp_path / "s"), seed=44, size=(160, 160), terrain="urban")
+    views = [str(tmp_path / "s" / f"view_{i}.tif") for i in range(3)]
+    res = processing.run("tcsatmvs:reconstructdsm", {
+        "INPUTS": views, "METHOD": 0, "RESOLUTION": 6.0, "MAX_MEMORY_GB": 2,
+        "OUTPUT": str(tmp_path / "dsm.tif"), "OUTPUT_HEIGHT_MAPS": str(tmp_path / "maps")})
+    from osgeo import gdal
+
+    ds = gdal.Open(res["OUTPUT"])
+    assert ds.GetGeoTransform()[1] == pytest.approx(6.0)
+    assert (tmp_path / "maps" / "view_1_fused.tif").exists()
+
+
+def test_reconstruct_dsm_needs_two_views(processing, tmp_path):
+    from qgis.core import QgsProcessingException
+
+    from tcsatmvs.engine.synthetic import make_scene
+
+    make_scene(str(tmp_path / "s"), seed=45, size=(64, 64), terrain="urban")
+    with pytest.raises(QgsProcessingException, match="At least two views"):
+        processing.run("tcsatmvs:reconstructdsm", {"INPUTS": [str(tmp_path / "s" / "view_0.tif")],
+                                                   "OUTPUT": str(tmp_path / "dsm.tif")})

@@ -71,3 +71,22 @@ def test_bad_input_fails_cleanly(profile, tmp_path):
     assert "no RPC found" in proc.stdout + proc.stderr
     assert "Traceback" not in proc.stdout + proc.stderr
     assert not out.exists()
+
+
+def test_reconstructdsm_with_repeated_inputs(profile, tmp_path):
+    """qgis_process.bin run tcsatmvs:reconstructdsm -- INPUTS=a INPUTS=b INPUTS=c OUTPUT=dsm.tif"""
+    from osgeo import gdal
+
+    from tcsatmvs.engine.synthetic import make_scene
+
+    scene = tmp_path / "scene"
+    make_scene(str(scene), seed=43, size=(200, 200), terrain="hills")
+    dsm = tmp_path / "dsm.tif"
+    text = run([QGIS_PROCESS, "--json", "run", "tcsatmvs:reconstructdsm", "--",
+                f"INPUTS={scene / 'view_0.tif'}", f"INPUTS={scene / 'view_1.tif'}",
+                f"INPUTS={scene / 'view_2.tif'}", f"OUTPUT={dsm}"], profile)
+    result = parse_json(text)
+    assert Path(result["results"]["OUTPUT"]) == dsm and dsm.exists()
+    assert (tmp_path / "dsm.json").exists()
+    a = gdal.Open(str(dsm)).ReadAsArray()
+    assert (a > -9999).mean() > 0.3

@@ -1,0 +1,134 @@
+"""tcsatmvs:reconstructdsm — views with RPCs to a DSM (GCCC matcher, fusion, rasterization)."""
+from qgis.core import (
+    QgsColorRampShader, QgsProcessing, QgsProcessingException, QgsProcessingLayerPostProcessorInterface,
+    QgsProcessingParameterCrs, QgsProcessingParameterEnum, QgsProcessingParameterFileDestination,
+    QgsProcessingParameterFolderDestination, QgsProcessingParameterMultipleLayers,
+    QgsProcessingParameterNumber, QgsProcessingParameterRasterDestination,
+    QgsProcessingParameterRasterLayer, QgsRasterShader, QgsSingleBandPseudoColorRenderer, QgsStyle,
+)
+
+from ..engine.errors import EngineError
+from .base import BaseAlgorithm, require_torch
+
+METHODS = ("GCCC (classical, no weights)",)
+
+
+class _TerrainStyle(QgsProcessingLayerPostProcessorInterface):
+    """Styles the loaded DSM with a terrain colour ramp over its 2-98% height range."""
+
+    instance = None
+
+    def postProcessLayer(self, layer, context, feedback):  # noqa: N802 (QGIS API name)
+        provider = layer.dataProvider()
+        stats = provider.bandStatistics(1)
+        ramp = QgsStyle.defaultStyle().colorRamp("Spectral") or None
+        shader_fn = QgsColorRampShader(stats.minimumValue, stats.maximumValue)
+        if ramp is not None:
+            ramp.invert()
+            shader_fn.setSourceColorRamp(ramp)
+            shader_fn.classifyColorRamp(10)
+        shader = QgsRasterShader()
+        shader.setRasterShaderFunction(shader_fn)
+        renderer = QgsSingleBandPseudoColorRenderer(provider, 1, shader)
+        layer.setRenderer(renderer)
+        layer.triggerRepaint()
+
+    @classmethod
+    def create(cls):
+        cls.instance = _TerrainStyle()
+        return cls.instance
+
+
+class ReconstructDsmAlgorithm(BaseAlgorithm):
+    NAME = "reconstructdsm"
+    LABEL = "Reconstruct DSM from views"
+    GROUP = "DSM"
+    GROUP_ID = "dsm"
+    ANCHOR = "reconstruct-dsm"
+    HELP = (
+        "Turns two or more satellite images with RPC camera models into a DSM: every view serves as "
+        "reference in turn and gets a height map from multi-image matching in object space "
+        "(GCCC: for every pixel and height hypothesis, projection into all other views through "
+        "the RPCs, NCC of 5 x 5 windows averaged over views, coarse to fine over 3 pyramid levels, "
+        "parabolic refinement; tiles of 384 x 768 with 5% overlap); heights consistent between views "
+        "(reprojection < 1 px, height difference < 2 m) become points in the output CRS, rasterized "
+        "with the maximum per cell as Zhao et al. 2024 (section 2.5); cells without points are nodata."
+        "<br><br><b>Views</b>: rasters with RPCs (repeat INPUTS on the command line). "
+        "<b>Reference</b>: default the most nadir view. <b>Height min / max</b> (m, ellipsoidal): "
+        "default HEIGHT_OFF ± HEIGHT_SCALE intersected over views. <b>Resolution</b> (m): default "
+        "2.5 x the reference's GSD. <b>CRS</b>: default the UTM zone of the scene centre. "
+        "<b>Max memory</b> (GB) bounds the tile size. Optional outputs: a LAS point cloud and a folder "
+        "of per-view height, confidence and fused rasters (image geometry, RPC attached); a JSON "
+        "summary is written beside the DSM."
+    )
+
+    def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
+        self.addParameter(QgsProcessingParameterMultipleLayers(
+            "INPUTS", self.tr("Views (rasters with RPCs)"), QgsProcessing.TypeRaster))
+        self.addParameter(QgsProcessingParameterRasterLayer(
+            "REFERENCE", self.tr("Reference view (optional)"), optional=True))
+        self.addParameter(QgsProcessingParameterEnum(
+            "METHOD", self.tr("Matcher"), [self.tr(m) for m in METHODS], defaultValue=0))
+        for name, label in (("HEIGHT_MIN", "Minimum height (m)"), ("HEIGHT_MAX", "Maximum height (m)"),
+                            ("RESOLUTION", "DSM resolution (m)")):
+            self.addParameter(QgsProcessingParameterNumber(
+                name, self.tr(label), QgsProcessingParameterNumber.Double, optional=True))
+        self.addParameter(QgsProcessingParameterCrs("CRS", self.tr("Output CRS (optional)"), optional=True))
+        self.addParameter(QgsProcessingParameterNumber(
+            "MAX_MEMORY_GB", self.tr("Maximum memory (GB)"), QgsProcessingParameterNumber.Double, 4.0,
+            minValue=0.25))
+        self.addParameter(QgsProcessingParameterRasterDestination("OUTPUT", self.tr("DSM")))
+        self.addParameter(QgsProcessingParameterFileDestination(
+            "OUTPUT_POINTS", self.tr("Point cloud (LAS)"), self.tr("LAS files (*.las)"), optional=True,
+            createByDefault=False))
+        self.addParameter(QgsProcessingParameterFolderDestination(
+            "OUTPUT_HEIGHT_MAPS", self.tr("Height maps folder"), optional=True, createByDefault=False))
+
+    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+        require_torch(self.tr)
+        from ..engine.pipeline import reconstruct_dsm
+
+        layers = self.parameterAsLayerList(parameters, "INPUTS", context)
+        paths = [layer.source().split("|")[0] for layer in layers]
+        if len(paths) < 2:
+            raise QgsProcessingException(self.tr("At least two views are needed, got {}").format(len(paths)))
+        ref = self.parameterAsRasterLayer(parameters, "REFERENCE", context)
+
+        def number(name):
+            v = parameters.get(name)
+            return None if v in (None, "") else self.parameterAsDouble(parameters, name, context)
+
+        crs = self.parameterAsCrs(parameters, "CRS", context)
+        out = self.parameterAsOutputLayer(parameters, "OUTPUT", context)
+        points = self.parameterAsFileOutput(parameters, "OUTPUT_POINTS", context) \
+            if parameters.get("OUTPUT_POINTS") else None
+        maps = self.parameterAsString(parameters, "OUTPUT_HEIGHT_MAPS", context) \
+            if parameters.get("OUTPUT_HEIGHT_MAPS") else None
+
+        def progress(fraction, message):
+            feedback.setProgress(100.0 * fraction)
+            feedback.setProgressText(message)
+
+        try:
+            summary = reconstruct_dsm(
+                paths, out, reference=ref.source().split("|")[0] if ref else None,
+                height_range=(number("HEIGHT_MIN"), number("HEIGHT_MAX")),
+                resolution=number("RESOLUTION"), crs=crs.authid() if crs.isValid() else None,
+                max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context),
+                out_points=points, out_height_maps=maps, progress=progress,
+                is_canceled=feedback.isCanceled)
+        except InterruptedError:
+            feedback.pushInfo(self.tr("Canceled: no DSM was written"))
+            return {}
+        except EngineError as exc:
+            raise QgsProcessingException(str(exc)) from None
+        feedback.pushInfo(self.tr("{} points, {:.1f}% of the DSM cells valid, {} at {:.2f} m").format(
+            summary["points"], 100 * summary["dsm_valid_cells"], summary["crs"], summary["resolution_m"]))
+        if context.willLoadLayerOnCompletion(out):
+            context.layerToLoadOnCompletionDetails(out).setPostProcessor(_TerrainStyle.create())
+        result = {"OUTPUT": out}
+        if points:
+            result["OUTPUT_POINTS"] = points
+        if maps:
+            result["OUTPUT_HEIGHT_MAPS"] = maps
+        return result

@@ -1,0 +1,5 @@
+"""Matchers: per-reference-view height maps from multi-view images with RPCs."""
+from .gccc import GCCCParams, gccc_height_map
+from .warp import QuadraticWarp
+
+__all__ = ["gccc_height_map", "GCCCParams", "QuadraticWarp"]

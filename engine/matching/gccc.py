@@ -1,0 +1,186 @@
+"""GCCC: geometrically constrained cross-correlation (SAT-PP, Zhang & Gruen), in torch.
+
+Multi-image matching guided from object space (the SAT-PP seed, "Automatic
+Generation of DSMs" (a) and (f)): for every reference pixel and height
+hypothesis the pixel is localized through the reference RPC and projected into
+all source views; windows are compared by normalised cross-correlation and the
+scores of all sources are averaged (SNCC) — all images are matched at once, no
+stereo pair is processed alone.  Coarse to fine over an image pyramid: the
+coarsest level sweeps the whole height range, every finer level searches a
+narrow band around the upsampled coarser result; a parabola through the best
+score and its neighbours refines the height below the plane spacing; the best
+SNCC is the confidence.
+
+Shapes: images (rows, cols) float32; heights in metres (ellipsoidal); pixel
+convention RPC native ((0, 0) = centre of the top-left pixel).
+"""
+from __future__ import annotations
+
+import dataclasses
+from typing import Callable, Optional, Sequence
+
+import numpy as np
+
+from ..rpc import RPCModel
+from .warp import QuadraticWarp
+
+
+@dataclasses.dataclass
+class GCCCParams:
+    """Matching parameters (defaults tuned on synthetic scenes of other seeds than the tests')."""
+
+    levels: int = 3            # pyramid levels (factor 2 between them)
+    planes: int = 64           # height hypotheses at the coarsest level
+    fine_planes: int = 15      # hypotheses per pixel at the finer levels
+    window: int = 5            # correlation window (pixels, odd)
+    band: float = 2.0          # finer search half-width, in pixels of parallax at the coarser level
+    min_score: float = 0.5     # SNCC below this: no height
+
+
+def _pool(img, f: int):
+    import torch.nn.functional as F
+
+    return F.avg_pool2d(img[None, None], f, f, ceil_mode=True)[0, 0] if f > 1 else img
+
+
+def _ncc(ref, warped, window: int):
+    """Window NCC of ``ref`` (1, H, W) with every plane of ``warped`` (K, H, W)."""
+    import torch.nn.functional as F
+
+    pad = window // 2
+
+    def box(x):
+        return F.avg_pool2d(x[:, None], window, 1, pad, count_include_pad=False)[:, 0]
+
+    mr, mw = box(ref), box(warped)
+    cov = box(ref * warped) - mr * mw
+    vr = (box(ref * ref) - mr * mr).clamp_min(1e-6)
+    vw = (box(warped * warped) - mw * mw).clamp_min(1e-6)
+    return cov / (vr * vw).sqrt()
+
+
+def _sweep(ref, sources, warps, heights, window: int, chunk: int = 8):
+    """SNCC of every plane: ``heights`` (K, H, W) → scores (K, H, W) (−1 where no source sees)."""
+    import torch
+    import torch.nn.functional as F
+
+    k_all = heights.shape[0]
+    out = torch.empty_like(heights, dtype=torch.float32)
+    for k0 in range(0, k_all, chunk):
+        h = heights[k0:k0 + chunk]
+        total = torch.zeros(h.shape, dtype=torch.float32, device=h.device)
+        count = torch.zeros_like(total)
+        for src, warp in zip(sources, warps):
+            col, row = warp.torch(h)
+            rows_s, cols_s = src.shape
+            inside = (col >= -0.5) & (col <= cols_s - 0.5) & (row >= -0.5) & (row <= rows_s - 0.5)
+            grid = torch.stack([2 * col / max(cols_s - 1, 1) - 1, 2 * row / max(rows_s - 1, 1) - 1], -1)
+            warped = F.grid_sample(src[None, None].expand(h.shape[0], 1, rows_s, cols_s), grid,
+                                   mode="bilinear", padding_mode="border", align_corners=True)[:, 0]
+            score = _ncc(ref[None], warped, window)
+            total += torch.where(inside, score, torch.zeros_like(score))
+            count += inside.to(torch.float32)
+        out[k0:k0 + chunk] = torch.where(count > 0, total / count.clamp_min(1), torch.full_like(total, -1.0))
+    return out
+
+
+def _refine(scores, heights):
+    """Best plane per pixel with parabolic sub-plane refinement → (height, score)."""
+    import torch
+
+    k = scores.shape[0]
+    best = scores.argmax(0)
+    s0 = scores.gather(0, best[None])[0]
+    km, kp = (best - 1).clamp(0, k - 1), (best + 1).clamp(0, k - 1)
+    sm, sp = scores.gather(0, km[None])[0], scores.gather(0, kp[None])[0]
+    denom = sm - 2 * s0 + sp
+    offset = torch.where(denom < -1e-6, 0.5 * (sm - sp) / denom, torch.zeros_like(s0)).clamp(-0.5, 0.5)
+    interior = (best > 0) & (best < k - 1)
+    offset = torch.where(interior, offset, torch.zeros_like(offset))
+    h0 = heights.gather(0, best[None])[0]
+    step = (heights.gather(0, kp[None])[0] - heights.gather(0, km[None])[0]) / 2
+    return h0 + offset * step, s0, interior
+
+
+def gccc_height_map(
+    ref_img: np.ndarray,
+    ref_rpc: RPCModel,
+    src_imgs: Sequence[np.ndarray],
+    src_rpcs: Sequence[RPCModel],
+    height_range: tuple[float, float],
+    params: GCCCParams = GCCCParams(),
+    device: str = "cpu",
+    progress: Optional[Callable[[float], None]] = None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Height map of the reference image by multi-image GCCC.
+
+    Args:
+        ref_img: (rows, cols) reference image (any numeric type); ref_rpc its RPC.
+        src_imgs, src_rpcs: source images (windows) and their RPCs (cropped to the windows).
+        height_range: (min, max) heights to search, metres.
+    Returns:
+        (height, confidence): (rows, cols) float32; height NaN where no match passes
+        ``min_score`` (confidence = best SNCC in [−1, 1]).
+    """
+    import torch
+
+    h_lo, h_hi = (float(v) for v in height_range)
+    if not h_hi > h_lo:
+        raise ValueError(f"empty height range [{h_lo}, {h_hi}]")
+    dev = torch.device(device)
+
+    def tensor(a):
+        t = torch.as_tensor(np.asarray(a, dtype=np.float32), device=dev)
+        return (t - t.mean()) / (t.std() + 1e-6)
+
+    ref_t = tensor(ref_img)
+    src_t = [tensor(s) for s in src_imgs]
+    margin = 0.05 * (h_hi - h_lo)
+    height = conf = None
+    levels = max(1, int(params.levels))
+    for level in range(levels):
+        f = 2 ** (levels - 1 - level)
+        ref_l = _pool(ref_t, f)
+        srcs_l = [_pool(s, f) for s in src_t]
+        rpc_r = ref_rpc.scale(1.0 / f) if f > 1 else ref_rpc
+        rpcs_s = [r.scale(1.0 / f) if f > 1 else r for r in src_rpcs]
+        shape = tuple(ref_l.shape)
+        warps = [QuadraticWarp(rpc_r, rs, shape, h_lo - margin, h_hi + margin) for rs in rpcs_s]
+        # metres of height per pixel of parallax at this level (the most sensitive source)
+        px_per_m = max(w.parallax_rate() for w in warps)
+        metres_per_px = 1.0 / max(px_per_m, 1e-9)
+        if height is None:
+            planes = torch.linspace(h_lo, h_hi, params.planes, dtype=torch.float32, device=dev)
+            heights = planes[:, None, None].expand(-1, *shape).contiguous()
+        else:
+            import torch.nn.functional as F
+
+            centre = F.interpolate(height[None, None], size=shape, mode="bilinear",
+                                   align_corners=False)[0, 0]
+            half = params.band * coarse_metres_per_px
+            offsets = torch.linspace(-half, half, params.fine_planes, device=dev)
+            heights = (centre[None] + offsets[:, None, None]).clamp(h_lo, h_hi)
+        coarse_metres_per_px = metres_per_px
+        scores = _sweep(ref_l, srcs_l, warps, heights, params.window)
+        height, conf, interior = _refine(scores, heights)
+        if level == 0:
+            # pixels with no usable match at the coarsest level keep their neighbours' height
+            height = _fill(height, conf > params.min_score)
+        if progress is not None:
+            progress((level + 1) / levels)
+    valid = (conf > params.min_score) & interior
+    out = torch.where(valid, height, torch.full_like(height, float("nan")))
+    return out.cpu().numpy().astype(np.float32), conf.cpu().numpy().astype(np.float32)
+
+
+def _fill(height, ok):
+    """Replace heights where ``ok`` is False by the nearest good ones (a coarse-level seed)."""
+    import torch
+    from scipy import ndimage
+
+    if bool(ok.all()) or not bool(ok.any()):
+        return height
+    h = height.cpu().numpy()
+    bad = ~ok.cpu().numpy()
+    idx = ndimage.distance_transform_edt(bad, return_distances=False, return_indices=True)
+    return torch.as_tensor(h[tuple(idx)], device=height.device)

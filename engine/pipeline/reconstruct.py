@@ -1,0 +1,169 @@
+"""``reconstruct_dsm``: views with RPCs → height maps → consistency → points → DSM.
+
+Stages (each usable alone): :mod:`.views` (set-up, overlap, reference, height
+range) → :mod:`.heightmaps` (tiles, GCCC per reference view) →
+:mod:`.consistency` (photometric and geometric filter, fused heights) →
+:mod:`..fusion` (points in the output CRS, rasterization; max as the paper) →
+GeoTIFF (tiled, DEFLATE, nodata, overviews) and a JSON summary, written at
+the end and atomically: complete or absent.
+"""
+from __future__ import annotations
+
+import json
+import os
+import time
+from typing import Callable, Optional, Sequence
+
+import numpy as np
+
+from ..geotiff import write_geotiff
+from ..matching import GCCCParams
+from ..rpc.readers import atomic_write_text
+from ..fusion import rasterize
+from .consistency import consistent_heights
+from .heightmaps import estimate_all, tile_size_for_memory
+from .views import PipelineError, View, prepare
+
+METHODS = ("gccc",)
+
+
+def utm_epsg_of(lon: float, lat: float) -> int:
+    zone = int(np.floor((lon + 180.0) / 6.0)) % 60 + 1
+    return (32600 if lat >= 0 else 32700) + zone
+
+
+def ground_sampling_distance(view: View, h: float) -> float:
+    """Mean ground distance (m) between neighbouring pixels at the image centre, at height h."""
+    from pyproj import Geod
+
+    c, r = (view.width - 1) / 2, (view.height - 1) / 2
+    lon, lat = view.rpc.localize(np.array([c, c + 1, c]), np.array([r, r, r + 1]), np.full(3, h))
+    geod = Geod(ellps="WGS84")
+    _, _, d1 = geod.inv(lon[0], lat[0], lon[1], lat[1])
+    _, _, d2 = geod.inv(lon[0], lat[0], lon[2], lat[2])
+    return float(0.5 * (d1 + d2))
+
+
+def points_of(view: View, height: np.ndarray, transformer) -> tuple[np.ndarray, ...]:
+    rows, cols = np.nonzero(np.isfinite(height))
+    z = height[rows, cols].astype(np.float64)
+    lon, lat = view.rpc.localize(cols.astype(np.float64), rows.astype(np.float64), z)
+    x, y = transformer.transform(lon, lat)
+    return np.asarray(x), np.asarray(y), z
+
+
+def reconstruct_dsm(
+    views: Sequence[str],
+    out_dsm: str,
+    method: str = "gccc",
+    reference: Optional[str] = None,
+    height_range: Optional[tuple[Optional[float], Optional[float]]] = None,
+    resolution: Optional[float] = None,
+    crs: Optional[str] = None,
+    max_memory_gb: float = 4.0,
+    out_height_maps: Optional[str] = None,
+    out_points: Optional[str] = None,
+    aggregation: str = "max",
+    min_views: int = 1,
+    params: Optional[GCCCParams] = None,
+    device: str = "cpu",
+    progress: Optional[Callable[[float, str], None]] = None,
+    is_canceled: Optional[Callable[[], bool]] = None,
+) -> dict:
+    """Reconstruct a DSM from two or more views with RPCs and write it to ``out_dsm``.
+
+    Args:
+        views: image paths (each with an RPC GDAL can read, or a sidecar beside it).
+        out_dsm: GeoTIFF to write; a JSON summary is written beside it (``.json``).
+        method: "gccc" (the network matcher plugs in here later).
+        reference: the view whose geometry leads (default: the most nadir); every view
+            serves as reference in turn for the height maps.
+        height_range: (min, max) metres, either may be None (then the RPCs' intersection).
+        resolution: DSM cell in metres (default 2.5 × the reference's GSD).
+        crs: output CRS ("EPSG:32650", ...; default the UTM zone of the scene centre).
+        max_memory_gb: bound for the tile size.
+        out_height_maps: folder for per-view height and confidence rasters (image geometry,
+            RPC attached), optional.
+        out_points: LAS file of the fused points, optional.
+        aggregation: "max" (as the paper), "median" or "mean"; min_views: how many other
+            views a pixel must agree with.
+    Returns:
+        the JSON summary (views, reference, height range, tiles, points, completeness, timings).
+    """
+    from pyproj import CRS, Transformer
+
+    report = progress or (lambda f, m: None)
+    if method not in METHODS:
+        raise PipelineError(f"method must be one of {', '.join(METHODS)}; got {method!r}")
+    if max_memory_gb <= 0:
+        raise PipelineError(f"max_memory_gb must be positive, got {max_memory_gb}")
+    t0 = time.perf_counter()
+    ordered, (h_lo, h_hi) = prepare(views, reference, height_range)
+    ref = ordered[0]
+    lon_c, lat_c = ref.rpc.localize((ref.width - 1) / 2, (ref.height - 1) / 2, 0.5 * (h_lo + h_hi))
+    if crs is None:
+        out_crs = CRS.from_epsg(utm_epsg_of(float(lon_c), float(lat_c)))
+    else:
+        try:
+            out_crs = CRS.from_user_input(crs)
+        except Exception:
+            raise PipelineError(f"unknown CRS {crs!r}") from None
+    res = float(resolution) if resolution else 2.5 * ground_sampling_distance(ref, 0.5 * (h_lo + h_hi))
+    tile_hw = tile_size_for_memory(max_memory_gb)
+    timings = {"setup": time.perf_counter() - t0}
+
+    t1 = time.perf_counter()
+    maps = estimate_all(ordered, (h_lo, h_hi), params or GCCCParams(), tile_hw, device,
+                        lambda f, m: report(0.05 + 0.75 * f, m), is_canceled)
+    timings["height_maps"] = time.perf_counter() - t1
+    if is_canceled is not None and is_canceled():
+        raise InterruptedError("canceled")
+
+    t2 = time.perf_counter()
+    report(0.82, "consistency filter")
+    fused = consistent_heights(ordered, [m[0] for m in maps], [m[1] for m in maps], min_views=min_views)
+    to_out = Transformer.from_crs("EPSG:4326", out_crs, always_xy=True)
+    xs, ys, zs = [], [], []
+    for v, h in zip(ordered, fused):
+        x, y, z = points_of(v, h, to_out)
+        xs.append(x), ys.append(y), zs.append(z)
+    x, y, z = np.concatenate(xs), np.concatenate(ys), np.concatenate(zs)
+    if x.size == 0:
+        raise PipelineError("no pixel passed the consistency filter: nothing to rasterize "
+                            "(check the views' overlap and the height range)")
+    report(0.9, "rasterizing")
+    dsm, grid = rasterize(x, y, z, res, aggregation)
+    timings["fusion"] = time.perf_counter() - t2
+
+    t3 = time.perf_counter()
+    wkt = out_crs.to_wkt()
+    write_geotiff(out_dsm, np.where(np.isfinite(dsm), dsm, -9999.0).astype(np.float32),
+                  geotransform=grid.geotransform(), wkt=wkt, nodata=-9999.0, overviews=True)
+    if out_height_maps:
+        os.makedirs(out_height_maps, exist_ok=True)
+        for i, (v, (h, c), f) in enumerate(zip(ordered, maps, fused)):
+            md = v.rpc.to_gdal_metadata()
+            stem = os.path.splitext(os.path.basename(v.path))[0]
+            for name, arr in (("height", h), ("confidence", c), ("fused", f)):
+                data = np.where(np.isfinite(arr), arr, -9999.0).astype(np.float32)
+                write_geotiff(os.path.join(out_height_maps, f"{stem}_{name}.tif"), data, rpc=md,
+                              nodata=-9999.0)
+    if out_points:
+        from ..fusion.las import write_las
+
+        write_las(out_points, x, y, z, wkt)
+    timings["write"] = time.perf_counter() - t3
+    summary = {
+        "views": [{"path": v.path, "zenith_deg": round(v.zenith, 4), "size": [v.width, v.height],
+                   "height_map_valid": float(np.isfinite(m[0]).mean()),
+                   "consistent": float(np.isfinite(f).mean())}
+                  for v, m, f in zip(ordered, maps, fused)],
+        "reference": ref.path, "method": method, "height_range_m": [h_lo, h_hi],
+        "tile_size": list(tile_hw), "points": int(x.size), "crs": out_crs.to_string(),
+        "resolution_m": res, "aggregation": aggregation, "dsm": out_dsm,
+        "dsm_size": [grid.cols, grid.rows], "dsm_valid_cells": float(np.isfinite(dsm).mean()),
+        "timings_s": timings,
+    }
+    atomic_write_text(os.path.splitext(out_dsm)[0] + ".json", json.dumps(summary, indent=2))
+    report(1.0, "done")
+    return summary

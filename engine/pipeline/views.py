@@ -1,0 +1,111 @@
+"""View set-up: images with RPCs, their overlap on the ground, order and height range."""
+from __future__ import annotations
+
+import dataclasses
+from typing import Optional, Sequence
+
+import numpy as np
+
+from ..errors import EngineError
+from ..rpc import RPCError, RPCModel
+
+
+class PipelineError(EngineError, ValueError):
+    """Bad input to the views-to-DSM pipeline (message names the file or the parameter)."""
+
+
+@dataclasses.dataclass
+class View:
+    """One image: its path, RPC, size (width, height) and viewing zenith at the scene centre."""
+
+    path: str
+    rpc: RPCModel
+    width: int
+    height: int
+    zenith: float = 0.0
+
+    def read(self, col0: int = 0, row0: int = 0, width: Optional[int] = None,
+             height: Optional[int] = None) -> np.ndarray:
+        """A window of band 1 as float32 (clipped to the image)."""
+        from osgeo import gdal
+
+        ds = gdal.Open(self.path)
+        w = self.width - col0 if width is None else width
+        h = self.height - row0 if height is None else height
+        return ds.GetRasterBand(1).ReadAsArray(col0, row0, w, h).astype(np.float32)
+
+
+def load_views(paths: Sequence[str]) -> list[View]:
+    """Open every view and its RPC (clear errors naming the file)."""
+    from osgeo import gdal
+
+    gdal.UseExceptions()
+    if len(paths) < 2:
+        raise PipelineError(f"at least two views are needed, got {len(paths)}")
+    views = []
+    for p in paths:
+        try:
+            rpc = RPCModel.from_file(str(p))
+        except RPCError as exc:
+            raise PipelineError(str(exc)) from None
+        ds = gdal.Open(str(p))
+        views.append(View(str(p), rpc, ds.RasterXSize, ds.RasterYSize))
+    return views
+
+
+def footprint_polygon(view: View, h: float):
+    """The view's ground outline at height ``h`` as an OGR polygon (lon, lat)."""
+    from osgeo import ogr
+
+    ring = ogr.Geometry(ogr.wkbLinearRing)
+    for lon, lat in view.rpc.footprint(h, points_per_edge=8):
+        ring.AddPoint_2D(float(lon), float(lat))
+    poly = ogr.Geometry(ogr.wkbPolygon)
+    poly.AddGeometry(ring)
+    return poly
+
+
+def height_range(views: Sequence[View], given: Optional[tuple[float, float]] = None) -> tuple[float, float]:
+    """HEIGHT_OFF ± HEIGHT_SCALE intersected over views, unless ``given``."""
+    if given is not None and given[0] is not None and given[1] is not None:
+        lo, hi = float(given[0]), float(given[1])
+    else:
+        lo = max(v.rpc.height_range[0] for v in views)
+        hi = min(v.rpc.height_range[1] for v in views)
+        if given is not None:
+            lo = float(given[0]) if given[0] is not None else lo
+            hi = float(given[1]) if given[1] is not None else hi
+    if not hi > lo:
+        raise PipelineError(f"the height range [{lo:.1f}, {hi:.1f}] m is empty")
+    return lo, hi
+
+
+def prepare(paths: Sequence[str], reference: Optional[str] = None,
+            heights: Optional[tuple[float, float]] = None) -> tuple[list[View], tuple[float, float]]:
+    """Views ordered reference first (the most nadir by default) and the height range.
+
+    Raises :class:`PipelineError` when views do not overlap on the ground.
+    """
+    views = load_views(paths)
+    lo, hi = height_range(views, heights)
+    mid = 0.5 * (lo + hi)
+    common = footprint_polygon(views[0], mid)
+    for v in views:
+        poly = footprint_polygon(v, mid)
+        inter = common.Intersection(poly)
+        if inter is None or inter.IsEmpty() or inter.GetArea() <= 0:
+            raise PipelineError(f"{v.path} does not overlap the other views on the ground")
+        common = inter
+    centre = common.Centroid()
+    for v in views:
+        zen, _ = v.rpc.incidence_angles(centre.GetX(), centre.GetY(), mid)
+        v.zenith = float(zen)
+    if reference is not None:
+        ref = [v for v in views if v.path == str(reference)]
+        if not ref:
+            raise PipelineError(f"the reference {reference} is not one of the views")
+        ref_view = ref[0]
+    else:
+        ref_view = min(views, key=lambda v: v.zenith)
+    ordered = [ref_view] + [v for v in views if v is not ref_view]
+    return ordered, (lo, hi)

@@ -1,0 +1,129 @@
+"""The views-to-DSM pipeline: each stage alone, then end to end on small synthetic scenes."""
+import json
+
+import numpy as np
+import pytest
+from osgeo import gdal
+
+from tcsatmvs.engine.matching import QuadraticWarp
+from tcsatmvs.engine.pipeline import PipelineError, prepare, reconstruct_dsm
+from tcsatmvs.engine.pipeline.consistency import consistent_heights
+from tcsatmvs.engine.pipeline.heightmaps import cores, make_tiles, tile_size_for_memory
+from tcsatmvs.engine.synthetic import make_scene
+
+
+@pytest.fixture(scope="module")
+def scene(tmp_path_factory):
+    out = tmp_path_factory.mktemp("pipe") / "scene"
+    make_scene(str(out), seed=41, size=(320, 320), terrain="mixed")
+    meta = json.loads((out / "scene.json").read_text())
+    return out, meta, [str(out / v["file"]) for v in meta["view"]]
+
+
+def test_tiles_cover_the_image_exactly_once():
+    for w, h in ((5120, 5120), (1000, 700), (300, 200)):
+        count = np.zeros((h, w), np.int32)
+        for t in make_tiles(w, h):
+            (a, b), (c, d) = t.core_rows, t.core_cols
+            assert t.r0 <= a < b <= t.r0 + t.h and t.c0 <= c < d <= t.c0 + t.w
+            count[a:b, c:d] += 1
+        assert (count == 1).all()
+    assert cores([0, 730], 768, 1498) == [(0, 749), (749, 1498)]
+    assert tile_size_for_memory(0.5) < tile_size_for_memory(8)
+
+
+def test_quadratic_warp_matches_exact_projection(scene):
+    out, meta, views = scene
+    from tcsatmvs.engine.rpc import RPCModel
+
+    ref, src = RPCModel.from_file(views[1]), RPCModel.from_file(views[0])
+    lo, hi = meta["height_range_m"]
+    warp = QuadraticWarp(ref, src, (320, 320), lo, hi)
+    for h in np.linspace(lo, hi, 7):
+        col, row = warp(np.full((320, 320), h))
+        r, c = np.meshgrid(np.arange(320.0), np.arange(320.0), indexing="ij")
+        lon, lat = ref.localize(c, r, np.full_like(c, h))
+        ec, er = src.project(lon, lat, np.full_like(c, h))
+        assert np.max(np.hypot(col - ec, row - er)) < 0.01
+
+
+def test_setup_orders_nadir_first_and_checks_overlap(scene, tmp_path):
+    out, meta, views = scene
+    ordered, (lo, hi) = prepare(views)
+    assert ordered[0].path == views[meta["nadir_view"]] and hi > lo
+    with pytest.raises(PipelineError, match="at least two views"):
+        prepare(views[:1])
+    with pytest.raises(PipelineError, match=r"height range .* is empty"):
+        prepare(views, heights=(500.0, 100.0))
+    # a view elsewhere on Earth does not overlap
+    far = str(tmp_path / "far.tif")
+    import sys
+
+    sys.path.insert(0, str(__import__("pathlib").Path(__file__).parent))
+    from helpers import synthetic_camera, write_image
+
+    from tcsatmvs.engine.rpc import RPCModel
+
+    cam = synthetic_camera(lon=10.0, lat=45.0)
+    rpc = RPCModel.fit(*cam.control_points(0.0, 1200.0), image_size=(1200, 1000))
+    write_image(far, rpc, 1200, 1000)
+    with pytest.raises(PipelineError, match="far.tif does not overlap"):
+        prepare(views + [far])
+
+
+def test_consistency_removes_a_planted_outlier(scene):
+    out, meta, views = scene
+    ordered, _ = prepare(views)
+    truth = []
+    for v in ordered:
+        name = v.path.replace("view_", "height_")
+        h = gdal.Open(name).ReadAsArray().astype(np.float32)
+        truth.append(np.where(h > -9999, h, np.nan))
+    planted = [t.copy() for t in truth]
+    planted[0][100:110, 100:110] += 25.0  # a blunder in the reference's height map
+    conf = [np.ones_like(t) for t in truth]
+    fused = consistent_heights(ordered, planted, conf)
+    assert np.isnan(fused[0][100:110, 100:110]).all()
+    keep = np.isfinite(fused[0])
+    assert keep.mean() > 0.8
+    assert np.nanmax(np.abs(fused[0] - truth[0])) < 2.0
+
+
+def test_end_to_end_small_scene(scene, tmp_path):
+    out, meta, views = scene
+    from tcsatmvs.engine.accuracy import evaluate_dsm
+
+    dsm = str(tmp_path / "dsm.tif")
+    s = reconstruct_dsm(views, dsm, out_points=str(tmp_path / "p.las"),
+                        out_height_maps=str(tmp_path / "maps"))
+    assert s["reference"] == views[meta["nadir_view"]] and s["points"] > 10000
+    ds = gdal.Open(dsm)
+    assert ds.GetRasterBand(1).GetNoDataValue() == -9999.0 and "UTM" in ds.GetProjection()
+    assert ds.GetGeoTransform()[1] == pytest.approx(2.5 * 2.1, rel=0.05)
+    assert ds.GetRasterBand(1).GetOverviewCount() >= 0
+    summary = json.loads((tmp_path / "dsm.json").read_text())
+    assert summary["points"] == s["points"]
+    import laspy
+
+    las = laspy.read(str(tmp_path / "p.las"))
+    assert len(las.points) == s["points"]
+    assert sorted(p.name for p in (tmp_path / "maps").iterdir())[:1] == ["view_0_confidence.tif"]
+    ev = evaluate_dsm(dsm, str(out / "dsm.tif"), coregister=False)
+    # close to the truth where it reconstructs (the world is larger than the views' coverage)
+    assert ev.summary["median"] == pytest.approx(0.0, abs=2.0) and ev.summary["nmad"] < 2.0
+    assert ev.summary["within_7_5m"] > 0.85
+
+
+def test_cancel_writes_nothing(scene, tmp_path):
+    out, meta, views = scene
+    with pytest.raises(InterruptedError):
+        reconstruct_dsm(views, str(tmp_path / "dsm.tif"), is_canceled=lambda: True)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_view_without_rpc_is_named(scene, tmp_path):
+    out, meta, views = scene
+    plain = str(tmp_path / "plain.tif")
+    gdal.GetDriverByName("GTiff").Create(plain, 50, 50, 1)
+    with pytest.raises(PipelineError, match="plain.tif: no RPC found"):
+        reconstruct_dsm(views[:1] + [plain], str(tmp_path / "dsm.tif"))
