@@ -1,4 +1,4 @@
-"""`make demo`: the plugin's tools through qgis_process on a generated tri-view scene.
+"""`make demo`: the plugin's main job through qgis_process on a generated tri-view scene.
 
 1. `tcsatmvs:syntheticscene`: a 1024 x 1024 "mixed" scene seen by three pushbroom
    views (forward +22°, nadir, backward −22°, ZY-3-like, 2.1 m GSD) with exact
@@ -8,7 +8,9 @@
    ../shared/data where present), printing the viewing angles.
 3. `tcsatmvs:rpcproject` ground -> image -> ground on the nadir view, printing
    the round-trip error.
-Until the DSM pipeline lands, this is the main job the plugin can show.
+4. `tcsatmvs:reconstructdsm` (GCCC) with the views given by repeating INPUTS.
+5. `tcsatmvs:dsmaccuracy` of that DSM against the ground truth (MAE, RMSE, completeness),
+   and of a DSM rasterized from the true height maps (what a perfect matcher would reach).
 """
 from __future__ import annotations
 
@@ -26,7 +28,9 @@ from _package import ROOT, import_package  # noqa: E402
 
 
 def qgis_run(qgis_process: str, alg: str, **params) -> dict:
-    cmd = [qgis_process, "--json", "run", alg, "--"] + [f"{k}={v}" for k, v in params.items()]
+    cmd = [qgis_process, "--json", "run", alg, "--"]
+    for k, v in params.items():  # a list repeats the parameter, as qgis_process wants it
+        cmd += [f"{k}={x}" for x in v] if isinstance(v, list) else [f"{k}={v}"]
     proc = subprocess.run(cmd, capture_output=True, text=True)
     if proc.returncode != 0:
         sys.exit(f"qgis_process failed ({alg}):\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
@@ -95,17 +99,24 @@ def main() -> None:
                  for f, x, y in zip(feats, lon, lat))
     print(f"  localized back: max ground error = {metres:.2e} m -> {back.name}")
 
-    print("4. tcsatmvs:dsmaccuracy: a 5 m DSM rasterized from the scene's ground-truth height maps")
-    print("   (the best any matcher can deliver on this grid) against the 1.05 m ground truth")
+    print("4. tcsatmvs:reconstructdsm (GCCC) on the three views, INPUTS repeated")
+    dsm = out / "dsm_gccc.tif"
+    qgis_run(args.qgis_process, "tcsatmvs:reconstructdsm", INPUTS=views, OUTPUT=dsm)
+    summary = json.loads(dsm.with_suffix(".json").read_text())
+    print(f"  {dsm} ({summary['points']} points, {summary['resolution_m']:.2f} m cells, "
+          f"{sum(summary['timings_s'].values()):.0f} s)")
+
+    print("5. tcsatmvs:dsmaccuracy against the scene's 1.05 m ground truth")
     gt_dsm = rasterize_ground_truth(scene, meta, out / "dsm_from_true_heights.tif")
-    res = qgis_run(args.qgis_process, "tcsatmvs:dsmaccuracy", DSM=gt_dsm, REFERENCE=scene / "dsm.tif",
-                   CLASSES=scene / "classes.tif", COREGISTER="true", EVALUATION_GRID=0,
-                   OUTPUT_HTML=out / "accuracy_report.html", OUTPUT_JSON=out / "accuracy_report.json")
-    r = res["results"]
-    print(f"  MAE {r['MAE']:.2f} m, RMSE {r['RMSE']:.2f} m, < 2.5 m {100 * r['WITHIN_2_5M']:.1f}%, "
-          f"completeness {100 * r['COMPLETENESS']:.1f}%, shift ({r['SHIFT_DX']:.2f}, {r['SHIFT_DY']:.2f}, "
-          f"{r['SHIFT_DZ']:.2f}) m")
-    print(f"  report: {out / 'accuracy_report.html'}")
+    for name, path in (("GCCC DSM", dsm), ("DSM from the true height maps (the floor on this grid)", gt_dsm)):
+        stem = "accuracy_report" if path == dsm else "accuracy_report_true_heights"
+        res = qgis_run(args.qgis_process, "tcsatmvs:dsmaccuracy", DSM=path, REFERENCE=scene / "dsm.tif",
+                       CLASSES=scene / "classes.tif", COREGISTER="true", EVALUATION_GRID=0,
+                       OUTPUT_HTML=out / f"{stem}.html", OUTPUT_JSON=out / f"{stem}.json")
+        r = res["results"]
+        print(f"  {name}: MAE {r['MAE']:.2f} m, RMSE {r['RMSE']:.2f} m, < 2.5 m "
+              f"{100 * r['WITHIN_2_5M']:.1f}%, completeness {100 * r['COMPLETENESS']:.1f}% "
+              f"-> {out / (stem + '.html')}")
     print(f"Outputs in {out}")
 
 
