@@ -2,10 +2,11 @@
 from __future__ import annotations
 
 import os
-import tempfile
 from typing import Optional
 
 import numpy as np
+
+from .atomic import atomic_output
 
 _GDAL_TYPES = {
     np.dtype(np.uint8): 1, np.dtype(np.uint16): 2, np.dtype(np.int16): 3,
@@ -39,10 +40,7 @@ def write_geotiff(
     array = np.asarray(array)
     if array.dtype not in _GDAL_TYPES:
         raise TypeError(f"unsupported raster dtype {array.dtype}")
-    folder = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(dir=folder, prefix=".tmp-", suffix=".tif")
-    os.close(fd)
-    try:
+    with atomic_output(path) as tmp:
         pred = predictor or (3 if array.dtype.kind == "f" else 2)
         opts = ["TILED=YES", "COMPRESS=DEFLATE", f"PREDICTOR={pred}", "BIGTIFF=IF_SAFER"]
         ds = gdal.GetDriverByName("GTiff").Create(tmp, array.shape[1], array.shape[0], 1,
@@ -67,15 +65,6 @@ def write_geotiff(
                 ds.BuildOverviews("AVERAGE", factors)
         ds.FlushCache()
         ds = None
-        if os.path.exists(tmp + ".aux.xml"):  # metadata GDAL could not put into the TIFF
-            os.replace(tmp + ".aux.xml", path + ".aux.xml")
-        os.replace(tmp, path)
-    except BaseException:
-        for leftover in (tmp, tmp + ".aux.xml"):
-            if os.path.exists(leftover):
-                os.unlink(leftover)
-        raise
-
 
 def write_png(path: str, array: np.ndarray) -> None:
     """Write a (rows, cols) or (rows, cols, 3) uint8 array as PNG, atomically."""
@@ -87,15 +76,8 @@ def write_png(path: str, array: np.ndarray) -> None:
     mem = gdal.GetDriverByName("MEM").Create("", a.shape[1], a.shape[0], bands, gdal.GDT_Byte)
     for b in range(bands):
         mem.GetRasterBand(b + 1).WriteArray(a if a.ndim == 2 else a[:, :, b])
-    folder = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(dir=folder, prefix=".tmp-", suffix=".png")
-    os.close(fd)
-    try:
+    with atomic_output(path) as tmp:
         gdal.GetDriverByName("PNG").CreateCopy(tmp, mem)
-        if os.path.exists(tmp + ".aux.xml"):
-            os.unlink(tmp + ".aux.xml")
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+        mem = None
+    if os.path.exists(path + ".aux.xml"):
+        os.unlink(path + ".aux.xml")  # PNGs carry no metadata worth keeping

@@ -9,12 +9,11 @@ import base64
 import html
 import io
 import json
-import os
-import tempfile
 from typing import Optional
 
 import numpy as np
 
+from ..atomic import atomic_write_text
 from ..geotiff import write_geotiff
 from .evaluate import Evaluation
 
@@ -28,22 +27,9 @@ LABELS = {
 }
 
 
-def _atomic_text(path: str, text: str) -> None:
-    folder = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(dir=folder, prefix=".tmp-", suffix=os.path.basename(path))
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-
-
 def write_json(evaluation: Evaluation, path: str) -> None:
     """Every figure as JSON (stable keys; shares as fractions; no NaN, ever)."""
-    _atomic_text(path, json.dumps(evaluation.summary, indent=2, allow_nan=False))
+    atomic_write_text(path, json.dumps(evaluation.summary, indent=2, allow_nan=False))
 
 
 def write_difference(evaluation: Evaluation, path: str) -> None:
@@ -208,7 +194,7 @@ def write_html(ev: Evaluation, path: str, title: str = "DSM accuracy report") ->
              "text-align:right}th{background:#f0f0f0}img{max-width:100%;display:block;margin:0.5em 0}")
     page = (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{html.escape(title)}</title>"
             f"<style>{style}</style></head><body>{''.join(parts)}</body></html>")
-    _atomic_text(path, page)
+    atomic_write_text(path, page)
 
 
 def write_report(ev: Evaluation, html_path: Optional[str] = None, json_path: Optional[str] = None,

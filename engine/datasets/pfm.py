@@ -5,12 +5,11 @@ scale: negative means little-endian.  Rows are stored bottom-up.
 """
 from __future__ import annotations
 
-import os
 import re
-import tempfile
 
 import numpy as np
 
+from ..atomic import atomic_output
 from ..errors import EngineError
 
 
@@ -47,14 +46,7 @@ def write_pfm(path: str, array: np.ndarray) -> None:
     a = np.asarray(array, dtype="<f4")
     if a.ndim != 2:
         raise PFMError(f"{path}: write_pfm takes a 2-D array, got shape {a.shape}")
-    folder = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(dir=folder, prefix=".tmp-", suffix=".pfm")
-    try:
-        with os.fdopen(fd, "wb") as f:
+    with atomic_output(path) as tmp:
+        with open(tmp, "wb") as f:
             f.write(b"Pf\n%d %d\n-1.0\n" % (a.shape[1], a.shape[0]))
             f.write(np.flipud(a).tobytes())
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise

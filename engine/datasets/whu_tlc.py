@@ -23,6 +23,7 @@ from typing import Optional, Sequence
 
 import numpy as np
 
+from ..atomic import atomic_output
 from ..errors import EngineError
 from ..geotiff import write_png
 from ..rpc import RPCModel, write_whu_tlc
@@ -276,15 +277,13 @@ def export_full_scene(scene_dir: str, out_dir: str, name: Optional[str] = None) 
     for v, info in enumerate(meta["view"]):
         f = order[v]
         tif = out / f"{name}_{f}.tif"
-        tmp = out / f".tmp-{name}_{f}.tif"
-        shutil.copyfile(Path(scene_dir) / info["file"], tmp)
-        os.replace(tmp, tif)
+        with atomic_output(str(tif)) as tmp:
+            shutil.copyfile(Path(scene_dir) / info["file"], tmp)
         write_whu_tlc(views[v][2], str(out / f"{name}_{f}.rpc"))
         written += [str(tif), str(out / f"{name}_{f}.rpc")]
     dsm = out / f"{name}_dsm.tif"
-    tmp = out / f".tmp-{name}_dsm.tif"
-    shutil.copyfile(Path(scene_dir) / meta["files"]["dsm"], tmp)
-    os.replace(tmp, dsm)
+    with atomic_output(str(dsm)) as tmp:
+        shutil.copyfile(Path(scene_dir) / meta["files"]["dsm"], tmp)
     return written + [str(dsm)]
 
 

@@ -1,11 +1,11 @@
 """LAS point clouds (laspy), written atomically."""
 from __future__ import annotations
 
-import os
-import tempfile
 from typing import Optional
 
 import numpy as np
+
+from ..atomic import atomic_output
 
 
 def write_las(path: str, x: np.ndarray, y: np.ndarray, z: np.ndarray, wkt: Optional[str] = None) -> None:
@@ -21,13 +21,5 @@ def write_las(path: str, x: np.ndarray, y: np.ndarray, z: np.ndarray, wkt: Optio
         header.add_crs(CRS.from_wkt(wkt))
     las = laspy.LasData(header)
     las.x, las.y, las.z = x, y, z
-    folder = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(dir=folder, prefix=".tmp-", suffix=".las")
-    os.close(fd)
-    try:
+    with atomic_output(path) as tmp:
         las.write(tmp)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise

@@ -18,7 +18,7 @@ import numpy as np
 
 from ..geotiff import write_geotiff
 from ..matching import GCCCParams
-from ..rpc.readers import atomic_write_text
+from ..atomic import atomic_write_text
 from ..fusion import rasterize
 from .consistency import consistent_heights
 from .heightmaps import estimate_all, tile_size_for_memory

@@ -19,12 +19,12 @@ from __future__ import annotations
 
 import os
 import re
-import tempfile
 from typing import Optional
 from xml.etree import ElementTree
 
 import numpy as np
 
+from ..atomic import atomic_write_text
 from ..errors import RPCError
 from .model import _COEF_KEYS, _FLOAT_KEYS, InverseRPC, RPCModel
 from .polynomial import SWAP_LP
@@ -289,16 +289,3 @@ def whu_tlc_text(model: RPCModel) -> str:
 def write_whu_tlc(model: RPCModel, path: str) -> None:
     """Write the WHU-TLC ``.rpc`` file atomically (temporary file, then rename)."""
     atomic_write_text(path, whu_tlc_text(model))
-
-
-def atomic_write_text(path: str, text: str) -> None:
-    folder = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(dir=folder, prefix=".tmp-", suffix=os.path.basename(path))
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
