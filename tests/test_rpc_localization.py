@@ -3,7 +3,7 @@ import warnings
 
 import numpy as np
 import pytest
-from helpers import image_grid, synthetic_camera, synthetic_rpc
+from helpers import image_grid, synthetic_rpc
 
 from tcsatmvs.engine.rpc import RPCModel
 

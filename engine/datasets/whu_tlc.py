@@ -16,7 +16,6 @@ DSM) are written as ``NAME_{v}.tif`` + ``NAME_{v}.rpc`` + ``NAME_dsm.tif``.
 from __future__ import annotations
 
 import json
-import os
 import shutil
 from pathlib import Path
 from typing import Optional, Sequence

@@ -137,6 +137,7 @@ def gccc_height_map(
     src_t = [tensor(s) for s in src_imgs]
     margin = 0.05 * (h_hi - h_lo)
     height = conf = None
+    coarse_metres_per_px = None  # metres of height per pixel of parallax at the previous level
     levels = max(1, int(params.levels))
     for level in range(levels):
         f = 2 ** (levels - 1 - level)
