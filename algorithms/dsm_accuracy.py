@@ -1,7 +1,7 @@
 """tcsatmvs:dsmaccuracy — a DSM against a reference: metrics, co-registration, report."""
 from qgis.core import (
     QgsProcessingException, QgsProcessingOutputNumber, QgsProcessingParameterBoolean,
-    QgsProcessingParameterEnum, QgsProcessingParameterFileDestination,
+    QgsProcessingParameterEnum, QgsProcessingParameterFileDestination, QgsProcessingParameterNumber,
     QgsProcessingParameterRasterDestination, QgsProcessingParameterRasterLayer,
 )
 
@@ -11,6 +11,8 @@ from .base import BaseAlgorithm
 GRIDS = ("DSM grid (resample the reference)", "Reference grid (resample the DSM)")
 VERTICAL = ("ellipsoid", "egm96", "egm2008")
 VERTICAL_LABELS = ("Ellipsoidal heights", "EGM96 geoid heights", "EGM2008 geoid heights")
+RESAMPLING = ("bilinear", "average", "max", "med")
+RESAMPLING_LABELS = ("Bilinear", "Average", "Maximum (matches a max-aggregated DSM)", "Median")
 FIGURES = ("mae", "rmse", "within_2_5m", "within_7_5m", "completeness", "bias", "nmad", "le90")
 
 
@@ -32,8 +34,10 @@ class DsmAccuracyAlgorithm(BaseAlgorithm):
         "(2011), iterated to convergence, is reported in metres (the translation that moves the "
         "DSM onto the reference) and applied before the co-registered figures; raw figures are "
         "always reported too.<br>"
-        "<b>Evaluation grid</b>: the DSM's (the reference is resampled bilinearly, nodata-aware) "
-        "or the reference's.<br>"
+        "<b>Evaluation grid</b>: the DSM's (the reference is resampled bilinearly, nodata-aware, or "
+        "by average, maximum or median when it is much finer) or the reference's.<br>"
+        "<b>Region</b> (optional raster): only cells whose value is at least REGION_MIN are evaluated "
+        "(an area of interest; a synthetic scene's coverage.tif with 3 = the tri-view overlap).<br>"
         "<b>Vertical datum</b>: ellipsoidal unless flagged as EGM96 / EGM2008 (PROJ's geoid grids; "
         "a clear error when missing).<br>"
         "<b>Outputs</b>: a self-contained HTML report (difference map, histogram, hillshades, error "
@@ -46,10 +50,18 @@ class DsmAccuracyAlgorithm(BaseAlgorithm):
         self.addParameter(QgsProcessingParameterRasterLayer("REFERENCE", self.tr("Reference DSM")))
         self.addParameter(QgsProcessingParameterRasterLayer(
             "CLASSES", self.tr("Class raster (optional)"), optional=True))
+        self.addParameter(QgsProcessingParameterRasterLayer(
+            "REGION", self.tr("Region raster (optional: evaluate where value ≥ REGION_MIN)"),
+            optional=True))
+        self.addParameter(QgsProcessingParameterNumber(
+            "REGION_MIN", self.tr("Region minimum value"), QgsProcessingParameterNumber.Double, 1.0))
         self.addParameter(QgsProcessingParameterBoolean(
             "COREGISTER", self.tr("Co-register (Nuth & Kääb)"), defaultValue=True))
         self.addParameter(QgsProcessingParameterEnum(
             "EVALUATION_GRID", self.tr("Evaluation grid"), [self.tr(g) for g in GRIDS], defaultValue=0))
+        self.addParameter(QgsProcessingParameterEnum(
+            "REFERENCE_RESAMPLING", self.tr("Reference resampling onto the DSM grid"),
+            [self.tr(r) for r in RESAMPLING_LABELS], defaultValue=0))
         self.addParameter(QgsProcessingParameterEnum(
             "DSM_VERTICAL", self.tr("DSM heights"), [self.tr(v) for v in VERTICAL_LABELS], defaultValue=0))
         self.addParameter(QgsProcessingParameterEnum(
@@ -95,6 +107,9 @@ class DsmAccuracyAlgorithm(BaseAlgorithm):
                 grid=("dsm", "reference")[self.parameterAsEnum(parameters, "EVALUATION_GRID", context)],
                 dsm_vertical=VERTICAL[self.parameterAsEnum(parameters, "DSM_VERTICAL", context)],
                 reference_vertical=VERTICAL[self.parameterAsEnum(parameters, "REFERENCE_VERTICAL", context)],
+                reference_resampling=RESAMPLING[self.parameterAsEnum(parameters, "REFERENCE_RESAMPLING",
+                                                                     context)],
+                region=source("REGION"), region_min=self.parameterAsDouble(parameters, "REGION_MIN", context),
                 progress=progress)
             if feedback.isCanceled():
                 return {}

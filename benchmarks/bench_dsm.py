@@ -3,7 +3,9 @@
 Run: ``.venv/bin/python benchmarks/bench_dsm.py --size 1024 --seed 101`` (target: a 1024 x 1024
 tri-view scene end to end within 3 minutes and 4 GB on a 2-core machine).  The scene is
 generated first (not timed); the DSM is scored against the scene's ground truth, and so is a
-DSM rasterized from the scene's true height maps on the same grid (the floor of the method).
+DSM rasterized from the scene's true height maps on the same grid (the floor of the method),
+both where every view sees the ground (the scene's coverage.tif), with the 1.05 m truth
+resampled onto the DSM grid by maximum (as the DSM aggregates its points) and by bilinear.
 """
 from __future__ import annotations
 
@@ -45,14 +47,21 @@ def main() -> None:
         s = reconstruct_dsm(views, f"{tmp}/dsm.tif", max_memory_gb=args.max_memory_gb)
         wall = time.perf_counter() - t
         peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024 / 1024
-        ev = evaluate_dsm(f"{tmp}/dsm.tif", str(scene / "dsm.tif"), coregister=False).summary
+        # judged where every view sees the ground (coverage.tif), as a real reference DSM is
+        # clipped to the views' overlap
+        region = dict(region=str(scene / "coverage.tif"), region_min=len(views))
         floor = rasterize_ground_truth(scene, meta, Path(tmp) / "true.tif")
-        fl = evaluate_dsm(str(floor), str(scene / "dsm.tif"), coregister=False).summary
+        rows = []
+        for resampling in ("max", "bilinear"):  # the truth aggregated as the DSM is, and plain
+            for name, path in (("GCCC", f"{tmp}/dsm.tif"), ("true height maps", str(floor))):
+                m = evaluate_dsm(path, str(scene / "dsm.tif"), coregister=False,
+                                 reference_resampling=resampling, **region).summary
+                rows.append((f"{name}, reference by {resampling}", m))
     print(f"{args.size} x {args.size} tri-view '{args.terrain}' seed {args.seed}: {wall:.1f} s, peak RSS "
           f"{peak:.2f} GiB (scene generation before: {base / 1024 / 1024:.2f} GiB); "
           + ", ".join(f"{k} {v:.1f} s" for k, v in s["timings_s"].items()))
-    for name, m in (("GCCC", ev), ("true height maps", fl)):
-        print(f"  {name:17s} MAE {m['mae']:.2f} m, RMSE {m['rmse']:.2f} m, < 2.5 m {100 * m['within_2_5m']:.1f}%,"
+    for name, m in rows:
+        print(f"  {name:36s} MAE {m['mae']:.2f} m, RMSE {m['rmse']:.2f} m, < 2.5 m {100 * m['within_2_5m']:.1f}%,"
               f" completeness {100 * m['completeness']:.1f}%, bias {m['bias']:+.2f} m, NMAD {m['nmad']:.2f} m")
 
 

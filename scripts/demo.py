@@ -106,12 +106,15 @@ def main() -> None:
     print(f"  {dsm} ({summary['points']} points, {summary['resolution_m']:.2f} m cells, "
           f"{sum(summary['timings_s'].values()):.0f} s)")
 
-    print("5. tcsatmvs:dsmaccuracy against the scene's 1.05 m ground truth")
+    print("5. tcsatmvs:dsmaccuracy against the scene's 1.05 m ground truth (aggregated by maximum onto")
+    print("   the DSM grid, as the DSM aggregates its points), where all views see the ground")
     gt_dsm = rasterize_ground_truth(scene, meta, out / "dsm_from_true_heights.tif")
     for name, path in (("GCCC DSM", dsm), ("DSM from the true height maps (the floor on this grid)", gt_dsm)):
         stem = "accuracy_report" if path == dsm else "accuracy_report_true_heights"
         res = qgis_run(args.qgis_process, "tcsatmvs:dsmaccuracy", DSM=path, REFERENCE=scene / "dsm.tif",
-                       CLASSES=scene / "classes.tif", COREGISTER="true", EVALUATION_GRID=0,
+                       CLASSES=scene / "classes.tif", REGION=scene / "coverage.tif",
+                       REGION_MIN=len(views), REFERENCE_RESAMPLING=2, COREGISTER="true",
+                       EVALUATION_GRID=0,
                        OUTPUT_HTML=out / f"{stem}.html", OUTPUT_JSON=out / f"{stem}.json")
         r = res["results"]
         print(f"  {name}: MAE {r['MAE']:.2f} m, RMSE {r['RMSE']:.2f} m, < 2.5 m "

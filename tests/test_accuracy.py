@@ -209,3 +209,16 @@ def test_geoid_heights(reference, tmp_path):
     # the (ellipsoidal) DSM lies above the converted reference by −N, the same everywhere
     assert 0 < ev.summary["bias"] < 20
     assert ev.summary["std"] < 0.05
+
+
+def test_region_restricts_the_evaluation(reference, tmp_path):
+    folder, ref = reference
+    x, y = grid_xy(2.0, (500, 500))
+    z = surface(x, y) + np.where(x < X0 + 500, 0.0, 5.0)  # the east half is 5 m off
+    dsm = write(tmp_path / "half.tif", z, 2.0)
+    region = str(tmp_path / "region.tif")
+    write_geotiff(region, np.where(x < X0 + 500, 3, 1).astype(np.uint8),
+                  geotransform=(X0, 2.0, 0, Y0, 0, -2.0), epsg=EPSG, nodata=255)
+    ev = evaluate_dsm(dsm, ref, coregister=False, region=region, region_min=3)
+    assert ev.summary["rmse"] < 1e-4 and ev.summary["reference_cells"] == 250 * 500
+    assert evaluate_dsm(dsm, ref, coregister=False).summary["rmse"] > 3

@@ -40,7 +40,7 @@ def load(scene):
 def test_outputs_and_metadata(scene):
     meta, dsm, gt = load(scene)
     names = sorted(os.listdir(scene))
-    assert names == sorted(["scene.json", "preview.png", "dsm.tif", "classes.tif"] +
+    assert names == sorted(["scene.json", "preview.png", "dsm.tif", "classes.tif", "coverage.tif"] +
                            [f"{k}_{i}.tif" for k in ("view", "height", "mask", "visibility")
                             for i in range(3)])
     assert meta["views"] == 3 and meta["nadir_view"] == 1 and meta["terrain"] == "mixed"
@@ -59,6 +59,8 @@ def test_outputs_and_metadata(scene):
     assert ds.GetRasterBand(1).GetNoDataValue() == -9999.0
     assert "UTM zone 50N" in ds.GetProjection()
     assert gt[1] == pytest.approx(1.05)
+    cov = read(scene / "coverage.tif")
+    assert cov.max() == 3 and 0.3 < (cov == 3).mean() < 1.0  # the world extends beyond the overlap
 
 
 def test_determinism_same_seed_same_bytes(tmp_path):

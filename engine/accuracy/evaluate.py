@@ -18,6 +18,9 @@ from .grids import open_raster, read_on_grid, geoid_to_ellipsoid
 from .metrics import MetricsError, by_class, by_slope, height_metrics
 
 VERTICAL = ("ellipsoid", "egm96", "egm2008")
+#: resampling of the reference onto the DSM's grid (GDAL names): bilinear by default; when the
+#: reference is much finer, "average", or "max" to match a DSM aggregated with the maximum
+RESAMPLING = ("bilinear", "average", "max", "med")
 
 
 @dataclasses.dataclass
@@ -42,6 +45,9 @@ def evaluate_dsm(
     grid: str = "dsm",
     dsm_vertical: str = "ellipsoid",
     reference_vertical: str = "ellipsoid",
+    region: Optional[str] = None,
+    region_min: float = 1.0,
+    reference_resampling: str = "bilinear",
     progress: Optional[Callable[[float, str], None]] = None,
 ) -> Evaluation:
     """Compare ``dsm`` with ``reference`` (paths of single-band rasters, heights in metres).
@@ -52,18 +58,32 @@ def evaluate_dsm(
         coregister: estimate and apply the Nuth & Kääb shift (raw figures are kept too).
         grid: "dsm" (resample the reference onto the DSM's grid) or "reference".
         dsm_vertical, reference_vertical: "ellipsoid", "egm96" or "egm2008".
+        reference_resampling: "bilinear" (default), "average", "max" or "med" (median): how the
+            reference is resampled onto the DSM's grid ("max" matches a DSM rasterized with the
+            maximum per cell, as the paper's).
+        region: optional raster restricting the evaluation to cells whose value is at least
+            ``region_min`` (an area of interest, or a synthetic scene's ``coverage.tif`` with
+            ``region_min`` = the number of views: the area every view sees).
     """
     report = progress or (lambda f, m: None)
     for name, v in (("dsm_vertical", dsm_vertical), ("reference_vertical", reference_vertical)):
         if v not in VERTICAL:
             raise MetricsError(f"{name} must be one of {', '.join(VERTICAL)}; got {v!r}")
+    if reference_resampling not in RESAMPLING:
+        raise MetricsError(f"reference_resampling must be one of {', '.join(RESAMPLING)}; "
+                           f"got {reference_resampling!r}")
     if grid not in ("dsm", "reference"):
         raise MetricsError(f"grid must be 'dsm' or 'reference'; got {grid!r}")
     est_r, ref_r = open_raster(dsm), open_raster(reference)
     target = est_r.grid if grid == "dsm" else ref_r.grid
     report(0.05, "resampling onto the evaluation grid")
     est = read_on_grid(est_r, target)
-    ref = read_on_grid(ref_r, target)
+    ref = read_on_grid(ref_r, target, resampling=reference_resampling)
+    if region:
+        reg = read_on_grid(open_raster(region), target, resampling="near")
+        outside = ~(np.isfinite(reg) & (reg >= region_min))
+        ref[outside] = np.nan
+        est[outside] = np.nan
     if not np.isfinite(est).any():
         raise MetricsError(f"{dsm}: no valid cell (all nodata) on the evaluation grid")
     if not np.isfinite(ref).any():
@@ -105,7 +125,9 @@ def evaluate_dsm(
         "reference": {"path": reference, "crs": ref_r.crs_name, "cell_m": list(ref_r.grid.cell),
                       "size": [ref_r.grid.width, ref_r.grid.height], "vertical": reference_vertical},
         "classes": classes,
+        "region": None if not region else {"path": region, "min_value": region_min},
         "evaluation_grid": grid,
+        "reference_resampling": reference_resampling if grid == "dsm" else None,
         "evaluation_cell_m": list(cell),
         "difference": "DSM minus reference (positive: the DSM is higher)",
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),

@@ -184,6 +184,11 @@ def write_html(ev: Evaluation, path: str, title: str = "DSM accuracy report") ->
                      f"heights {html.escape(p['vertical'])}</li>")
     if prov.get("classes"):
         items.append(f"<li><b>classes</b>: {html.escape(prov['classes'])}</li>")
+    if prov.get("region"):
+        items.append(f"<li><b>region</b>: {html.escape(prov['region']['path'])}, cells ≥ "
+                     f"{prov['region']['min_value']:g}</li>")
+    if prov.get("reference_resampling"):
+        items.append(f"<li>reference resampled onto the DSM grid by {prov['reference_resampling']}</li>")
     items.append(f"<li>evaluation grid: the {prov['evaluation_grid']}'s, cell "
                  f"{prov['evaluation_cell_m'][0]:.3f} m; differences are {html.escape(prov['difference'])}</li>")
     items.append(f"<li>date: {prov['date']}; metrics after Zhao et al. 2024 (Eq. 12–15), SAT-PP and "

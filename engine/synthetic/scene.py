@@ -221,6 +221,8 @@ def _generate(tmp, seed, width, height, terrain, views, gsd, center, roll, repor
         })
     write_geotiff(os.path.join(tmp, "dsm.tif"), world.dsm, geotransform=world.geotransform(),
                   epsg=epsg, nodata=NODATA, overviews=True)
+    write_geotiff(os.path.join(tmp, "coverage.tif"), _coverage(world, rpcs, to_geo, width, height),
+                  geotransform=world.geotransform(), epsg=epsg, nodata=255)
     write_geotiff(os.path.join(tmp, "classes.tif"), world.classes, geotransform=world.geotransform(),
                   epsg=epsg, nodata=0)
     nadir = int(np.argmin([abs(v["zenith_deg"]) for v in view_info]))
@@ -242,7 +244,8 @@ def _generate(tmp, seed, width, height, terrain, views, gsd, center, roll, repor
         "mask_codes": {str(MASK_NONE): "no ground truth (occluded in every other view, or no hit)",
                        str(MASK_STEEP): "ground truth on a steep or vertical surface (|grad z| > 3)",
                        str(MASK_SMOOTH): "ground truth on a smooth surface"},
-        "files": {"dsm": "dsm.tif", "classes": "classes.tif", "preview": "preview.png"},
+        "files": {"dsm": "dsm.tif", "classes": "classes.tif", "coverage": "coverage.tif",
+                  "preview": "preview.png"},
     }
     with open(os.path.join(tmp, "scene.json"), "w", encoding="utf-8") as f:
         json.dump(info, f, indent=2, sort_keys=True)
@@ -258,6 +261,27 @@ def _border(width: int, height: int, n: int = 32) -> np.ndarray:
     c = np.concatenate([t * width, np.full(n, width), (1 - t) * width, np.zeros(n)]) - 0.5
     r = np.concatenate([np.zeros(n), t * height, np.full(n, height), (1 - t) * height]) - 0.5
     return np.stack([c, r])
+
+
+def _coverage(world, rpcs, to_geo, width, height, chunk: int = 1 << 21) -> np.ndarray:
+    """Number of views whose image contains each world cell's surface point (uint8).
+
+    Cells covered by every view are the area a multi-view DSM can be judged on (the
+    equivalent of a real reference DSM clipped to the views' overlap).
+    """
+    rows, cols = world.shape
+    out = np.zeros(rows * cols, dtype=np.uint8)
+    dsm = world.dsm.reshape(-1)
+    for s0 in range(0, out.size, chunk):
+        idx = np.arange(s0, min(out.size, s0 + chunk))
+        r, c = np.divmod(idx, cols)
+        lon, lat = to_geo.transform(world.x0 + (c + 0.5) * world.cell, world.y0 - (r + 0.5) * world.cell)
+        h = dsm[idx].astype(np.float64)
+        for rpc in rpcs:
+            col, row = rpc.project(np.asarray(lon), np.asarray(lat), h)
+            out[idx] += ((col >= -0.5) & (col <= width - 0.5) & (row >= -0.5) & (row <= height - 0.5)
+                         ).astype(np.uint8)
+    return out.reshape(rows, cols)
 
 
 def _visibility(i, renders, rpcs, lattices, caster, world, to_geo, gsd,
