@@ -6,6 +6,7 @@ from qgis.PyQt.QtCore import QCoreApplication
 from qgis.PyQt.QtGui import QIcon
 
 from .dsm_accuracy import DsmAccuracyAlgorithm
+from .height_maps import EstimateHeightMapsAlgorithm, FuseHeightMapsAlgorithm
 from .reconstruct_dsm import ReconstructDsmAlgorithm
 from .rpc_footprint import RpcFootprintAlgorithm
 from .rpc_project import RpcProjectAlgorithm
@@ -17,7 +18,8 @@ ICON = os.path.join(os.path.dirname(os.path.dirname(__file__)), "icon.png")
 class TCSatMVSProvider(QgsProcessingProvider):
     def loadAlgorithms(self):  # noqa: N802 (QGIS API name)
         for alg in (RpcFootprintAlgorithm(), RpcProjectAlgorithm(), SyntheticSceneAlgorithm(),
-                    DsmAccuracyAlgorithm(), ReconstructDsmAlgorithm()):
+                    DsmAccuracyAlgorithm(), ReconstructDsmAlgorithm(), EstimateHeightMapsAlgorithm(),
+                    FuseHeightMapsAlgorithm()):
             self.addAlgorithm(alg)
 
     def id(self):

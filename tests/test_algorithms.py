@@ -30,7 +30,8 @@ def test_provider_lists_algorithms(qgis_app):
     assert provider is not None and provider.name() == "TC-SatMVS"
     ids = {a.id() for a in provider.algorithms()}
     assert {"tcsatmvs:rpcfootprint", "tcsatmvs:rpcproject", "tcsatmvs:syntheticscene",
-            "tcsatmvs:dsmaccuracy", "tcsatmvs:reconstructdsm"} <= ids
+            "tcsatmvs:dsmaccuracy", "tcsatmvs:reconstructdsm", "tcsatmvs:estimateheightmaps",
+            "tcsatmvs:fuseheightmaps"} <= ids
     for alg in provider.algorithms():
         assert alg.shortHelpString() and alg.helpUrl().startswith("https://")
 
@@ -262,3 +263,20 @@ def test_reconstruct_dsm_needs_two_views(processing, tmp_path):
     with pytest.raises(QgsProcessingException, match="At least two views"):
         processing.run("tcsatmvs:reconstructdsm", {"INPUTS": [str(tmp_path / "s" / "view_0.tif")],
                                                    "OUTPUT": str(tmp_path / "dsm.tif")})
+
+
+def test_estimate_then_fuse_height_maps(processing, tmp_path):
+    from tcsatmvs.engine.synthetic import make_scene
+
+    make_scene(str(tmp_path / "s"), seed=46, size=(160, 160), terrain="hills")
+    views = [str(tmp_path / "s" / f"view_{i}.tif") for i in range(3)]
+    est = processing.run("tcsatmvs:estimateheightmaps", {"INPUTS": views,
+                                                         "OUTPUT_FOLDER": str(tmp_path / "maps")})
+    assert len(est["HEIGHT_MAPS"]) == 3 and len(est["CONFIDENCES"]) == 3
+    res = processing.run("tcsatmvs:fuseheightmaps", {
+        "HEIGHT_MAPS": est["HEIGHT_MAPS"], "CONFIDENCES": est["CONFIDENCES"], "AGGREGATION": 1,
+        "OUTPUT": str(tmp_path / "dsm.tif"), "OUTPUT_POINTS": str(tmp_path / "p.las")})
+    from osgeo import gdal
+
+    assert (gdal.Open(res["OUTPUT"]).ReadAsArray() > -9999).mean() > 0.3
+    assert (tmp_path / "p.las").exists()

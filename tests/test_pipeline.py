@@ -127,3 +127,21 @@ def test_view_without_rpc_is_named(scene, tmp_path):
     gdal.GetDriverByName("GTiff").Create(plain, 50, 50, 1)
     with pytest.raises(PipelineError, match="plain.tif: no RPC found"):
         reconstruct_dsm(views[:1] + [plain], str(tmp_path / "dsm.tif"))
+
+
+def test_the_two_halves_equal_the_whole(scene, tmp_path):
+    from tcsatmvs.engine.pipeline import estimate_height_maps, fuse_height_maps
+
+    out, meta, views = scene
+    s = estimate_height_maps(views, str(tmp_path / "maps"))
+    assert len(s["height_maps"]) == 3 and s["reference"] == views[meta["nadir_view"]]
+    fused = fuse_height_maps(s["height_maps"], str(tmp_path / "dsm.tif"), s["confidences"])
+    whole = reconstruct_dsm(views, str(tmp_path / "whole.tif"))
+    a = gdal.Open(str(tmp_path / "dsm.tif")).ReadAsArray()
+    b = gdal.Open(str(tmp_path / "whole.tif")).ReadAsArray()
+    assert fused["points"] == whole["points"]
+    np.testing.assert_array_equal(a, b)
+    with pytest.raises(PipelineError, match="a height map must carry its view's RPC"):
+        plain = str(tmp_path / "plain.tif")
+        gdal.GetDriverByName("GTiff").Create(plain, 20, 20, 1, gdal.GDT_Float32)
+        fuse_height_maps([plain, s["height_maps"][0]], str(tmp_path / "x.tif"))

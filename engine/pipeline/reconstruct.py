@@ -52,6 +52,54 @@ def points_of(view: View, height: np.ndarray, transformer) -> tuple[np.ndarray, 
     return np.asarray(x), np.asarray(y), z
 
 
+def write_height_maps(folder: str, views: Sequence[View], maps, kinds=("height", "confidence")) -> list[str]:
+    """Per-view rasters ``<stem>_<kind>.tif`` in image geometry with the view's RPC attached."""
+    os.makedirs(folder, exist_ok=True)
+    written = []
+    for v, arrays in zip(views, maps):
+        md = v.rpc.to_gdal_metadata()
+        stem = os.path.splitext(os.path.basename(v.path))[0]
+        for name, arr in zip(kinds, arrays):
+            if arr is None:
+                continue
+            data = np.where(np.isfinite(arr), arr, -9999.0).astype(np.float32)
+            path = os.path.join(folder, f"{stem}_{name}.tif")
+            write_geotiff(path, data, rpc=md, nodata=-9999.0)
+            written.append(path)
+    return written
+
+
+def fuse_and_write(views: Sequence[View], heights, confidences, out_dsm: str, resolution: float, out_crs,
+                   aggregation: str = "max", min_views: int = 1, out_points: Optional[str] = None,
+                   min_confidence: float = 0.5, report=None) -> dict:
+    """Consistency filter, points in ``out_crs``, rasterization; writes the DSM (and LAS)."""
+    from pyproj import Transformer
+
+    report = report or (lambda f, m: None)
+    report(0.82, "consistency filter")
+    fused = consistent_heights(views, heights, confidences, min_confidence=min_confidence,
+                               min_views=min_views)
+    to_out = Transformer.from_crs("EPSG:4326", out_crs, always_xy=True)
+    xs, ys, zs = [], [], []
+    for v, h in zip(views, fused):
+        x, y, z = points_of(v, h, to_out)
+        xs.append(x), ys.append(y), zs.append(z)
+    x, y, z = np.concatenate(xs), np.concatenate(ys), np.concatenate(zs)
+    if x.size == 0:
+        raise PipelineError("no pixel passed the consistency filter: nothing to rasterize "
+                            "(check the views' overlap and the height range)")
+    report(0.9, "rasterizing")
+    dsm, grid = rasterize(x, y, z, resolution, aggregation)
+    wkt = out_crs.to_wkt()
+    write_geotiff(out_dsm, np.where(np.isfinite(dsm), dsm, -9999.0).astype(np.float32),
+                  geotransform=grid.geotransform(), wkt=wkt, nodata=-9999.0, overviews=True)
+    if out_points:
+        from ..fusion.las import write_las
+
+        write_las(out_points, x, y, z, wkt)
+    return {"fused": fused, "points": int(x.size), "grid": grid, "dsm": dsm}
+
+
 def reconstruct_dsm(
     views: Sequence[str],
     out_dsm: str,
@@ -79,7 +127,7 @@ def reconstruct_dsm(
         reference: the view whose geometry leads (default: the most nadir); every view
             serves as reference in turn for the height maps.
         height_range: (min, max) metres, either may be None (then the RPCs' intersection).
-        resolution: DSM cell in metres (default 2.5 × the reference's GSD).
+        resolution: DSM cell in metres (default 2.5 × the reference's GSD at HEIGHT_OFF).
         crs: output CRS ("EPSG:32650", ...; default the UTM zone of the scene centre).
         max_memory_gb: bound for the tile size.
         out_height_maps: folder for per-view height and confidence rasters (image geometry,
@@ -108,7 +156,7 @@ def reconstruct_dsm(
             out_crs = CRS.from_user_input(crs)
         except Exception:
             raise PipelineError(f"unknown CRS {crs!r}") from None
-    res = float(resolution) if resolution else 2.5 * ground_sampling_distance(ref, 0.5 * (h_lo + h_hi))
+    res = float(resolution) if resolution else 2.5 * ground_sampling_distance(ref, ref.rpc.height_off)
     tile_hw = tile_size_for_memory(max_memory_gb)
     timings = {"setup": time.perf_counter() - t0}
 
@@ -120,46 +168,20 @@ def reconstruct_dsm(
         raise InterruptedError("canceled")
 
     t2 = time.perf_counter()
-    report(0.82, "consistency filter")
-    fused = consistent_heights(ordered, [m[0] for m in maps], [m[1] for m in maps], min_views=min_views)
-    to_out = Transformer.from_crs("EPSG:4326", out_crs, always_xy=True)
-    xs, ys, zs = [], [], []
-    for v, h in zip(ordered, fused):
-        x, y, z = points_of(v, h, to_out)
-        xs.append(x), ys.append(y), zs.append(z)
-    x, y, z = np.concatenate(xs), np.concatenate(ys), np.concatenate(zs)
-    if x.size == 0:
-        raise PipelineError("no pixel passed the consistency filter: nothing to rasterize "
-                            "(check the views' overlap and the height range)")
-    report(0.9, "rasterizing")
-    dsm, grid = rasterize(x, y, z, res, aggregation)
-    timings["fusion"] = time.perf_counter() - t2
-
-    t3 = time.perf_counter()
-    wkt = out_crs.to_wkt()
-    write_geotiff(out_dsm, np.where(np.isfinite(dsm), dsm, -9999.0).astype(np.float32),
-                  geotransform=grid.geotransform(), wkt=wkt, nodata=-9999.0, overviews=True)
+    fusion = fuse_and_write(ordered, [m[0] for m in maps], [m[1] for m in maps], out_dsm, res, out_crs,
+                            aggregation, min_views, out_points, report=report)
+    fused, x_size, grid, dsm = fusion["fused"], fusion["points"], fusion["grid"], fusion["dsm"]
     if out_height_maps:
-        os.makedirs(out_height_maps, exist_ok=True)
-        for i, (v, (h, c), f) in enumerate(zip(ordered, maps, fused)):
-            md = v.rpc.to_gdal_metadata()
-            stem = os.path.splitext(os.path.basename(v.path))[0]
-            for name, arr in (("height", h), ("confidence", c), ("fused", f)):
-                data = np.where(np.isfinite(arr), arr, -9999.0).astype(np.float32)
-                write_geotiff(os.path.join(out_height_maps, f"{stem}_{name}.tif"), data, rpc=md,
-                              nodata=-9999.0)
-    if out_points:
-        from ..fusion.las import write_las
-
-        write_las(out_points, x, y, z, wkt)
-    timings["write"] = time.perf_counter() - t3
+        write_height_maps(out_height_maps, ordered, [(h, c, f) for (h, c), f in zip(maps, fused)],
+                          kinds=("height", "confidence", "fused"))
+    timings["fusion"] = time.perf_counter() - t2
     summary = {
         "views": [{"path": v.path, "zenith_deg": round(v.zenith, 4), "size": [v.width, v.height],
                    "height_map_valid": float(np.isfinite(m[0]).mean()),
                    "consistent": float(np.isfinite(f).mean())}
                   for v, m, f in zip(ordered, maps, fused)],
         "reference": ref.path, "method": method, "height_range_m": [h_lo, h_hi],
-        "tile_size": list(tile_hw), "points": int(x.size), "crs": out_crs.to_string(),
+        "tile_size": list(tile_hw), "points": int(x_size), "crs": out_crs.to_string(),
         "resolution_m": res, "aggregation": aggregation, "dsm": out_dsm,
         "dsm_size": [grid.cols, grid.rows], "dsm_valid_cells": float(np.isfinite(dsm).mean()),
         "timings_s": timings,

@@ -1,0 +1,132 @@
+"""tcsatmvs:estimateheightmaps and tcsatmvs:fuseheightmaps — the pipeline's two halves."""
+from qgis.core import (
+    QgsProcessing, QgsProcessingException, QgsProcessingOutputMultipleLayers,
+    QgsProcessingParameterCrs, QgsProcessingParameterEnum, QgsProcessingParameterFileDestination,
+    QgsProcessingParameterFolderDestination, QgsProcessingParameterMultipleLayers,
+    QgsProcessingParameterNumber, QgsProcessingParameterRasterDestination,
+    QgsProcessingParameterRasterLayer,
+)
+
+from ..engine.errors import EngineError
+from .base import BaseAlgorithm, require_torch
+
+AGGREGATIONS = ("max", "median", "mean")
+
+
+def _paths(alg, parameters, name, context):
+    return [layer.source().split("|")[0] for layer in alg.parameterAsLayerList(parameters, name, context)]
+
+
+class EstimateHeightMapsAlgorithm(BaseAlgorithm):
+    NAME = "estimateheightmaps"
+    LABEL = "Estimate height maps"
+    GROUP = "DSM"
+    GROUP_ID = "dsm"
+    ANCHOR = "reconstruct-dsm"
+    HELP = (
+        "The first half of 'Reconstruct DSM from views': every view serves as reference in turn and "
+        "gets a height map (metres above the ellipsoid, image geometry, the view's RPC attached) and "
+        "a confidence raster (best SNCC, −1 to 1) from the GCCC matcher. Inspect or edit them, then "
+        "run 'Fuse height maps'. Parameters as in 'Reconstruct DSM from views'."
+    )
+
+    def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
+        self.addParameter(QgsProcessingParameterMultipleLayers(
+            "INPUTS", self.tr("Views (rasters with RPCs)"), QgsProcessing.TypeRaster))
+        self.addParameter(QgsProcessingParameterRasterLayer(
+            "REFERENCE", self.tr("Reference view (optional)"), optional=True))
+        self.addParameter(QgsProcessingParameterEnum(
+            "METHOD", self.tr("Matcher"), [self.tr("GCCC (classical, no weights)")], defaultValue=0))
+        for name, label in (("HEIGHT_MIN", "Minimum height (m)"), ("HEIGHT_MAX", "Maximum height (m)")):
+            self.addParameter(QgsProcessingParameterNumber(
+                name, self.tr(label), QgsProcessingParameterNumber.Double, optional=True))
+        self.addParameter(QgsProcessingParameterNumber(
+            "MAX_MEMORY_GB", self.tr("Maximum memory (GB)"), QgsProcessingParameterNumber.Double, 4.0,
+            minValue=0.25))
+        self.addParameter(QgsProcessingParameterFolderDestination("OUTPUT_FOLDER", self.tr("Height maps folder")))
+        self.addOutput(QgsProcessingOutputMultipleLayers("HEIGHT_MAPS", self.tr("Height maps")))
+        self.addOutput(QgsProcessingOutputMultipleLayers("CONFIDENCES", self.tr("Confidences")))
+
+    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+        require_torch(self.tr)
+        from ..engine.pipeline import estimate_height_maps
+
+        paths = _paths(self, parameters, "INPUTS", context)
+        if len(paths) < 2:
+            raise QgsProcessingException(self.tr("At least two views are needed, got {}").format(len(paths)))
+        ref = self.parameterAsRasterLayer(parameters, "REFERENCE", context)
+        heights = tuple(None if parameters.get(n) in (None, "") else self.parameterAsDouble(parameters, n, context)
+                        for n in ("HEIGHT_MIN", "HEIGHT_MAX"))
+        folder = self.parameterAsString(parameters, "OUTPUT_FOLDER", context)
+        try:
+            s = estimate_height_maps(
+                paths, folder, reference=ref.source().split("|")[0] if ref else None, height_range=heights,
+                max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context),
+                progress=lambda f, m: (feedback.setProgress(100 * f), feedback.setProgressText(m)),
+                is_canceled=feedback.isCanceled)
+        except InterruptedError:
+            return {}
+        except EngineError as exc:
+            raise QgsProcessingException(str(exc)) from None
+        return {"OUTPUT_FOLDER": folder, "HEIGHT_MAPS": s["height_maps"], "CONFIDENCES": s["confidences"]}
+
+
+class FuseHeightMapsAlgorithm(BaseAlgorithm):
+    NAME = "fuseheightmaps"
+    LABEL = "Fuse height maps"
+    GROUP = "DSM"
+    GROUP_ID = "dsm"
+    ANCHOR = "reconstruct-dsm"
+    HELP = (
+        "The second half of 'Reconstruct DSM from views': height maps in image geometry (each with its "
+        "view's RPC, as 'Estimate height maps' writes them) are checked for geometric consistency "
+        "(reprojection < 1 px, height difference < 2 m, with MIN_VIEWS other maps), turned into points "
+        "and rasterized (maximum per cell by default, as Zhao et al. 2024; median or mean). Confidence "
+        "rasters are optional (pixels below MIN_CONFIDENCE are dropped)."
+    )
+
+    def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
+        self.addParameter(QgsProcessingParameterMultipleLayers(
+            "HEIGHT_MAPS", self.tr("Height maps (with RPCs)"), QgsProcessing.TypeRaster))
+        self.addParameter(QgsProcessingParameterMultipleLayers(
+            "CONFIDENCES", self.tr("Confidences (same order, optional)"), QgsProcessing.TypeRaster,
+            optional=True))
+        self.addParameter(QgsProcessingParameterNumber(
+            "RESOLUTION", self.tr("DSM resolution (m)"), QgsProcessingParameterNumber.Double, optional=True))
+        self.addParameter(QgsProcessingParameterCrs("CRS", self.tr("Output CRS (optional)"), optional=True))
+        self.addParameter(QgsProcessingParameterEnum(
+            "AGGREGATION", self.tr("Aggregation"), list(AGGREGATIONS), defaultValue=0))
+        self.addParameter(QgsProcessingParameterNumber(
+            "MIN_VIEWS", self.tr("Consistent with at least (other views)"), QgsProcessingParameterNumber.Integer,
+            1, minValue=1))
+        self.addParameter(QgsProcessingParameterNumber(
+            "MIN_CONFIDENCE", self.tr("Minimum confidence"), QgsProcessingParameterNumber.Double, 0.5))
+        self.addParameter(QgsProcessingParameterRasterDestination("OUTPUT", self.tr("DSM")))
+        self.addParameter(QgsProcessingParameterFileDestination(
+            "OUTPUT_POINTS", self.tr("Point cloud (LAS)"), self.tr("LAS files (*.las)"), optional=True,
+            createByDefault=False))
+
+    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+        from ..engine.pipeline import fuse_height_maps
+
+        maps = _paths(self, parameters, "HEIGHT_MAPS", context)
+        confs = _paths(self, parameters, "CONFIDENCES", context) if parameters.get("CONFIDENCES") else None
+        crs = self.parameterAsCrs(parameters, "CRS", context)
+        out = self.parameterAsOutputLayer(parameters, "OUTPUT", context)
+        points = self.parameterAsFileOutput(parameters, "OUTPUT_POINTS", context) \
+            if parameters.get("OUTPUT_POINTS") else None
+        res = None if parameters.get("RESOLUTION") in (None, "") else \
+            self.parameterAsDouble(parameters, "RESOLUTION", context)
+        try:
+            fuse_height_maps(
+                maps, out, confs, resolution=res, crs=crs.authid() if crs.isValid() else None,
+                aggregation=AGGREGATIONS[self.parameterAsEnum(parameters, "AGGREGATION", context)],
+                min_views=self.parameterAsInt(parameters, "MIN_VIEWS", context), out_points=points,
+                min_confidence=self.parameterAsDouble(parameters, "MIN_CONFIDENCE", context),
+                progress=lambda f, m: feedback.setProgress(100 * f))
+        except EngineError as exc:
+            raise QgsProcessingException(str(exc)) from None
+        result = {"OUTPUT": out}
+        if points:
+            result["OUTPUT_POINTS"] = points
+        return result

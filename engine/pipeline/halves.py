@@ -1,0 +1,86 @@
+"""The two halves of the pipeline, for users who inspect or edit height maps in between.
+
+``estimate_height_maps`` writes every view's height and confidence rasters (image geometry,
+the view's RPC attached); ``fuse_height_maps`` turns such rasters — edited or not — into a
+DSM with the same consistency filter and rasterization as :func:`reconstruct_dsm`.
+"""
+from __future__ import annotations
+
+import json
+import os
+from typing import Callable, Optional, Sequence
+
+import numpy as np
+
+from ..atomic import atomic_write_text
+from ..matching import GCCCParams
+from ..rpc import RPCError, RPCModel
+from .heightmaps import estimate_all, tile_size_for_memory
+from .reconstruct import fuse_and_write, ground_sampling_distance, utm_epsg_of, write_height_maps
+from .views import PipelineError, View, prepare
+
+
+def estimate_height_maps(views: Sequence[str], out_folder: str, reference: Optional[str] = None,
+                         height_range=None, max_memory_gb: float = 4.0,
+                         params: Optional[GCCCParams] = None, device: str = "cpu",
+                         progress: Optional[Callable[[float, str], None]] = None,
+                         is_canceled: Optional[Callable[[], bool]] = None) -> dict:
+    """Height and confidence rasters of every view into ``out_folder``; returns their paths."""
+    ordered, (lo, hi) = prepare(views, reference, height_range)
+    maps = estimate_all(ordered, (lo, hi), params or GCCCParams(), tile_size_for_memory(max_memory_gb),
+                        device, progress, is_canceled)
+    paths = write_height_maps(out_folder, ordered, maps)
+    summary = {"views": [v.path for v in ordered], "reference": ordered[0].path,
+               "height_range_m": [lo, hi],
+               "height_maps": paths[0::2], "confidences": paths[1::2]}
+    atomic_write_text(os.path.join(out_folder, "heightmaps.json"), json.dumps(summary, indent=2))
+    return summary
+
+
+def _read_map(path: str) -> tuple[View, np.ndarray]:
+    from osgeo import gdal
+
+    try:
+        rpc = RPCModel.from_file(path)
+    except RPCError as exc:
+        raise PipelineError(f"{exc} (a height map must carry its view's RPC)") from None
+    ds = gdal.Open(path)
+    band = ds.GetRasterBand(1)
+    a = band.ReadAsArray().astype(np.float32)
+    nodata = band.GetNoDataValue()
+    if nodata is not None:
+        a[a == np.float32(nodata)] = np.nan
+    return View(path, rpc, ds.RasterXSize, ds.RasterYSize), a
+
+
+def fuse_height_maps(height_maps: Sequence[str], out_dsm: str, confidences: Optional[Sequence[str]] = None,
+                     resolution: Optional[float] = None, crs: Optional[str] = None,
+                     aggregation: str = "max", min_views: int = 1, out_points: Optional[str] = None,
+                     min_confidence: float = 0.5,
+                     progress: Optional[Callable[[float, str], None]] = None) -> dict:
+    """DSM from per-view height rasters (each with its RPC); confidences optional (then all 1)."""
+    from pyproj import CRS
+
+    if len(height_maps) < 2:
+        raise PipelineError(f"at least two height maps are needed, got {len(height_maps)}")
+    if confidences is not None and len(confidences) != len(height_maps):
+        raise PipelineError(f"{len(confidences)} confidence rasters for {len(height_maps)} height maps")
+    loaded = [_read_map(p) for p in height_maps]
+    views = [v for v, _ in loaded]
+    heights = [h for _, h in loaded]
+    confs = [_read_map(p)[1] for p in confidences] if confidences else [np.ones_like(h) for h in heights]
+    for p, h, c in zip(height_maps, heights, confs):
+        if c.shape != h.shape:
+            raise PipelineError(f"{p}: the confidence raster has another size than the height map")
+    ref = views[0]
+    mid = float(np.nanmedian(heights[0])) if np.isfinite(heights[0]).any() else ref.rpc.height_off
+    lon, lat = ref.rpc.localize((ref.width - 1) / 2, (ref.height - 1) / 2, mid)
+    out_crs = CRS.from_user_input(crs) if crs else CRS.from_epsg(utm_epsg_of(float(lon), float(lat)))
+    res = float(resolution) if resolution else 2.5 * ground_sampling_distance(ref, ref.rpc.height_off)
+    fusion = fuse_and_write(views, heights, confs, out_dsm, res, out_crs, aggregation, min_views,
+                            out_points, min_confidence, progress)
+    summary = {"height_maps": list(height_maps), "points": fusion["points"], "crs": out_crs.to_string(),
+               "resolution_m": res, "aggregation": aggregation, "dsm": out_dsm,
+               "dsm_valid_cells": float(np.isfinite(fusion["dsm"]).mean())}
+    atomic_write_text(os.path.splitext(out_dsm)[0] + ".json", json.dumps(summary, indent=2))
+    return summary
