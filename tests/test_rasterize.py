@@ -63,3 +63,19 @@ def test_ground_truth_height_maps_rasterize_onto_the_dsm(tmp_path):
     ex, ny = grid.x0 + (cc + 0.5) * 5.0, grid.y0 - (rr + 0.5) * 5.0
     t = ndimage.map_coordinates(truth, [(ny - gt[3]) / gt[5] - 0.5, (ex - gt[0]) / gt[1] - 0.5], order=1)
     assert np.median(np.abs(dsm[rr, cc] - t)) < 1.0
+
+
+@pytest.mark.parametrize("agg", ["max", "mean", "median"])
+def test_incremental_rasterizer_equals_one_shot(agg):
+    from tcsatmvs.engine.fusion import Rasterizer
+
+    rng = np.random.default_rng(5)
+    x, y, z = rng.uniform(100, 400, 5000), rng.uniform(-300, -50, 5000), rng.normal(50, 10, 5000)
+    one, g1 = rasterize(x, y, z, 5.0, agg)
+    big = DSMGrid.covering(np.array([0.0, 500.0]), np.array([-400.0, 0.0]), 5.0)
+    r = Rasterizer(big, agg)
+    for k in range(0, 5000, 700):
+        r.add(x[k:k + 700], y[k:k + 700], z[k:k + 700])
+    two, g2 = r.result()
+    assert (g1.x0, g1.y0, g1.rows, g1.cols) == (g2.x0, g2.y0, g2.rows, g2.cols)
+    np.testing.assert_allclose(two, one, rtol=1e-6, equal_nan=True)

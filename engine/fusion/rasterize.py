@@ -87,3 +87,67 @@ def rasterize(x: np.ndarray, y: np.ndarray, z: np.ndarray, resolution: float,
         lo, hi = (starts + ends - 1) // 2, (starts + ends) // 2
         out[idx_s[starts]] = 0.5 * (z_s[lo] + z_s[hi])
     return out.reshape(grid.rows, grid.cols).astype(np.float32), grid
+
+
+class Rasterizer:
+    """Incremental rasterization on a fixed grid: add points in chunks, bounded memory.
+
+    "max" and "mean" keep one or two float64 grids; "median" keeps the points (it needs them all).
+    """
+
+    def __init__(self, grid: DSMGrid, aggregation: str = "max") -> None:
+        if aggregation not in AGGREGATIONS:
+            raise RasterizeError(f"aggregation must be one of {', '.join(AGGREGATIONS)}; got {aggregation!r}")
+        self.grid, self.aggregation = grid, aggregation
+        n = grid.rows * grid.cols
+        self.points = 0
+        if aggregation == "max":
+            self.acc = np.full(n, np.nan)
+        elif aggregation == "mean":
+            self.acc, self.count = np.zeros(n), np.zeros(n, np.int64)
+        else:
+            self.chunks: list[tuple[np.ndarray, ...]] = []
+
+    def add(self, x: np.ndarray, y: np.ndarray, z: np.ndarray) -> None:
+        x, y, z = (np.asarray(v, dtype=np.float64).ravel() for v in (x, y, z))
+        ok = np.isfinite(x) & np.isfinite(y) & np.isfinite(z)
+        x, y, z = x[ok], y[ok], z[ok]
+        self.points += x.size
+        if self.aggregation == "median":
+            self.chunks.append((x, y, z))
+            return
+        g = self.grid
+        c = np.floor((x - g.x0) / g.resolution).astype(np.int64)
+        r = np.floor((g.y0 - y) / g.resolution).astype(np.int64)
+        inside = (r >= 0) & (r < g.rows) & (c >= 0) & (c < g.cols)
+        idx = r[inside] * g.cols + c[inside]
+        if self.aggregation == "max":
+            np.fmax.at(self.acc, idx, z[inside])
+        else:
+            self.acc += np.bincount(idx, weights=z[inside], minlength=self.acc.size)
+            self.count += np.bincount(idx, minlength=self.acc.size)
+
+    def result(self, crop: bool = True) -> tuple[np.ndarray, DSMGrid]:
+        """The DSM (float32, NaN = no point) and its grid, cropped to the cells with points."""
+        g = self.grid
+        if self.aggregation == "median":
+            if not self.chunks:
+                raise RasterizeError("no valid point to rasterize")
+            x, y, z = (np.concatenate(v) for v in zip(*self.chunks))
+            dsm, _ = rasterize(x, y, z, g.resolution, "median", grid=g)
+        elif self.aggregation == "max":
+            dsm = self.acc.reshape(g.rows, g.cols).astype(np.float32)
+        else:
+            with np.errstate(invalid="ignore", divide="ignore"):
+                dsm = np.where(self.count > 0, self.acc / np.maximum(self.count, 1), np.nan)
+            dsm = dsm.reshape(g.rows, g.cols).astype(np.float32)
+        if not crop:
+            return dsm, g
+        rows = np.flatnonzero(np.isfinite(dsm).any(axis=1))
+        cols = np.flatnonzero(np.isfinite(dsm).any(axis=0))
+        if rows.size == 0:
+            raise RasterizeError("no valid point to rasterize")
+        r0, r1, c0, c1 = rows[0], rows[-1] + 1, cols[0], cols[-1] + 1
+        sub = DSMGrid(float(g.x0 + c0 * g.resolution), float(g.y0 - r0 * g.resolution), g.resolution,
+                      int(r1 - r0), int(c1 - c0))
+        return np.ascontiguousarray(dsm[r0:r1, c0:c1]), sub

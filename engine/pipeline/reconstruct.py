@@ -19,7 +19,8 @@ import numpy as np
 from ..geotiff import write_geotiff
 from ..matching import GCCCParams
 from ..atomic import atomic_write_text
-from ..fusion import rasterize
+from ..fusion import DSMGrid, Rasterizer
+from ..fusion.las import LasWriter
 from .consistency import consistent_heights
 from .heightmaps import estimate_all, tile_size_for_memory
 from .views import PipelineError, View, prepare
@@ -44,12 +45,35 @@ def ground_sampling_distance(view: View, h: float) -> float:
     return float(0.5 * (d1 + d2))
 
 
-def points_of(view: View, height: np.ndarray, transformer) -> tuple[np.ndarray, ...]:
+def points_of(view: View, height: np.ndarray, transformer, chunk: int = 1 << 21):
+    """Yield (x, y, z) chunks: the valid pixels of a height map as points in the output CRS."""
     rows, cols = np.nonzero(np.isfinite(height))
-    z = height[rows, cols].astype(np.float64)
-    lon, lat = view.rpc.localize(cols.astype(np.float64), rows.astype(np.float64), z)
-    x, y = transformer.transform(lon, lat)
-    return np.asarray(x), np.asarray(y), z
+    for s0 in range(0, rows.size, chunk):
+        r, c = rows[s0:s0 + chunk], cols[s0:s0 + chunk]
+        z = height[r, c].astype(np.float64)
+        lon, lat = view.rpc.localize(c.astype(np.float64), r.astype(np.float64), z)
+        x, y = transformer.transform(lon, lat)
+        yield np.asarray(x), np.asarray(y), z
+
+
+def _superset_grid(views: Sequence[View], heights, transformer, resolution: float) -> DSMGrid:
+    """A grid (aligned on multiples of the resolution) containing every point the maps can give:
+    the image outlines at each map's lowest and highest height."""
+    xs, ys = [], []
+    for v, h in zip(views, heights):
+        if not np.isfinite(h).any():
+            continue
+        for z in (float(np.nanmin(h)), float(np.nanmax(h))):
+            ring = v.rpc.footprint(z, points_per_edge=32)
+            x, y = transformer.transform(ring[:, 0], ring[:, 1])
+            xs.append(np.asarray(x)), ys.append(np.asarray(y))
+    if not xs:
+        raise PipelineError("no pixel passed the consistency filter: nothing to rasterize "
+                            "(check the views' overlap and the height range)")
+    x, y = np.concatenate(xs), np.concatenate(ys)
+    pad = 2 * resolution
+    return DSMGrid.covering(np.array([x.min() - pad, x.max() + pad]),
+                            np.array([y.min() - pad, y.max() + pad]), resolution)
 
 
 def write_height_maps(folder: str, views: Sequence[View], maps, kinds=("height", "confidence")) -> list[str]:
@@ -80,24 +104,31 @@ def fuse_and_write(views: Sequence[View], heights, confidences, out_dsm: str, re
     fused = consistent_heights(views, heights, confidences, min_confidence=min_confidence,
                                min_views=min_views)
     to_out = Transformer.from_crs("EPSG:4326", out_crs, always_xy=True)
-    xs, ys, zs = [], [], []
-    for v, h in zip(views, fused):
-        x, y, z = points_of(v, h, to_out)
-        xs.append(x), ys.append(y), zs.append(z)
-    x, y, z = np.concatenate(xs), np.concatenate(ys), np.concatenate(zs)
-    if x.size == 0:
-        raise PipelineError("no pixel passed the consistency filter: nothing to rasterize "
-                            "(check the views' overlap and the height range)")
+    grid = _superset_grid(views, fused, to_out, resolution)
+    raster = Rasterizer(grid, aggregation)
+    writer = LasWriter(out_points, grid, out_crs.to_wkt()) if out_points else None
     report(0.9, "rasterizing")
-    dsm, grid = rasterize(x, y, z, resolution, aggregation)
-    wkt = out_crs.to_wkt()
-    write_geotiff(out_dsm, np.where(np.isfinite(dsm), dsm, -9999.0).astype(np.float32),
-                  geotransform=grid.geotransform(), wkt=wkt, nodata=-9999.0, overviews=True)
-    if out_points:
-        from ..fusion.las import write_las
-
-        write_las(out_points, x, y, z, wkt)
-    return {"fused": fused, "points": int(x.size), "grid": grid, "dsm": dsm}
+    try:
+        for v, h in zip(views, fused):
+            for x, y, z in points_of(v, h, to_out):
+                raster.add(x, y, z)
+                if writer is not None:
+                    writer.add(x, y, z)
+        if raster.points == 0:
+            raise PipelineError("no pixel passed the consistency filter: nothing to rasterize "
+                                "(check the views' overlap and the height range)")
+        dsm, grid = raster.result()
+        wkt = out_crs.to_wkt()
+        write_geotiff(out_dsm, np.where(np.isfinite(dsm), dsm, -9999.0).astype(np.float32),
+                      geotransform=grid.geotransform(), wkt=wkt, nodata=-9999.0, overviews=True)
+        if writer is not None:
+            writer.close()
+    except BaseException:
+        if writer is not None:
+            writer.abort()
+        raise
+    x_size = raster.points
+    return {"fused": fused, "points": int(x_size), "grid": grid, "dsm": dsm}
 
 
 def reconstruct_dsm(
