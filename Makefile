@@ -14,7 +14,7 @@ SUDO        := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 export QT_QPA_PLATFORM := offscreen
 export XDG_RUNTIME_DIR ?= /tmp/runtime-$(shell id -un)
 
-.PHONY: help setup debian-packages install test demo bench clean
+.PHONY: help setup debian-packages install test demo bench bench-peer clean
 
 help:
 	@echo "make demo   set up, then run the RPC tools through qgis_process on a generated image"
@@ -69,3 +69,12 @@ bench: setup $(BENCH_VENV)/.installed
 clean:
 	rm -rf demo_output .pytest_cache
 	find . -name __pycache__ -prune -exec rm -rf {} +
+
+# The peer (CARS, CNES) in its own venv; see benchmarks/bench_peer.py
+.cars-venv/.installed:
+	@test -x .cars-venv/bin/python || /usr/bin/python3 -m venv .cars-venv
+	.cars-venv/bin/pip install -q --disable-pip-version-check cars==1.3.0
+	@touch $@
+
+bench-peer: setup .cars-venv/.installed
+	$(PY) benchmarks/bench_peer.py
