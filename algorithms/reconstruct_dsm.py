@@ -77,6 +77,9 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
         self.addParameter(QgsProcessingParameterNumber(
             "MAX_MEMORY_GB", self.tr("Maximum memory (GB)"), QgsProcessingParameterNumber.Double, 4.0,
             minValue=0.25))
+        self.addParameter(QgsProcessingParameterNumber(
+            "FILL_HOLES", self.tr("Fill holes up to (cells; 0 = no interpolation)"),
+            QgsProcessingParameterNumber.Integer, 0, minValue=0))
         self.addParameter(QgsProcessingParameterRasterDestination("OUTPUT", self.tr("DSM")))
         self.addParameter(QgsProcessingParameterFileDestination(
             "OUTPUT_POINTS", self.tr("Point cloud (LAS)"), self.tr("LAS files (*.las)"), optional=True,
@@ -115,7 +118,8 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
                 height_range=(number("HEIGHT_MIN"), number("HEIGHT_MAX")),
                 resolution=number("RESOLUTION"), crs=crs.authid() if crs.isValid() else None,
                 max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context),
-                out_points=points, out_height_maps=maps, progress=progress,
+                out_points=points, out_height_maps=maps,
+                fill_holes_cells=self.parameterAsInt(parameters, "FILL_HOLES", context), progress=progress,
                 is_canceled=feedback.isCanceled)
         except InterruptedError:
             feedback.pushInfo(self.tr("Canceled: no DSM was written"))

@@ -79,3 +79,14 @@ def test_incremental_rasterizer_equals_one_shot(agg):
     two, g2 = r.result()
     assert (g1.x0, g1.y0, g1.rows, g1.cols) == (g2.x0, g2.y0, g2.rows, g2.cols)
     np.testing.assert_allclose(two, one, rtol=1e-6, equal_nan=True)
+
+
+def test_fill_holes_only_on_request():
+    from tcsatmvs.engine.fusion import fill_holes
+
+    dsm = np.full((20, 20), 10.0, np.float32)
+    dsm[8:11, 8:11] = np.nan
+    dsm[:, :2] = np.nan
+    filled = fill_holes(dsm, max_distance=3)
+    assert np.isfinite(filled[8:11, 8:11]).all() and np.allclose(filled[8:11, 8:11], 10.0)
+    assert np.isnan(dsm[9, 9])  # the input is not modified

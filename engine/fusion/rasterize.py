@@ -151,3 +151,18 @@ class Rasterizer:
         sub = DSMGrid(float(g.x0 + c0 * g.resolution), float(g.y0 - r0 * g.resolution), g.resolution,
                       int(r1 - r0), int(c1 - c0))
         return np.ascontiguousarray(dsm[r0:r1, c0:c1]), sub
+
+
+def fill_holes(dsm: np.ndarray, max_distance: int = 10) -> np.ndarray:
+    """Fill nodata cells by inverse-distance interpolation (GDAL FillNodata), up to
+    ``max_distance`` cells from valid ones; only on request: a DSM is not interpolated otherwise."""
+    from osgeo import gdal
+
+    mem = gdal.GetDriverByName("MEM").Create("", dsm.shape[1], dsm.shape[0], 1, gdal.GDT_Float32)
+    band = mem.GetRasterBand(1)
+    band.SetNoDataValue(-9999.0)
+    band.WriteArray(np.where(np.isfinite(dsm), dsm, -9999.0).astype(np.float32))
+    gdal.FillNodata(band, None, maxSearchDist=int(max_distance), smoothingIterations=0)
+    out = band.ReadAsArray().astype(np.float32)
+    out[out == -9999.0] = np.nan
+    return out

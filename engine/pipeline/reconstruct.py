@@ -19,7 +19,7 @@ import numpy as np
 from ..geotiff import write_geotiff
 from ..matching import GCCCParams
 from ..atomic import atomic_write_text
-from ..fusion import DSMGrid, Rasterizer
+from ..fusion import DSMGrid, Rasterizer, fill_holes
 from ..fusion.las import LasWriter
 from .consistency import consistent_heights
 from .heightmaps import estimate_all, tile_size_for_memory
@@ -95,7 +95,7 @@ def write_height_maps(folder: str, views: Sequence[View], maps, kinds=("height",
 
 def fuse_and_write(views: Sequence[View], heights, confidences, out_dsm: str, resolution: float, out_crs,
                    aggregation: str = "max", min_views: int = 1, out_points: Optional[str] = None,
-                   min_confidence: float = 0.5, report=None) -> dict:
+                   min_confidence: float = 0.5, report=None, fill: int = 0) -> dict:
     """Consistency filter, points in ``out_crs``, rasterization; writes the DSM (and LAS)."""
     from pyproj import Transformer
 
@@ -118,6 +118,8 @@ def fuse_and_write(views: Sequence[View], heights, confidences, out_dsm: str, re
             raise PipelineError("no pixel passed the consistency filter: nothing to rasterize "
                                 "(check the views' overlap and the height range)")
         dsm, grid = raster.result()
+        if fill:
+            dsm = fill_holes(dsm, fill)
         wkt = out_crs.to_wkt()
         write_geotiff(out_dsm, np.where(np.isfinite(dsm), dsm, -9999.0).astype(np.float32),
                       geotransform=grid.geotransform(), wkt=wkt, nodata=-9999.0, overviews=True)
@@ -144,6 +146,7 @@ def reconstruct_dsm(
     out_points: Optional[str] = None,
     aggregation: str = "max",
     min_views: int = 1,
+    fill_holes_cells: int = 0,
     params: Optional[GCCCParams] = None,
     device: str = "cpu",
     progress: Optional[Callable[[float, str], None]] = None,
@@ -165,7 +168,8 @@ def reconstruct_dsm(
             RPC attached), optional.
         out_points: LAS file of the fused points, optional.
         aggregation: "max" (as the paper), "median" or "mean"; min_views: how many other
-            views a pixel must agree with.
+            views a pixel must agree with; fill_holes_cells: interpolate nodata cells up to this
+            many cells from valid ones (0, the default: no interpolation).
     Returns:
         the JSON summary (views, reference, height range, tiles, points, completeness, timings).
     """
@@ -200,7 +204,7 @@ def reconstruct_dsm(
 
     t2 = time.perf_counter()
     fusion = fuse_and_write(ordered, [m[0] for m in maps], [m[1] for m in maps], out_dsm, res, out_crs,
-                            aggregation, min_views, out_points, report=report)
+                            aggregation, min_views, out_points, report=report, fill=fill_holes_cells)
     fused, x_size, grid, dsm = fusion["fused"], fusion["points"], fusion["grid"], fusion["dsm"]
     if out_height_maps:
         write_height_maps(out_height_maps, ordered, [(h, c, f) for (h, c), f in zip(maps, fused)],
