@@ -4,11 +4,11 @@ from qgis.core import (
     QgsProcessingParameterCrs, QgsProcessingParameterEnum, QgsProcessingParameterFileDestination,
     QgsProcessingParameterFolderDestination, QgsProcessingParameterMultipleLayers,
     QgsProcessingParameterNumber, QgsProcessingParameterRasterDestination,
-    QgsProcessingParameterRasterLayer,
 )
 
 from ..engine.errors import EngineError
 from .base import BaseAlgorithm, require_torch
+from .view_parameters import add_memory_parameter, add_view_parameters, optional_number, read_view_parameters
 
 AGGREGATIONS = ("max", "median", "mean")
 
@@ -31,18 +31,8 @@ class EstimateHeightMapsAlgorithm(BaseAlgorithm):
     )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
-        self.addParameter(QgsProcessingParameterMultipleLayers(
-            "INPUTS", self.tr("Views (rasters with RPCs)"), QgsProcessing.TypeRaster))
-        self.addParameter(QgsProcessingParameterRasterLayer(
-            "REFERENCE", self.tr("Reference view (optional)"), optional=True))
-        self.addParameter(QgsProcessingParameterEnum(
-            "METHOD", self.tr("Matcher"), [self.tr("GCCC (classical, no weights)")], defaultValue=0))
-        for name, label in (("HEIGHT_MIN", "Minimum height (m)"), ("HEIGHT_MAX", "Maximum height (m)")):
-            self.addParameter(QgsProcessingParameterNumber(
-                name, self.tr(label), QgsProcessingParameterNumber.Double, optional=True))
-        self.addParameter(QgsProcessingParameterNumber(
-            "MAX_MEMORY_GB", self.tr("Maximum memory (GB)"), QgsProcessingParameterNumber.Double, 4.0,
-            minValue=0.25))
+        add_view_parameters(self)
+        add_memory_parameter(self)
         self.addParameter(QgsProcessingParameterFolderDestination("OUTPUT_FOLDER", self.tr("Height maps folder")))
         self.addOutput(QgsProcessingOutputMultipleLayers("HEIGHT_MAPS", self.tr("Height maps")))
         self.addOutput(QgsProcessingOutputMultipleLayers("CONFIDENCES", self.tr("Confidences")))
@@ -51,16 +41,11 @@ class EstimateHeightMapsAlgorithm(BaseAlgorithm):
         require_torch(self.tr)
         from ..engine.pipeline import estimate_height_maps
 
-        paths = _paths(self, parameters, "INPUTS", context)
-        if len(paths) < 2:
-            raise QgsProcessingException(self.tr("At least two views are needed, got {}").format(len(paths)))
-        ref = self.parameterAsRasterLayer(parameters, "REFERENCE", context)
-        heights = tuple(None if parameters.get(n) in (None, "") else self.parameterAsDouble(parameters, n, context)
-                        for n in ("HEIGHT_MIN", "HEIGHT_MAX"))
+        paths, reference, heights = read_view_parameters(self, parameters, context)
         folder = self.parameterAsString(parameters, "OUTPUT_FOLDER", context)
         try:
             s = estimate_height_maps(
-                paths, folder, reference=ref.source().split("|")[0] if ref else None, height_range=heights,
+                paths, folder, reference=reference, height_range=heights,
                 max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context),
                 progress=lambda f, m: (feedback.setProgress(100 * f), feedback.setProgressText(m)),
                 is_canceled=feedback.isCanceled)
@@ -115,8 +100,7 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
         out = self.parameterAsOutputLayer(parameters, "OUTPUT", context)
         points = self.parameterAsFileOutput(parameters, "OUTPUT_POINTS", context) \
             if parameters.get("OUTPUT_POINTS") else None
-        res = None if parameters.get("RESOLUTION") in (None, "") else \
-            self.parameterAsDouble(parameters, "RESOLUTION", context)
+        res = optional_number(self, parameters, "RESOLUTION", context)
         try:
             fuse_height_maps(
                 maps, out, confs, resolution=res, crs=crs.authid() if crs.isValid() else None,

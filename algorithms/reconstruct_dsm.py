@@ -1,16 +1,15 @@
 """tcsatmvs:reconstructdsm — views with RPCs to a DSM (GCCC matcher, fusion, rasterization)."""
 from qgis.core import (
-    QgsColorRampShader, QgsProcessing, QgsProcessingException, QgsProcessingLayerPostProcessorInterface,
-    QgsProcessingParameterCrs, QgsProcessingParameterEnum, QgsProcessingParameterFileDestination,
-    QgsProcessingParameterFolderDestination, QgsProcessingParameterMultipleLayers,
-    QgsProcessingParameterNumber, QgsProcessingParameterRasterDestination,
-    QgsProcessingParameterRasterLayer, QgsRasterShader, QgsSingleBandPseudoColorRenderer, QgsStyle,
+    QgsColorRampShader, QgsProcessingException, QgsProcessingLayerPostProcessorInterface,
+    QgsProcessingParameterCrs, QgsProcessingParameterFileDestination,
+    QgsProcessingParameterFolderDestination, QgsProcessingParameterNumber,
+    QgsProcessingParameterRasterDestination, QgsRasterShader, QgsSingleBandPseudoColorRenderer, QgsStyle,
 )
 
 from ..engine.errors import EngineError
 from .base import BaseAlgorithm, require_torch
-
-METHODS = ("GCCC (classical, no weights)",)
+from .view_parameters import (add_memory_parameter, add_view_parameters, optional_number,
+                              read_view_parameters)
 
 
 class _TerrainStyle(QgsProcessingLayerPostProcessorInterface):
@@ -63,20 +62,11 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
     )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
-        self.addParameter(QgsProcessingParameterMultipleLayers(
-            "INPUTS", self.tr("Views (rasters with RPCs)"), QgsProcessing.TypeRaster))
-        self.addParameter(QgsProcessingParameterRasterLayer(
-            "REFERENCE", self.tr("Reference view (optional)"), optional=True))
-        self.addParameter(QgsProcessingParameterEnum(
-            "METHOD", self.tr("Matcher"), [self.tr(m) for m in METHODS], defaultValue=0))
-        for name, label in (("HEIGHT_MIN", "Minimum height (m)"), ("HEIGHT_MAX", "Maximum height (m)"),
-                            ("RESOLUTION", "DSM resolution (m)")):
-            self.addParameter(QgsProcessingParameterNumber(
-                name, self.tr(label), QgsProcessingParameterNumber.Double, optional=True))
-        self.addParameter(QgsProcessingParameterCrs("CRS", self.tr("Output CRS (optional)"), optional=True))
+        add_view_parameters(self)
         self.addParameter(QgsProcessingParameterNumber(
-            "MAX_MEMORY_GB", self.tr("Maximum memory (GB)"), QgsProcessingParameterNumber.Double, 4.0,
-            minValue=0.25))
+            "RESOLUTION", self.tr("DSM resolution (m)"), QgsProcessingParameterNumber.Double, optional=True))
+        self.addParameter(QgsProcessingParameterCrs("CRS", self.tr("Output CRS (optional)"), optional=True))
+        add_memory_parameter(self)
         self.addParameter(QgsProcessingParameterNumber(
             "FILL_HOLES", self.tr("Fill holes up to (cells; 0 = no interpolation)"),
             QgsProcessingParameterNumber.Integer, 0, minValue=0))
@@ -91,15 +81,7 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
         require_torch(self.tr)
         from ..engine.pipeline import reconstruct_dsm
 
-        layers = self.parameterAsLayerList(parameters, "INPUTS", context)
-        paths = [layer.source().split("|")[0] for layer in layers]
-        if len(paths) < 2:
-            raise QgsProcessingException(self.tr("At least two views are needed, got {}").format(len(paths)))
-        ref = self.parameterAsRasterLayer(parameters, "REFERENCE", context)
-
-        def number(name):
-            v = parameters.get(name)
-            return None if v in (None, "") else self.parameterAsDouble(parameters, name, context)
+        paths, reference, heights = read_view_parameters(self, parameters, context)
 
         crs = self.parameterAsCrs(parameters, "CRS", context)
         out = self.parameterAsOutputLayer(parameters, "OUTPUT", context)
@@ -114,9 +96,8 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
 
         try:
             summary = reconstruct_dsm(
-                paths, out, reference=ref.source().split("|")[0] if ref else None,
-                height_range=(number("HEIGHT_MIN"), number("HEIGHT_MAX")),
-                resolution=number("RESOLUTION"), crs=crs.authid() if crs.isValid() else None,
+                paths, out, reference=reference, height_range=heights,
+                resolution=optional_number(self, parameters, "RESOLUTION", context), crs=crs.authid() if crs.isValid() else None,
                 max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context),
                 out_points=points, out_height_maps=maps,
                 fill_holes_cells=self.parameterAsInt(parameters, "FILL_HOLES", context), progress=progress,
