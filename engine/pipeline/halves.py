@@ -16,7 +16,8 @@ from ..atomic import atomic_write_text
 from ..matching import GCCCParams
 from ..rpc import RPCError, RPCModel
 from .heightmaps import estimate_all, tile_size_for_memory
-from .reconstruct import fuse_and_write, ground_sampling_distance, utm_epsg_of, write_height_maps
+from ..rpc.geodesy import utm_epsg
+from .reconstruct import fuse_and_write, ground_sampling_distance, write_height_maps
 from .views import PipelineError, View, prepare
 
 
@@ -75,7 +76,7 @@ def fuse_height_maps(height_maps: Sequence[str], out_dsm: str, confidences: Opti
     ref = views[0]
     mid = float(np.nanmedian(heights[0])) if np.isfinite(heights[0]).any() else ref.rpc.height_off
     lon, lat = ref.rpc.localize((ref.width - 1) / 2, (ref.height - 1) / 2, mid)
-    out_crs = CRS.from_user_input(crs) if crs else CRS.from_epsg(utm_epsg_of(float(lon), float(lat)))
+    out_crs = CRS.from_user_input(crs) if crs else CRS.from_epsg(utm_epsg(float(lon), float(lat)))
     res = float(resolution) if resolution else 2.5 * ground_sampling_distance(ref, ref.rpc.height_off)
     fusion = fuse_and_write(views, heights, confs, out_dsm, res, out_crs, aggregation, min_views,
                             out_points, min_confidence, progress)

@@ -19,18 +19,14 @@ import numpy as np
 from ..geotiff import write_geotiff
 from ..matching import GCCCParams
 from ..atomic import atomic_write_text
-from ..fusion import DSMGrid, Rasterizer, fill_holes
+from ..fusion import DSMGrid, Rasterizer, fill_holes, iter_points
 from ..fusion.las import LasWriter
+from ..rpc.geodesy import utm_epsg
 from .consistency import consistent_heights
 from .heightmaps import estimate_all, tile_size_for_memory
 from .views import PipelineError, View, prepare
 
 METHODS = ("gccc",)
-
-
-def utm_epsg_of(lon: float, lat: float) -> int:
-    zone = int(np.floor((lon + 180.0) / 6.0)) % 60 + 1
-    return (32600 if lat >= 0 else 32700) + zone
 
 
 def ground_sampling_distance(view: View, h: float) -> float:
@@ -43,17 +39,6 @@ def ground_sampling_distance(view: View, h: float) -> float:
     _, _, d1 = geod.inv(lon[0], lat[0], lon[1], lat[1])
     _, _, d2 = geod.inv(lon[0], lat[0], lon[2], lat[2])
     return float(0.5 * (d1 + d2))
-
-
-def points_of(view: View, height: np.ndarray, transformer, chunk: int = 1 << 21):
-    """Yield (x, y, z) chunks: the valid pixels of a height map as points in the output CRS."""
-    rows, cols = np.nonzero(np.isfinite(height))
-    for s0 in range(0, rows.size, chunk):
-        r, c = rows[s0:s0 + chunk], cols[s0:s0 + chunk]
-        z = height[r, c].astype(np.float64)
-        lon, lat = view.rpc.localize(c.astype(np.float64), r.astype(np.float64), z)
-        x, y = transformer.transform(lon, lat)
-        yield np.asarray(x), np.asarray(y), z
 
 
 def _superset_grid(views: Sequence[View], heights, transformer, resolution: float) -> DSMGrid:
@@ -110,7 +95,7 @@ def fuse_and_write(views: Sequence[View], heights, confidences, out_dsm: str, re
     report(0.9, "rasterizing")
     try:
         for v, h in zip(views, fused):
-            for x, y, z in points_of(v, h, to_out):
+            for x, y, z in iter_points(h, v.rpc, to_out):
                 raster.add(x, y, z)
                 if writer is not None:
                     writer.add(x, y, z)
@@ -173,7 +158,7 @@ def reconstruct_dsm(
     Returns:
         the JSON summary (views, reference, height range, tiles, points, completeness, timings).
     """
-    from pyproj import CRS, Transformer
+    from pyproj import CRS
 
     report = progress or (lambda f, m: None)
     if method not in METHODS:
@@ -185,7 +170,7 @@ def reconstruct_dsm(
     ref = ordered[0]
     lon_c, lat_c = ref.rpc.localize((ref.width - 1) / 2, (ref.height - 1) / 2, 0.5 * (h_lo + h_hi))
     if crs is None:
-        out_crs = CRS.from_epsg(utm_epsg_of(float(lon_c), float(lat_c)))
+        out_crs = CRS.from_epsg(utm_epsg(float(lon_c), float(lat_c)))
     else:
         try:
             out_crs = CRS.from_user_input(crs)

@@ -29,3 +29,9 @@ def enu_vector(lon0, lat0, h0, lon1, lat1, h1) -> tuple[np.ndarray, np.ndarray, 
     n = -sp * cl * dx - sp * sl * dy + cp * dz
     u = cp * cl * dx + cp * sl * dy + sp * dz
     return e, n, u
+
+
+def utm_epsg(lon: float, lat: float) -> int:
+    """EPSG code of the WGS84 UTM zone containing (lon, lat) in degrees."""
+    zone = int(np.floor((lon + 180.0) / 6.0)) % 60 + 1
+    return (32600 if lat >= 0 else 32700) + zone

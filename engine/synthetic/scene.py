@@ -24,6 +24,7 @@ from scipy import ndimage
 from ..errors import EngineError
 from ..geotiff import write_geotiff
 from ..rpc import RPCModel
+from ..rpc.geodesy import utm_epsg
 from ..sensor import PushbroomCamera
 from .preview import write_preview
 from .render import RayCaster
@@ -55,11 +56,6 @@ def view_angles(views: int, roll: float = 0.0) -> list[tuple[float, float]]:
         extra.append((sign * 11.0, roll + sign * (10.0 + 4.0 * (k // 2))))
         k += 1
     return (base + extra)[:views]
-
-
-def utm_epsg(lon: float, lat: float) -> int:
-    zone = int(np.floor((lon + 180.0) / 6.0)) % 60 + 1
-    return (32600 if lat >= 0 else 32700) + zone
 
 
 def make_scene(
