@@ -1,6 +1,8 @@
 """Views-to-DSM speed, memory and accuracy on a synthetic tri-view scene.
 
-Run: ``.venv/bin/python benchmarks/bench_dsm.py --size 1024 --seed 101`` (target: a 1024 x 1024
+Run: ``.venv/bin/python benchmarks/bench_dsm.py --size 1024 --seed 101`` (with ``--scene-dir D``
+the scene is generated into D by a first run and reused by the next, which then measures the
+pipeline's memory alone) (target: a 1024 x 1024
 tri-view scene end to end within 3 minutes and 4 GB on a 2-core machine).  The scene is
 generated first (not timed); the DSM is scored against the scene's ground truth, and so is a
 DSM rasterized from the scene's true height maps on the same grid (the floor of the method),
@@ -31,6 +33,8 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=101)
     ap.add_argument("--terrain", default="mixed")
     ap.add_argument("--max-memory-gb", type=float, default=4.0)
+    ap.add_argument("--scene-dir", help="reuse the scene in this folder (generated there first if it "
+                    "holds none), so that the peak memory reported is the pipeline's alone")
     args = ap.parse_args()
     from tcsatmvs.engine.accuracy import evaluate_dsm
     from tcsatmvs.engine.pipeline import reconstruct_dsm
@@ -38,8 +42,12 @@ def main() -> None:
     from demo import rasterize_ground_truth
 
     with tempfile.TemporaryDirectory() as tmp:
-        scene = Path(tmp) / "scene"
-        make_scene(str(scene), seed=args.seed, size=(args.size, args.size), terrain=args.terrain)
+        scene = Path(args.scene_dir) if args.scene_dir else Path(tmp) / "scene"
+        if not (scene / "scene.json").exists():
+            make_scene(str(scene), seed=args.seed, size=(args.size, args.size), terrain=args.terrain)
+            if args.scene_dir:
+                print(f"scene written to {scene}; run again to measure the pipeline in a fresh process")
+                return
         meta = json.loads((scene / "scene.json").read_text())
         views = [str(scene / v["file"]) for v in meta["view"]]
         base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
@@ -58,7 +66,7 @@ def main() -> None:
                                  reference_resampling=resampling, **region).summary
                 rows.append((f"{name}, reference by {resampling}", m))
     print(f"{args.size} x {args.size} tri-view '{args.terrain}' seed {args.seed}: {wall:.1f} s, peak RSS "
-          f"{peak:.2f} GiB (scene generation before: {base / 1024 / 1024:.2f} GiB); "
+          f"{peak:.2f} GiB (before the pipeline: {base / 1024 / 1024:.2f} GiB); "
           + ", ".join(f"{k} {v:.1f} s" for k, v in s["timings_s"].items()))
     for name, m in rows:
         print(f"  {name:36s} MAE {m['mae']:.2f} m, RMSE {m['rmse']:.2f} m, < 2.5 m {100 * m['within_2_5m']:.1f}%,"

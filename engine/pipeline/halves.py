@@ -13,7 +13,7 @@ from typing import Callable, Optional, Sequence
 import numpy as np
 
 from ..atomic import atomic_write_text
-from ..matching import GCCCParams
+from ..matching import GCCCParams, MatcherError, make_matcher
 from ..rpc import RPCError, RPCModel
 from .heightmaps import estimate_all, tile_size_for_memory
 from ..rpc.geodesy import utm_epsg
@@ -23,16 +23,21 @@ from .views import PipelineError, View, prepare
 
 def estimate_height_maps(views: Sequence[str], out_folder: str, reference: Optional[str] = None,
                          height_range=None, max_memory_gb: float = 4.0,
-                         params: Optional[GCCCParams] = None, device: str = "cpu",
+                         params: Optional[GCCCParams] = None, device: str = "auto",
+                         method: str = "gccc", model_path: Optional[str] = None,
                          progress: Optional[Callable[[float, str], None]] = None,
                          is_canceled: Optional[Callable[[], bool]] = None) -> dict:
     """Height and confidence rasters of every view into ``out_folder``; returns their paths."""
+    try:
+        matcher = make_matcher(method, device, model_path, params)
+    except MatcherError as exc:
+        raise PipelineError(str(exc)) from None
     ordered, (lo, hi) = prepare(views, reference, height_range)
-    maps = estimate_all(ordered, (lo, hi), params or GCCCParams(), tile_size_for_memory(max_memory_gb),
-                        device, progress, is_canceled)
+    tile_hw = tile_size_for_memory(max_memory_gb, bytes_per_pixel=matcher.bytes_per_tile_pixel)
+    maps = estimate_all(ordered, (lo, hi), matcher, tile_hw, progress, is_canceled)
     paths = write_height_maps(out_folder, ordered, maps)
     summary = {"views": [v.path for v in ordered], "reference": ordered[0].path,
-               "height_range_m": [lo, hi],
+               "method": method, "min_confidence": matcher.min_confidence, "height_range_m": [lo, hi],
                "height_maps": paths[0::2], "confidences": paths[1::2]}
     atomic_write_text(os.path.join(out_folder, "heightmaps.json"), json.dumps(summary, indent=2))
     return summary
@@ -57,15 +62,26 @@ def _read_map(path: str) -> tuple[View, np.ndarray]:
 def fuse_height_maps(height_maps: Sequence[str], out_dsm: str, confidences: Optional[Sequence[str]] = None,
                      resolution: Optional[float] = None, crs: Optional[str] = None,
                      aggregation: str = "max", min_views: int = 1, out_points: Optional[str] = None,
-                     min_confidence: float = 0.5,
+                     min_confidence: Optional[float] = None,
                      progress: Optional[Callable[[float, str], None]] = None) -> dict:
-    """DSM from per-view height rasters (each with its RPC); confidences optional (then all 1)."""
+    """DSM from per-view height rasters (each with its RPC); confidences optional (then all 1).
+
+    ``min_confidence`` defaults to the matcher's, read from the ``heightmaps.json`` that
+    :func:`estimate_height_maps` wrote beside the first height map (0.5 without one)."""
     from pyproj import CRS
 
     if len(height_maps) < 2:
         raise PipelineError(f"at least two height maps are needed, got {len(height_maps)}")
     if confidences is not None and len(confidences) != len(height_maps):
         raise PipelineError(f"{len(confidences)} confidence rasters for {len(height_maps)} height maps")
+    if min_confidence is None:
+        min_confidence = 0.5
+        meta_path = os.path.join(os.path.dirname(os.path.abspath(height_maps[0])), "heightmaps.json")
+        if os.path.exists(meta_path):
+            try:
+                min_confidence = float(json.loads(open(meta_path).read()).get("min_confidence", 0.5))
+            except (ValueError, TypeError):
+                pass
     loaded = [_read_map(p) for p in height_maps]
     views = [v for v, _ in loaded]
     heights = [h for _, h in loaded]

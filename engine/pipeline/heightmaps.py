@@ -15,11 +15,10 @@ from typing import Callable, Optional, Sequence
 import numpy as np
 
 from ..datasets.whu_tlc import crop_windows
-from ..matching import GCCCParams, gccc_height_map
 from .views import PipelineError, View
 
 TILE_HW = (384, 768)
-#: bytes of working memory per tile pixel of the GCCC sweep (measured, with margin)
+#: bytes of working memory per tile pixel (GCCC sweep and network alike, measured, with margin)
 BYTES_PER_TILE_PIXEL = 2500
 
 
@@ -57,11 +56,12 @@ def make_tiles(width: int, height: int, tile_hw=TILE_HW, overlap: float = 0.05) 
     return tiles
 
 
-def tile_size_for_memory(max_memory_gb: float, tile_hw=TILE_HW) -> tuple[int, int]:
-    """Shrink the tile (halving) until its sweep fits in ``max_memory_gb``."""
+def tile_size_for_memory(max_memory_gb: float, tile_hw=TILE_HW,
+                         bytes_per_pixel: float = BYTES_PER_TILE_PIXEL) -> tuple[int, int]:
+    """Shrink the tile (halving) until its matching fits in ``max_memory_gb``."""
     th, tw = tile_hw
     budget = max_memory_gb * 1024**3 * 0.5  # the other half: images, height maps, points
-    while th * tw * BYTES_PER_TILE_PIXEL > budget and th > 64:
+    while th * tw * bytes_per_pixel > budget and th > 64:
         th, tw = th // 2, tw // 2
     return th, tw
 
@@ -91,10 +91,12 @@ def source_window(ref: View, src: View, tile: Tile, heights: tuple[float, float]
 
 
 def estimate_height_map(ref: View, sources: Sequence[View], heights: tuple[float, float],
-                        params: GCCCParams = GCCCParams(), tile_hw=TILE_HW, device: str = "cpu",
+                        matcher, tile_hw=TILE_HW,
                         progress: Optional[Callable[[float], None]] = None,
                         is_canceled: Optional[Callable[[], bool]] = None) -> tuple[np.ndarray, np.ndarray, int]:
-    """(height, confidence, number of tiles) of ``ref`` (full size, float32, NaN = no height)."""
+    """(height, confidence, number of tiles) of ``ref`` (full size, float32, NaN = no height).
+
+    ``matcher``: a callable of :mod:`..matching.matchers` (GCCC or the network)."""
     height = np.full((ref.height, ref.width), np.nan, np.float32)
     conf = np.full((ref.height, ref.width), -1.0, np.float32)
     tiles = make_tiles(ref.width, ref.height, tile_hw)
@@ -112,7 +114,7 @@ def estimate_height_map(ref: View, sources: Sequence[View], heights: tuple[float
         if imgs:
             ref_img = ref.read(tile.c0, tile.r0, tile.w, tile.h)
             rpc = ref.rpc.crop(tile.c0, tile.r0, tile.w, tile.h)
-            h_t, c_t = gccc_height_map(ref_img, rpc, imgs, rpcs, heights, params, device)
+            h_t, c_t = matcher(ref_img, rpc, imgs, rpcs, heights)
             (a, b), (c, d) = tile.core_rows, tile.core_cols
             sl = (slice(a - tile.r0, b - tile.r0), slice(c - tile.c0, d - tile.c0))
             height[a:b, c:d] = h_t[sl]
@@ -122,8 +124,8 @@ def estimate_height_map(ref: View, sources: Sequence[View], heights: tuple[float
     return height, conf, len(tiles)
 
 
-def estimate_all(views: Sequence[View], heights: tuple[float, float], params: GCCCParams = GCCCParams(),
-                 tile_hw=TILE_HW, device: str = "cpu",
+def estimate_all(views: Sequence[View], heights: tuple[float, float], matcher,
+                 tile_hw=TILE_HW,
                  progress: Optional[Callable[[float, str], None]] = None,
                  is_canceled: Optional[Callable[[], bool]] = None) -> list[tuple[np.ndarray, np.ndarray]]:
     """Height maps of every view as reference (the others as sources)."""
@@ -136,6 +138,6 @@ def estimate_all(views: Sequence[View], heights: tuple[float, float], params: GC
         def sub(f, i=i):
             if progress is not None:
                 progress((i + f) / len(views), f"height map {i + 1}/{len(views)}")
-        h, c, _ = estimate_height_map(ref, others, heights, params, tile_hw, device, sub, is_canceled)
+        h, c, _ = estimate_height_map(ref, others, heights, matcher, tile_hw, sub, is_canceled)
         out.append((h, c))
     return out

@@ -17,7 +17,7 @@ from typing import Callable, Optional, Sequence
 import numpy as np
 
 from ..geotiff import write_geotiff
-from ..matching import GCCCParams
+from ..matching import METHODS, GCCCParams, MatcherError, make_matcher
 from ..atomic import atomic_write_text
 from ..fusion import DSMGrid, Rasterizer, fill_holes, iter_points
 from ..fusion.las import LasWriter
@@ -26,7 +26,6 @@ from .consistency import consistent_heights
 from .heightmaps import estimate_all, tile_size_for_memory
 from .views import PipelineError, View, prepare
 
-METHODS = ("gccc",)
 
 
 def ground_sampling_distance(view: View, h: float) -> float:
@@ -133,7 +132,8 @@ def reconstruct_dsm(
     min_views: int = 1,
     fill_holes_cells: int = 0,
     params: Optional[GCCCParams] = None,
-    device: str = "cpu",
+    device: str = "auto",
+    model_path: Optional[str] = None,
     progress: Optional[Callable[[float, str], None]] = None,
     is_canceled: Optional[Callable[[], bool]] = None,
 ) -> dict:
@@ -142,7 +142,9 @@ def reconstruct_dsm(
     Args:
         views: image paths (each with an RPC GDAL can read, or a sidecar beside it).
         out_dsm: GeoTIFF to write; a JSON summary is written beside it (``.json``).
-        method: "gccc" (the network matcher plugs in here later).
+        method: "gccc" (classical, no weights) or "tcsatmvs" (the network; ``model_path``
+            its weights, default the shipped ``models/tcsatmvs_synthetic.pt``).
+        device: "auto" (CUDA when torch sees a GPU), "cpu" or "cuda".
         reference: the view whose geometry leads (default: the most nadir); every view
             serves as reference in turn for the height maps.
         height_range: (min, max) metres, either may be None (then the RPCs' intersection).
@@ -163,6 +165,10 @@ def reconstruct_dsm(
     report = progress or (lambda f, m: None)
     if method not in METHODS:
         raise PipelineError(f"method must be one of {', '.join(METHODS)}; got {method!r}")
+    try:
+        matcher = make_matcher(method, device, model_path, params)
+    except MatcherError as exc:
+        raise PipelineError(str(exc)) from None
     if max_memory_gb <= 0:
         raise PipelineError(f"max_memory_gb must be positive, got {max_memory_gb}")
     t0 = time.perf_counter()
@@ -177,11 +183,11 @@ def reconstruct_dsm(
         except Exception:
             raise PipelineError(f"unknown CRS {crs!r}") from None
     res = float(resolution) if resolution else 2.5 * ground_sampling_distance(ref, ref.rpc.height_off)
-    tile_hw = tile_size_for_memory(max_memory_gb)
+    tile_hw = tile_size_for_memory(max_memory_gb, bytes_per_pixel=matcher.bytes_per_tile_pixel)
     timings = {"setup": time.perf_counter() - t0}
 
     t1 = time.perf_counter()
-    maps = estimate_all(ordered, (h_lo, h_hi), params or GCCCParams(), tile_hw, device,
+    maps = estimate_all(ordered, (h_lo, h_hi), matcher, tile_hw,
                         lambda f, m: report(0.05 + 0.75 * f, m), is_canceled)
     timings["height_maps"] = time.perf_counter() - t1
     if is_canceled is not None and is_canceled():
@@ -189,7 +195,8 @@ def reconstruct_dsm(
 
     t2 = time.perf_counter()
     fusion = fuse_and_write(ordered, [m[0] for m in maps], [m[1] for m in maps], out_dsm, res, out_crs,
-                            aggregation, min_views, out_points, report=report, fill=fill_holes_cells)
+                            aggregation, min_views, out_points, min_confidence=matcher.min_confidence,
+                            report=report, fill=fill_holes_cells)
     fused, x_size, grid, dsm = fusion["fused"], fusion["points"], fusion["grid"], fusion["dsm"]
     if out_height_maps:
         write_height_maps(out_height_maps, ordered, [(h, c, f) for (h, c), f in zip(maps, fused)],
@@ -200,7 +207,8 @@ def reconstruct_dsm(
                    "height_map_valid": float(np.isfinite(m[0]).mean()),
                    "consistent": float(np.isfinite(f).mean())}
                   for v, m, f in zip(ordered, maps, fused)],
-        "reference": ref.path, "method": method, "height_range_m": [h_lo, h_hi],
+        "reference": ref.path, "method": method, "device": matcher.device,
+        "min_confidence": matcher.min_confidence, "height_range_m": [h_lo, h_hi],
         "tile_size": list(tile_hw), "points": int(x_size), "crs": out_crs.to_string(),
         "resolution_m": res, "aggregation": aggregation, "dsm": out_dsm,
         "dsm_size": [grid.cols, grid.rows], "dsm_valid_cells": float(np.isfinite(dsm).mean()),

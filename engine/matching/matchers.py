@@ -1,0 +1,80 @@
+"""The pipeline's matchers behind one interface: GCCC (no weights) and the TC-SatMVS network.
+
+A matcher is called as ``matcher(ref_img, ref_rpc, src_imgs, src_rpcs, (h_lo, h_hi))`` and
+returns (height, confidence), (rows, cols) float32, height NaN where it finds none.  It also
+says which confidence the fusion's photometric filter keeps (``min_confidence``) and how much
+working memory a tile pixel costs (``bytes_per_tile_pixel``, to size tiles).
+"""
+from __future__ import annotations
+
+from typing import Optional
+
+from ..errors import EngineError
+from .gccc import GCCCParams, gccc_height_map
+
+METHODS = ("gccc", "tcsatmvs")
+
+
+class MatcherError(EngineError, ValueError):
+    """An unknown method or device, or a network that cannot run (torch or weights missing)."""
+
+
+def resolve_device(device: str) -> str:
+    """"auto" → "cuda" when torch sees a GPU, else "cpu"; "cuda" without one is an error."""
+    try:
+        import torch
+    except ImportError:
+        raise MatcherError("torch is not installed (see the README, 'Installing torch')") from None
+    if device in (None, "", "auto"):
+        return "cuda" if torch.cuda.is_available() else "cpu"
+    if device == "cuda" and not torch.cuda.is_available():
+        raise MatcherError("device 'cuda' was asked for, but torch sees no CUDA GPU")
+    if device not in ("cpu", "cuda") and not str(device).startswith("cuda:"):
+        raise MatcherError(f"device must be auto, cpu or cuda; got {device!r}")
+    return device
+
+
+class GCCCMatcher:
+    name = "gccc"
+    min_confidence = 0.5         # SNCC
+    bytes_per_tile_pixel = 2500  # measured, with margin
+
+    def __init__(self, params: Optional[GCCCParams] = None, device: str = "cpu") -> None:
+        self.params = params or GCCCParams()
+        self.device = resolve_device(device)
+
+    def __call__(self, ref_img, ref_rpc, src_imgs, src_rpcs, heights):
+        return gccc_height_map(ref_img, ref_rpc, src_imgs, src_rpcs, heights, self.params, self.device)
+
+
+class NetworkMatcher:
+    name = "tcsatmvs"
+    #: probability mass near the estimate below which a pixel has no height (tuned on
+    #: synthetic scenes of seeds not used in training or testing)
+    min_confidence = 0.3
+    bytes_per_tile_pixel = 2500  # measured peak of a 384 x 768 tile on the CPU, with margin
+
+    def __init__(self, model_path: Optional[str] = None, device: str = "auto") -> None:
+        from ..network import ModelError, load_model
+
+        self.device = resolve_device(device)
+        try:
+            self.model, self.meta = load_model(model_path, self.device)
+        except ModelError as exc:
+            raise MatcherError(str(exc)) from None
+
+    def __call__(self, ref_img, ref_rpc, src_imgs, src_rpcs, heights):
+        from ..network.inference import network_height_map
+
+        return network_height_map(self.model, ref_img, ref_rpc, src_imgs, src_rpcs, heights, self.device,
+                                  self.min_confidence)
+
+
+def make_matcher(method: str = "gccc", device: str = "cpu", model_path: Optional[str] = None,
+                 params: Optional[GCCCParams] = None):
+    """The matcher for ``method`` ("gccc" or "tcsatmvs")."""
+    if method == "gccc":
+        return GCCCMatcher(params, device)
+    if method == "tcsatmvs":
+        return NetworkMatcher(model_path, device)
+    raise MatcherError(f"method must be one of {', '.join(METHODS)}; got {method!r}")

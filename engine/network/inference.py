@@ -1,0 +1,34 @@
+"""Height map of one reference tile by the trained network (the pipeline's "tcsatmvs" matcher).
+
+Shapes: images (rows, cols), any numeric type; heights metres (ellipsoidal);
+pixel convention RPC native.  Images are standardised per window, as in training.
+"""
+from __future__ import annotations
+
+from typing import Sequence
+
+import numpy as np
+
+from ..rpc import RPCModel
+
+
+def network_height_map(model, ref_img: np.ndarray, ref_rpc: RPCModel, src_imgs: Sequence[np.ndarray],
+                       src_rpcs: Sequence[RPCModel], height_range: tuple[float, float],
+                       device: str = "cpu", min_confidence: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """(height, confidence) (rows, cols) float32 of the reference; height NaN where the
+    confidence (probability mass near the estimate, in [0, 1]) is below ``min_confidence``."""
+    import torch
+
+    dev = torch.device(device)
+
+    def tensor(a):
+        t = torch.as_tensor(np.asarray(a, dtype=np.float32), device=dev)
+        return ((t - t.mean()) / (t.std() + 1e-8))[None, None]
+
+    with torch.no_grad():
+        out = model([tensor(ref_img)] + [tensor(s) for s in src_imgs], [ref_rpc, *src_rpcs], height_range)
+    h = out["height"].float().cpu().numpy()
+    c = out["confidence"].float().cpu().numpy()
+    lo, hi = height_range
+    bad = (c < min_confidence) | ~np.isfinite(h) | (h < lo) | (h > hi)
+    return np.where(bad, np.nan, h).astype(np.float32), c.astype(np.float32)

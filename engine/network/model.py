@@ -1,0 +1,128 @@
+"""TC-SatMVS (Zhao et al., Remote Sensing 2024, section 2): two-stage coarse-to-fine heights.
+
+Stage 1 sweeps ``planes[0]`` fronto-parallel height planes over the whole
+height range on the 1/4 grid with 32-channel features; stage 2 sweeps
+``planes[1]`` per-pixel planes over [h̃ − λσ, h̃ + λσ] (Eq. 9) at full
+resolution with 8-channel features.  Each stage: RPC warping (2.2.1),
+variance cost (Eq. 6), recurrent GRU regularization (2.3), softmax over
+height, expectation (Eq. 7) and variance (Eq. 8) of the height.
+
+Shapes: images (1, 1, H_v, W_v) standardised, reference first; heights in
+metres (ellipsoidal); outputs (H, W) on the reference grid (stage 1: the 1/4
+grid, pixel i = full pixel 4i).  Batch size 1, as the paper trains.
+"""
+from __future__ import annotations
+
+from typing import Sequence
+
+import torch
+from torch import nn
+
+from ..rpc import RPCModel
+from .features import FeatureNet
+from .regularization import RecurrentRegularizer
+from .warping import PairWarp, plane_heights, strided_shape, upsample_strided, variance_cost
+
+STRIDES = (4, 1)
+
+
+def regress(logits: torch.Tensor, heights: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    """Softmax over planes, Eq. (7) expectation, Eq. (8) variance, and a confidence.
+
+    logits, heights: (D, H, W). Returns (height, sigma, confidence), each (H, W); the confidence
+    is the probability mass of the planes within 1.5 planes of the expected index (MVSNet's
+    photometric confidence, over 4 planes when they exist), in [0, 1].
+    """
+    prob = torch.softmax(logits, dim=0)
+    h = (prob * heights).sum(0)                                  # Eq. (7)
+    var = (prob * (heights - h[None]) ** 2).sum(0)               # Eq. (8)
+    d = prob.shape[0]
+    idx = (prob * torch.arange(d, dtype=prob.dtype, device=prob.device)[:, None, None]).sum(0)
+    near = (torch.arange(d, device=prob.device, dtype=prob.dtype)[:, None, None] - idx[None]).abs() <= 1.5
+    conf = (prob * near).sum(0)
+    return h, var.clamp_min(0).sqrt(), conf
+
+
+class TCSatMVS(nn.Module):
+    """The network; the default constructor is the paper's configuration.
+
+    Args:
+        planes: height planes per stage {32, 8}.
+        interval_ratio: plane interval of each stage relative to the finest {4, 1}; it sets the
+            smallest stage-2 search (where σ is tiny): (planes[1] − 1) planes of the stage-1
+            interval divided by 4 (the paper is silent on a floor; without one a confident
+            but wrong stage 1 could never be corrected).
+        lam: λ of Eq. (9), 1.5.
+        channels: feature channels per stage {32, 8}.
+        reg_base: GRU channels at the finest scale of each stage's regularizer.
+    """
+
+    VERSION = 1
+
+    def __init__(self, planes: Sequence[int] = (32, 8), interval_ratio: Sequence[float] = (4, 1),
+                 lam: float = 1.5, channels: Sequence[int] = (32, 8), reg_base: Sequence[int] = (8, 8)) -> None:
+        super().__init__()
+        self.config = dict(planes=list(planes), interval_ratio=list(interval_ratio), lam=float(lam),
+                           channels=list(channels), reg_base=list(reg_base))
+        self.planes = tuple(int(p) for p in planes)
+        self.ratio = tuple(float(r) for r in interval_ratio)
+        self.lam = float(lam)
+        self.features = FeatureNet(channels[0], channels[1])
+        self.reg1 = RecurrentRegularizer(channels[0], reg_base[0])
+        self.reg2 = RecurrentRegularizer(channels[1], reg_base[1])
+
+    # ---------------------------------------------------------------- stages
+    def _stage(self, reg, ref_feat, src_feats, warps, heights, stride):
+        def planes():
+            for d in range(heights.shape[0]):
+                hd = heights[d:d + 1]
+                warped, inside = zip(*(w.sample(f, hd, stride) for w, f in zip(warps, src_feats)))
+                yield variance_cost(ref_feat, warped, inside)
+        logits = reg(planes())[0]                                    # (D, H, W)
+        return regress(logits, heights)
+
+    def forward(self, images: Sequence[torch.Tensor], rpcs: Sequence[RPCModel],
+                height_range: tuple[float, float]) -> dict:
+        """Height map of ``images[0]`` (the reference) from all views.
+
+        Returns a dict: ``height`` (H, W) final heights, ``sigma`` and ``confidence`` (H, W),
+        ``stage1`` {height, sigma, confidence} on the 1/4 grid.
+        """
+        if len(images) < 2 or len(images) != len(rpcs):
+            raise ValueError(f"need ≥ 2 views with one RPC each, got {len(images)} images, {len(rpcs)} RPCs")
+        lo, hi = (float(v) for v in height_range)
+        if not hi > lo:
+            raise ValueError(f"empty height range [{lo}, {hi}]")
+        dev = images[0].device
+        full_hw = tuple(images[0].shape[-2:])
+        feats = [self.features(img) for img in images]
+        coarse = [f[0] for f in feats]
+        fine = [f[1] for f in feats]
+        # stage 1: fronto-parallel planes over the whole range, 1/4 grid
+        s1 = STRIDES[0]
+        hw1 = strided_shape(full_hw, s1)
+        margin = 0.5 * (hi - lo)
+        warps1 = [PairWarp(rpcs[0], r, hw1, s1, lo - margin, hi + margin, dev) for r in rpcs[1:]]
+        h1_planes = plane_heights(lo, hi, self.planes[0], hw1, dev)
+        h1, sig1, conf1 = self._stage(self.reg1, coarse[0], coarse[1:], warps1, h1_planes, s1)
+        # stage 2: per-pixel planes over [h − λσ, h + λσ] (Eq. 9), full resolution
+        step1 = (hi - lo) / max(self.planes[0] - 1, 1)
+        floor = 0.5 * (self.planes[1] - 1) * step1 * self.ratio[1] / self.ratio[0]
+        hu = upsample_strided(h1.detach()[None, None], s1, full_hw)[0, 0]
+        su = upsample_strided(sig1.detach()[None, None], s1, full_hw)[0, 0]
+        half = (self.lam * su).clamp(min=floor, max=0.5 * (hi - lo))
+        t = torch.linspace(-1.0, 1.0, self.planes[1], device=dev, dtype=hu.dtype)[:, None, None]
+        h2_planes = hu[None] + t * half[None]
+        warps2 = [PairWarp(rpcs[0], r, full_hw, 1, lo - margin, hi + margin, dev) for r in rpcs[1:]]
+        h2, sig2, conf2 = self._stage(self.reg2, fine[0], fine[1:], warps2, h2_planes, 1)
+        return {"height": h2, "sigma": sig2, "confidence": conf2,
+                "stage1": {"height": h1, "sigma": sig1, "confidence": conf1}}
+
+    # ------------------------------------------------------------ reporting
+    def parameter_counts(self) -> dict[str, int]:
+        """Trainable parameters per module and in total."""
+        out = {name: sum(p.numel() for p in m.parameters()) for name, m in
+               (("features", self.features), ("regularizer stage 1", self.reg1),
+                ("regularizer stage 2", self.reg2))}
+        out["total"] = sum(p.numel() for p in self.parameters())
+        return out

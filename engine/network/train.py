@@ -1,0 +1,278 @@
+"""Training TC-SatMVS on WHU-TLC-format folders (the paper's recipe, section 3.1).
+
+RMSprop, learning rate 1e-3, 25 epochs, halved after epochs 6, 8 and 12 (the
+scheduler steps once per epoch), batch 1, loss Eq. (10–11).  Every epoch is
+validated on the ``test`` split with the height-map metrics (MAE, RMSE,
+< 2.5 m, < 7.5 m), logged to ``log.csv`` / ``log.json`` with ``curves.png``,
+and checkpointed (``checkpoint.pt``, resumable; ``best.pt`` and ``last.pt``
+are plain weights files for :func:`load_model`).
+
+For CPUs the reference can be cut into random ``crop_hw`` windows of each
+sample (its RPC cropped with it; each source keeps the window its rays reach)
+and an epoch can be limited to ``iterations`` samples.
+"""
+from __future__ import annotations
+
+import csv
+import dataclasses
+import json
+import math
+import os
+import random
+import time
+from typing import Callable, Optional
+
+import numpy as np
+
+from ..atomic import atomic_output, atomic_write_text
+from ..accuracy.metrics import heightmap_metrics
+from ..datasets.whu_tlc import WHUTLCDataset, rpc_from_vector
+from ..errors import EngineError
+from .augment import Photometric
+from .loss import tcsatmvs_loss
+from .model import TCSatMVS
+from .weights import save_model
+
+
+class TrainingError(EngineError, ValueError):
+    """Bad training set-up (data folder, output folder, parameters)."""
+
+
+@dataclasses.dataclass
+class TrainConfig:
+    data_root: str                      # WHU-TLC-format folder with train/ (and test/ for validation)
+    out_dir: str                        # logs, checkpoints, weights
+    epochs: int = 25
+    lr: float = 1e-3
+    milestones: tuple = (6, 8, 12)      # epochs after which the learning rate is halved
+    lr_gamma: float = 0.5
+    iterations: Optional[int] = None    # samples per epoch (None: the whole train split)
+    crop_hw: Optional[tuple] = None     # random reference window (rows, cols); None: whole sample
+    val_samples: Optional[int] = None   # validation samples per epoch (None: the whole test split)
+    seed: int = 0
+    device: str = "auto"
+    augment: bool = True
+    resume: bool = True
+    planes: tuple = (32, 8)
+
+
+def pick_device(name: str) -> str:
+    import torch
+
+    if name == "auto":
+        return "cuda" if torch.cuda.is_available() else "cpu"
+    if name == "cuda" and not torch.cuda.is_available():
+        raise TrainingError("device 'cuda' asked for, but torch sees no CUDA GPU")
+    if name not in ("cpu", "cuda"):
+        raise TrainingError(f"device must be auto, cpu or cuda, got {name!r}")
+    return name
+
+
+def seed_everything(seed: int) -> None:
+    import torch
+
+    random.seed(seed)
+    np.random.seed(seed)
+    torch.manual_seed(seed)
+
+
+def _window(rpc_ref, rpc_src, r0, c0, h, w, heights, src_hw, margin=16):
+    """(c0, r0, w, h) of the source pixels reachable from a reference window, clipped."""
+    t = np.linspace(0.0, 1.0, 5)
+    cs = np.concatenate([c0 + t * (w - 1), np.full(5, c0 + w - 1.0), c0 + t * (w - 1), np.full(5, float(c0))])
+    rs = np.concatenate([np.full(5, float(r0)), r0 + t * (h - 1), np.full(5, r0 + h - 1.0), r0 + t * (h - 1)])
+    cols, rows = [], []
+    for z in heights:
+        lon, lat = rpc_ref.localize(cs, rs, np.full_like(cs, z))
+        sc, sr = rpc_src.project(lon, lat, np.full_like(cs, z))
+        cols.append(sc)
+        rows.append(sr)
+    cols, rows = np.concatenate(cols), np.concatenate(rows)
+    H, W = src_hw
+    a = int(np.clip(np.floor(np.nanmin(cols)) - margin, 0, W - 1))
+    b = int(np.clip(np.ceil(np.nanmax(cols)) + margin + 1, a + 1, W))
+    c = int(np.clip(np.floor(np.nanmin(rows)) - margin, 0, H - 1))
+    d = int(np.clip(np.ceil(np.nanmax(rows)) + margin + 1, c + 1, H))
+    return a, c, b - a, d - c
+
+
+def prepare_sample(item: dict, crop_hw: Optional[tuple], rng: random.Random, device: str):
+    """Tensors for one forward pass: (images, rpcs, height_range, height, mask) on ``device``.
+
+    With ``crop_hw`` the reference is cut to a random window (a multiple of 4 from the
+    origin, so that the 1/4 truth stays aligned) and each source to what that window reaches.
+    """
+    imgs = item["images"]
+    rpcs = [rpc_from_vector(r.numpy()) for r in item["rpcs"]]
+    lo, hi = (float(v) for v in item["height_range"])
+    H, W = imgs.shape[-2:]
+    height = {k: v for k, v in item["height"].items()}
+    mask = {k: v for k, v in item["mask"].items()}
+    views = [imgs[v:v + 1] for v in range(imgs.shape[0])]
+    if crop_hw is not None and (crop_hw[0] < H or crop_hw[1] < W):
+        h, w = min(crop_hw[0], H), min(crop_hw[1], W)
+        r0 = 4 * rng.randrange(0, (H - h) // 4 + 1)
+        c0 = 4 * rng.randrange(0, (W - w) // 4 + 1)
+        new_views, new_rpcs = [views[0][..., r0:r0 + h, c0:c0 + w]], [rpcs[0].crop(c0, r0, w, h)]
+        for img, rpc in zip(views[1:], rpcs[1:]):
+            a, c, ww, hh = _window(rpcs[0], rpc, r0, c0, h, w, (lo, hi), (H, W))
+            new_views.append(img[..., c:c + hh, a:a + ww])
+            new_rpcs.append(rpc.crop(a, c, ww, hh))
+        views, rpcs = new_views, new_rpcs
+        height = {"full": height["full"][r0:r0 + h, c0:c0 + w],
+                  "stage1": height["stage1"][r0 // 4:(r0 + h + 3) // 4, c0 // 4:(c0 + w + 3) // 4]}
+        mask = {"full": mask["full"][r0:r0 + h, c0:c0 + w],
+                "stage1": mask["stage1"][r0 // 4:(r0 + h + 3) // 4, c0 // 4:(c0 + w + 3) // 4]}
+    views = [v.to(device) for v in views]
+    height = {k: height[k].to(device) for k in ("full", "stage1")}
+    mask = {k: mask[k].to(device) for k in ("full", "stage1")}
+    return views, rpcs, (lo, hi), height, mask
+
+
+def validate(model: TCSatMVS, dataset, n: Optional[int], device: str) -> dict:
+    """Mean height-map metrics (stage 2, full resolution) over the first ``n`` samples."""
+    import torch
+
+    model.eval()
+    rows = []
+    with torch.no_grad():
+        for i in range(len(dataset) if n is None else min(n, len(dataset))):
+            views, rpcs, hr, height, mask = prepare_sample(dataset[i], None, random.Random(0), device)
+            out = model(views, rpcs, hr)
+            truth = height["full"].cpu().numpy()
+            rows.append(heightmap_metrics(out["height"].cpu().numpy(), truth, mask["full"].cpu().numpy()))
+    model.train()
+    keys = ("mae", "rmse", "within_2_5m", "within_7_5m")
+    return {k: float(np.mean([r[k] for r in rows])) for k in keys} if rows else {}
+
+
+def plot_curves(log: list[dict], path: str) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    ep = [r["epoch"] for r in log]
+    fig, ax = plt.subplots(1, 3, figsize=(12, 3.4))
+    ax[0].plot(ep, [r["train_loss"] for r in log], "o-")
+    ax[0].set(title="training loss (Eq. 11)", xlabel="epoch")
+    for k, lab in (("val_mae", "MAE"), ("val_rmse", "RMSE")):
+        ax[1].plot(ep, [r.get(k, math.nan) for r in log], "o-", label=lab)
+    ax[1].set(title="validation (m)", xlabel="epoch")
+    ax[1].legend()
+    for k, lab in (("val_within_2_5m", "< 2.5 m"), ("val_within_7_5m", "< 7.5 m")):
+        ax[2].plot(ep, [100 * r.get(k, math.nan) for r in log], "o-", label=lab)
+    ax[2].set(title="validation share (%)", xlabel="epoch")
+    ax[2].legend()
+    fig.tight_layout()
+    with atomic_output(path) as tmp:
+        fig.savefig(tmp, dpi=90, format="png")
+    plt.close(fig)
+
+
+def _write_logs(out_dir: str, log: list[dict]) -> None:
+    atomic_write_text(os.path.join(out_dir, "log.json"), json.dumps(log, indent=1))
+    keys = list(dict.fromkeys(k for r in log for k in r))
+    with atomic_output(os.path.join(out_dir, "log.csv")) as tmp:
+        with open(tmp, "w", newline="") as f:
+            w = csv.DictWriter(f, keys)
+            w.writeheader()
+            w.writerows(log)
+    plot_curves(log, os.path.join(out_dir, "curves.png"))
+
+
+def train(cfg: TrainConfig, progress: Optional[Callable[[float, str], None]] = None,
+          is_canceled: Optional[Callable[[], bool]] = None) -> dict:
+    """Train (or resume) and return a summary (epochs done, best validation, files, timings).
+
+    Cancellation stops between iterations; the checkpoint of the last finished epoch is kept.
+    """
+    import torch
+
+    device = pick_device(cfg.device)
+    try:
+        train_set = WHUTLCDataset(cfg.data_root, "train",
+                                  augment=Photometric(cfg.seed) if cfg.augment else None)
+    except EngineError as exc:
+        raise TrainingError(f"training data: {exc}") from None
+    try:
+        val_set = WHUTLCDataset(cfg.data_root, "test")
+    except EngineError:
+        val_set = None
+    if cfg.epochs < 1:
+        raise TrainingError(f"epochs must be ≥ 1, got {cfg.epochs}")
+    os.makedirs(cfg.out_dir, exist_ok=True)
+    seed_everything(cfg.seed)
+    model = TCSatMVS(planes=cfg.planes).to(device)
+    opt = torch.optim.RMSprop(model.parameters(), lr=cfg.lr)
+    sched = torch.optim.lr_scheduler.MultiStepLR(opt, milestones=list(cfg.milestones), gamma=cfg.lr_gamma)
+    ckpt_path = os.path.join(cfg.out_dir, "checkpoint.pt")
+    log: list[dict] = []
+    rng = random.Random(cfg.seed)  # sample order and crop windows
+    start_epoch = 0
+    best = math.inf
+    if cfg.resume and os.path.exists(ckpt_path):
+        ck = torch.load(ckpt_path, map_location=device, weights_only=False)
+        model.load_state_dict(ck["model"])
+        opt.load_state_dict(ck["optimizer"])
+        sched.load_state_dict(ck["scheduler"])
+        log, start_epoch, best = ck["log"], ck["epoch"], ck["best"]
+        rng.setstate(ck["py_rng"])
+        torch.set_rng_state(ck["torch_rng"])
+    n_iter = len(train_set) if cfg.iterations is None else int(cfg.iterations)
+    total = max(1, (cfg.epochs - start_epoch) * n_iter)
+    done = 0
+    t_start = time.perf_counter()
+    canceled = False
+    for epoch in range(start_epoch, cfg.epochs):
+        model.train()
+        if cfg.augment:  # per-epoch seed: a resumed run draws what an uninterrupted one would
+            train_set.augment = Photometric(cfg.seed + 1000 * (epoch + 1))
+        order = list(range(len(train_set)))
+        rng.shuffle(order)
+        order = (order * (n_iter // max(len(order), 1) + 1))[:n_iter]
+        losses, t_ep = [], time.perf_counter()
+        for k, idx in enumerate(order):
+            if is_canceled is not None and is_canceled():
+                canceled = True
+                break
+            views, rpcs, hr, height, mask = prepare_sample(train_set[idx], cfg.crop_hw, rng, device)
+            out = model(views, rpcs, hr)
+            loss, parts = tcsatmvs_loss(out, height, mask)
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+            losses.append(float(loss.detach()))
+            done += 1
+            if progress is not None:
+                progress(done / total, f"epoch {epoch + 1}/{cfg.epochs} iteration {k + 1}/{n_iter} "
+                                       f"loss {losses[-1]:.3f}")
+        if canceled:
+            break
+        sched.step()
+        row = {"epoch": epoch + 1, "lr": opt.param_groups[0]["lr"] / 1.0,
+               "train_loss": float(np.mean(losses)), "seconds": time.perf_counter() - t_ep,
+               "iterations": len(losses)}
+        if val_set is not None:
+            row.update({f"val_{k}": v for k, v in validate(model, val_set, cfg.val_samples, device).items()})
+        log.append(row)
+        score = row.get("val_mae", row["train_loss"])
+        meta = {"epoch": epoch + 1, "config": {k: (list(v) if isinstance(v, tuple) else v)
+                                               for k, v in dataclasses.asdict(cfg).items()},
+                "device": device, "validation": {k: v for k, v in row.items() if k.startswith("val_")}}
+        save_model(model, os.path.join(cfg.out_dir, "last.pt"), meta)
+        if score < best:
+            best = score
+            save_model(model, os.path.join(cfg.out_dir, "best.pt"), meta)
+        with atomic_output(ckpt_path) as tmp:
+            torch.save({"model": model.state_dict(), "optimizer": opt.state_dict(),
+                        "scheduler": sched.state_dict(), "log": log, "epoch": epoch + 1, "best": best,
+                        "py_rng": rng.getstate(), "torch_rng": torch.get_rng_state()}, tmp)
+        _write_logs(cfg.out_dir, log)
+    wall = time.perf_counter() - t_start
+    return {"epochs_done": len(log), "canceled": canceled, "best_score": best, "log": log,
+            "device": device, "seconds": wall,
+            "iterations_per_second": done / wall if wall > 0 else 0.0,
+            "files": {k: os.path.join(cfg.out_dir, f) for k, f in
+                      (("best", "best.pt"), ("last", "last.pt"), ("checkpoint", "checkpoint.pt"),
+                       ("log_csv", "log.csv"), ("log_json", "log.json"), ("curves", "curves.png"))}}

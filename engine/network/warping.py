@@ -1,0 +1,141 @@
+"""Differentiable RPC warping of source features onto the reference grid (paper 2.2.1).
+
+For a reference pixel p (full-resolution coordinates) and a height h, the
+source pixel is q(p, h) = P_src(L_ref(p, h), h): L the reference RPC's
+localization, P the source RPC's projection, both through the torch RPC
+engine in float64.  Over a height range q is, to far below a hundredth of a
+pixel, a quadratic in h (the RPC is a ratio of cubics with tiny higher terms),
+so q is computed exactly at three node heights and interpolated (Lagrange)
+for every plane and pixel, including the per-pixel planes of stage 2.
+
+Pixel convention: RPC native ((0, 0) = centre of the top-left pixel).  A
+feature map of stride s holds full-resolution pixel s·i at index i, so its
+continuous coordinate is q / s and ``grid_sample(align_corners=True)`` reads
+it exactly (normalised x = 2 (q / s) / (W − 1) − 1; SatMVS's code is half a
+pixel off here).  This is the RPC "scaled for the 1/4 stage" about the
+top-left pixel centre.
+"""
+from __future__ import annotations
+
+import math
+from typing import Sequence
+
+import torch
+import torch.nn.functional as F
+
+from ..rpc import RPCModel
+
+#: lattice step (grid pixels) of the exact RPC evaluations
+LATTICE = 8
+
+
+class PairWarp:
+    """Source coordinates of a strided reference grid as quadratics in height.
+
+    Args:
+        ref_rpc, src_rpc: RPCs of the reference and source images (full resolution).
+        grid_hw: (rows, cols) of the strided reference grid; its pixel (i, j) is the
+            full-resolution reference pixel (stride·i, stride·j).
+        stride: reference grid stride in full-resolution pixels (4 for stage 1, 1 for stage 2).
+        h_lo, h_hi: heights (m) the quadratics must serve (planes may lie a little outside).
+    """
+
+    def __init__(self, ref_rpc: RPCModel, src_rpc: RPCModel, grid_hw: tuple[int, int], stride: int,
+                 h_lo: float, h_hi: float, device: torch.device) -> None:
+        rows, cols = grid_hw
+        # the exact mapping is evaluated on a lattice of every LATTICE-th grid pixel (last row and
+        # column included) and interpolated bilinearly: at a fixed height the image-to-image
+        # mapping is smooth to ~1e-7 px / px², so this costs < 1e-5 px (checked by the tests)
+        nr = min(rows, -(-(rows - 1) // LATTICE) + 1)
+        nc = min(cols, -(-(cols - 1) // LATTICE) + 1)
+        r = torch.linspace(0, rows - 1, nr, dtype=torch.float64, device=device) * stride
+        c = torch.linspace(0, cols - 1, nc, dtype=torch.float64, device=device) * stride
+        r, c = torch.meshgrid(r, c, indexing="ij")
+        self.nodes = (float(h_lo), 0.5 * (h_lo + h_hi), float(h_hi))
+        qc, qr = [], []
+        for h in self.nodes:
+            hh = torch.full_like(c, h)
+            lon, lat = ref_rpc.localize(c, r, hh)
+            sc, sr = src_rpc.project(lon, lat, hh)
+            qc.append(sc)
+            qr.append(sr)
+        q = torch.stack(qc + qr)[None]  # (1, 6, nr, nc) full-resolution source pixels
+        if (nr, nc) != (rows, cols):
+            q = F.interpolate(q, size=(rows, cols), mode="bilinear", align_corners=True)
+        self.qc = q[0, :3].contiguous()  # (3, rows, cols) float64
+        self.qr = q[0, 3:].contiguous()
+
+    def source_pixels(self, h: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """(col, row) float64 full-resolution source pixels for heights ``h`` (..., rows, cols)."""
+        h0, h1, h2 = self.nodes
+        h = h.to(torch.float64)
+        w0 = (h - h1) * (h - h2) / ((h0 - h1) * (h0 - h2))
+        w1 = (h - h0) * (h - h2) / ((h1 - h0) * (h1 - h2))
+        w2 = (h - h0) * (h - h1) / ((h2 - h0) * (h2 - h1))
+        col = w0 * self.qc[0] + w1 * self.qc[1] + w2 * self.qc[2]
+        row = w0 * self.qr[0] + w1 * self.qr[1] + w2 * self.qr[2]
+        return col, row
+
+    def sample(self, features: torch.Tensor, h: torch.Tensor, stride: int) -> tuple[torch.Tensor, torch.Tensor]:
+        """Warp ``features`` (1, C, Hs, Ws) of stride ``stride`` to the planes ``h`` (D, rows, cols).
+
+        Returns (warped (D, C, rows, cols), inside (D, 1, rows, cols) bool).
+        """
+        col, row = self.source_pixels(h)
+        hs, ws = features.shape[-2:]
+        x = col / stride
+        y = row / stride
+        inside = (x >= -0.5) & (x <= ws - 0.5) & (y >= -0.5) & (y <= hs - 0.5) & torch.isfinite(x)
+        gx = 2.0 * x / max(ws - 1, 1) - 1.0
+        gy = 2.0 * y / max(hs - 1, 1) - 1.0
+        grid = torch.stack([gx, gy], -1).nan_to_num(-2.0).to(features.dtype)  # (D, rows, cols, 2)
+        d = grid.shape[0]
+        warped = F.grid_sample(features.expand(d, -1, -1, -1), grid, mode="bilinear",
+                               padding_mode="zeros", align_corners=True)
+        return warped, inside[:, None]
+
+
+def variance_cost(ref: torch.Tensor, warped: Sequence[torch.Tensor],
+                  inside: Sequence[torch.Tensor]) -> torch.Tensor:
+    """Eq. (6): the variance of the feature volumes across views, Σ_i (V_i − V̄)² / N.
+
+    ``ref`` (1, C, H, W) is replicated over the planes; ``warped[k]`` (D, C, H, W) with
+    ``inside[k]`` (D, 1, H, W).  Where a source ray leaves its image that view is left out of
+    the mean and the variance (N counts the views present), instead of entering as zeros.
+    """
+    n = 1.0
+    s = ref
+    s2 = ref * ref
+    for w, m in zip(warped, inside):
+        m = m.to(w.dtype)
+        n = n + m
+        s = s + w * m
+        s2 = s2 + w * w * m
+    mean = s / n
+    return (s2 / n - mean * mean).clamp_min(0.0)
+
+
+def plane_heights(lo: float, hi: float, n: int, shape: tuple[int, int], device) -> torch.Tensor:
+    """(n, rows, cols) float32 fronto-parallel planes lo … hi (stage 1)."""
+    h = torch.linspace(lo, hi, n, dtype=torch.float32, device=device)
+    return h[:, None, None].expand(n, *shape).contiguous()
+
+
+def upsample_strided(x: torch.Tensor, stride: int, size: tuple[int, int]) -> torch.Tensor:
+    """Bilinear upsampling of a strided map (1, C, h, w) to the full grid ``size`` (pixel i of the
+    strided map is full pixel stride·i; beyond the last strided pixel the edge is held)."""
+    h, w = x.shape[-2:]
+    rows = torch.arange(size[0], dtype=torch.float64, device=x.device) / stride
+    cols = torch.arange(size[1], dtype=torch.float64, device=x.device) / stride
+    gy = (2.0 * rows / max(h - 1, 1) - 1.0).clamp(-1, 1)
+    gx = (2.0 * cols / max(w - 1, 1) - 1.0).clamp(-1, 1)
+    gy, gx = torch.meshgrid(gy, gx, indexing="ij")
+    grid = torch.stack([gx, gy], -1)[None].to(x.dtype)
+    return F.grid_sample(x, grid, mode="bilinear", padding_mode="border", align_corners=True)
+
+
+def strided_shape(hw: tuple[int, int], stride: int) -> tuple[int, int]:
+    return (math.ceil(hw[0] / stride), math.ceil(hw[1] / stride))
+
+
+__all__ = ["PairWarp", "variance_cost", "plane_heights", "upsample_strided", "strided_shape"]

@@ -1,0 +1,62 @@
+"""Train TC-SatMVS on a WHU-TLC-format folder (the paper's recipe; CPU-sized options).
+
+GPU (the paper's set-up): ``python scripts/train_model.py --data data/synthetic --out runs/gpu``
+2-core CPU (the shipped weights' command is in models/README.md):
+``python scripts/train_model.py --data data/synthetic --out runs/cpu --crop 128x256 --iterations 200
+--val-samples 4`` and then ``--export models/tcsatmvs_synthetic.pt`` copies the best weights.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _package import import_package  # noqa: E402
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--data", required=True, help="WHU-TLC-format root with train/ and test/")
+    ap.add_argument("--out", required=True, help="run folder (logs, checkpoints, weights)")
+    ap.add_argument("--epochs", type=int, default=25)
+    ap.add_argument("--lr", type=float, default=1e-3)
+    ap.add_argument("--iterations", type=int, help="samples per epoch (default: the whole split)")
+    ap.add_argument("--crop", help="random reference window ROWSxCOLS (default: whole 384x768 sample)")
+    ap.add_argument("--val-samples", type=int, help="validation samples per epoch (default: all)")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--device", default="auto", choices=("auto", "cpu", "cuda"))
+    ap.add_argument("--no-augment", action="store_true")
+    ap.add_argument("--fresh", action="store_true", help="ignore an existing checkpoint")
+    ap.add_argument("--export", help="copy the best weights here when training ends")
+    args = ap.parse_args()
+    import_package()
+    from tcsatmvs.engine.network.train import TrainConfig, train
+
+    crop = tuple(int(v) for v in args.crop.lower().split("x")) if args.crop else None
+    cfg = TrainConfig(data_root=args.data, out_dir=args.out, epochs=args.epochs, lr=args.lr,
+                      iterations=args.iterations, crop_hw=crop, val_samples=args.val_samples,
+                      seed=args.seed, device=args.device, augment=not args.no_augment,
+                      resume=not args.fresh)
+    t = time.perf_counter()
+    last = [0.0]
+
+    def progress(f: float, msg: str) -> None:
+        if time.perf_counter() - last[0] > 20:
+            last[0] = time.perf_counter()
+            print(f"[{100 * f:5.1f}% {time.perf_counter() - t:6.0f} s] {msg}", flush=True)
+    s = train(cfg, progress)
+    for row in s["log"]:
+        print(json.dumps(row))
+    print(f"{s['epochs_done']} epochs, {s['iterations_per_second']:.2f} it/s on {s['device']}, "
+          f"{time.perf_counter() - t:.0f} s; best validation score {s['best_score']:.3f}")
+    if args.export:
+        shutil.copyfile(s["files"]["best"], args.export)
+        print(f"best weights copied to {args.export}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,220 @@
+"""The TC-SatMVS network: blocks, RPC warping, cost, regression, loss, weights, training."""
+import json
+import os
+import random
+
+import numpy as np
+import pytest
+import torch
+
+from tcsatmvs.engine.datasets import WHUTLCDataset, export_whu_tlc, rpc_from_vector
+from tcsatmvs.engine.network import ModelError, TCSatMVS, load_model, save_model
+from tcsatmvs.engine.network.blocks import ContextualAttention, ConvGRUCell
+from tcsatmvs.engine.network.features import FeatureNet
+from tcsatmvs.engine.network.loss import tcsatmvs_loss
+from tcsatmvs.engine.network.model import regress
+from tcsatmvs.engine.network.regularization import RecurrentRegularizer
+from tcsatmvs.engine.network.train import TrainConfig, prepare_sample, train
+from tcsatmvs.engine.network.warping import PairWarp, upsample_strided, variance_cost
+from tcsatmvs.engine.synthetic import make_scene
+
+PAPER_PARAMETERS = 624_546
+
+
+@pytest.fixture(scope="module")
+def whu(tmp_path_factory):
+    base = tmp_path_factory.mktemp("net")
+    make_scene(str(base / "scene"), seed=31, size=(800, 420), terrain="urban")
+    root = base / "whu"
+    export_whu_tlc(str(base / "scene"), str(root), split="train")
+    export_whu_tlc(str(base / "scene"), str(root), split="test")
+    return root
+
+
+def test_size_within_the_papers_count_and_file_limit(tmp_path):
+    m = TCSatMVS()
+    counts = m.parameter_counts()
+    print(counts)
+    assert counts["total"] == sum(v for k, v in counts.items() if k != "total")
+    assert counts["total"] <= PAPER_PARAMETERS
+    save_model(m, str(tmp_path / "w.pt"))
+    assert os.path.getsize(tmp_path / "w.pt") <= 2.6e6
+    uses = {type(mod).__name__ for mod in m.modules()}
+    assert {"PixelShuffle", "ContextualAttention", "ConvGRUCell"} <= uses
+    assert "ConvTranspose2d" not in uses
+    assert any(isinstance(mod, torch.nn.Conv2d) and mod.groups > 1 for mod in m.modules())
+
+
+def test_feature_shapes_on_odd_sizes():
+    f = FeatureNet().eval()
+    with torch.no_grad():
+        c, d = f(torch.randn(1, 1, 101, 70))
+    assert c.shape == (1, 32, 26, 18) and d.shape == (1, 8, 101, 70)
+
+
+def test_contextual_attention_is_local():
+    torch.manual_seed(0)
+    blk = ContextualAttention(16).eval()
+    x = torch.randn(1, 16, 20, 20)
+    y = x.clone()
+    y[..., 0, 0] += 10.0  # changes reach at most the 3 x 3 key window plus the 3 x 3 value window
+    with torch.no_grad():
+        d = (blk(x) - blk(y)).abs().sum(1)[0]
+    assert d[0:3, 0:3].max() > 0 and float(d[5:, :].max()) == 0.0 and float(d[:, 5:].max()) == 0.0
+
+
+def test_gru_keeps_state_and_regularizer_accepts_a_generator():
+    cell = ConvGRUCell(4, 6)
+    h = cell(torch.randn(1, 4, 8, 8), None)
+    assert h.shape == (1, 6, 8, 8) and h.abs().max() < 1
+    reg = RecurrentRegularizer(4)
+    out = reg(torch.randn(1, 4, 10, 14) for _ in range(5))
+    assert out.shape == (1, 5, 10, 14)
+
+
+def _crop(whu, index=0):
+    ds = WHUTLCDataset(str(whu), "train")
+    item = ds[index]
+    return item, [rpc_from_vector(r.numpy()) for r in item["rpcs"]]
+
+
+def test_warp_matches_exact_rpc_and_pixel_convention(whu):
+    item, rpcs = _crop(whu)
+    lo, hi = item["height_range"].tolist()
+    for stride in (1, 4):
+        hw = (-(-384 // stride), -(-768 // stride))
+        w = PairWarp(rpcs[0], rpcs[1], hw, stride, lo, hi, torch.device("cpu"))
+        h = torch.rand(1, *hw, dtype=torch.float64) * (hi - lo) + lo
+        col, row = w.source_pixels(h)
+        rr, cc = np.meshgrid(np.arange(hw[0]) * stride, np.arange(hw[1]) * stride, indexing="ij")
+        lon, lat = rpcs[0].localize(cc.astype(float), rr.astype(float), h[0].numpy())
+        ec, er = rpcs[1].project(lon, lat, h[0].numpy())
+        assert np.abs(col[0].numpy() - ec).max() < 1e-4 and np.abs(row[0].numpy() - er).max() < 1e-4
+        # a source "feature" holding its own full-resolution column: sampling reads the column back
+        hs, ws = -(-384 // stride), -(-768 // stride)
+        feat = (torch.arange(ws, dtype=torch.float32) * stride).expand(1, 1, hs, ws).contiguous()
+        warped, inside = w.sample(feat, h.float(), stride)
+        ok = (inside[0, 0] & (col[0] >= 0) & (col[0] <= (ws - 1) * stride)
+              & (row[0] >= 0) & (row[0] <= (hs - 1) * stride))
+        assert ok.float().mean() > 0.5
+        err = (warped[0, 0] - col[0].float()).abs()[ok]
+        assert float(err.max()) < 2e-3
+
+
+def test_identity_warp_reproduces_the_reference(whu):
+    item, rpcs = _crop(whu)
+    lo, hi = item["height_range"].tolist()
+    feat = torch.randn(1, 3, 96, 192)
+    w = PairWarp(rpcs[0], rpcs[0], (96, 192), 4, lo, hi, torch.device("cpu"))
+    warped, inside = w.sample(feat, torch.full((2, 96, 192), 0.5 * (lo + hi)), 4)
+    assert bool(inside.all())
+    assert float((warped - feat).abs().max()) < 1e-3
+
+
+def test_variance_cost_is_eq6_and_leaves_out_views_outside():
+    ref = torch.randn(1, 4, 5, 6)
+    a, b = torch.randn(2, 4, 5, 6), torch.randn(2, 4, 5, 6)
+    yes = torch.ones(2, 1, 5, 6, dtype=torch.bool)
+    cost = variance_cost(ref, [a, b], [yes, yes])
+    stack = torch.stack([ref.expand(2, -1, -1, -1), a, b])
+    assert torch.allclose(cost, stack.var(0, unbiased=False), atol=1e-5)
+    no = torch.zeros_like(yes)
+    cost2 = variance_cost(ref, [a, b], [yes, no])
+    assert torch.allclose(cost2, torch.stack([ref.expand(2, -1, -1, -1), a]).var(0, unbiased=False), atol=1e-5)
+
+
+def test_regression_expectation_variance_confidence():
+    heights = torch.linspace(100, 131, 32)[:, None, None].expand(32, 2, 2)
+    logits = torch.full((32, 2, 2), -50.0)
+    logits[10, 0, 0] = 50.0          # one-hot at plane 10
+    logits[:, 1, 1] = 0.0            # uniform
+    h, s, c = regress(logits, heights)
+    assert abs(float(h[0, 0]) - 110.0) < 1e-4 and float(s[0, 0]) < 1e-3 and float(c[0, 0]) > 0.999
+    assert abs(float(h[1, 1]) - 115.5) < 1e-3
+    assert abs(float(s[1, 1]) - float(torch.linspace(100, 131, 32).std(unbiased=False))) < 1e-3
+    assert abs(float(c[1, 1]) - 4 / 32) < 1e-4   # planes within 1.5 of index 15.5: 14 … 17
+
+
+def test_upsample_strided_alignment():
+    x = torch.arange(4.0).view(1, 1, 1, 4).expand(1, 1, 2, 4)
+    up = upsample_strided(x, 4, (5, 16))
+    assert torch.allclose(up[0, 0, 0, :13], torch.arange(13.0) / 4) and float(up[0, 0, 0, 15]) == 3.0
+
+
+def test_loss_weights_and_empty_mask():
+    out = {"height": torch.zeros(4, 4), "stage1": {"height": torch.zeros(1, 1)}}
+    height = {"full": torch.full((4, 4), 3.0), "stage1": torch.full((1, 1), 0.5)}
+    mask = {"full": torch.ones(4, 4, dtype=torch.bool), "stage1": torch.ones(1, 1, dtype=torch.bool)}
+    loss, parts = tcsatmvs_loss(out, height, mask)
+    assert parts == {"stage1": 0.125, "stage2": 2.5}
+    assert abs(float(loss) - (0.5 * 0.125 + 2 * 2.5)) < 1e-6
+    mask = {k: torch.zeros_like(v) for k, v in mask.items()}
+    assert float(tcsatmvs_loss(out, height, mask)[0]) == 0.0
+
+
+def test_forward_backward_on_a_crop(whu):
+    torch.manual_seed(0)
+    item = WHUTLCDataset(str(whu), "train")[0]
+    views, rpcs, hr, height, mask = prepare_sample(item, (64, 128), random.Random(3), "cpu")
+    assert views[0].shape[-2:] == (64, 128) and height["stage1"].shape == (16, 32)
+    m = TCSatMVS()
+    out = m(views, rpcs, hr)
+    assert out["height"].shape == (64, 128) and out["stage1"]["height"].shape == (16, 32)
+    assert torch.isfinite(out["height"]).all()
+    h1 = out["stage1"]["height"].detach()
+    assert float(h1.min()) >= hr[0] - 1e-3 and float(h1.max()) <= hr[1] + 1e-3
+    loss, _ = tcsatmvs_loss(out, height, mask)
+    loss.backward()
+    for name, mod in (("features", m.features), ("reg1", m.reg1), ("reg2", m.reg2)):
+        assert any(p.grad is not None and p.grad.abs().sum() > 0 for p in mod.parameters()), name
+    with pytest.raises(ValueError, match="2 views"):
+        m(views[:1], rpcs[:1], hr)
+
+
+def test_weights_round_trip_and_clear_errors(tmp_path):
+    m = TCSatMVS()
+    p = tmp_path / "w.pt"
+    save_model(m, str(p), {"note": "x"})
+    m2, meta = load_model(str(p))
+    assert meta == {"note": "x"} and not m2.training
+    for a, b in zip(m.state_dict().values(), m2.state_dict().values()):
+        assert torch.equal(a, b)
+    bad = tmp_path / "bad.pt"
+    bad.write_bytes(b"not a torch file")
+    with pytest.raises(ModelError, match="bad.pt: not a readable"):
+        load_model(str(bad))
+    with pytest.raises(ModelError, match="not found"):
+        load_model(str(tmp_path / "none.pt"))
+    payload = torch.load(p, weights_only=True)
+    payload["version"] = 99
+    torch.save(payload, tmp_path / "v.pt")
+    with pytest.raises(ModelError, match="version 99"):
+        load_model(str(tmp_path / "v.pt"))
+    payload["version"] = TCSatMVS.VERSION
+    key = next(iter(payload["state_dict"]))
+    payload["state_dict"][key] = torch.zeros(3)
+    torch.save(payload, tmp_path / "s.pt")
+    with pytest.raises(ModelError, match="wrong shape"):
+        load_model(str(tmp_path / "s.pt"))
+
+
+def test_training_logs_checkpoints_resumes_and_cancels(whu, tmp_path):
+    out = tmp_path / "run"
+    cfg = TrainConfig(str(whu), str(out), epochs=1, iterations=2, crop_hw=(64, 128), val_samples=1)
+    s = train(cfg)
+    assert s["epochs_done"] == 1 and not s["canceled"]
+    for f in ("best.pt", "last.pt", "checkpoint.pt", "log.csv", "log.json", "curves.png"):
+        assert (out / f).is_file(), f
+    log = json.loads((out / "log.json").read_text())
+    assert {"train_loss", "val_mae", "val_rmse", "val_within_2_5m", "val_within_7_5m", "lr"} <= set(log[0])
+    load_model(str(out / "best.pt"))
+    # resume: a second epoch continues from the checkpoint
+    cfg.epochs = 2
+    s2 = train(cfg)
+    assert [r["epoch"] for r in s2["log"]] == [1, 2]
+    # cancel: stops at once, the checkpoint of the finished epochs stays
+    cfg.epochs = 3
+    s3 = train(cfg, is_canceled=lambda: True)
+    assert s3["canceled"] and json.loads((out / "log.json").read_text())[-1]["epoch"] == 2
+    with pytest.raises(Exception, match="no image/ folder"):
+        train(TrainConfig(str(tmp_path / "empty"), str(tmp_path / "o")))
