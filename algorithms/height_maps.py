@@ -8,7 +8,8 @@ from qgis.core import (
 
 from ..engine.errors import EngineError
 from .base import BaseAlgorithm, require_torch
-from .view_parameters import add_memory_parameter, add_view_parameters, optional_number, read_view_parameters
+from .view_parameters import (add_memory_parameter, add_view_parameters, optional_number,
+                              read_matcher_parameters, read_view_parameters)
 
 AGGREGATIONS = ("max", "median", "mean")
 
@@ -42,10 +43,12 @@ class EstimateHeightMapsAlgorithm(BaseAlgorithm):
         from ..engine.pipeline import estimate_height_maps
 
         paths, reference, heights = read_view_parameters(self, parameters, context)
+        method, model, device = read_matcher_parameters(self, parameters, context)
         folder = self.parameterAsString(parameters, "OUTPUT_FOLDER", context)
         try:
             s = estimate_height_maps(
                 paths, folder, reference=reference, height_range=heights,
+                method=method, model_path=model, device=device,
                 max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context),
                 progress=lambda f, m: (feedback.setProgress(100 * f), feedback.setProgressText(m)),
                 is_canceled=feedback.isCanceled)
@@ -85,7 +88,8 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
             "MIN_VIEWS", self.tr("Consistent with at least (other views)"), QgsProcessingParameterNumber.Integer,
             1, minValue=1))
         self.addParameter(QgsProcessingParameterNumber(
-            "MIN_CONFIDENCE", self.tr("Minimum confidence"), QgsProcessingParameterNumber.Double, 0.5))
+            "MIN_CONFIDENCE", self.tr("Minimum confidence (optional; default the matcher's)"),
+            QgsProcessingParameterNumber.Double, optional=True))
         self.addParameter(QgsProcessingParameterRasterDestination("OUTPUT", self.tr("DSM")))
         self.addParameter(QgsProcessingParameterFileDestination(
             "OUTPUT_POINTS", self.tr("Point cloud (LAS)"), self.tr("LAS files (*.las)"), optional=True,
@@ -106,7 +110,7 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
                 maps, out, confs, resolution=res, crs=crs.authid() if crs.isValid() else None,
                 aggregation=AGGREGATIONS[self.parameterAsEnum(parameters, "AGGREGATION", context)],
                 min_views=self.parameterAsInt(parameters, "MIN_VIEWS", context), out_points=points,
-                min_confidence=self.parameterAsDouble(parameters, "MIN_CONFIDENCE", context),
+                min_confidence=optional_number(self, parameters, "MIN_CONFIDENCE", context),
                 progress=lambda f, m: feedback.setProgress(100 * f))
         except EngineError as exc:
             raise QgsProcessingException(str(exc)) from None

@@ -11,6 +11,7 @@ from .reconstruct_dsm import ReconstructDsmAlgorithm
 from .rpc_footprint import RpcFootprintAlgorithm
 from .rpc_project import RpcProjectAlgorithm
 from .synthetic_scene import SyntheticSceneAlgorithm
+from .train_model import TrainModelAlgorithm
 
 ICON = os.path.join(os.path.dirname(os.path.dirname(__file__)), "icon.png")
 
@@ -19,7 +20,7 @@ class TCSatMVSProvider(QgsProcessingProvider):
     def loadAlgorithms(self):  # noqa: N802 (QGIS API name)
         for alg in (RpcFootprintAlgorithm(), RpcProjectAlgorithm(), SyntheticSceneAlgorithm(),
                     DsmAccuracyAlgorithm(), ReconstructDsmAlgorithm(), EstimateHeightMapsAlgorithm(),
-                    FuseHeightMapsAlgorithm()):
+                    FuseHeightMapsAlgorithm(), TrainModelAlgorithm()):
             self.addAlgorithm(alg)
 
     def id(self):

@@ -9,7 +9,7 @@ from qgis.core import (
 from ..engine.errors import EngineError
 from .base import BaseAlgorithm, require_torch
 from .view_parameters import (add_memory_parameter, add_view_parameters, optional_number,
-                              read_view_parameters)
+                              read_matcher_parameters, read_view_parameters)
 
 
 class _TerrainStyle(QgsProcessingLayerPostProcessorInterface):
@@ -82,6 +82,7 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
         from ..engine.pipeline import reconstruct_dsm
 
         paths, reference, heights = read_view_parameters(self, parameters, context)
+        method, model, device = read_matcher_parameters(self, parameters, context)
 
         crs = self.parameterAsCrs(parameters, "CRS", context)
         out = self.parameterAsOutputLayer(parameters, "OUTPUT", context)
@@ -97,6 +98,7 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
         try:
             summary = reconstruct_dsm(
                 paths, out, reference=reference, height_range=heights,
+                method=method, model_path=model, device=device,
                 resolution=optional_number(self, parameters, "RESOLUTION", context), crs=crs.authid() if crs.isValid() else None,
                 max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context),
                 out_points=points, out_height_maps=maps,

@@ -1,21 +1,31 @@
 """The view parameters shared by reconstructdsm and estimateheightmaps."""
 from qgis.core import (
-    QgsProcessing, QgsProcessingException, QgsProcessingParameterEnum,
+    QgsProcessing, QgsProcessingException, QgsProcessingParameterEnum, QgsProcessingParameterFile,
     QgsProcessingParameterMultipleLayers, QgsProcessingParameterNumber,
     QgsProcessingParameterRasterLayer,
 )
 
-METHODS = ("GCCC (classical, no weights)",)
+from ..engine.matching.matchers import METHODS as ENGINE_METHODS, network_available
+
+#: enum order is stable: 0 = GCCC, 1 = TC-SatMVS
+METHODS = ("GCCC (classical, no weights)", "TC-SatMVS (network)")
+DEVICES = ("auto", "cpu", "cuda")
 
 
 def add_view_parameters(alg) -> None:
-    """INPUTS, REFERENCE, METHOD, HEIGHT_MIN, HEIGHT_MAX."""
+    """INPUTS, REFERENCE, METHOD, MODEL, DEVICE, HEIGHT_MIN, HEIGHT_MAX."""
     alg.addParameter(QgsProcessingParameterMultipleLayers(
         "INPUTS", alg.tr("Views (rasters with RPCs)"), QgsProcessing.TypeRaster))
     alg.addParameter(QgsProcessingParameterRasterLayer(
         "REFERENCE", alg.tr("Reference view (optional)"), optional=True))
     alg.addParameter(QgsProcessingParameterEnum(
-        "METHOD", alg.tr("Matcher"), [alg.tr(m) for m in METHODS], defaultValue=0))
+        "METHOD", alg.tr("Matcher"), [alg.tr(m) for m in METHODS],
+        defaultValue=1 if network_available() else 0))
+    alg.addParameter(QgsProcessingParameterFile(
+        "MODEL", alg.tr("Network weights (optional; default the shipped model)"),
+        QgsProcessingParameterFile.File, extension="pt", optional=True))
+    alg.addParameter(QgsProcessingParameterEnum(
+        "DEVICE", alg.tr("Device"), [alg.tr(d) for d in DEVICES], defaultValue=0))
     for name, label in (("HEIGHT_MIN", "Minimum height (m)"), ("HEIGHT_MAX", "Maximum height (m)")):
         alg.addParameter(QgsProcessingParameterNumber(
             name, alg.tr(label), QgsProcessingParameterNumber.Double, optional=True))
@@ -40,3 +50,11 @@ def read_view_parameters(alg, parameters, context):
     ref = alg.parameterAsRasterLayer(parameters, "REFERENCE", context)
     heights = tuple(optional_number(alg, parameters, n, context) for n in ("HEIGHT_MIN", "HEIGHT_MAX"))
     return paths, (ref.source().split("|")[0] if ref else None), heights
+
+
+def read_matcher_parameters(alg, parameters, context):
+    """(engine method name, weights path or None, device) from METHOD, MODEL, DEVICE."""
+    method = ENGINE_METHODS[alg.parameterAsEnum(parameters, "METHOD", context)]
+    model = alg.parameterAsFile(parameters, "MODEL", context) or None
+    device = DEVICES[alg.parameterAsEnum(parameters, "DEVICE", context)]
+    return method, model, device

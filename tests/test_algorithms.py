@@ -1,4 +1,6 @@
 """The Processing algorithms, driven through processing.run in a headless QGIS."""
+import json
+import os
 import numpy as np
 import pytest
 from helpers import synthetic_rpc, write_image
@@ -31,7 +33,7 @@ def test_provider_lists_algorithms(qgis_app):
     ids = {a.id() for a in provider.algorithms()}
     assert {"tcsatmvs:rpcfootprint", "tcsatmvs:rpcproject", "tcsatmvs:syntheticscene",
             "tcsatmvs:dsmaccuracy", "tcsatmvs:reconstructdsm", "tcsatmvs:estimateheightmaps",
-            "tcsatmvs:fuseheightmaps"} <= ids
+            "tcsatmvs:fuseheightmaps", "tcsatmvs:trainmodel"} <= ids
     for alg in provider.algorithms():
         assert alg.shortHelpString() and alg.helpUrl().startswith("https://")
 
@@ -280,3 +282,40 @@ def test_estimate_then_fuse_height_maps(processing, tmp_path):
 
     assert (gdal.Open(res["OUTPUT"]).ReadAsArray() > -9999).mean() > 0.3
     assert (tmp_path / "p.las").exists()
+
+
+def test_reconstruct_dsm_network_method_and_bad_weights(processing, tmp_path):
+    from qgis.core import QgsProcessingException
+
+    from tcsatmvs.engine.matching import SHIPPED_WEIGHTS
+    from tcsatmvs.engine.synthetic import make_scene
+
+    make_scene(str(tmp_path / "s"), seed=47, size=(200, 200), terrain="urban")
+    views = [str(tmp_path / "s" / f"view_{i}.tif") for i in range(3)]
+    bad = tmp_path / "broken.pt"
+    bad.write_bytes(b"\x00" * 100)
+    with pytest.raises(QgsProcessingException, match="broken.pt"):
+        processing.run("tcsatmvs:reconstructdsm", {"INPUTS": views, "METHOD": 1, "MODEL": str(bad),
+                                                   "OUTPUT": str(tmp_path / "x.tif")})
+    assert not (tmp_path / "x.tif").exists()
+    res = processing.run("tcsatmvs:reconstructdsm", {
+        "INPUTS": views, "METHOD": 1, "MODEL": SHIPPED_WEIGHTS, "DEVICE": 1, "RESOLUTION": 5.0,
+        "OUTPUT": str(tmp_path / "dsm.tif")})
+    summary = json.loads((tmp_path / "dsm.json").read_text())
+    assert summary["method"] == "tcsatmvs" and summary["device"] == "cpu"
+    from osgeo import gdal
+
+    assert (gdal.Open(res["OUTPUT"]).ReadAsArray() > -9999).mean() > 0.5
+
+
+def test_train_model_algorithm(processing, tmp_path):
+    from tcsatmvs.engine.datasets import export_whu_tlc
+    from tcsatmvs.engine.synthetic import make_scene
+
+    make_scene(str(tmp_path / "s"), seed=48, size=(768, 384), terrain="hills")
+    for split in ("train", "test"):
+        export_whu_tlc(str(tmp_path / "s"), str(tmp_path / "whu"), split=split)
+    res = processing.run("tcsatmvs:trainmodel", {
+        "DATA": str(tmp_path / "whu"), "EPOCHS": 1, "ITERATIONS": 1, "CROP_ROWS": 64, "CROP_COLS": 128,
+        "VAL_SAMPLES": 1, "DEVICE": 1, "OUTPUT_FOLDER": str(tmp_path / "run")})
+    assert os.path.isfile(res["WEIGHTS"]) and os.path.isfile(res["LOG"])

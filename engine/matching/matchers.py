@@ -7,12 +7,22 @@ working memory a tile pixel costs (``bytes_per_tile_pixel``, to size tiles).
 """
 from __future__ import annotations
 
+import importlib.util
+import os
 from typing import Optional
 
 from ..errors import EngineError
 from .gccc import GCCCParams, gccc_height_map
 
 METHODS = ("gccc", "tcsatmvs")
+#: the weights shipped with the plugin (``models/`` at the plugin root)
+SHIPPED_WEIGHTS = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
+                               "models", "tcsatmvs_synthetic.pt")
+
+
+def network_available(model_path: Optional[str] = None) -> bool:
+    """True when torch can be imported and the weights file exists (without importing torch)."""
+    return importlib.util.find_spec("torch") is not None and os.path.isfile(model_path or SHIPPED_WEIGHTS)
 
 
 class MatcherError(EngineError, ValueError):

@@ -10,12 +10,11 @@ from typing import Optional
 
 from ..atomic import atomic_output
 from ..errors import EngineError
+from ..matching.matchers import SHIPPED_WEIGHTS
 from .model import TCSatMVS
 
 FORMAT = "tcsatmvs-weights"
-#: the weights shipped with the plugin
-SHIPPED = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
-                       "models", "tcsatmvs_synthetic.pt")
+SHIPPED = SHIPPED_WEIGHTS
 
 
 class ModelError(EngineError, ValueError):

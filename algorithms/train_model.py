@@ -1,0 +1,97 @@
+"""tcsatmvs:trainmodel — train the TC-SatMVS network on a WHU-TLC-format folder."""
+from qgis.core import (
+    QgsProcessingException, QgsProcessingOutputFile, QgsProcessingParameterBoolean,
+    QgsProcessingParameterEnum, QgsProcessingParameterFile, QgsProcessingParameterFolderDestination,
+    QgsProcessingParameterNumber,
+)
+
+from ..engine.errors import EngineError
+from .base import BaseAlgorithm, require_torch
+from .view_parameters import DEVICES
+
+
+class TrainModelAlgorithm(BaseAlgorithm):
+    NAME = "trainmodel"
+    LABEL = "Train TC-SatMVS network"
+    GROUP = "Network"
+    GROUP_ID = "network"
+    ANCHOR = "the-tc-satmvs-network"
+    HELP = (
+        "Trains the TC-SatMVS network (Zhao et al. 2024) on a folder in the WHU-TLC layout "
+        "(train/ and, for validation, test/ with image/{0,1,2}, rpc/{0,1,2}, height/{0,1,2}; real "
+        "WHU-TLC or the synthetic exporter's). The paper's recipe: RMSprop, learning rate 1e-3, "
+        "25 epochs, halved after epochs 6, 8 and 12, batch 1, loss 0.5 L1 + 2 L2 (Eq. 10–11). "
+        "Every epoch is validated (MAE, RMSE, < 2.5 m, < 7.5 m of the height maps) and logged to "
+        "log.csv, log.json and curves.png in the output folder; best.pt and last.pt are weights for "
+        "the MODEL parameter of 'Reconstruct DSM from views'; checkpoint.pt lets a run resume. "
+        "<br><br><b>Iterations per epoch</b>: 0 = the whole train split. <b>Crop rows / cols</b>: "
+        "a random reference window per sample (0 = the whole 384 x 768 sample; 128 x 256 makes "
+        "CPU training practical). <b>Validation samples</b>: 0 = the whole test split. "
+        "Canceling stops after the current iteration and keeps the last epoch's checkpoint. "
+        "Needs PyTorch; a CUDA GPU is used when present (DEVICE auto)."
+    )
+
+    def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
+        self.addParameter(QgsProcessingParameterFile(
+            "DATA", self.tr("Training data (WHU-TLC-format folder)"), QgsProcessingParameterFile.Folder))
+        self.addParameter(QgsProcessingParameterNumber(
+            "EPOCHS", self.tr("Epochs"), QgsProcessingParameterNumber.Integer, 25, minValue=1))
+        self.addParameter(QgsProcessingParameterNumber(
+            "LEARNING_RATE", self.tr("Learning rate"), QgsProcessingParameterNumber.Double, 1e-3,
+            minValue=1e-7, maxValue=1.0))
+        self.addParameter(QgsProcessingParameterNumber(
+            "ITERATIONS", self.tr("Iterations per epoch (0 = all samples)"),
+            QgsProcessingParameterNumber.Integer, 0, minValue=0))
+        for name, label in (("CROP_ROWS", "Crop rows (0 = whole sample)"),
+                            ("CROP_COLS", "Crop columns (0 = whole sample)")):
+            self.addParameter(QgsProcessingParameterNumber(
+                name, self.tr(label), QgsProcessingParameterNumber.Integer, 0, minValue=0))
+        self.addParameter(QgsProcessingParameterNumber(
+            "VAL_SAMPLES", self.tr("Validation samples per epoch (0 = all)"),
+            QgsProcessingParameterNumber.Integer, 0, minValue=0))
+        self.addParameter(QgsProcessingParameterNumber(
+            "SEED", self.tr("Random seed"), QgsProcessingParameterNumber.Integer, 0))
+        self.addParameter(QgsProcessingParameterEnum(
+            "DEVICE", self.tr("Device"), [self.tr(d) for d in DEVICES], defaultValue=0))
+        self.addParameter(QgsProcessingParameterBoolean(
+            "RESUME", self.tr("Resume from the output folder's checkpoint"), True))
+        self.addParameter(QgsProcessingParameterFolderDestination("OUTPUT_FOLDER", self.tr("Training run folder")))
+        self.addOutput(QgsProcessingOutputFile("WEIGHTS", self.tr("Best weights")))
+        self.addOutput(QgsProcessingOutputFile("LOG", self.tr("Training log (CSV)")))
+
+    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+        require_torch(self.tr)
+        from ..engine.network.train import TrainConfig, train
+
+        def number(name):
+            v = self.parameterAsInt(parameters, name, context)
+            return v or None
+
+        rows, cols = number("CROP_ROWS"), number("CROP_COLS")
+        if (rows is None) != (cols is None):
+            raise QgsProcessingException(self.tr("Give both crop rows and crop columns, or neither"))
+        cfg = TrainConfig(
+            data_root=self.parameterAsFile(parameters, "DATA", context),
+            out_dir=self.parameterAsString(parameters, "OUTPUT_FOLDER", context),
+            epochs=self.parameterAsInt(parameters, "EPOCHS", context),
+            lr=self.parameterAsDouble(parameters, "LEARNING_RATE", context),
+            iterations=number("ITERATIONS"), crop_hw=(rows, cols) if rows else None,
+            val_samples=number("VAL_SAMPLES"), seed=self.parameterAsInt(parameters, "SEED", context),
+            device=DEVICES[self.parameterAsEnum(parameters, "DEVICE", context)],
+            resume=self.parameterAsBool(parameters, "RESUME", context))
+
+        def progress(fraction, message):
+            feedback.setProgress(100.0 * fraction)
+            feedback.setProgressText(message)
+
+        try:
+            s = train(cfg, progress, feedback.isCanceled)
+        except EngineError as exc:
+            raise QgsProcessingException(str(exc)) from None
+        for row in s["log"]:
+            feedback.pushInfo(self.tr("epoch {}: loss {:.3f}, validation MAE {}").format(
+                row["epoch"], row["train_loss"],
+                "{:.2f} m".format(row["val_mae"]) if "val_mae" in row else "-"))
+        if s["canceled"]:
+            feedback.pushInfo(self.tr("Canceled: the checkpoint of the last finished epoch is kept"))
+        return {"OUTPUT_FOLDER": cfg.out_dir, "WEIGHTS": s["files"]["best"], "LOG": s["files"]["log_csv"]}
