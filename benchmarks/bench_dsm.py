@@ -27,12 +27,32 @@ from _package import import_package  # noqa: E402
 import_package()
 
 
+def heightmap_scores(scene: Path, meta: dict, maps: str) -> dict:
+    """Height-map metrics of every view's raw height map against the scene's true one, pooled."""
+    import numpy as np
+    from osgeo import gdal
+
+    from tcsatmvs.engine.accuracy.metrics import heightmap_metrics
+
+    est, truth = [], []
+    for v in meta["view"]:
+        stem = Path(v["file"]).stem
+        e = gdal.Open(f"{maps}/{stem}_height.tif").ReadAsArray().astype(np.float64)
+        t = gdal.Open(str(scene / v["height_map"])).ReadAsArray().astype(np.float64)
+        est.append(np.where(e > -9999, e, np.nan).ravel())
+        truth.append(np.where(t > meta["nodata"], t, np.nan).ravel())
+    return heightmap_metrics(np.concatenate(est), np.concatenate(truth))
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--size", type=int, default=1024)
     ap.add_argument("--seed", type=int, default=101)
     ap.add_argument("--terrain", default="mixed")
     ap.add_argument("--max-memory-gb", type=float, default=4.0)
+    ap.add_argument("--methods", default="gccc", help="comma-separated: gccc, tcsatmvs (the network, "
+                    "shipped weights unless --model)")
+    ap.add_argument("--model", help="network weights (default models/tcsatmvs_synthetic.pt)")
     ap.add_argument("--scene-dir", help="reuse the scene in this folder (generated there first if it "
                     "holds none), so that the peak memory reported is the pipeline's alone")
     args = ap.parse_args()
@@ -50,27 +70,43 @@ def main() -> None:
                 return
         meta = json.loads((scene / "scene.json").read_text())
         views = [str(scene / v["file"]) for v in meta["view"]]
-        base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-        t = time.perf_counter()
-        s = reconstruct_dsm(views, f"{tmp}/dsm.tif", max_memory_gb=args.max_memory_gb)
-        wall = time.perf_counter() - t
-        peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024 / 1024
         # judged where every view sees the ground (coverage.tif), as a real reference DSM is
         # clipped to the views' overlap
         region = dict(region=str(scene / "coverage.tif"), region_min=len(views))
+        runs = []
+        for method in args.methods.split(","):
+            base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+            t = time.perf_counter()
+            s = reconstruct_dsm(views, f"{tmp}/dsm_{method}.tif", method=method, model_path=args.model,
+                                max_memory_gb=args.max_memory_gb, out_height_maps=f"{tmp}/maps_{method}")
+            wall = time.perf_counter() - t
+            peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024 / 1024
+            runs.append((method, f"{tmp}/dsm_{method}.tif", wall, peak, base, s))
+            hm = heightmap_scores(scene, meta, f"{tmp}/maps_{method}")
+            print(f"  {method} height maps (image geometry, before fusion): MAE {hm['mae']:.2f} m, "
+                  f"< 2.5 m {100 * hm['within_2_5m']:.1f}%, < 7.5 m {100 * hm['within_7_5m']:.1f}%, "
+                  f"completeness {100 * hm['completeness']:.1f}%", flush=True)
         floor = rasterize_ground_truth(scene, meta, Path(tmp) / "true.tif")
         rows = []
         for resampling in ("max", "bilinear"):  # the truth aggregated as the DSM is, and plain
-            for name, path in (("GCCC", f"{tmp}/dsm.tif"), ("true height maps", str(floor))):
+            for name, path in [(r[0], r[1]) for r in runs] + [("true height maps", str(floor))]:
                 m = evaluate_dsm(path, str(scene / "dsm.tif"), coregister=False,
                                  reference_resampling=resampling, **region).summary
                 rows.append((f"{name}, reference by {resampling}", m))
-    print(f"{args.size} x {args.size} tri-view '{args.terrain}' seed {args.seed}: {wall:.1f} s, peak RSS "
-          f"{peak:.2f} GiB (before the pipeline: {base / 1024 / 1024:.2f} GiB); "
-          + ", ".join(f"{k} {v:.1f} s" for k, v in s["timings_s"].items()))
+    for method, _, wall, peak, base, s in runs:
+        print(f"{args.size} x {args.size} tri-view '{args.terrain}' seed {args.seed}, {method} on {s['device']}: "
+              f"{wall:.1f} s, peak RSS {peak:.2f} GiB (before the pipeline: {base / 1024 / 1024:.2f} GiB); "
+              + ", ".join(f"{k} {v:.1f} s" for k, v in s["timings_s"].items()))
     for name, m in rows:
         print(f"  {name:36s} MAE {m['mae']:.2f} m, RMSE {m['rmse']:.2f} m, < 2.5 m {100 * m['within_2_5m']:.1f}%,"
               f" completeness {100 * m['completeness']:.1f}%, bias {m['bias']:+.2f} m, NMAD {m['nmad']:.2f} m")
+    by = {name: m for name, m in rows}
+    if len(runs) == 2:
+        a, b = runs[0][0], runs[1][0]
+        ma, mb = by[f"{a}, reference by max"], by[f"{b}, reference by max"]
+        print(f"  {b} / {a}: MAE ratio {mb['mae'] / ma['mae']:.3f}, completeness "
+              f"{100 * (mb['completeness'] - ma['completeness']):+.1f} points, time ratio "
+              f"{runs[1][2] / runs[0][2]:.2f}")
 
 
 if __name__ == "__main__":

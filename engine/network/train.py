@@ -130,13 +130,15 @@ def prepare_sample(item: dict, crop_hw: Optional[tuple], rng: random.Random, dev
 
 
 def validate(model: TCSatMVS, dataset, n: Optional[int], device: str) -> dict:
-    """Mean height-map metrics (stage 2, full resolution) over the first ``n`` samples."""
+    """Mean height-map metrics (stage 2, full resolution) over ``n`` samples spread evenly
+    through the split (all when ``n`` is None)."""
     import torch
 
     model.eval()
     rows = []
     with torch.no_grad():
-        for i in range(len(dataset) if n is None else min(n, len(dataset))):
+        count = len(dataset) if n is None else min(n, len(dataset))
+        for i in sorted({int(round(v)) for v in np.linspace(0, len(dataset) - 1, count)}):
             views, rpcs, hr, height, mask = prepare_sample(dataset[i], None, random.Random(0), device)
             out = model(views, rpcs, hr)
             truth = height["full"].cpu().numpy()
