@@ -14,12 +14,15 @@ SUDO        := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 export QT_QPA_PLATFORM := offscreen
 export XDG_RUNTIME_DIR ?= /tmp/runtime-$(shell id -un)
 
-.PHONY: help setup debian-packages install test demo bench bench-peer clean
+BANDIT_VENV := .bandit-venv
+
+.PHONY: help setup debian-packages install test demo bench bench-peer package translations clean
 
 help:
 	@echo "make demo   set up, then run the RPC tools through qgis_process on a generated image"
 	@echo "make test   set up, then run the whole test suite"
-	@echo "make setup | install | bench | clean"
+	@echo "make package   dist/tcsatmvs-<version>.zip for the QGIS plugin repository (Bandit-scanned)"
+	@echo "make setup | install | bench | bench-peer | translations | clean"
 
 # Installs only what is missing, so it is cheap to run again (idempotent).
 debian-packages:
@@ -51,8 +54,19 @@ install: setup
 	  || { echo "$$out"; exit 1; }
 	@echo "enabled plugin tcsatmvs in $(PROFILE_DIR)"
 
-test: setup
+# Bandit (the plugin repository's upload scan) in a throwaway venv of its own
+$(BANDIT_VENV)/.installed:
+	@test -x $(BANDIT_VENV)/bin/python || /usr/bin/python3 -m venv $(BANDIT_VENV)
+	$(BANDIT_VENV)/bin/pip install -q --disable-pip-version-check bandit==1.9.4
+	@touch $@
+
+test: setup $(BANDIT_VENV)/.installed
 	$(PY) -m pytest -q tests
+
+package: setup $(BANDIT_VENV)/.installed
+	@zip=$$($(PY) scripts/package.py) && echo "built $$zip" && rm -rf build/package && mkdir -p build/package \
+	  && cd build/package && unzip -q "$$zip" && $(CURDIR)/$(BANDIT_VENV)/bin/bandit -r -q -ll tcsatmvs \
+	  && echo "bandit: no medium or high finding"
 
 demo: install
 	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" $(PY) scripts/demo.py --qgis-process $(QGIS_PROCESS) --out demo_output
@@ -67,7 +81,7 @@ bench: setup $(BENCH_VENV)/.installed
 	$(BENCH_VENV)/bin/python benchmarks/bench_rpc.py
 
 clean:
-	rm -rf demo_output .pytest_cache
+	rm -rf demo_output .pytest_cache build dist
 	find . -name __pycache__ -prune -exec rm -rf {} +
 
 # The peer (CARS, CNES) in its own venv; see benchmarks/bench_peer.py

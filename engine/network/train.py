@@ -214,7 +214,7 @@ def train(cfg: TrainConfig, progress: Optional[Callable[[float, str], None]] = N
     start_epoch = 0
     best = math.inf
     if cfg.resume and os.path.exists(ckpt_path):
-        ck = torch.load(ckpt_path, map_location=device, weights_only=False)
+        ck = torch.load(ckpt_path, map_location=device, weights_only=True)
         model.load_state_dict(ck["model"])
         opt.load_state_dict(ck["optimizer"])
         sched.load_state_dict(ck["scheduler"])

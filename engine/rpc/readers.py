@@ -20,7 +20,8 @@ from __future__ import annotations
 import os
 import re
 from typing import Optional
-from xml.etree import ElementTree
+# only Element building from xml.etree: parsing is GDAL's (see parse_xml)
+from xml.etree import ElementTree  # nosec B405
 
 import numpy as np
 
@@ -221,15 +222,44 @@ def parse_rpb(text: str, source: str) -> RPCModel:
 
 
 # ---------------------------------------------------------------------- DIMAP
+def _cpl_element(node: list) -> ElementTree.Element:
+    """An ElementTree element from GDAL's CPL XML tree ``[type, name, children...]``
+    (namespace prefixes dropped: ``dim:Tag`` → ``Tag``)."""
+    el = ElementTree.Element(node[1].split(":", 1)[-1])
+    texts = []
+    for child in node[2:]:
+        if child[0] == 0:      # element
+            el.append(_cpl_element(child))
+        elif child[0] == 1:    # text
+            texts.append(child[1])
+        elif child[0] == 2:    # attribute: [2, name, [1, value]]
+            el.set(child[1], child[2][1] if len(child) > 2 else "")
+    el.text = "".join(texts) or None
+    return el
+
+
+def parse_xml(text: str, source: str) -> ElementTree.Element:
+    """Parse XML with GDAL's CPL parser (it expands no external entities, unlike the
+    standard library's parsers on untrusted input) into an ElementTree element."""
+    from osgeo import gdal
+
+    try:
+        tree = gdal.ParseXMLString(text)
+    except RuntimeError as exc:  # with gdal.UseExceptions()
+        raise RPCError(f"{source}: not valid XML ({str(exc).strip()})") from None
+    if tree is None:
+        raise RPCError(f"{source}: not valid XML ({gdal.GetLastErrorMsg().strip() or 'parse error'})")
+    # a document with a <?xml ...?> declaration comes as an unnamed node holding it and the root
+    nodes = tree[2:] if tree[1] == "" else [tree]
+    elements = [n for n in nodes if n[0] == 0 and not n[1].startswith("?")]
+    if not elements:
+        raise RPCError(f"{source}: not valid XML (no root element)")
+    return _cpl_element(elements[0])
+
+
 def parse_dimap(text: str, source: str) -> RPCModel:
     """Pléiades / SPOT 6-7 DIMAP v2 RPC XML (``Rational_Function_Model``)."""
-    try:
-        root = ElementTree.fromstring(text)
-    except ElementTree.ParseError as exc:
-        raise RPCError(f"{source}: not valid XML ({exc})") from None
-    for el in root.iter():
-        if isinstance(el.tag, str) and "}" in el.tag:
-            el.tag = el.tag.split("}", 1)[1]
+    root = parse_xml(text, source)
     rfm = root.find(".//Global_RFM")
     if rfm is None:
         raise RPCError(f"{source}: no Rational_Function_Model/Global_RFM element (not a DIMAP "

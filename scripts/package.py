@@ -1,0 +1,66 @@
+"""Build ``dist/tcsatmvs-<version>.zip`` as the QGIS plugin repository wants it.
+
+One top folder ``tcsatmvs/`` with ``metadata.txt``, ``__init__.py``, ``plugin.py``, ``LICENSE``,
+``icon.png``, ``README.md``, ``requirements.txt``, the code (``algorithms/``, ``engine/``), the
+weights (``models/``) and the compiled translations (``i18n/*.qm``); no tests, benchmarks,
+scripts, caches, virtual environments or build files.  Usage: ``python scripts/package.py``
+(prints the zip's path); ``--out DIR`` for another folder.
+"""
+from __future__ import annotations
+
+import argparse
+import configparser
+import os
+import sys
+import zipfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+TOP_FILES = ("metadata.txt", "__init__.py", "plugin.py", "LICENSE", "icon.png", "README.md", "requirements.txt")
+CODE_DIRS = ("algorithms", "engine", "models", "i18n")
+#: what may travel inside the code folders
+SUFFIXES = {"algorithms": {".py"}, "engine": {".py"}, "models": {".pt", ".md"}, "i18n": {".qm", ".md"}}
+
+
+def version() -> str:
+    cfg = configparser.ConfigParser()
+    cfg.read(ROOT / "metadata.txt", encoding="utf-8")
+    return cfg["general"]["version"]
+
+
+def plugin_files() -> list[Path]:
+    """Paths relative to the repository root, sorted."""
+    out = [Path(f) for f in TOP_FILES if (ROOT / f).is_file()]
+    for d in CODE_DIRS:
+        for folder, dirs, files in os.walk(ROOT / d):
+            dirs[:] = sorted(x for x in dirs if x != "__pycache__" and not x.startswith("."))
+            for f in sorted(files):
+                p = Path(folder) / f
+                if p.suffix in SUFFIXES[d] and not f.startswith("."):
+                    out.append(p.relative_to(ROOT))
+    return sorted(out)
+
+
+def build(out_dir: Path) -> Path:
+    missing = [f for f in ("metadata.txt", "__init__.py", "LICENSE") if not (ROOT / f).is_file()]
+    if missing:
+        raise SystemExit(f"error: {', '.join(missing)} missing from {ROOT}")
+    out_dir.mkdir(parents=True, exist_ok=True)
+    target = out_dir / f"tcsatmvs-{version()}.zip"
+    tmp = target.with_suffix(".zip.part")
+    with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
+        for rel in plugin_files():
+            z.write(ROOT / rel, f"tcsatmvs/{rel.as_posix()}")
+    os.replace(tmp, target)
+    return target
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", default=str(ROOT / "dist"))
+    args = ap.parse_args()
+    print(build(Path(args.out)))
+
+
+if __name__ == "__main__":
+    sys.exit(main())
