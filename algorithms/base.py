@@ -71,6 +71,24 @@ class BaseAlgorithm(QgsProcessingAlgorithm):
         return rpc
 
 
+def qgis_python() -> str:
+    """The Python executable of the running QGIS, found from the interpreter's prefix (inside
+    QGIS ``sys.executable`` is the QGIS binary, not Python): ``<prefix>/python.exe`` on Windows
+    (OSGeo4W, the standalone installer), ``<prefix>/bin/python3.X`` elsewhere (Linux
+    packages, the macOS bundle)."""
+    import sys
+
+    prefix = sys.base_prefix
+    if os.name == "nt":
+        return os.path.join(prefix, "python.exe")
+    return os.path.join(prefix, "bin", f"python{sys.version_info.major}.{sys.version_info.minor}")
+
+
+def torch_install_hint() -> str:
+    """The command that installs PyTorch for the running QGIS."""
+    return f'"{qgis_python()}" -m pip install torch' if os.name == "nt" else f"{qgis_python()} -m pip install torch"
+
+
 def require_torch(tr) -> None:
     """Raise a QgsProcessingException that says how to install PyTorch for this QGIS."""
     import importlib.util
@@ -78,8 +96,7 @@ def require_torch(tr) -> None:
 
     if importlib.util.find_spec("torch") is not None:
         return
-    python = os.path.join(sys.base_prefix, "bin", f"python{sys.version_info.major}.{sys.version_info.minor}")
     raise QgsProcessingException(tr(
         "This algorithm needs PyTorch, which the Python of this QGIS ({}) cannot import. Install it "
-        "with: {} -m pip install torch (or run 'make setup' in the plugin's checkout).").format(
-            sys.base_prefix, python))
+        "with: {} (or run 'make setup' in the plugin's checkout; see the README, 'Installing "
+        "PyTorch').").format(sys.base_prefix, torch_install_hint()))

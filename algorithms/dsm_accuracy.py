@@ -7,6 +7,7 @@ from qgis.core import (
 
 from ..engine.errors import EngineError
 from .base import BaseAlgorithm
+from .styles import DifferenceStyle, style_on_load
 
 GRIDS = ("DSM grid (resample the reference)", "Reference grid (resample the DSM)")
 VERTICAL = ("ellipsoid", "egm96", "egm2008")
@@ -122,6 +123,7 @@ class DsmAccuracyAlgorithm(BaseAlgorithm):
         out = {"OUTPUT_HTML": html_path, "OUTPUT_JSON": json_path}
         if diff_path:
             out["OUTPUT_DIFFERENCE"] = diff_path
+            style_on_load(context, diff_path, DifferenceStyle)
         for key in FIGURES:
             out[key.upper()] = s[key]
             if "coregistered" in s:

@@ -8,6 +8,7 @@ from qgis.core import (
 
 from ..engine.errors import EngineError
 from .base import BaseAlgorithm, require_torch
+from .styles import DsmStyle, style_on_load
 from .view_parameters import (add_memory_parameter, add_view_parameters, optional_number,
                               read_matcher_parameters, read_view_parameters)
 
@@ -27,8 +28,10 @@ class EstimateHeightMapsAlgorithm(BaseAlgorithm):
     HELP = (
         "The first half of 'Reconstruct DSM from views': every view serves as reference in turn and "
         "gets a height map (metres above the ellipsoid, image geometry, the view's RPC attached) and "
-        "a confidence raster (best SNCC, −1 to 1) from the GCCC matcher. Inspect or edit them, then "
-        "run 'Fuse height maps'. Parameters as in 'Reconstruct DSM from views'."
+        "a confidence raster (TC-SatMVS: probability mass near the estimate, 0 to 1; GCCC: best "
+        "SNCC, −1 to 1). Inspect or edit them, then run 'Fuse height maps' (its minimum confidence "
+        "defaults to the matcher's, read from heightmaps.json). Parameters as in 'Reconstruct DSM "
+        "from views'. Needs PyTorch."
     )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
@@ -70,7 +73,8 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
         "view's RPC, as 'Estimate height maps' writes them) are checked for geometric consistency "
         "(reprojection < 1 px, height difference < 2 m, with MIN_VIEWS other maps), turned into points "
         "and rasterized (maximum per cell by default, as Zhao et al. 2024; median or mean). Confidence "
-        "rasters are optional (pixels below MIN_CONFIDENCE are dropped)."
+        "rasters are optional (pixels below MIN_CONFIDENCE are dropped; default the matcher's "
+        "threshold recorded in heightmaps.json beside the maps, else 0.5)."
     )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
@@ -114,6 +118,7 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
                 progress=lambda f, m: feedback.setProgress(100 * f))
         except EngineError as exc:
             raise QgsProcessingException(str(exc)) from None
+        style_on_load(context, out, DsmStyle)
         result = {"OUTPUT": out}
         if points:
             result["OUTPUT_POINTS"] = points

@@ -1,41 +1,15 @@
 """tcsatmvs:reconstructdsm — views with RPCs to a DSM (GCCC matcher, fusion, rasterization)."""
 from qgis.core import (
-    QgsColorRampShader, QgsProcessingException, QgsProcessingLayerPostProcessorInterface,
-    QgsProcessingParameterCrs, QgsProcessingParameterFileDestination,
+    QgsProcessingException, QgsProcessingParameterCrs, QgsProcessingParameterFileDestination,
     QgsProcessingParameterFolderDestination, QgsProcessingParameterNumber,
-    QgsProcessingParameterRasterDestination, QgsRasterShader, QgsSingleBandPseudoColorRenderer, QgsStyle,
+    QgsProcessingParameterRasterDestination,
 )
 
 from ..engine.errors import EngineError
 from .base import BaseAlgorithm, require_torch
+from .styles import DsmStyle, style_on_load
 from .view_parameters import (add_memory_parameter, add_view_parameters, optional_number,
                               read_matcher_parameters, read_view_parameters)
-
-
-class _TerrainStyle(QgsProcessingLayerPostProcessorInterface):
-    """Styles the loaded DSM with a terrain colour ramp over its 2-98% height range."""
-
-    instance = None
-
-    def postProcessLayer(self, layer, context, feedback):  # noqa: N802 (QGIS API name)
-        provider = layer.dataProvider()
-        stats = provider.bandStatistics(1)
-        ramp = QgsStyle.defaultStyle().colorRamp("Spectral") or None
-        shader_fn = QgsColorRampShader(stats.minimumValue, stats.maximumValue)
-        if ramp is not None:
-            ramp.invert()
-            shader_fn.setSourceColorRamp(ramp)
-            shader_fn.classifyColorRamp(10)
-        shader = QgsRasterShader()
-        shader.setRasterShaderFunction(shader_fn)
-        renderer = QgsSingleBandPseudoColorRenderer(provider, 1, shader)
-        layer.setRenderer(renderer)
-        layer.triggerRepaint()
-
-    @classmethod
-    def create(cls):
-        cls.instance = _TerrainStyle()
-        return cls.instance
 
 
 class ReconstructDsmAlgorithm(BaseAlgorithm):
@@ -45,20 +19,30 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
     GROUP_ID = "dsm"
     ANCHOR = "reconstruct-dsm"
     HELP = (
-        "Turns two or more satellite images with RPC camera models into a DSM: every view serves as "
-        "reference in turn and gets a height map from multi-image matching in object space "
-        "(GCCC: for every pixel and height hypothesis, projection into all other views through "
+        "Turns two or more satellite images with RPC camera models into a DSM. Every view serves as "
+        "reference in turn and gets a height map, tile by tile (384 x 768 pixels, 5% overlap), from "
+        "one of two matchers. <b>TC-SatMVS</b> (Zhao et al. 2024, the default when its weights are "
+        "present): a two-stage network — features with contextual attention, RPC warping of the "
+        "source features onto 32 height planes over the whole range at 1/4 resolution, a variance "
+        "cost volume (Eq. 6), recurrent GRU regularization, softmax and expectation (Eq. 7), then "
+        "8 planes per pixel within ±1.5 σ of that estimate (Eq. 8–9) at full resolution; its "
+        "confidence is the probability mass near the estimate. <b>GCCC</b> (after SAT-PP, no "
+        "weights): for every pixel and height hypothesis, projection into all other views through "
         "the RPCs, NCC of 5 x 5 windows averaged over views, coarse to fine over 3 pyramid levels, "
-        "parabolic refinement; tiles of 384 x 768 with 5% overlap); heights consistent between views "
-        "(reprojection < 1 px, height difference < 2 m) become points in the output CRS, rasterized "
-        "with the maximum per cell as Zhao et al. 2024 (section 2.5); cells without points are nodata."
+        "parabolic refinement. Heights consistent between views (reprojection < 1 px, height "
+        "difference < 2 m) become points in the output CRS, rasterized with the maximum per cell "
+        "as the paper does (section 2.5); cells without points are nodata."
         "<br><br><b>Views</b>: rasters with RPCs (repeat INPUTS on the command line). "
-        "<b>Reference</b>: default the most nadir view. <b>Height min / max</b> (m, ellipsoidal): "
-        "default HEIGHT_OFF ± HEIGHT_SCALE intersected over views. <b>Resolution</b> (m): default "
-        "2.5 x the reference's GSD. <b>CRS</b>: default the UTM zone of the scene centre. "
-        "<b>Max memory</b> (GB) bounds the tile size. Optional outputs: a LAS point cloud and a folder "
-        "of per-view height, confidence and fused rasters (image geometry, RPC attached); a JSON "
-        "summary is written beside the DSM."
+        "<b>Reference</b>: default the most nadir view. <b>Matcher</b>: 0 GCCC, 1 TC-SatMVS. "
+        "<b>Network weights</b>: a .pt file from 'Train TC-SatMVS network' (default: the shipped "
+        "model, trained on synthetic scenes). <b>Device</b>: auto (CUDA when PyTorch sees a GPU), "
+        "cpu, cuda. <b>Height min / max</b> (m, ellipsoidal): default HEIGHT_OFF ± HEIGHT_SCALE "
+        "intersected over views. <b>Resolution</b> (m): default 2.5 x the reference's GSD. "
+        "<b>CRS</b>: default the UTM zone of the scene centre. <b>Max memory</b> (GB, default 4) "
+        "bounds the tile size. <b>Fill holes</b> (cells, default 0 = no interpolation). Optional "
+        "outputs: a LAS point cloud and a folder of per-view height, confidence and fused rasters "
+        "(image geometry, RPC attached); a JSON summary is written beside the DSM. Both matchers "
+        "need PyTorch."
     )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
@@ -111,8 +95,7 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
             raise QgsProcessingException(str(exc)) from None
         feedback.pushInfo(self.tr("{} points, {:.1f}% of the DSM cells valid, {} at {:.2f} m").format(
             summary["points"], 100 * summary["dsm_valid_cells"], summary["crs"], summary["resolution_m"]))
-        if context.willLoadLayerOnCompletion(out):
-            context.layerToLoadOnCompletionDetails(out).setPostProcessor(_TerrainStyle.create())
+        style_on_load(context, out, DsmStyle)
         result = {"OUTPUT": out}
         if points:
             result["OUTPUT_POINTS"] = points

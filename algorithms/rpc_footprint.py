@@ -10,6 +10,7 @@ from qgis.core import (
 from qgis.PyQt.QtCore import QVariant
 
 from .base import BaseAlgorithm
+from .styles import OutlineStyle, style_on_load
 
 
 class RpcFootprintAlgorithm(BaseAlgorithm):
@@ -78,4 +79,5 @@ class RpcFootprintAlgorithm(BaseAlgorithm):
                                float(height), float(zenith), float(azimuth)])
         sink.addFeature(feature, QgsFeatureSink.FastInsert)
         feedback.setProgress(100)
+        style_on_load(context, dest, OutlineStyle)
         return {"OUTPUT": dest}

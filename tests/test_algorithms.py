@@ -319,3 +319,34 @@ def test_train_model_algorithm(processing, tmp_path):
         "DATA": str(tmp_path / "whu"), "EPOCHS": 1, "ITERATIONS": 1, "CROP_ROWS": 64, "CROP_COLS": 128,
         "VAL_SAMPLES": 1, "DEVICE": 1, "OUTPUT_FOLDER": str(tmp_path / "run")})
     assert os.path.isfile(res["WEIGHTS"]) and os.path.isfile(res["LOG"])
+
+
+def test_output_styles(processing, tmp_path):
+    from qgis.core import (QgsFeedback, QgsProcessingContext, QgsProcessingFeedback, QgsProject,
+                           QgsRasterLayer, QgsVectorLayer)
+
+    from tcsatmvs.algorithms.styles import DifferenceStyle, DsmStyle, OutlineStyle
+    from tcsatmvs.engine.geotiff import write_geotiff
+
+    assert QgsFeedback  # the QGIS API is importable here
+    a = np.linspace(-3, 5, 64 * 64, dtype=np.float32).reshape(64, 64)
+    write_geotiff(str(tmp_path / "d.tif"), a, geotransform=(500000, 5, 0, 3000000, 0, -5), epsg=32650,
+                  nodata=-9999.0)
+    project = QgsProject()
+    context = QgsProcessingContext()
+    context.setProject(project)
+    dsm = QgsRasterLayer(str(tmp_path / "d.tif"), "dsm")
+    project.addMapLayer(dsm)
+    DsmStyle().postProcessLayer(dsm, context, QgsProcessingFeedback())
+    assert dsm.renderer().type() == "singlebandpseudocolor"
+    (group,) = project.layerTreeRoot().findGroups()
+    kinds = sorted(n.layer().renderer().type() for n in group.findLayers())
+    assert group.name() == "dsm" and kinds == ["hillshade", "singlebandpseudocolor"]
+    diff = QgsRasterLayer(str(tmp_path / "d.tif"), "diff")
+    DifferenceStyle().postProcessLayer(diff, context, QgsProcessingFeedback())
+    r = diff.renderer()
+    assert r.classificationMin() == pytest.approx(-r.classificationMax()) and r.classificationMax() > 4
+    poly = QgsVectorLayer("Polygon?crs=EPSG:4326", "fp", "memory")
+    OutlineStyle().postProcessLayer(poly, context, QgsProcessingFeedback())
+    props = poly.renderer().symbol().symbolLayer(0).properties()
+    assert props["style"] == "no"
