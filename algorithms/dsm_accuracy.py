@@ -28,7 +28,7 @@ class DsmAccuracyAlgorithm(BaseAlgorithm):
         "valid in both; differences are DSM minus reference, in metres.<br><br>"
         "<b>Figures</b>: MAE, RMSE, share within 2.5 m and 7.5 m, completeness (valid DSM cells "
         "over valid reference cells) after Zhao et al. 2024, Eq. 12-15; mean (bias), median, "
-        "standard deviation, NMAD (1.4826 · median |d − median d|), LE90, max |d|, shares < 2 m, "
+        "standard deviation, NMAD (1.4826 · median |d − median d|), LE90, max |d|, shares &lt; 2 m, "
         "2-5 m, > 5 m; per class (optional class raster, integers > 0) and per slope bin of the "
         "reference.<br>"
         "<b>Co-registration</b> (default on): the horizontal and vertical shift by Nuth & Kääb "

@@ -71,7 +71,7 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
     HELP = (
         "The second half of 'Reconstruct DSM from views': height maps in image geometry (each with its "
         "view's RPC, as 'Estimate height maps' writes them) are checked for geometric consistency "
-        "(reprojection < 1 px, height difference < 2 m, with MIN_VIEWS other maps), turned into points "
+        "(reprojection &lt; 1 px, height difference &lt; 2 m, with MIN_VIEWS other maps), turned into points "
         "and rasterized (maximum per cell by default, as Zhao et al. 2024; median or mean). Confidence "
         "rasters are optional (pixels below MIN_CONFIDENCE are dropped; default the matcher's "
         "threshold recorded in heightmaps.json beside the maps, else 0.5)."

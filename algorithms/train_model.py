@@ -21,7 +21,7 @@ class TrainModelAlgorithm(BaseAlgorithm):
         "(train/ and, for validation, test/ with image/{0,1,2}, rpc/{0,1,2}, height/{0,1,2}; real "
         "WHU-TLC or the synthetic exporter's). The paper's recipe: RMSprop, learning rate 1e-3, "
         "25 epochs, halved after epochs 6, 8 and 12, batch 1, loss 0.5 L1 + 2 L2 (Eq. 10–11). "
-        "Every epoch is validated (MAE, RMSE, < 2.5 m, < 7.5 m of the height maps) and logged to "
+        "Every epoch is validated (MAE, RMSE, &lt; 2.5 m, &lt; 7.5 m of the height maps) and logged to "
         "log.csv, log.json and curves.png in the output folder; best.pt and last.pt are weights for "
         "the MODEL parameter of 'Reconstruct DSM from views'; checkpoint.pt lets a run resume. "
         "<br><br><b>Iterations per epoch</b>: 0 = the whole train split. <b>Crop rows / cols</b>: "

@@ -350,3 +350,19 @@ def test_output_styles(processing, tmp_path):
     OutlineStyle().postProcessLayer(poly, context, QgsProcessingFeedback())
     props = poly.renderer().symbol().symbolLayer(0).properties()
     assert props["style"] == "no"
+
+
+def test_help_strings_are_complete_rich_text(qgis_app):
+    import re
+
+    from qgis.core import QgsApplication
+
+    provider = QgsApplication.processingRegistry().providerById("tcsatmvs")
+    for alg in provider.algorithms():
+        text = alg.shortHelpString()
+        assert len(text) > 200, alg.id()
+        # a bare '<' starts a tag in Qt's rich text and swallows the rest of the help
+        assert not re.search(r"<(?!/?(b|br|i|code|p)\b)", text), alg.id()
+        assert alg.helpUrl().startswith("https://"), alg.id()
+        for p in alg.parameterDefinitions():
+            assert p.description(), (alg.id(), p.name())
