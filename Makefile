@@ -63,7 +63,12 @@ $(BANDIT_VENV)/.installed:
 test: setup $(BANDIT_VENV)/.installed
 	$(PY) -m pytest -q tests
 
-package: setup $(BANDIT_VENV)/.installed
+# pylupdate5 (pyqt5-dev-tools) extracts, lrelease (qttools5-dev-tools) compiles i18n/*.ts
+translations:
+	@$(MAKE) --no-print-directory debian-packages EXTRA_DEB="pyqt5-dev-tools qttools5-dev-tools"
+	/usr/bin/python3 scripts/translations.py
+
+package: setup translations $(BANDIT_VENV)/.installed
 	@zip=$$($(PY) scripts/package.py) && echo "built $$zip" && rm -rf build/package && mkdir -p build/package \
 	  && cd build/package && unzip -q "$$zip" && $(CURDIR)/$(BANDIT_VENV)/bin/bandit -r -q -ll tcsatmvs \
 	  && echo "bandit: no medium or high finding"

@@ -15,6 +15,8 @@ VERTICAL_LABELS = ("Ellipsoidal heights", "EGM96 geoid heights", "EGM2008 geoid 
 RESAMPLING = ("bilinear", "average", "max", "med")
 RESAMPLING_LABELS = ("Bilinear", "Average", "Maximum (matches a max-aggregated DSM)", "Median")
 FIGURES = ("mae", "rmse", "within_2_5m", "within_7_5m", "completeness", "bias", "nmad", "le90")
+FIGURE_LABELS = ("MAE (m)", "RMSE (m)", "Share within 2.5 m (0-1)", "Share within 7.5 m (0-1)",
+                 "Completeness (0-1)", "Bias (m)", "NMAD (m)", "LE90 (m)")
 
 
 class DsmAccuracyAlgorithm(BaseAlgorithm):
@@ -75,11 +77,12 @@ class DsmAccuracyAlgorithm(BaseAlgorithm):
         self.addParameter(QgsProcessingParameterRasterDestination(
             "OUTPUT_DIFFERENCE", self.tr("Difference raster (DSM − reference)"), optional=True,
             createByDefault=False))
-        for key in FIGURES:
-            self.addOutput(QgsProcessingOutputNumber(key.upper(), key))
-            self.addOutput(QgsProcessingOutputNumber(f"COREGISTERED_{key.upper()}", f"co-registered {key}"))
+        for key, label in zip(FIGURES, FIGURE_LABELS):
+            self.addOutput(QgsProcessingOutputNumber(key.upper(), self.tr(label)))
+            self.addOutput(QgsProcessingOutputNumber(
+                f"COREGISTERED_{key.upper()}", self.tr("{}, co-registered").format(self.tr(label))))
         for key in ("DX", "DY", "DZ"):
-            self.addOutput(QgsProcessingOutputNumber(f"SHIFT_{key}", f"shift {key.lower()} (m)"))
+            self.addOutput(QgsProcessingOutputNumber(f"SHIFT_{key}", self.tr("Shift {} (m)").format(key.lower())))
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
         from ..engine.accuracy import evaluate_dsm, write_report

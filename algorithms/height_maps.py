@@ -87,7 +87,7 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
             "RESOLUTION", self.tr("DSM resolution (m)"), QgsProcessingParameterNumber.Double, optional=True))
         self.addParameter(QgsProcessingParameterCrs("CRS", self.tr("Output CRS (optional)"), optional=True))
         self.addParameter(QgsProcessingParameterEnum(
-            "AGGREGATION", self.tr("Aggregation"), list(AGGREGATIONS), defaultValue=0))
+            "AGGREGATION", self.tr("Aggregation"), [self.tr(a) for a in AGGREGATIONS], defaultValue=0))
         self.addParameter(QgsProcessingParameterNumber(
             "MIN_VIEWS", self.tr("Consistent with at least (other views)"), QgsProcessingParameterNumber.Integer,
             1, minValue=1))

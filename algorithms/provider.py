@@ -27,7 +27,7 @@ class TCSatMVSProvider(QgsProcessingProvider):
         return "tcsatmvs"
 
     def name(self):
-        return QCoreApplication.translate("TCSatMVSProvider", "TC-SatMVS")
+        return QCoreApplication.translate("TCSatMVS", "TC-SatMVS")
 
     def longName(self):  # noqa: N802
         return self.name()

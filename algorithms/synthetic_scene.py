@@ -45,7 +45,7 @@ class SyntheticSceneAlgorithm(BaseAlgorithm):
             "HEIGHT", self.tr("Height (pixels)"), QgsProcessingParameterNumber.Integer, 1024,
             minValue=64, maxValue=20000))
         self.addParameter(QgsProcessingParameterEnum(
-            "TERRAIN", self.tr("Terrain"), list(TERRAINS), defaultValue=3))
+            "TERRAIN", self.tr("Terrain"), [self.tr(t) for t in TERRAINS], defaultValue=3))
         self.addParameter(QgsProcessingParameterNumber(
             "VIEWS", self.tr("Views"), QgsProcessingParameterNumber.Integer, 3, minValue=2, maxValue=12))
         self.addParameter(QgsProcessingParameterNumber(

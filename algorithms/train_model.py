@@ -42,10 +42,10 @@ class TrainModelAlgorithm(BaseAlgorithm):
         self.addParameter(QgsProcessingParameterNumber(
             "ITERATIONS", self.tr("Iterations per epoch (0 = all samples)"),
             QgsProcessingParameterNumber.Integer, 0, minValue=0))
-        for name, label in (("CROP_ROWS", "Crop rows (0 = whole sample)"),
-                            ("CROP_COLS", "Crop columns (0 = whole sample)")):
+        for name, label in (("CROP_ROWS", self.tr("Crop rows (0 = whole sample)")),
+                            ("CROP_COLS", self.tr("Crop columns (0 = whole sample)"))):
             self.addParameter(QgsProcessingParameterNumber(
-                name, self.tr(label), QgsProcessingParameterNumber.Integer, 0, minValue=0))
+                name, label, QgsProcessingParameterNumber.Integer, 0, minValue=0))
         self.addParameter(QgsProcessingParameterNumber(
             "VAL_SAMPLES", self.tr("Validation samples per epoch (0 = all)"),
             QgsProcessingParameterNumber.Integer, 0, minValue=0))

@@ -26,9 +26,10 @@ def add_view_parameters(alg) -> None:
         QgsProcessingParameterFile.File, extension="pt", optional=True))
     alg.addParameter(QgsProcessingParameterEnum(
         "DEVICE", alg.tr("Device"), [alg.tr(d) for d in DEVICES], defaultValue=0))
-    for name, label in (("HEIGHT_MIN", "Minimum height (m)"), ("HEIGHT_MAX", "Maximum height (m)")):
+    for name, label in (("HEIGHT_MIN", alg.tr("Minimum height (m)")),
+                        ("HEIGHT_MAX", alg.tr("Maximum height (m)"))):
         alg.addParameter(QgsProcessingParameterNumber(
-            name, alg.tr(label), QgsProcessingParameterNumber.Double, optional=True))
+            name, label, QgsProcessingParameterNumber.Double, optional=True))
 
 
 def add_memory_parameter(alg) -> None:

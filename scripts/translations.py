@@ -1,0 +1,93 @@
+"""Extract the plugin's user-visible strings with pylupdate5 and compile them with lrelease.
+
+Every string goes through one translation context, ``TCSatMVS`` (``BaseAlgorithm.tr``).  The
+strings are collected from the source (``tr("...")`` calls and the algorithms' ``LABEL``,
+``GROUP`` and ``HELP``) and from the option tuples the enums show; they are written as
+``QCoreApplication.translate("TCSatMVS", "...")`` calls into ``build/i18n/strings.py``, which
+``pylupdate5`` turns into (or merges with) ``i18n/tcsatmvs_<locale>.ts`` — translations already
+there are kept — and ``lrelease`` compiles to ``.qm``.  Usage: ``python scripts/translations.py``
+(``make translations``); ``--list`` prints the source strings.
+"""
+from __future__ import annotations
+
+import argparse
+import ast
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+CONTEXT = "TCSatMVS"
+LOCALES = ("fr", "zh_CN")
+#: module-level tuples whose items are enum options passed through tr()
+OPTION_TUPLES = {"METHODS", "DEVICES", "AGGREGATIONS", "TERRAINS", "GRIDS", "RESAMPLING_LABELS",
+                 "VERTICAL_LABELS", "CONVENTIONS", "DIRECTIONS", "FIGURE_LABELS"}
+
+
+def _literal(node) -> str | None:
+    if isinstance(node, ast.Constant) and isinstance(node.value, str):
+        return node.value
+    if isinstance(node, ast.JoinedStr):
+        return None
+    return None
+
+
+def source_strings() -> list[str]:
+    """Every user-visible string of ``algorithms/`` (and the plugin), in first-seen order."""
+    found: dict[str, None] = {}
+    for path in sorted((ROOT / "algorithms").glob("*.py")):
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Call):
+                f = node.func
+                name = f.attr if isinstance(f, ast.Attribute) else getattr(f, "id", None)
+                if name == "tr" and node.args and (s := _literal(node.args[0])) is not None:
+                    found[s] = None
+                if name == "translate" and len(node.args) == 2 and (s := _literal(node.args[1])):
+                    found[s] = None
+            elif isinstance(node, ast.Assign) and len(node.targets) == 1 and isinstance(node.targets[0], ast.Name):
+                target = node.targets[0].id
+                if target in ("LABEL", "GROUP", "HELP") and (s := _literal(node.value)):
+                    found[s] = None
+                elif target in OPTION_TUPLES and isinstance(node.value, ast.Tuple):
+                    for el in node.value.elts:
+                        if (s := _literal(el)) is not None:
+                            found[s] = None
+    return [s for s in found if s.strip()]
+
+
+def _escape(s: str) -> str:
+    return repr(s)
+
+
+def run_tools() -> list[Path]:
+    build = ROOT / "build" / "i18n"
+    build.mkdir(parents=True, exist_ok=True)
+    strings = build / "strings.py"
+    lines = ["from qgis.PyQt.QtCore import QCoreApplication", ""]
+    lines += [f"QCoreApplication.translate({CONTEXT!r}, {_escape(s)})" for s in source_strings()]
+    strings.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    ts = [ROOT / "i18n" / f"tcsatmvs_{loc}.ts" for loc in LOCALES]
+    for tool in ("pylupdate5", "lrelease"):
+        if shutil.which(tool) is None:
+            raise SystemExit(f"error: {tool} not found (Debian: apt install pyqt5-dev-tools qttools5-dev-tools)")
+    subprocess.run(["pylupdate5", "-noobsolete", str(strings), "-ts", *map(str, ts)], check=True)
+    subprocess.run(["lrelease", "-silent", *map(str, ts)], check=True)
+    return [p.with_suffix(".qm") for p in ts]
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--list", action="store_true", help="print the source strings and stop")
+    args = ap.parse_args()
+    if args.list:
+        for s in source_strings():
+            print(repr(s))
+        return
+    for qm in run_tools():
+        print(qm)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
