@@ -92,3 +92,17 @@ def test_bandit_reports_no_medium_or_high_finding(package, tmp_path):
     findings = [(r["filename"], r["line_number"], r["test_id"], r["issue_severity"]) for r in report["results"]
                 if r["issue_severity"] in ("MEDIUM", "HIGH")]
     assert findings == [] and proc.returncode == 0, findings
+
+
+def test_metadata_for_the_plugin_repository():
+    import configparser
+
+    cfg = configparser.ConfigParser()
+    cfg.read(ROOT / "metadata.txt", encoding="utf-8")
+    g = cfg["general"]
+    for key in ("name", "qgisMinimumVersion", "description", "about", "version", "author", "email",
+                "repository", "tracker", "homepage", "changelog", "tags", "category", "icon"):
+        assert g.get(key, "").strip(), key
+    assert g["category"] == "Raster" and (ROOT / g["icon"]).is_file()
+    assert g["changelog"].strip().startswith(g["version"])
+    assert all(g[k].startswith("https://") for k in ("repository", "tracker", "homepage"))
