@@ -21,8 +21,8 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
     HELP = (
         "Turns two or more satellite images with RPC camera models into a DSM. Every view serves as "
         "reference in turn and gets a height map, tile by tile (384 x 768 pixels, 5% overlap), from "
-        "one of two matchers. <b>TC-SatMVS</b> (Zhao et al. 2024, the default when its weights are "
-        "present): a two-stage network — features with contextual attention, RPC warping of the "
+        "one of two matchers (the default is the one the benchmarks found better: see the README). "
+        "<b>TC-SatMVS</b> (Zhao et al. 2024): a two-stage network — features with contextual attention, RPC warping of the "
         "source features onto 32 height planes over the whole range at 1/4 resolution, a variance "
         "cost volume (Eq. 6), recurrent GRU regularization, softmax and expectation (Eq. 7), then "
         "8 planes per pixel within ±1.5 σ of that estimate (Eq. 8–9) at full resolution; its "

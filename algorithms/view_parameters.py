@@ -5,7 +5,7 @@ from qgis.core import (
     QgsProcessingParameterRasterLayer,
 )
 
-from ..engine.matching.matchers import METHODS as ENGINE_METHODS, network_available
+from ..engine.matching.matchers import METHODS as ENGINE_METHODS, default_method
 
 #: enum order is stable: 0 = GCCC, 1 = TC-SatMVS
 METHODS = ("GCCC (classical, no weights)", "TC-SatMVS (network)")
@@ -20,7 +20,7 @@ def add_view_parameters(alg) -> None:
         "REFERENCE", alg.tr("Reference view (optional)"), optional=True))
     alg.addParameter(QgsProcessingParameterEnum(
         "METHOD", alg.tr("Matcher"), [alg.tr(m) for m in METHODS],
-        defaultValue=1 if network_available() else 0))
+        defaultValue=ENGINE_METHODS.index(default_method())))
     alg.addParameter(QgsProcessingParameterFile(
         "MODEL", alg.tr("Network weights (optional; default the shipped model)"),
         QgsProcessingParameterFile.File, extension="pt", optional=True))

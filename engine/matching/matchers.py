@@ -25,6 +25,27 @@ def network_available(model_path: Optional[str] = None) -> bool:
     return importlib.util.find_spec("torch") is not None and os.path.isfile(model_path or SHIPPED_WEIGHTS)
 
 
+def shipped_card() -> dict:
+    """The shipped weights' card (``models/tcsatmvs_synthetic.json``): validation figures and
+    whether the benchmarks found them better than GCCC (``recommended_default``); {} if absent."""
+    import json
+
+    path = os.path.splitext(SHIPPED_WEIGHTS)[0] + ".json"
+    try:
+        with open(path, encoding="utf-8") as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return {}
+
+
+def default_method() -> str:
+    """"tcsatmvs" when the shipped network can run and its card says it beat GCCC on the
+    benchmarks, else "gccc" (the better matcher is the default, whichever it is)."""
+    if network_available() and shipped_card().get("recommended_default") is True:
+        return "tcsatmvs"
+    return "gccc"
+
+
 class MatcherError(EngineError, ValueError):
     """An unknown method or device, or a network that cannot run (torch or weights missing)."""
 
@@ -80,9 +101,11 @@ class NetworkMatcher:
                                   self.min_confidence)
 
 
-def make_matcher(method: str = "gccc", device: str = "cpu", model_path: Optional[str] = None,
+def make_matcher(method: str = "auto", device: str = "cpu", model_path: Optional[str] = None,
                  params: Optional[GCCCParams] = None):
-    """The matcher for ``method`` ("gccc" or "tcsatmvs")."""
+    """The matcher for ``method`` ("gccc", "tcsatmvs" or "auto": :func:`default_method`)."""
+    if method in (None, "", "auto"):
+        method = default_method()
     if method == "gccc":
         return GCCCMatcher(params, device)
     if method == "tcsatmvs":

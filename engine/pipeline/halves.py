@@ -24,7 +24,7 @@ from .views import PipelineError, View, prepare
 def estimate_height_maps(views: Sequence[str], out_folder: str, reference: Optional[str] = None,
                          height_range=None, max_memory_gb: float = 4.0,
                          params: Optional[GCCCParams] = None, device: str = "auto",
-                         method: str = "gccc", model_path: Optional[str] = None,
+                         method: str = "auto", model_path: Optional[str] = None,
                          progress: Optional[Callable[[float, str], None]] = None,
                          is_canceled: Optional[Callable[[], bool]] = None) -> dict:
     """Height and confidence rasters of every view into ``out_folder``; returns their paths."""
@@ -37,7 +37,7 @@ def estimate_height_maps(views: Sequence[str], out_folder: str, reference: Optio
     maps = estimate_all(ordered, (lo, hi), matcher, tile_hw, progress, is_canceled)
     paths = write_height_maps(out_folder, ordered, maps)
     summary = {"views": [v.path for v in ordered], "reference": ordered[0].path,
-               "method": method, "min_confidence": matcher.min_confidence, "height_range_m": [lo, hi],
+               "method": matcher.name, "min_confidence": matcher.min_confidence, "height_range_m": [lo, hi],
                "height_maps": paths[0::2], "confidences": paths[1::2]}
     atomic_write_text(os.path.join(out_folder, "heightmaps.json"), json.dumps(summary, indent=2))
     return summary

@@ -120,7 +120,7 @@ def fuse_and_write(views: Sequence[View], heights, confidences, out_dsm: str, re
 def reconstruct_dsm(
     views: Sequence[str],
     out_dsm: str,
-    method: str = "gccc",
+    method: str = "auto",
     reference: Optional[str] = None,
     height_range: Optional[tuple[Optional[float], Optional[float]]] = None,
     resolution: Optional[float] = None,
@@ -142,8 +142,9 @@ def reconstruct_dsm(
     Args:
         views: image paths (each with an RPC GDAL can read, or a sidecar beside it).
         out_dsm: GeoTIFF to write; a JSON summary is written beside it (``.json``).
-        method: "gccc" (classical, no weights) or "tcsatmvs" (the network; ``model_path``
-            its weights, default the shipped ``models/tcsatmvs_synthetic.pt``).
+        method: "gccc" (classical, no weights), "tcsatmvs" (the network; ``model_path``
+            its weights, default the shipped ``models/tcsatmvs_synthetic.pt``) or "auto"
+            (the default: the network where its card recommends it, else GCCC).
         device: "auto" (CUDA when torch sees a GPU), "cpu" or "cuda".
         reference: the view whose geometry leads (default: the most nadir); every view
             serves as reference in turn for the height maps.
@@ -163,8 +164,8 @@ def reconstruct_dsm(
     from pyproj import CRS
 
     report = progress or (lambda f, m: None)
-    if method not in METHODS:
-        raise PipelineError(f"method must be one of {', '.join(METHODS)}; got {method!r}")
+    if method not in METHODS + ("auto",):
+        raise PipelineError(f"method must be one of {', '.join(METHODS)} or auto; got {method!r}")
     try:
         matcher = make_matcher(method, device, model_path, params)
     except MatcherError as exc:
@@ -207,7 +208,7 @@ def reconstruct_dsm(
                    "height_map_valid": float(np.isfinite(m[0]).mean()),
                    "consistent": float(np.isfinite(f).mean())}
                   for v, m, f in zip(ordered, maps, fused)],
-        "reference": ref.path, "method": method, "device": matcher.device,
+        "reference": ref.path, "method": matcher.name, "device": matcher.device,
         "min_confidence": matcher.min_confidence, "height_range_m": [h_lo, h_hi],
         "tile_size": list(tile_hw), "points": int(x_size), "crs": out_crs.to_string(),
         "resolution_m": res, "aggregation": aggregation, "dsm": out_dsm,
