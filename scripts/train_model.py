@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import shutil
 import sys
 import time
@@ -51,11 +52,27 @@ def main() -> None:
     s = train(cfg, progress)
     for row in s["log"]:
         print(json.dumps(row))
-    print(f"{s['epochs_done']} epochs, {s['iterations_per_second']:.2f} it/s on {s['device']}, "
+    print(f"{s['epochs_done']} epochs, {s['iterations_per_second']:.2f} it/s on {s['device']} this run, "
           f"{time.perf_counter() - t:.0f} s; best validation score {s['best_score']:.3f}")
     if args.export:
         shutil.copyfile(s["files"]["best"], args.export)
-        print(f"best weights copied to {args.export}")
+        card = os.path.splitext(args.export)[0] + ".json"
+        best = min(s["log"], key=lambda r: r.get("val_mae", r["train_loss"]))
+        import torch
+
+        info = {"weights": os.path.basename(args.export), "command": " ".join(sys.argv),
+                "device": s["device"], "torch": torch.__version__, "epochs": s["epochs_done"],
+                "seconds": round(sum(r["seconds"] for r in s["log"])),
+                "iterations": sum(r["iterations"] for r in s["log"]),
+                "best_epoch": best["epoch"], "validation": {k[4:]: v for k, v in best.items()
+                                                             if k.startswith("val_")},
+                "data": args.data, "recommended_default": False}
+        if os.path.exists(card):  # keep what the benchmarks wrote (recommended_default, figures)
+            old = json.loads(open(card).read())
+            info = {**info, **{k: v for k, v in old.items() if k in ("recommended_default", "benchmarks")}}
+        with open(card, "w") as f:
+            json.dump(info, f, indent=1)
+        print(f"best weights copied to {args.export}, card {card}")
 
 
 if __name__ == "__main__":
