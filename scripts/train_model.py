@@ -42,6 +42,10 @@ def main() -> None:
                       iterations=args.iterations, crop_hw=crop, val_samples=args.val_samples,
                       seed=args.seed, device=args.device, augment=not args.no_augment,
                       resume=not args.fresh)
+    from tcsatmvs.engine.network import TCSatMVS
+
+    print("parameters: " + ", ".join(f"{k} {v:,}" for k, v in TCSatMVS(planes=cfg.planes).parameter_counts().items())
+          + " (paper: 624,546)", flush=True)
     t = time.perf_counter()
     last = [0.0]
 

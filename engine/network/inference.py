@@ -25,7 +25,7 @@ def network_height_map(model, ref_img: np.ndarray, ref_rpc: RPCModel, src_imgs: 
         t = torch.as_tensor(np.asarray(a, dtype=np.float32), device=dev)
         return ((t - t.mean()) / (t.std() + 1e-8))[None, None]
 
-    with torch.no_grad():
+    with torch.inference_mode():
         out = model([tensor(ref_img)] + [tensor(s) for s in src_imgs], [ref_rpc, *src_rpcs], height_range)
     h = out["height"].float().cpu().numpy()
     c = out["confidence"].float().cpu().numpy()
