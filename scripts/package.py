@@ -19,7 +19,7 @@ ROOT = Path(__file__).resolve().parent.parent
 TOP_FILES = ("metadata.txt", "__init__.py", "plugin.py", "LICENSE", "icon.png", "README.md", "requirements.txt")
 CODE_DIRS = ("algorithms", "engine", "models", "i18n")
 #: what may travel inside the code folders
-SUFFIXES = {"algorithms": {".py"}, "engine": {".py"}, "models": {".pt", ".md"}, "i18n": {".qm", ".md"}}
+SUFFIXES = {"algorithms": {".py"}, "engine": {".py"}, "models": {".pt", ".md", ".json"}, "i18n": {".qm", ".md"}}
 
 
 def version() -> str:
