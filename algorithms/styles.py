@@ -62,7 +62,16 @@ def hillshade_of(layer) -> QgsRasterLayer:
     return hill
 
 
-class DsmStyle(QgsProcessingLayerPostProcessorInterface):
+class _Style(QgsProcessingLayerPostProcessorInterface):
+    """A post-processor that stays alive after the algorithm (see ``_KEEP``)."""
+
+    @classmethod
+    def create(cls):
+        _KEEP.append(cls())
+        return _KEEP[-1]
+
+
+class DsmStyle(_Style):
     """Terrain ramp, and a hillshade grouped with the DSM in the layer tree."""
 
     def postProcessLayer(self, layer, context, feedback):  # noqa: N802 (QGIS API name)
@@ -84,13 +93,8 @@ class DsmStyle(QgsProcessingLayerPostProcessorInterface):
         group.addChildNode(node.clone())
         parent.removeChildNode(node)
 
-    @classmethod
-    def create(cls):
-        _KEEP.append(cls())
-        return _KEEP[-1]
 
-
-class DifferenceStyle(QgsProcessingLayerPostProcessorInterface):
+class DifferenceStyle(_Style):
     """Diverging ramp centred on zero."""
 
     def postProcessLayer(self, layer, context, feedback):  # noqa: N802
@@ -98,13 +102,8 @@ class DifferenceStyle(QgsProcessingLayerPostProcessorInterface):
         m = max(abs(lo), abs(hi), 0.1)
         pseudocolor(layer, "RdBu", -m, m, invert=True)
 
-    @classmethod
-    def create(cls):
-        _KEEP.append(cls())
-        return _KEEP[-1]
 
-
-class OutlineStyle(QgsProcessingLayerPostProcessorInterface):
+class OutlineStyle(_Style):
     """Polygons drawn as outlines only."""
 
     def postProcessLayer(self, layer, context, feedback):  # noqa: N802
@@ -112,11 +111,6 @@ class OutlineStyle(QgsProcessingLayerPostProcessorInterface):
                                              "outline_width": "0.6"})
         layer.setRenderer(QgsSingleSymbolRenderer(symbol))
         layer.triggerRepaint()
-
-    @classmethod
-    def create(cls):
-        _KEEP.append(cls())
-        return _KEEP[-1]
 
 
 def style_on_load(context, output: str, style) -> None:
