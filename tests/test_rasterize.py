@@ -90,3 +90,31 @@ def test_fill_holes_only_on_request():
     filled = fill_holes(dsm, max_distance=3)
     assert np.isfinite(filled[8:11, 8:11]).all() and np.allclose(filled[8:11, 8:11], 10.0)
     assert np.isnan(dsm[9, 9])  # the input is not modified
+
+
+def test_nan_median_filter_removes_spikes_keeps_steps_and_holes():
+    from tcsatmvs.engine.fusion.median import nan_median_filter
+
+    a = np.zeros((40, 50), np.float32)
+    a[:, 25:] = 10.0                      # a wall: must stay sharp
+    a[10, 10] = 50.0                      # a spike: must go
+    a[30, 5] = np.nan                     # a hole: stays a hole
+    b = nan_median_filter(a, 3, rows_per_chunk=7)
+    assert b[10, 10] == 0.0 and np.isnan(b[30, 5])
+    np.testing.assert_array_equal(b[:, 24], 0.0)
+    np.testing.assert_array_equal(b[:, 25], 10.0)
+    # brute force on random data with holes (lower middle value for even counts)
+    rng = np.random.default_rng(1)
+    c = rng.normal(size=(30, 31)).astype(np.float32)
+    c[rng.random(c.shape) < 0.2] = np.nan
+    d = nan_median_filter(c, 5, rows_per_chunk=4)
+    p = np.pad(c, 2, constant_values=np.nan)
+    for i in range(30):
+        for j in range(31):
+            v = np.sort(p[i:i + 5, j:j + 5][np.isfinite(p[i:i + 5, j:j + 5])])
+            if np.isfinite(c[i, j]) and v.size >= 13:
+                assert d[i, j] == v[(v.size - 1) // 2]
+            else:
+                assert np.isnan(d[i, j])
+    with pytest.raises(ValueError, match="odd"):
+        nan_median_filter(c, 4)

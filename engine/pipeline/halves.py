@@ -17,7 +17,7 @@ from ..matching import GCCCParams, MatcherError, make_matcher
 from ..rpc import RPCError, RPCModel
 from .heightmaps import estimate_all, tile_size_for_memory
 from ..rpc.geodesy import utm_epsg
-from .reconstruct import fuse_and_write, ground_sampling_distance, write_height_maps
+from .reconstruct import MEDIAN_SIZE, fuse_and_write, ground_sampling_distance, write_height_maps
 from .views import PipelineError, View, prepare
 
 
@@ -62,7 +62,7 @@ def _read_map(path: str) -> tuple[View, np.ndarray]:
 def fuse_height_maps(height_maps: Sequence[str], out_dsm: str, confidences: Optional[Sequence[str]] = None,
                      resolution: Optional[float] = None, crs: Optional[str] = None,
                      aggregation: str = "max", min_views: int = 1, out_points: Optional[str] = None,
-                     min_confidence: Optional[float] = None,
+                     min_confidence: Optional[float] = None, median_size: int = MEDIAN_SIZE,
                      progress: Optional[Callable[[float, str], None]] = None) -> dict:
     """DSM from per-view height rasters (each with its RPC); confidences optional (then all 1).
 
@@ -95,7 +95,7 @@ def fuse_height_maps(height_maps: Sequence[str], out_dsm: str, confidences: Opti
     out_crs = CRS.from_user_input(crs) if crs else CRS.from_epsg(utm_epsg(float(lon), float(lat)))
     res = float(resolution) if resolution else 2.5 * ground_sampling_distance(ref, ref.rpc.height_off)
     fusion = fuse_and_write(views, heights, confs, out_dsm, res, out_crs, aggregation, min_views,
-                            out_points, min_confidence, progress)
+                            out_points, min_confidence, progress, median=median_size)
     summary = {"height_maps": list(height_maps), "points": fusion["points"], "crs": out_crs.to_string(),
                "resolution_m": res, "aggregation": aggregation, "dsm": out_dsm,
                "dsm_valid_cells": float(np.isfinite(fusion["dsm"]).mean())}

@@ -20,6 +20,7 @@ from ..geotiff import write_geotiff
 from ..matching import METHODS, GCCCParams, MatcherError, make_matcher
 from ..atomic import atomic_write_text
 from ..fusion import DSMGrid, Rasterizer, fill_holes, iter_points
+from ..fusion.median import nan_median_filter
 from ..fusion.las import LasWriter
 from ..rpc.geodesy import utm_epsg
 from .consistency import consistent_heights
@@ -77,13 +78,20 @@ def write_height_maps(folder: str, views: Sequence[View], maps, kinds=("height",
     return written
 
 
+#: k x k median of the height maps before the consistency filter (1 = none)
+MEDIAN_SIZE = 1
+
+
 def fuse_and_write(views: Sequence[View], heights, confidences, out_dsm: str, resolution: float, out_crs,
                    aggregation: str = "max", min_views: int = 1, out_points: Optional[str] = None,
-                   min_confidence: float = 0.5, report=None, fill: int = 0) -> dict:
-    """Consistency filter, points in ``out_crs``, rasterization; writes the DSM (and LAS)."""
+                   min_confidence: float = 0.5, report=None, fill: int = 0, median: int = MEDIAN_SIZE) -> dict:
+    """Median filter, consistency filter, points in ``out_crs``, rasterization; writes the DSM (and LAS)."""
     from pyproj import Transformer
 
     report = report or (lambda f, m: None)
+    if median > 1:
+        report(0.8, f"{median} x {median} median of the height maps")
+        heights = [nan_median_filter(h, median) for h in heights]
     report(0.82, "consistency filter")
     fused = consistent_heights(views, heights, confidences, min_confidence=min_confidence,
                                min_views=min_views)
@@ -131,6 +139,7 @@ def reconstruct_dsm(
     aggregation: str = "max",
     min_views: int = 1,
     fill_holes_cells: int = 0,
+    median_size: int = MEDIAN_SIZE,
     params: Optional[GCCCParams] = None,
     device: str = "auto",
     model_path: Optional[str] = None,
@@ -157,7 +166,8 @@ def reconstruct_dsm(
         out_points: LAS file of the fused points, optional.
         aggregation: "max" (as the paper), "median" or "mean"; min_views: how many other
             views a pixel must agree with; fill_holes_cells: interpolate nodata cells up to this
-            many cells from valid ones (0, the default: no interpolation).
+            many cells from valid ones (0, the default: no interpolation); median_size: a
+            NaN-aware k x k median of the height maps before the consistency filter.
     Returns:
         the JSON summary (views, reference, height range, tiles, points, completeness, timings).
     """
@@ -197,7 +207,7 @@ def reconstruct_dsm(
     t2 = time.perf_counter()
     fusion = fuse_and_write(ordered, [m[0] for m in maps], [m[1] for m in maps], out_dsm, res, out_crs,
                             aggregation, min_views, out_points, min_confidence=matcher.min_confidence,
-                            report=report, fill=fill_holes_cells)
+                            report=report, fill=fill_holes_cells, median=median_size)
     fused, x_size, grid, dsm = fusion["fused"], fusion["points"], fusion["grid"], fusion["dsm"]
     if out_height_maps:
         write_height_maps(out_height_maps, ordered, [(h, c, f) for (h, c), f in zip(maps, fused)],
@@ -211,7 +221,7 @@ def reconstruct_dsm(
         "reference": ref.path, "method": matcher.name, "device": matcher.device,
         "min_confidence": matcher.min_confidence, "height_range_m": [h_lo, h_hi],
         "tile_size": list(tile_hw), "points": int(x_size), "crs": out_crs.to_string(),
-        "resolution_m": res, "aggregation": aggregation, "dsm": out_dsm,
+        "resolution_m": res, "aggregation": aggregation, "median_size": median_size, "dsm": out_dsm,
         "dsm_size": [grid.cols, grid.rows], "dsm_valid_cells": float(np.isfinite(dsm).mean()),
         "timings_s": timings,
     }
