@@ -53,11 +53,13 @@ def main() -> None:
     ap.add_argument("--methods", default="gccc", help="comma-separated: gccc, tcsatmvs (the network, "
                     "shipped weights unless --model)")
     ap.add_argument("--median", type=int, help="median size of the height maps (default the pipeline's)")
+    ap.add_argument("--window", type=int, help="GCCC correlation window (default GCCCParams')")
     ap.add_argument("--model", help="network weights (default models/tcsatmvs_synthetic.pt)")
     ap.add_argument("--scene-dir", help="reuse the scene in this folder (generated there first if it "
                     "holds none), so that the peak memory reported is the pipeline's alone")
     args = ap.parse_args()
     from tcsatmvs.engine.accuracy import evaluate_dsm
+    from tcsatmvs.engine.matching import GCCCParams
     from tcsatmvs.engine.pipeline import reconstruct_dsm
     from tcsatmvs.engine.synthetic import make_scene
     from demo import rasterize_ground_truth
@@ -80,7 +82,8 @@ def main() -> None:
             t = time.perf_counter()
             s = reconstruct_dsm(views, f"{tmp}/dsm_{method}.tif", method=method, model_path=args.model,
                                 max_memory_gb=args.max_memory_gb, out_height_maps=f"{tmp}/maps_{method}",
-                                **({"median_size": args.median} if args.median else {}))
+                                **({"median_size": args.median} if args.median else {}),
+                                **({"params": GCCCParams(window=args.window)} if args.window else {}))
             wall = time.perf_counter() - t
             peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024 / 1024
             runs.append((method, f"{tmp}/dsm_{method}.tif", wall, peak, base, s))

@@ -22,6 +22,7 @@ from typing import Callable, Optional, Sequence
 import numpy as np
 
 from ..rpc import RPCModel
+from ..rpc.geodesy import ground_sampling_distance
 from .warp import QuadraticWarp
 
 
@@ -32,9 +33,25 @@ class GCCCParams:
     levels: int = 3            # pyramid levels (factor 2 between them)
     planes: int = 64           # height hypotheses at the coarsest level
     fine_planes: int = 15      # hypotheses per pixel at the finer levels
-    window: int = 5            # correlation window (pixels, odd)
+    window: Optional[int] = None  # correlation window (pixels, odd); None: from the GSD
+    #                              (window_for_gsd: 5 at ZY-3's 2.1 m, 9 at Pléiades' 0.5 m)
     band: float = 2.0          # finer search half-width, in pixels of parallax at the coarser level
     min_score: float = 0.5     # SNCC below this: no height
+
+
+#: ground extent (m) of the automatic correlation window, and its smallest size in pixels: 5 px
+#: (tuned at 2.1 m GSD on seed 31) up to 2.1 m, then growing to span this much ground (chosen by
+#: eye on the Pléiades triplet at 0.5 m: with 5 x 5 its DSM was speckled, with 9 x 9 the benches,
+#: roads and the conveyor of the quarry stand out; at 2.1 m a 9 x 9 window raised the synthetic
+#: MAE from 1.79 m to 2.48 m, which is why the window follows the GSD)
+WINDOW_GROUND_M = 4.5
+MIN_WINDOW = 5
+
+
+def window_for_gsd(gsd: float) -> int:
+    """Odd correlation window (pixels) spanning about WINDOW_GROUND_M, at least MIN_WINDOW."""
+    n = int(round(WINDOW_GROUND_M / max(gsd, 1e-6)))
+    return max(MIN_WINDOW, n if n % 2 else n - 1)
 
 
 def _pool(img, f: int):
@@ -135,6 +152,11 @@ def gccc_height_map(
 
     ref_t = tensor(ref_img)
     src_t = [tensor(s) for s in src_imgs]
+    window = params.window
+    if window is None:
+        rows, cols = np.shape(ref_img)
+        window = window_for_gsd(ground_sampling_distance(ref_rpc, (cols - 1) / 2, (rows - 1) / 2,
+                                                         0.5 * (h_lo + h_hi)))
     margin = 0.05 * (h_hi - h_lo)
     height = conf = None
     coarse_metres_per_px = None  # metres of height per pixel of parallax at the previous level
@@ -162,7 +184,7 @@ def gccc_height_map(
             offsets = torch.linspace(-half, half, params.fine_planes, device=dev)
             heights = (centre[None] + offsets[:, None, None]).clamp(h_lo, h_hi)
         coarse_metres_per_px = metres_per_px
-        scores = _sweep(ref_l, srcs_l, warps, heights, params.window)
+        scores = _sweep(ref_l, srcs_l, warps, heights, window)
         height, conf, interior = _refine(scores, heights)
         if level == 0:
             # pixels with no usable match at the coarsest level keep their neighbours' height

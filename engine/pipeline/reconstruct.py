@@ -22,7 +22,7 @@ from ..atomic import atomic_write_text
 from ..fusion import DSMGrid, Rasterizer, fill_holes, iter_points
 from ..fusion.median import nan_median_filter
 from ..fusion.las import LasWriter
-from ..rpc.geodesy import utm_epsg
+from ..rpc.geodesy import ground_sampling_distance as rpc_gsd, utm_epsg
 from .consistency import consistent_heights
 from .heightmaps import estimate_all, tile_size_for_memory
 from .views import PipelineError, View, prepare
@@ -31,14 +31,14 @@ from .views import PipelineError, View, prepare
 
 def ground_sampling_distance(view: View, h: float) -> float:
     """Mean ground distance (m) between neighbouring pixels at the image centre, at height h."""
-    from pyproj import Geod
+    return rpc_gsd(view.rpc, (view.width - 1) / 2, (view.height - 1) / 2, h)
 
-    c, r = (view.width - 1) / 2, (view.height - 1) / 2
-    lon, lat = view.rpc.localize(np.array([c, c + 1, c]), np.array([r, r, r + 1]), np.full(3, h))
-    geod = Geod(ellps="WGS84")
-    _, _, d1 = geod.inv(lon[0], lat[0], lon[1], lat[1])
-    _, _, d2 = geod.inv(lon[0], lat[0], lon[2], lat[2])
-    return float(0.5 * (d1 + d2))
+
+def median_for_gsd(gsd: float) -> int:
+    """The height maps' median size: an odd number of pixels spanning about MEDIAN_GROUND_M on
+    the ground (1 = none at ZY-3's 2.1 m; 5 at Pléiades' 0.5 m)."""
+    n = int(round(MEDIAN_GROUND_M / max(gsd, 1e-6)))
+    return max(1, n if n % 2 else n - 1)
 
 
 def _superset_grid(views: Sequence[View], heights, transformer, resolution: float) -> DSMGrid:
@@ -78,17 +78,24 @@ def write_height_maps(folder: str, views: Sequence[View], maps, kinds=("height",
     return written
 
 
-#: k x k median of the height maps before the consistency filter (1 = none)
-MEDIAN_SIZE = 1
+#: ground extent (m) of the height maps' median before the consistency filter (chosen by eye on
+#: the Pléiades triplet at 0.5 m; at 2.1 m GSD it gives 1 = none, which the synthetic benchmarks
+#: need: a 5 x 5 median there raised the MAE from 1.79 m to 1.85 m)
+MEDIAN_GROUND_M = 2.5
+#: None: the size follows the GSD (:func:`median_for_gsd`)
+MEDIAN_SIZE = None
 
 
 def fuse_and_write(views: Sequence[View], heights, confidences, out_dsm: str, resolution: float, out_crs,
                    aggregation: str = "max", min_views: int = 1, out_points: Optional[str] = None,
-                   min_confidence: float = 0.5, report=None, fill: int = 0, median: int = MEDIAN_SIZE) -> dict:
+                   min_confidence: float = 0.5, report=None, fill: int = 0,
+                   median: Optional[int] = MEDIAN_SIZE) -> dict:
     """Median filter, consistency filter, points in ``out_crs``, rasterization; writes the DSM (and LAS)."""
     from pyproj import Transformer
 
     report = report or (lambda f, m: None)
+    if median is None:
+        median = median_for_gsd(ground_sampling_distance(views[0], views[0].rpc.height_off))
     if median > 1:
         report(0.8, f"{median} x {median} median of the height maps")
         heights = [nan_median_filter(h, median) for h in heights]
@@ -122,7 +129,7 @@ def fuse_and_write(views: Sequence[View], heights, confidences, out_dsm: str, re
             writer.abort()
         raise
     x_size = raster.points
-    return {"fused": fused, "points": int(x_size), "grid": grid, "dsm": dsm}
+    return {"fused": fused, "points": int(x_size), "grid": grid, "dsm": dsm, "median": median}
 
 
 def reconstruct_dsm(
@@ -139,7 +146,7 @@ def reconstruct_dsm(
     aggregation: str = "max",
     min_views: int = 1,
     fill_holes_cells: int = 0,
-    median_size: int = MEDIAN_SIZE,
+    median_size: Optional[int] = MEDIAN_SIZE,
     params: Optional[GCCCParams] = None,
     device: str = "auto",
     model_path: Optional[str] = None,
@@ -167,7 +174,8 @@ def reconstruct_dsm(
         aggregation: "max" (as the paper), "median" or "mean"; min_views: how many other
             views a pixel must agree with; fill_holes_cells: interpolate nodata cells up to this
             many cells from valid ones (0, the default: no interpolation); median_size: a
-            NaN-aware k x k median of the height maps before the consistency filter.
+            NaN-aware k x k median of the height maps before the consistency filter (default:
+            about 2.5 m on the ground, :func:`median_for_gsd`; 1 = none).
     Returns:
         the JSON summary (views, reference, height range, tiles, points, completeness, timings).
     """
@@ -209,6 +217,7 @@ def reconstruct_dsm(
                             aggregation, min_views, out_points, min_confidence=matcher.min_confidence,
                             report=report, fill=fill_holes_cells, median=median_size)
     fused, x_size, grid, dsm = fusion["fused"], fusion["points"], fusion["grid"], fusion["dsm"]
+    median_size = fusion["median"]
     if out_height_maps:
         write_height_maps(out_height_maps, ordered, [(h, c, f) for (h, c), f in zip(maps, fused)],
                           kinds=("height", "confidence", "fused"))

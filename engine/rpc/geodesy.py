@@ -35,3 +35,13 @@ def utm_epsg(lon: float, lat: float) -> int:
     """EPSG code of the WGS84 UTM zone containing (lon, lat) in degrees."""
     zone = int(np.floor((lon + 180.0) / 6.0)) % 60 + 1
     return (32600 if lat >= 0 else 32700) + zone
+
+
+def ground_sampling_distance(rpc, col: float, row: float, h: float) -> float:
+    """Mean ground distance (m) from pixel (col, row) to its right and lower neighbours at
+    ellipsoidal height h, through the RPC (chords in ECEF: exact to < 1e-9 at pixel scale)."""
+    lon, lat = rpc.localize(np.array([col, col + 1.0, col]), np.array([row, row, row + 1.0]), np.full(3, h))
+    x, y, z = geodetic_to_ecef(lon, lat, np.full(3, h))
+    d1 = np.sqrt((x[1] - x[0]) ** 2 + (y[1] - y[0]) ** 2 + (z[1] - z[0]) ** 2)
+    d2 = np.sqrt((x[2] - x[0]) ** 2 + (y[2] - y[0]) ** 2 + (z[2] - z[0]) ** 2)
+    return float(0.5 * (d1 + d2))
