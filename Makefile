@@ -6,7 +6,7 @@ VENV        := .venv
 PY          := $(VENV)/bin/python
 BENCH_VENV  := .bench-venv
 QGIS_PROCESS := /usr/bin/qgis_process.bin
-DEB_PACKAGES := qgis python3-qgis qgis-providers gdal-bin python3-gdal python3-pyproj python3-scipy python3-matplotlib python3-venv
+DEB_PACKAGES := qgis python3-qgis qgis-providers gdal-bin python3-gdal python3-pyproj python3-scipy python3-matplotlib python3-venv xvfb xauth
 BENCH_DEB    := libtiff-dev pkg-config
 PROFILE_DIR ?= $(HOME)/.local/share/QGIS/QGIS3/profiles/default
 SUDO        := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
