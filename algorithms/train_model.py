@@ -27,7 +27,9 @@ class TrainModelAlgorithm(BaseAlgorithm):
         "<br><br><b>Iterations per epoch</b>: 0 = the whole train split. <b>Crop rows / cols</b>: "
         "a random reference window per sample (0 = the whole 384 x 768 sample; 128 x 256 makes "
         "CPU training practical). <b>Validation samples</b>: 0 = the whole test split. "
-        "Canceling stops after the current iteration and keeps the last epoch's checkpoint. "
+        "<b>Start from weights</b>: fine-tune a .pt file (the shipped model, or your own) instead "
+        "of starting from random weights. Canceling stops after the current iteration and keeps the "
+        "last epoch's checkpoint. "
         "Needs PyTorch; a CUDA GPU is used when present (DEVICE auto)."
     )
 
@@ -53,6 +55,9 @@ class TrainModelAlgorithm(BaseAlgorithm):
             "SEED", self.tr("Random seed"), QgsProcessingParameterNumber.Integer, 0))
         self.addParameter(QgsProcessingParameterEnum(
             "DEVICE", self.tr("Device"), [self.tr(d) for d in DEVICES], defaultValue=0))
+        self.addParameter(QgsProcessingParameterFile(
+            "INIT_WEIGHTS", self.tr("Start from weights (optional: fine-tuning)"),
+            QgsProcessingParameterFile.File, extension="pt", optional=True))
         self.addParameter(QgsProcessingParameterBoolean(
             "RESUME", self.tr("Resume from the output folder's checkpoint"), True))
         self.addParameter(QgsProcessingParameterFolderDestination("OUTPUT_FOLDER", self.tr("Training run folder")))
@@ -78,7 +83,8 @@ class TrainModelAlgorithm(BaseAlgorithm):
             iterations=number("ITERATIONS"), crop_hw=(rows, cols) if rows else None,
             val_samples=number("VAL_SAMPLES"), seed=self.parameterAsInt(parameters, "SEED", context),
             device=DEVICES[self.parameterAsEnum(parameters, "DEVICE", context)],
-            resume=self.parameterAsBool(parameters, "RESUME", context))
+            resume=self.parameterAsBool(parameters, "RESUME", context),
+            init_weights=self.parameterAsFile(parameters, "INIT_WEIGHTS", context) or None)
 
         def progress(fraction, message):
             feedback.setProgress(100.0 * fraction)

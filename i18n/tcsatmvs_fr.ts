@@ -524,11 +524,6 @@
       <translation>Réseau</translation>
     </message>
     <message>
-      <location filename="../build/i18n/strings.py" line="118" />
-      <source>Trains the TC-SatMVS network (Zhao et al. 2024) on a folder in the WHU-TLC layout (train/ and, for validation, test/ with image/{0,1,2}, rpc/{0,1,2}, height/{0,1,2}; real WHU-TLC or the synthetic exporter's). The paper's recipe: RMSprop, learning rate 1e-3, 25 epochs, halved after epochs 6, 8 and 12, batch 1, loss 0.5 L1 + 2 L2 (Eq. 10–11). Every epoch is validated (MAE, RMSE, &amp;lt; 2.5 m, &amp;lt; 7.5 m of the height maps) and logged to log.csv, log.json and curves.png in the output folder; best.pt and last.pt are weights for the MODEL parameter of 'Reconstruct DSM from views'; checkpoint.pt lets a run resume. &lt;br&gt;&lt;br&gt;&lt;b&gt;Iterations per epoch&lt;/b&gt;: 0 = the whole train split. &lt;b&gt;Crop rows / cols&lt;/b&gt;: a random reference window per sample (0 = the whole 384 x 768 sample; 128 x 256 makes CPU training practical). &lt;b&gt;Validation samples&lt;/b&gt;: 0 = the whole test split. Canceling stops after the current iteration and keeps the last epoch's checkpoint. Needs PyTorch; a CUDA GPU is used when present (DEVICE auto).</source>
-      <translation>Entraîne le réseau TC-SatMVS (Zhao et al. 2024) sur un dossier au format WHU-TLC (train/ et, pour la validation, test/ avec image/{0,1,2}, rpc/{0,1,2}, height/{0,1,2} ; WHU-TLC réel ou celui de l'exportateur synthétique). La recette de l'article : RMSprop, taux d'apprentissage 1e-3, 25 époques, divisé par deux après les époques 6, 8 et 12, lot de 1, perte 0,5 L1 + 2 L2 (éq. 10–11). Chaque époque est validée (MAE, RMSE, &amp;lt; 2,5 m, &amp;lt; 7,5 m des cartes de hauteurs) et journalisée dans log.csv, log.json et curves.png du dossier de sortie ; best.pt et last.pt sont des poids pour le paramètre MODEL de « Reconstruire un MNS à partir des vues » ; checkpoint.pt permet de reprendre un entraînement. &lt;br&gt;&lt;br&gt;&lt;b&gt;Itérations par époque&lt;/b&gt; : 0 = tout le jeu d'entraînement. &lt;b&gt;Lignes / colonnes de recadrage&lt;/b&gt; : une fenêtre de référence aléatoire par échantillon (0 = tout l'échantillon 384 x 768 ; 128 x 256 rend l'entraînement sur CPU praticable). &lt;b&gt;Échantillons de validation&lt;/b&gt; : 0 = tout le jeu de test. L'annulation s'arrête après l'itération en cours et garde le point de reprise de la dernière époque. Nécessite PyTorch ; un GPU CUDA est utilisé s'il est présent (DEVICE auto).</translation>
-    </message>
-    <message>
       <location filename="../build/i18n/strings.py" line="119" />
       <source>Training data (WHU-TLC-format folder)</source>
       <translation>Données d'entraînement (dossier au format WHU-TLC)</translation>
@@ -574,102 +569,102 @@
       <translation>Périphérique</translation>
     </message>
     <message>
-      <location filename="../build/i18n/strings.py" line="128" />
+      <location filename="../build/i18n/strings.py" line="129" />
       <source>Resume from the output folder's checkpoint</source>
       <translation>Reprendre depuis le point de reprise du dossier de sortie</translation>
     </message>
     <message>
-      <location filename="../build/i18n/strings.py" line="129" />
+      <location filename="../build/i18n/strings.py" line="130" />
       <source>Training run folder</source>
       <translation>Dossier de l'entraînement</translation>
     </message>
     <message>
-      <location filename="../build/i18n/strings.py" line="130" />
+      <location filename="../build/i18n/strings.py" line="131" />
       <source>Best weights</source>
       <translation>Meilleurs poids</translation>
     </message>
     <message>
-      <location filename="../build/i18n/strings.py" line="131" />
+      <location filename="../build/i18n/strings.py" line="132" />
       <source>Training log (CSV)</source>
       <translation>Journal d'entraînement (CSV)</translation>
     </message>
     <message>
-      <location filename="../build/i18n/strings.py" line="132" />
+      <location filename="../build/i18n/strings.py" line="133" />
       <source>Give both crop rows and crop columns, or neither</source>
       <translation>Donnez à la fois les lignes et les colonnes de recadrage, ou aucune des deux</translation>
     </message>
     <message>
-      <location filename="../build/i18n/strings.py" line="133" />
+      <location filename="../build/i18n/strings.py" line="134" />
       <source>Canceled: the checkpoint of the last finished epoch is kept</source>
       <translation>Annulé : le point de reprise de la dernière époque terminée est conservé</translation>
     </message>
     <message>
-      <location filename="../build/i18n/strings.py" line="134" />
+      <location filename="../build/i18n/strings.py" line="135" />
       <source>epoch {}: loss {:.3f}, validation MAE {}</source>
       <translation>époque {} : perte {:.3f}, MAE de validation {}</translation>
     </message>
     <message>
-      <location filename="../build/i18n/strings.py" line="135" />
+      <location filename="../build/i18n/strings.py" line="136" />
       <source>GCCC (classical, no weights)</source>
       <translation>GCCC (classique, sans poids)</translation>
     </message>
     <message>
-      <location filename="../build/i18n/strings.py" line="136" />
+      <location filename="../build/i18n/strings.py" line="137" />
       <source>TC-SatMVS (network)</source>
       <translation>TC-SatMVS (réseau)</translation>
     </message>
     <message>
-      <location filename="../build/i18n/strings.py" line="137" />
+      <location filename="../build/i18n/strings.py" line="138" />
       <source>auto</source>
       <translation>auto</translation>
     </message>
     <message>
-      <location filename="../build/i18n/strings.py" line="138" />
+      <location filename="../build/i18n/strings.py" line="139" />
       <source>cpu</source>
       <translation>cpu</translation>
     </message>
     <message>
-      <location filename="../build/i18n/strings.py" line="139" />
+      <location filename="../build/i18n/strings.py" line="140" />
       <source>cuda</source>
       <translation>cuda</translation>
     </message>
     <message>
-      <location filename="../build/i18n/strings.py" line="140" />
+      <location filename="../build/i18n/strings.py" line="141" />
       <source>Views (rasters with RPCs)</source>
       <translation>Vues (rasters avec RPC)</translation>
     </message>
     <message>
-      <location filename="../build/i18n/strings.py" line="141" />
+      <location filename="../build/i18n/strings.py" line="142" />
       <source>Reference view (optional)</source>
       <translation>Vue de référence (facultatif)</translation>
     </message>
     <message>
-      <location filename="../build/i18n/strings.py" line="142" />
+      <location filename="../build/i18n/strings.py" line="143" />
       <source>Matcher</source>
       <translation>Apparieur</translation>
     </message>
     <message>
-      <location filename="../build/i18n/strings.py" line="143" />
+      <location filename="../build/i18n/strings.py" line="144" />
       <source>Network weights (optional; default the shipped model)</source>
       <translation>Poids du réseau (facultatif ; par défaut le modèle livré)</translation>
     </message>
     <message>
-      <location filename="../build/i18n/strings.py" line="144" />
+      <location filename="../build/i18n/strings.py" line="145" />
       <source>Minimum height (m)</source>
       <translation>Hauteur minimale (m)</translation>
     </message>
     <message>
-      <location filename="../build/i18n/strings.py" line="145" />
+      <location filename="../build/i18n/strings.py" line="146" />
       <source>Maximum height (m)</source>
       <translation>Hauteur maximale (m)</translation>
     </message>
     <message>
-      <location filename="../build/i18n/strings.py" line="146" />
+      <location filename="../build/i18n/strings.py" line="147" />
       <source>Maximum memory (GB)</source>
       <translation>Mémoire maximale (Go)</translation>
     </message>
     <message>
-      <location filename="../build/i18n/strings.py" line="147" />
+      <location filename="../build/i18n/strings.py" line="148" />
       <source>At least two views are needed, got {}</source>
       <translation>Il faut au moins deux vues, {} fournie(s)</translation>
     </message>
@@ -727,6 +722,16 @@
       <location filename="../build/i18n/strings.py" line="68" />
       <source>Turns two or more satellite images with RPC camera models into a DSM. Every view serves as reference in turn and gets a height map, tile by tile (384 x 768 pixels, 5% overlap), from one of two matchers (the default is the one the benchmarks found better: see the README). &lt;b&gt;TC-SatMVS&lt;/b&gt; (Zhao et al. 2024): a two-stage network — features with contextual attention, RPC warping of the source features onto 32 height planes over the whole range at 1/4 resolution, a variance cost volume (Eq. 6), recurrent GRU regularization, softmax and expectation (Eq. 7), then 8 planes per pixel within ±1.5 σ of that estimate (Eq. 8–9) at full resolution; its confidence is the probability mass near the estimate. &lt;b&gt;GCCC&lt;/b&gt; (after SAT-PP, no weights): for every pixel and height hypothesis, projection into all other views through the RPCs, NCC averaged over views in windows spanning about 4.5 m on the ground (5 x 5 pixels at 2.1 m GSD, 9 x 9 at 0.5 m), coarse to fine over 3 pyramid levels, parabolic refinement. A median of the height maps over about 2.5 m of ground (none at 2.1 m, 5 x 5 at 0.5 m) removes pixel noise; heights consistent between views (reprojection &amp;lt; 1 px, height difference &amp;lt; 2 m) become points in the output CRS, rasterized with the maximum per cell as the paper does (section 2.5); cells without points are nodata.&lt;br&gt;&lt;br&gt;&lt;b&gt;Views&lt;/b&gt;: rasters with RPCs (repeat INPUTS on the command line). &lt;b&gt;Reference&lt;/b&gt;: default the most nadir view. &lt;b&gt;Matcher&lt;/b&gt;: 0 GCCC, 1 TC-SatMVS. &lt;b&gt;Network weights&lt;/b&gt;: a .pt file from 'Train TC-SatMVS network' (default: the shipped model, trained on synthetic scenes). &lt;b&gt;Device&lt;/b&gt;: auto (CUDA when PyTorch sees a GPU), cpu, cuda. &lt;b&gt;Height min / max&lt;/b&gt; (m, ellipsoidal): default HEIGHT_OFF ± HEIGHT_SCALE intersected over views. &lt;b&gt;Resolution&lt;/b&gt; (m): default 2.5 x the reference's GSD. &lt;b&gt;CRS&lt;/b&gt;: default the UTM zone of the scene centre. &lt;b&gt;Max memory&lt;/b&gt; (GB, default 4) bounds the tile size. &lt;b&gt;Fill holes&lt;/b&gt; (cells, default 0 = no interpolation). Optional outputs: a LAS point cloud and a folder of per-view height, confidence and fused rasters (image geometry, RPC attached); a JSON summary is written beside the DSM. Both matchers need PyTorch.</source>
       <translation>Transforme deux images satellite ou plus, avec leurs modèles de caméra RPC, en un MNS. Chaque vue sert tour à tour de référence et reçoit une carte de hauteurs, tuile par tuile (384 x 768 pixels, 5 % de recouvrement), de l'un des deux apparieurs (par défaut celui que les mesures ont trouvé meilleur : voir le README). &lt;b&gt;TC-SatMVS&lt;/b&gt; (Zhao et al. 2024) : un réseau à deux étages — caractéristiques avec attention contextuelle, déformation RPC des caractéristiques des vues sources sur 32 plans de hauteur couvrant tout l'intervalle à 1/4 de résolution, volume de coût par variance (éq. 6), régularisation récurrente par GRU, softmax et espérance (éq. 7), puis 8 plans par pixel dans ±1,5 σ de cette estimation (éq. 8–9) à pleine résolution ; sa confiance est la masse de probabilité près de l'estimation. &lt;b&gt;GCCC&lt;/b&gt; (d'après SAT-PP, sans poids) : pour chaque pixel et chaque hypothèse de hauteur, projection dans toutes les autres vues par les RPC, NCC moyennée sur les vues dans des fenêtres couvrant environ 4,5 m au sol (5 x 5 pixels à 2,1 m de GSD, 9 x 9 à 0,5 m), du grossier au fin sur 3 niveaux de pyramide, affinage parabolique. Une médiane des cartes de hauteurs sur environ 2,5 m au sol (aucune à 2,1 m, 5 x 5 à 0,5 m) supprime le bruit de pixel ; les hauteurs cohérentes entre vues (reprojection &amp;lt; 1 px, écart de hauteur &amp;lt; 2 m) deviennent des points dans le SCR de sortie, rastérisés avec le maximum par cellule comme dans l'article (section 2.5) ; les cellules sans point sont nodata.&lt;br&gt;&lt;br&gt;&lt;b&gt;Vues&lt;/b&gt; : rasters avec RPC (répétez INPUTS en ligne de commande). &lt;b&gt;Référence&lt;/b&gt; : par défaut la vue la plus proche du nadir. &lt;b&gt;Apparieur&lt;/b&gt; : 0 GCCC, 1 TC-SatMVS. &lt;b&gt;Poids du réseau&lt;/b&gt; : un fichier .pt issu de « Entraîner le réseau TC-SatMVS » (par défaut : le modèle livré, entraîné sur des scènes synthétiques). &lt;b&gt;Périphérique&lt;/b&gt; : auto (CUDA si PyTorch voit un GPU), cpu, cuda. &lt;b&gt;Hauteur min / max&lt;/b&gt; (m, ellipsoïdales) : par défaut HEIGHT_OFF ± HEIGHT_SCALE, intersectés sur les vues. &lt;b&gt;Résolution&lt;/b&gt; (m) : par défaut 2,5 x le GSD de la référence. &lt;b&gt;SCR&lt;/b&gt; : par défaut la zone UTM du centre de la scène. &lt;b&gt;Mémoire max&lt;/b&gt; (Go, 4 par défaut) borne la taille des tuiles. &lt;b&gt;Combler les trous&lt;/b&gt; (cellules, 0 par défaut = pas d'interpolation). Sorties facultatives : un nuage de points LAS et un dossier de rasters de hauteur, de confiance et fusionnés par vue (géométrie image, RPC joint) ; un résumé JSON est écrit à côté du MNS. Les deux apparieurs nécessitent PyTorch.</translation>
+    </message>
+    <message>
+      <location filename="../build/i18n/strings.py" line="118" />
+      <source>Trains the TC-SatMVS network (Zhao et al. 2024) on a folder in the WHU-TLC layout (train/ and, for validation, test/ with image/{0,1,2}, rpc/{0,1,2}, height/{0,1,2}; real WHU-TLC or the synthetic exporter's). The paper's recipe: RMSprop, learning rate 1e-3, 25 epochs, halved after epochs 6, 8 and 12, batch 1, loss 0.5 L1 + 2 L2 (Eq. 10–11). Every epoch is validated (MAE, RMSE, &amp;lt; 2.5 m, &amp;lt; 7.5 m of the height maps) and logged to log.csv, log.json and curves.png in the output folder; best.pt and last.pt are weights for the MODEL parameter of 'Reconstruct DSM from views'; checkpoint.pt lets a run resume. &lt;br&gt;&lt;br&gt;&lt;b&gt;Iterations per epoch&lt;/b&gt;: 0 = the whole train split. &lt;b&gt;Crop rows / cols&lt;/b&gt;: a random reference window per sample (0 = the whole 384 x 768 sample; 128 x 256 makes CPU training practical). &lt;b&gt;Validation samples&lt;/b&gt;: 0 = the whole test split. &lt;b&gt;Start from weights&lt;/b&gt;: fine-tune a .pt file (the shipped model, or your own) instead of starting from random weights. Canceling stops after the current iteration and keeps the last epoch's checkpoint. Needs PyTorch; a CUDA GPU is used when present (DEVICE auto).</source>
+      <translation>Entraîne le réseau TC-SatMVS (Zhao et al. 2024) sur un dossier au format WHU-TLC (train/ et, pour la validation, test/ avec image/{0,1,2}, rpc/{0,1,2}, height/{0,1,2} ; WHU-TLC réel ou celui de l'exportateur synthétique). La recette de l'article : RMSprop, taux d'apprentissage 1e-3, 25 époques, divisé par deux après les époques 6, 8 et 12, lot de 1, perte 0,5 L1 + 2 L2 (éq. 10–11). Chaque époque est validée (MAE, RMSE, &amp;lt; 2,5 m, &amp;lt; 7,5 m des cartes de hauteurs) et journalisée dans log.csv, log.json et curves.png du dossier de sortie ; best.pt et last.pt sont des poids pour le paramètre MODEL de « Reconstruire un MNS à partir des vues » ; checkpoint.pt permet de reprendre un entraînement. &lt;br&gt;&lt;br&gt;&lt;b&gt;Itérations par époque&lt;/b&gt; : 0 = tout le jeu d'entraînement. &lt;b&gt;Lignes / colonnes de recadrage&lt;/b&gt; : une fenêtre de référence aléatoire par échantillon (0 = tout l'échantillon 384 x 768 ; 128 x 256 rend l'entraînement sur CPU praticable). &lt;b&gt;Échantillons de validation&lt;/b&gt; : 0 = tout le jeu de test. &lt;b&gt;Partir de poids&lt;/b&gt; : affiner un fichier .pt (le modèle livré, ou le vôtre) au lieu de partir de poids aléatoires. L'annulation s'arrête après l'itération en cours et garde le point de reprise de la dernière époque. Nécessite PyTorch ; un GPU CUDA est utilisé s'il est présent (DEVICE auto).</translation>
+    </message>
+    <message>
+      <location filename="../build/i18n/strings.py" line="128" />
+      <source>Start from weights (optional: fine-tuning)</source>
+      <translation>Partir de poids (facultatif : affinage)</translation>
     </message>
   </context>
 </TS>

@@ -32,6 +32,7 @@ def main() -> None:
     ap.add_argument("--device", default="auto", choices=("auto", "cpu", "cuda"))
     ap.add_argument("--no-augment", action="store_true")
     ap.add_argument("--fresh", action="store_true", help="ignore an existing checkpoint")
+    ap.add_argument("--init", help="start from these weights (fine-tuning; ignored when resuming)")
     ap.add_argument("--export", help="copy the best weights here when training ends")
     args = ap.parse_args()
     import_package()
@@ -41,7 +42,7 @@ def main() -> None:
     cfg = TrainConfig(data_root=args.data, out_dir=args.out, epochs=args.epochs, lr=args.lr,
                       iterations=args.iterations, crop_hw=crop, val_samples=args.val_samples,
                       seed=args.seed, device=args.device, augment=not args.no_augment,
-                      resume=not args.fresh)
+                      resume=not args.fresh, init_weights=args.init)
     from tcsatmvs.engine.network import TCSatMVS
 
     print("parameters: " + ", ".join(f"{k} {v:,}" for k, v in TCSatMVS(planes=cfg.planes).parameter_counts().items())

@@ -218,3 +218,20 @@ def test_training_logs_checkpoints_resumes_and_cancels(whu, tmp_path):
     assert s3["canceled"] and json.loads((out / "log.json").read_text())[-1]["epoch"] == 2
     with pytest.raises(Exception, match="no image/ folder"):
         train(TrainConfig(str(tmp_path / "empty"), str(tmp_path / "o")))
+
+
+def test_training_can_start_from_weights(whu, tmp_path):
+    from tcsatmvs.engine.network.train import TrainingError
+
+    start = tmp_path / "start.pt"
+    torch.manual_seed(5)
+    save_model(TCSatMVS(), str(start))
+    cfg = TrainConfig(str(whu), str(tmp_path / "ft"), epochs=1, iterations=1, crop_hw=(64, 128),
+                      val_samples=1, init_weights=str(start), lr=1e-9)
+    train(cfg)
+    a, _ = load_model(str(start))
+    b, _ = load_model(str(tmp_path / "ft" / "last.pt"))
+    conv = "features.enc1.0.0.weight"  # a learning rate of 1e-9: the start survives one step
+    assert torch.allclose(a.state_dict()[conv], b.state_dict()[conv], atol=1e-6)
+    with pytest.raises(TrainingError, match="initial weights"):
+        train(TrainConfig(str(whu), str(tmp_path / "x"), epochs=1, init_weights=str(tmp_path / "none.pt")))

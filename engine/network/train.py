@@ -54,6 +54,7 @@ class TrainConfig:
     augment: bool = True
     resume: bool = True
     planes: tuple = (32, 8)
+    init_weights: Optional[str] = None  # start from these weights (fine-tuning); ignored on resume
 
 
 def pick_device(name: str) -> str:
@@ -209,6 +210,17 @@ def train(cfg: TrainConfig, progress: Optional[Callable[[float, str], None]] = N
     opt = torch.optim.RMSprop(model.parameters(), lr=cfg.lr)
     sched = torch.optim.lr_scheduler.MultiStepLR(opt, milestones=list(cfg.milestones), gamma=cfg.lr_gamma)
     ckpt_path = os.path.join(cfg.out_dir, "checkpoint.pt")
+    if cfg.init_weights:
+        from .weights import ModelError, load_model
+
+        try:
+            init, _ = load_model(cfg.init_weights, device)
+        except ModelError as exc:
+            raise TrainingError(f"initial weights: {exc}") from None
+        if init.config != model.config:
+            raise TrainingError(f"{cfg.init_weights}: weights of another configuration ({init.config})")
+        model.load_state_dict(init.state_dict())
+        model.train()
     log: list[dict] = []
     rng = random.Random(cfg.seed)  # sample order and crop windows
     start_epoch = 0
