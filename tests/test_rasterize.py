@@ -118,3 +118,14 @@ def test_nan_median_filter_removes_spikes_keeps_steps_and_holes():
                 assert np.isnan(d[i, j])
     with pytest.raises(ValueError, match="odd"):
         nan_median_filter(c, 4)
+
+
+def test_atomic_output_gets_the_usual_permissions(tmp_path):
+    import os
+
+    from tcsatmvs.engine.atomic import atomic_write_text
+
+    atomic_write_text(str(tmp_path / "a.txt"), "x")
+    umask = os.umask(0)
+    os.umask(umask)
+    assert (os.stat(tmp_path / "a.txt").st_mode & 0o777) == (0o666 & ~umask)
