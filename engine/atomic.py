@@ -7,6 +7,16 @@ import tempfile
 from typing import Iterator
 
 
+def _read_umask() -> int:
+    """The process umask, read once at import (setting it to read it is not thread-safe)."""
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+_UMASK = _read_umask()
+
+
 @contextlib.contextmanager
 def atomic_output(path: str) -> Iterator[str]:
     """Yield a temporary path in ``path``'s folder; rename it onto ``path`` when the block succeeds.
@@ -22,9 +32,7 @@ def atomic_output(path: str) -> Iterator[str]:
     try:
         yield tmp
         if os.path.exists(tmp):  # mkstemp makes 0600 files: give the output the usual permissions
-            umask = os.umask(0)
-            os.umask(umask)
-            os.chmod(tmp, 0o666 & ~umask)
+            os.chmod(tmp, 0o666 & ~_UMASK)
         if os.path.exists(tmp + ".aux.xml"):
             os.replace(tmp + ".aux.xml", path + ".aux.xml")
         os.replace(tmp, path)
