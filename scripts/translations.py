@@ -26,10 +26,9 @@ OPTION_TUPLES = {"METHODS", "DEVICES", "AGGREGATIONS", "TERRAINS", "GRIDS", "RES
 
 
 def _literal(node) -> str | None:
+    """The text of a string literal node, else None (f-strings cannot be translated)."""
     if isinstance(node, ast.Constant) and isinstance(node.value, str):
         return node.value
-    if isinstance(node, ast.JoinedStr):
-        return None
     return None
 
 
@@ -57,16 +56,12 @@ def source_strings() -> list[str]:
     return [s for s in found if s.strip()]
 
 
-def _escape(s: str) -> str:
-    return repr(s)
-
-
 def run_tools() -> list[Path]:
     build = ROOT / "build" / "i18n"
     build.mkdir(parents=True, exist_ok=True)
     strings = build / "strings.py"
     lines = ["from qgis.PyQt.QtCore import QCoreApplication", ""]
-    lines += [f"QCoreApplication.translate({CONTEXT!r}, {_escape(s)})" for s in source_strings()]
+    lines += [f"QCoreApplication.translate({CONTEXT!r}, {s!r})" for s in source_strings()]
     strings.write_text("\n".join(lines) + "\n", encoding="utf-8")
     ts = [ROOT / "i18n" / f"tcsatmvs_{loc}.ts" for loc in LOCALES]
     for tool in ("pylupdate5", "lrelease"):

@@ -18,6 +18,16 @@ import numpy as np
 from ..rpc import RPCModel
 
 
+def lagrange_weights(nodes, h):
+    """The three quadratic Lagrange basis weights at heights ``h`` (numpy or torch) for the
+    node heights ``nodes`` (h0, h1, h2): q(h) = w0 q(h0) + w1 q(h1) + w2 q(h2)."""
+    h0, h1, h2 = (float(v) for v in nodes)
+    w0 = (h - h1) * (h - h2) / ((h0 - h1) * (h0 - h2))
+    w1 = (h - h0) * (h - h2) / ((h1 - h0) * (h1 - h2))
+    w2 = (h - h0) * (h - h1) / ((h2 - h0) * (h2 - h1))
+    return w0, w1, w2
+
+
 class QuadraticWarp:
     """Source coordinates of a reference grid as quadratics in height.
 
@@ -50,11 +60,7 @@ class QuadraticWarp:
 
     def weights(self, h):
         """Lagrange basis weights (3, ...) at heights ``h`` (numpy or torch)."""
-        h0, h1, h2 = (float(v) for v in self.nodes)
-        w0 = (h - h1) * (h - h2) / ((h0 - h1) * (h0 - h2))
-        w1 = (h - h0) * (h - h2) / ((h1 - h0) * (h1 - h2))
-        w2 = (h - h0) * (h - h1) / ((h2 - h0) * (h2 - h1))
-        return w0, w1, w2
+        return lagrange_weights(self.nodes, h)
 
     def __call__(self, h: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Source (col, row) for heights ``h`` of shape (..., rows, cols) (numpy float64)."""

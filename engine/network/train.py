@@ -28,6 +28,8 @@ from ..atomic import atomic_output, atomic_write_text
 from ..accuracy.metrics import heightmap_metrics
 from ..datasets.whu_tlc import WHUTLCDataset, rpc_from_vector
 from ..errors import EngineError
+from ..matching.matchers import MatcherError, resolve_device
+from ..pipeline.heightmaps import border_reach
 from .augment import Photometric
 from .loss import tcsatmvs_loss
 from .model import TCSatMVS
@@ -58,15 +60,13 @@ class TrainConfig:
 
 
 def pick_device(name: str) -> str:
-    import torch
-
-    if name == "auto":
-        return "cuda" if torch.cuda.is_available() else "cpu"
-    if name == "cuda" and not torch.cuda.is_available():
-        raise TrainingError("device 'cuda' asked for, but torch sees no CUDA GPU")
-    if name not in ("cpu", "cuda"):
+    """auto, cpu or cuda, checked by the matchers' rule (:func:`..matching.resolve_device`)."""
+    if name not in ("auto", "cpu", "cuda"):
         raise TrainingError(f"device must be auto, cpu or cuda, got {name!r}")
-    return name
+    try:
+        return resolve_device(name)
+    except MatcherError as exc:
+        raise TrainingError(str(exc)) from None
 
 
 def seed_everything(seed: int) -> None:
@@ -78,17 +78,9 @@ def seed_everything(seed: int) -> None:
 
 
 def _window(rpc_ref, rpc_src, r0, c0, h, w, heights, src_hw, margin=16):
-    """(c0, r0, w, h) of the source pixels reachable from a reference window, clipped."""
-    t = np.linspace(0.0, 1.0, 5)
-    cs = np.concatenate([c0 + t * (w - 1), np.full(5, c0 + w - 1.0), c0 + t * (w - 1), np.full(5, float(c0))])
-    rs = np.concatenate([np.full(5, float(r0)), r0 + t * (h - 1), np.full(5, r0 + h - 1.0), r0 + t * (h - 1)])
-    cols, rows = [], []
-    for z in heights:
-        lon, lat = rpc_ref.localize(cs, rs, np.full_like(cs, z))
-        sc, sr = rpc_src.project(lon, lat, np.full_like(cs, z))
-        cols.append(sc)
-        rows.append(sr)
-    cols, rows = np.concatenate(cols), np.concatenate(rows)
+    """(c0, r0, w, h) of the source pixels reachable from a reference window, clipped to the
+    source and never empty (a training sample always has all its views)."""
+    cols, rows = border_reach(rpc_ref, rpc_src, c0, r0, w, h, heights, samples=5)
     H, W = src_hw
     a = int(np.clip(np.floor(np.nanmin(cols)) - margin, 0, W - 1))
     b = int(np.clip(np.ceil(np.nanmax(cols)) + margin + 1, a + 1, W))

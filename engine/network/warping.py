@@ -23,6 +23,7 @@ from typing import Sequence
 import torch
 import torch.nn.functional as F
 
+from ..matching.warp import lagrange_weights
 from ..rpc import RPCModel
 
 #: lattice step (grid pixels) of the exact RPC evaluations
@@ -67,11 +68,7 @@ class PairWarp:
 
     def source_pixels(self, h: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """(col, row) float64 full-resolution source pixels for heights ``h`` (..., rows, cols)."""
-        h0, h1, h2 = self.nodes
-        h = h.to(torch.float64)
-        w0 = (h - h1) * (h - h2) / ((h0 - h1) * (h0 - h2))
-        w1 = (h - h0) * (h - h2) / ((h1 - h0) * (h1 - h2))
-        w2 = (h - h0) * (h - h1) / ((h2 - h0) * (h2 - h1))
+        w0, w1, w2 = lagrange_weights(self.nodes, h.to(torch.float64))
         col = w0 * self.qc[0] + w1 * self.qc[1] + w2 * self.qc[2]
         row = w0 * self.qr[0] + w1 * self.qr[1] + w2 * self.qr[2]
         return col, row

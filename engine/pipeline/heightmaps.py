@@ -66,21 +66,27 @@ def tile_size_for_memory(max_memory_gb: float, tile_hw=TILE_HW,
     return th, tw
 
 
+def border_reach(ref_rpc, src_rpc, col0: float, row0: float, width: int, height: int,
+                 heights: tuple[float, float], samples: int = 9) -> tuple[np.ndarray, np.ndarray]:
+    """(cols, rows) in the source of a reference window's border (``samples`` points per edge)
+    localized at each of ``heights`` (m) and projected: the source pixels its rays reach."""
+    t = np.linspace(0.0, 1.0, samples)
+    n = np.ones(samples)
+    c = np.concatenate([col0 + t * (width - 1), n * (col0 + width - 1.0), col0 + t * (width - 1), n * col0])
+    r = np.concatenate([n * row0, row0 + t * (height - 1), n * (row0 + height - 1.0), row0 + t * (height - 1)])
+    cols, rows = [], []
+    for h in heights:
+        lon, lat = ref_rpc.localize(c, r, np.full_like(c, h))
+        sc, sr = src_rpc.project(lon, lat, np.full_like(c, h))
+        cols.append(sc)
+        rows.append(sr)
+    return np.concatenate(cols), np.concatenate(rows)
+
+
 def source_window(ref: View, src: View, tile: Tile, heights: tuple[float, float],
                   margin: int = 48) -> Optional[tuple[int, int, int, int]]:
     """(c0, r0, w, h) of the source pixels the tile's rays reach, or None if none."""
-    t = np.linspace(0.0, 1.0, 9)
-    c = np.concatenate([tile.c0 + t * (tile.w - 1), np.full(9, tile.c0 + tile.w - 1.0),
-                        tile.c0 + t * (tile.w - 1), np.full(9, float(tile.c0))])
-    r = np.concatenate([np.full(9, float(tile.r0)), tile.r0 + t * (tile.h - 1),
-                        np.full(9, tile.r0 + tile.h - 1.0), tile.r0 + t * (tile.h - 1)])
-    cols, rows = [], []
-    for h in heights:
-        lon, lat = ref.rpc.localize(c, r, np.full_like(c, h))
-        sc, sr = src.rpc.project(lon, lat, np.full_like(c, h))
-        cols.append(sc)
-        rows.append(sr)
-    cols, rows = np.concatenate(cols), np.concatenate(rows)
+    cols, rows = border_reach(ref.rpc, src.rpc, tile.c0, tile.r0, tile.w, tile.h, heights)
     c0 = int(max(0, np.floor(np.nanmin(cols)) - margin))
     r0 = int(max(0, np.floor(np.nanmin(rows)) - margin))
     c1 = int(min(src.width, np.ceil(np.nanmax(cols)) + margin + 1))
