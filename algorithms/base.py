@@ -50,6 +50,15 @@ class BaseAlgorithm(QgsProcessingAlgorithm):
         return QIcon(ICON)
 
     # --------------------------------------------------------------- helpers
+    @staticmethod
+    def reporter(feedback, percent: float = 100.0):
+        """The engine's ``progress(fraction, message)`` callback onto ``feedback`` (fraction
+        0–1 shown as 0–``percent`` %)."""
+        def progress(fraction, message):
+            feedback.setProgress(percent * fraction)
+            feedback.setProgressText(message)
+        return progress
+
     def load_rpc(self, layer, rpc_file, name="INPUT"):
         """RPC of a raster layer (read with GDAL from its source), or of ``rpc_file``."""
         if layer is None:

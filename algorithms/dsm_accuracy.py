@@ -100,9 +100,7 @@ class DsmAccuracyAlgorithm(BaseAlgorithm):
         if parameters.get("OUTPUT_DIFFERENCE"):
             diff_path = self.parameterAsOutputLayer(parameters, "OUTPUT_DIFFERENCE", context)
 
-        def progress(fraction, message):
-            feedback.setProgress(90.0 * fraction)
-            feedback.setProgressText(message)
+        progress = self.reporter(feedback, 90.0)
 
         try:
             ev = evaluate_dsm(

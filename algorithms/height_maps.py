@@ -53,7 +53,7 @@ class EstimateHeightMapsAlgorithm(BaseAlgorithm):
                 paths, folder, reference=reference, height_range=heights,
                 method=method, model_path=model, device=device,
                 max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context),
-                progress=lambda f, m: (feedback.setProgress(100 * f), feedback.setProgressText(m)),
+                progress=self.reporter(feedback),
                 is_canceled=feedback.isCanceled)
         except InterruptedError:
             return {}

@@ -77,9 +77,7 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
         maps = self.parameterAsString(parameters, "OUTPUT_HEIGHT_MAPS", context) \
             if parameters.get("OUTPUT_HEIGHT_MAPS") else None
 
-        def progress(fraction, message):
-            feedback.setProgress(100.0 * fraction)
-            feedback.setProgressText(message)
+        progress = self.reporter(feedback)
 
         try:
             summary = reconstruct_dsm(

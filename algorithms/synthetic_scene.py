@@ -64,9 +64,7 @@ class SyntheticSceneAlgorithm(BaseAlgorithm):
         size = (self.parameterAsInt(parameters, "WIDTH", context),
                 self.parameterAsInt(parameters, "HEIGHT", context))
 
-        def progress(fraction, message):
-            feedback.setProgress(100.0 * fraction)
-            feedback.setProgressText(message)
+        progress = self.reporter(feedback)
 
         try:
             info = make_scene(

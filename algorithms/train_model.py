@@ -86,9 +86,7 @@ class TrainModelAlgorithm(BaseAlgorithm):
             resume=self.parameterAsBool(parameters, "RESUME", context),
             init_weights=self.parameterAsFile(parameters, "INIT_WEIGHTS", context) or None)
 
-        def progress(fraction, message):
-            feedback.setProgress(100.0 * fraction)
-            feedback.setProgressText(message)
+        progress = self.reporter(feedback)
 
         try:
             s = train(cfg, progress, feedback.isCanceled)
