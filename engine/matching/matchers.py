@@ -110,4 +110,4 @@ def make_matcher(method: str = "auto", device: str = "cpu", model_path: Optional
         return GCCCMatcher(params, device)
     if method == "tcsatmvs":
         return NetworkMatcher(model_path, device)
-    raise MatcherError(f"method must be one of {', '.join(METHODS)}; got {method!r}")
+    raise MatcherError(f"method must be one of {', '.join(METHODS)} or auto; got {method!r}")

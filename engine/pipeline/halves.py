@@ -13,11 +13,12 @@ from typing import Callable, Optional, Sequence
 import numpy as np
 
 from ..atomic import atomic_write_text
-from ..matching import GCCCParams, MatcherError, make_matcher
+from ..matching import GCCCParams
 from ..rpc import RPCError, RPCModel
 from .heightmaps import estimate_all, tile_size_for_memory
 from ..rpc.geodesy import utm_epsg
-from .reconstruct import MEDIAN_SIZE, fuse_and_write, ground_sampling_distance, write_height_maps
+from .reconstruct import (MEDIAN_SIZE, fuse_and_write, ground_sampling_distance, pipeline_matcher,
+                          write_height_maps)
 from .views import PipelineError, View, prepare
 
 
@@ -28,10 +29,7 @@ def estimate_height_maps(views: Sequence[str], out_folder: str, reference: Optio
                          progress: Optional[Callable[[float, str], None]] = None,
                          is_canceled: Optional[Callable[[], bool]] = None) -> dict:
     """Height and confidence rasters of every view into ``out_folder``; returns their paths."""
-    try:
-        matcher = make_matcher(method, device, model_path, params)
-    except MatcherError as exc:
-        raise PipelineError(str(exc)) from None
+    matcher = pipeline_matcher(method, device, model_path, params)
     ordered, (lo, hi) = prepare(views, reference, height_range)
     tile_hw = tile_size_for_memory(max_memory_gb, bytes_per_pixel=matcher.bytes_per_tile_pixel)
     maps = estimate_all(ordered, (lo, hi), matcher, tile_hw, progress, is_canceled)

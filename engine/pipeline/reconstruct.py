@@ -17,7 +17,7 @@ from typing import Callable, Optional, Sequence
 import numpy as np
 
 from ..geotiff import write_geotiff
-from ..matching import METHODS, GCCCParams, MatcherError, make_matcher
+from ..matching import GCCCParams, MatcherError, make_matcher
 from ..atomic import atomic_write_text
 from ..fusion import DSMGrid, Rasterizer, fill_holes, iter_points
 from ..fusion.median import nan_median_filter
@@ -132,6 +132,14 @@ def fuse_and_write(views: Sequence[View], heights, confidences, out_dsm: str, re
     return {"fused": fused, "points": int(x_size), "grid": grid, "dsm": dsm, "median": median}
 
 
+def pipeline_matcher(method: str, device: str, model_path: Optional[str], params: Optional[GCCCParams]):
+    """The matcher for ``method``; an unknown method, device or bad weights → PipelineError."""
+    try:
+        return make_matcher(method, device, model_path, params)
+    except MatcherError as exc:
+        raise PipelineError(str(exc)) from None
+
+
 def reconstruct_dsm(
     views: Sequence[str],
     out_dsm: str,
@@ -182,12 +190,7 @@ def reconstruct_dsm(
     from pyproj import CRS
 
     report = progress or (lambda f, m: None)
-    if method not in METHODS + ("auto",):
-        raise PipelineError(f"method must be one of {', '.join(METHODS)} or auto; got {method!r}")
-    try:
-        matcher = make_matcher(method, device, model_path, params)
-    except MatcherError as exc:
-        raise PipelineError(str(exc)) from None
+    matcher = pipeline_matcher(method, device, model_path, params)
     if max_memory_gb <= 0:
         raise PipelineError(f"max_memory_gb must be positive, got {max_memory_gb}")
     t0 = time.perf_counter()
