@@ -59,6 +59,20 @@ class BaseAlgorithm(QgsProcessingAlgorithm):
             feedback.setProgressText(message)
         return progress
 
+    @staticmethod
+    def run_engine(call, feedback=None, canceled=None):
+        """``call()``, the one engine call of an algorithm: an engine error becomes a
+        QgsProcessingException with the engine's message (no traceback); a cancellation
+        (``InterruptedError``) returns None after showing ``canceled`` on ``feedback``."""
+        try:
+            return call()
+        except InterruptedError:
+            if feedback is not None and canceled:
+                feedback.pushInfo(canceled)
+            return None
+        except EngineError as exc:
+            raise QgsProcessingException(str(exc)) from None
+
     def load_rpc(self, layer, rpc_file, name="INPUT"):
         """RPC of a raster layer (read with GDAL from its source), or of ``rpc_file``."""
         if layer is None:

@@ -5,7 +5,6 @@ from qgis.core import (
     QgsProcessingParameterRasterDestination, QgsProcessingParameterRasterLayer,
 )
 
-from ..engine.errors import EngineError
 from .base import BaseAlgorithm
 from .styles import DifferenceStyle, style_on_load
 
@@ -102,22 +101,18 @@ class DsmAccuracyAlgorithm(BaseAlgorithm):
 
         progress = self.reporter(feedback, 90.0)
 
-        try:
-            ev = evaluate_dsm(
-                dsm, ref, classes=source("CLASSES"),
-                coregister=self.parameterAsBool(parameters, "COREGISTER", context),
-                grid=("dsm", "reference")[self.parameterAsEnum(parameters, "EVALUATION_GRID", context)],
-                dsm_vertical=VERTICAL[self.parameterAsEnum(parameters, "DSM_VERTICAL", context)],
-                reference_vertical=VERTICAL[self.parameterAsEnum(parameters, "REFERENCE_VERTICAL", context)],
-                reference_resampling=RESAMPLING[self.parameterAsEnum(parameters, "REFERENCE_RESAMPLING",
-                                                                     context)],
-                region=source("REGION"), region_min=self.parameterAsDouble(parameters, "REGION_MIN", context),
-                progress=progress)
-            if feedback.isCanceled():
-                return {}
-            write_report(ev, html_path, json_path, diff_path)
-        except EngineError as exc:
-            raise QgsProcessingException(str(exc)) from None
+        ev = self.run_engine(lambda: evaluate_dsm(
+            dsm, ref, classes=source("CLASSES"),
+            coregister=self.parameterAsBool(parameters, "COREGISTER", context),
+            grid=("dsm", "reference")[self.parameterAsEnum(parameters, "EVALUATION_GRID", context)],
+            dsm_vertical=VERTICAL[self.parameterAsEnum(parameters, "DSM_VERTICAL", context)],
+            reference_vertical=VERTICAL[self.parameterAsEnum(parameters, "REFERENCE_VERTICAL", context)],
+            reference_resampling=RESAMPLING[self.parameterAsEnum(parameters, "REFERENCE_RESAMPLING", context)],
+            region=source("REGION"), region_min=self.parameterAsDouble(parameters, "REGION_MIN", context),
+            progress=progress))
+        if feedback.isCanceled():
+            return {}
+        self.run_engine(lambda: write_report(ev, html_path, json_path, diff_path))
         s = ev.summary
         feedback.pushInfo(self.tr("MAE {:.3f} m, RMSE {:.3f} m, completeness {:.1f}%").format(
             s["mae"], s["rmse"], 100 * s["completeness"]))

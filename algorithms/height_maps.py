@@ -1,12 +1,11 @@
 """tcsatmvs:estimateheightmaps and tcsatmvs:fuseheightmaps — the pipeline's two halves."""
 from qgis.core import (
-    QgsProcessing, QgsProcessingException, QgsProcessingOutputMultipleLayers,
+    QgsProcessing, QgsProcessingOutputMultipleLayers,
     QgsProcessingParameterCrs, QgsProcessingParameterEnum, QgsProcessingParameterFileDestination,
     QgsProcessingParameterFolderDestination, QgsProcessingParameterMultipleLayers,
     QgsProcessingParameterNumber, QgsProcessingParameterRasterDestination,
 )
 
-from ..engine.errors import EngineError
 from .base import BaseAlgorithm, require_torch
 from .styles import DsmStyle, style_on_load
 from .view_parameters import (add_memory_parameter, add_view_parameters, optional_number,
@@ -48,17 +47,14 @@ class EstimateHeightMapsAlgorithm(BaseAlgorithm):
         paths, reference, heights = read_view_parameters(self, parameters, context)
         method, model, device = read_matcher_parameters(self, parameters, context)
         folder = self.parameterAsString(parameters, "OUTPUT_FOLDER", context)
-        try:
-            s = estimate_height_maps(
-                paths, folder, reference=reference, height_range=heights,
-                method=method, model_path=model, device=device,
-                max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context),
-                progress=self.reporter(feedback),
-                is_canceled=feedback.isCanceled)
-        except InterruptedError:
+        s = self.run_engine(lambda: estimate_height_maps(
+            paths, folder, reference=reference, height_range=heights,
+            method=method, model_path=model, device=device,
+            max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context),
+            progress=self.reporter(feedback),
+            is_canceled=feedback.isCanceled), feedback, self.tr("Canceled: no height map was written"))
+        if s is None:
             return {}
-        except EngineError as exc:
-            raise QgsProcessingException(str(exc)) from None
         return {"OUTPUT_FOLDER": folder, "HEIGHT_MAPS": s["height_maps"], "CONFIDENCES": s["confidences"]}
 
 
@@ -109,15 +105,12 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
         points = self.parameterAsFileOutput(parameters, "OUTPUT_POINTS", context) \
             if parameters.get("OUTPUT_POINTS") else None
         res = optional_number(self, parameters, "RESOLUTION", context)
-        try:
-            fuse_height_maps(
-                maps, out, confs, resolution=res, crs=crs.authid() if crs.isValid() else None,
-                aggregation=AGGREGATIONS[self.parameterAsEnum(parameters, "AGGREGATION", context)],
-                min_views=self.parameterAsInt(parameters, "MIN_VIEWS", context), out_points=points,
-                min_confidence=optional_number(self, parameters, "MIN_CONFIDENCE", context),
-                progress=lambda f, m: feedback.setProgress(100 * f))
-        except EngineError as exc:
-            raise QgsProcessingException(str(exc)) from None
+        self.run_engine(lambda: fuse_height_maps(
+            maps, out, confs, resolution=res, crs=crs.authid() if crs.isValid() else None,
+            aggregation=AGGREGATIONS[self.parameterAsEnum(parameters, "AGGREGATION", context)],
+            min_views=self.parameterAsInt(parameters, "MIN_VIEWS", context), out_points=points,
+            min_confidence=optional_number(self, parameters, "MIN_CONFIDENCE", context),
+            progress=self.reporter(feedback)))
         style_on_load(context, out, DsmStyle)
         result = {"OUTPUT": out}
         if points:

@@ -1,11 +1,10 @@
 """tcsatmvs:reconstructdsm — views with RPCs to a DSM (GCCC matcher, fusion, rasterization)."""
 from qgis.core import (
-    QgsProcessingException, QgsProcessingParameterCrs, QgsProcessingParameterFileDestination,
+    QgsProcessingParameterCrs, QgsProcessingParameterFileDestination,
     QgsProcessingParameterFolderDestination, QgsProcessingParameterNumber,
     QgsProcessingParameterRasterDestination,
 )
 
-from ..engine.errors import EngineError
 from .base import BaseAlgorithm, require_torch
 from .styles import DsmStyle, style_on_load
 from .view_parameters import (add_memory_parameter, add_view_parameters, optional_number,
@@ -79,20 +78,17 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
 
         progress = self.reporter(feedback)
 
-        try:
-            summary = reconstruct_dsm(
-                paths, out, reference=reference, height_range=heights,
-                method=method, model_path=model, device=device,
-                resolution=optional_number(self, parameters, "RESOLUTION", context), crs=crs.authid() if crs.isValid() else None,
-                max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context),
-                out_points=points, out_height_maps=maps,
-                fill_holes_cells=self.parameterAsInt(parameters, "FILL_HOLES", context), progress=progress,
-                is_canceled=feedback.isCanceled)
-        except InterruptedError:
-            feedback.pushInfo(self.tr("Canceled: no DSM was written"))
+        summary = self.run_engine(lambda: reconstruct_dsm(
+            paths, out, reference=reference, height_range=heights,
+            method=method, model_path=model, device=device,
+            resolution=optional_number(self, parameters, "RESOLUTION", context),
+            crs=crs.authid() if crs.isValid() else None,
+            max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context),
+            out_points=points, out_height_maps=maps,
+            fill_holes_cells=self.parameterAsInt(parameters, "FILL_HOLES", context), progress=progress,
+            is_canceled=feedback.isCanceled), feedback, self.tr("Canceled: no DSM was written"))
+        if summary is None:
             return {}
-        except EngineError as exc:
-            raise QgsProcessingException(str(exc)) from None
         feedback.pushInfo(self.tr("{} points, {:.1f}% of the DSM cells valid, {} at {:.2f} m").format(
             summary["points"], 100 * summary["dsm_valid_cells"], summary["crs"], summary["resolution_m"]))
         style_on_load(context, out, DsmStyle)

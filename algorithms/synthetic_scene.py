@@ -1,11 +1,10 @@
 """tcsatmvs:syntheticscene — a multi-view satellite scene with exact ground truth."""
 from qgis.core import (
-    QgsProcessingContext, QgsProcessingException, QgsProcessingOutputMultipleLayers,
+    QgsProcessingContext, QgsProcessingOutputMultipleLayers,
     QgsProcessingOutputRasterLayer, QgsProcessingParameterEnum,
     QgsProcessingParameterFolderDestination, QgsProcessingParameterNumber,
 )
 
-from ..engine.errors import EngineError
 from .base import BaseAlgorithm
 
 TERRAINS = ("hills", "mountains", "urban", "mixed")
@@ -66,17 +65,13 @@ class SyntheticSceneAlgorithm(BaseAlgorithm):
 
         progress = self.reporter(feedback)
 
-        try:
-            info = make_scene(
-                folder, seed=self.parameterAsInt(parameters, "SEED", context), size=size,
-                terrain=terrain, views=self.parameterAsInt(parameters, "VIEWS", context),
-                gsd=self.parameterAsDouble(parameters, "GSD", context), progress=progress,
-                is_canceled=feedback.isCanceled)
-        except InterruptedError:
-            feedback.pushInfo(self.tr("Canceled: no scene was written"))
+        info = self.run_engine(lambda: make_scene(
+            folder, seed=self.parameterAsInt(parameters, "SEED", context), size=size,
+            terrain=terrain, views=self.parameterAsInt(parameters, "VIEWS", context),
+            gsd=self.parameterAsDouble(parameters, "GSD", context), progress=progress,
+            is_canceled=feedback.isCanceled), feedback, self.tr("Canceled: no scene was written"))
+        if info is None:
             return {}
-        except EngineError as exc:
-            raise QgsProcessingException(str(exc)) from None
         for v in info["view"]:
             fit = v["rpc_fit_px"]
             feedback.pushInfo(self.tr("{}: pitch {:+.1f}°, roll {:+.1f}°, RPC fit RMS {:.1e} px, max {:.1e} px")

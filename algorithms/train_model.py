@@ -5,7 +5,6 @@ from qgis.core import (
     QgsProcessingParameterNumber,
 )
 
-from ..engine.errors import EngineError
 from .base import BaseAlgorithm, require_torch
 from .view_parameters import DEVICES
 
@@ -88,10 +87,7 @@ class TrainModelAlgorithm(BaseAlgorithm):
 
         progress = self.reporter(feedback)
 
-        try:
-            s = train(cfg, progress, feedback.isCanceled)
-        except EngineError as exc:
-            raise QgsProcessingException(str(exc)) from None
+        s = self.run_engine(lambda: train(cfg, progress, feedback.isCanceled))
         for row in s["log"]:
             feedback.pushInfo(self.tr("epoch {}: loss {:.3f}, validation MAE {}").format(
                 row["epoch"], row["train_loss"],

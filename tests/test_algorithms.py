@@ -207,6 +207,52 @@ def test_synthetic_scene_refuses_a_full_folder(processing, tmp_path):
                                                    "OUTPUT_FOLDER": str(tmp_path)})
 
 
+def test_canceled_algorithm_says_so_and_writes_nothing(processing, tmp_path):
+    from qgis.core import QgsProcessingFeedback
+
+    class Feedback(QgsProcessingFeedback):
+        def __init__(self):
+            super().__init__()
+            self.infos = []
+
+        def pushInfo(self, info):  # noqa: N802
+            self.infos.append(info)
+
+    fb = Feedback()
+    fb.cancel()
+    out = tmp_path / "scene"
+    res = processing.run("tcsatmvs:syntheticscene", {"WIDTH": 64, "HEIGHT": 64, "OUTPUT_FOLDER": str(out)},
+                         feedback=fb)
+    assert res == {} or "DSM" not in res
+    assert "Canceled: no scene was written" in fb.infos
+    assert not out.exists() or not any(out.iterdir())
+
+
+def test_run_engine_maps_engine_errors_and_cancellation(qgis_app):
+    from qgis.core import QgsProcessingException
+
+    from tcsatmvs.algorithms.base import BaseAlgorithm
+    from tcsatmvs.engine.errors import EngineError
+
+    class Feedback:
+        infos = []
+
+        def pushInfo(self, info):  # noqa: N802
+            self.infos.append(info)
+
+    def fail(exc):
+        raise exc
+
+    assert BaseAlgorithm.run_engine(lambda: 7) == 7
+    fb = Feedback()
+    assert BaseAlgorithm.run_engine(lambda: fail(InterruptedError()), fb, "stopped") is None
+    assert fb.infos == ["stopped"]
+    with pytest.raises(QgsProcessingException, match="^view_2.tif: no RPC$"):
+        BaseAlgorithm.run_engine(lambda: fail(EngineError("view_2.tif: no RPC")))
+    with pytest.raises(ZeroDivisionError):  # a bug is not dressed up as a user error
+        BaseAlgorithm.run_engine(lambda: 1 / 0)
+
+
 def test_dsm_accuracy_algorithm(processing, tmp_path):
     import json
 
