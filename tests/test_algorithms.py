@@ -223,7 +223,7 @@ def test_canceled_algorithm_says_so_and_writes_nothing(processing, tmp_path):
     out = tmp_path / "scene"
     res = processing.run("tcsatmvs:syntheticscene", {"WIDTH": 64, "HEIGHT": 64, "OUTPUT_FOLDER": str(out)},
                          feedback=fb)
-    assert res == {} or "DSM" not in res
+    assert res == {}
     assert "Canceled: no scene was written" in fb.infos
     assert not out.exists() or not any(out.iterdir())
 
@@ -235,7 +235,8 @@ def test_run_engine_maps_engine_errors_and_cancellation(qgis_app):
     from tcsatmvs.engine.errors import EngineError
 
     class Feedback:
-        infos = []
+        def __init__(self):
+            self.infos = []
 
         def pushInfo(self, info):  # noqa: N802
             self.infos.append(info)

@@ -22,7 +22,7 @@ from typing import Callable, Optional, Sequence
 import numpy as np
 
 from ..rpc import RPCModel
-from ..rpc.geodesy import ground_sampling_distance
+from ..rpc.geodesy import ground_sampling_distance, odd_pixels_spanning
 from .warp import QuadraticWarp
 
 
@@ -50,8 +50,7 @@ MIN_WINDOW = 5
 
 def window_for_gsd(gsd: float) -> int:
     """Odd correlation window (pixels) spanning about WINDOW_GROUND_M, at least MIN_WINDOW."""
-    n = int(round(WINDOW_GROUND_M / max(gsd, 1e-6)))
-    return max(MIN_WINDOW, n if n % 2 else n - 1)
+    return odd_pixels_spanning(WINDOW_GROUND_M, gsd, MIN_WINDOW)
 
 
 def _pool(img, f: int):

@@ -22,7 +22,7 @@ from ..atomic import atomic_write_text
 from ..fusion import DSMGrid, Rasterizer, fill_holes, iter_points
 from ..fusion.median import nan_median_filter
 from ..fusion.las import LasWriter
-from ..rpc.geodesy import ground_sampling_distance as rpc_gsd, utm_epsg
+from ..rpc.geodesy import ground_sampling_distance as rpc_gsd, odd_pixels_spanning, utm_epsg
 from .consistency import consistent_heights
 from .heightmaps import estimate_all, tile_size_for_memory
 from .views import PipelineError, View, prepare
@@ -37,8 +37,7 @@ def ground_sampling_distance(view: View, h: float) -> float:
 def median_for_gsd(gsd: float) -> int:
     """The height maps' median size: an odd number of pixels spanning about MEDIAN_GROUND_M on
     the ground (1 = none at ZY-3's 2.1 m; 5 at Pléiades' 0.5 m)."""
-    n = int(round(MEDIAN_GROUND_M / max(gsd, 1e-6)))
-    return max(1, n if n % 2 else n - 1)
+    return odd_pixels_spanning(MEDIAN_GROUND_M, gsd)
 
 
 def _superset_grid(views: Sequence[View], heights, transformer, resolution: float) -> DSMGrid:

@@ -37,6 +37,14 @@ def utm_epsg(lon: float, lat: float) -> int:
     return (32600 if lat >= 0 else 32700) + zone
 
 
+def odd_pixels_spanning(ground_m: float, gsd: float, minimum: int = 1) -> int:
+    """The odd number of pixels (at ``gsd`` metres per pixel) nearest to spanning ``ground_m``
+    metres, rounded down to odd, and at least ``minimum`` (odd): a window size that keeps its
+    ground extent across sensors."""
+    n = int(round(ground_m / max(gsd, 1e-6)))
+    return max(minimum, n if n % 2 else n - 1)
+
+
 def ground_sampling_distance(rpc, col: float, row: float, h: float) -> float:
     """Mean ground distance (m) from pixel (col, row) to its right and lower neighbours at
     ellipsoidal height h, through the RPC (chords in ECEF: exact to < 1e-9 at pixel scale)."""
