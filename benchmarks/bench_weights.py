@@ -45,10 +45,10 @@ def main() -> None:
     ap.add_argument("--threads", type=int, help="torch CPU threads (default torch's)")
     args = ap.parse_args()
     import torch
+    from tcsatmvs.engine.accuracy.metrics import heightmap_metrics
     from tcsatmvs.engine.network import load_model
     from tcsatmvs.engine.network.inference import network_height_map
-    from tcsatmvs.engine.accuracy.metrics import heightmap_metrics
-    from tcsatmvs.engine.rpc.readers import read_rpc
+    from tcsatmvs.engine.pipeline.views import height_range, load_views
     from tcsatmvs.engine.synthetic import make_scene
 
     if args.threads:
@@ -57,36 +57,36 @@ def main() -> None:
     if not (scene / "scene.json").exists():
         make_scene(str(scene), seed=args.seed, size=(args.size, args.size), terrain=args.terrain)
     meta = json.loads((scene / "scene.json").read_text())
-    views = meta["view"]
-    imgs = [_read(scene / v["file"]) for v in views]
-    rpcs = [read_rpc(str(scene / v["file"])) for v in views]
-    lo = max(r.height_range[0] for r in rpcs)
-    hi = min(r.height_range[1] for r in rpcs)
+    views = load_views([str(scene / v["file"]) for v in meta["view"]])
+    imgs = [v.read() for v in views]
+    lo, hi = height_range(views)
     rows, cols = (int(v) for v in args.tile.lower().split("x"))
+    # one centred tile per reference view, and its truth on the valid pixels: the same for every weights file
+    tiles = []
+    for ref, v in enumerate(meta["view"]):
+        th, tw = min(rows, views[ref].height), min(cols, views[ref].width)
+        r0, c0 = (views[ref].height - th) // 2, (views[ref].width - tw) // 2
+        gt = _read(scene / v["height_map"])[r0:r0 + th, c0:c0 + tw]
+        valid = (_read(scene / v["mask"])[r0:r0 + th, c0:c0 + tw] > 0) & (gt > meta["nodata"])
+        tiles.append((ref, r0, c0, th, tw, valid, gt[valid]))
+    truth = np.concatenate([t[-1] for t in tiles])
     first = None
     print(f"scene {scene} (seed {meta['seed']}, {meta['terrain']}), {len(views)} views, "
           f"tile {rows} x {cols}, heights {lo:.1f}-{hi:.1f} m")
     for path in args.weights:
         model, _ = load_model(path, "cpu")
-        est, truth = [], []
+        est = []
         t = time.perf_counter()
-        for ref, v in enumerate(views):
-            h_img, w_img = imgs[ref].shape
-            th, tw = min(rows, h_img), min(cols, w_img)
-            r0, c0 = (h_img - th) // 2, (w_img - tw) // 2
+        for ref, r0, c0, th, tw, valid, _ in tiles:
             others = [i for i in range(len(views)) if i != ref]
-            h, _ = network_height_map(model, imgs[ref][r0:r0 + th, c0:c0 + tw], rpcs[ref].crop(c0, r0, tw, th),
-                                      [imgs[i] for i in others], [rpcs[i] for i in others], (lo, hi))
-            gt = _read(scene / v["height_map"])[r0:r0 + th, c0:c0 + tw]
-            valid = (_read(scene / v["mask"])[r0:r0 + th, c0:c0 + tw] > 0) & (gt > meta["nodata"])
+            h, _ = network_height_map(model, imgs[ref][r0:r0 + th, c0:c0 + tw], views[ref].rpc.crop(c0, r0, tw, th),
+                                      [imgs[i] for i in others], [views[i].rpc for i in others], (lo, hi))
             est.append(h[valid])
-            truth.append(gt[valid])
-        m = heightmap_metrics(np.concatenate(est), np.concatenate(truth))
+        m = heightmap_metrics(np.concatenate(est), truth)
         first = first or m
         print(f"  {path}: MAE {m['mae']:.3f} m, < 2.5 m {100 * m['within_2_5m']:.1f}%, < 7.5 m "
               f"{100 * m['within_7_5m']:.1f}%, MAE ratio to the first {m['mae'] / first['mae']:.3f}, "
               f"{time.perf_counter() - t:.1f} s", flush=True)
-
 
 if __name__ == "__main__":
     main()
