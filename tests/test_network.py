@@ -12,7 +12,7 @@ from tcsatmvs.engine.network import ModelError, TCSatMVS, load_model, save_model
 from tcsatmvs.engine.network.blocks import ContextualAttention, ConvGRUCell
 from tcsatmvs.engine.network.features import FeatureNet
 from tcsatmvs.engine.network.loss import tcsatmvs_loss
-from tcsatmvs.engine.network.model import regress
+from tcsatmvs.engine.network.model import regress, stage2_range
 from tcsatmvs.engine.network.regularization import RecurrentRegularizer
 from tcsatmvs.engine.network.train import TrainConfig, prepare_sample, train
 from tcsatmvs.engine.network.warping import PairWarp, upsample_strided, variance_cost
@@ -139,6 +139,23 @@ def test_upsample_strided_alignment():
     x = torch.arange(4.0).view(1, 1, 1, 4).expand(1, 1, 2, 4)
     up = upsample_strided(x, 4, (5, 16))
     assert torch.allclose(up[0, 0, 0, :13], torch.arange(13.0) / 4) and float(up[0, 0, 0, 15]) == 3.0
+
+
+def test_stage2_range_is_eq9_per_cell_or_the_union_of_its_neighbours():
+    h1 = torch.full((3, 3), 100.0)
+    h1[1, 1] = 120.0                                  # one coarse cell caught a tall object
+    sig1 = torch.full((3, 3), 1.0)
+    c1, half1 = stage2_range(h1, sig1, 1.5, 1.0, 50.0, 1, 4, (12, 12))
+    assert torch.allclose(half1, torch.full((12, 12), 1.5))           # λσ, every pixel
+    assert abs(float(c1[4, 4]) - 120.0) < 1e-4 and abs(float(c1[0, 0]) - 100.0) < 1e-4
+    c3, half3 = stage2_range(h1, sig1, 1.5, 1.0, 50.0, 3, 4, (12, 12))
+    low, high = c3 - half3, c3 + half3
+    # every pixel's search now spans its neighbours' ranges: the object's and the ground's
+    assert float(low.max()) <= 98.5 + 1e-4 and float(high.min()) >= 121.5 - 1e-4
+    _, floored = stage2_range(h1, torch.zeros(3, 3), 1.5, 2.0, 50.0, 1, 4, (12, 12))
+    assert torch.allclose(floored, torch.full((12, 12), 2.0))         # the floor
+    with pytest.raises(ValueError, match="range_window"):
+        TCSatMVS(range_window=2)
 
 
 def test_loss_weights_and_empty_mask():

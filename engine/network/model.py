@@ -17,6 +17,7 @@ from typing import Sequence
 
 import torch
 from torch import nn
+from torch.nn import functional as F
 
 from ..rpc import RPCModel
 from .features import FeatureNet
@@ -43,6 +44,25 @@ def regress(logits: torch.Tensor, heights: torch.Tensor) -> tuple[torch.Tensor, 
     return h, var.clamp_min(0).sqrt(), conf
 
 
+def stage2_range(h1: torch.Tensor, sig1: torch.Tensor, lam: float, floor: float, max_half: float,
+                 window: int, stride: int, full_hw: tuple[int, int]) -> tuple[torch.Tensor, torch.Tensor]:
+    """Centre and half-width (metres, full-resolution (H, W)) of the stage-2 search.
+
+    Eq. (9) on the stage-1 grid: [h − λσ, h + λσ], the half-width clamped to [floor, max_half];
+    then the union over ``window`` x ``window`` stage-1 cells (1 = none), and both bounds
+    upsampled bilinearly to the full grid (:func:`upsample_strided`'s pixel alignment).
+    h1, sig1: (h, w) on the 1/``stride`` grid.
+    """
+    half1 = (lam * sig1).clamp(min=floor, max=max_half)                          # Eq. (9)
+    low, high = (h1 - half1)[None, None], (h1 + half1)[None, None]
+    if window > 1:  # max_pool2d pads with −inf: border cells take the union of what exists
+        low = -F.max_pool2d(-low, window, 1, window // 2)
+        high = F.max_pool2d(high, window, 1, window // 2)
+    low = upsample_strided(low, stride, full_hw)[0, 0]
+    high = upsample_strided(high, stride, full_hw)[0, 0]
+    return 0.5 * (low + high), (0.5 * (high - low)).clamp(min=floor, max=max_half)
+
+
 class TCSatMVS(nn.Module):
     """The network; the default constructor is the paper's configuration.
 
@@ -53,6 +73,13 @@ class TCSatMVS(nn.Module):
             interval divided by 4 (the paper is silent on a floor; without one a confident
             but wrong stage 1 could never be corrected).
         lam: λ of Eq. (9), 1.5.
+        range_window: the stage-2 range of a full-resolution pixel is the union of the Eq. (9)
+            ranges of the ``range_window`` x ``range_window`` stage-1 cells (1/4 grid) around
+            it, then upsampled bilinearly; 1 = each cell's own range. The paper is silent on
+            how the 1/4-grid range reaches full resolution; with 1 an object narrower than a
+            coarse cell (a tree, a small roof) that only a neighbouring cell's estimate caught
+            lies outside the search of its own pixels. 3 lowered the height-map MAE of the
+            selection scene from 1.61 m to 1.58 m with the same weights (models/README.md).
         channels: feature channels per stage {32, 8}.
         reg_base: GRU channels at the finest scale of each stage's regularizer.
     """
@@ -60,10 +87,14 @@ class TCSatMVS(nn.Module):
     VERSION = 1
 
     def __init__(self, planes: Sequence[int] = (32, 8), interval_ratio: Sequence[float] = (4, 1),
-                 lam: float = 1.5, channels: Sequence[int] = (32, 8), reg_base: Sequence[int] = (8, 8)) -> None:
+                 lam: float = 1.5, channels: Sequence[int] = (32, 8), reg_base: Sequence[int] = (8, 8),
+                 range_window: int = 3) -> None:
         super().__init__()
+        if range_window < 1 or range_window % 2 == 0:
+            raise ValueError(f"range_window must be a positive odd number of cells, got {range_window}")
         self.config = dict(planes=list(planes), interval_ratio=list(interval_ratio), lam=float(lam),
-                           channels=list(channels), reg_base=list(reg_base))
+                           channels=list(channels), reg_base=list(reg_base), range_window=int(range_window))
+        self.range_window = int(range_window)
         self.planes = tuple(int(p) for p in planes)
         self.ratio = tuple(float(r) for r in interval_ratio)
         self.lam = float(lam)
@@ -108,9 +139,8 @@ class TCSatMVS(nn.Module):
         # stage 2: per-pixel planes over [h − λσ, h + λσ] (Eq. 9), full resolution
         step1 = (hi - lo) / max(self.planes[0] - 1, 1)
         floor = 0.5 * (self.planes[1] - 1) * step1 * self.ratio[1] / self.ratio[0]
-        hu = upsample_strided(h1.detach()[None, None], s1, full_hw)[0, 0]
-        su = upsample_strided(sig1.detach()[None, None], s1, full_hw)[0, 0]
-        half = (self.lam * su).clamp(min=floor, max=0.5 * (hi - lo))
+        hu, half = stage2_range(h1.detach(), sig1.detach(), self.lam, floor, 0.5 * (hi - lo),
+                                self.range_window, s1, full_hw)
         t = torch.linspace(-1.0, 1.0, self.planes[1], device=dev, dtype=hu.dtype)[:, None, None]
         h2_planes = hu[None] + t * half[None]
         warps2 = [PairWarp(rpcs[0], r, full_hw, 1, lo - margin, hi + margin, dev) for r in rpcs[1:]]
