@@ -133,6 +133,8 @@ def test_regression_expectation_variance_confidence():
     assert abs(float(h[1, 1]) - 115.5) < 1e-3
     assert abs(float(s[1, 1]) - float(torch.linspace(100, 131, 32).std(unbiased=False))) < 1e-3
     assert abs(float(c[1, 1]) - 4 / 32) < 1e-4   # planes within 1.5 of index 15.5: 14 … 17
+    _, _, c3 = regress(logits, heights, radius=3.0)
+    assert abs(float(c3[1, 1]) - 6 / 32) < 1e-4  # within 3 of 15.5: 13 … 18
 
 
 def test_upsample_strided_alignment():
@@ -186,6 +188,12 @@ def test_forward_backward_on_a_crop(whu):
         assert any(p.grad is not None and p.grad.abs().sum() > 0 for p in mod.parameters()), name
     with pytest.raises(ValueError, match="2 views"):
         m(views[:1], rpcs[:1], hr)
+    with torch.no_grad():  # more stage-2 planes at inference: same stage 1, finite heights
+        dense = m(views, rpcs, hr, stage2_planes=16)
+    assert torch.equal(dense["stage1"]["height"], out["stage1"]["height"].detach())
+    assert dense["height"].shape == (64, 128) and torch.isfinite(dense["height"]).all()
+    with pytest.raises(ValueError, match="stage2_planes"):
+        m(views, rpcs, hr, stage2_planes=1)
 
 
 def test_weights_round_trip_and_clear_errors(tmp_path):

@@ -84,6 +84,9 @@ class NetworkMatcher:
     #: synthetic scenes of seeds not used in training or testing)
     min_confidence = 0.3
     bytes_per_tile_pixel = 2500  # measured peak of a 384 x 768 tile on the CPU, with margin
+    #: planes sampling the stage-2 range at inference (trained with the paper's 8; chosen on the
+    #: selection scene, seed 1910, models/README.md; None = the weights' configuration)
+    stage2_planes: Optional[int] = 16
 
     def __init__(self, model_path: Optional[str] = None, device: str = "auto") -> None:
         from ..network import ModelError, load_model
@@ -98,7 +101,7 @@ class NetworkMatcher:
         from ..network.inference import network_height_map
 
         return network_height_map(self.model, ref_img, ref_rpc, src_imgs, src_rpcs, heights, self.device,
-                                  self.min_confidence)
+                                  self.min_confidence, self.stage2_planes)
 
 
 def make_matcher(method: str = "auto", device: str = "cpu", model_path: Optional[str] = None,

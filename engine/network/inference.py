@@ -5,7 +5,7 @@ pixel convention RPC native.  Images are standardised per window, as in training
 """
 from __future__ import annotations
 
-from typing import Sequence
+from typing import Optional, Sequence
 
 import numpy as np
 
@@ -14,9 +14,11 @@ from ..rpc import RPCModel
 
 def network_height_map(model, ref_img: np.ndarray, ref_rpc: RPCModel, src_imgs: Sequence[np.ndarray],
                        src_rpcs: Sequence[RPCModel], height_range: tuple[float, float],
-                       device: str = "cpu", min_confidence: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+                       device: str = "cpu", min_confidence: float = 0.0,
+                       stage2_planes: Optional[int] = None) -> tuple[np.ndarray, np.ndarray]:
     """(height, confidence) (rows, cols) float32 of the reference; height NaN where the
-    confidence (probability mass near the estimate, in [0, 1]) is below ``min_confidence``."""
+    confidence (probability mass near the estimate, in [0, 1]) is below ``min_confidence``;
+    ``stage2_planes``: see :meth:`TCSatMVS.forward` (None = the model's configuration)."""
     import torch
 
     dev = torch.device(device)
@@ -26,7 +28,8 @@ def network_height_map(model, ref_img: np.ndarray, ref_rpc: RPCModel, src_imgs: 
         return ((t - t.mean()) / (t.std() + 1e-8))[None, None]
 
     with torch.inference_mode():
-        out = model([tensor(ref_img)] + [tensor(s) for s in src_imgs], [ref_rpc, *src_rpcs], height_range)
+        out = model([tensor(ref_img)] + [tensor(s) for s in src_imgs], [ref_rpc, *src_rpcs], height_range,
+                    stage2_planes=stage2_planes)
     h = out["height"].float().cpu().numpy()
     c = out["confidence"].float().cpu().numpy()
     lo, hi = height_range

@@ -13,7 +13,7 @@ grid, pixel i = full pixel 4i).  Batch size 1, as the paper trains.
 """
 from __future__ import annotations
 
-from typing import Sequence
+from typing import Optional, Sequence
 
 import torch
 from torch import nn
@@ -27,11 +27,12 @@ from .warping import PairWarp, plane_heights, strided_shape, upsample_strided, v
 STRIDES = (4, 1)
 
 
-def regress(logits: torch.Tensor, heights: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+def regress(logits: torch.Tensor, heights: torch.Tensor,
+            radius: float = 1.5) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     """Softmax over planes, Eq. (7) expectation, Eq. (8) variance, and a confidence.
 
     logits, heights: (D, H, W). Returns (height, sigma, confidence), each (H, W); the confidence
-    is the probability mass of the planes within 1.5 planes of the expected index (MVSNet's
+    is the probability mass of the planes within ``radius`` planes of the expected index (MVSNet's
     photometric confidence, over 4 planes when they exist), in [0, 1].
     """
     prob = torch.softmax(logits, dim=0)
@@ -39,7 +40,7 @@ def regress(logits: torch.Tensor, heights: torch.Tensor) -> tuple[torch.Tensor, 
     var = (prob * (heights - h[None]) ** 2).sum(0)               # Eq. (8)
     d = prob.shape[0]
     idx = (prob * torch.arange(d, dtype=prob.dtype, device=prob.device)[:, None, None]).sum(0)
-    near = (torch.arange(d, device=prob.device, dtype=prob.dtype)[:, None, None] - idx[None]).abs() <= 1.5
+    near = (torch.arange(d, device=prob.device, dtype=prob.dtype)[:, None, None] - idx[None]).abs() <= radius
     conf = (prob * near).sum(0)
     return h, var.clamp_min(0).sqrt(), conf
 
@@ -103,18 +104,23 @@ class TCSatMVS(nn.Module):
         self.reg2 = RecurrentRegularizer(channels[1], reg_base[1])
 
     # ---------------------------------------------------------------- stages
-    def _stage(self, reg, ref_feat, src_feats, warps, heights, stride):
+    def _stage(self, reg, ref_feat, src_feats, warps, heights, stride, radius=1.5):
         def planes():
             for d in range(heights.shape[0]):
                 hd = heights[d:d + 1]
                 warped, inside = zip(*(w.sample(f, hd, stride) for w, f in zip(warps, src_feats)))
                 yield variance_cost(ref_feat, warped, inside)
         logits = reg(planes())[0]                                    # (D, H, W)
-        return regress(logits, heights)
+        return regress(logits, heights, radius)
 
     def forward(self, images: Sequence[torch.Tensor], rpcs: Sequence[RPCModel],
-                height_range: tuple[float, float]) -> dict:
+                height_range: tuple[float, float], stage2_planes: Optional[int] = None) -> dict:
         """Height map of ``images[0]`` (the reference) from all views.
+
+        ``stage2_planes`` samples the stage-2 range (Eq. 9, its width and floor unchanged) with
+        that many planes instead of the configured ``planes[1]``: the recurrent regularizer runs
+        plane by plane, so more planes at inference cost time, not memory (R-MVSNet does the same
+        with its depth samples); None = the configuration's.
 
         Returns a dict: ``height`` (H, W) final heights, ``sigma`` and ``confidence`` (H, W),
         ``stage1`` {height, sigma, confidence} on the 1/4 grid.
@@ -141,10 +147,15 @@ class TCSatMVS(nn.Module):
         floor = 0.5 * (self.planes[1] - 1) * step1 * self.ratio[1] / self.ratio[0]
         hu, half = stage2_range(h1.detach(), sig1.detach(), self.lam, floor, 0.5 * (hi - lo),
                                 self.range_window, s1, full_hw)
-        t = torch.linspace(-1.0, 1.0, self.planes[1], device=dev, dtype=hu.dtype)[:, None, None]
+        n2 = self.planes[1] if stage2_planes is None else int(stage2_planes)
+        if n2 < 2:
+            raise ValueError(f"stage2_planes must be at least 2, got {n2}")
+        t = torch.linspace(-1.0, 1.0, n2, device=dev, dtype=hu.dtype)[:, None, None]
         h2_planes = hu[None] + t * half[None]
         warps2 = [PairWarp(rpcs[0], r, full_hw, 1, lo - margin, hi + margin, dev) for r in rpcs[1:]]
-        h2, sig2, conf2 = self._stage(self.reg2, fine[0], fine[1:], warps2, h2_planes, 1)
+        # the confidence over the same height span whatever the sampling: 1.5 trained intervals
+        radius = 1.5 * (n2 - 1) / max(self.planes[1] - 1, 1)
+        h2, sig2, conf2 = self._stage(self.reg2, fine[0], fine[1:], warps2, h2_planes, 1, radius)
         return {"height": h2, "sigma": sig2, "confidence": conf2,
                 "stage1": {"height": h1, "sigma": sig1, "confidence": conf1}}
 
