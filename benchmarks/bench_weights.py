@@ -4,7 +4,7 @@ Run: ``.venv/bin/python benchmarks/bench_weights.py --scene-dir /tmp/s1910 --see
 models/tcsatmvs_synthetic.pt runs/cpu7/last.pt`` (the scene is generated in ``--scene-dir`` first
 when it holds none). Each view in turn is the reference: one tile (default 384 × 768 px) at the
 centre of its image, the other views whole as sources, the heights searched over the views' common
-RPC height range. Figures are the height-map metrics (MAE, < 2.5 m, < 7.5 m) against the scene's
+RPC height range, the stage-2 range sampled as the pipeline does. Figures are the height-map metrics (MAE, < 2.5 m, < 7.5 m) against the scene's
 true height maps, on the pixels its mask marks valid; the ratio is against the first weights.
 This is how the shipped epoch was chosen (models/README.md): on a scene no training or
 benchmark figure uses, because the validation mean of training follows the mountain crops.
@@ -43,9 +43,12 @@ def main() -> None:
     ap.add_argument("--terrain", default="mixed")
     ap.add_argument("--tile", default="384x768", help="ROWSxCOLS of the reference tile")
     ap.add_argument("--threads", type=int, help="torch CPU threads (default torch's)")
+    ap.add_argument("--stage2-planes", type=int, help="stage-2 planes at inference (default the "
+                    "pipeline's, NetworkMatcher.stage2_planes)")
     args = ap.parse_args()
     import torch
     from tcsatmvs.engine.accuracy.metrics import heightmap_metrics
+    from tcsatmvs.engine.matching.matchers import NetworkMatcher
     from tcsatmvs.engine.network import load_model
     from tcsatmvs.engine.network.inference import network_height_map
     from tcsatmvs.engine.pipeline.views import height_range, load_views
@@ -61,6 +64,7 @@ def main() -> None:
     imgs = [v.read() for v in views]
     lo, hi = height_range(views)
     rows, cols = (int(v) for v in args.tile.lower().split("x"))
+    planes = args.stage2_planes or NetworkMatcher.stage2_planes
     # one centred tile per reference view, and its truth on the valid pixels: the same for every weights file
     tiles = []
     for ref, v in enumerate(meta["view"]):
@@ -72,7 +76,7 @@ def main() -> None:
     truth = np.concatenate([t[-1] for t in tiles])
     first = None
     print(f"scene {scene} (seed {meta['seed']}, {meta['terrain']}), {len(views)} views, "
-          f"tile {rows} x {cols}, heights {lo:.1f}-{hi:.1f} m")
+          f"tile {rows} x {cols}, heights {lo:.1f}-{hi:.1f} m, {planes} stage-2 planes")
     for path in args.weights:
         model, _ = load_model(path, "cpu")
         est = []
@@ -80,7 +84,8 @@ def main() -> None:
         for ref, r0, c0, th, tw, valid, _ in tiles:
             others = [i for i in range(len(views)) if i != ref]
             h, _ = network_height_map(model, imgs[ref][r0:r0 + th, c0:c0 + tw], views[ref].rpc.crop(c0, r0, tw, th),
-                                      [imgs[i] for i in others], [views[i].rpc for i in others], (lo, hi))
+                                      [imgs[i] for i in others], [views[i].rpc for i in others], (lo, hi),
+                                      stage2_planes=planes)
             est.append(h[valid])
         m = heightmap_metrics(np.concatenate(est), truth)
         first = first or m
