@@ -25,10 +25,12 @@ from .regularization import RecurrentRegularizer
 from .warping import PairWarp, plane_heights, strided_shape, upsample_strided, variance_cost
 
 STRIDES = (4, 1)
+#: planes either side of the expected index whose probability mass is the confidence (MVSNet's)
+CONFIDENCE_RADIUS = 1.5
 
 
 def regress(logits: torch.Tensor, heights: torch.Tensor,
-            radius: float = 1.5) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+            radius: float = CONFIDENCE_RADIUS) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     """Softmax over planes, Eq. (7) expectation, Eq. (8) variance, and a confidence.
 
     logits, heights: (D, H, W). Returns (height, sigma, confidence), each (H, W); the confidence
@@ -104,7 +106,7 @@ class TCSatMVS(nn.Module):
         self.reg2 = RecurrentRegularizer(channels[1], reg_base[1])
 
     # ---------------------------------------------------------------- stages
-    def _stage(self, reg, ref_feat, src_feats, warps, heights, stride, radius=1.5):
+    def _stage(self, reg, ref_feat, src_feats, warps, heights, stride, radius=CONFIDENCE_RADIUS):
         def planes():
             for d in range(heights.shape[0]):
                 hd = heights[d:d + 1]
@@ -142,7 +144,7 @@ class TCSatMVS(nn.Module):
         warps1 = [PairWarp(rpcs[0], r, hw1, s1, lo - margin, hi + margin, dev) for r in rpcs[1:]]
         h1_planes = plane_heights(lo, hi, self.planes[0], hw1, dev)
         h1, sig1, conf1 = self._stage(self.reg1, coarse[0], coarse[1:], warps1, h1_planes, s1)
-        # stage 2: per-pixel planes over [h − λσ, h + λσ] (Eq. 9), full resolution
+        # stage 2: per-pixel planes over the union of neighbouring [h − λσ, h + λσ] (Eq. 9), full resolution
         step1 = (hi - lo) / max(self.planes[0] - 1, 1)
         floor = 0.5 * (self.planes[1] - 1) * step1 * self.ratio[1] / self.ratio[0]
         hu, half = stage2_range(h1.detach(), sig1.detach(), self.lam, floor, 0.5 * (hi - lo),
@@ -153,8 +155,8 @@ class TCSatMVS(nn.Module):
         t = torch.linspace(-1.0, 1.0, n2, device=dev, dtype=hu.dtype)[:, None, None]
         h2_planes = hu[None] + t * half[None]
         warps2 = [PairWarp(rpcs[0], r, full_hw, 1, lo - margin, hi + margin, dev) for r in rpcs[1:]]
-        # the confidence over the same height span whatever the sampling: 1.5 trained intervals
-        radius = 1.5 * (n2 - 1) / max(self.planes[1] - 1, 1)
+        # the confidence over the same height span whatever the sampling, in trained intervals
+        radius = CONFIDENCE_RADIUS * (n2 - 1) / max(self.planes[1] - 1, 1)
         h2, sig2, conf2 = self._stage(self.reg2, fine[0], fine[1:], warps2, h2_planes, 1, radius)
         return {"height": h2, "sigma": sig2, "confidence": conf2,
                 "stage1": {"height": h1, "sigma": sig1, "confidence": conf1}}
