@@ -214,3 +214,29 @@ def test_cancel_leaves_nothing(tmp_path):
     with pytest.raises(InterruptedError):
         make_scene(str(tmp_path / "c"), seed=1, size=(128, 128), is_canceled=cancel)
     assert os.listdir(tmp_path) == []
+
+
+@pytest.mark.parametrize("terrain, median_max, p90_max", [("mountains", 45.0, 65.0), ("hills", 15.0, 30.0)])
+def test_bare_ground_slopes_are_those_of_real_terrain(terrain, median_max, p90_max):
+    """Ground away from objects, over a 1.6 km scene: slopes a real landscape has (version 1 of
+    the generator, with no roll-off of the fine scales, gave 76° / 84° in the mountains)."""
+    from tcsatmvs.engine.synthetic.world import GROUND, STYLES, effective_relief, make_world
+
+    extent = 1613.0
+    w = make_world(np.random.default_rng(5), terrain, (0.0, 0.0, extent, extent), 2.1, 32650, 300.0,
+                   effective_relief(STYLES[terrain], extent))
+    gy, gx = np.gradient(w.dsm.astype(np.float64), w.cell)
+    slope = np.degrees(np.arctan(np.hypot(gx, gy)))
+    open_ground = ndimage.binary_erosion(w.classes == GROUND, iterations=3)
+    assert open_ground.mean() > 0.2
+    median, p90 = np.percentile(slope[open_ground], [50, 90])
+    assert 2.0 < median < median_max and p90 < p90_max, (median, p90)
+
+
+def test_fbm_roll_off_removes_the_fine_scales():
+    from tcsatmvs.engine.synthetic.noise import fbm
+
+    rough = fbm(np.random.default_rng(1), (256, 256), beta=3.3)
+    smooth = fbm(np.random.default_rng(1), (256, 256), beta=3.3, smallest=25.0)
+    assert abs(float(smooth.std()) - 1.0) < 1e-3  # still unit std
+    assert np.abs(np.diff(smooth, axis=1)).mean() < 0.5 * np.abs(np.diff(rough, axis=1)).mean()

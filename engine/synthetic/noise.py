@@ -5,12 +5,14 @@ output bit for bit.  Arrays are float32 (rows, cols) unless stated.
 """
 from __future__ import annotations
 
+from typing import Optional
+
 import numpy as np
 from scipy import ndimage
 
 
 def fbm(rng: np.random.Generator, shape: tuple[int, int], beta: float = 3.2,
-        cutoff: float = 2.0) -> np.ndarray:
+        cutoff: float = 2.0, smallest: Optional[float] = None) -> np.ndarray:
     """Fractional Brownian surface by spectral synthesis, zero mean, unit std.
 
     Args:
@@ -18,6 +20,9 @@ def fbm(rng: np.random.Generator, shape: tuple[int, int], beta: float = 3.2,
         beta: spectral exponent (power ∝ 1 / f^beta); 3.2 gives terrain-like relief.
         cutoff: frequencies below this many cycles per grid are damped, so the
             surface has no single dominant tilt.
+        smallest: wavelength (grid cells) below which the spectrum rolls off as a Gaussian
+            (None: none). A pure power law with beta < 4 puts ever more slope into ever finer
+            scales, so terrain would be rough at the finest scale however smooth it is large.
     """
     rows, cols = shape
     fy = np.fft.fftfreq(rows)[:, None] * rows
@@ -25,6 +30,8 @@ def fbm(rng: np.random.Generator, shape: tuple[int, int], beta: float = 3.2,
     f = np.hypot(fx, fy)
     f[0, 0] = 1.0
     amplitude = f ** (-beta / 2.0) * (1.0 - np.exp(-((f / cutoff) ** 2)))
+    if smallest is not None:
+        amplitude = amplitude * np.exp(-((f * smallest / max(rows, cols)) ** 2))
     amplitude[0, 0] = 0.0
     phase = rng.uniform(0.0, 2.0 * np.pi, amplitude.shape)
     spectrum = amplitude * rng.normal(1.0, 0.3, amplitude.shape) * np.exp(1j * phase)

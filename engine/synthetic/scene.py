@@ -33,7 +33,7 @@ from .world import CLASS_NAMES, STYLES, effective_relief, make_world, nominal_he
 
 TERRAINS = ("hills", "mountains", "urban", "mixed")
 NODATA = -9999.0
-GENERATOR_VERSION = 1
+GENERATOR_VERSION = 2  # 2: terrain without sub-200 m relief (world.TERRAIN_MIN_WAVELENGTH)
 #: 3-D distance (in GSDs) within which another view's hit counts as the same surface point
 VISIBILITY_TOLERANCE = 1.5
 #: codes of mask_<i>.tif

@@ -37,7 +37,7 @@ class TerrainStyle:
 STYLES = {
     "hills": TerrainStyle(relief=140.0, ridge=0.25, urban=0.0, village=0.5, forest=0.3, water=0.04,
                           base=(20.0, 400.0)),
-    "mountains": TerrainStyle(relief=750.0, ridge=0.6, urban=0.0, village=0.15, forest=0.55,
+    "mountains": TerrainStyle(relief=450.0, ridge=0.4, urban=0.0, village=0.15, forest=0.55,
                               water=0.01, base=(300.0, 1500.0)),
     "urban": TerrainStyle(relief=25.0, ridge=0.05, urban=1.0, village=0.0, forest=0.05, water=0.03,
                           base=(5.0, 200.0)),
@@ -45,6 +45,11 @@ STYLES = {
                           base=(10.0, 300.0)),
 }
 MAX_OBJECT_HEIGHT = 85.0  # tallest building (80 m) plus margin
+#: shortest terrain wavelength (m): finer relief comes from objects, not from the ground. With it
+#: the bare ground of a 1.6 km scene has median / 90th-percentile slopes of about 30° / 50°
+#: (mountains), 9° / 19° (hills), 8° / 18° (mixed); without it (generator version 1) they were
+#: 76° / 84°, 29° / 47° and 27° / 45°, an egg-crate surface no real terrain has.
+TERRAIN_MIN_WAVELENGTH = 200.0
 
 
 @dataclasses.dataclass
@@ -126,8 +131,9 @@ def make_world(
     extent = max(xmax - xmin, ymax - ymin)
     cc = _coarse_cell(extent)
     cshape = (max(8, int(rows * cell / cc) + 2), max(8, int(cols * cell / cc) + 2))
-    base_noise = fbm(rng, cshape, beta=3.3)
-    ridge = ridged(fbm(rng, cshape, beta=2.8))
+    smallest = TERRAIN_MIN_WAVELENGTH / cc
+    base_noise = fbm(rng, cshape, beta=3.3, smallest=smallest)
+    ridge = ridged(fbm(rng, cshape, beta=2.8, smallest=smallest))
     t = base_noise + style.ridge * 3.0 * ridge
     t = (t - t.min()) / max(float(t.max() - t.min()), 1e-6)
     # built-up districts sit on gentle ground: flatten terrain where the city is
