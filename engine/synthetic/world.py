@@ -46,9 +46,10 @@ STYLES = {
 }
 MAX_OBJECT_HEIGHT = 85.0  # tallest building (80 m) plus margin
 #: shortest terrain wavelength (m): finer relief comes from objects, not from the ground. With it
-#: the bare ground of a 1.6 km scene has median / 90th-percentile slopes of about 30° / 50°
-#: (mountains), 9° / 19° (hills), 8° / 18° (mixed); without it (generator version 1) they were
-#: 76° / 84°, 29° / 47° and 27° / 45°, an egg-crate surface no real terrain has.
+#: the open ground (3 cells from any object) of a 1.6 km scene has median / 90th-percentile slopes
+#: of about 37° / 58° (mountains) and 12° / 23° (hills) (tests/test_synthetic.py); without it
+#: (generator version 1, 750 m of mountain relief) the bare terrain had 76° / 84° and 29° / 47°,
+#: an egg-crate surface no real terrain has.
 TERRAIN_MIN_WAVELENGTH = 200.0
 
 
