@@ -220,13 +220,14 @@ def test_cancel_leaves_nothing(tmp_path):
 def test_bare_ground_slopes_are_those_of_real_terrain(terrain, median_max, p90_max):
     """Ground away from objects, over a 1.6 km scene: slopes a real landscape has (version 1 of
     the generator, with no roll-off of the fine scales, gave 76° / 84° in the mountains)."""
+    from tcsatmvs.engine.accuracy.coregister import gradients
     from tcsatmvs.engine.synthetic.world import GROUND, STYLES, effective_relief, make_world
 
     extent = 1613.0
     w = make_world(np.random.default_rng(5), terrain, (0.0, 0.0, extent, extent), 2.1, 32650, 300.0,
                    effective_relief(STYLES[terrain], extent))
-    gy, gx = np.gradient(w.dsm.astype(np.float64), w.cell)
-    slope = np.degrees(np.arctan(np.hypot(gx, gy)))
+    tan_slope, _ = gradients(w.dsm, (w.cell, w.cell))
+    slope = np.degrees(np.arctan(tan_slope))
     open_ground = ndimage.binary_erosion(w.classes == GROUND, iterations=3)
     assert open_ground.mean() > 0.2
     median, p90 = np.percentile(slope[open_ground], [50, 90])
