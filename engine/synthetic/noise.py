@@ -23,6 +23,9 @@ def fbm(rng: np.random.Generator, shape: tuple[int, int], beta: float = 3.2,
         smallest: wavelength (grid cells) below which the spectrum rolls off as a Gaussian
             (None: none). A pure power law with beta < 4 puts ever more slope into ever finer
             scales, so terrain would be rough at the finest scale however smooth it is large.
+            Measured in cells of the longer axis (``f`` counts cycles per each axis's own
+            extent): on a non-square grid the shorter axis keeps wavelengths down to
+            smallest · short / long.
     """
     rows, cols = shape
     fy = np.fft.fftfreq(rows)[:, None] * rows
