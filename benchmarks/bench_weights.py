@@ -45,6 +45,9 @@ def main() -> None:
     ap.add_argument("--threads", type=int, help="torch CPU threads (default torch's)")
     ap.add_argument("--stage2-planes", type=int, help="stage-2 planes at inference (default the "
                     "pipeline's, NetworkMatcher.stage2_planes)")
+    ap.add_argument("--local-expectation", default="pipeline", help="stage-2 height from the planes "
+                    "within this many of the most probable one; 'none' = Eq. (7) over all (default the "
+                    "pipeline's, NetworkMatcher.local_expectation)")
     args = ap.parse_args()
     import torch
     from tcsatmvs.engine.accuracy.metrics import heightmap_metrics
@@ -65,6 +68,9 @@ def main() -> None:
     lo, hi = height_range(views)
     rows, cols = (int(v) for v in args.tile.lower().split("x"))
     planes = args.stage2_planes or NetworkMatcher.stage2_planes
+    local = {"pipeline": NetworkMatcher.local_expectation, "none": None}.get(args.local_expectation)
+    if local is None and args.local_expectation not in ("none", "pipeline"):
+        local = int(args.local_expectation)
     # one centred tile per reference view, and its truth on the valid pixels: the same for every weights file
     tiles = []
     for ref, v in enumerate(meta["view"]):
@@ -76,7 +82,8 @@ def main() -> None:
     truth = np.concatenate([t[-1] for t in tiles])
     first = None
     print(f"scene {scene} (seed {meta['seed']}, {meta['terrain']}), {len(views)} views, "
-          f"tile {rows} x {cols}, heights {lo:.1f}-{hi:.1f} m, {planes} stage-2 planes")
+          f"tile {rows} x {cols}, heights {lo:.1f}-{hi:.1f} m, {planes} stage-2 planes, "
+          f"local expectation {local}")
     for path in args.weights:
         model, _ = load_model(path, "cpu")
         est = []
@@ -85,7 +92,7 @@ def main() -> None:
             others = [i for i in range(len(views)) if i != ref]
             h, _ = network_height_map(model, imgs[ref][r0:r0 + th, c0:c0 + tw], views[ref].rpc.crop(c0, r0, tw, th),
                                       [imgs[i] for i in others], [views[i].rpc for i in others], (lo, hi),
-                                      stage2_planes=planes)
+                                      stage2_planes=planes, local_expectation=local)
             est.append(h[valid])
         m = heightmap_metrics(np.concatenate(est), truth)
         first = first or m

@@ -137,6 +137,24 @@ def test_regression_expectation_variance_confidence():
     assert abs(float(c3[1, 1]) - 6 / 32) < 1e-4  # within 3 of 15.5: 13 … 18
 
 
+def test_local_expectation_keeps_the_stronger_of_two_modes():
+    heights = torch.linspace(100, 115, 16)[:, None, None].expand(16, 1, 2)
+    prob = torch.full((16, 1, 2), 1e-9)
+    prob[2, 0, 0], prob[3, 0, 0], prob[12, 0, 0] = 0.45, 0.15, 0.4  # a roof edge: two surfaces
+    prob[7, 0, 1] = 1.0                                               # one surface
+    logits = prob.log()
+    h, s, c = regress(logits, heights)
+    assert 105.0 < float(h[0, 0]) < 108.0                  # Eq. (7): between the two, on neither
+    hl, sl, cl = regress(logits, heights, local=1)
+    assert abs(float(hl[0, 0]) - (102 * 0.45 + 103 * 0.15) / 0.6) < 1e-3   # the stronger mode, interpolated
+    assert abs(float(hl[0, 1]) - 107.0) < 1e-4 and abs(float(h[0, 1]) - 107.0) < 1e-4
+    assert torch.equal(sl, s) and torch.equal(cl, c)       # σ and confidence: the whole distribution
+    h0, _, _ = regress(logits, heights, local=0)
+    assert abs(float(h0[0, 0]) - 102.0) < 1e-4             # 0: the most probable plane
+    with pytest.raises(ValueError, match="local"):
+        regress(logits, heights, local=-1)
+
+
 def test_upsample_strided_alignment():
     x = torch.arange(4.0).view(1, 1, 1, 4).expand(1, 1, 2, 4)
     up = upsample_strided(x, 4, (5, 16))
@@ -194,6 +212,11 @@ def test_forward_backward_on_a_crop(whu):
     assert dense["height"].shape == (64, 128) and torch.isfinite(dense["height"]).all()
     with pytest.raises(ValueError, match="stage2_planes"):
         m(views, rpcs, hr, stage2_planes=1)
+    with torch.no_grad():  # the local expectation changes stage 2's height only, within its planes
+        local = m(views, rpcs, hr, local_expectation=1)
+    assert torch.equal(local["stage1"]["height"], out["stage1"]["height"].detach())
+    assert torch.equal(local["sigma"], out["sigma"].detach())
+    assert torch.isfinite(local["height"]).all() and not torch.equal(local["height"], out["height"].detach())
 
 
 def test_weights_round_trip_and_clear_errors(tmp_path):

@@ -87,6 +87,9 @@ class NetworkMatcher:
     #: planes sampling the stage-2 range at inference (trained with the paper's 8; chosen on the
     #: selection scene, seed 1910, models/README.md; None = the weights' configuration)
     stage2_planes: Optional[int] = 16
+    #: stage-2 height from the planes within this many (of the 16) of the most probable one
+    #: instead of all of them (TCSatMVS.forward; None = Eq. 7); chosen on the selection scene
+    local_expectation: Optional[int] = None
 
     def __init__(self, model_path: Optional[str] = None, device: str = "auto") -> None:
         from ..network import ModelError, load_model
@@ -101,7 +104,7 @@ class NetworkMatcher:
         from ..network.inference import network_height_map
 
         return network_height_map(self.model, ref_img, ref_rpc, src_imgs, src_rpcs, heights, self.device,
-                                  self.min_confidence, self.stage2_planes)
+                                  self.min_confidence, self.stage2_planes, self.local_expectation)
 
 
 def make_matcher(method: str = "auto", device: str = "cpu", model_path: Optional[str] = None,

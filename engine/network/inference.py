@@ -15,10 +15,12 @@ from ..rpc import RPCModel
 def network_height_map(model, ref_img: np.ndarray, ref_rpc: RPCModel, src_imgs: Sequence[np.ndarray],
                        src_rpcs: Sequence[RPCModel], height_range: tuple[float, float],
                        device: str = "cpu", min_confidence: float = 0.0,
-                       stage2_planes: Optional[int] = None) -> tuple[np.ndarray, np.ndarray]:
+                       stage2_planes: Optional[int] = None,
+                       local_expectation: Optional[int] = None) -> tuple[np.ndarray, np.ndarray]:
     """(height, confidence) (rows, cols) float32 of the reference; height NaN where the
     confidence (probability mass near the estimate, in [0, 1]) is below ``min_confidence``;
-    ``stage2_planes``: see :meth:`TCSatMVS.forward` (None = the model's configuration)."""
+    ``stage2_planes``, ``local_expectation``: see :meth:`TCSatMVS.forward` (None = the model's
+    configuration, Eq. 7)."""
     import torch
 
     dev = torch.device(device)
@@ -29,7 +31,7 @@ def network_height_map(model, ref_img: np.ndarray, ref_rpc: RPCModel, src_imgs: 
 
     with torch.inference_mode():
         out = model([tensor(ref_img)] + [tensor(s) for s in src_imgs], [ref_rpc, *src_rpcs], height_range,
-                    stage2_planes=stage2_planes)
+                    stage2_planes=stage2_planes, local_expectation=local_expectation)
     h = out["height"].float().cpu().numpy()
     c = out["confidence"].float().cpu().numpy()
     lo, hi = height_range

@@ -29,22 +29,34 @@ STRIDES = (4, 1)
 CONFIDENCE_RADIUS = 1.5
 
 
-def regress(logits: torch.Tensor, heights: torch.Tensor,
-            radius: float = CONFIDENCE_RADIUS) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+def regress(logits: torch.Tensor, heights: torch.Tensor, radius: float = CONFIDENCE_RADIUS,
+            local: Optional[int] = None) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     """Softmax over planes, Eq. (7) expectation, Eq. (8) variance, and a confidence.
 
     logits, heights: (D, H, W). Returns (height, sigma, confidence), each (H, W); the confidence
     is the probability mass of the planes within ``radius`` planes of the expected index (MVSNet's
     photometric confidence, over 4 planes when they exist), in [0, 1].
+
+    ``local`` (inference only; None = Eq. 7 as trained): the height is the expectation over the
+    planes within ``local`` planes of the most probable one, renormalised. Where the distribution
+    has two modes (a roof edge, a tree crown over the ground) Eq. (7) returns a height between
+    them that belongs to neither surface; the local expectation keeps the stronger one and still
+    interpolates between planes. σ (Eq. 8) and the confidence stay those of the whole distribution.
     """
     prob = torch.softmax(logits, dim=0)
     h = (prob * heights).sum(0)                                  # Eq. (7)
     var = (prob * (heights - h[None]) ** 2).sum(0)               # Eq. (8)
     d = prob.shape[0]
+    if local is not None:
+        if local < 0:
+            raise ValueError(f"local must be a number of planes ≥ 0, got {local}")
+        ar = torch.arange(d, device=prob.device)[:, None, None]
+        w = prob * ((ar - prob.argmax(0)[None]).abs() <= local)
+        h_local = (w * heights).sum(0) / w.sum(0).clamp_min(torch.finfo(w.dtype).tiny)
     idx = (prob * torch.arange(d, dtype=prob.dtype, device=prob.device)[:, None, None]).sum(0)
     near = (torch.arange(d, device=prob.device, dtype=prob.dtype)[:, None, None] - idx[None]).abs() <= radius
     conf = (prob * near).sum(0)
-    return h, var.clamp_min(0).sqrt(), conf
+    return (h if local is None else h_local), var.clamp_min(0).sqrt(), conf
 
 
 def stage2_range(h1: torch.Tensor, sig1: torch.Tensor, lam: float, floor: float, max_half: float,
@@ -106,23 +118,27 @@ class TCSatMVS(nn.Module):
         self.reg2 = RecurrentRegularizer(channels[1], reg_base[1])
 
     # ---------------------------------------------------------------- stages
-    def _stage(self, reg, ref_feat, src_feats, warps, heights, stride, radius=CONFIDENCE_RADIUS):
+    def _stage(self, reg, ref_feat, src_feats, warps, heights, stride, radius=CONFIDENCE_RADIUS, local=None):
         def planes():
             for d in range(heights.shape[0]):
                 hd = heights[d:d + 1]
                 warped, inside = zip(*(w.sample(f, hd, stride) for w, f in zip(warps, src_feats)))
                 yield variance_cost(ref_feat, warped, inside)
         logits = reg(planes())[0]                                    # (D, H, W)
-        return regress(logits, heights, radius)
+        return regress(logits, heights, radius, local)
 
     def forward(self, images: Sequence[torch.Tensor], rpcs: Sequence[RPCModel],
-                height_range: tuple[float, float], stage2_planes: Optional[int] = None) -> dict:
+                height_range: tuple[float, float], stage2_planes: Optional[int] = None,
+                local_expectation: Optional[int] = None) -> dict:
         """Height map of ``images[0]`` (the reference) from all views.
 
         ``stage2_planes`` samples the stage-2 range (Eq. 9, its width and floor unchanged) with
         that many planes instead of the configured ``planes[1]``: the recurrent regularizer runs
         plane by plane, so more planes at inference cost time, not memory (R-MVSNet does the same
-        with its depth samples); None = the configuration's.
+        with its depth samples); None = the configuration's. ``local_expectation``: stage 2's
+        height is the expectation over that many planes (of its sampling) either side of the most
+        probable one (:func:`regress`); None = Eq. (7), as trained. Stage 1 always uses Eq. (7),
+        whose σ sets the stage-2 range.
 
         Returns a dict: ``height`` (H, W) final heights, ``sigma`` and ``confidence`` (H, W),
         ``stage1`` {height, sigma, confidence} on the 1/4 grid.
@@ -157,7 +173,8 @@ class TCSatMVS(nn.Module):
         warps2 = [PairWarp(rpcs[0], r, full_hw, 1, lo - margin, hi + margin, dev) for r in rpcs[1:]]
         # the confidence over the same height span whatever the sampling, in trained intervals
         radius = CONFIDENCE_RADIUS * (n2 - 1) / max(self.planes[1] - 1, 1)
-        h2, sig2, conf2 = self._stage(self.reg2, fine[0], fine[1:], warps2, h2_planes, 1, radius)
+        h2, sig2, conf2 = self._stage(self.reg2, fine[0], fine[1:], warps2, h2_planes, 1, radius,
+                                      local_expectation)
         return {"height": h2, "sigma": sig2, "confidence": conf2,
                 "stage1": {"height": h1, "sigma": sig1, "confidence": conf1}}
 
