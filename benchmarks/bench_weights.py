@@ -68,9 +68,12 @@ def main() -> None:
     lo, hi = height_range(views)
     rows, cols = (int(v) for v in args.tile.lower().split("x"))
     planes = args.stage2_planes or NetworkMatcher.stage2_planes
-    local = {"pipeline": NetworkMatcher.local_expectation, "none": None}.get(args.local_expectation)
-    if local is None and args.local_expectation not in ("none", "pipeline"):
+    if args.local_expectation in ("pipeline", "none"):
+        local = NetworkMatcher.local_expectation if args.local_expectation == "pipeline" else None
+    elif args.local_expectation.isdigit():
         local = int(args.local_expectation)
+    else:
+        ap.error(f"--local-expectation: a number of planes ≥ 0, 'none' or 'pipeline', got {args.local_expectation!r}")
     # one centred tile per reference view, and its truth on the valid pixels: the same for every weights file
     tiles = []
     for ref, v in enumerate(meta["view"]):
