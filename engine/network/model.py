@@ -46,17 +46,15 @@ def regress(logits: torch.Tensor, heights: torch.Tensor, radius: float = CONFIDE
     prob = torch.softmax(logits, dim=0)
     h = (prob * heights).sum(0)                                  # Eq. (7)
     var = (prob * (heights - h[None]) ** 2).sum(0)               # Eq. (8)
-    d = prob.shape[0]
-    if local is not None:
+    index = torch.arange(prob.shape[0], dtype=prob.dtype, device=prob.device)[:, None, None]
+    idx = (prob * index).sum(0)
+    conf = (prob * ((index - idx[None]).abs() <= radius)).sum(0)
+    if local is not None:  # after Eq. (8) and the confidence, which keep the whole distribution
         if local < 0:
             raise ValueError(f"local must be a number of planes ≥ 0, got {local}")
-        ar = torch.arange(d, device=prob.device)[:, None, None]
-        w = prob * ((ar - prob.argmax(0)[None]).abs() <= local)
-        h_local = (w * heights).sum(0) / w.sum(0).clamp_min(torch.finfo(w.dtype).tiny)
-    idx = (prob * torch.arange(d, dtype=prob.dtype, device=prob.device)[:, None, None]).sum(0)
-    near = (torch.arange(d, device=prob.device, dtype=prob.dtype)[:, None, None] - idx[None]).abs() <= radius
-    conf = (prob * near).sum(0)
-    return (h if local is None else h_local), var.clamp_min(0).sqrt(), conf
+        w = prob * ((index - prob.argmax(0)[None]).abs() <= local)
+        h = (w * heights).sum(0) / w.sum(0).clamp_min(torch.finfo(w.dtype).tiny)
+    return h, var.clamp_min(0).sqrt(), conf
 
 
 def stage2_range(h1: torch.Tensor, sig1: torch.Tensor, lam: float, floor: float, max_half: float,
