@@ -33,16 +33,20 @@ def main() -> None:
     ap.add_argument("--split", default="train")
     ap.add_argument("--size", default="1536x1152", help="scene size WIDTHxHEIGHT in pixels")
     ap.add_argument("--terrains", default="hills,mountains,urban,mixed")
+    ap.add_argument("--gsd", type=float, default=2.1,
+                    help="ground sampling distance of the views in metres (default 2.1, ZY-3-like)")
     ap.add_argument("--keep-scenes", action="store_true", help="keep the full scenes in ROOT/scenes")
     args = ap.parse_args()
     import_package()
     from tcsatmvs.engine.datasets.training_set import make_training_set
 
     w, h = (int(v) for v in args.size.lower().split("x"))
+    if not args.gsd > 0:
+        ap.error(f"--gsd must be a positive number of metres, got {args.gsd}")
     os.makedirs(args.out, exist_ok=True)
     t = time.perf_counter()
     names = make_training_set(args.out, parse_seeds(args.seeds), split=args.split,
-                              terrains=args.terrains.split(","), size=(w, h),
+                              terrains=args.terrains.split(","), size=(w, h), gsd=args.gsd,
                               keep_scenes=args.keep_scenes,
                               progress=lambda f, m: print(f"[{100 * f:5.1f}%] {m}", flush=True))
     print(f"{len(names)} crops in {args.out}/{args.split} ({time.perf_counter() - t:.0f} s)")

@@ -1,0 +1,120 @@
+"""Real imagery at several ground sampling distances: GCCC against the network, no reference DSM.
+
+Run: ``.venv/bin/python benchmarks/bench_real_gsd.py`` (the Pléiades triplet of
+``../shared/data/pleiades_triplet``, 0.5 m; about 2 min on a 2-core CPU).  Each view is
+resampled by each ``--scales`` factor (GDAL "average"; its RPC scaled with
+:meth:`RPCModel.scale`, so that pixel corners scale by the factor), then both matchers
+reconstruct a DSM at twice the resampled GSD.  Without a reference, the figures are the share of
+each view's pixels that pass the cross-view consistency check, the DSM's coverage of its grid,
+and the agreement of the two DSMs where both have a height.  The shipped weights were trained on
+2.1 m synthetic views: this shows how far their behaviour on real images depends on the GSD.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "scripts"))
+from _package import import_package  # noqa: E402
+
+import_package()
+from osgeo import gdal  # noqa: E402
+from tcsatmvs.engine.pipeline import reconstruct_dsm  # noqa: E402
+from tcsatmvs.engine.rpc.model import RPCModel  # noqa: E402
+
+gdal.UseExceptions()
+
+
+def resample_views(views: list[str], f: float, folder: str) -> list[str]:
+    """Copies of ``views`` resampled by ``f`` into ``folder``, each with its RPC scaled by ``f``."""
+    out = []
+    for k, src in enumerate(views):
+        rpc = RPCModel.from_file(src).scale(f)
+        ds = gdal.Open(src)
+        dst = os.path.join(folder, f"view_{k}.tif")
+        o = gdal.Translate(dst, ds, width=max(1, round(ds.RasterXSize * f)),
+                           height=max(1, round(ds.RasterYSize * f)), resampleAlg="average")
+        o.SetMetadata(rpc.to_gdal_metadata(), "RPC")
+        o = None
+        out.append(dst)
+    return out
+
+
+def read_dsm(path: str) -> tuple[np.ndarray, tuple]:
+    """(heights with NaN for nodata, geotransform) of a one-band DSM."""
+    ds = gdal.Open(path)
+    band = ds.GetRasterBand(1)
+    a = band.ReadAsArray().astype(np.float64)
+    nd = band.GetNoDataValue()
+    if nd is not None:
+        a[a == nd] = np.nan
+    return a, ds.GetGeoTransform()
+
+
+def agreement(a_path: str, b_path: str) -> str:
+    """Median, NMAD and share within 2.5 m of a − b where both DSMs have a height (b warped onto a)."""
+    a, gt = read_dsm(a_path)
+    rows, cols = a.shape
+    bounds = (gt[0], gt[3] + gt[5] * rows, gt[0] + gt[1] * cols, gt[3])
+    b = gdal.Warp("", b_path, format="MEM", outputBounds=bounds, width=cols, height=rows,
+                  resampleAlg="near", dstNodata=-9999).ReadAsArray()
+    ok = np.isfinite(a) & (b > -9999)
+    if not ok.any():
+        return "no common cell"
+    d = (a[ok] - b[ok]).astype(np.float64)
+    md = float(np.median(d))
+    nmad = 1.4826 * float(np.median(np.abs(d - md)))
+    return f"median {md:+.2f} m, NMAD {nmad:.2f} m, {100 * float(np.mean(np.abs(d) < 2.5)):.1f} % within 2.5 m"
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--data", default=str(ROOT.parent / "shared" / "data" / "pleiades_triplet"),
+                    help="folder with img_01.tif, img_02.tif, img_03.tif (RPCs inside)")
+    ap.add_argument("--gsd", type=float, default=0.5, help="GSD of the given images, metres")
+    ap.add_argument("--scales", default="1,0.5,0.25", help="resampling factors, comma-separated")
+    ap.add_argument("--heights", default="50,330", help="height range MIN,MAX in metres")
+    ap.add_argument("--model", default=None, help="network weights (default: the shipped ones)")
+    args = ap.parse_args()
+    views = [os.path.join(args.data, f"img_0{i}.tif") for i in (1, 2, 3)]
+    missing = [v for v in views if not os.path.isfile(v)]
+    if missing:
+        sys.exit(f"bench_real_gsd: no such image: {', '.join(missing)}")
+    try:
+        scales = [float(s) for s in args.scales.split(",")]
+        lo, hi = (float(v) for v in args.heights.split(","))
+    except ValueError:
+        sys.exit(f"bench_real_gsd: --scales {args.scales!r} / --heights {args.heights!r}: numbers expected")
+    if any(not 0 < s <= 1 for s in scales):
+        sys.exit(f"bench_real_gsd: --scales must lie in (0, 1], got {args.scales}")
+    print(f"{len(views)} views from {args.data}, {args.gsd:g} m, heights {lo:g}-{hi:g} m", flush=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        for f in scales:
+            folder = os.path.join(tmp, f"scale_{f:g}")
+            os.makedirs(folder)
+            vs = views if f == 1 else resample_views(views, f, folder)
+            gsd = args.gsd / f
+            dsms = {}
+            for method in ("gccc", "tcsatmvs"):
+                out = os.path.join(folder, f"{method}.tif")
+                t = time.perf_counter()
+                s = reconstruct_dsm(vs, out, method=method, height_range=(lo, hi), resolution=2 * gsd,
+                                    model_path=args.model if method == "tcsatmvs" else None)
+                dt = time.perf_counter() - t
+                cover = float(np.mean(np.isfinite(read_dsm(out)[0])))
+                cons = "/".join(f"{100 * v['consistent']:.0f}" for v in s["views"])
+                print(f"  GSD {gsd:g} m (scale {f:g}), DSM {2 * gsd:g} m, {method:8s}: consistent {cons} %, "
+                      f"DSM coverage {100 * cover:.1f} %, {dt:.1f} s", flush=True)
+                dsms[method] = out
+            print(f"  GSD {gsd:g} m: network − GCCC {agreement(dsms['tcsatmvs'], dsms['gccc'])}", flush=True)
+
+
+if __name__ == "__main__":
+    main()
