@@ -26,6 +26,8 @@ from _package import import_package  # noqa: E402
 
 import_package()
 from osgeo import gdal  # noqa: E402
+from tcsatmvs.engine.accuracy.grids import open_raster, read_on_grid  # noqa: E402
+from tcsatmvs.engine.accuracy.metrics import height_metrics  # noqa: E402
 from tcsatmvs.engine.pipeline import reconstruct_dsm  # noqa: E402
 from tcsatmvs.engine.rpc.model import RPCModel  # noqa: E402
 
@@ -47,31 +49,13 @@ def resample_views(views: list[str], f: float, folder: str) -> list[str]:
     return out
 
 
-def read_dsm(path: str) -> tuple[np.ndarray, tuple]:
-    """(heights with NaN for nodata, geotransform) of a one-band DSM."""
-    ds = gdal.Open(path)
-    band = ds.GetRasterBand(1)
-    a = band.ReadAsArray().astype(np.float64)
-    nd = band.GetNoDataValue()
-    if nd is not None:
-        a[a == nd] = np.nan
-    return a, ds.GetGeoTransform()
-
-
 def agreement(a_path: str, b_path: str) -> str:
-    """Median, NMAD and share within 2.5 m of a − b where both DSMs have a height (b warped onto a)."""
-    a, gt = read_dsm(a_path)
-    rows, cols = a.shape
-    bounds = (gt[0], gt[3] + gt[5] * rows, gt[0] + gt[1] * cols, gt[3])
-    b = gdal.Warp("", b_path, format="MEM", outputBounds=bounds, width=cols, height=rows,
-                  resampleAlg="near", dstNodata=-9999).ReadAsArray()
-    ok = np.isfinite(a) & (b > -9999)
-    if not ok.any():
+    """Median, NMAD and share within 2.5 m of a − b where both DSMs have a height (b onto a's grid, nearest)."""
+    a = open_raster(a_path)
+    m = height_metrics(read_on_grid(a, a.grid), read_on_grid(open_raster(b_path), a.grid, "near"))
+    if not m["valid_cells"]:
         return "no common cell"
-    d = (a[ok] - b[ok]).astype(np.float64)
-    md = float(np.median(d))
-    nmad = 1.4826 * float(np.median(np.abs(d - md)))
-    return f"median {md:+.2f} m, NMAD {nmad:.2f} m, {100 * float(np.mean(np.abs(d) < 2.5)):.1f} % within 2.5 m"
+    return f"median {m['median']:+.2f} m, NMAD {m['nmad']:.2f} m, {100 * m['within_2_5m']:.1f} % within 2.5 m"
 
 
 def main() -> None:
@@ -108,7 +92,8 @@ def main() -> None:
                 s = reconstruct_dsm(vs, out, method=method, height_range=(lo, hi), resolution=2 * gsd,
                                     model_path=args.model if method == "tcsatmvs" else None)
                 dt = time.perf_counter() - t
-                cover = float(np.mean(np.isfinite(read_dsm(out)[0])))
+                r = open_raster(out)
+                cover = float(np.mean(np.isfinite(read_on_grid(r, r.grid))))
                 cons = "/".join(f"{100 * v['consistent']:.0f}" for v in s["views"])
                 print(f"  GSD {gsd:g} m (scale {f:g}), DSM {2 * gsd:g} m, {method:8s}: consistent {cons} %, "
                       f"DSM coverage {100 * cover:.1f} %, {dt:.1f} s", flush=True)

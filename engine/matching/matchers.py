@@ -89,7 +89,7 @@ class NetworkMatcher:
     stage2_planes: Optional[int] = 16
     #: stage-2 height from the planes within this many (of the 16) of the most probable one
     #: instead of all of them (TCSatMVS.forward; None = Eq. 7, as trained): 1 did not lower the
-    #: selection scene's DSM MAE with the shipped weights (1.28 → 1.30 m; models/README.md)
+    #: selection scene's DSM MAE with run 10's weights (1.28 → 1.30 m; models/README.md)
     local_expectation: Optional[int] = None
 
     def __init__(self, model_path: Optional[str] = None, device: str = "auto") -> None:
