@@ -49,6 +49,8 @@ def main() -> None:
     ap.add_argument("--size", type=int, default=1024)
     ap.add_argument("--seed", type=int, default=101)
     ap.add_argument("--terrain", default="mixed")
+    ap.add_argument("--gsd", type=float, default=2.1,
+                    help="ground sampling distance of a generated scene in metres (default 2.1)")
     ap.add_argument("--max-memory-gb", type=float, default=4.0)
     ap.add_argument("--methods", default="gccc", help="comma-separated: gccc, tcsatmvs (the network, "
                     "shipped weights unless --model)")
@@ -67,7 +69,8 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         scene = Path(args.scene_dir) if args.scene_dir else Path(tmp) / "scene"
         if not (scene / "scene.json").exists():
-            make_scene(str(scene), seed=args.seed, size=(args.size, args.size), terrain=args.terrain)
+            make_scene(str(scene), seed=args.seed, size=(args.size, args.size), terrain=args.terrain,
+                       gsd=args.gsd)
             if args.scene_dir:
                 print(f"scene written to {scene}; run again to measure the pipeline in a fresh process")
                 return
@@ -99,7 +102,8 @@ def main() -> None:
                                  reference_resampling=resampling, **region).summary
                 rows.append((f"{name}, reference by {resampling}", m))
     for method, _, wall, peak, base, s in runs:
-        print(f"{args.size} x {args.size} tri-view '{args.terrain}' seed {args.seed}, {method} on {s['device']}: "
+        print(f"{args.size} x {args.size} tri-view '{args.terrain}' seed {args.seed} at {meta['gsd_m']} m GSD, "
+              f"{method} on {s['device']}: "
               f"{wall:.1f} s, peak RSS {peak:.2f} GiB (before the pipeline: {base / 1024 / 1024:.2f} GiB); "
               + ", ".join(f"{k} {v:.1f} s" for k, v in s["timings_s"].items()))
     for name, m in rows:

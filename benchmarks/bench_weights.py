@@ -41,6 +41,8 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=1910, help="seed of the scene when it is generated")
     ap.add_argument("--size", type=int, default=1024)
     ap.add_argument("--terrain", default="mixed")
+    ap.add_argument("--gsd", type=float, default=2.1,
+                    help="ground sampling distance of a generated scene in metres (default 2.1)")
     ap.add_argument("--tile", default="384x768", help="ROWSxCOLS of the reference tile")
     ap.add_argument("--threads", type=int, help="torch CPU threads (default torch's)")
     ap.add_argument("--stage2-planes", type=int, help="stage-2 planes at inference (default the "
@@ -61,7 +63,8 @@ def main() -> None:
         torch.set_num_threads(args.threads)
     scene = Path(args.scene_dir)
     if not (scene / "scene.json").exists():
-        make_scene(str(scene), seed=args.seed, size=(args.size, args.size), terrain=args.terrain)
+        make_scene(str(scene), seed=args.seed, size=(args.size, args.size), terrain=args.terrain,
+                       gsd=args.gsd)
     meta = json.loads((scene / "scene.json").read_text())
     views = load_views([str(scene / v["file"]) for v in meta["view"]])
     imgs = [v.read() for v in views]
