@@ -7,7 +7,8 @@ resampled by each ``--scales`` factor (GDAL "average"; its RPC scaled with
 reconstruct a DSM at twice the resampled GSD.  Without a reference, the figures are the share of
 each view's pixels that pass the cross-view consistency check, the DSM's coverage of its grid,
 and the agreement of the two DSMs where both have a height.  The shipped weights were trained on
-2.1 m synthetic views: this shows how far their behaviour on real images depends on the GSD.
+synthetic views at 2.1, 1.0 and 0.5 m: this shows how far their behaviour on real images depends
+on the GSD.
 """
 from __future__ import annotations
 
