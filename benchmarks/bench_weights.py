@@ -64,7 +64,7 @@ def main() -> None:
     scene = Path(args.scene_dir)
     if not (scene / "scene.json").exists():
         make_scene(str(scene), seed=args.seed, size=(args.size, args.size), terrain=args.terrain,
-                       gsd=args.gsd)
+                   gsd=args.gsd)
     meta = json.loads((scene / "scene.json").read_text())
     views = load_views([str(scene / v["file"]) for v in meta["view"]])
     imgs = [v.read() for v in views]

@@ -39,16 +39,18 @@ def main() -> None:
     args = ap.parse_args()
     import_package()
     from tcsatmvs.engine.datasets.training_set import make_training_set
+    from tcsatmvs.engine.synthetic import SceneError
 
     w, h = (int(v) for v in args.size.lower().split("x"))
-    if not args.gsd > 0:
-        ap.error(f"--gsd must be a positive number of metres, got {args.gsd}")
     os.makedirs(args.out, exist_ok=True)
     t = time.perf_counter()
-    names = make_training_set(args.out, parse_seeds(args.seeds), split=args.split,
-                              terrains=args.terrains.split(","), size=(w, h), gsd=args.gsd,
-                              keep_scenes=args.keep_scenes,
-                              progress=lambda f, m: print(f"[{100 * f:5.1f}%] {m}", flush=True))
+    try:  # make_scene checks terrain, size and GSD (0.1-50 m) before it writes anything
+        names = make_training_set(args.out, parse_seeds(args.seeds), split=args.split,
+                                  terrains=args.terrains.split(","), size=(w, h), gsd=args.gsd,
+                                  keep_scenes=args.keep_scenes,
+                                  progress=lambda f, m: print(f"[{100 * f:5.1f}%] {m}", flush=True))
+    except SceneError as e:
+        ap.error(str(e))
     print(f"{len(names)} crops in {args.out}/{args.split} ({time.perf_counter() - t:.0f} s)")
 
 
