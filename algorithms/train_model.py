@@ -1,12 +1,12 @@
 """tcsatmvs:trainmodel — train the TC-SatMVS network on a WHU-TLC-format folder."""
 from qgis.core import (
-    QgsProcessingException, QgsProcessingOutputFile, QgsProcessingParameterBoolean,
+    QgsProcessing, QgsProcessingException, QgsProcessingOutputFile, QgsProcessingParameterBoolean,
     QgsProcessingParameterEnum, QgsProcessingParameterFile, QgsProcessingParameterFolderDestination,
-    QgsProcessingParameterNumber,
+    QgsProcessingParameterMultipleLayers, QgsProcessingParameterNumber,
 )
 
 from .base import BaseAlgorithm, require_torch
-from .view_parameters import DEVICES
+from .view_parameters import DEVICES, optional_number
 
 
 class TrainModelAlgorithm(BaseAlgorithm):
@@ -29,6 +29,13 @@ class TrainModelAlgorithm(BaseAlgorithm):
         "<b>Start from weights</b>: fine-tune a .pt file (the shipped model, or your own) instead "
         "of starting from random weights. Canceling stops after the current iteration and keeps the "
         "last epoch's checkpoint. "
+        "<br><br><b>Real views (optional)</b>: two or more images of one scene of your own, with "
+        "RPCs and no reference DSM, and their <b>height range</b> (required with them): every "
+        "iteration then adds a window of them with a photometric loss (each source warped onto "
+        "the reference at the predicted heights must look like it: SSIM and L1, both stages, "
+        "edge-aware smoothness), weighted by <b>Real-view loss weight</b>, beside the labelled "
+        "sample. This adapts the network to real imagery; validation still uses the labelled "
+        "test split, and log.csv gains train_selfsup and val_photometric. "
         "Needs PyTorch; a CUDA GPU is used when present (DEVICE auto)."
     )
 
@@ -57,6 +64,16 @@ class TrainModelAlgorithm(BaseAlgorithm):
         self.addParameter(QgsProcessingParameterFile(
             "INIT_WEIGHTS", self.tr("Start from weights (optional: fine-tuning)"),
             QgsProcessingParameterFile.File, extension="pt", optional=True))
+        self.addParameter(QgsProcessingParameterMultipleLayers(
+            "REAL_VIEWS", self.tr("Real views of one scene, unlabelled (optional: self-supervised)"),
+            QgsProcessing.TypeRaster, optional=True))
+        for name, label in (("REAL_HEIGHT_MIN", self.tr("Real views: minimum height (m)")),
+                            ("REAL_HEIGHT_MAX", self.tr("Real views: maximum height (m)"))):
+            self.addParameter(QgsProcessingParameterNumber(
+                name, label, QgsProcessingParameterNumber.Double, optional=True))
+        self.addParameter(QgsProcessingParameterNumber(
+            "SELFSUP_WEIGHT", self.tr("Real-view loss weight"), QgsProcessingParameterNumber.Double, 5.0,
+            minValue=1e-6))
         self.addParameter(QgsProcessingParameterBoolean(
             "RESUME", self.tr("Resume from the output folder's checkpoint"), True))
         self.addParameter(QgsProcessingParameterFolderDestination("OUTPUT_FOLDER", self.tr("Training run folder")))
@@ -74,6 +91,15 @@ class TrainModelAlgorithm(BaseAlgorithm):
         rows, cols = number("CROP_ROWS"), number("CROP_COLS")
         if (rows is None) != (cols is None):
             raise QgsProcessingException(self.tr("Give both crop rows and crop columns, or neither"))
+        real_paths = [layer.source().split("|")[0] for layer in
+                      self.parameterAsLayerList(parameters, "REAL_VIEWS", context)]
+        real = ()
+        if real_paths:
+            lo, hi = (optional_number(self, parameters, n, context) for n in ("REAL_HEIGHT_MIN", "REAL_HEIGHT_MAX"))
+            if lo is None or hi is None:
+                raise QgsProcessingException(self.tr(
+                    "Real views need their height range: give both the minimum and the maximum height"))
+            real = ((tuple(real_paths), (lo, hi)),)
         cfg = TrainConfig(
             data_root=self.parameterAsFile(parameters, "DATA", context),
             out_dir=self.parameterAsString(parameters, "OUTPUT_FOLDER", context),
@@ -83,7 +109,8 @@ class TrainModelAlgorithm(BaseAlgorithm):
             val_samples=number("VAL_SAMPLES"), seed=self.parameterAsInt(parameters, "SEED", context),
             device=DEVICES[self.parameterAsEnum(parameters, "DEVICE", context)],
             resume=self.parameterAsBool(parameters, "RESUME", context),
-            init_weights=self.parameterAsFile(parameters, "INIT_WEIGHTS", context) or None)
+            init_weights=self.parameterAsFile(parameters, "INIT_WEIGHTS", context) or None,
+            real_scenes=real, selfsup_weight=self.parameterAsDouble(parameters, "SELFSUP_WEIGHT", context))
 
         progress = self.reporter(feedback)
 

@@ -67,6 +67,8 @@ def main() -> None:
     ap.add_argument("--scales", default="1,0.5,0.25", help="resampling factors, comma-separated")
     ap.add_argument("--heights", default="50,330", help="height range MIN,MAX in metres")
     ap.add_argument("--model", default=None, help="network weights (default: the shipped ones)")
+    ap.add_argument("--methods", default="gccc,tcsatmvs",
+                    help="matchers, comma-separated (default both; the agreement needs both)")
     args = ap.parse_args()
     views = [os.path.join(args.data, f"img_0{i}.tif") for i in (1, 2, 3)]
     missing = [v for v in views if not os.path.isfile(v)]
@@ -77,6 +79,9 @@ def main() -> None:
         lo, hi = (float(v) for v in args.heights.split(","))
     except ValueError:
         sys.exit(f"bench_real_gsd: --scales {args.scales!r} / --heights {args.heights!r}: numbers expected")
+    methods = [m for m in args.methods.split(",") if m]
+    if not methods or any(m not in ("gccc", "tcsatmvs") for m in methods):
+        sys.exit(f"bench_real_gsd: --methods {args.methods!r}: gccc and/or tcsatmvs expected")
     if any(not 0 < s <= 1 for s in scales):
         sys.exit(f"bench_real_gsd: --scales must lie in (0, 1], got {args.scales}")
     print(f"{len(views)} views from {args.data}, {args.gsd:g} m, heights {lo:g}-{hi:g} m", flush=True)
@@ -87,7 +92,7 @@ def main() -> None:
             vs = views if f == 1 else resample_views(views, f, folder)
             gsd = args.gsd / f
             dsms = {}
-            for method in ("gccc", "tcsatmvs"):
+            for method in methods:
                 out = os.path.join(folder, f"{method}.tif")
                 t = time.perf_counter()
                 s = reconstruct_dsm(vs, out, method=method, height_range=(lo, hi), resolution=2 * gsd,
@@ -99,7 +104,8 @@ def main() -> None:
                 print(f"  GSD {gsd:g} m (scale {f:g}), DSM {2 * gsd:g} m, {method:8s}: consistent {cons} %, "
                       f"DSM coverage {100 * cover:.1f} %, {dt:.1f} s", flush=True)
                 dsms[method] = out
-            print(f"  GSD {gsd:g} m: network − GCCC {agreement(dsms['tcsatmvs'], dsms['gccc'])}", flush=True)
+            if len(dsms) == 2:
+                print(f"  GSD {gsd:g} m: network − GCCC {agreement(dsms['tcsatmvs'], dsms['gccc'])}", flush=True)
 
 
 if __name__ == "__main__":

@@ -569,102 +569,102 @@
         <translation>Périphérique</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="130"/>
+        <location filename="../build/i18n/strings.py" line="134"/>
         <source>Resume from the output folder&apos;s checkpoint</source>
         <translation>Reprendre depuis le point de reprise du dossier de sortie</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="131"/>
+        <location filename="../build/i18n/strings.py" line="135"/>
         <source>Training run folder</source>
         <translation>Dossier de l'entraînement</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="132"/>
+        <location filename="../build/i18n/strings.py" line="136"/>
         <source>Best weights</source>
         <translation>Meilleurs poids</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="133"/>
+        <location filename="../build/i18n/strings.py" line="137"/>
         <source>Training log (CSV)</source>
         <translation>Journal d'entraînement (CSV)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="134"/>
+        <location filename="../build/i18n/strings.py" line="138"/>
         <source>Give both crop rows and crop columns, or neither</source>
         <translation>Donnez à la fois les lignes et les colonnes de recadrage, ou aucune des deux</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="135"/>
+        <location filename="../build/i18n/strings.py" line="139"/>
         <source>Canceled: the checkpoint of the last finished epoch is kept</source>
         <translation>Annulé : le point de reprise de la dernière époque terminée est conservé</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="136"/>
+        <location filename="../build/i18n/strings.py" line="141"/>
         <source>epoch {}: loss {:.3f}, validation MAE {}</source>
         <translation>époque {} : perte {:.3f}, MAE de validation {}</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="137"/>
+        <location filename="../build/i18n/strings.py" line="142"/>
         <source>GCCC (classical, no weights)</source>
         <translation>GCCC (classique, sans poids)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="138"/>
+        <location filename="../build/i18n/strings.py" line="143"/>
         <source>TC-SatMVS (network)</source>
         <translation>TC-SatMVS (réseau)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="139"/>
+        <location filename="../build/i18n/strings.py" line="144"/>
         <source>auto</source>
         <translation>auto</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="140"/>
+        <location filename="../build/i18n/strings.py" line="145"/>
         <source>cpu</source>
         <translation>cpu</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="141"/>
+        <location filename="../build/i18n/strings.py" line="146"/>
         <source>cuda</source>
         <translation>cuda</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="142"/>
+        <location filename="../build/i18n/strings.py" line="147"/>
         <source>Views (rasters with RPCs)</source>
         <translation>Vues (rasters avec RPC)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="143"/>
+        <location filename="../build/i18n/strings.py" line="148"/>
         <source>Reference view (optional)</source>
         <translation>Vue de référence (facultatif)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="144"/>
+        <location filename="../build/i18n/strings.py" line="149"/>
         <source>Matcher</source>
         <translation>Apparieur</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="145"/>
+        <location filename="../build/i18n/strings.py" line="150"/>
         <source>Network weights (optional; default the shipped model)</source>
         <translation>Poids du réseau (facultatif ; par défaut le modèle livré)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="146"/>
+        <location filename="../build/i18n/strings.py" line="151"/>
         <source>Minimum height (m)</source>
         <translation>Hauteur minimale (m)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="147"/>
+        <location filename="../build/i18n/strings.py" line="152"/>
         <source>Maximum height (m)</source>
         <translation>Hauteur maximale (m)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="148"/>
+        <location filename="../build/i18n/strings.py" line="153"/>
         <source>Maximum memory (GB)</source>
         <translation>Mémoire maximale (Go)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="149"/>
+        <location filename="../build/i18n/strings.py" line="154"/>
         <source>At least two views are needed, got {}</source>
         <translation>Il faut au moins deux vues, {} fournie(s)</translation>
     </message>
@@ -724,11 +724,6 @@
         <translation>Transforme deux images satellite ou plus, avec leurs modèles de caméra RPC, en un MNS. Chaque vue sert tour à tour de référence et reçoit une carte de hauteurs, tuile par tuile (384 x 768 pixels, 5 % de recouvrement), de l'un des deux apparieurs (par défaut celui que les mesures ont trouvé meilleur : voir le README). &lt;b&gt;TC-SatMVS&lt;/b&gt; (Zhao et al. 2024) : un réseau à deux étages — caractéristiques avec attention contextuelle, déformation RPC des caractéristiques des vues sources sur 32 plans de hauteur couvrant tout l'intervalle à 1/4 de résolution, volume de coût par variance (éq. 6), régularisation récurrente par GRU, softmax et espérance (éq. 7), puis 8 plans par pixel dans ±1,5 σ de cette estimation (éq. 8–9) à pleine résolution ; sa confiance est la masse de probabilité près de l'estimation. &lt;b&gt;GCCC&lt;/b&gt; (d'après SAT-PP, sans poids) : pour chaque pixel et chaque hypothèse de hauteur, projection dans toutes les autres vues par les RPC, NCC moyennée sur les vues dans des fenêtres couvrant environ 4,5 m au sol (5 x 5 pixels à 2,1 m de GSD, 9 x 9 à 0,5 m), du grossier au fin sur 3 niveaux de pyramide, affinage parabolique. Une médiane des cartes de hauteurs sur environ 2,5 m au sol (aucune à 2,1 m, 5 x 5 à 0,5 m) supprime le bruit de pixel ; les hauteurs cohérentes entre vues (reprojection &amp;lt; 1 px, écart de hauteur &amp;lt; 2 m) deviennent des points dans le SCR de sortie, rastérisés avec le maximum par cellule comme dans l'article (section 2.5) ; les cellules sans point sont nodata.&lt;br&gt;&lt;br&gt;&lt;b&gt;Vues&lt;/b&gt; : rasters avec RPC (répétez INPUTS en ligne de commande). &lt;b&gt;Référence&lt;/b&gt; : par défaut la vue la plus proche du nadir. &lt;b&gt;Apparieur&lt;/b&gt; : 0 GCCC, 1 TC-SatMVS. &lt;b&gt;Poids du réseau&lt;/b&gt; : un fichier .pt issu de « Entraîner le réseau TC-SatMVS » (par défaut : le modèle livré, entraîné sur des scènes synthétiques). &lt;b&gt;Périphérique&lt;/b&gt; : auto (CUDA si PyTorch voit un GPU), cpu, cuda. &lt;b&gt;Hauteur min / max&lt;/b&gt; (m, ellipsoïdales) : par défaut HEIGHT_OFF ± HEIGHT_SCALE, intersectés sur les vues. &lt;b&gt;Résolution&lt;/b&gt; (m) : par défaut 2,5 x le GSD de la référence. &lt;b&gt;SCR&lt;/b&gt; : par défaut la zone UTM du centre de la scène. &lt;b&gt;Mémoire max&lt;/b&gt; (Go, 4 par défaut) borne la taille des tuiles. &lt;b&gt;Combler les trous&lt;/b&gt; (cellules, 0 par défaut = pas d'interpolation). Sorties facultatives : un nuage de points LAS et un dossier de rasters de hauteur, de confiance et fusionnés par vue (géométrie image, RPC joint) ; un résumé JSON est écrit à côté du MNS. Les deux apparieurs nécessitent PyTorch.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="119"/>
-        <source>Trains the TC-SatMVS network (Zhao et al. 2024) on a folder in the WHU-TLC layout (train/ and, for validation, test/ with image/{0,1,2}, rpc/{0,1,2}, height/{0,1,2}; real WHU-TLC or the synthetic exporter's). The paper's recipe: RMSprop, learning rate 1e-3, 25 epochs, halved after epochs 6, 8 and 12, batch 1, loss 0.5 L1 + 2 L2 (Eq. 10–11). Every epoch is validated (MAE, RMSE, &amp;lt; 2.5 m, &amp;lt; 7.5 m of the height maps) and logged to log.csv, log.json and curves.png in the output folder; best.pt and last.pt are weights for the MODEL parameter of 'Reconstruct DSM from views'; checkpoint.pt lets a run resume. &lt;br&gt;&lt;br&gt;&lt;b&gt;Iterations per epoch&lt;/b&gt;: 0 = the whole train split. &lt;b&gt;Crop rows / cols&lt;/b&gt;: a random reference window per sample (0 = the whole 384 x 768 sample; 128 x 256 makes CPU training practical). &lt;b&gt;Validation samples&lt;/b&gt;: 0 = the whole test split. &lt;b&gt;Start from weights&lt;/b&gt;: fine-tune a .pt file (the shipped model, or your own) instead of starting from random weights. Canceling stops after the current iteration and keeps the last epoch's checkpoint. Needs PyTorch; a CUDA GPU is used when present (DEVICE auto).</source>
-        <translation>Entraîne le réseau TC-SatMVS (Zhao et al. 2024) sur un dossier au format WHU-TLC (train/ et, pour la validation, test/ avec image/{0,1,2}, rpc/{0,1,2}, height/{0,1,2} ; WHU-TLC réel ou celui de l'exportateur synthétique). La recette de l'article : RMSprop, taux d'apprentissage 1e-3, 25 époques, divisé par deux après les époques 6, 8 et 12, lot de 1, perte 0,5 L1 + 2 L2 (éq. 10–11). Chaque époque est validée (MAE, RMSE, &amp;lt; 2,5 m, &amp;lt; 7,5 m des cartes de hauteurs) et journalisée dans log.csv, log.json et curves.png du dossier de sortie ; best.pt et last.pt sont des poids pour le paramètre MODEL de « Reconstruire un MNS à partir des vues » ; checkpoint.pt permet de reprendre un entraînement. &lt;br&gt;&lt;br&gt;&lt;b&gt;Itérations par époque&lt;/b&gt; : 0 = tout le jeu d'entraînement. &lt;b&gt;Lignes / colonnes de recadrage&lt;/b&gt; : une fenêtre de référence aléatoire par échantillon (0 = tout l'échantillon 384 x 768 ; 128 x 256 rend l'entraînement sur CPU praticable). &lt;b&gt;Échantillons de validation&lt;/b&gt; : 0 = tout le jeu de test. &lt;b&gt;Partir de poids&lt;/b&gt; : affiner un fichier .pt (le modèle livré, ou le vôtre) au lieu de partir de poids aléatoires. L'annulation s'arrête après l'itération en cours et garde le point de reprise de la dernière époque. Nécessite PyTorch ; un GPU CUDA est utilisé s'il est présent (DEVICE auto).</translation>
-    </message>
-    <message>
         <location filename="../build/i18n/strings.py" line="129"/>
         <source>Start from weights (optional: fine-tuning)</source>
         <translation>Partir de poids (facultatif : affinage)</translation>
@@ -737,6 +732,36 @@
         <location filename="../build/i18n/strings.py" line="54"/>
         <source>Canceled: no height map was written</source>
         <translation>Annulé : aucune carte de hauteurs n'a été écrite</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="119"/>
+        <source>Trains the TC-SatMVS network (Zhao et al. 2024) on a folder in the WHU-TLC layout (train/ and, for validation, test/ with image/{0,1,2}, rpc/{0,1,2}, height/{0,1,2}; real WHU-TLC or the synthetic exporter's). The paper's recipe: RMSprop, learning rate 1e-3, 25 epochs, halved after epochs 6, 8 and 12, batch 1, loss 0.5 L1 + 2 L2 (Eq. 10–11). Every epoch is validated (MAE, RMSE, &amp;lt; 2.5 m, &amp;lt; 7.5 m of the height maps) and logged to log.csv, log.json and curves.png in the output folder; best.pt and last.pt are weights for the MODEL parameter of 'Reconstruct DSM from views'; checkpoint.pt lets a run resume. &lt;br&gt;&lt;br&gt;&lt;b&gt;Iterations per epoch&lt;/b&gt;: 0 = the whole train split. &lt;b&gt;Crop rows / cols&lt;/b&gt;: a random reference window per sample (0 = the whole 384 x 768 sample; 128 x 256 makes CPU training practical). &lt;b&gt;Validation samples&lt;/b&gt;: 0 = the whole test split. &lt;b&gt;Start from weights&lt;/b&gt;: fine-tune a .pt file (the shipped model, or your own) instead of starting from random weights. Canceling stops after the current iteration and keeps the last epoch's checkpoint. &lt;br&gt;&lt;br&gt;&lt;b&gt;Real views (optional)&lt;/b&gt;: two or more images of one scene of your own, with RPCs and no reference DSM, and their &lt;b&gt;height range&lt;/b&gt; (required with them): every iteration then adds a window of them with a photometric loss (each source warped onto the reference at the predicted heights must look like it: SSIM and L1, both stages, edge-aware smoothness), weighted by &lt;b&gt;Real-view loss weight&lt;/b&gt;, beside the labelled sample. This adapts the network to real imagery; validation still uses the labelled test split, and log.csv gains train_selfsup and val_photometric. Needs PyTorch; a CUDA GPU is used when present (DEVICE auto).</source>
+        <translation>Entraîne le réseau TC-SatMVS (Zhao et al. 2024) sur un dossier au format WHU-TLC (train/ et, pour la validation, test/ avec image/{0,1,2}, rpc/{0,1,2}, height/{0,1,2} ; WHU-TLC réel ou celui de l'exportateur synthétique). La recette de l'article : RMSprop, taux d'apprentissage 1e-3, 25 époques, divisé par deux après les époques 6, 8 et 12, lot de 1, perte 0,5 L1 + 2 L2 (éq. 10–11). Chaque époque est validée (MAE, RMSE, &amp;lt; 2,5 m, &amp;lt; 7,5 m des cartes de hauteurs) et journalisée dans log.csv, log.json et curves.png du dossier de sortie ; best.pt et last.pt sont des poids pour le paramètre MODEL de « Reconstruire un MNS à partir des vues » ; checkpoint.pt permet de reprendre un entraînement. &lt;br&gt;&lt;br&gt;&lt;b&gt;Itérations par époque&lt;/b&gt; : 0 = tout le jeu d'entraînement. &lt;b&gt;Lignes / colonnes de recadrage&lt;/b&gt; : une fenêtre de référence aléatoire par échantillon (0 = tout l'échantillon 384 x 768 ; 128 x 256 rend l'entraînement sur CPU praticable). &lt;b&gt;Échantillons de validation&lt;/b&gt; : 0 = tout le jeu de test. &lt;b&gt;Partir de poids&lt;/b&gt; : affiner un fichier .pt (le modèle livré, ou le vôtre) au lieu de partir de poids aléatoires. L'annulation s'arrête après l'itération en cours et garde le point de reprise de la dernière époque. &lt;br&gt;&lt;br&gt;&lt;b&gt;Vues réelles (facultatif)&lt;/b&gt; : deux images ou plus d'une scène à vous, avec leurs RPC et sans MNS de référence, et leur &lt;b&gt;intervalle de hauteurs&lt;/b&gt; (obligatoire avec elles) : chaque itération ajoute alors une fenêtre de ces vues avec une perte photométrique (chaque source, projetée sur la référence aux hauteurs prédites, doit lui ressembler : SSIM et L1, les deux étapes, lissage sensible aux contours), pondérée par le &lt;b&gt;poids de la perte des vues réelles&lt;/b&gt;, à côté de l'échantillon étiqueté. Cela adapte le réseau à l'imagerie réelle ; la validation utilise toujours le jeu de test étiqueté, et log.csv gagne train_selfsup et val_photometric. Nécessite PyTorch ; un GPU CUDA est utilisé s'il est présent (DEVICE auto).</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="130"/>
+        <source>Real views of one scene, unlabelled (optional: self-supervised)</source>
+        <translation>Vues réelles d'une scène, sans vérité terrain (facultatif : auto-supervisé)</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="131"/>
+        <source>Real views: minimum height (m)</source>
+        <translation>Vues réelles : hauteur minimale (m)</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="132"/>
+        <source>Real views: maximum height (m)</source>
+        <translation>Vues réelles : hauteur maximale (m)</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="133"/>
+        <source>Real-view loss weight</source>
+        <translation>Poids de la perte des vues réelles</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="140"/>
+        <source>Real views need their height range: give both the minimum and the maximum height</source>
+        <translation>Les vues réelles exigent leur intervalle de hauteurs : donnez la hauteur minimale et la hauteur maximale</translation>
     </message>
 </context>
 </TS>

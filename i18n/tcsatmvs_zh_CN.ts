@@ -569,102 +569,102 @@
         <translation>设备</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="130"/>
+        <location filename="../build/i18n/strings.py" line="134"/>
         <source>Resume from the output folder&apos;s checkpoint</source>
         <translation>从输出文件夹的检查点继续训练</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="131"/>
+        <location filename="../build/i18n/strings.py" line="135"/>
         <source>Training run folder</source>
         <translation>训练运行文件夹</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="132"/>
+        <location filename="../build/i18n/strings.py" line="136"/>
         <source>Best weights</source>
         <translation>最佳权重</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="133"/>
+        <location filename="../build/i18n/strings.py" line="137"/>
         <source>Training log (CSV)</source>
         <translation>训练日志（CSV）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="134"/>
+        <location filename="../build/i18n/strings.py" line="138"/>
         <source>Give both crop rows and crop columns, or neither</source>
         <translation>请同时给出裁剪行数和列数，或都不给</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="135"/>
+        <location filename="../build/i18n/strings.py" line="139"/>
         <source>Canceled: the checkpoint of the last finished epoch is kept</source>
         <translation>已取消：保留最后完成轮次的检查点</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="136"/>
+        <location filename="../build/i18n/strings.py" line="141"/>
         <source>epoch {}: loss {:.3f}, validation MAE {}</source>
         <translation>第 {} 轮：损失 {:.3f}，验证 MAE {}</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="137"/>
+        <location filename="../build/i18n/strings.py" line="142"/>
         <source>GCCC (classical, no weights)</source>
         <translation>GCCC（经典方法，无需权重）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="138"/>
+        <location filename="../build/i18n/strings.py" line="143"/>
         <source>TC-SatMVS (network)</source>
         <translation>TC-SatMVS（网络）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="139"/>
+        <location filename="../build/i18n/strings.py" line="144"/>
         <source>auto</source>
         <translation>自动</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="140"/>
+        <location filename="../build/i18n/strings.py" line="145"/>
         <source>cpu</source>
         <translation>cpu</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="141"/>
+        <location filename="../build/i18n/strings.py" line="146"/>
         <source>cuda</source>
         <translation>cuda</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="142"/>
+        <location filename="../build/i18n/strings.py" line="147"/>
         <source>Views (rasters with RPCs)</source>
         <translation>视图（带 RPC 的栅格）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="143"/>
+        <location filename="../build/i18n/strings.py" line="148"/>
         <source>Reference view (optional)</source>
         <translation>参考视图（可选）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="144"/>
+        <location filename="../build/i18n/strings.py" line="149"/>
         <source>Matcher</source>
         <translation>匹配方法</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="145"/>
+        <location filename="../build/i18n/strings.py" line="150"/>
         <source>Network weights (optional; default the shipped model)</source>
         <translation>网络权重（可选；默认使用随插件提供的模型）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="146"/>
+        <location filename="../build/i18n/strings.py" line="151"/>
         <source>Minimum height (m)</source>
         <translation>最小高度（米）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="147"/>
+        <location filename="../build/i18n/strings.py" line="152"/>
         <source>Maximum height (m)</source>
         <translation>最大高度（米）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="148"/>
+        <location filename="../build/i18n/strings.py" line="153"/>
         <source>Maximum memory (GB)</source>
         <translation>最大内存（GB）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="149"/>
+        <location filename="../build/i18n/strings.py" line="154"/>
         <source>At least two views are needed, got {}</source>
         <translation>至少需要两个视图，实际为 {} 个</translation>
     </message>
@@ -724,11 +724,6 @@
         <translation>将两幅或更多带 RPC 相机模型的卫星影像转换为 DSM。每个视图依次作为参考，按瓦片（384 x 768 像素，5% 重叠）由两种匹配方法之一得到高度图（默认采用基准测试中表现更好的方法，见 README）。&lt;b&gt;TC-SatMVS&lt;/b&gt;（Zhao 等 2024）：两阶段网络——带上下文注意力的特征提取；在 1/4 分辨率下将源视图特征经 RPC 变换到覆盖整个高程范围的 32 个高度平面；方差代价体（式 6）；循环 GRU 正则化；softmax 与期望（式 7）；然后在全分辨率下于该估计值 ±1.5 σ 内每像素取 8 个平面（式 8–9）；其置信度为估计值附近的概率质量。&lt;b&gt;GCCC&lt;/b&gt;（参照 SAT-PP，无需权重）：对每个像素和每个高度假设，通过 RPC 投影到所有其他视图，在地面约 4.5 m 范围的窗口内计算 NCC 并在视图间取平均（GSD 2.1 m 时为 5 x 5 像素，0.5 m 时为 9 x 9），在 3 层金字塔上由粗到精，抛物线精化。对高度图做地面约 2.5 m 范围的中值滤波（2.1 m 时不滤波，0.5 m 时为 5 x 5）以去除像素级噪声；视图间一致的高度（重投影 &amp;lt; 1 像素，高差 &amp;lt; 2 m）转为输出坐标系中的点，按论文（第 2.5 节）每格取最大值栅格化；无点的格网为无数据。&lt;br&gt;&lt;br&gt;&lt;b&gt;视图&lt;/b&gt;：带 RPC 的栅格（命令行中重复 INPUTS）。&lt;b&gt;参考视图&lt;/b&gt;：默认最接近天底的视图。&lt;b&gt;匹配方法&lt;/b&gt;：0 GCCC，1 TC-SatMVS。&lt;b&gt;网络权重&lt;/b&gt;：由“训练 TC-SatMVS 网络”得到的 .pt 文件（默认：随插件提供、在合成场景上训练的模型）。&lt;b&gt;设备&lt;/b&gt;：auto（PyTorch 检测到 GPU 时用 CUDA）、cpu、cuda。&lt;b&gt;最小 / 最大高度&lt;/b&gt;（米，椭球高）：默认 HEIGHT_OFF ± HEIGHT_SCALE 在各视图间的交集。&lt;b&gt;分辨率&lt;/b&gt;（米）：默认为参考视图 GSD 的 2.5 倍。&lt;b&gt;坐标参考系&lt;/b&gt;：默认场景中心所在的 UTM 带。&lt;b&gt;最大内存&lt;/b&gt;（GB，默认 4）限制瓦片大小。&lt;b&gt;填补空洞&lt;/b&gt;（格网数，默认 0 = 不插值）。可选输出：LAS 点云，以及每个视图的高度、置信度和融合结果栅格文件夹（影像几何，附带 RPC）；DSM 旁会写出 JSON 摘要。两种匹配方法都需要 PyTorch。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="119"/>
-        <source>Trains the TC-SatMVS network (Zhao et al. 2024) on a folder in the WHU-TLC layout (train/ and, for validation, test/ with image/{0,1,2}, rpc/{0,1,2}, height/{0,1,2}; real WHU-TLC or the synthetic exporter's). The paper's recipe: RMSprop, learning rate 1e-3, 25 epochs, halved after epochs 6, 8 and 12, batch 1, loss 0.5 L1 + 2 L2 (Eq. 10–11). Every epoch is validated (MAE, RMSE, &amp;lt; 2.5 m, &amp;lt; 7.5 m of the height maps) and logged to log.csv, log.json and curves.png in the output folder; best.pt and last.pt are weights for the MODEL parameter of 'Reconstruct DSM from views'; checkpoint.pt lets a run resume. &lt;br&gt;&lt;br&gt;&lt;b&gt;Iterations per epoch&lt;/b&gt;: 0 = the whole train split. &lt;b&gt;Crop rows / cols&lt;/b&gt;: a random reference window per sample (0 = the whole 384 x 768 sample; 128 x 256 makes CPU training practical). &lt;b&gt;Validation samples&lt;/b&gt;: 0 = the whole test split. &lt;b&gt;Start from weights&lt;/b&gt;: fine-tune a .pt file (the shipped model, or your own) instead of starting from random weights. Canceling stops after the current iteration and keeps the last epoch's checkpoint. Needs PyTorch; a CUDA GPU is used when present (DEVICE auto).</source>
-        <translation>在 WHU-TLC 格式的文件夹上训练 TC-SatMVS 网络（Zhao 等 2024）（train/ 以及用于验证的 test/，包含 image/{0,1,2}、rpc/{0,1,2}、height/{0,1,2}；可为真实 WHU-TLC 或合成导出器的数据）。采用论文的方案：RMSprop，学习率 1e-3，25 个轮次，在第 6、8、12 轮后减半，批大小 1，损失 0.5 L1 + 2 L2（式 10–11）。每轮都进行验证（高度图的 MAE、RMSE、&amp;lt; 2.5 m、&amp;lt; 7.5 m），并记录到输出文件夹中的 log.csv、log.json 和 curves.png；best.pt 和 last.pt 是可用于“由多视影像重建 DSM”的 MODEL 参数的权重；checkpoint.pt 用于断点续训。&lt;br&gt;&lt;br&gt;&lt;b&gt;每轮迭代次数&lt;/b&gt;：0 = 整个训练集。&lt;b&gt;裁剪行数 / 列数&lt;/b&gt;：每个样本随机取一个参考窗口（0 = 整个 384 x 768 样本；128 x 256 可使 CPU 训练切实可行）。&lt;b&gt;验证样本数&lt;/b&gt;：0 = 整个测试集。&lt;b&gt;初始权重&lt;/b&gt;：在某个 .pt 文件（随插件提供的模型或您自己的模型）基础上微调，而不是从随机权重开始。取消后在当前迭代结束时停止，并保留最后完成轮次的检查点。需要 PyTorch；若有 CUDA GPU 则使用（DEVICE 为 auto）。</translation>
-    </message>
-    <message>
         <location filename="../build/i18n/strings.py" line="129"/>
         <source>Start from weights (optional: fine-tuning)</source>
         <translation>初始权重（可选：用于微调）</translation>
@@ -737,6 +732,36 @@
         <location filename="../build/i18n/strings.py" line="54"/>
         <source>Canceled: no height map was written</source>
         <translation>已取消：未写出高度图</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="119"/>
+        <source>Trains the TC-SatMVS network (Zhao et al. 2024) on a folder in the WHU-TLC layout (train/ and, for validation, test/ with image/{0,1,2}, rpc/{0,1,2}, height/{0,1,2}; real WHU-TLC or the synthetic exporter's). The paper's recipe: RMSprop, learning rate 1e-3, 25 epochs, halved after epochs 6, 8 and 12, batch 1, loss 0.5 L1 + 2 L2 (Eq. 10–11). Every epoch is validated (MAE, RMSE, &amp;lt; 2.5 m, &amp;lt; 7.5 m of the height maps) and logged to log.csv, log.json and curves.png in the output folder; best.pt and last.pt are weights for the MODEL parameter of 'Reconstruct DSM from views'; checkpoint.pt lets a run resume. &lt;br&gt;&lt;br&gt;&lt;b&gt;Iterations per epoch&lt;/b&gt;: 0 = the whole train split. &lt;b&gt;Crop rows / cols&lt;/b&gt;: a random reference window per sample (0 = the whole 384 x 768 sample; 128 x 256 makes CPU training practical). &lt;b&gt;Validation samples&lt;/b&gt;: 0 = the whole test split. &lt;b&gt;Start from weights&lt;/b&gt;: fine-tune a .pt file (the shipped model, or your own) instead of starting from random weights. Canceling stops after the current iteration and keeps the last epoch's checkpoint. &lt;br&gt;&lt;br&gt;&lt;b&gt;Real views (optional)&lt;/b&gt;: two or more images of one scene of your own, with RPCs and no reference DSM, and their &lt;b&gt;height range&lt;/b&gt; (required with them): every iteration then adds a window of them with a photometric loss (each source warped onto the reference at the predicted heights must look like it: SSIM and L1, both stages, edge-aware smoothness), weighted by &lt;b&gt;Real-view loss weight&lt;/b&gt;, beside the labelled sample. This adapts the network to real imagery; validation still uses the labelled test split, and log.csv gains train_selfsup and val_photometric. Needs PyTorch; a CUDA GPU is used when present (DEVICE auto).</source>
+        <translation>在 WHU-TLC 格式的文件夹上训练 TC-SatMVS 网络（Zhao 等 2024）（train/ 以及用于验证的 test/，包含 image/{0,1,2}、rpc/{0,1,2}、height/{0,1,2}；可为真实 WHU-TLC 或合成导出器的数据）。采用论文的方案：RMSprop，学习率 1e-3，25 个轮次，在第 6、8、12 轮后减半，批大小 1，损失 0.5 L1 + 2 L2（式 10–11）。每轮都进行验证（高度图的 MAE、RMSE、&amp;lt; 2.5 m、&amp;lt; 7.5 m），并记录到输出文件夹中的 log.csv、log.json 和 curves.png；best.pt 和 last.pt 是可用于“由多视影像重建 DSM”的 MODEL 参数的权重；checkpoint.pt 用于断点续训。&lt;br&gt;&lt;br&gt;&lt;b&gt;每轮迭代次数&lt;/b&gt;：0 = 整个训练集。&lt;b&gt;裁剪行数 / 列数&lt;/b&gt;：每个样本随机取一个参考窗口（0 = 整个 384 x 768 样本；128 x 256 可使 CPU 训练切实可行）。&lt;b&gt;验证样本数&lt;/b&gt;：0 = 整个测试集。&lt;b&gt;初始权重&lt;/b&gt;：在某个 .pt 文件（随插件提供的模型或您自己的模型）基础上微调，而不是从随机权重开始。取消后在当前迭代结束时停止，并保留最后完成轮次的检查点。&lt;br&gt;&lt;br&gt;&lt;b&gt;真实影像（可选）&lt;/b&gt;：您自己的同一场景的两幅或更多影像，带 RPC、无参考 DSM，以及它们的&lt;b&gt;高程范围&lt;/b&gt;（使用真实影像时必填）：此后每次迭代都会在带标签样本之外加入这些影像的一个窗口，并施加光度损失（每幅源影像按预测高程经 RPC 投影到参考影像上后应与之相似：SSIM 与 L1，两个阶段，边缘感知平滑），权重为&lt;b&gt;真实影像损失权重&lt;/b&gt;。这使网络适应真实影像；验证仍使用带标签的测试集，log.csv 中增加 train_selfsup 和 val_photometric 两列。需要 PyTorch；若有 CUDA GPU 则使用（DEVICE 为 auto）。</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="130"/>
+        <source>Real views of one scene, unlabelled (optional: self-supervised)</source>
+        <translation>同一场景的真实影像，无真值（可选：自监督）</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="131"/>
+        <source>Real views: minimum height (m)</source>
+        <translation>真实影像：最小高程（m）</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="132"/>
+        <source>Real views: maximum height (m)</source>
+        <translation>真实影像：最大高程（m）</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="133"/>
+        <source>Real-view loss weight</source>
+        <translation>真实影像损失权重</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="140"/>
+        <source>Real views need their height range: give both the minimum and the maximum height</source>
+        <translation>真实影像需要其高程范围：请同时给出最小和最大高程</translation>
     </message>
 </context>
 </TS>

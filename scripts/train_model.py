@@ -34,7 +34,23 @@ def main() -> None:
     ap.add_argument("--fresh", action="store_true", help="ignore an existing checkpoint")
     ap.add_argument("--init", help="start from these weights (fine-tuning; ignored when resuming)")
     ap.add_argument("--export", help="copy the best weights here when training ends")
+    ap.add_argument("--real", action="append", default=[], metavar="IMG,IMG[,IMG…]",
+                    help="unlabelled real views of one scene (GeoTIFFs with RPCs) for self-supervised "
+                         "fine-tuning; repeat for more scenes, each with its --real-heights")
+    ap.add_argument("--real-heights", action="append", default=[], metavar="MIN,MAX",
+                    help="height range (m, ellipsoidal) of the matching --real scene")
+    ap.add_argument("--selfsup-weight", type=float, default=5.0,
+                    help="weight of the photometric loss of the real scenes (default 5)")
     args = ap.parse_args()
+    if len(args.real) != len(args.real_heights):
+        ap.error(f"{len(args.real)} --real scenes but {len(args.real_heights)} --real-heights: one range per scene")
+    scenes = []
+    for paths, rng in zip(args.real, args.real_heights):
+        try:
+            lo, hi = (float(v) for v in rng.split(","))
+        except ValueError:
+            ap.error(f"--real-heights {rng!r}: MIN,MAX in metres expected")
+        scenes.append((tuple(p for p in paths.split(",") if p), (lo, hi)))
     import_package()
     from tcsatmvs.engine.network.train import TrainConfig, train
 
@@ -42,7 +58,8 @@ def main() -> None:
     cfg = TrainConfig(data_root=args.data, out_dir=args.out, epochs=args.epochs, lr=args.lr,
                       iterations=args.iterations, crop_hw=crop, val_samples=args.val_samples,
                       seed=args.seed, device=args.device, augment=not args.no_augment,
-                      resume=not args.fresh, init_weights=args.init)
+                      resume=not args.fresh, init_weights=args.init, real_scenes=tuple(scenes),
+                      selfsup_weight=args.selfsup_weight)
     from tcsatmvs.engine.network import TCSatMVS
 
     print("parameters: " + ", ".join(f"{k} {v:,}" for k, v in TCSatMVS(planes=cfg.planes).parameter_counts().items())

@@ -57,3 +57,18 @@ def qgis_app():
 
 
 _KEEP: list = []
+
+
+@pytest.fixture(scope="session")
+def whu(tmp_path_factory):
+    """A WHU-TLC-format folder (train and test) cut from one synthetic urban scene, 800 x 420 px;
+    the scene itself is ``whu.parent / "scene"``."""
+    from tcsatmvs.engine.datasets import export_whu_tlc
+    from tcsatmvs.engine.synthetic import make_scene
+
+    base = tmp_path_factory.mktemp("net")
+    make_scene(str(base / "scene"), seed=31, size=(800, 420), terrain="urban")
+    root = base / "whu"
+    export_whu_tlc(str(base / "scene"), str(root), split="train")
+    export_whu_tlc(str(base / "scene"), str(root), split="test")
+    return root

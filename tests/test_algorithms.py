@@ -362,10 +362,17 @@ def test_train_model_algorithm(processing, tmp_path):
     make_scene(str(tmp_path / "s"), seed=48, size=(768, 384), terrain="hills")
     for split in ("train", "test"):
         export_whu_tlc(str(tmp_path / "s"), str(tmp_path / "whu"), split=split)
-    res = processing.run("tcsatmvs:trainmodel", {
-        "DATA": str(tmp_path / "whu"), "EPOCHS": 1, "ITERATIONS": 1, "CROP_ROWS": 64, "CROP_COLS": 128,
-        "VAL_SAMPLES": 1, "DEVICE": 1, "OUTPUT_FOLDER": str(tmp_path / "run")})
+    views = [str(tmp_path / "s" / f"view_{i}.tif") for i in range(3)]
+    lo, hi = json.loads((tmp_path / "s" / "scene.json").read_text())["height_range_m"]
+    params = {"DATA": str(tmp_path / "whu"), "EPOCHS": 1, "ITERATIONS": 1, "CROP_ROWS": 64, "CROP_COLS": 128,
+              "VAL_SAMPLES": 1, "DEVICE": 1, "OUTPUT_FOLDER": str(tmp_path / "run"),
+              "REAL_VIEWS": views, "REAL_HEIGHT_MIN": lo, "REAL_HEIGHT_MAX": hi}
+    res = processing.run("tcsatmvs:trainmodel", params)
     assert os.path.isfile(res["WEIGHTS"]) and os.path.isfile(res["LOG"])
+    assert "train_selfsup" in open(res["LOG"]).readline()  # the real views' loss is logged
+    with pytest.raises(Exception, match="height range"):
+        processing.run("tcsatmvs:trainmodel", {**params, "REAL_HEIGHT_MAX": None,
+                                               "OUTPUT_FOLDER": str(tmp_path / "run2")})
 
 
 def test_output_styles(processing, tmp_path):

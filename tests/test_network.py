@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 import torch
 
-from tcsatmvs.engine.datasets import WHUTLCDataset, export_whu_tlc, rpc_from_vector
+from tcsatmvs.engine.datasets import WHUTLCDataset, rpc_from_vector
 from tcsatmvs.engine.network import ModelError, TCSatMVS, load_model, save_model
 from tcsatmvs.engine.network.blocks import ContextualAttention, ConvGRUCell
 from tcsatmvs.engine.network.features import FeatureNet
@@ -16,19 +16,8 @@ from tcsatmvs.engine.network.model import regress, stage2_range
 from tcsatmvs.engine.network.regularization import RecurrentRegularizer
 from tcsatmvs.engine.network.train import TrainConfig, prepare_sample, train
 from tcsatmvs.engine.network.warping import PairWarp, upsample_strided, variance_cost
-from tcsatmvs.engine.synthetic import make_scene
 
 PAPER_PARAMETERS = 624_546
-
-
-@pytest.fixture(scope="module")
-def whu(tmp_path_factory):
-    base = tmp_path_factory.mktemp("net")
-    make_scene(str(base / "scene"), seed=31, size=(800, 420), terrain="urban")
-    root = base / "whu"
-    export_whu_tlc(str(base / "scene"), str(root), split="train")
-    export_whu_tlc(str(base / "scene"), str(root), split="test")
-    return root
 
 
 def test_size_within_the_papers_count_and_file_limit(tmp_path):

@@ -33,6 +33,7 @@ from ..pipeline.heightmaps import border_reach
 from .augment import Photometric
 from .loss import tcsatmvs_loss
 from .model import TCSatMVS
+from .selfsup import UnlabelledError, parse_scenes, selfsup_loss
 from .weights import save_model
 
 
@@ -57,6 +58,11 @@ class TrainConfig:
     resume: bool = True
     planes: tuple = (32, 8)
     init_weights: Optional[str] = None  # start from these weights (fine-tuning); ignored on resume
+    # unlabelled real scenes for self-supervised fine-tuning (selfsup.py): ((paths…), (min, max) m) each;
+    # every iteration then adds one real window (crop_hw, or 384 x 768) to the labelled sample
+    real_scenes: tuple = ()
+    selfsup_weight: float = 5.0         # weight of the photometric loss beside Eq. (11)
+    smooth_weight: float = 0.02         # edge-aware smoothness inside the photometric loss
 
 
 def pick_device(name: str) -> str:
@@ -141,6 +147,22 @@ def validate(model: TCSatMVS, dataset, n: Optional[int], device: str) -> dict:
     return {k: float(np.mean([r[k] for r in rows])) for k in keys} if rows else {}
 
 
+def validate_real(model: TCSatMVS, scenes, crop_hw: tuple, device: str, n: int = 4) -> float:
+    """Mean photometric loss (selfsup.py) of ``n`` fixed windows of each real scene (the same
+    windows every epoch: a seeded generator of its own)."""
+    import torch
+
+    model.eval()
+    rng, vals = random.Random(12345), []
+    with torch.no_grad():
+        for scene in scenes:
+            for _ in range(n):
+                v, r, h = scene.sample(crop_hw, rng, device)
+                vals.append(float(selfsup_loss(model(v, r, h), v, r, h)[0]))
+    model.train()
+    return float(np.mean(vals))
+
+
 def plot_curves(log: list[dict], path: str) -> None:
     import matplotlib
 
@@ -196,6 +218,13 @@ def train(cfg: TrainConfig, progress: Optional[Callable[[float, str], None]] = N
         val_set = None
     if cfg.epochs < 1:
         raise TrainingError(f"epochs must be ≥ 1, got {cfg.epochs}")
+    try:
+        real = parse_scenes([list(p) for p, _ in cfg.real_scenes], [r for _, r in cfg.real_scenes])
+    except UnlabelledError as exc:
+        raise TrainingError(str(exc)) from None
+    if real and not cfg.selfsup_weight > 0:
+        raise TrainingError(f"selfsup_weight must be > 0 with real scenes, got {cfg.selfsup_weight}")
+    real_hw = cfg.crop_hw or (384, 768)
     os.makedirs(cfg.out_dir, exist_ok=True)
     seed_everything(cfg.seed)
     model = TCSatMVS(planes=cfg.planes).to(device)
@@ -215,6 +244,7 @@ def train(cfg: TrainConfig, progress: Optional[Callable[[float, str], None]] = N
         model.train()
     log: list[dict] = []
     rng = random.Random(cfg.seed)  # sample order and crop windows
+    real_rng = random.Random(cfg.seed + 7)  # real scenes and their windows
     start_epoch = 0
     best = math.inf
     if cfg.resume and os.path.exists(ckpt_path):
@@ -224,6 +254,8 @@ def train(cfg: TrainConfig, progress: Optional[Callable[[float, str], None]] = N
         sched.load_state_dict(ck["scheduler"])
         log, start_epoch, best = ck["log"], ck["epoch"], ck["best"]
         rng.setstate(ck["py_rng"])
+        if "real_rng" in ck:
+            real_rng.setstate(ck["real_rng"])
         torch.set_rng_state(ck["torch_rng"])
     n_iter = len(train_set) if cfg.iterations is None else int(cfg.iterations)
     total = max(1, (cfg.epochs - start_epoch) * n_iter)
@@ -237,7 +269,7 @@ def train(cfg: TrainConfig, progress: Optional[Callable[[float, str], None]] = N
         order = list(range(len(train_set)))
         rng.shuffle(order)
         order = (order * (n_iter // max(len(order), 1) + 1))[:n_iter]
-        losses, t_ep = [], time.perf_counter()
+        losses, real_losses, t_ep = [], [], time.perf_counter()
         for k, idx in enumerate(order):
             if is_canceled is not None and is_canceled():
                 canceled = True
@@ -247,6 +279,11 @@ def train(cfg: TrainConfig, progress: Optional[Callable[[float, str], None]] = N
             loss, parts = tcsatmvs_loss(out, height, mask)
             opt.zero_grad()
             loss.backward()
+            if real:  # gradients of the two samples add up; one graph in memory at a time
+                rv, rr, rh = real_rng.choice(real).sample(real_hw, real_rng, device)
+                ss, _ = selfsup_loss(model(rv, rr, rh), rv, rr, rh, cfg.smooth_weight)
+                (cfg.selfsup_weight * ss).backward()
+                real_losses.append(float(ss.detach()))
             opt.step()
             losses.append(float(loss.detach()))
             done += 1
@@ -259,6 +296,9 @@ def train(cfg: TrainConfig, progress: Optional[Callable[[float, str], None]] = N
         row = {"epoch": epoch + 1, "lr": opt.param_groups[0]["lr"] / 1.0,
                "train_loss": float(np.mean(losses)), "seconds": time.perf_counter() - t_ep,
                "iterations": len(losses)}
+        if real:
+            row["train_selfsup"] = float(np.mean(real_losses))
+            row["val_photometric"] = validate_real(model, real, real_hw, device)
         if val_set is not None:
             row.update({f"val_{k}": v for k, v in validate(model, val_set, cfg.val_samples, device).items()})
         log.append(row)
@@ -273,7 +313,8 @@ def train(cfg: TrainConfig, progress: Optional[Callable[[float, str], None]] = N
         with atomic_output(ckpt_path) as tmp:
             torch.save({"model": model.state_dict(), "optimizer": opt.state_dict(),
                         "scheduler": sched.state_dict(), "log": log, "epoch": epoch + 1, "best": best,
-                        "py_rng": rng.getstate(), "torch_rng": torch.get_rng_state()}, tmp)
+                        "py_rng": rng.getstate(), "real_rng": real_rng.getstate(),
+                        "torch_rng": torch.get_rng_state()}, tmp)
         _write_logs(cfg.out_dir, log)
     wall = time.perf_counter() - t_start
     return {"epochs_done": len(log), "canceled": canceled, "best_score": best, "log": log,

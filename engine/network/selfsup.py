@@ -1,0 +1,177 @@
+"""Self-supervised fine-tuning on real, unlabelled views with RPCs (no reference DSM needed).
+
+The paper trains with ground-truth heights only (Eq. 10–11).  Real imagery without a
+reference can still teach the network through the views themselves: each source image,
+warped onto the reference through the RPCs at the predicted heights, must look like the
+reference (the photometric consistency of unsupervised MVS, Khot et al. 2019 "Learning
+unsupervised multi-view stereopsis via robust photometric consistency"; the SSIM + L1 mix
+of Godard et al. 2017).  Our choices where those are silent:
+
+* the error per pixel is the minimum over the sources (Monodepth2's per-pixel minimum): a
+  pixel occluded or outside one source is judged by the other;
+* both stages are judged at full resolution (stage 1 upsampled with
+  :func:`.warping.upsample_strided`), weighted 0.5 and 2 like Eq. (11);
+* an edge-aware smoothness term on the stage-2 height (first differences in units of the
+  stage-2 plane floor, damped where the reference has an edge) keeps textureless areas,
+  where the photometric error is flat, from drifting;
+* in :func:`..train.train` each real sample is paired with a labelled synthetic one, so the
+  supervised loss anchors the heights while the real one adapts the features.
+
+Shapes: images (1, 1, H, W) standardised per window (as at inference); heights metres;
+pixel convention RPC native ((0, 0) = centre of the top-left pixel).
+"""
+from __future__ import annotations
+
+import random
+from typing import Optional, Sequence
+
+from ..errors import EngineError
+from .warping import PairWarp, upsample_strided
+
+#: stage weights of the photometric loss, those of Eq. (11)
+STAGE_WEIGHTS = (0.5, 2.0)
+#: SSIM share of the photometric error (Godard et al.'s 0.85)
+SSIM_SHARE = 0.85
+
+
+class UnlabelledError(EngineError, ValueError):
+    """Unusable real views for self-supervised fine-tuning (which file, what is wrong)."""
+
+
+def ssim_error(a, b, window: int = 3):
+    """(1 − SSIM) / 2 per pixel of two standardised images (1, 1, H, W), in [0, 1].
+
+    Constants for a dynamic range of about 6 (± 3 standard deviations): C1 = (0.01·6)²,
+    C2 = (0.03·6)².
+    """
+    import torch.nn.functional as F
+
+    pad = window // 2
+    mu_a = F.avg_pool2d(a, window, 1, pad, count_include_pad=False)
+    mu_b = F.avg_pool2d(b, window, 1, pad, count_include_pad=False)
+    va = F.avg_pool2d(a * a, window, 1, pad, count_include_pad=False) - mu_a ** 2
+    vb = F.avg_pool2d(b * b, window, 1, pad, count_include_pad=False) - mu_b ** 2
+    cov = F.avg_pool2d(a * b, window, 1, pad, count_include_pad=False) - mu_a * mu_b
+    c1, c2 = 0.06 ** 2, 0.18 ** 2
+    s = ((2 * mu_a * mu_b + c1) * (2 * cov + c2)) / ((mu_a ** 2 + mu_b ** 2 + c1) * (va + vb + c2))
+    return ((1 - s) / 2).clamp(0, 1)
+
+
+def photometric_error(views, rpcs, height, height_range):
+    """(H, W) per-pixel photometric error of the reference at ``height`` (H, W) metres: the
+    minimum over sources of SSIM_SHARE·(1 − SSIM)/2 + (1 − SSIM_SHARE)·|ref − warped| / 2;
+    +inf where no source sees the pixel."""
+    import torch
+
+    ref = views[0]
+    hw = tuple(ref.shape[-2:])
+    lo, hi = height_range
+    margin = 0.5 * (hi - lo)
+    best = None
+    for img, rpc in zip(views[1:], rpcs[1:]):
+        warp = PairWarp(rpcs[0], rpc, hw, 1, lo - margin, hi + margin, ref.device)
+        warped, inside = warp.sample(img, height[None], 1)        # (1, 1, H, W)
+        # a pixel whose 3 x 3 SSIM window reaches outside the source is not judged by it
+        inside = -torch.nn.functional.max_pool2d(-inside.float(), 3, 1, 1) > 0.5
+        e = SSIM_SHARE * ssim_error(ref, warped) + (1 - SSIM_SHARE) * 0.5 * (ref - warped).abs().clamp(max=2.0)
+        e = torch.where(inside, e, torch.full_like(e, float("inf")))[0, 0]
+        best = e if best is None else torch.minimum(best, e)
+    return best
+
+
+def smoothness(height, ref, scale: float):
+    """Edge-aware first-order smoothness of ``height`` (H, W) metres over ``ref`` (1, 1, H, W):
+    mean |∂h| / scale · exp(−|∂I|), both directions."""
+    import torch
+
+    img = ref[0, 0]
+    dx = (height[:, 1:] - height[:, :-1]).abs() * torch.exp(-(img[:, 1:] - img[:, :-1]).abs())
+    dy = (height[1:] - height[:-1]).abs() * torch.exp(-(img[1:] - img[:-1]).abs())
+    return (dx.mean() + dy.mean()) / scale
+
+
+def selfsup_loss(out: dict, views, rpcs, height_range, smooth_weight: float = 0.02):
+    """(loss, parts) for one unlabelled sample: Σ stage weight × mean photometric error (of the
+    pixels some source sees) + ``smooth_weight`` × smoothness of the stage-2 height, whose
+    scale is the stage-1 plane interval / 4 (the paper's stage-2 interval)."""
+    import torch
+
+    hw = tuple(views[0].shape[-2:])
+    lo, hi = height_range
+    h1 = upsample_strided(out["stage1"]["height"][None, None], 4, hw)[0, 0]
+    parts, total = {}, 0.0
+    for name, h, w in (("photo1", h1, STAGE_WEIGHTS[0]), ("photo2", out["height"], STAGE_WEIGHTS[1])):
+        e = photometric_error(views, rpcs, h, height_range)
+        ok = torch.isfinite(e)
+        term = e[ok].mean() if bool(ok.any()) else h.sum() * 0.0
+        parts[name] = float(term.detach())
+        total = total + w * term
+    step = (hi - lo) / 31.0 / 4.0
+    sm = smoothness(out["height"], views[0], max(step, 1e-3))
+    parts["smooth"] = float(sm.detach())
+    return total + smooth_weight * sm, parts
+
+
+class UnlabelledScene:
+    """Real views of one scene (GeoTIFFs with RPCs) held in memory, cut into training samples.
+
+    Args:
+        paths: two or more images of the same ground, each with its RPC.
+        height_range: (min, max) metres, ellipsoidal, of the scene's surface (required: a
+            real RPC's HEIGHT_OFF ± HEIGHT_SCALE is often kilometres wide).
+    """
+
+    def __init__(self, paths: Sequence[str], height_range: tuple[float, float]) -> None:
+        from ..pipeline.views import PipelineError, prepare
+
+        if len(paths) < 2:
+            raise UnlabelledError(f"a real scene needs at least two views, got {len(paths)}: {list(paths)}")
+        lo, hi = (float(v) for v in height_range)
+        if not hi > lo:
+            raise UnlabelledError(f"real scene {list(paths)}: empty height range [{lo}, {hi}] m")
+        try:
+            self.views, self.height_range = prepare(list(paths), heights=(lo, hi))
+        except PipelineError as exc:
+            raise UnlabelledError(f"real scene: {exc}") from None
+        self.images = [v.read() for v in self.views]
+        for v, img in zip(self.views, self.images):
+            if min(img.shape) < 64:
+                raise UnlabelledError(f"{v.path}: {img.shape[1]} x {img.shape[0]} px, at least 64 x 64 needed")
+
+    def sample(self, crop_hw: tuple[int, int], rng: random.Random, device: str):
+        """(views, rpcs, height_range) of a random reference window (any view may be the
+        reference; each source cut to what the window reaches), standardised per window."""
+        import torch
+
+        from ..datasets.whu_tlc import standardize
+        from .train import _window
+
+        k = rng.randrange(len(self.views))
+        order = [k] + [i for i in range(len(self.views)) if i != k]
+        ref, img = self.views[k], self.images[k]
+        H, W = img.shape
+        h, w = min(crop_hw[0], H) // 4 * 4, min(crop_hw[1], W) // 4 * 4
+        r0, c0 = rng.randrange(0, H - h + 1), rng.randrange(0, W - w + 1)
+        views = [img[r0:r0 + h, c0:c0 + w]]
+        rpcs = [ref.rpc.crop(c0, r0, w, h)]
+        for i in order[1:]:
+            src = self.views[i]
+            a, c, ww, hh = _window(ref.rpc, src.rpc, r0, c0, h, w, self.height_range, self.images[i].shape)
+            views.append(self.images[i][c:c + hh, a:a + ww])
+            rpcs.append(src.rpc.crop(a, c, ww, hh))
+        tensors = [torch.as_tensor(standardize(v), device=device)[None, None] for v in views]
+        return tensors, rpcs, self.height_range
+
+
+def parse_scenes(groups: Sequence[Sequence[str]], ranges: Sequence[Optional[tuple]]) -> list[UnlabelledScene]:
+    """One :class:`UnlabelledScene` per group of paths, each with its height range."""
+    if len(groups) != len(ranges):
+        raise UnlabelledError(f"{len(groups)} real scenes but {len(ranges)} height ranges: one range per scene")
+    for g, r in zip(groups, ranges):
+        if r is None:
+            raise UnlabelledError(f"real scene {list(g)}: a height range (min, max in metres) is required")
+    return [UnlabelledScene(g, r) for g, r in zip(groups, ranges)]
+
+
+__all__ = ["UnlabelledScene", "UnlabelledError", "selfsup_loss", "photometric_error", "ssim_error",
+           "parse_scenes"]
