@@ -90,10 +90,11 @@ def smoothness(height, ref, scale: float):
     return (dx.mean() + dy.mean()) / scale
 
 
-def selfsup_loss(out: dict, views, rpcs, height_range, smooth_weight: float = 0.02):
+def selfsup_loss(out: dict, views, rpcs, height_range, smooth_weight: float = 0.02,
+                 stage1_planes: int = 32):
     """(loss, parts) for one unlabelled sample: Σ stage weight × mean photometric error (of the
     pixels some source sees) + ``smooth_weight`` × smoothness of the stage-2 height, whose
-    scale is the stage-1 plane interval / 4 (the paper's stage-2 interval)."""
+    scale is the stage-1 plane interval / 4 (the paper's stage-2 interval, ratio {4, 1})."""
     import torch
 
     hw = tuple(views[0].shape[-2:])
@@ -106,14 +107,15 @@ def selfsup_loss(out: dict, views, rpcs, height_range, smooth_weight: float = 0.
         term = e[ok].mean() if bool(ok.any()) else h.sum() * 0.0
         parts[name] = float(term.detach())
         total = total + w * term
-    step = (hi - lo) / 31.0 / 4.0
+    step = (hi - lo) / max(stage1_planes - 1, 1) / 4.0
     sm = smoothness(out["height"], views[0], max(step, 1e-3))
     parts["smooth"] = float(sm.detach())
     return total + smooth_weight * sm, parts
 
 
 class UnlabelledScene:
-    """Real views of one scene (GeoTIFFs with RPCs) held in memory, cut into training samples.
+    """Real views of one scene (GeoTIFFs with RPCs), cut into training samples; only the windows
+    a sample needs are read (a full-size scene is never held in memory).
 
     Args:
         paths: two or more images of the same ground, each with its RPC.
@@ -133,10 +135,9 @@ class UnlabelledScene:
             self.views, self.height_range = prepare(list(paths), heights=(lo, hi))
         except PipelineError as exc:
             raise UnlabelledError(f"real scene: {exc}") from None
-        self.images = [v.read() for v in self.views]
-        for v, img in zip(self.views, self.images):
-            if min(img.shape) < 64:
-                raise UnlabelledError(f"{v.path}: {img.shape[1]} x {img.shape[0]} px, at least 64 x 64 needed")
+        for v in self.views:
+            if min(v.width, v.height) < 64:
+                raise UnlabelledError(f"{v.path}: {v.width} x {v.height} px, at least 64 x 64 needed")
 
     def sample(self, crop_hw: tuple[int, int], rng: random.Random, device: str):
         """(views, rpcs, height_range) of a random reference window (any view may be the
@@ -148,16 +149,16 @@ class UnlabelledScene:
 
         k = rng.randrange(len(self.views))
         order = [k] + [i for i in range(len(self.views)) if i != k]
-        ref, img = self.views[k], self.images[k]
-        H, W = img.shape
+        ref = self.views[k]
+        H, W = ref.height, ref.width
         h, w = min(crop_hw[0], H) // 4 * 4, min(crop_hw[1], W) // 4 * 4
         r0, c0 = rng.randrange(0, H - h + 1), rng.randrange(0, W - w + 1)
-        views = [img[r0:r0 + h, c0:c0 + w]]
+        views = [ref.read(c0, r0, w, h)]
         rpcs = [ref.rpc.crop(c0, r0, w, h)]
         for i in order[1:]:
             src = self.views[i]
-            a, c, ww, hh = _window(ref.rpc, src.rpc, r0, c0, h, w, self.height_range, self.images[i].shape)
-            views.append(self.images[i][c:c + hh, a:a + ww])
+            a, c, ww, hh = _window(ref.rpc, src.rpc, r0, c0, h, w, self.height_range, (src.height, src.width))
+            views.append(src.read(a, c, ww, hh))
             rpcs.append(src.rpc.crop(a, c, ww, hh))
         tensors = [torch.as_tensor(standardize(v), device=device)[None, None] for v in views]
         return tensors, rpcs, self.height_range

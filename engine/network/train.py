@@ -147,7 +147,8 @@ def validate(model: TCSatMVS, dataset, n: Optional[int], device: str) -> dict:
     return {k: float(np.mean([r[k] for r in rows])) for k in keys} if rows else {}
 
 
-def validate_real(model: TCSatMVS, scenes, crop_hw: tuple, device: str, n: int = 4) -> float:
+def validate_real(model: TCSatMVS, scenes, crop_hw: tuple, device: str, n: int = 4,
+                  smooth_weight: float = 0.02) -> float:
     """Mean photometric loss (selfsup.py) of ``n`` fixed windows of each real scene (the same
     windows every epoch: a seeded generator of its own)."""
     import torch
@@ -158,7 +159,7 @@ def validate_real(model: TCSatMVS, scenes, crop_hw: tuple, device: str, n: int =
         for scene in scenes:
             for _ in range(n):
                 v, r, h = scene.sample(crop_hw, rng, device)
-                vals.append(float(selfsup_loss(model(v, r, h), v, r, h)[0]))
+                vals.append(float(selfsup_loss(model(v, r, h), v, r, h, smooth_weight, model.planes[0])[0]))
     model.train()
     return float(np.mean(vals))
 
@@ -281,7 +282,7 @@ def train(cfg: TrainConfig, progress: Optional[Callable[[float, str], None]] = N
             loss.backward()
             if real:  # gradients of the two samples add up; one graph in memory at a time
                 rv, rr, rh = real_rng.choice(real).sample(real_hw, real_rng, device)
-                ss, _ = selfsup_loss(model(rv, rr, rh), rv, rr, rh, cfg.smooth_weight)
+                ss, _ = selfsup_loss(model(rv, rr, rh), rv, rr, rh, cfg.smooth_weight, cfg.planes[0])
                 (cfg.selfsup_weight * ss).backward()
                 real_losses.append(float(ss.detach()))
             opt.step()
@@ -298,7 +299,7 @@ def train(cfg: TrainConfig, progress: Optional[Callable[[float, str], None]] = N
                "iterations": len(losses)}
         if real:
             row["train_selfsup"] = float(np.mean(real_losses))
-            row["val_photometric"] = validate_real(model, real, real_hw, device)
+            row["val_photometric"] = validate_real(model, real, real_hw, device, smooth_weight=cfg.smooth_weight)
         if val_set is not None:
             row.update({f"val_{k}": v for k, v in validate(model, val_set, cfg.val_samples, device).items()})
         log.append(row)
