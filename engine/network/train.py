@@ -171,7 +171,8 @@ def plot_curves(log: list[dict], path: str) -> None:
     import matplotlib.pyplot as plt
 
     ep = [r["epoch"] for r in log]
-    fig, ax = plt.subplots(1, 3, figsize=(12, 3.4))
+    real = any("train_selfsup" in r for r in log)
+    fig, ax = plt.subplots(1, 4 if real else 3, figsize=(16 if real else 12, 3.4))
     ax[0].plot(ep, [r["train_loss"] for r in log], "o-")
     ax[0].set(title="training loss (Eq. 11)", xlabel="epoch")
     for k, lab in (("val_mae", "MAE"), ("val_rmse", "RMSE")):
@@ -182,6 +183,11 @@ def plot_curves(log: list[dict], path: str) -> None:
         ax[2].plot(ep, [100 * r.get(k, math.nan) for r in log], "o-", label=lab)
     ax[2].set(title="validation share (%)", xlabel="epoch")
     ax[2].legend()
+    if real:  # self-supervised runs: the photometric loss of the real views (selfsup.py)
+        for k, lab in (("train_selfsup", "training"), ("val_photometric", "fixed windows")):
+            ax[3].plot(ep, [r.get(k, math.nan) for r in log], "o-", label=lab)
+        ax[3].set(title="real views: photometric loss", xlabel="epoch")
+        ax[3].legend()
     fig.tight_layout()
     with atomic_output(path) as tmp:
         fig.savefig(tmp, dpi=90, format="png")
