@@ -41,8 +41,9 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=1910, help="seed of the scene when it is generated")
     ap.add_argument("--size", type=int, default=1024)
     ap.add_argument("--terrain", default="mixed")
-    ap.add_argument("--gsd", type=float, default=2.1,
-                    help="ground sampling distance of a generated scene in metres (default 2.1)")
+    ap.add_argument("--gsd", type=float, default=None,
+                    help="ground sampling distance of a generated scene in metres (default 2.1); with an "
+                         "existing scene it must match the scene's")
     ap.add_argument("--tile", default="384x768", help="ROWSxCOLS of the reference tile")
     ap.add_argument("--threads", type=int, help="torch CPU threads (default torch's)")
     ap.add_argument("--stage2-planes", type=int, help="stage-2 planes at inference (default the "
@@ -64,8 +65,10 @@ def main() -> None:
     scene = Path(args.scene_dir)
     if not (scene / "scene.json").exists():
         make_scene(str(scene), seed=args.seed, size=(args.size, args.size), terrain=args.terrain,
-                   gsd=args.gsd)
+                   gsd=2.1 if args.gsd is None else args.gsd)
     meta = json.loads((scene / "scene.json").read_text())
+    if args.gsd is not None and abs(meta["gsd_m"] - args.gsd) > 1e-9:
+        ap.error(f"--gsd {args.gsd:g}: the existing scene {scene} is at {meta['gsd_m']:g} m")
     views = load_views([str(scene / v["file"]) for v in meta["view"]])
     imgs = [v.read() for v in views]
     lo, hi = height_range(views)
@@ -87,7 +90,7 @@ def main() -> None:
         tiles.append((ref, r0, c0, th, tw, valid, gt[valid]))
     truth = np.concatenate([t[-1] for t in tiles])
     first = None
-    print(f"scene {scene} (seed {meta['seed']}, {meta['terrain']}), {len(views)} views, "
+    print(f"scene {scene} (seed {meta['seed']}, {meta['terrain']}, {meta['gsd_m']:g} m GSD), {len(views)} views, "
           f"tile {rows} x {cols}, heights {lo:.1f}-{hi:.1f} m, {planes} stage-2 planes, "
           f"local expectation {local}")
     for path in args.weights:

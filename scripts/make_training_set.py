@@ -42,6 +42,7 @@ def main() -> None:
     from tcsatmvs.engine.synthetic import SceneError
 
     w, h = (int(v) for v in args.size.lower().split("x"))
+    created = not os.path.exists(args.out)
     os.makedirs(args.out, exist_ok=True)
     t = time.perf_counter()
     try:  # make_scene checks terrain, size and GSD (0.1-50 m) before it writes anything
@@ -50,6 +51,11 @@ def main() -> None:
                                   keep_scenes=args.keep_scenes,
                                   progress=lambda f, m: print(f"[{100 * f:5.1f}%] {m}", flush=True))
     except SceneError as e:
+        if created:  # a rejected call leaves no empty folder behind (the checks run before any write)
+            try:
+                os.rmdir(args.out)
+            except OSError:
+                pass
         ap.error(str(e))
     print(f"{len(names)} crops in {args.out}/{args.split} ({time.perf_counter() - t:.0f} s)")
 
