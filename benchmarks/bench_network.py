@@ -5,7 +5,9 @@ reference, within 5 s on a 2-core CPU with peak memory under 2 GB; CUDA figures 
 present).  The tile is a crop of a synthetic scene in the WHU-TLC layout; inference is timed
 best of 3 after one warm-up and its memory is the process's peak RSS growth during inference
 (measured in a child process so that nothing else counts).  GCCC on the same tile is the peer.
-Training: ``--train-iterations N`` iterations at the CPU crop (128 x 256) after 1 warm-up.
+Training: ``--train-iterations N`` iterations at the CPU crop (128 x 256) after 1 warm-up, with
+labelled crops only and then with one unlabelled window of the scene's own views added to each
+iteration (the self-supervised fine-tuning, ``engine/network/selfsup.py``), with their ratio.
 """
 from __future__ import annotations
 
@@ -65,8 +67,11 @@ def tile_child(folder: str, method: str, device: str, model: str | None) -> None
                                         if device.startswith("cuda") else None)}))
 
 
-def train_speed(folder: str, iterations: int, device: str) -> float:
+def train_speed(folder: str, iterations: int, device: str, real=None) -> float:
+    """Iterations per second; ``real``: an UnlabelledScene whose window joins every iteration."""
     import torch
+
+    from tcsatmvs.engine.network.selfsup import selfsup_loss
 
     from tcsatmvs.engine.datasets import WHUTLCDataset
     from tcsatmvs.engine.network import TCSatMVS
@@ -86,6 +91,9 @@ def train_speed(folder: str, iterations: int, device: str) -> float:
         loss, _ = tcsatmvs_loss(model(views, rpcs, hr), height, mask)
         opt.zero_grad()
         loss.backward()
+        if real is not None:  # as engine/network/train.py does with --real
+            rv, rr, rh = real.sample((128, 256), rng, device)
+            (5.0 * selfsup_loss(model(rv, rr, rh), rv, rr, rh)[0]).backward()
         opt.step()
     if device.startswith("cuda"):
         torch.cuda.synchronize()
@@ -134,6 +142,15 @@ def main() -> None:
                 ips = train_speed(f"{tmp}/whu", args.train_iterations, device)
                 print(f"training on {device}, 128 x 256 crops: {ips:.3f} iterations/s "
                       f"({1 / ips:.2f} s per iteration)", flush=True)
+                from tcsatmvs.engine.network.selfsup import UnlabelledScene
+
+                meta = json.loads(Path(f"{tmp}/scene/scene.json").read_text())
+                real = UnlabelledScene([f"{tmp}/scene/{v['file']}" for v in meta["view"]],
+                                       tuple(meta["height_range_m"]))
+                ips2 = train_speed(f"{tmp}/whu", args.train_iterations, device, real)
+                print(f"training on {device}, with one unlabelled 128 x 256 window per iteration "
+                      f"(self-supervised): {ips2:.3f} iterations/s, {ips2 / ips:.2f} x the labelled-only "
+                      f"rate", flush=True)
 
 
 if __name__ == "__main__":
