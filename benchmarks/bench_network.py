@@ -71,12 +71,11 @@ def train_speed(folder: str, iterations: int, device: str, real=None) -> float:
     """Iterations per second; ``real``: an UnlabelledScene whose window joins every iteration."""
     import torch
 
-    from tcsatmvs.engine.network.selfsup import selfsup_loss
-
     from tcsatmvs.engine.datasets import WHUTLCDataset
     from tcsatmvs.engine.network import TCSatMVS
     from tcsatmvs.engine.network.loss import tcsatmvs_loss
-    from tcsatmvs.engine.network.train import prepare_sample
+    from tcsatmvs.engine.network.selfsup import selfsup_loss
+    from tcsatmvs.engine.network.train import TrainConfig, prepare_sample
 
     ds = WHUTLCDataset(folder, "train")
     torch.manual_seed(0)
@@ -93,7 +92,8 @@ def train_speed(folder: str, iterations: int, device: str, real=None) -> float:
         loss.backward()
         if real is not None:  # as engine/network/train.py does with --real
             rv, rr, rh = real.sample((128, 256), rng, device)
-            (5.0 * selfsup_loss(model(rv, rr, rh), rv, rr, rh)[0]).backward()
+            ss, _ = selfsup_loss(model(rv, rr, rh), rv, rr, rh, TrainConfig.smooth_weight)
+            (TrainConfig.selfsup_weight * ss).backward()
         opt.step()
     if device.startswith("cuda"):
         torch.cuda.synchronize()
