@@ -5,10 +5,10 @@ from qgis.core import (
     QgsProcessingParameterRasterLayer,
 )
 
-from ..engine.matching.matchers import METHODS as ENGINE_METHODS, default_method
-
-#: enum order is stable: 0 = GCCC, 1 = TC-SatMVS
-METHODS = ("GCCC (classical, no weights)", "TC-SatMVS (network)")
+#: enum order is stable: 0 = GCCC, 1 = TC-SatMVS, 2 = automatic (the engine's names below)
+METHODS = ("GCCC (classical, no weights)", "TC-SatMVS (network)",
+           "Automatic (the better matcher for the views' ground sampling distance)")
+ENGINE_METHODS = ("gccc", "tcsatmvs", "auto")
 DEVICES = ("auto", "cpu", "cuda")
 
 
@@ -19,8 +19,7 @@ def add_view_parameters(alg) -> None:
     alg.addParameter(QgsProcessingParameterRasterLayer(
         "REFERENCE", alg.tr("Reference view (optional)"), optional=True))
     alg.addParameter(QgsProcessingParameterEnum(
-        "METHOD", alg.tr("Matcher"), [alg.tr(m) for m in METHODS],
-        defaultValue=ENGINE_METHODS.index(default_method())))
+        "METHOD", alg.tr("Matcher"), [alg.tr(m) for m in METHODS], defaultValue=2))
     alg.addParameter(QgsProcessingParameterFile(
         "MODEL", alg.tr("Network weights (optional; default the shipped model)"),
         QgsProcessingParameterFile.File, extension="pt", optional=True))

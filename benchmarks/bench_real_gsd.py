@@ -29,6 +29,7 @@ import_package()
 from osgeo import gdal  # noqa: E402
 from tcsatmvs.engine.accuracy.grids import open_raster, read_on_grid  # noqa: E402
 from tcsatmvs.engine.accuracy.metrics import height_metrics  # noqa: E402
+from tcsatmvs.engine.matching.matchers import NetworkMatcher  # noqa: E402
 from tcsatmvs.engine.pipeline import reconstruct_dsm  # noqa: E402
 from tcsatmvs.engine.rpc.model import RPCModel  # noqa: E402
 
@@ -62,18 +63,24 @@ def agreement(a_path: str, b_path: str) -> str:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--data", default=str(ROOT.parent / "shared" / "data" / "pleiades_triplet"),
-                    help="folder with img_01.tif, img_02.tif, img_03.tif (RPCs inside)")
+                    help="folder with img_01.tif, img_02.tif[, img_03.tif …] (RPCs inside; at least two)")
     ap.add_argument("--gsd", type=float, default=0.5, help="GSD of the given images, metres")
     ap.add_argument("--scales", default="1,0.5,0.25", help="resampling factors, comma-separated")
     ap.add_argument("--heights", default="50,330", help="height range MIN,MAX in metres")
     ap.add_argument("--model", default=None, help="network weights (default: the shipped ones)")
     ap.add_argument("--methods", default="gccc,tcsatmvs",
                     help="matchers, comma-separated (default both; the agreement needs both)")
+    ap.add_argument("--stage2-planes", type=int, help="network: stage-2 planes at inference "
+                    "(default the pipeline's, NetworkMatcher.stage2_planes)")
+    ap.add_argument("--min-confidence", type=float, help="network: confidence below which a pixel has "
+                    "no height (default the pipeline's, NetworkMatcher.min_confidence)")
     args = ap.parse_args()
-    views = [os.path.join(args.data, f"img_0{i}.tif") for i in (1, 2, 3)]
-    missing = [v for v in views if not os.path.isfile(v)]
-    if missing:
-        sys.exit(f"bench_real_gsd: no such image: {', '.join(missing)}")
+    views = sorted(str(p) for p in Path(args.data).glob("img_*.tif"))
+    if len(views) < 2:
+        sys.exit(f"bench_real_gsd: {args.data}: at least two images img_*.tif expected, found {len(views)}")
+    for key in ("stage2_planes", "min_confidence"):
+        if getattr(args, key) is not None:
+            setattr(NetworkMatcher, key, getattr(args, key))
     try:
         scales = [float(s) for s in args.scales.split(",")]
         lo, hi = (float(v) for v in args.heights.split(","))
@@ -84,7 +91,9 @@ def main() -> None:
         sys.exit(f"bench_real_gsd: --methods {args.methods!r}: gccc and/or tcsatmvs expected")
     if any(not 0 < s <= 1 for s in scales):
         sys.exit(f"bench_real_gsd: --scales must lie in (0, 1], got {args.scales}")
-    print(f"{len(views)} views from {args.data}, {args.gsd:g} m, heights {lo:g}-{hi:g} m", flush=True)
+    print(f"{len(views)} views from {args.data}, {args.gsd:g} m, heights {lo:g}-{hi:g} m; network: "
+          f"stage-2 planes {NetworkMatcher.stage2_planes}, "
+          f"min confidence {NetworkMatcher.min_confidence:g}", flush=True)
     with tempfile.TemporaryDirectory() as tmp:
         for f in scales:
             folder = os.path.join(tmp, f"scale_{f:g}")
@@ -101,7 +110,9 @@ def main() -> None:
                 r = open_raster(out)
                 cover = float(np.mean(np.isfinite(read_on_grid(r, r.grid))))
                 cons = "/".join(f"{100 * v['consistent']:.0f}" for v in s["views"])
-                print(f"  GSD {gsd:g} m (scale {f:g}), DSM {2 * gsd:g} m, {method:8s}: consistent {cons} %, "
+                valid = "/".join(f"{100 * v['height_map_valid']:.0f}" for v in s["views"])
+                print(f"  GSD {gsd:g} m (scale {f:g}), DSM {2 * gsd:g} m, {method:8s}: with a height {valid} %, "
+                      f"consistent {cons} %, "
                       f"DSM coverage {100 * cover:.1f} %, {dt:.1f} s", flush=True)
                 dsms[method] = out
             if len(dsms) == 2:

@@ -614,57 +614,57 @@
         <translation>TC-SatMVS (réseau)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="144"/>
+        <location filename="../build/i18n/strings.py" line="145"/>
         <source>auto</source>
         <translation>auto</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="145"/>
+        <location filename="../build/i18n/strings.py" line="146"/>
         <source>cpu</source>
         <translation>cpu</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="146"/>
+        <location filename="../build/i18n/strings.py" line="147"/>
         <source>cuda</source>
         <translation>cuda</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="147"/>
+        <location filename="../build/i18n/strings.py" line="148"/>
         <source>Views (rasters with RPCs)</source>
         <translation>Vues (rasters avec RPC)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="148"/>
+        <location filename="../build/i18n/strings.py" line="149"/>
         <source>Reference view (optional)</source>
         <translation>Vue de référence (facultatif)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="149"/>
+        <location filename="../build/i18n/strings.py" line="150"/>
         <source>Matcher</source>
         <translation>Apparieur</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="150"/>
+        <location filename="../build/i18n/strings.py" line="151"/>
         <source>Network weights (optional; default the shipped model)</source>
         <translation>Poids du réseau (facultatif ; par défaut le modèle livré)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="151"/>
+        <location filename="../build/i18n/strings.py" line="152"/>
         <source>Minimum height (m)</source>
         <translation>Hauteur minimale (m)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="152"/>
+        <location filename="../build/i18n/strings.py" line="153"/>
         <source>Maximum height (m)</source>
         <translation>Hauteur maximale (m)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="153"/>
+        <location filename="../build/i18n/strings.py" line="154"/>
         <source>Maximum memory (GB)</source>
         <translation>Mémoire maximale (Go)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="154"/>
+        <location filename="../build/i18n/strings.py" line="155"/>
         <source>At least two views are needed, got {}</source>
         <translation>Il faut au moins deux vues, {} fournie(s)</translation>
     </message>
@@ -719,11 +719,6 @@
         <translation>Décalage {} (m)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="69"/>
-        <source>Turns two or more satellite images with RPC camera models into a DSM. Every view serves as reference in turn and gets a height map, tile by tile (384 x 768 pixels, 5% overlap), from one of two matchers (the default is the one the benchmarks found better: see the README). &lt;b&gt;TC-SatMVS&lt;/b&gt; (Zhao et al. 2024): a two-stage network — features with contextual attention, RPC warping of the source features onto 32 height planes over the whole range at 1/4 resolution, a variance cost volume (Eq. 6), recurrent GRU regularization, softmax and expectation (Eq. 7), then 8 planes per pixel within ±1.5 σ of that estimate (Eq. 8–9) at full resolution; its confidence is the probability mass near the estimate. &lt;b&gt;GCCC&lt;/b&gt; (after SAT-PP, no weights): for every pixel and height hypothesis, projection into all other views through the RPCs, NCC averaged over views in windows spanning about 4.5 m on the ground (5 x 5 pixels at 2.1 m GSD, 9 x 9 at 0.5 m), coarse to fine over 3 pyramid levels, parabolic refinement. A median of the height maps over about 2.5 m of ground (none at 2.1 m, 5 x 5 at 0.5 m) removes pixel noise; heights consistent between views (reprojection &amp;lt; 1 px, height difference &amp;lt; 2 m) become points in the output CRS, rasterized with the maximum per cell as the paper does (section 2.5); cells without points are nodata.&lt;br&gt;&lt;br&gt;&lt;b&gt;Views&lt;/b&gt;: rasters with RPCs (repeat INPUTS on the command line). &lt;b&gt;Reference&lt;/b&gt;: default the most nadir view. &lt;b&gt;Matcher&lt;/b&gt;: 0 GCCC, 1 TC-SatMVS. &lt;b&gt;Network weights&lt;/b&gt;: a .pt file from 'Train TC-SatMVS network' (default: the shipped model, trained on synthetic scenes). &lt;b&gt;Device&lt;/b&gt;: auto (CUDA when PyTorch sees a GPU), cpu, cuda. &lt;b&gt;Height min / max&lt;/b&gt; (m, ellipsoidal): default HEIGHT_OFF ± HEIGHT_SCALE intersected over views. &lt;b&gt;Resolution&lt;/b&gt; (m): default 2.5 x the reference's GSD. &lt;b&gt;CRS&lt;/b&gt;: default the UTM zone of the scene centre. &lt;b&gt;Max memory&lt;/b&gt; (GB, default 4) bounds the tile size. &lt;b&gt;Fill holes&lt;/b&gt; (cells, default 0 = no interpolation). Optional outputs: a LAS point cloud and a folder of per-view height, confidence and fused rasters (image geometry, RPC attached); a JSON summary is written beside the DSM. Both matchers need PyTorch.</source>
-        <translation>Transforme deux images satellite ou plus, avec leurs modèles de caméra RPC, en un MNS. Chaque vue sert tour à tour de référence et reçoit une carte de hauteurs, tuile par tuile (384 x 768 pixels, 5 % de recouvrement), de l'un des deux apparieurs (par défaut celui que les mesures ont trouvé meilleur : voir le README). &lt;b&gt;TC-SatMVS&lt;/b&gt; (Zhao et al. 2024) : un réseau à deux étages — caractéristiques avec attention contextuelle, déformation RPC des caractéristiques des vues sources sur 32 plans de hauteur couvrant tout l'intervalle à 1/4 de résolution, volume de coût par variance (éq. 6), régularisation récurrente par GRU, softmax et espérance (éq. 7), puis 8 plans par pixel dans ±1,5 σ de cette estimation (éq. 8–9) à pleine résolution ; sa confiance est la masse de probabilité près de l'estimation. &lt;b&gt;GCCC&lt;/b&gt; (d'après SAT-PP, sans poids) : pour chaque pixel et chaque hypothèse de hauteur, projection dans toutes les autres vues par les RPC, NCC moyennée sur les vues dans des fenêtres couvrant environ 4,5 m au sol (5 x 5 pixels à 2,1 m de GSD, 9 x 9 à 0,5 m), du grossier au fin sur 3 niveaux de pyramide, affinage parabolique. Une médiane des cartes de hauteurs sur environ 2,5 m au sol (aucune à 2,1 m, 5 x 5 à 0,5 m) supprime le bruit de pixel ; les hauteurs cohérentes entre vues (reprojection &amp;lt; 1 px, écart de hauteur &amp;lt; 2 m) deviennent des points dans le SCR de sortie, rastérisés avec le maximum par cellule comme dans l'article (section 2.5) ; les cellules sans point sont nodata.&lt;br&gt;&lt;br&gt;&lt;b&gt;Vues&lt;/b&gt; : rasters avec RPC (répétez INPUTS en ligne de commande). &lt;b&gt;Référence&lt;/b&gt; : par défaut la vue la plus proche du nadir. &lt;b&gt;Apparieur&lt;/b&gt; : 0 GCCC, 1 TC-SatMVS. &lt;b&gt;Poids du réseau&lt;/b&gt; : un fichier .pt issu de « Entraîner le réseau TC-SatMVS » (par défaut : le modèle livré, entraîné sur des scènes synthétiques). &lt;b&gt;Périphérique&lt;/b&gt; : auto (CUDA si PyTorch voit un GPU), cpu, cuda. &lt;b&gt;Hauteur min / max&lt;/b&gt; (m, ellipsoïdales) : par défaut HEIGHT_OFF ± HEIGHT_SCALE, intersectés sur les vues. &lt;b&gt;Résolution&lt;/b&gt; (m) : par défaut 2,5 x le GSD de la référence. &lt;b&gt;SCR&lt;/b&gt; : par défaut la zone UTM du centre de la scène. &lt;b&gt;Mémoire max&lt;/b&gt; (Go, 4 par défaut) borne la taille des tuiles. &lt;b&gt;Combler les trous&lt;/b&gt; (cellules, 0 par défaut = pas d'interpolation). Sorties facultatives : un nuage de points LAS et un dossier de rasters de hauteur, de confiance et fusionnés par vue (géométrie image, RPC joint) ; un résumé JSON est écrit à côté du MNS. Les deux apparieurs nécessitent PyTorch.</translation>
-    </message>
-    <message>
         <location filename="../build/i18n/strings.py" line="129"/>
         <source>Start from weights (optional: fine-tuning)</source>
         <translation>Partir de poids (facultatif : affinage)</translation>
@@ -762,6 +757,16 @@
         <location filename="../build/i18n/strings.py" line="140"/>
         <source>Real views need their height range: give both the minimum and the maximum height</source>
         <translation>Les vues réelles exigent leur intervalle de hauteurs : donnez la hauteur minimale et la hauteur maximale</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="69"/>
+        <source>Turns two or more satellite images with RPC camera models into a DSM. Every view serves as reference in turn and gets a height map, tile by tile (384 x 768 pixels, 5% overlap), from one of two matchers (by default the one the benchmarks found better for the views' ground sampling distance: TC-SatMVS from 1 m, GCCC below; see the README). &lt;b&gt;TC-SatMVS&lt;/b&gt; (Zhao et al. 2024): a two-stage network — features with contextual attention, RPC warping of the source features onto 32 height planes over the whole range at 1/4 resolution, a variance cost volume (Eq. 6), recurrent GRU regularization, softmax and expectation (Eq. 7), then 8 planes per pixel within ±1.5 σ of that estimate (Eq. 8–9) at full resolution; its confidence is the probability mass near the estimate. &lt;b&gt;GCCC&lt;/b&gt; (after SAT-PP, no weights): for every pixel and height hypothesis, projection into all other views through the RPCs, NCC averaged over views in windows spanning about 4.5 m on the ground (5 x 5 pixels at 2.1 m GSD, 9 x 9 at 0.5 m), coarse to fine over 3 pyramid levels, parabolic refinement. A median of the height maps over about 2.5 m of ground (none at 2.1 m, 5 x 5 at 0.5 m) removes pixel noise; heights consistent between views (reprojection &amp;lt; 1 px, height difference &amp;lt; 2 m) become points in the output CRS, rasterized with the maximum per cell as the paper does (section 2.5); cells without points are nodata.&lt;br&gt;&lt;br&gt;&lt;b&gt;Views&lt;/b&gt;: rasters with RPCs (repeat INPUTS on the command line). &lt;b&gt;Reference&lt;/b&gt;: default the most nadir view. &lt;b&gt;Matcher&lt;/b&gt;: 0 GCCC, 1 TC-SatMVS, 2 automatic (the default: TC-SatMVS when the reference view's GSD is at least the one the shipped weights' card names, 1 m, and PyTorch and the weights are there; else GCCC). &lt;b&gt;Network weights&lt;/b&gt;: a .pt file from 'Train TC-SatMVS network' (default: the shipped model, trained on synthetic scenes). &lt;b&gt;Device&lt;/b&gt;: auto (CUDA when PyTorch sees a GPU), cpu, cuda. &lt;b&gt;Height min / max&lt;/b&gt; (m, ellipsoidal): default HEIGHT_OFF ± HEIGHT_SCALE intersected over views. &lt;b&gt;Resolution&lt;/b&gt; (m): default 2.5 x the reference's GSD. &lt;b&gt;CRS&lt;/b&gt;: default the UTM zone of the scene centre. &lt;b&gt;Max memory&lt;/b&gt; (GB, default 4) bounds the tile size. &lt;b&gt;Fill holes&lt;/b&gt; (cells, default 0 = no interpolation). Optional outputs: a LAS point cloud and a folder of per-view height, confidence and fused rasters (image geometry, RPC attached); a JSON summary is written beside the DSM. Both matchers need PyTorch.</source>
+        <translation>Transforme deux images satellite ou plus, avec leurs modèles de caméra RPC, en un MNS. Chaque vue sert tour à tour de référence et reçoit une carte de hauteurs, tuile par tuile (384 x 768 pixels, 5 % de recouvrement), de l'un des deux apparieurs (par défaut celui que les mesures ont trouvé meilleur pour le GSD des vues : TC-SatMVS à partir de 1 m, GCCC en dessous ; voir le README). &lt;b&gt;TC-SatMVS&lt;/b&gt; (Zhao et al. 2024) : un réseau à deux étages — caractéristiques avec attention contextuelle, déformation RPC des caractéristiques des vues sources sur 32 plans de hauteur couvrant tout l'intervalle à 1/4 de résolution, volume de coût par variance (éq. 6), régularisation récurrente par GRU, softmax et espérance (éq. 7), puis 8 plans par pixel dans ±1,5 σ de cette estimation (éq. 8–9) à pleine résolution ; sa confiance est la masse de probabilité près de l'estimation. &lt;b&gt;GCCC&lt;/b&gt; (d'après SAT-PP, sans poids) : pour chaque pixel et chaque hypothèse de hauteur, projection dans toutes les autres vues par les RPC, NCC moyennée sur les vues dans des fenêtres couvrant environ 4,5 m au sol (5 x 5 pixels à 2,1 m de GSD, 9 x 9 à 0,5 m), du grossier au fin sur 3 niveaux de pyramide, affinage parabolique. Une médiane des cartes de hauteurs sur environ 2,5 m au sol (aucune à 2,1 m, 5 x 5 à 0,5 m) supprime le bruit de pixel ; les hauteurs cohérentes entre vues (reprojection &amp;lt; 1 px, écart de hauteur &amp;lt; 2 m) deviennent des points dans le SCR de sortie, rastérisés avec le maximum par cellule comme dans l'article (section 2.5) ; les cellules sans point sont nodata.&lt;br&gt;&lt;br&gt;&lt;b&gt;Vues&lt;/b&gt; : rasters avec RPC (répétez INPUTS en ligne de commande). &lt;b&gt;Référence&lt;/b&gt; : par défaut la vue la plus proche du nadir. &lt;b&gt;Apparieur&lt;/b&gt; : 0 GCCC, 1 TC-SatMVS, 2 automatique (par défaut : TC-SatMVS quand le GSD de la vue de référence atteint celui qu'indique la fiche des poids livrés, 1 m, et que PyTorch et les poids sont présents ; sinon GCCC). &lt;b&gt;Poids du réseau&lt;/b&gt; : un fichier .pt issu de « Entraîner le réseau TC-SatMVS » (par défaut : le modèle livré, entraîné sur des scènes synthétiques). &lt;b&gt;Périphérique&lt;/b&gt; : auto (CUDA si PyTorch voit un GPU), cpu, cuda. &lt;b&gt;Hauteur min / max&lt;/b&gt; (m, ellipsoïdales) : par défaut HEIGHT_OFF ± HEIGHT_SCALE, intersectés sur les vues. &lt;b&gt;Résolution&lt;/b&gt; (m) : par défaut 2,5 x le GSD de la référence. &lt;b&gt;SCR&lt;/b&gt; : par défaut la zone UTM du centre de la scène. &lt;b&gt;Mémoire max&lt;/b&gt; (Go, 4 par défaut) borne la taille des tuiles. &lt;b&gt;Combler les trous&lt;/b&gt; (cellules, 0 par défaut = pas d'interpolation). Sorties facultatives : un nuage de points LAS et un dossier de rasters de hauteur, de confiance et fusionnés par vue (géométrie image, RPC joint) ; un résumé JSON est écrit à côté du MNS. Les deux apparieurs nécessitent PyTorch.</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="144"/>
+        <source>Automatic (the better matcher for the views&apos; ground sampling distance)</source>
+        <translation>Automatique (le meilleur apparieur pour le GSD des vues)</translation>
     </message>
 </context>
 </TS>

@@ -614,57 +614,57 @@
         <translation>TC-SatMVS（网络）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="144"/>
+        <location filename="../build/i18n/strings.py" line="145"/>
         <source>auto</source>
         <translation>自动</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="145"/>
+        <location filename="../build/i18n/strings.py" line="146"/>
         <source>cpu</source>
         <translation>cpu</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="146"/>
+        <location filename="../build/i18n/strings.py" line="147"/>
         <source>cuda</source>
         <translation>cuda</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="147"/>
+        <location filename="../build/i18n/strings.py" line="148"/>
         <source>Views (rasters with RPCs)</source>
         <translation>视图（带 RPC 的栅格）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="148"/>
+        <location filename="../build/i18n/strings.py" line="149"/>
         <source>Reference view (optional)</source>
         <translation>参考视图（可选）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="149"/>
+        <location filename="../build/i18n/strings.py" line="150"/>
         <source>Matcher</source>
         <translation>匹配方法</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="150"/>
+        <location filename="../build/i18n/strings.py" line="151"/>
         <source>Network weights (optional; default the shipped model)</source>
         <translation>网络权重（可选；默认使用随插件提供的模型）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="151"/>
+        <location filename="../build/i18n/strings.py" line="152"/>
         <source>Minimum height (m)</source>
         <translation>最小高度（米）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="152"/>
+        <location filename="../build/i18n/strings.py" line="153"/>
         <source>Maximum height (m)</source>
         <translation>最大高度（米）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="153"/>
+        <location filename="../build/i18n/strings.py" line="154"/>
         <source>Maximum memory (GB)</source>
         <translation>最大内存（GB）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="154"/>
+        <location filename="../build/i18n/strings.py" line="155"/>
         <source>At least two views are needed, got {}</source>
         <translation>至少需要两个视图，实际为 {} 个</translation>
     </message>
@@ -719,11 +719,6 @@
         <translation>偏移 {}（米）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="69"/>
-        <source>Turns two or more satellite images with RPC camera models into a DSM. Every view serves as reference in turn and gets a height map, tile by tile (384 x 768 pixels, 5% overlap), from one of two matchers (the default is the one the benchmarks found better: see the README). &lt;b&gt;TC-SatMVS&lt;/b&gt; (Zhao et al. 2024): a two-stage network — features with contextual attention, RPC warping of the source features onto 32 height planes over the whole range at 1/4 resolution, a variance cost volume (Eq. 6), recurrent GRU regularization, softmax and expectation (Eq. 7), then 8 planes per pixel within ±1.5 σ of that estimate (Eq. 8–9) at full resolution; its confidence is the probability mass near the estimate. &lt;b&gt;GCCC&lt;/b&gt; (after SAT-PP, no weights): for every pixel and height hypothesis, projection into all other views through the RPCs, NCC averaged over views in windows spanning about 4.5 m on the ground (5 x 5 pixels at 2.1 m GSD, 9 x 9 at 0.5 m), coarse to fine over 3 pyramid levels, parabolic refinement. A median of the height maps over about 2.5 m of ground (none at 2.1 m, 5 x 5 at 0.5 m) removes pixel noise; heights consistent between views (reprojection &amp;lt; 1 px, height difference &amp;lt; 2 m) become points in the output CRS, rasterized with the maximum per cell as the paper does (section 2.5); cells without points are nodata.&lt;br&gt;&lt;br&gt;&lt;b&gt;Views&lt;/b&gt;: rasters with RPCs (repeat INPUTS on the command line). &lt;b&gt;Reference&lt;/b&gt;: default the most nadir view. &lt;b&gt;Matcher&lt;/b&gt;: 0 GCCC, 1 TC-SatMVS. &lt;b&gt;Network weights&lt;/b&gt;: a .pt file from 'Train TC-SatMVS network' (default: the shipped model, trained on synthetic scenes). &lt;b&gt;Device&lt;/b&gt;: auto (CUDA when PyTorch sees a GPU), cpu, cuda. &lt;b&gt;Height min / max&lt;/b&gt; (m, ellipsoidal): default HEIGHT_OFF ± HEIGHT_SCALE intersected over views. &lt;b&gt;Resolution&lt;/b&gt; (m): default 2.5 x the reference's GSD. &lt;b&gt;CRS&lt;/b&gt;: default the UTM zone of the scene centre. &lt;b&gt;Max memory&lt;/b&gt; (GB, default 4) bounds the tile size. &lt;b&gt;Fill holes&lt;/b&gt; (cells, default 0 = no interpolation). Optional outputs: a LAS point cloud and a folder of per-view height, confidence and fused rasters (image geometry, RPC attached); a JSON summary is written beside the DSM. Both matchers need PyTorch.</source>
-        <translation>将两幅或更多带 RPC 相机模型的卫星影像转换为 DSM。每个视图依次作为参考，按瓦片（384 x 768 像素，5% 重叠）由两种匹配方法之一得到高度图（默认采用基准测试中表现更好的方法，见 README）。&lt;b&gt;TC-SatMVS&lt;/b&gt;（Zhao 等 2024）：两阶段网络——带上下文注意力的特征提取；在 1/4 分辨率下将源视图特征经 RPC 变换到覆盖整个高程范围的 32 个高度平面；方差代价体（式 6）；循环 GRU 正则化；softmax 与期望（式 7）；然后在全分辨率下于该估计值 ±1.5 σ 内每像素取 8 个平面（式 8–9）；其置信度为估计值附近的概率质量。&lt;b&gt;GCCC&lt;/b&gt;（参照 SAT-PP，无需权重）：对每个像素和每个高度假设，通过 RPC 投影到所有其他视图，在地面约 4.5 m 范围的窗口内计算 NCC 并在视图间取平均（GSD 2.1 m 时为 5 x 5 像素，0.5 m 时为 9 x 9），在 3 层金字塔上由粗到精，抛物线精化。对高度图做地面约 2.5 m 范围的中值滤波（2.1 m 时不滤波，0.5 m 时为 5 x 5）以去除像素级噪声；视图间一致的高度（重投影 &amp;lt; 1 像素，高差 &amp;lt; 2 m）转为输出坐标系中的点，按论文（第 2.5 节）每格取最大值栅格化；无点的格网为无数据。&lt;br&gt;&lt;br&gt;&lt;b&gt;视图&lt;/b&gt;：带 RPC 的栅格（命令行中重复 INPUTS）。&lt;b&gt;参考视图&lt;/b&gt;：默认最接近天底的视图。&lt;b&gt;匹配方法&lt;/b&gt;：0 GCCC，1 TC-SatMVS。&lt;b&gt;网络权重&lt;/b&gt;：由“训练 TC-SatMVS 网络”得到的 .pt 文件（默认：随插件提供、在合成场景上训练的模型）。&lt;b&gt;设备&lt;/b&gt;：auto（PyTorch 检测到 GPU 时用 CUDA）、cpu、cuda。&lt;b&gt;最小 / 最大高度&lt;/b&gt;（米，椭球高）：默认 HEIGHT_OFF ± HEIGHT_SCALE 在各视图间的交集。&lt;b&gt;分辨率&lt;/b&gt;（米）：默认为参考视图 GSD 的 2.5 倍。&lt;b&gt;坐标参考系&lt;/b&gt;：默认场景中心所在的 UTM 带。&lt;b&gt;最大内存&lt;/b&gt;（GB，默认 4）限制瓦片大小。&lt;b&gt;填补空洞&lt;/b&gt;（格网数，默认 0 = 不插值）。可选输出：LAS 点云，以及每个视图的高度、置信度和融合结果栅格文件夹（影像几何，附带 RPC）；DSM 旁会写出 JSON 摘要。两种匹配方法都需要 PyTorch。</translation>
-    </message>
-    <message>
         <location filename="../build/i18n/strings.py" line="129"/>
         <source>Start from weights (optional: fine-tuning)</source>
         <translation>初始权重（可选：用于微调）</translation>
@@ -762,6 +757,16 @@
         <location filename="../build/i18n/strings.py" line="140"/>
         <source>Real views need their height range: give both the minimum and the maximum height</source>
         <translation>真实影像需要其高程范围：请同时给出最小和最大高程</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="69"/>
+        <source>Turns two or more satellite images with RPC camera models into a DSM. Every view serves as reference in turn and gets a height map, tile by tile (384 x 768 pixels, 5% overlap), from one of two matchers (by default the one the benchmarks found better for the views' ground sampling distance: TC-SatMVS from 1 m, GCCC below; see the README). &lt;b&gt;TC-SatMVS&lt;/b&gt; (Zhao et al. 2024): a two-stage network — features with contextual attention, RPC warping of the source features onto 32 height planes over the whole range at 1/4 resolution, a variance cost volume (Eq. 6), recurrent GRU regularization, softmax and expectation (Eq. 7), then 8 planes per pixel within ±1.5 σ of that estimate (Eq. 8–9) at full resolution; its confidence is the probability mass near the estimate. &lt;b&gt;GCCC&lt;/b&gt; (after SAT-PP, no weights): for every pixel and height hypothesis, projection into all other views through the RPCs, NCC averaged over views in windows spanning about 4.5 m on the ground (5 x 5 pixels at 2.1 m GSD, 9 x 9 at 0.5 m), coarse to fine over 3 pyramid levels, parabolic refinement. A median of the height maps over about 2.5 m of ground (none at 2.1 m, 5 x 5 at 0.5 m) removes pixel noise; heights consistent between views (reprojection &amp;lt; 1 px, height difference &amp;lt; 2 m) become points in the output CRS, rasterized with the maximum per cell as the paper does (section 2.5); cells without points are nodata.&lt;br&gt;&lt;br&gt;&lt;b&gt;Views&lt;/b&gt;: rasters with RPCs (repeat INPUTS on the command line). &lt;b&gt;Reference&lt;/b&gt;: default the most nadir view. &lt;b&gt;Matcher&lt;/b&gt;: 0 GCCC, 1 TC-SatMVS, 2 automatic (the default: TC-SatMVS when the reference view's GSD is at least the one the shipped weights' card names, 1 m, and PyTorch and the weights are there; else GCCC). &lt;b&gt;Network weights&lt;/b&gt;: a .pt file from 'Train TC-SatMVS network' (default: the shipped model, trained on synthetic scenes). &lt;b&gt;Device&lt;/b&gt;: auto (CUDA when PyTorch sees a GPU), cpu, cuda. &lt;b&gt;Height min / max&lt;/b&gt; (m, ellipsoidal): default HEIGHT_OFF ± HEIGHT_SCALE intersected over views. &lt;b&gt;Resolution&lt;/b&gt; (m): default 2.5 x the reference's GSD. &lt;b&gt;CRS&lt;/b&gt;: default the UTM zone of the scene centre. &lt;b&gt;Max memory&lt;/b&gt; (GB, default 4) bounds the tile size. &lt;b&gt;Fill holes&lt;/b&gt; (cells, default 0 = no interpolation). Optional outputs: a LAS point cloud and a folder of per-view height, confidence and fused rasters (image geometry, RPC attached); a JSON summary is written beside the DSM. Both matchers need PyTorch.</source>
+        <translation>将两幅或更多带 RPC 相机模型的卫星影像转换为 DSM。每个视图依次作为参考，按瓦片（384 x 768 像素，5% 重叠）由两种匹配方法之一得到高度图（默认采用基准测试中对该视图地面采样距离表现更好的方法：1 m 及以上为 TC-SatMVS，以下为 GCCC；见 README）。&lt;b&gt;TC-SatMVS&lt;/b&gt;（Zhao 等 2024）：两阶段网络——带上下文注意力的特征提取；在 1/4 分辨率下将源视图特征经 RPC 变换到覆盖整个高程范围的 32 个高度平面；方差代价体（式 6）；循环 GRU 正则化；softmax 与期望（式 7）；然后在全分辨率下于该估计值 ±1.5 σ 内每像素取 8 个平面（式 8–9）；其置信度为估计值附近的概率质量。&lt;b&gt;GCCC&lt;/b&gt;（参照 SAT-PP，无需权重）：对每个像素和每个高度假设，通过 RPC 投影到所有其他视图，在地面约 4.5 m 范围的窗口内计算 NCC 并在视图间取平均（GSD 2.1 m 时为 5 x 5 像素，0.5 m 时为 9 x 9），在 3 层金字塔上由粗到精，抛物线精化。对高度图做地面约 2.5 m 范围的中值滤波（2.1 m 时不滤波，0.5 m 时为 5 x 5）以去除像素级噪声；视图间一致的高度（重投影 &amp;lt; 1 像素，高差 &amp;lt; 2 m）转为输出坐标系中的点，按论文（第 2.5 节）每格取最大值栅格化；无点的格网为无数据。&lt;br&gt;&lt;br&gt;&lt;b&gt;视图&lt;/b&gt;：带 RPC 的栅格（命令行中重复 INPUTS）。&lt;b&gt;参考视图&lt;/b&gt;：默认最接近天底的视图。&lt;b&gt;匹配方法&lt;/b&gt;：0 GCCC，1 TC-SatMVS，2 自动（默认：参考视图的 GSD 不小于随附权重说明卡给出的值（1 m）且 PyTorch 与权重均可用时用 TC-SatMVS，否则用 GCCC）。&lt;b&gt;网络权重&lt;/b&gt;：由“训练 TC-SatMVS 网络”得到的 .pt 文件（默认：随插件提供、在合成场景上训练的模型）。&lt;b&gt;设备&lt;/b&gt;：auto（PyTorch 检测到 GPU 时用 CUDA）、cpu、cuda。&lt;b&gt;最小 / 最大高度&lt;/b&gt;（米，椭球高）：默认 HEIGHT_OFF ± HEIGHT_SCALE 在各视图间的交集。&lt;b&gt;分辨率&lt;/b&gt;（米）：默认为参考视图 GSD 的 2.5 倍。&lt;b&gt;坐标参考系&lt;/b&gt;：默认场景中心所在的 UTM 带。&lt;b&gt;最大内存&lt;/b&gt;（GB，默认 4）限制瓦片大小。&lt;b&gt;填补空洞&lt;/b&gt;（格网数，默认 0 = 不插值）。可选输出：LAS 点云，以及每个视图的高度、置信度和融合结果栅格文件夹（影像几何，附带 RPC）；DSM 旁会写出 JSON 摘要。两种匹配方法都需要 PyTorch。</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="144"/>
+        <source>Automatic (the better matcher for the views&apos; ground sampling distance)</source>
+        <translation>自动（按视图地面采样距离选择更好的匹配方法）</translation>
     </message>
 </context>
 </TS>

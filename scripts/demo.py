@@ -8,7 +8,8 @@
    ../shared/data where present), printing the viewing angles.
 3. `tcsatmvs:rpcproject` ground -> image -> ground on the nadir view, printing
    the round-trip error.
-4. `tcsatmvs:reconstructdsm` (GCCC) with the views given by repeating INPUTS.
+4. `tcsatmvs:reconstructdsm` with the default matcher (automatic: the network at this 2.1 m
+   GSD when torch and the shipped weights are there, else GCCC), views given by repeating INPUTS.
 5. `tcsatmvs:dsmaccuracy` of that DSM against the ground truth (MAE, RMSE, completeness),
    and of a DSM rasterized from the true height maps (what a perfect matcher would reach).
 """
@@ -99,17 +100,19 @@ def main() -> None:
                  for f, x, y in zip(feats, lon, lat))
     print(f"  localized back: max ground error = {metres:.2e} m -> {back.name}")
 
-    print("4. tcsatmvs:reconstructdsm (GCCC) on the three views, INPUTS repeated")
-    dsm = out / "dsm_gccc.tif"
+    print("4. tcsatmvs:reconstructdsm on the three views, INPUTS repeated, the default (automatic) matcher")
+    dsm = out / "dsm.tif"
     qgis_run(args.qgis_process, "tcsatmvs:reconstructdsm", INPUTS=views, OUTPUT=dsm)
     summary = json.loads(dsm.with_suffix(".json").read_text())
+    matcher = {"gccc": "GCCC", "tcsatmvs": "TC-SatMVS"}[summary["method"]]
+    print(f"  matcher {matcher} (chosen at the reference's {summary['reference_gsd_m']:.2f} m GSD)")
     print(f"  {dsm} ({summary['points']} points, {summary['resolution_m']:.2f} m cells, "
           f"{sum(summary['timings_s'].values()):.0f} s)")
 
     print("5. tcsatmvs:dsmaccuracy against the scene's 1.05 m ground truth (aggregated by maximum onto")
     print("   the DSM grid, as the DSM aggregates its points), where all views see the ground")
     gt_dsm = rasterize_ground_truth(scene, meta, out / "dsm_from_true_heights.tif")
-    for name, path in (("GCCC DSM", dsm), ("DSM from the true height maps (the floor on this grid)", gt_dsm)):
+    for name, path in ((f"{matcher} DSM", dsm), ("DSM from the true height maps (the floor on this grid)", gt_dsm)):
         stem = "accuracy_report" if path == dsm else "accuracy_report_true_heights"
         res = qgis_run(args.qgis_process, "tcsatmvs:dsmaccuracy", DSM=path, REFERENCE=scene / "dsm.tif",
                        CLASSES=scene / "classes.tif", REGION=scene / "coverage.tif",

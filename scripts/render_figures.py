@@ -1,6 +1,6 @@
 """Render the README's pictures: a DSM as the plugin styles it, and the accuracy report's plots.
 
-``python scripts/render_figures.py --dsm demo_output/dsm_gccc.tif --report
+``python scripts/render_figures.py --dsm demo_output/dsm.tif --report
 demo_output/accuracy_report.html --out docs`` (after ``make demo``): the DSM is loaded into a
 headless QGIS project, styled by the plugin's post-processor (terrain ramp plus a grouped
 hillshade) and rendered; the report's first plots are copied out of the HTML.

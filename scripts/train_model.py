@@ -91,7 +91,8 @@ def main() -> None:
                 "data": args.data, "recommended_default": False}
         if os.path.exists(card):  # keep what the benchmarks wrote (recommended_default, figures)
             old = json.loads(open(card).read())
-            info = {**info, **{k: v for k, v in old.items() if k in ("recommended_default", "benchmarks")}}
+            info = {**info, **{k: v for k, v in old.items() if k in ("recommended_default", "default_from_gsd_m",
+                                                                    "default_rule", "benchmarks")}}
         with open(card, "w") as f:
             json.dump(info, f, indent=1)
         print(f"best weights copied to {args.export}, card {card}")

@@ -303,6 +303,27 @@ def test_reconstruct_dsm_algorithm(processing, tmp_path):
     assert (tmp_path / "maps" / "view_1_fused.tif").exists()
 
 
+def test_reconstruct_dsm_default_matcher_is_automatic(processing, tmp_path):
+    """METHOD defaults to 2 (automatic): at 2.1 m GSD the network, when torch and the weights are there."""
+    import json
+
+    from qgis.core import QgsApplication
+
+    from tcsatmvs.engine.matching import network_available
+    from tcsatmvs.engine.synthetic import make_scene
+
+    alg = QgsApplication.processingRegistry().algorithmById("tcsatmvs:reconstructdsm")
+    method = alg.parameterDefinition("METHOD")
+    assert len(method.options()) == 3 and method.defaultValue() == 2
+    make_scene(str(tmp_path / "s"), seed=45, size=(160, 160), terrain="mixed")
+    views = [str(tmp_path / "s" / f"view_{i}.tif") for i in range(3)]
+    processing.run("tcsatmvs:reconstructdsm", {"INPUTS": views, "RESOLUTION": 6.0, "DEVICE": 1,
+                                               "OUTPUT": str(tmp_path / "dsm.tif")})
+    summary = json.loads((tmp_path / "dsm.json").read_text())
+    assert summary["method_automatic"] and summary["reference_gsd_m"] == pytest.approx(2.1, abs=0.05)
+    assert summary["method"] == ("tcsatmvs" if network_available() else "gccc")
+
+
 def test_reconstruct_dsm_needs_two_views(processing, tmp_path):
     from qgis.core import QgsProcessingException
 

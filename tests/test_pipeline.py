@@ -145,3 +145,35 @@ def test_the_two_halves_equal_the_whole(scene, tmp_path):
         plain = str(tmp_path / "plain.tif")
         gdal.GetDriverByName("GTiff").Create(plain, 20, 20, 1, gdal.GDT_Float32)
         fuse_height_maps([plain, s["height_maps"][0]], str(tmp_path / "x.tif"))
+
+
+def test_auto_method_follows_the_cards_gsd_rule(scene, tmp_path, monkeypatch):
+    """'auto' picks the network at or above the card's default_from_gsd_m, GCCC below it or
+    without a network; recommended_default true picks the network at every GSD."""
+    import tcsatmvs.engine.matching.matchers as m
+    from tcsatmvs.engine.pipeline import estimate_height_maps
+
+    card = {"recommended_default": False, "default_from_gsd_m": 1.0}
+    monkeypatch.setattr(m, "shipped_card", lambda: dict(card))
+    monkeypatch.setattr(m, "network_available", lambda model_path=None: True)
+    assert [m.default_method(g) for g in (0.5, 0.99, 1.0, 2.1, None)] == \
+        ["gccc", "gccc", "tcsatmvs", "tcsatmvs", "gccc"]
+    card["recommended_default"] = True
+    assert m.default_method(0.3) == m.default_method(None) == "tcsatmvs"
+    card.clear()
+    assert m.default_method(2.1) == "gccc"
+    monkeypatch.setattr(m, "network_available", lambda model_path=None: False)
+    card.update(recommended_default=True, default_from_gsd_m=1.0)
+    assert m.default_method(2.1) == "gccc"
+    monkeypatch.undo()
+
+    out, meta, views = scene  # 2.1 m GSD
+    if not m.network_available():
+        pytest.skip("torch or the shipped weights are missing")
+    s = estimate_height_maps(views, str(tmp_path / "net"), method="auto", max_memory_gb=1.0)
+    assert (s["method"], s["method_automatic"]) == ("tcsatmvs", True)
+    monkeypatch.setattr(m, "shipped_card", lambda: {"recommended_default": False, "default_from_gsd_m": 5.0})
+    s = estimate_height_maps(views, str(tmp_path / "gccc"), method="auto", max_memory_gb=1.0)
+    assert (s["method"], s["method_automatic"]) == ("gccc", True)
+    s = estimate_height_maps(views, str(tmp_path / "explicit"), method="tcsatmvs", max_memory_gb=1.0)
+    assert (s["method"], s["method_automatic"]) == ("tcsatmvs", False)

@@ -38,10 +38,20 @@ def shipped_card() -> dict:
         return {}
 
 
-def default_method() -> str:
-    """"tcsatmvs" when the shipped network can run and its card says it beat GCCC on the
-    benchmarks, else "gccc" (the better matcher is the default, whichever it is)."""
-    if network_available() and shipped_card().get("recommended_default") is True:
+def default_method(gsd: Optional[float] = None) -> str:
+    """"tcsatmvs" when the shipped network can run and its card recommends it, else "gccc" (the
+    better matcher is the default, whichever it is).
+
+    The card recommends the network for every view (``recommended_default: true``) or for views
+    whose ground sampling distance is at least ``default_from_gsd_m`` metres: ``gsd`` (m, the
+    reference view's at the centre; None = unknown, then only the first rule applies)."""
+    if not network_available():
+        return "gccc"
+    card = shipped_card()
+    if card.get("recommended_default") is True:
+        return "tcsatmvs"
+    from_gsd = card.get("default_from_gsd_m")
+    if gsd is not None and isinstance(from_gsd, (int, float)) and gsd >= from_gsd:
         return "tcsatmvs"
     return "gccc"
 
@@ -109,10 +119,11 @@ class NetworkMatcher:
 
 
 def make_matcher(method: str = "auto", device: str = "cpu", model_path: Optional[str] = None,
-                 params: Optional[GCCCParams] = None):
-    """The matcher for ``method`` ("gccc", "tcsatmvs" or "auto": :func:`default_method`)."""
+                 params: Optional[GCCCParams] = None, gsd: Optional[float] = None):
+    """The matcher for ``method`` ("gccc", "tcsatmvs" or "auto": :func:`default_method` at the
+    views' ``gsd``, metres)."""
     if method in (None, "", "auto"):
-        method = default_method()
+        method = default_method(gsd)
     if method == "gccc":
         return GCCCMatcher(params, device)
     if method == "tcsatmvs":

@@ -17,9 +17,9 @@ from ..matching import GCCCParams
 from ..rpc import RPCError, RPCModel
 from .heightmaps import estimate_all, tile_size_for_memory
 from ..rpc.geodesy import utm_epsg
-from .reconstruct import (MEDIAN_SIZE, fuse_and_write, ground_sampling_distance, pipeline_matcher,
-                          write_height_maps)
-from .views import PipelineError, View, prepare
+from .reconstruct import (MEDIAN_SIZE, fuse_and_write, ground_sampling_distance, is_auto,
+                          prepared_matcher, write_height_maps)
+from .views import PipelineError, View
 
 
 def estimate_height_maps(views: Sequence[str], out_folder: str, reference: Optional[str] = None,
@@ -29,13 +29,13 @@ def estimate_height_maps(views: Sequence[str], out_folder: str, reference: Optio
                          progress: Optional[Callable[[float, str], None]] = None,
                          is_canceled: Optional[Callable[[], bool]] = None) -> dict:
     """Height and confidence rasters of every view into ``out_folder``; returns their paths."""
-    matcher = pipeline_matcher(method, device, model_path, params)
-    ordered, (lo, hi) = prepare(views, reference, height_range)
+    matcher, ordered, (lo, hi) = prepared_matcher(method, device, model_path, params, views, reference,
+                                                  height_range)
     tile_hw = tile_size_for_memory(max_memory_gb, bytes_per_pixel=matcher.bytes_per_tile_pixel)
     maps = estimate_all(ordered, (lo, hi), matcher, tile_hw, progress, is_canceled)
     paths = write_height_maps(out_folder, ordered, maps)
     summary = {"views": [v.path for v in ordered], "reference": ordered[0].path,
-               "method": matcher.name, "min_confidence": matcher.min_confidence, "height_range_m": [lo, hi],
+               "method": matcher.name, "method_automatic": is_auto(method), "min_confidence": matcher.min_confidence, "height_range_m": [lo, hi],
                "height_maps": paths[0::2], "confidences": paths[1::2]}
     atomic_write_text(os.path.join(out_folder, "heightmaps.json"), json.dumps(summary, indent=2))
     return summary

@@ -131,12 +131,33 @@ def fuse_and_write(views: Sequence[View], heights, confidences, out_dsm: str, re
     return {"fused": fused, "points": int(x_size), "grid": grid, "dsm": dsm, "median": median}
 
 
-def pipeline_matcher(method: str, device: str, model_path: Optional[str], params: Optional[GCCCParams]):
-    """The matcher for ``method``; an unknown method, device or bad weights → PipelineError."""
+def is_auto(method: Optional[str]) -> bool:
+    """True for the method that is chosen from the views ("auto", "" or None)."""
+    return method in (None, "", "auto")
+
+
+def pipeline_matcher(method: str, device: str, model_path: Optional[str], params: Optional[GCCCParams],
+                     reference: Optional[View] = None):
+    """The matcher for ``method``; an unknown method, device or bad weights → PipelineError.
+
+    "auto" chooses by the ``reference`` view's ground sampling distance at its RPC's height
+    offset (:func:`..matching.default_method`)."""
+    gsd = None if reference is None else ground_sampling_distance(reference, reference.rpc.height_off)
     try:
-        return make_matcher(method, device, model_path, params)
+        return make_matcher(method, device, model_path, params, gsd)
     except MatcherError as exc:
         raise PipelineError(str(exc)) from None
+
+
+def prepared_matcher(method: str, device: str, model_path: Optional[str], params: Optional[GCCCParams],
+                     views: Sequence[str], reference: Optional[str], height_range):
+    """(matcher, ordered views, (h_lo, h_hi)): an explicit method is checked before the views are
+    read (bad weights fail fast); "auto" is resolved once the reference view is known."""
+    matcher = None if is_auto(method) else pipeline_matcher(method, device, model_path, params)
+    ordered, heights = prepare(views, reference, height_range)
+    if matcher is None:
+        matcher = pipeline_matcher(method, device, model_path, params, ordered[0])
+    return matcher, ordered, heights
 
 
 def reconstruct_dsm(
@@ -167,7 +188,9 @@ def reconstruct_dsm(
         out_dsm: GeoTIFF to write; a JSON summary is written beside it (``.json``).
         method: "gccc" (classical, no weights), "tcsatmvs" (the network; ``model_path``
             its weights, default the shipped ``models/tcsatmvs_synthetic.pt``) or "auto"
-            (the default: the network where its card recommends it, else GCCC).
+            (the default: the network where the shipped weights' card recommends it for the
+            reference view's ground sampling distance, else GCCC; ``model_path`` is used when
+            the network is chosen).
         device: "auto" (CUDA when torch sees a GPU), "cpu" or "cuda".
         reference: the view whose geometry leads (default: the most nadir); every view
             serves as reference in turn for the height maps.
@@ -189,12 +212,14 @@ def reconstruct_dsm(
     from pyproj import CRS
 
     report = progress or (lambda f, m: None)
-    matcher = pipeline_matcher(method, device, model_path, params)
     if max_memory_gb <= 0:
         raise PipelineError(f"max_memory_gb must be positive, got {max_memory_gb}")
     t0 = time.perf_counter()
-    ordered, (h_lo, h_hi) = prepare(views, reference, height_range)
+    matcher, ordered, (h_lo, h_hi) = prepared_matcher(method, device, model_path, params, views, reference,
+                                                      height_range)
     ref = ordered[0]
+    gsd = ground_sampling_distance(ref, ref.rpc.height_off)
+    report(0.0, f"matcher {matcher.name}" + (f" (automatic at {gsd:.2f} m GSD)" if is_auto(method) else ""))
     lon_c, lat_c = ref.rpc.localize((ref.width - 1) / 2, (ref.height - 1) / 2, 0.5 * (h_lo + h_hi))
     if crs is None:
         out_crs = CRS.from_epsg(utm_epsg(float(lon_c), float(lat_c)))
@@ -203,7 +228,7 @@ def reconstruct_dsm(
             out_crs = CRS.from_user_input(crs)
         except Exception:
             raise PipelineError(f"unknown CRS {crs!r}") from None
-    res = float(resolution) if resolution else 2.5 * ground_sampling_distance(ref, ref.rpc.height_off)
+    res = float(resolution) if resolution else 2.5 * gsd
     tile_hw = tile_size_for_memory(max_memory_gb, bytes_per_pixel=matcher.bytes_per_tile_pixel)
     timings = {"setup": time.perf_counter() - t0}
 
@@ -229,7 +254,8 @@ def reconstruct_dsm(
                    "height_map_valid": float(np.isfinite(m[0]).mean()),
                    "consistent": float(np.isfinite(f).mean())}
                   for v, m, f in zip(ordered, maps, fused)],
-        "reference": ref.path, "method": matcher.name, "device": matcher.device,
+        "reference": ref.path, "method": matcher.name, "method_automatic": is_auto(method),
+        "reference_gsd_m": round(gsd, 4), "device": matcher.device,
         "min_confidence": matcher.min_confidence, "height_range_m": [h_lo, h_hi],
         "tile_size": list(tile_hw), "points": int(x_size), "crs": out_crs.to_string(),
         "resolution_m": res, "aggregation": aggregation, "median_size": median_size, "dsm": out_dsm,
