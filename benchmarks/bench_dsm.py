@@ -59,8 +59,13 @@ def main() -> None:
     ap.add_argument("--model", help="network weights (default models/tcsatmvs_synthetic.pt)")
     ap.add_argument("--scene-dir", help="reuse the scene in this folder (generated there first if it "
                     "holds none), so that the peak memory reported is the pipeline's alone")
+    ap.add_argument("--heights", help="height range MIN,MAX (m) given to the pipeline (default the RPCs', "
+                    "which for a synthetic scene is its own, tight range; a real RPC's spans a kilometre and more)")
+    ap.add_argument("--no-probe", action="store_true", help="network: search the given range as it is, "
+                    "without the reduced-resolution GCCC probe of the tile's heights (NetworkMatcher.probe_range)")
     args = ap.parse_args()
     from tcsatmvs.engine.accuracy import evaluate_dsm
+    from tcsatmvs.engine.matching.matchers import NetworkMatcher
     from tcsatmvs.engine.matching import GCCCParams
     from tcsatmvs.engine.pipeline import reconstruct_dsm
     from tcsatmvs.engine.synthetic import make_scene
@@ -76,6 +81,17 @@ def main() -> None:
                 return
         meta = json.loads((scene / "scene.json").read_text())
         views = [str(scene / v["file"]) for v in meta["view"]]
+        if args.no_probe:
+            NetworkMatcher.probe_range = False
+        heights = None
+        if args.heights:
+            try:
+                heights = tuple(float(v) for v in args.heights.split(","))
+            except ValueError:
+                sys.exit(f"bench_dsm: --heights {args.heights!r}: MIN,MAX in metres expected")
+        print(f"height range given: {'%g-%g m' % heights if heights else 'the RPCs'}; scene "
+              f"{meta['height_range_m'][0]:.1f}-{meta['height_range_m'][1]:.1f} m; network height probe "
+              f"{'off' if args.no_probe else 'on'}", flush=True)
         # judged where every view sees the ground (coverage.tif), as a real reference DSM is
         # clipped to the views' overlap
         region = dict(region=str(scene / "coverage.tif"), region_min=len(views))
@@ -84,6 +100,7 @@ def main() -> None:
             base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
             t = time.perf_counter()
             s = reconstruct_dsm(views, f"{tmp}/dsm_{method}.tif", method=method, model_path=args.model,
+                                height_range=heights,
                                 max_memory_gb=args.max_memory_gb, out_height_maps=f"{tmp}/maps_{method}",
                                 **({"median_size": args.median} if args.median else {}),
                                 **({"params": GCCCParams(window=args.window)} if args.window else {}))

@@ -74,7 +74,11 @@ def main() -> None:
                     "(default the pipeline's, NetworkMatcher.stage2_planes)")
     ap.add_argument("--min-confidence", type=float, help="network: confidence below which a pixel has "
                     "no height (default the pipeline's, NetworkMatcher.min_confidence)")
+    ap.add_argument("--no-probe", action="store_true", help="network: search the given range as it is, "
+                    "without the reduced-resolution GCCC probe of the tile's heights (NetworkMatcher.probe_range)")
     args = ap.parse_args()
+    if args.no_probe:
+        NetworkMatcher.probe_range = False
     views = sorted(str(p) for p in Path(args.data).glob("img_*.tif"))
     if len(views) < 2:
         sys.exit(f"bench_real_gsd: {args.data}: at least two images img_*.tif expected, found {len(views)}")
@@ -92,7 +96,7 @@ def main() -> None:
     if any(not 0 < s <= 1 for s in scales):
         sys.exit(f"bench_real_gsd: --scales must lie in (0, 1], got {args.scales}")
     print(f"{len(views)} views from {args.data}, {args.gsd:g} m, heights {lo:g}-{hi:g} m; network: "
-          f"stage-2 planes {NetworkMatcher.stage2_planes}, "
+          f"stage-2 planes {NetworkMatcher.stage2_planes}, height probe {'on' if NetworkMatcher.probe_range else 'off'}, "
           f"min confidence {NetworkMatcher.min_confidence:g}", flush=True)
     with tempfile.TemporaryDirectory() as tmp:
         for f in scales:

@@ -101,6 +101,9 @@ class NetworkMatcher:
     #: instead of all of them (TCSatMVS.forward; None = Eq. 7, as trained): 1 did not lower the
     #: selection scene's DSM MAE with run 10's weights (1.28 → 1.30 m; models/README.md)
     local_expectation: Optional[int] = None
+    #: search the heights a reduced-resolution GCCC finds in the tile (with margins) instead of a
+    #: much wider given range (height_probe.py: the network is trained on its scenes' ranges)
+    probe_range: bool = True
 
     def __init__(self, model_path: Optional[str] = None, device: str = "auto") -> None:
         from ..network import ModelError, load_model
@@ -113,7 +116,10 @@ class NetworkMatcher:
 
     def __call__(self, ref_img, ref_rpc, src_imgs, src_rpcs, heights):
         from ..network.inference import network_height_map
+        from .height_probe import probe_height_range
 
+        if self.probe_range:
+            heights = probe_height_range(ref_img, ref_rpc, src_imgs, src_rpcs, heights, self.device)
         return network_height_map(self.model, ref_img, ref_rpc, src_imgs, src_rpcs, heights, self.device,
                                   self.min_confidence, self.stage2_planes, self.local_expectation)
 
