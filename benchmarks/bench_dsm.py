@@ -110,7 +110,8 @@ def main() -> None:
             hm = heightmap_scores(scene, meta, f"{tmp}/maps_{method}")
             print(f"  {method} height maps (image geometry, before fusion): MAE {hm['mae']:.2f} m, "
                   f"< 2.5 m {100 * hm['within_2_5m']:.1f}%, < 7.5 m {100 * hm['within_7_5m']:.1f}%, "
-                  f"completeness {100 * hm['completeness']:.1f}%", flush=True)
+                  f"completeness {100 * hm['completeness']:.1f}%; consistent across views "
+                  + "/".join(f"{100 * v['consistent']:.0f}" for v in s["views"]) + " %", flush=True)
         floor = rasterize_ground_truth(scene, meta, Path(tmp) / "true.tif")
         rows = []
         for resampling in ("max", "bilinear"):  # the truth aggregated as the DSM is, and plain

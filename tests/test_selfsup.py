@@ -9,7 +9,8 @@ import torch
 from tcsatmvs.engine.datasets.whu_tlc import standardize
 from tcsatmvs.engine.network.selfsup import (UnlabelledError, UnlabelledScene, parse_scenes,
                                              photometric_error, selfsup_loss, ssim_error)
-from tcsatmvs.engine.network.train import TrainConfig, TrainingError, _window, train
+from tcsatmvs.engine.network.train import TrainConfig, TrainingError, train
+from tcsatmvs.engine.network.windows import reach_window
 from tcsatmvs.engine.pipeline.views import load_views
 
 
@@ -41,7 +42,7 @@ def test_photometric_error_is_lowest_at_the_true_heights(scene):
     imgs = [views[0].read(c0, r0, w, h)]
     rpcs = [views[0].rpc.crop(c0, r0, w, h)]
     for v in views[1:]:
-        a, c, ww, hh = _window(views[0].rpc, v.rpc, r0, c0, h, w, (lo, hi), (v.height, v.width))
+        a, c, ww, hh = reach_window(views[0].rpc, v.rpc, r0, c0, h, w, (lo, hi), (v.height, v.width))
         imgs.append(v.read(a, c, ww, hh))
         rpcs.append(v.rpc.crop(a, c, ww, hh))
     t = [torch.as_tensor(standardize(i))[None, None] for i in imgs]

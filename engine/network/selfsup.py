@@ -27,6 +27,7 @@ from typing import Optional, Sequence
 
 from ..errors import EngineError
 from .warping import PairWarp, upsample_strided
+from .windows import reach_window
 
 #: stage weights of the photometric loss, those of Eq. (11)
 STAGE_WEIGHTS = (0.5, 2.0)
@@ -145,7 +146,6 @@ class UnlabelledScene:
         import torch
 
         from ..datasets.whu_tlc import standardize
-        from .train import _window
 
         k = rng.randrange(len(self.views))
         order = [k] + [i for i in range(len(self.views)) if i != k]
@@ -157,7 +157,7 @@ class UnlabelledScene:
         rpcs = [ref.rpc.crop(c0, r0, w, h)]
         for i in order[1:]:
             src = self.views[i]
-            a, c, ww, hh = _window(ref.rpc, src.rpc, r0, c0, h, w, self.height_range, (src.height, src.width))
+            a, c, ww, hh = reach_window(ref.rpc, src.rpc, r0, c0, h, w, self.height_range, (src.height, src.width))
             views.append(src.read(a, c, ww, hh))
             rpcs.append(src.rpc.crop(a, c, ww, hh))
         tensors = [torch.as_tensor(standardize(v), device=device)[None, None] for v in views]

@@ -29,12 +29,12 @@ from ..accuracy.metrics import heightmap_metrics
 from ..datasets.whu_tlc import WHUTLCDataset, rpc_from_vector
 from ..errors import EngineError
 from ..matching.matchers import MatcherError, resolve_device
-from ..pipeline.heightmaps import border_reach
 from .augment import Photometric
 from .loss import tcsatmvs_loss
 from .model import TCSatMVS
 from .selfsup import UnlabelledError, parse_scenes, selfsup_loss
 from .weights import save_model
+from .windows import reach_window
 
 
 class TrainingError(EngineError, ValueError):
@@ -83,18 +83,6 @@ def seed_everything(seed: int) -> None:
     torch.manual_seed(seed)
 
 
-def _window(rpc_ref, rpc_src, r0, c0, h, w, heights, src_hw, margin=16):
-    """(c0, r0, w, h) of the source pixels reachable from a reference window, clipped to the
-    source and never empty (a training sample always has all its views)."""
-    cols, rows = border_reach(rpc_ref, rpc_src, c0, r0, w, h, heights, samples=5)
-    H, W = src_hw
-    a = int(np.clip(np.floor(np.nanmin(cols)) - margin, 0, W - 1))
-    b = int(np.clip(np.ceil(np.nanmax(cols)) + margin + 1, a + 1, W))
-    c = int(np.clip(np.floor(np.nanmin(rows)) - margin, 0, H - 1))
-    d = int(np.clip(np.ceil(np.nanmax(rows)) + margin + 1, c + 1, H))
-    return a, c, b - a, d - c
-
-
 def prepare_sample(item: dict, crop_hw: Optional[tuple], rng: random.Random, device: str):
     """Tensors for one forward pass: (images, rpcs, height_range, height, mask) on ``device``.
 
@@ -114,7 +102,7 @@ def prepare_sample(item: dict, crop_hw: Optional[tuple], rng: random.Random, dev
         c0 = 4 * rng.randrange(0, (W - w) // 4 + 1)
         new_views, new_rpcs = [views[0][..., r0:r0 + h, c0:c0 + w]], [rpcs[0].crop(c0, r0, w, h)]
         for img, rpc in zip(views[1:], rpcs[1:]):
-            a, c, ww, hh = _window(rpcs[0], rpc, r0, c0, h, w, (lo, hi), (H, W))
+            a, c, ww, hh = reach_window(rpcs[0], rpc, r0, c0, h, w, (lo, hi), (H, W))
             new_views.append(img[..., c:c + hh, a:a + ww])
             new_rpcs.append(rpc.crop(a, c, ww, hh))
         views, rpcs = new_views, new_rpcs
