@@ -167,6 +167,15 @@ def test_auto_method_follows_the_cards_gsd_rule(scene, tmp_path, monkeypatch):
     assert m.default_method(2.1) == "gccc"
     monkeypatch.undo()
 
+    from types import SimpleNamespace
+
+    from tcsatmvs.engine.pipeline.reconstruct import matcher_message
+
+    gccc, net = SimpleNamespace(name="gccc"), SimpleNamespace(name="tcsatmvs")
+    assert "not used" in matcher_message(gccc, "auto", 0.5, "mine.pt")
+    assert "not used" not in matcher_message(net, "auto", 2.1, "mine.pt")
+    assert matcher_message(gccc, "gccc", 0.5, None) == "matcher gccc"
+
     out, meta, views = scene  # 2.1 m GSD
     if not m.network_available():
         pytest.skip("torch or the shipped weights are missing")

@@ -3,10 +3,11 @@
 The network is trained on crops whose height range is their scene's (tens to a hundred and
 fifty metres), and its first stage divides whatever range it is given into 32 planes. A real
 scene's range, as RPCs give it (HEIGHT_OFF ± HEIGHT_SCALE: a kilometre and more) or as a user
-sets it to be safe, is many times wider; on a synthetic 2.1 m scene a 1,000 m range instead of
-its own 109 m raised the network's height-map MAE from 1.5 to 33 m (DSM 1.43 → 2.09 m,
-completeness 99.0 → 82.5 %), while GCCC, whose coarse-to-fine pyramid only sweeps the whole
-range at its coarsest level, did not move. So before the network runs, GCCC matches the tile
+sets it to be safe, is many times wider; on a synthetic 2.1 m scene (seed 101) 0–1,000 m
+instead of its RPCs' 292–421 m raised the network's height-map MAE from 1.40 to 33.3 m (DSM
+1.26 → 2.09 m, completeness 99.1 → 82.5 %), while GCCC, whose coarse-to-fine pyramid only
+sweeps the whole range at its coarsest level, kept its accuracy (DSM 1.61 → 1.58 m, though its
+completeness fell from 96.4 to 92.7 %). So before the network runs, GCCC matches the tile
 with the views downsampled (cheap: a quarter of the pixels at factor 2) over the given range,
 and the network searches the heights it found, widened by a margin, when they are much
 narrower than the range given.

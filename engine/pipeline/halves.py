@@ -17,7 +17,7 @@ from ..matching import GCCCParams
 from ..rpc import RPCError, RPCModel
 from .heightmaps import estimate_all, tile_size_for_memory
 from ..rpc.geodesy import utm_epsg
-from .reconstruct import (MEDIAN_SIZE, fuse_and_write, ground_sampling_distance, is_auto,
+from .reconstruct import (MEDIAN_SIZE, fuse_and_write, ground_sampling_distance, is_auto, matcher_message,
                           prepared_matcher, write_height_maps)
 from .views import PipelineError, View
 
@@ -31,11 +31,15 @@ def estimate_height_maps(views: Sequence[str], out_folder: str, reference: Optio
     """Height and confidence rasters of every view into ``out_folder``; returns their paths."""
     matcher, ordered, (lo, hi) = prepared_matcher(method, device, model_path, params, views, reference,
                                                   height_range)
+    if progress is not None:
+        gsd = ground_sampling_distance(ordered[0], ordered[0].rpc.height_off)
+        progress(0.0, matcher_message(matcher, method, gsd, model_path))
     tile_hw = tile_size_for_memory(max_memory_gb, bytes_per_pixel=matcher.bytes_per_tile_pixel)
     maps = estimate_all(ordered, (lo, hi), matcher, tile_hw, progress, is_canceled)
     paths = write_height_maps(out_folder, ordered, maps)
     summary = {"views": [v.path for v in ordered], "reference": ordered[0].path,
-               "method": matcher.name, "method_automatic": is_auto(method), "min_confidence": matcher.min_confidence, "height_range_m": [lo, hi],
+               "method": matcher.name, "method_automatic": is_auto(method),
+               "min_confidence": matcher.min_confidence, "height_range_m": [lo, hi],
                "height_maps": paths[0::2], "confidences": paths[1::2]}
     atomic_write_text(os.path.join(out_folder, "heightmaps.json"), json.dumps(summary, indent=2))
     return summary

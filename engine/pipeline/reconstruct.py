@@ -149,6 +149,16 @@ def pipeline_matcher(method: str, device: str, model_path: Optional[str], params
         raise PipelineError(str(exc)) from None
 
 
+def matcher_message(matcher, method: Optional[str], gsd: float, model_path: Optional[str]) -> str:
+    """The progress line naming the matcher; says so when "auto" left given weights unused."""
+    if not is_auto(method):
+        return f"matcher {matcher.name}"
+    msg = f"matcher {matcher.name} (automatic at {gsd:.2f} m GSD)"
+    if model_path and matcher.name != "tcsatmvs":
+        msg += f"; the weights {model_path} are not used: choose the method tcsatmvs to use them"
+    return msg
+
+
 def prepared_matcher(method: str, device: str, model_path: Optional[str], params: Optional[GCCCParams],
                      views: Sequence[str], reference: Optional[str], height_range):
     """(matcher, ordered views, (h_lo, h_hi)): an explicit method is checked before the views are
@@ -219,7 +229,7 @@ def reconstruct_dsm(
                                                       height_range)
     ref = ordered[0]
     gsd = ground_sampling_distance(ref, ref.rpc.height_off)
-    report(0.0, f"matcher {matcher.name}" + (f" (automatic at {gsd:.2f} m GSD)" if is_auto(method) else ""))
+    report(0.0, matcher_message(matcher, method, gsd, model_path))
     lon_c, lat_c = ref.rpc.localize((ref.width - 1) / 2, (ref.height - 1) / 2, 0.5 * (h_lo + h_hi))
     if crs is None:
         out_crs = CRS.from_epsg(utm_epsg(float(lon_c), float(lat_c)))
