@@ -85,3 +85,21 @@ def test_the_network_is_accurate_over_a_wide_range_only_with_the_probe(scene):
     with_probe, without, own = mae(wide, True), mae(wide, False), mae((lo, hi), False)
     assert with_probe < 0.7 * without, (with_probe, without)
     assert with_probe < own + 0.3, (with_probe, own)
+
+
+def test_gccc_adds_coarse_planes_over_a_wide_range(tile):
+    """64 coarsest-level planes over ±4,000 m are ~13 px of parallax apart and alias (1 % of the
+    pixels within 2.5 m when written); with max_step_px (the default: 512 planes here) GCCC stays
+    near its accuracy over the scene's own range (68 against 74 %)."""
+    from tcsatmvs.engine.matching.gccc import GCCCParams, gccc_height_map
+
+    ref, rpc, srcs, rpcs, truth, (lo, hi) = tile
+    wide = (lo - 4000.0, hi + 4000.0)
+
+    def within(params):
+        h, _ = gccc_height_map(ref, rpc, srcs, rpcs, wide, params)
+        return float(np.mean(np.abs(h - truth)[np.isfinite(truth)] < 2.5))
+
+    dense, fixed = within(GCCCParams()), within(GCCCParams(max_step_px=None))
+    own = float(np.mean(np.abs(gccc_height_map(ref, rpc, srcs, rpcs, (lo, hi))[0] - truth)[np.isfinite(truth)] < 2.5))
+    assert dense > fixed + 0.3 and dense > own - 0.1, (dense, fixed, own)

@@ -31,7 +31,13 @@ class GCCCParams:
     """Matching parameters (defaults tuned on synthetic scenes of other seeds than the tests')."""
 
     levels: int = 3            # pyramid levels (factor 2 between them)
-    planes: int = 64           # height hypotheses at the coarsest level
+    planes: int = 64           # height hypotheses at the coarsest level (at least; see max_step_px)
+    #: more coarsest-level planes where the range needs them, so that neighbouring planes are at
+    #: most this many pixels of parallax apart there (up to max_planes); None = exactly ``planes``.
+    #: 64 planes over a kilometre-wide RPC range alias: the La Réunion pair over its RPCs'
+    #: −20–2,610 m (5 px apart at 1/4 resolution) gave 38/41 % consistent pixels.
+    max_step_px: Optional[float] = 1.0
+    max_planes: int = 512
     fine_planes: int = 15      # hypotheses per pixel at the finer levels
     window: Optional[int] = None  # correlation window (pixels, odd); None: from the GSD
     #                              (window_for_gsd: 5 at ZY-3's 2.1 m, 9 at Pléiades' 0.5 m)
@@ -172,7 +178,11 @@ def gccc_height_map(
         px_per_m = max(w.parallax_rate() for w in warps)
         metres_per_px = 1.0 / max(px_per_m, 1e-9)
         if height is None:
-            planes = torch.linspace(h_lo, h_hi, params.planes, dtype=torch.float32, device=dev)
+            n = params.planes
+            if params.max_step_px:
+                need = int(np.ceil((h_hi - h_lo) * px_per_m / params.max_step_px)) + 1
+                n = max(n, min(need, params.max_planes))
+            planes = torch.linspace(h_lo, h_hi, n, dtype=torch.float32, device=dev)
             heights = planes[:, None, None].expand(-1, *shape).contiguous()
         else:
             import torch.nn.functional as F
