@@ -7,7 +7,7 @@ sets it to be safe, is many times wider; on a synthetic 2.1 m scene (seed 101) 0
 instead of its RPCs' 292–421 m raised the network's height-map MAE from 1.40 to 33.3 m (DSM
 1.26 → 2.09 m, completeness 99.1 → 82.5 %), while GCCC, whose coarse-to-fine pyramid only
 sweeps the whole range at its coarsest level, kept its accuracy (DSM 1.61 → 1.58 m, though its
-completeness fell from 96.4 to 92.7 %). So before the network runs, GCCC matches the tile
+completeness fell from 96.4 to 93.7 %). So before the network runs, GCCC matches the tile
 with the views downsampled (cheap: a quarter of the pixels at factor 2) over the given range,
 and the network searches the heights it found, widened by a margin, when they are much
 narrower than the range given.
