@@ -5,10 +5,12 @@ from qgis.core import (
     QgsProcessingParameterRasterLayer,
 )
 
+from ..engine.matching.matchers import METHODS as MATCHERS
+
 #: enum order is stable: 0 = GCCC, 1 = TC-SatMVS, 2 = automatic (the engine's names below)
 METHODS = ("GCCC (classical, no weights)", "TC-SatMVS (network)",
            "Automatic (the better matcher for the views' ground sampling distance)")
-ENGINE_METHODS = ("gccc", "tcsatmvs", "auto")
+ENGINE_METHODS = (*MATCHERS, "auto")
 DEVICES = ("auto", "cpu", "cuda")
 
 

@@ -17,8 +17,8 @@ from ..matching import GCCCParams
 from ..rpc import RPCError, RPCModel
 from .heightmaps import estimate_all, tile_size_for_memory
 from ..rpc.geodesy import utm_epsg
-from .reconstruct import (MEDIAN_SIZE, fuse_and_write, ground_sampling_distance, is_auto, matcher_message,
-                          prepared_matcher, write_height_maps)
+from .reconstruct import (MEDIAN_SIZE, fuse_and_write, ground_sampling_distance, is_auto, prepared_matcher,
+                          write_height_maps)
 from .views import PipelineError, View
 
 
@@ -29,11 +29,8 @@ def estimate_height_maps(views: Sequence[str], out_folder: str, reference: Optio
                          progress: Optional[Callable[[float, str], None]] = None,
                          is_canceled: Optional[Callable[[], bool]] = None) -> dict:
     """Height and confidence rasters of every view into ``out_folder``; returns their paths."""
-    matcher, ordered, (lo, hi) = prepared_matcher(method, device, model_path, params, views, reference,
-                                                  height_range)
-    if progress is not None:
-        gsd = ground_sampling_distance(ordered[0], ordered[0].rpc.height_off)
-        progress(0.0, matcher_message(matcher, method, gsd, model_path))
+    matcher, ordered, (lo, hi), _ = prepared_matcher(method, device, model_path, params, views, reference,
+                                                     height_range, progress or (lambda f, m: None))
     tile_hw = tile_size_for_memory(max_memory_gb, bytes_per_pixel=matcher.bytes_per_tile_pixel)
     maps = estimate_all(ordered, (lo, hi), matcher, tile_hw, progress, is_canceled)
     paths = write_height_maps(out_folder, ordered, maps)

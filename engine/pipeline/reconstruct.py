@@ -137,12 +137,11 @@ def is_auto(method: Optional[str]) -> bool:
 
 
 def pipeline_matcher(method: str, device: str, model_path: Optional[str], params: Optional[GCCCParams],
-                     reference: Optional[View] = None):
+                     gsd: Optional[float] = None):
     """The matcher for ``method``; an unknown method, device or bad weights → PipelineError.
 
-    "auto" chooses by the ``reference`` view's ground sampling distance at its RPC's height
-    offset (:func:`..matching.default_method`)."""
-    gsd = None if reference is None else ground_sampling_distance(reference, reference.rpc.height_off)
+    "auto" chooses by the reference view's ground sampling distance ``gsd`` (m;
+    :func:`..matching.default_method`)."""
     try:
         return make_matcher(method, device, model_path, params, gsd)
     except MatcherError as exc:
@@ -160,14 +159,18 @@ def matcher_message(matcher, method: Optional[str], gsd: float, model_path: Opti
 
 
 def prepared_matcher(method: str, device: str, model_path: Optional[str], params: Optional[GCCCParams],
-                     views: Sequence[str], reference: Optional[str], height_range):
-    """(matcher, ordered views, (h_lo, h_hi)): an explicit method is checked before the views are
-    read (bad weights fail fast); "auto" is resolved once the reference view is known."""
+                     views: Sequence[str], reference: Optional[str], height_range,
+                     report: Callable[[float, str], None]):
+    """(matcher, ordered views, (h_lo, h_hi), the reference's GSD in metres at its RPC's height
+    offset); ``report`` gets the line naming the matcher. An explicit method is checked before the
+    views are read (bad weights fail fast); "auto" is resolved once the reference view is known."""
     matcher = None if is_auto(method) else pipeline_matcher(method, device, model_path, params)
     ordered, heights = prepare(views, reference, height_range)
+    gsd = ground_sampling_distance(ordered[0], ordered[0].rpc.height_off)
     if matcher is None:
-        matcher = pipeline_matcher(method, device, model_path, params, ordered[0])
-    return matcher, ordered, heights
+        matcher = pipeline_matcher(method, device, model_path, params, gsd)
+    report(0.0, matcher_message(matcher, method, gsd, model_path))
+    return matcher, ordered, heights, gsd
 
 
 def reconstruct_dsm(
@@ -225,11 +228,9 @@ def reconstruct_dsm(
     if max_memory_gb <= 0:
         raise PipelineError(f"max_memory_gb must be positive, got {max_memory_gb}")
     t0 = time.perf_counter()
-    matcher, ordered, (h_lo, h_hi) = prepared_matcher(method, device, model_path, params, views, reference,
-                                                      height_range)
+    matcher, ordered, (h_lo, h_hi), gsd = prepared_matcher(method, device, model_path, params, views,
+                                                           reference, height_range, report)
     ref = ordered[0]
-    gsd = ground_sampling_distance(ref, ref.rpc.height_off)
-    report(0.0, matcher_message(matcher, method, gsd, model_path))
     lon_c, lat_c = ref.rpc.localize((ref.width - 1) / 2, (ref.height - 1) / 2, 0.5 * (h_lo + h_hi))
     if crs is None:
         out_crs = CRS.from_epsg(utm_epsg(float(lon_c), float(lat_c)))
