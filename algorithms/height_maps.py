@@ -8,8 +8,9 @@ from qgis.core import (
 
 from .base import BaseAlgorithm, require_torch
 from .styles import DsmStyle, style_on_load
-from .view_parameters import (add_memory_parameter, add_view_parameters, optional_number,
-                              read_matcher_parameters, read_view_parameters)
+from .view_parameters import (add_adaptation_parameters, add_memory_parameter, add_view_parameters,
+                              optional_number, read_adaptation_parameters, read_matcher_parameters,
+                              read_view_parameters)
 
 AGGREGATIONS = ("max", "median", "mean")
 
@@ -36,6 +37,7 @@ class EstimateHeightMapsAlgorithm(BaseAlgorithm):
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
         add_view_parameters(self)
         add_memory_parameter(self)
+        add_adaptation_parameters(self)
         self.addParameter(QgsProcessingParameterFolderDestination("OUTPUT_FOLDER", self.tr("Height maps folder")))
         self.addOutput(QgsProcessingOutputMultipleLayers("HEIGHT_MAPS", self.tr("Height maps")))
         self.addOutput(QgsProcessingOutputMultipleLayers("CONFIDENCES", self.tr("Confidences")))
@@ -46,16 +48,21 @@ class EstimateHeightMapsAlgorithm(BaseAlgorithm):
 
         paths, reference, heights = read_view_parameters(self, parameters, context)
         method, model, device = read_matcher_parameters(self, parameters, context)
+        adapt, adapted = read_adaptation_parameters(self, parameters, context)
         folder = self.parameterAsString(parameters, "OUTPUT_FOLDER", context)
         s = self.run_engine(lambda: estimate_height_maps(
             paths, folder, reference=reference, height_range=heights,
             method=method, model_path=model, device=device,
+            adapt_iterations=adapt, out_adapted_model=adapted,
             max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context),
             progress=self.reporter(feedback),
             is_canceled=feedback.isCanceled), feedback, self.tr("Canceled: no height map was written"))
         if s is None:
             return {}
-        return {"OUTPUT_FOLDER": folder, "HEIGHT_MAPS": s["height_maps"], "CONFIDENCES": s["confidences"]}
+        result = {"OUTPUT_FOLDER": folder, "HEIGHT_MAPS": s["height_maps"], "CONFIDENCES": s["confidences"]}
+        if adapted and s.get("adaptation"):
+            result["OUTPUT_ADAPTED_MODEL"] = adapted
+        return result
 
 
 class FuseHeightMapsAlgorithm(BaseAlgorithm):

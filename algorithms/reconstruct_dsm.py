@@ -7,8 +7,9 @@ from qgis.core import (
 
 from .base import BaseAlgorithm, require_torch
 from .styles import DsmStyle, style_on_load
-from .view_parameters import (add_memory_parameter, add_view_parameters, optional_number,
-                              read_matcher_parameters, read_view_parameters)
+from .view_parameters import (add_adaptation_parameters, add_memory_parameter, add_view_parameters,
+                              optional_number, read_adaptation_parameters, read_matcher_parameters,
+                              read_view_parameters)
 
 
 class ReconstructDsmAlgorithm(BaseAlgorithm):
@@ -43,7 +44,13 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
         "cpu, cuda. <b>Height min / max</b> (m, ellipsoidal): default HEIGHT_OFF ± HEIGHT_SCALE "
         "intersected over views. <b>Resolution</b> (m): default 2.5 x the reference's GSD. "
         "<b>CRS</b>: default the UTM zone of the scene centre. <b>Max memory</b> (GB, default 4) "
-        "bounds the tile size. <b>Fill holes</b> (cells, default 0 = no interpolation). Optional "
+        "bounds the tile size. <b>Fill holes</b> (cells, default 0 = no interpolation). "
+        "<b>Adapt the network</b> (iterations, default 0 = no; TC-SatMVS only): before matching, "
+        "fine-tune the network on random windows of these views, self-supervised (each source warped "
+        "onto the reference at the predicted heights must look like it; no reference heights needed); "
+        "300 iterations take about 7 minutes on a 2-core CPU and made the height maps more complete "
+        "and more consistent across views on real and synthetic scenes (see the README); the adapted "
+        "weights can be saved and given as <b>Network weights</b> for more of the same scene. Optional "
         "outputs: a LAS point cloud and a folder of per-view height, confidence and fused rasters "
         "(image geometry, RPC attached); a JSON summary is written beside the DSM. Both matchers "
         "need PyTorch."
@@ -58,6 +65,7 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
         self.addParameter(QgsProcessingParameterNumber(
             "FILL_HOLES", self.tr("Fill holes up to (cells; 0 = no interpolation)"),
             QgsProcessingParameterNumber.Integer, 0, minValue=0))
+        add_adaptation_parameters(self)
         self.addParameter(QgsProcessingParameterRasterDestination("OUTPUT", self.tr("DSM")))
         self.addParameter(QgsProcessingParameterFileDestination(
             "OUTPUT_POINTS", self.tr("Point cloud (LAS)"), self.tr("LAS files (*.las)"), optional=True,
@@ -71,6 +79,7 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
 
         paths, reference, heights = read_view_parameters(self, parameters, context)
         method, model, device = read_matcher_parameters(self, parameters, context)
+        adapt, adapted = read_adaptation_parameters(self, parameters, context)
 
         crs = self.parameterAsCrs(parameters, "CRS", context)
         out = self.parameterAsOutputLayer(parameters, "OUTPUT", context)
@@ -84,6 +93,7 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
         summary = self.run_engine(lambda: reconstruct_dsm(
             paths, out, reference=reference, height_range=heights,
             method=method, model_path=model, device=device,
+            adapt_iterations=adapt, out_adapted_model=adapted,
             resolution=optional_number(self, parameters, "RESOLUTION", context),
             crs=crs.authid() if crs.isValid() else None,
             max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context),
@@ -100,4 +110,6 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
             result["OUTPUT_POINTS"] = points
         if maps:
             result["OUTPUT_HEIGHT_MAPS"] = maps
+        if adapted and summary.get("adaptation"):
+            result["OUTPUT_ADAPTED_MODEL"] = adapted
         return result

@@ -1,8 +1,8 @@
 """The view parameters shared by reconstructdsm and estimateheightmaps."""
 from qgis.core import (
     QgsProcessing, QgsProcessingException, QgsProcessingParameterEnum, QgsProcessingParameterFile,
-    QgsProcessingParameterMultipleLayers, QgsProcessingParameterNumber,
-    QgsProcessingParameterRasterLayer,
+    QgsProcessingParameterFileDestination, QgsProcessingParameterMultipleLayers,
+    QgsProcessingParameterNumber, QgsProcessingParameterRasterLayer,
 )
 
 from ..engine.matching.matchers import METHODS as MATCHERS
@@ -31,6 +31,24 @@ def add_view_parameters(alg) -> None:
                         ("HEIGHT_MAX", alg.tr("Maximum height (m)"))):
         alg.addParameter(QgsProcessingParameterNumber(
             name, label, QgsProcessingParameterNumber.Double, optional=True))
+
+
+def add_adaptation_parameters(alg) -> None:
+    """ADAPT_ITERATIONS and OUTPUT_ADAPTED_MODEL (self-supervised fine-tuning on the views; the
+    engine checks the upper bound, engine.network.adapt.MAX_ITERATIONS, which needs torch)."""
+    alg.addParameter(QgsProcessingParameterNumber(
+        "ADAPT_ITERATIONS", alg.tr("Adapt the network to these views first (iterations; 0 = no)"),
+        QgsProcessingParameterNumber.Integer, 0, minValue=0))
+    alg.addParameter(QgsProcessingParameterFileDestination(
+        "OUTPUT_ADAPTED_MODEL", alg.tr("Adapted network weights"), alg.tr("Network weights (*.pt)"),
+        optional=True, createByDefault=False))
+
+
+def read_adaptation_parameters(alg, parameters, context):
+    """(iterations, adapted weights path or None) from ADAPT_ITERATIONS, OUTPUT_ADAPTED_MODEL."""
+    out = alg.parameterAsFileOutput(parameters, "OUTPUT_ADAPTED_MODEL", context) \
+        if parameters.get("OUTPUT_ADAPTED_MODEL") else None
+    return alg.parameterAsInt(parameters, "ADAPT_ITERATIONS", context), out or None
 
 
 def add_memory_parameter(alg) -> None:

@@ -53,7 +53,9 @@ def main() -> None:
                     help="ground sampling distance of a generated scene in metres (default 2.1)")
     ap.add_argument("--max-memory-gb", type=float, default=4.0)
     ap.add_argument("--methods", default="gccc", help="comma-separated: gccc, tcsatmvs (the network, "
-                    "shipped weights unless --model)")
+                    "shipped weights unless --model), tcsatmvs+adapt (the network adapted to the views first, "
+                    "--adapt iterations)")
+    ap.add_argument("--adapt", type=int, default=300, help="adaptation iterations of tcsatmvs+adapt (default 300)")
     ap.add_argument("--median", type=int, help="median size of the height maps (default the pipeline's)")
     ap.add_argument("--window", type=int, help="GCCC correlation window (default GCCCParams')")
     ap.add_argument("--model", help="network weights (default models/tcsatmvs_synthetic.pt)")
@@ -97,10 +99,13 @@ def main() -> None:
         region = dict(region=str(scene / "coverage.tif"), region_min=len(views))
         runs = []
         for method in args.methods.split(","):
+            if method not in ("gccc", "tcsatmvs", "tcsatmvs+adapt"):
+                sys.exit(f"bench_dsm: --methods: unknown method {method!r}")
             base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
             t = time.perf_counter()
-            s = reconstruct_dsm(views, f"{tmp}/dsm_{method}.tif", method=method, model_path=args.model,
-                                height_range=heights,
+            s = reconstruct_dsm(views, f"{tmp}/dsm_{method}.tif", method=method.split("+")[0],
+                                model_path=args.model, height_range=heights,
+                                adapt_iterations=args.adapt if method.endswith("+adapt") else 0,
                                 max_memory_gb=args.max_memory_gb, out_height_maps=f"{tmp}/maps_{method}",
                                 **({"median_size": args.median} if args.median else {}),
                                 **({"params": GCCCParams(window=args.window)} if args.window else {}))
@@ -128,12 +133,12 @@ def main() -> None:
         print(f"  {name:36s} MAE {m['mae']:.2f} m, RMSE {m['rmse']:.2f} m, < 2.5 m {100 * m['within_2_5m']:.1f}%,"
               f" completeness {100 * m['completeness']:.1f}%, bias {m['bias']:+.2f} m, NMAD {m['nmad']:.2f} m")
     by = {name: m for name, m in rows}
-    if len(runs) == 2:
-        a, b = runs[0][0], runs[1][0]
+    a = runs[0][0]
+    for b, _, wall, _, _, _ in runs[1:]:  # every later method against the first, same run
         ma, mb = by[f"{a}, reference by max"], by[f"{b}, reference by max"]
         print(f"  {b} / {a}: MAE ratio {mb['mae'] / ma['mae']:.3f}, completeness "
               f"{100 * (mb['completeness'] - ma['completeness']):+.1f} points, time ratio "
-              f"{runs[1][2] / runs[0][2]:.2f}")
+              f"{wall / runs[0][2]:.2f}")
 
 
 if __name__ == "__main__":

@@ -69,7 +69,9 @@ def main() -> None:
     ap.add_argument("--heights", default="50,330", help="height range MIN,MAX in metres")
     ap.add_argument("--model", default=None, help="network weights (default: the shipped ones)")
     ap.add_argument("--methods", default="gccc,tcsatmvs",
-                    help="matchers, comma-separated (default both; the agreement needs both)")
+                    help="matchers, comma-separated: gccc, tcsatmvs, tcsatmvs+adapt (the network adapted "
+                    "to the views first, --adapt iterations); default the first two; the agreement needs both")
+    ap.add_argument("--adapt", type=int, default=300, help="adaptation iterations of tcsatmvs+adapt (default 300)")
     ap.add_argument("--stage2-planes", type=int, help="network: stage-2 planes at inference "
                     "(default the pipeline's, NetworkMatcher.stage2_planes)")
     ap.add_argument("--min-confidence", type=float, help="network: confidence below which a pixel has "
@@ -91,8 +93,8 @@ def main() -> None:
     except ValueError:
         sys.exit(f"bench_real_gsd: --scales {args.scales!r} / --heights {args.heights!r}: numbers expected")
     methods = [m for m in args.methods.split(",") if m]
-    if not methods or any(m not in ("gccc", "tcsatmvs") for m in methods):
-        sys.exit(f"bench_real_gsd: --methods {args.methods!r}: gccc and/or tcsatmvs expected")
+    if not methods or any(m not in ("gccc", "tcsatmvs", "tcsatmvs+adapt") for m in methods):
+        sys.exit(f"bench_real_gsd: --methods {args.methods!r}: gccc, tcsatmvs and/or tcsatmvs+adapt expected")
     if any(not 0 < s <= 1 for s in scales):
         sys.exit(f"bench_real_gsd: --scales must lie in (0, 1], got {args.scales}")
     print(f"{len(views)} views from {args.data}, {args.gsd:g} m, heights {lo:g}-{hi:g} m; network: "
@@ -108,18 +110,20 @@ def main() -> None:
             for method in methods:
                 out = os.path.join(folder, f"{method}.tif")
                 t = time.perf_counter()
-                s = reconstruct_dsm(vs, out, method=method, height_range=(lo, hi), resolution=2 * gsd,
-                                    model_path=args.model if method == "tcsatmvs" else None)
+                s = reconstruct_dsm(vs, out, method=method.split("+")[0], height_range=(lo, hi),
+                                    resolution=2 * gsd,
+                                    model_path=args.model if method != "gccc" else None,
+                                    adapt_iterations=args.adapt if method.endswith("+adapt") else 0)
                 dt = time.perf_counter() - t
                 r = open_raster(out)
                 cover = float(np.mean(np.isfinite(read_on_grid(r, r.grid))))
                 cons = "/".join(f"{100 * v['consistent']:.0f}" for v in s["views"])
                 valid = "/".join(f"{100 * v['height_map_valid']:.0f}" for v in s["views"])
-                print(f"  GSD {gsd:g} m (scale {f:g}), DSM {2 * gsd:g} m, {method:8s}: with a height {valid} %, "
+                print(f"  GSD {gsd:g} m (scale {f:g}), DSM {2 * gsd:g} m, {method:14s}: with a height {valid} %, "
                       f"consistent {cons} %, "
                       f"DSM coverage {100 * cover:.1f} %, {dt:.1f} s", flush=True)
                 dsms[method] = out
-            if len(dsms) == 2:
+            if "gccc" in dsms and "tcsatmvs" in dsms:
                 print(f"  GSD {gsd:g} m: network − GCCC {agreement(dsms['tcsatmvs'], dsms['gccc'])}", flush=True)
 
 

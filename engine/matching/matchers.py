@@ -114,12 +114,27 @@ class NetworkMatcher:
         except ModelError as exc:
             raise MatcherError(str(exc)) from None
 
-    def __call__(self, ref_img, ref_rpc, src_imgs, src_rpcs, heights):
-        from ..network.inference import network_height_map
+    def _narrow(self, ref_img, ref_rpc, src_imgs, src_rpcs, heights):
         from .height_probe import probe_height_range
 
-        if self.probe_range:
-            heights = probe_height_range(ref_img, ref_rpc, src_imgs, src_rpcs, heights, self.device)
+        if not self.probe_range:
+            return heights
+        return probe_height_range(ref_img, ref_rpc, src_imgs, src_rpcs, heights, self.device)
+
+    def adapt(self, views, heights, iterations: int, progress=None, is_canceled=None) -> dict:
+        """Fine-tune this matcher's network on ``views`` (``pipeline.views.View``) before it
+        matches them, self-supervised (:func:`..network.adapt.adapt_model`; each window's range
+        narrowed by the probe as at inference); returns its summary."""
+        from ..network.adapt import adapt_model
+
+        return adapt_model(self.model, views, heights, iterations, self.device,
+                           narrow=lambda imgs, rpcs, h: self._narrow(imgs[0], rpcs[0], imgs[1:], rpcs[1:], h),
+                           progress=progress, is_canceled=is_canceled)
+
+    def __call__(self, ref_img, ref_rpc, src_imgs, src_rpcs, heights):
+        from ..network.inference import network_height_map
+
+        heights = self._narrow(ref_img, ref_rpc, src_imgs, src_rpcs, heights)
         return network_height_map(self.model, ref_img, ref_rpc, src_imgs, src_rpcs, heights, self.device,
                                   self.min_confidence, self.stage2_planes, self.local_expectation)
 

@@ -133,12 +133,25 @@ class UnlabelledScene:
         if not hi > lo:
             raise UnlabelledError(f"real scene {list(paths)}: empty height range [{lo}, {hi}] m")
         try:
-            self.views, self.height_range = prepare(list(paths), heights=(lo, hi))
+            views, heights = prepare(list(paths), heights=(lo, hi))
         except PipelineError as exc:
             raise UnlabelledError(f"real scene: {exc}") from None
-        for v in self.views:
+        self._set(views, heights)
+
+    @classmethod
+    def of_views(cls, views, height_range: tuple[float, float]) -> "UnlabelledScene":
+        """The scene of views already read (``pipeline.views.View``, the reference first)."""
+        scene = cls.__new__(cls)
+        scene._set(list(views), tuple(float(v) for v in height_range))
+        return scene
+
+    def _set(self, views, height_range) -> None:
+        if len(views) < 2:
+            raise UnlabelledError(f"a real scene needs at least two views, got {len(views)}")
+        for v in views:
             if min(v.width, v.height) < 64:
                 raise UnlabelledError(f"{v.path}: {v.width} x {v.height} px, at least 64 x 64 needed")
+        self.views, self.height_range = views, height_range
 
     def sample(self, crop_hw: tuple[int, int], rng: random.Random, device: str):
         """(views, rpcs, height_range) of a random reference window (any view may be the

@@ -17,8 +17,8 @@ from ..matching import GCCCParams
 from ..rpc import RPCError, RPCModel
 from .heightmaps import estimate_all, tile_size_for_memory
 from ..rpc.geodesy import utm_epsg
-from .reconstruct import (MEDIAN_SIZE, fuse_and_write, ground_sampling_distance, is_auto, prepared_matcher,
-                          write_height_maps)
+from .reconstruct import (MEDIAN_SIZE, adapt_matcher, fuse_and_write, ground_sampling_distance, is_auto,
+                          prepared_matcher, write_height_maps)
 from .views import PipelineError, View
 
 
@@ -26,18 +26,25 @@ def estimate_height_maps(views: Sequence[str], out_folder: str, reference: Optio
                          height_range=None, max_memory_gb: float = 4.0,
                          params: Optional[GCCCParams] = None, device: str = "auto",
                          method: str = "auto", model_path: Optional[str] = None,
+                         adapt_iterations: int = 0, out_adapted_model: Optional[str] = None,
                          progress: Optional[Callable[[float, str], None]] = None,
                          is_canceled: Optional[Callable[[], bool]] = None) -> dict:
-    """Height and confidence rasters of every view into ``out_folder``; returns their paths."""
+    """Height and confidence rasters of every view into ``out_folder``; returns their paths.
+    ``adapt_iterations``, ``out_adapted_model``: as for :func:`reconstruct_dsm`."""
+    report = progress or (lambda f, m: None)
     matcher, ordered, (lo, hi), _ = prepared_matcher(method, device, model_path, params, views, reference,
-                                                     height_range, progress or (lambda f, m: None))
+                                                     height_range, report)
     tile_hw = tile_size_for_memory(max_memory_gb, bytes_per_pixel=matcher.bytes_per_tile_pixel)
-    maps = estimate_all(ordered, (lo, hi), matcher, tile_hw, progress, is_canceled)
+    adaptation = adapt_matcher(matcher, ordered, (lo, hi), adapt_iterations, out_adapted_model,
+                               lambda f, m: report(0.45 * f, m), is_canceled)
+    start = 0.0 if adaptation is None else 0.45
+    maps = estimate_all(ordered, (lo, hi), matcher, tile_hw,
+                        lambda f, m: report(start + (1 - start) * f, m), is_canceled)
     paths = write_height_maps(out_folder, ordered, maps)
     summary = {"views": [v.path for v in ordered], "reference": ordered[0].path,
                "method": matcher.name, "method_automatic": is_auto(method),
                "min_confidence": matcher.min_confidence, "height_range_m": [lo, hi],
-               "height_maps": paths[0::2], "confidences": paths[1::2]}
+               "adaptation": adaptation, "height_maps": paths[0::2], "confidences": paths[1::2]}
     atomic_write_text(os.path.join(out_folder, "heightmaps.json"), json.dumps(summary, indent=2))
     return summary
 

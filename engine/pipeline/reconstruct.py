@@ -173,6 +173,42 @@ def prepared_matcher(method: str, device: str, model_path: Optional[str], params
     return matcher, ordered, heights, gsd
 
 
+def adapt_matcher(matcher, views: Sequence, heights: tuple[float, float], iterations: int,
+                  out_model: Optional[str], report: Callable[[float, str], None],
+                  is_canceled: Optional[Callable[[], bool]] = None) -> Optional[dict]:
+    """Fine-tune the network matcher on ``views`` for ``iterations`` (0: none) before matching
+    (:func:`..network.adapt.adapt_model`); ``report`` gets fractions in [0, 1] of the adaptation.
+    Saves the adapted weights to ``out_model`` when given. Returns the adaptation's summary (None
+    when none ran: 0 iterations, or GCCC, which has nothing to adapt — the report says so)."""
+    if not isinstance(iterations, int) or isinstance(iterations, bool) or iterations < 0:
+        raise PipelineError(f"adapt_iterations must be a whole number ≥ 0, got {iterations!r}")
+    if iterations == 0:
+        if out_model:
+            raise PipelineError(f"an adapted model ({out_model}) was asked for without adaptation "
+                                "iterations: set adapt_iterations > 0")
+        return None
+    if matcher.name != "tcsatmvs":
+        report(0.0, f"adaptation ({iterations} iterations) skipped: it fine-tunes the network and "
+                    f"the matcher is {matcher.name}")
+        return None
+    from ..network import save_model
+    from ..network.adapt import AdaptationError
+
+    try:
+        result = matcher.adapt(views, heights, iterations, report, is_canceled)
+    except AdaptationError as exc:
+        raise PipelineError(str(exc)) from None
+    if result["canceled"]:
+        raise InterruptedError("canceled")
+    report(1.0, f"adapted to the views: {result['iterations']} iterations in {result['seconds']:.0f} s, "
+                f"photometric loss {result['loss_before']:.3f} → {result['loss_after']:.3f}")
+    if out_model:
+        save_model(matcher.model, out_model, {"adapted_to": [v.path for v in views],
+                                              "height_range_m": list(heights), **result})
+        result = {**result, "model": out_model}
+    return result
+
+
 def reconstruct_dsm(
     views: Sequence[str],
     out_dsm: str,
@@ -191,6 +227,8 @@ def reconstruct_dsm(
     params: Optional[GCCCParams] = None,
     device: str = "auto",
     model_path: Optional[str] = None,
+    adapt_iterations: int = 0,
+    out_adapted_model: Optional[str] = None,
     progress: Optional[Callable[[float, str], None]] = None,
     is_canceled: Optional[Callable[[], bool]] = None,
 ) -> dict:
@@ -219,6 +257,10 @@ def reconstruct_dsm(
             many cells from valid ones (0, the default: no interpolation); median_size: a
             NaN-aware k x k median of the height maps before the consistency filter (default:
             about 2.5 m on the ground, :func:`median_for_gsd`; 1 = none).
+        adapt_iterations: fine-tune the network on these views, self-supervised, for this many
+            iterations before matching (0, the default: none; 300 take about 7 min on a 2-core
+            CPU; the network only); out_adapted_model: write the adapted weights there (.pt),
+            optional, to match more of the same scene with them (``model_path``).
     Returns:
         the JSON summary (views, reference, height range, tiles, points, completeness, timings).
     """
@@ -244,8 +286,14 @@ def reconstruct_dsm(
     timings = {"setup": time.perf_counter() - t0}
 
     t1 = time.perf_counter()
+    adaptation = adapt_matcher(matcher, ordered, (h_lo, h_hi), adapt_iterations, out_adapted_model,
+                               lambda f, m: report(0.02 + 0.38 * f, m), is_canceled)
+    start = 0.05 if adaptation is None else 0.4
+    timings["adaptation"] = time.perf_counter() - t1
+
+    t1 = time.perf_counter()
     maps = estimate_all(ordered, (h_lo, h_hi), matcher, tile_hw,
-                        lambda f, m: report(0.05 + 0.75 * f, m), is_canceled)
+                        lambda f, m: report(start + (0.8 - start) * f, m), is_canceled)
     timings["height_maps"] = time.perf_counter() - t1
     if is_canceled is not None and is_canceled():
         raise InterruptedError("canceled")
@@ -268,6 +316,7 @@ def reconstruct_dsm(
         "reference": ref.path, "method": matcher.name, "method_automatic": is_auto(method),
         "reference_gsd_m": round(gsd, 4), "device": matcher.device,
         "min_confidence": matcher.min_confidence, "height_range_m": [h_lo, h_hi],
+        "adaptation": adaptation,
         "tile_size": list(tile_hw), "points": int(x_size), "crs": out_crs.to_string(),
         "resolution_m": res, "aggregation": aggregation, "median_size": median_size, "dsm": out_dsm,
         "dsm_size": [grid.cols, grid.rows], "dsm_valid_cells": float(np.isfinite(dsm).mean()),

@@ -1,0 +1,129 @@
+"""Self-supervised adaptation of the network to the views it is about to match.
+
+The shipped weights are trained on synthetic scenes (and one real Pléiades pair,
+self-supervised): a new sensor, season or landscape differs from all of them.  Before the
+height maps are estimated, the network can be fine-tuned for a few hundred iterations on random
+windows of the very views it will match, with the photometric loss of :mod:`.selfsup` (each
+source warped through the RPCs at the predicted heights must look like the reference; no
+reference heights are needed) — test-time adaptation, as self-supervised MVS does per scene
+(Khot et al. 2019). Our choices, where the paper (which trains with ground truth only) is silent:
+
+* RMSprop as in training (Eq. 10–11's recipe), at :data:`LEARNING_RATE` = 5e-5, 1/20 of the
+  paper's starting rate: enough to move the features in 300 iterations, not enough to unlearn
+  the synthetic heights (no labelled sample anchors them here, unlike ``train --real``);
+* 128 x 256 windows (the CPU training crops), any view as reference;
+* each window's height range narrowed by the matcher's GCCC probe (``height_probe.py``) as at
+  inference, so that a kilometre-wide RPC range does not train the network on ranges it never
+  searches.
+
+Measured (README "Adapting the network to the views"): 300 iterations, about 7 min on a 2-core
+CPU, raised the share of consistent pixels on the held-out Pléiades triplet and the completeness
+of synthetic scenes with known heights.
+
+Shapes: images (1, 1, H, W) standardised per window; heights metres; pixel convention RPC native.
+"""
+from __future__ import annotations
+
+import random
+import time
+from typing import Callable, Optional, Sequence
+
+from ..errors import EngineError
+from .selfsup import UnlabelledError, UnlabelledScene, selfsup_loss
+
+#: RMSprop learning rate of the adaptation (see the module docstring)
+LEARNING_RATE = 5e-5
+#: reference window (rows, cols) of each iteration
+CROP = (128, 256)
+#: weight of the photometric loss (``TrainConfig.selfsup_weight``) and of its smoothness term
+#: (``TrainConfig.smooth_weight``), as in training
+SELFSUP_WEIGHT = 5.0
+SMOOTH_WEIGHT = 0.02
+#: fixed windows on which the loss is reported before and after
+CHECK_WINDOWS = 4
+#: iterations the adaptation accepts at most
+MAX_ITERATIONS = 100_000
+
+
+class AdaptationError(EngineError, ValueError):
+    """Views or settings the adaptation cannot use (which one, what is wrong)."""
+
+
+def _windows(scene: UnlabelledScene, n: int, rng: random.Random, device: str, narrow):
+    """``n`` samples (views, rpcs, height_range), the range narrowed by ``narrow`` when given."""
+    out = []
+    for _ in range(n):
+        v, r, h = scene.sample(CROP, rng, device)
+        if narrow is not None:
+            h = narrow([t[0, 0].cpu().numpy() for t in v], r, h)
+        out.append((v, r, h))
+    return out
+
+
+def _loss(model, sample):
+    v, r, h = sample
+    return selfsup_loss(model(v, r, h), v, r, h, SMOOTH_WEIGHT, model.planes[0])[0]
+
+
+def _mean_loss(model, samples) -> float:
+    import torch
+
+    model.eval()
+    with torch.no_grad():
+        vals = [float(_loss(model, s)) for s in samples]
+    return sum(vals) / max(len(vals), 1)
+
+
+def adapt_model(model, views: Sequence, height_range: tuple[float, float], iterations: int,
+                device: str = "cpu",
+                narrow: Optional[Callable[[list, list, tuple], tuple]] = None,
+                lr: float = LEARNING_RATE, seed: int = 0,
+                progress: Optional[Callable[[float, str], None]] = None,
+                is_canceled: Optional[Callable[[], bool]] = None) -> dict:
+    """Fine-tune ``model`` (a :class:`.TCSatMVS`, in place; left in eval mode) on ``views``.
+
+    Args:
+        views: two or more ``pipeline.views.View`` (RPCs attached), each at least 64 x 64 px.
+        height_range: (min, max) metres of the scene's surface.
+        iterations: optimiser steps (≥ 1), one random window each.
+        narrow: ``narrow(images, rpcs, (lo, hi)) → (lo, hi)`` for each window (the probe), optional.
+        seed: windows are drawn from ``random.Random(seed)``: the same call adapts the same way.
+    Returns:
+        {"iterations": steps done, "seconds", "loss_before", "loss_after" (mean photometric loss
+        of :data:`CHECK_WINDOWS` fixed windows), "canceled", "learning_rate"}.
+    """
+    import torch
+
+    if not isinstance(iterations, int) or not 1 <= iterations <= MAX_ITERATIONS:
+        raise AdaptationError(f"adaptation iterations must be an integer in 1..{MAX_ITERATIONS}, "
+                              f"got {iterations!r}")
+    try:
+        scene = UnlabelledScene.of_views(views, height_range)
+    except UnlabelledError as exc:
+        raise AdaptationError(f"cannot adapt the network to these views: {exc}") from None
+    t0 = time.perf_counter()
+    check = _windows(scene, CHECK_WINDOWS, random.Random(seed + 1), device, narrow)
+    before = _mean_loss(model, check)
+    rng = random.Random(seed)
+    opt = torch.optim.RMSprop(model.parameters(), lr=lr)
+    model.train()
+    done, canceled = 0, False
+    try:
+        for k in range(iterations):
+            if is_canceled is not None and is_canceled():
+                canceled = True
+                break
+            (sample,) = _windows(scene, 1, rng, device, narrow)
+            loss = _loss(model, sample)
+            opt.zero_grad()
+            (SELFSUP_WEIGHT * loss).backward()
+            opt.step()
+            done += 1
+            if progress is not None:
+                progress(done / iterations, f"adapting to the views: iteration {done}/{iterations}, "
+                                            f"photometric loss {float(loss.detach()):.3f}")
+    finally:
+        model.eval()
+    after = _mean_loss(model, check) if done else before
+    return {"iterations": done, "seconds": round(time.perf_counter() - t0, 2), "loss_before": round(before, 4),
+            "loss_after": round(after, 4), "canceled": canceled, "learning_rate": lr}
