@@ -368,9 +368,15 @@ def test_reconstruct_dsm_network_method_and_bad_weights(processing, tmp_path):
     assert not (tmp_path / "x.tif").exists()
     res = processing.run("tcsatmvs:reconstructdsm", {
         "INPUTS": views, "METHOD": 1, "MODEL": SHIPPED_WEIGHTS, "DEVICE": 1, "RESOLUTION": 5.0,
+        "ADAPT_ITERATIONS": 2, "OUTPUT_ADAPTED_MODEL": str(tmp_path / "adapted.pt"),
         "OUTPUT": str(tmp_path / "dsm.tif")})
     summary = json.loads((tmp_path / "dsm.json").read_text())
     assert summary["method"] == "tcsatmvs" and summary["device"] == "cpu"
+    # adapted to the views first (self-supervised), the adapted weights saved and loadable
+    assert summary["adaptation"]["iterations"] == 2 and res["OUTPUT_ADAPTED_MODEL"] == str(tmp_path / "adapted.pt")
+    from tcsatmvs.engine.network import load_model
+
+    assert load_model(res["OUTPUT_ADAPTED_MODEL"])[1]["iterations"] == 2
     from osgeo import gdal
 
     assert (gdal.Open(res["OUTPUT"]).ReadAsArray() > -9999).mean() > 0.5

@@ -18,7 +18,7 @@ from ..rpc import RPCError, RPCModel
 from .heightmaps import estimate_all, tile_size_for_memory
 from ..rpc.geodesy import utm_epsg
 from .reconstruct import (MEDIAN_SIZE, adapt_matcher, fuse_and_write, ground_sampling_distance, is_auto,
-                          prepared_matcher, write_height_maps)
+                          prepared_matcher, save_adapted, write_height_maps)
 from .views import PipelineError, View
 
 
@@ -45,6 +45,7 @@ def estimate_height_maps(views: Sequence[str], out_folder: str, reference: Optio
                "method": matcher.name, "method_automatic": is_auto(method),
                "min_confidence": matcher.min_confidence, "height_range_m": [lo, hi],
                "adaptation": adaptation, "height_maps": paths[0::2], "confidences": paths[1::2]}
+    save_adapted(matcher, adaptation, ordered, (lo, hi))
     atomic_write_text(os.path.join(out_folder, "heightmaps.json"), json.dumps(summary, indent=2))
     return summary
 

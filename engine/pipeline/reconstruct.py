@@ -10,6 +10,7 @@ the end and atomically: complete or absent.
 from __future__ import annotations
 
 import json
+import numbers
 import os
 import time
 from typing import Callable, Optional, Sequence
@@ -178,10 +179,12 @@ def adapt_matcher(matcher, views: Sequence, heights: tuple[float, float], iterat
                   is_canceled: Optional[Callable[[], bool]] = None) -> Optional[dict]:
     """Fine-tune the network matcher on ``views`` for ``iterations`` (0: none) before matching
     (:func:`..network.adapt.adapt_model`); ``report`` gets fractions in [0, 1] of the adaptation.
-    Saves the adapted weights to ``out_model`` when given. Returns the adaptation's summary (None
-    when none ran: 0 iterations, or GCCC, which has nothing to adapt — the report says so)."""
-    if not isinstance(iterations, int) or isinstance(iterations, bool) or iterations < 0:
+    Returns the adaptation's summary, with ``out_model`` as "model" when given (:func:`save_adapted`
+    writes it at the end); None when none ran (0 iterations, or GCCC, which has nothing to adapt —
+    the report says so)."""
+    if isinstance(iterations, bool) or not isinstance(iterations, numbers.Integral) or iterations < 0:
         raise PipelineError(f"adapt_iterations must be a whole number ≥ 0, got {iterations!r}")
+    iterations = int(iterations)
     if iterations == 0:
         if out_model:
             raise PipelineError(f"an adapted model ({out_model}) was asked for without adaptation "
@@ -189,9 +192,8 @@ def adapt_matcher(matcher, views: Sequence, heights: tuple[float, float], iterat
         return None
     if matcher.name != "tcsatmvs":
         report(0.0, f"adaptation ({iterations} iterations) skipped: it fine-tunes the network and "
-                    f"the matcher is {matcher.name}")
+                    f"the matcher is {matcher.name} (choose the method tcsatmvs to adapt it)")
         return None
-    from ..network import save_model
     from ..network.adapt import AdaptationError
 
     try:
@@ -202,11 +204,18 @@ def adapt_matcher(matcher, views: Sequence, heights: tuple[float, float], iterat
         raise InterruptedError("canceled")
     report(1.0, f"adapted to the views: {result['iterations']} iterations in {result['seconds']:.0f} s, "
                 f"photometric loss {result['loss_before']:.3f} → {result['loss_after']:.3f}")
-    if out_model:
-        save_model(matcher.model, out_model, {"adapted_to": [v.path for v in views],
-                                              "height_range_m": list(heights), **result})
-        result = {**result, "model": out_model}
-    return result
+    return {**result, "model": out_model} if out_model else result
+
+
+def save_adapted(matcher, adaptation: Optional[dict], views: Sequence, heights: tuple[float, float]) -> None:
+    """Write the adapted weights where ``adaptation`` says (its "model"), once the outputs are
+    written (a canceled or failed run leaves none)."""
+    if adaptation and adaptation.get("model"):
+        from ..network import save_model
+
+        meta = {k: v for k, v in adaptation.items() if k != "model"}
+        save_model(matcher.model, adaptation["model"], {"adapted_to": [v.path for v in views],
+                                                        "height_range_m": list(heights), **meta})
 
 
 def reconstruct_dsm(
@@ -322,6 +331,7 @@ def reconstruct_dsm(
         "dsm_size": [grid.cols, grid.rows], "dsm_valid_cells": float(np.isfinite(dsm).mean()),
         "timings_s": timings,
     }
+    save_adapted(matcher, adaptation, ordered, (h_lo, h_hi))
     atomic_write_text(os.path.splitext(out_dsm)[0] + ".json", json.dumps(summary, indent=2))
     report(1.0, "done")
     return summary
