@@ -48,7 +48,7 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
         "<b>Adapt the network</b> (iterations, default 0 = no; TC-SatMVS only): before matching, "
         "fine-tune the network on random windows of these views, self-supervised (each source warped "
         "onto the reference at the predicted heights must look like it; no reference heights needed); "
-        "300 iterations take about 7 minutes on a 2-core CPU and made the height maps more complete "
+        "300 iterations take about 8 minutes on a 2-core CPU and made the height maps more complete "
         "and more consistent across views on real and synthetic scenes (see the README); the adapted "
         "weights can be saved and given as <b>Network weights</b> for more of the same scene. Optional "
         "outputs: a LAS point cloud and a folder of per-view height, confidence and fused rasters "

@@ -267,7 +267,7 @@ def reconstruct_dsm(
             NaN-aware k x k median of the height maps before the consistency filter (default:
             about 2.5 m on the ground, :func:`median_for_gsd`; 1 = none).
         adapt_iterations: fine-tune the network on these views, self-supervised, for this many
-            iterations before matching (0, the default: none; 300 take about 7 min on a 2-core
+            iterations before matching (0, the default: none; 300 take about 8 min on a 2-core
             CPU; the network only); out_adapted_model: write the adapted weights there (.pt),
             optional, to match more of the same scene with them (``model_path``).
     Returns:
