@@ -16,7 +16,7 @@ reference heights are needed) — test-time adaptation, as self-supervised MVS d
   inference, so that a kilometre-wide RPC range does not train the network on ranges it never
   searches.
 
-Measured (README "Adapting the network to the views"): 300 iterations, about 7 min on a 2-core
+Measured (README "Adapting the network to the views"): 300 iterations, about 8 min on a 2-core
 CPU, raised the share of consistent pixels on the held-out Pléiades triplet and the completeness
 of synthetic scenes with known heights.
 
@@ -29,16 +29,16 @@ import time
 from typing import Callable, Optional, Sequence
 
 from ..errors import EngineError
-from .selfsup import UnlabelledError, UnlabelledScene, selfsup_loss
+from .selfsup import UnlabelledError, UnlabelledScene, mean_sample_loss, sample_loss
+from .train import TrainConfig
 
 #: RMSprop learning rate of the adaptation (see the module docstring)
 LEARNING_RATE = 5e-5
 #: reference window (rows, cols) of each iteration
 CROP = (128, 256)
-#: weight of the photometric loss (``TrainConfig.selfsup_weight``) and of its smoothness term
-#: (``TrainConfig.smooth_weight``), as in training
-SELFSUP_WEIGHT = 5.0
-SMOOTH_WEIGHT = 0.02
+#: weight of the photometric loss and of its smoothness term, as in training
+SELFSUP_WEIGHT = TrainConfig.selfsup_weight
+SMOOTH_WEIGHT = TrainConfig.smooth_weight
 #: fixed windows on which the loss is reported before and after
 CHECK_WINDOWS = 4
 #: iterations the adaptation accepts at most
@@ -58,20 +58,6 @@ def _windows(scene: UnlabelledScene, n: int, rng: random.Random, device: str, na
             h = narrow([t[0, 0].cpu().numpy() for t in v], r, h)
         out.append((v, r, h))
     return out
-
-
-def _loss(model, sample):
-    v, r, h = sample
-    return selfsup_loss(model(v, r, h), v, r, h, SMOOTH_WEIGHT, model.planes[0])[0]
-
-
-def _mean_loss(model, samples) -> float:
-    import torch
-
-    model.eval()
-    with torch.no_grad():
-        vals = [float(_loss(model, s)) for s in samples]
-    return sum(vals) / max(len(vals), 1)
 
 
 def adapt_model(model, views: Sequence, height_range: tuple[float, float], iterations: int,
@@ -103,7 +89,7 @@ def adapt_model(model, views: Sequence, height_range: tuple[float, float], itera
         raise AdaptationError(f"cannot adapt the network to these views: {exc}") from None
     t0 = time.perf_counter()
     check = _windows(scene, CHECK_WINDOWS, random.Random(seed + 1), device, narrow)
-    before = _mean_loss(model, check)
+    before = mean_sample_loss(model, check, SMOOTH_WEIGHT)
     rng = random.Random(seed)
     opt = torch.optim.RMSprop(model.parameters(), lr=lr)
     model.train()
@@ -114,7 +100,7 @@ def adapt_model(model, views: Sequence, height_range: tuple[float, float], itera
                 canceled = True
                 break
             (sample,) = _windows(scene, 1, rng, device, narrow)
-            loss = _loss(model, sample)
+            loss = sample_loss(model, sample, SMOOTH_WEIGHT)[0]
             opt.zero_grad()
             (SELFSUP_WEIGHT * loss).backward()
             opt.step()
@@ -124,6 +110,6 @@ def adapt_model(model, views: Sequence, height_range: tuple[float, float], itera
                                             f"photometric loss {float(loss.detach()):.3f}")
     finally:
         model.eval()
-    after = _mean_loss(model, check) if done else before
+    after = mean_sample_loss(model, check, SMOOTH_WEIGHT) if done else before
     return {"iterations": done, "seconds": round(time.perf_counter() - t0, 2), "loss_before": round(before, 4),
             "loss_after": round(after, 4), "canceled": canceled, "learning_rate": lr}

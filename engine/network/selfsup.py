@@ -114,6 +114,28 @@ def selfsup_loss(out: dict, views, rpcs, height_range, smooth_weight: float = 0.
     return total + smooth_weight * sm, parts
 
 
+
+def sample_loss(model, sample, smooth_weight: float = 0.02):
+    """:func:`selfsup_loss` of ``model``'s output for one sample (views, rpcs, height_range)
+    (as :meth:`UnlabelledScene.sample` gives it) → (loss, parts)."""
+    v, r, h = sample
+    return selfsup_loss(model(v, r, h), v, r, h, smooth_weight, model.planes[0])
+
+
+def mean_sample_loss(model, samples, smooth_weight: float = 0.02) -> float:
+    """Mean loss of ``samples`` in eval mode without gradients (the model's mode is restored)."""
+    import numpy as np
+    import torch
+
+    was_training = model.training
+    model.eval()
+    try:
+        with torch.no_grad():
+            return float(np.mean([float(sample_loss(model, s, smooth_weight)[0]) for s in samples]))
+    finally:
+        model.train(was_training)
+
+
 class UnlabelledScene:
     """Real views of one scene (GeoTIFFs with RPCs), cut into training samples; only the windows
     a sample needs are read (a full-size scene is never held in memory).
@@ -187,5 +209,5 @@ def parse_scenes(groups: Sequence[Sequence[str]], ranges: Sequence[Optional[tupl
     return [UnlabelledScene(g, r) for g, r in zip(groups, ranges)]
 
 
-__all__ = ["UnlabelledScene", "UnlabelledError", "selfsup_loss", "photometric_error", "ssim_error",
+__all__ = ["UnlabelledScene", "UnlabelledError", "selfsup_loss", "sample_loss", "mean_sample_loss", "photometric_error", "ssim_error",
            "parse_scenes"]

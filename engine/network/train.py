@@ -32,7 +32,7 @@ from ..matching.matchers import MatcherError, resolve_device
 from .augment import Photometric
 from .loss import tcsatmvs_loss
 from .model import TCSatMVS
-from .selfsup import UnlabelledError, parse_scenes, selfsup_loss
+from .selfsup import UnlabelledError, mean_sample_loss, parse_scenes, sample_loss
 from .weights import save_model
 from .windows import reach_window
 
@@ -139,17 +139,9 @@ def validate_real(model: TCSatMVS, scenes, crop_hw: tuple, device: str, n: int =
                   smooth_weight: float = 0.02) -> float:
     """Mean photometric loss (selfsup.py) of ``n`` fixed windows of each real scene (the same
     windows every epoch: a seeded generator of its own)."""
-    import torch
-
-    model.eval()
-    rng, vals = random.Random(12345), []
-    with torch.no_grad():
-        for scene in scenes:
-            for _ in range(n):
-                v, r, h = scene.sample(crop_hw, rng, device)
-                vals.append(float(selfsup_loss(model(v, r, h), v, r, h, smooth_weight, model.planes[0])[0]))
-    model.train()
-    return float(np.mean(vals))
+    rng = random.Random(12345)
+    samples = [scene.sample(crop_hw, rng, device) for scene in scenes for _ in range(n)]
+    return mean_sample_loss(model, samples, smooth_weight)
 
 
 def plot_curves(log: list[dict], path: str) -> None:
@@ -275,8 +267,8 @@ def train(cfg: TrainConfig, progress: Optional[Callable[[float, str], None]] = N
             opt.zero_grad()
             loss.backward()
             if real:  # gradients of the two samples add up; one graph in memory at a time
-                rv, rr, rh = real_rng.choice(real).sample(real_hw, real_rng, device)
-                ss, _ = selfsup_loss(model(rv, rr, rh), rv, rr, rh, cfg.smooth_weight, cfg.planes[0])
+                ss, _ = sample_loss(model, real_rng.choice(real).sample(real_hw, real_rng, device),
+                                    cfg.smooth_weight)
                 (cfg.selfsup_weight * ss).backward()
                 real_losses.append(float(ss.detach()))
             opt.step()
