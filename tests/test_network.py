@@ -110,6 +110,14 @@ def test_variance_cost_is_eq6_and_leaves_out_views_outside():
     no = torch.zeros_like(yes)
     cost2 = variance_cost(ref, [a, b], [yes, no])
     assert torch.allclose(cost2, torch.stack([ref.expand(2, -1, -1, -1), a]).var(0, unbiased=False), atol=1e-5)
+    # where no source sees a plane the reference is not a perfect match (variance 0) but one
+    # against a zero feature; planes some source sees keep Eq. (6)
+    part = yes.clone()
+    part[1] = False
+    cost3 = variance_cost(ref, [a, b], [part, part])
+    assert torch.allclose(cost3[0], cost[0])
+    assert torch.allclose(cost3[1], (0.25 * ref * ref)[0])
+    assert float(cost3[1].min()) >= 0 and float(cost3[1].mean()) > 0.1
 
 
 def test_regression_expectation_variance_confidence():
