@@ -137,7 +137,8 @@ def main() -> None:
     for b, _, wall, _, _, _ in runs[1:]:  # every later method against the first, same run
         ma, mb = by[f"{a}, reference by max"], by[f"{b}, reference by max"]
         print(f"  {b} / {a}: MAE ratio {mb['mae'] / ma['mae']:.3f}, completeness "
-              f"{100 * (mb['completeness'] - ma['completeness']):+.1f} points, time ratio "
+              f"{100 * (mb['completeness'] - ma['completeness']):+.2f} points ({100 * ma['completeness']:.2f} -> "
+              f"{100 * mb['completeness']:.2f} %), time ratio "
               f"{wall / runs[0][2]:.2f}")
 
 

@@ -60,6 +60,17 @@ _KEEP: list = []
 
 
 @pytest.fixture(scope="session")
+def mixed512(tmp_path_factory):
+    """The folder of a 512 x 512 synthetic 'mixed' scene at 2.1 m GSD (seed 47; views 0 and 2
+    22 degrees off nadir, view 1 nadir)."""
+    from tcsatmvs.engine.synthetic import make_scene
+
+    out = tmp_path_factory.mktemp("mixed512") / "scene"
+    make_scene(str(out), seed=47, size=(512, 512), terrain="mixed")
+    return out
+
+
+@pytest.fixture(scope="session")
 def whu(tmp_path_factory):
     """A WHU-TLC-format folder (train and test) cut from one synthetic urban scene, 800 x 420 px;
     the scene itself is ``whu.parent / "scene"``."""

@@ -7,14 +7,12 @@ from osgeo import gdal
 
 from tcsatmvs.engine.matching.height_probe import NARROW_IF_BELOW, downsample, probe_height_range
 from tcsatmvs.engine.pipeline.views import load_views
-from tcsatmvs.engine.synthetic import make_scene
 
 
 @pytest.fixture(scope="module")
-def scene(tmp_path_factory):
-    """A 512 x 512 'mixed' scene at 2.1 m: (views, nadir index, its true heights, scene range)."""
-    out = tmp_path_factory.mktemp("probe") / "scene"
-    make_scene(str(out), seed=47, size=(512, 512), terrain="mixed")
+def scene(mixed512):
+    """(views, nadir index, its true heights, scene range) of the 512 x 512 'mixed' scene."""
+    out = mixed512
     meta = json.loads((out / "scene.json").read_text())
     views = load_views([str(out / v["file"]) for v in meta["view"]])
     k = meta["nadir_view"]
