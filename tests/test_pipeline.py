@@ -158,6 +158,12 @@ def test_auto_method_follows_the_cards_gsd_rule(scene, tmp_path, monkeypatch):
     monkeypatch.setattr(m, "network_available", lambda model_path=None: True)
     assert [m.default_method(g) for g in (0.5, 0.99, 1.0, 2.1, None)] == \
         ["gccc", "gccc", "tcsatmvs", "tcsatmvs", "gccc"]
+    # a network adapted to the views first has its own threshold where the card gives one
+    assert m.default_method(0.5, adapted=True) == "gccc"
+    card["adapted_default_from_gsd_m"] = 0.45
+    assert [m.default_method(g, adapted=True) for g in (0.4, 0.499, 1.0, None)] == \
+        ["gccc", "tcsatmvs", "tcsatmvs", "gccc"]
+    assert m.default_method(0.499) == "gccc"
     card["recommended_default"] = True
     assert m.default_method(0.3) == m.default_method(None) == "tcsatmvs"
     card.clear()
@@ -186,3 +192,9 @@ def test_auto_method_follows_the_cards_gsd_rule(scene, tmp_path, monkeypatch):
     assert (s["method"], s["method_automatic"]) == ("gccc", True)
     s = estimate_height_maps(views, str(tmp_path / "explicit"), method="tcsatmvs", max_memory_gb=1.0)
     assert (s["method"], s["method_automatic"]) == ("tcsatmvs", False)
+    # 'auto' with adaptation asked for: the card's adapted threshold (here below the scene's 2.1 m)
+    monkeypatch.setattr(m, "shipped_card", lambda: {"recommended_default": False, "default_from_gsd_m": 5.0,
+                                                    "adapted_default_from_gsd_m": 2.0})
+    s = estimate_height_maps(views, str(tmp_path / "adapted"), method="auto", max_memory_gb=1.0,
+                             adapt_iterations=1)
+    assert (s["method"], s["method_automatic"], s["adaptation"]["iterations"]) == ("tcsatmvs", True, 1)

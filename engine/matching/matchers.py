@@ -38,19 +38,23 @@ def shipped_card() -> dict:
         return {}
 
 
-def default_method(gsd: Optional[float] = None) -> str:
+def default_method(gsd: Optional[float] = None, adapted: bool = False) -> str:
     """"tcsatmvs" when the shipped network can run and its card recommends it, else "gccc" (the
     better matcher is the default, whichever it is).
 
     The card recommends the network for every view (``recommended_default: true``) or for views
     whose ground sampling distance is at least ``default_from_gsd_m`` metres: ``gsd`` (m, the
-    reference view's at the centre; None = unknown, then only the first rule applies)."""
+    reference view's at the centre; None = unknown, then only the first rule applies). When the
+    network is to be ``adapted`` to the views first (the pipeline's ``adapt_iterations``), the
+    card's ``adapted_default_from_gsd_m`` replaces ``default_from_gsd_m`` where it is given."""
     if not network_available():
         return "gccc"
     card = shipped_card()
     if card.get("recommended_default") is True:
         return "tcsatmvs"
     from_gsd = card.get("default_from_gsd_m")
+    if adapted and isinstance(card.get("adapted_default_from_gsd_m"), (int, float)):
+        from_gsd = card["adapted_default_from_gsd_m"]
     if gsd is not None and isinstance(from_gsd, (int, float)) and gsd >= from_gsd:
         return "tcsatmvs"
     return "gccc"
@@ -140,11 +144,11 @@ class NetworkMatcher:
 
 
 def make_matcher(method: str = "auto", device: str = "cpu", model_path: Optional[str] = None,
-                 params: Optional[GCCCParams] = None, gsd: Optional[float] = None):
+                 params: Optional[GCCCParams] = None, gsd: Optional[float] = None, adapted: bool = False):
     """The matcher for ``method`` ("gccc", "tcsatmvs" or "auto": :func:`default_method` at the
-    views' ``gsd``, metres)."""
+    views' ``gsd``, metres, for a network ``adapted`` to the views or not)."""
     if method in (None, "", "auto"):
-        method = default_method(gsd)
+        method = default_method(gsd, adapted)
     if method == "gccc":
         return GCCCMatcher(params, device)
     if method == "tcsatmvs":

@@ -33,7 +33,7 @@ def estimate_height_maps(views: Sequence[str], out_folder: str, reference: Optio
     ``adapt_iterations``, ``out_adapted_model``: as for :func:`reconstruct_dsm`."""
     report = progress or (lambda f, m: None)
     matcher, ordered, (lo, hi), _ = prepared_matcher(method, device, model_path, params, views, reference,
-                                                     height_range, report)
+                                                     height_range, report, adapt_iterations)
     tile_hw = tile_size_for_memory(max_memory_gb, bytes_per_pixel=matcher.bytes_per_tile_pixel)
     adaptation = adapt_matcher(matcher, ordered, (lo, hi), adapt_iterations, out_adapted_model,
                                lambda f, m: report(0.45 * f, m), is_canceled)

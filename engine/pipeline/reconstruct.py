@@ -138,13 +138,13 @@ def is_auto(method: Optional[str]) -> bool:
 
 
 def pipeline_matcher(method: str, device: str, model_path: Optional[str], params: Optional[GCCCParams],
-                     gsd: Optional[float] = None):
+                     gsd: Optional[float] = None, adapted: bool = False):
     """The matcher for ``method``; an unknown method, device or bad weights → PipelineError.
 
-    "auto" chooses by the reference view's ground sampling distance ``gsd`` (m;
-    :func:`..matching.default_method`)."""
+    "auto" chooses by the reference view's ground sampling distance ``gsd`` (m) and whether the
+    network is to be ``adapted`` to the views (:func:`..matching.default_method`)."""
     try:
-        return make_matcher(method, device, model_path, params, gsd)
+        return make_matcher(method, device, model_path, params, gsd, adapted)
     except MatcherError as exc:
         raise PipelineError(str(exc)) from None
 
@@ -161,15 +161,18 @@ def matcher_message(matcher, method: Optional[str], gsd: float, model_path: Opti
 
 def prepared_matcher(method: str, device: str, model_path: Optional[str], params: Optional[GCCCParams],
                      views: Sequence[str], reference: Optional[str], height_range,
-                     report: Callable[[float, str], None]):
+                     report: Callable[[float, str], None], adapt_iterations=0):
     """(matcher, ordered views, (h_lo, h_hi), the reference's GSD in metres at its RPC's height
     offset); ``report`` gets the line naming the matcher. An explicit method is checked before the
-    views are read (bad weights fail fast); "auto" is resolved once the reference view is known."""
+    views are read (bad weights fail fast); "auto" is resolved once the reference view is known,
+    for a network adapted to the views when ``adapt_iterations`` is above 0."""
+    adapted = isinstance(adapt_iterations, numbers.Integral) and not isinstance(adapt_iterations, bool) \
+        and adapt_iterations > 0
     matcher = None if is_auto(method) else pipeline_matcher(method, device, model_path, params)
     ordered, heights = prepare(views, reference, height_range)
     gsd = ground_sampling_distance(ordered[0], ordered[0].rpc.height_off)
     if matcher is None:
-        matcher = pipeline_matcher(method, device, model_path, params, gsd)
+        matcher = pipeline_matcher(method, device, model_path, params, gsd, adapted)
     report(0.0, matcher_message(matcher, method, gsd, model_path))
     return matcher, ordered, heights, gsd
 
@@ -280,7 +283,7 @@ def reconstruct_dsm(
         raise PipelineError(f"max_memory_gb must be positive, got {max_memory_gb}")
     t0 = time.perf_counter()
     matcher, ordered, (h_lo, h_hi), gsd = prepared_matcher(method, device, model_path, params, views,
-                                                           reference, height_range, report)
+                                                           reference, height_range, report, adapt_iterations)
     ref = ordered[0]
     lon_c, lat_c = ref.rpc.localize((ref.width - 1) / 2, (ref.height - 1) / 2, 0.5 * (h_lo + h_hi))
     if crs is None:
