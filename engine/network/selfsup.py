@@ -114,7 +114,6 @@ def selfsup_loss(out: dict, views, rpcs, height_range, smooth_weight: float = 0.
     return total + smooth_weight * sm, parts
 
 
-
 def sample_loss(model, sample, smooth_weight: float = 0.02):
     """:func:`selfsup_loss` of ``model``'s output for one sample (views, rpcs, height_range)
     (as :meth:`UnlabelledScene.sample` gives it) → (loss, parts)."""

@@ -166,8 +166,7 @@ def prepared_matcher(method: str, device: str, model_path: Optional[str], params
     offset); ``report`` gets the line naming the matcher. An explicit method is checked before the
     views are read (bad weights fail fast); "auto" is resolved once the reference view is known,
     for a network adapted to the views when ``adapt_iterations`` is above 0."""
-    adapted = isinstance(adapt_iterations, numbers.Integral) and not isinstance(adapt_iterations, bool) \
-        and adapt_iterations > 0
+    adapted = adaptation_iterations(adapt_iterations) > 0
     matcher = None if is_auto(method) else pipeline_matcher(method, device, model_path, params)
     ordered, heights = prepare(views, reference, height_range)
     gsd = ground_sampling_distance(ordered[0], ordered[0].rpc.height_off)
@@ -175,6 +174,13 @@ def prepared_matcher(method: str, device: str, model_path: Optional[str], params
         matcher = pipeline_matcher(method, device, model_path, params, gsd, adapted)
     report(0.0, matcher_message(matcher, method, gsd, model_path))
     return matcher, ordered, heights, gsd
+
+
+def adaptation_iterations(iterations) -> int:
+    """``adapt_iterations`` as an int (a whole number ≥ 0, numpy integers included), else PipelineError."""
+    if isinstance(iterations, bool) or not isinstance(iterations, numbers.Integral) or iterations < 0:
+        raise PipelineError(f"adapt_iterations must be a whole number ≥ 0, got {iterations!r}")
+    return int(iterations)
 
 
 def adapt_matcher(matcher, views: Sequence, heights: tuple[float, float], iterations: int,
@@ -185,9 +191,7 @@ def adapt_matcher(matcher, views: Sequence, heights: tuple[float, float], iterat
     Returns the adaptation's summary, with ``out_model`` as "model" when given (:func:`save_adapted`
     writes it at the end); None when none ran (0 iterations, or GCCC, which has nothing to adapt —
     the report says so)."""
-    if isinstance(iterations, bool) or not isinstance(iterations, numbers.Integral) or iterations < 0:
-        raise PipelineError(f"adapt_iterations must be a whole number ≥ 0, got {iterations!r}")
-    iterations = int(iterations)
+    iterations = adaptation_iterations(iterations)
     if iterations == 0:
         if out_model:
             raise PipelineError(f"an adapted model ({out_model}) was asked for without adaptation "
