@@ -29,7 +29,8 @@ class EstimateHeightMapsAlgorithm(BaseAlgorithm):
         "The first half of 'Reconstruct DSM from views': every view serves as reference in turn and "
         "gets a height map (metres above the ellipsoid, image geometry, the view's RPC attached) and "
         "a confidence raster (TC-SatMVS: probability mass near the estimate, 0 to 1; GCCC: best "
-        "SNCC, −1 to 1). Inspect or edit them, then run 'Fuse height maps' (its minimum confidence "
+        "SNCC, −1 to 1), and with TC-SatMVS a σ raster (the spread of the height probabilities, "
+        "metres, Eq. 8). Inspect or edit them, then run 'Fuse height maps' (its minimum confidence "
         "defaults to the matcher's, read from heightmaps.json). Parameters as in 'Reconstruct DSM "
         "from views'. Needs PyTorch."
     )
@@ -41,6 +42,7 @@ class EstimateHeightMapsAlgorithm(BaseAlgorithm):
         self.addParameter(QgsProcessingParameterFolderDestination("OUTPUT_FOLDER", self.tr("Height maps folder")))
         self.addOutput(QgsProcessingOutputMultipleLayers("HEIGHT_MAPS", self.tr("Height maps")))
         self.addOutput(QgsProcessingOutputMultipleLayers("CONFIDENCES", self.tr("Confidences")))
+        self.addOutput(QgsProcessingOutputMultipleLayers("SIGMAS", self.tr("Height σ (TC-SatMVS)")))
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
         require_torch(self.tr)
@@ -59,7 +61,8 @@ class EstimateHeightMapsAlgorithm(BaseAlgorithm):
             is_canceled=feedback.isCanceled), feedback, self.tr("Canceled: no height map was written"))
         if s is None:
             return {}
-        result = {"OUTPUT_FOLDER": folder, "HEIGHT_MAPS": s["height_maps"], "CONFIDENCES": s["confidences"]}
+        result = {"OUTPUT_FOLDER": folder, "HEIGHT_MAPS": s["height_maps"], "CONFIDENCES": s["confidences"],
+                  "SIGMAS": s["sigmas"] or []}
         if adapted and s.get("adaptation"):
             result["OUTPUT_ADAPTED_MODEL"] = adapted
         return result
@@ -77,7 +80,10 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
         "(reprojection &lt; 1 px, height difference &lt; 2 m, with MIN_VIEWS other maps), turned into points "
         "and rasterized (maximum per cell by default, as Zhao et al. 2024; median or mean). Confidence "
         "rasters are optional (pixels below MIN_CONFIDENCE are dropped; default the matcher's "
-        "threshold recorded in heightmaps.json beside the maps, else 0.5)."
+        "threshold recorded in heightmaps.json beside the maps, else 0.5). With TC-SatMVS's σ rasters "
+        "(SIGMAS, optional) the filter is uncertainty-aware, as in 'Reconstruct DSM from views': a "
+        "pixel no other map agrees with is kept at its own height when its σ is at most 4 GSD and "
+        "no other map's height lies beyond max(2 m, 1.5 σ) of it."
     )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
@@ -85,6 +91,9 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
             "HEIGHT_MAPS", self.tr("Height maps (with RPCs)"), QgsProcessing.TypeRaster))
         self.addParameter(QgsProcessingParameterMultipleLayers(
             "CONFIDENCES", self.tr("Confidences (same order, optional)"), QgsProcessing.TypeRaster,
+            optional=True))
+        self.addParameter(QgsProcessingParameterMultipleLayers(
+            "SIGMAS", self.tr("Height σ rasters (same order, optional)"), QgsProcessing.TypeRaster,
             optional=True))
         self.addParameter(QgsProcessingParameterNumber(
             "RESOLUTION", self.tr("DSM resolution (m)"), QgsProcessingParameterNumber.Double, optional=True))
@@ -107,13 +116,14 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
 
         maps = _paths(self, parameters, "HEIGHT_MAPS", context)
         confs = _paths(self, parameters, "CONFIDENCES", context) if parameters.get("CONFIDENCES") else None
+        sigmas = _paths(self, parameters, "SIGMAS", context) if parameters.get("SIGMAS") else None
         crs = self.parameterAsCrs(parameters, "CRS", context)
         out = self.parameterAsOutputLayer(parameters, "OUTPUT", context)
         points = self.parameterAsFileOutput(parameters, "OUTPUT_POINTS", context) \
             if parameters.get("OUTPUT_POINTS") else None
         res = optional_number(self, parameters, "RESOLUTION", context)
         self.run_engine(lambda: fuse_height_maps(
-            maps, out, confs, resolution=res, crs=crs.authid() if crs.isValid() else None,
+            maps, out, confs, sigmas, resolution=res, crs=crs.authid() if crs.isValid() else None,
             aggregation=AGGREGATIONS[self.parameterAsEnum(parameters, "AGGREGATION", context)],
             min_views=self.parameterAsInt(parameters, "MIN_VIEWS", context), out_points=points,
             min_confidence=optional_number(self, parameters, "MIN_CONFIDENCE", context),

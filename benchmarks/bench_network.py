@@ -50,7 +50,7 @@ def tile_child(folder: str, method: str, device: str, model: str | None) -> None
     times = []
     for _ in range(4):
         t = time.perf_counter()
-        h, c = matcher(imgs[0], rpcs[0], imgs[1:], rpcs[1:], (lo, hi))
+        h, c = matcher(imgs[0], rpcs[0], imgs[1:], rpcs[1:], (lo, hi))[:2]
         if device.startswith("cuda"):
             torch.cuda.synchronize()
         times.append(time.perf_counter() - t)

@@ -19,7 +19,7 @@ def test_off_nadir_border_heights_are_as_good_as_the_interior(mixed512):
     views = load_views([str(mixed512 / v["file"]) for v in meta["view"]])
     k = max(range(len(views)), key=lambda i: abs(meta["view"][i]["pitch_deg"]))  # off nadir
     assert abs(meta["view"][k]["pitch_deg"]) > 10
-    h, _, _ = estimate_height_map(views[k], [v for i, v in enumerate(views) if i != k],
+    h, _, _, _ = estimate_height_map(views[k], [v for i, v in enumerate(views) if i != k],
                                   height_range(views), NetworkMatcher(device="cpu"))
     truth = gdal.Open(str(mixed512 / meta["view"][k]["height_map"])).ReadAsArray().astype(np.float64)
     err = np.abs(h - np.where(truth == meta["nodata"], np.nan, truth))

@@ -89,6 +89,38 @@ def test_consistency_removes_a_planted_outlier(scene):
     assert np.nanmax(np.abs(fused[0] - truth[0])) < 2.0
 
 
+def test_uncertainty_aware_consistency_keeps_an_uncontradicted_view(scene):
+    """The nadir reference is right, both off-nadir maps 15 m off: without σ nothing of the
+    reference survives; with σ it survives, at its own heights, only when the wrong views are
+    uncertain (σ 10 m) and the reference certain (σ 1 m)."""
+    out, meta, views = scene
+    ordered, _ = prepare(views)
+    truth = []
+    for v in ordered:
+        h = gdal.Open(v.path.replace("view_", "height_")).ReadAsArray().astype(np.float32)
+        truth.append(np.where(h > -9999, h, np.nan))
+    planted = [truth[0]] + [t + 15.0 for t in truth[1:]]
+    conf = [np.ones_like(t) for t in truth]
+
+    def ref_kept(sig_ref, sig_others, max_own=4.2):
+        sig = [np.full_like(truth[0], sig_ref)] + [np.full_like(t, sig_others) for t in truth[1:]]
+        fused = consistent_heights(ordered, planted, conf, sigmas=sig, sigma_factor=2.0, max_own_sigma=max_own)
+        return fused[0]
+
+    valid = np.isfinite(truth[0])
+    plain = np.isfinite(consistent_heights(ordered, planted, conf)[0])
+    assert plain[valid].mean() < 0.05
+    kept = ref_kept(1.0, 10.0)
+    assert np.isfinite(kept)[valid].mean() > 0.8
+    rescued = np.isfinite(kept) & ~plain
+    assert np.abs(kept - truth[0])[rescued].max() < 1e-3  # its own height, not averaged with wrong ones
+    assert np.isfinite(ref_kept(1.0, 1.0))[valid].mean() < 0.05   # confidently contradicted
+    assert np.isfinite(ref_kept(8.0, 10.0))[valid].mean() < 0.05  # itself uncertain
+    assert np.isfinite(ref_kept(1.0, 10.0, max_own=0.0))[valid].mean() < 0.05  # rescue off
+    with pytest.raises(ValueError, match="2 sigma maps for 3 height maps"):
+        consistent_heights(ordered, planted, conf, sigmas=[truth[0], truth[1]], max_own_sigma=1.0)
+
+
 def test_end_to_end_small_scene(scene, tmp_path):
     out, meta, views = scene
     from tcsatmvs.engine.accuracy import evaluate_dsm
@@ -135,8 +167,11 @@ def test_the_two_halves_equal_the_whole(scene, tmp_path):
     out, meta, views = scene
     s = estimate_height_maps(views, str(tmp_path / "maps"))
     assert len(s["height_maps"]) == 3 and s["reference"] == views[meta["nadir_view"]]
+    assert s["method"] == "tcsatmvs" and len(s["sigmas"]) == 3  # the network's σ (Eq. 8) beside
     fused = fuse_height_maps(s["height_maps"], str(tmp_path / "dsm.tif"), s["confidences"])
     whole = reconstruct_dsm(views, str(tmp_path / "whole.tif"))
+    assert fused["uncertainty_rescue"] == whole["uncertainty_rescue"] == {
+        "max_own_sigma_m": pytest.approx(4 * whole["reference_gsd_m"], abs=1e-3), "sigma_factor": 1.5}
     a = gdal.Open(str(tmp_path / "dsm.tif")).ReadAsArray()
     b = gdal.Open(str(tmp_path / "whole.tif")).ReadAsArray()
     assert fused["points"] == whole["points"]

@@ -140,7 +140,8 @@ class NetworkMatcher:
 
         heights = self._narrow(ref_img, ref_rpc, src_imgs, src_rpcs, heights)
         return network_height_map(self.model, ref_img, ref_rpc, src_imgs, src_rpcs, heights, self.device,
-                                  self.min_confidence, self.stage2_planes, self.local_expectation)
+                                  self.min_confidence, self.stage2_planes, self.local_expectation,
+                                  with_sigma=True)
 
 
 def make_matcher(method: str = "auto", device: str = "cpu", model_path: Optional[str] = None,

@@ -16,8 +16,10 @@ def network_height_map(model, ref_img: np.ndarray, ref_rpc: RPCModel, src_imgs: 
                        src_rpcs: Sequence[RPCModel], height_range: tuple[float, float],
                        device: str = "cpu", min_confidence: float = 0.0,
                        stage2_planes: Optional[int] = None,
-                       local_expectation: Optional[int] = None) -> tuple[np.ndarray, np.ndarray]:
-    """(height, confidence) (rows, cols) float32 of the reference; height NaN where the
+                       local_expectation: Optional[int] = None,
+                       with_sigma: bool = False) -> tuple[np.ndarray, ...]:
+    """(height, confidence) (rows, cols) float32 of the reference, and with ``with_sigma`` its
+    σ (Eq. 8, metres) as a third; height NaN where the
     confidence (probability mass near the estimate, in [0, 1]) is below ``min_confidence``;
     ``stage2_planes``, ``local_expectation``: see :meth:`TCSatMVS.forward` (None = the model's
     configuration, Eq. 7)."""
@@ -36,4 +38,7 @@ def network_height_map(model, ref_img: np.ndarray, ref_rpc: RPCModel, src_imgs: 
     c = out["confidence"].float().cpu().numpy()
     lo, hi = height_range
     bad = (c < min_confidence) | ~np.isfinite(h) | (h < lo) | (h > hi)
-    return np.where(bad, np.nan, h).astype(np.float32), c.astype(np.float32)
+    h = np.where(bad, np.nan, h).astype(np.float32)
+    if with_sigma:
+        return h, c.astype(np.float32), out["sigma"].float().cpu().numpy().astype(np.float32)
+    return h, c.astype(np.float32)

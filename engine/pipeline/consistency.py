@@ -7,10 +7,21 @@ lands within ``max_reprojection_px`` of p and |h_j − h| is below
 ``max_height_diff`` metres.  Pixels consistent with at least ``min_views``
 other views are kept; their fused height is the mean of h and the consistent
 h_j.  Pixel convention RPC native.
+
+With per-view height uncertainties (``sigmas``, the network's σ of Eq. 8, metres) a pixel
+this test rejects is still kept, at its own height, when it is certain (σ_i ≤
+``max_own_sigma``), at least one other view has a height where it reprojects, and none of
+them contradicts it with confidence: every such h_j lies within max(``max_height_diff``,
+``sigma_factor``·σ_j) of h.  Why (not in the paper): on an untextured roof, a reference
+whose sources all lie on one side of it (an off-nadir view of an along-track triplet) sees
+a plateau of equally good heights, and the expectation of Eq. (7) takes its middle — a
+ramp across the roof, tens of metres from end to end, with a large σ; the nadir view's
+sources lie on both sides, its plateau is centred on the truth and its σ small, yet two
+wrong neighbours left it no view to agree with.
 """
 from __future__ import annotations
 
-from typing import Sequence
+from typing import Optional, Sequence
 
 import numpy as np
 from scipy import ndimage
@@ -21,8 +32,14 @@ from .views import View
 def consistent_heights(views: Sequence[View], heights: Sequence[np.ndarray], confidences: Sequence[np.ndarray],
                        min_confidence: float = 0.5, max_reprojection_px: float = 1.0,
                        max_height_diff: float = 2.0, min_views: int = 1,
-                       chunk: int = 1 << 20) -> list[np.ndarray]:
-    """Filtered, fused height map of every view (float32, NaN where rejected)."""
+                       chunk: int = 1 << 20, sigmas: Optional[Sequence[np.ndarray]] = None,
+                       sigma_factor: float = 2.0, max_own_sigma: float = 0.0) -> list[np.ndarray]:
+    """Filtered, fused height map of every view (float32, NaN where rejected).
+
+    ``sigmas``: None, or one (rows, cols) σ map (m) per view for the rescue above."""
+    if sigmas is not None and len(sigmas) != len(heights):
+        raise ValueError(f"{len(sigmas)} sigma maps for {len(heights)} height maps")
+    rescue = sigmas is not None and max_own_sigma > 0
     out = []
     for i, (vi, hi, ci) in enumerate(zip(views, heights, confidences)):
         fused = np.full(hi.shape, np.nan, np.float32)
@@ -39,6 +56,7 @@ def consistent_heights(views: Sequence[View], heights: Sequence[np.ndarray], con
             r = rows.astype(np.float64)
             lon, lat = vi.rpc.localize(c, r, h)
             total, count = h.copy(), np.zeros(h.size, np.int32)
+            seen, uncontradicted = np.zeros(h.size, np.int32), np.zeros(h.size, np.int32)
             for j, (vj, hj) in enumerate(zip(views, heights)):
                 if j == i:
                     continue
@@ -56,7 +74,20 @@ def consistent_heights(views: Sequence[View], heights: Sequence[np.ndarray], con
                 agree = good & (err < max_reprojection_px) & (np.abs(hq - h) < max_height_diff)
                 total[agree] += hq[agree]
                 count[agree] += 1
+                if rescue:
+                    sq = np.full(h.size, np.nan)
+                    sq[inside] = ndimage.map_coordinates(sigmas[j], [rj[inside], cj[inside]], order=0,
+                                                         mode="nearest")
+                    seen += good
+                    with np.errstate(invalid="ignore"):
+                        uncontradicted += good & (np.abs(hq - h) <= np.fmax(max_height_diff, sigma_factor * sq))
             keep = count >= min_views
-            fused.reshape(-1)[idx[keep]] = (total[keep] / (count[keep] + 1)).astype(np.float32)
+            value = total / (count + 1)
+            if rescue:
+                own = sigmas[i].reshape(-1)[idx]
+                saved = ~keep & (seen >= 1) & (uncontradicted == seen) & (own <= max_own_sigma)
+                value[saved] = h[saved]
+                keep |= saved
+            fused.reshape(-1)[idx[keep]] = value[keep].astype(np.float32)
         out.append(fused)
     return out

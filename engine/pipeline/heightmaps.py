@@ -99,12 +99,15 @@ def source_window(ref: View, src: View, tile: Tile, heights: tuple[float, float]
 def estimate_height_map(ref: View, sources: Sequence[View], heights: tuple[float, float],
                         matcher, tile_hw=TILE_HW,
                         progress: Optional[Callable[[float], None]] = None,
-                        is_canceled: Optional[Callable[[], bool]] = None) -> tuple[np.ndarray, np.ndarray, int]:
-    """(height, confidence, number of tiles) of ``ref`` (full size, float32, NaN = no height).
+                        is_canceled: Optional[Callable[[], bool]] = None) -> tuple:
+    """(height, confidence, sigma, number of tiles) of ``ref`` (full size, float32, NaN = no
+    height); sigma (m, Eq. 8) where the matcher gives one (the network), else None.
 
-    ``matcher``: a callable of :mod:`..matching.matchers` (GCCC or the network)."""
+    ``matcher``: a callable of :mod:`..matching.matchers` (GCCC or the network), returning
+    (height, confidence) or (height, confidence, sigma) per tile."""
     height = np.full((ref.height, ref.width), np.nan, np.float32)
     conf = np.full((ref.height, ref.width), -1.0, np.float32)
+    sigma = None
     tiles = make_tiles(ref.width, ref.height, tile_hw)
     for k, tile in enumerate(tiles):
         if is_canceled is not None and is_canceled():
@@ -120,21 +123,25 @@ def estimate_height_map(ref: View, sources: Sequence[View], heights: tuple[float
         if imgs:
             ref_img = ref.read(tile.c0, tile.r0, tile.w, tile.h)
             rpc = ref.rpc.crop(tile.c0, tile.r0, tile.w, tile.h)
-            h_t, c_t = matcher(ref_img, rpc, imgs, rpcs, heights)
+            out = matcher(ref_img, rpc, imgs, rpcs, heights)
             (a, b), (c, d) = tile.core_rows, tile.core_cols
             sl = (slice(a - tile.r0, b - tile.r0), slice(c - tile.c0, d - tile.c0))
-            height[a:b, c:d] = h_t[sl]
-            conf[a:b, c:d] = c_t[sl]
+            height[a:b, c:d] = out[0][sl]
+            conf[a:b, c:d] = out[1][sl]
+            if len(out) > 2:
+                if sigma is None:
+                    sigma = np.full((ref.height, ref.width), np.nan, np.float32)
+                sigma[a:b, c:d] = out[2][sl]
         if progress is not None:
             progress((k + 1) / len(tiles))
-    return height, conf, len(tiles)
+    return height, conf, sigma, len(tiles)
 
 
 def estimate_all(views: Sequence[View], heights: tuple[float, float], matcher,
                  tile_hw=TILE_HW,
                  progress: Optional[Callable[[float, str], None]] = None,
-                 is_canceled: Optional[Callable[[], bool]] = None) -> list[tuple[np.ndarray, np.ndarray]]:
-    """Height maps of every view as reference (the others as sources)."""
+                 is_canceled: Optional[Callable[[], bool]] = None) -> list[tuple]:
+    """(height, confidence, sigma or None) of every view as reference (the others as sources)."""
     if len(views) < 2:
         raise PipelineError("at least two views are needed")
     out = []
@@ -144,6 +151,6 @@ def estimate_all(views: Sequence[View], heights: tuple[float, float], matcher,
         def sub(f, i=i):
             if progress is not None:
                 progress((i + f) / len(views), f"height map {i + 1}/{len(views)}")
-        h, c, _ = estimate_height_map(ref, others, heights, matcher, tile_hw, sub, is_canceled)
-        out.append((h, c))
+        h, c, s, _ = estimate_height_map(ref, others, heights, matcher, tile_hw, sub, is_canceled)
+        out.append((h, c, s))
     return out

@@ -84,24 +84,38 @@ def write_height_maps(folder: str, views: Sequence[View], maps, kinds=("height",
 MEDIAN_GROUND_M = 2.5
 #: None: the size follows the GSD (:func:`median_for_gsd`)
 MEDIAN_SIZE = None
+#: uncertainty-aware consistency (:func:`.consistency.consistent_heights`, for a matcher that
+#: gives σ, the network): a rejected pixel is kept when its own σ is at most this many GSDs
+#: (0 = never) and no other view's height lies beyond RESCUE_SIGMA_FACTOR of its own σ from it
+#: (both chosen on the selection scene, seed 1910, README "Uncertainty-aware consistency")
+RESCUE_MAX_SIGMA_GSD = 4.0
+RESCUE_SIGMA_FACTOR = 1.5
 
 
 def fuse_and_write(views: Sequence[View], heights, confidences, out_dsm: str, resolution: float, out_crs,
                    aggregation: str = "max", min_views: int = 1, out_points: Optional[str] = None,
                    min_confidence: float = 0.5, report=None, fill: int = 0,
-                   median: Optional[int] = MEDIAN_SIZE) -> dict:
-    """Median filter, consistency filter, points in ``out_crs``, rasterization; writes the DSM (and LAS)."""
+                   median: Optional[int] = MEDIAN_SIZE, sigmas=None) -> dict:
+    """Median filter, consistency filter, points in ``out_crs``, rasterization; writes the DSM (and LAS).
+
+    ``sigmas``: None, or the matcher's σ map (m) per view (None entries: the matcher gave none)."""
     from pyproj import Transformer
 
     report = report or (lambda f, m: None)
+    gsd = ground_sampling_distance(views[0], views[0].rpc.height_off)
     if median is None:
-        median = median_for_gsd(ground_sampling_distance(views[0], views[0].rpc.height_off))
+        median = median_for_gsd(gsd)
     if median > 1:
         report(0.8, f"{median} x {median} median of the height maps")
         heights = [nan_median_filter(h, median) for h in heights]
     report(0.82, "consistency filter")
+    if sigmas is not None and any(s is None for s in sigmas):
+        sigmas = None
+    rescue = None if sigmas is None or RESCUE_MAX_SIGMA_GSD <= 0 else {
+        "max_own_sigma_m": round(RESCUE_MAX_SIGMA_GSD * gsd, 4), "sigma_factor": RESCUE_SIGMA_FACTOR}
     fused = consistent_heights(views, heights, confidences, min_confidence=min_confidence,
-                               min_views=min_views)
+                               min_views=min_views, sigmas=sigmas, sigma_factor=RESCUE_SIGMA_FACTOR,
+                               max_own_sigma=RESCUE_MAX_SIGMA_GSD * gsd)
     to_out = Transformer.from_crs("EPSG:4326", out_crs, always_xy=True)
     grid = _superset_grid(views, fused, to_out, resolution)
     raster = Rasterizer(grid, aggregation)
@@ -129,7 +143,8 @@ def fuse_and_write(views: Sequence[View], heights, confidences, out_dsm: str, re
             writer.abort()
         raise
     x_size = raster.points
-    return {"fused": fused, "points": int(x_size), "grid": grid, "dsm": dsm, "median": median}
+    return {"fused": fused, "points": int(x_size), "grid": grid, "dsm": dsm, "median": median,
+            "uncertainty_rescue": rescue}
 
 
 def is_auto(method: Optional[str]) -> bool:
@@ -317,12 +332,13 @@ def reconstruct_dsm(
     t2 = time.perf_counter()
     fusion = fuse_and_write(ordered, [m[0] for m in maps], [m[1] for m in maps], out_dsm, res, out_crs,
                             aggregation, min_views, out_points, min_confidence=matcher.min_confidence,
-                            report=report, fill=fill_holes_cells, median=median_size)
+                            report=report, fill=fill_holes_cells, median=median_size,
+                            sigmas=[m[2] for m in maps])
     fused, x_size, grid, dsm = fusion["fused"], fusion["points"], fusion["grid"], fusion["dsm"]
     median_size = fusion["median"]
     if out_height_maps:
-        write_height_maps(out_height_maps, ordered, [(h, c, f) for (h, c), f in zip(maps, fused)],
-                          kinds=("height", "confidence", "fused"))
+        write_height_maps(out_height_maps, ordered, [(h, c, s, f) for (h, c, s), f in zip(maps, fused)],
+                          kinds=("height", "confidence", "sigma", "fused"))
     timings["fusion"] = time.perf_counter() - t2
     summary = {
         "views": [{"path": v.path, "zenith_deg": round(v.zenith, 4), "size": [v.width, v.height],
@@ -334,7 +350,8 @@ def reconstruct_dsm(
         "min_confidence": matcher.min_confidence, "height_range_m": [h_lo, h_hi],
         "adaptation": adaptation,
         "tile_size": list(tile_hw), "points": int(x_size), "crs": out_crs.to_string(),
-        "resolution_m": res, "aggregation": aggregation, "median_size": median_size, "dsm": out_dsm,
+        "resolution_m": res, "aggregation": aggregation, "median_size": median_size,
+        "uncertainty_rescue": fusion["uncertainty_rescue"], "dsm": out_dsm,
         "dsm_size": [grid.cols, grid.rows], "dsm_valid_cells": float(np.isfinite(dsm).mean()),
         "timings_s": timings,
     }
