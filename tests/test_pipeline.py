@@ -129,6 +129,7 @@ def test_end_to_end_small_scene(scene, tmp_path):
     s = reconstruct_dsm(views, dsm, out_points=str(tmp_path / "p.las"),
                         out_height_maps=str(tmp_path / "maps"))
     assert s["reference"] == views[meta["nadir_view"]] and s["points"] > 10000
+    assert all(0.0 <= v["rescued"] < 0.1 for v in s["views"])  # pixels only the σ rescue kept
     ds = gdal.Open(dsm)
     assert ds.GetRasterBand(1).GetNoDataValue() == -9999.0 and "UTM" in ds.GetProjection()
     assert ds.GetGeoTransform()[1] == pytest.approx(2.5 * 2.1, rel=0.05)

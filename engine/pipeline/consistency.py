@@ -17,7 +17,7 @@ whose sources all lie on one side of it (an off-nadir view of an along-track tri
 a plateau of equally good heights, and the expectation of Eq. (7) takes its middle — a
 ramp across the roof, tens of metres from end to end, with a large σ; the nadir view's
 sources lie on both sides, its plateau is centred on the truth and its σ small, yet two
-wrong neighbours left it no view to agree with.
+wrong neighbours left it no view to agree with.  ``return_rescued`` tells such pixels apart.
 """
 from __future__ import annotations
 
@@ -33,16 +33,19 @@ def consistent_heights(views: Sequence[View], heights: Sequence[np.ndarray], con
                        min_confidence: float = 0.5, max_reprojection_px: float = 1.0,
                        max_height_diff: float = 2.0, min_views: int = 1,
                        chunk: int = 1 << 20, sigmas: Optional[Sequence[np.ndarray]] = None,
-                       sigma_factor: float = 2.0, max_own_sigma: float = 0.0) -> list[np.ndarray]:
-    """Filtered, fused height map of every view (float32, NaN where rejected).
+                       sigma_factor: float = 2.0, max_own_sigma: float = 0.0,
+                       return_rescued: bool = False):
+    """Filtered, fused height map of every view (float32, NaN where rejected); with
+    ``return_rescued`` also, per view, the bool map of the pixels only the rescue kept.
 
     ``sigmas``: None, or one (rows, cols) σ map (m) per view for the rescue above."""
     if sigmas is not None and len(sigmas) != len(heights):
         raise ValueError(f"{len(sigmas)} sigma maps for {len(heights)} height maps")
     rescue = sigmas is not None and max_own_sigma > 0
-    out = []
+    out, rescued = [], []
     for i, (vi, hi, ci) in enumerate(zip(views, heights, confidences)):
         fused = np.full(hi.shape, np.nan, np.float32)
+        kept_by_rescue = np.zeros(hi.shape, bool)
         flat_h, flat_c = hi.reshape(-1), ci.reshape(-1)
         for s0 in range(0, flat_h.size, chunk):  # pixel chunks: bounded memory on large scenes
             part = slice(s0, s0 + chunk)
@@ -88,6 +91,8 @@ def consistent_heights(views: Sequence[View], heights: Sequence[np.ndarray], con
                 saved = ~keep & (seen >= 1) & (uncontradicted == seen) & (own <= max_own_sigma)
                 value[saved] = h[saved]
                 keep |= saved
+                kept_by_rescue.reshape(-1)[idx[saved]] = True
             fused.reshape(-1)[idx[keep]] = value[keep].astype(np.float32)
         out.append(fused)
-    return out
+        rescued.append(kept_by_rescue)
+    return (out, rescued) if return_rescued else out

@@ -113,11 +113,13 @@ def fuse_and_write(views: Sequence[View], heights, confidences, out_dsm: str, re
         sigmas = None
     rescue = None if sigmas is None or RESCUE_MAX_SIGMA_GSD <= 0 else {
         "max_own_sigma_m": round(RESCUE_MAX_SIGMA_GSD * gsd, 4), "sigma_factor": RESCUE_SIGMA_FACTOR}
-    fused = consistent_heights(views, heights, confidences, min_confidence=min_confidence,
-                               min_views=min_views, sigmas=sigmas, sigma_factor=RESCUE_SIGMA_FACTOR,
-                               max_own_sigma=RESCUE_MAX_SIGMA_GSD * gsd)
+    fused, rescued = consistent_heights(views, heights, confidences, min_confidence=min_confidence,
+                                        min_views=min_views, sigmas=sigmas, sigma_factor=RESCUE_SIGMA_FACTOR,
+                                        max_own_sigma=RESCUE_MAX_SIGMA_GSD * gsd, return_rescued=True)
     to_out = Transformer.from_crs("EPSG:4326", out_crs, always_xy=True)
     grid = _superset_grid(views, fused, to_out, resolution)
+    # rescued points are rasterized with the others (filling only the cells no consistent point
+    # reaches was tried: README "Uncertainty-aware consistency")
     raster = Rasterizer(grid, aggregation)
     writer = LasWriter(out_points, grid, out_crs.to_wkt()) if out_points else None
     report(0.9, "rasterizing")
@@ -143,7 +145,8 @@ def fuse_and_write(views: Sequence[View], heights, confidences, out_dsm: str, re
             writer.abort()
         raise
     x_size = raster.points
-    return {"fused": fused, "points": int(x_size), "grid": grid, "dsm": dsm, "median": median,
+    return {"fused": fused, "rescued": [float(r.mean()) for r in rescued], "points": int(x_size),
+            "grid": grid, "dsm": dsm, "median": median,
             "uncertainty_rescue": rescue}
 
 
@@ -343,8 +346,8 @@ def reconstruct_dsm(
     summary = {
         "views": [{"path": v.path, "zenith_deg": round(v.zenith, 4), "size": [v.width, v.height],
                    "height_map_valid": float(np.isfinite(m[0]).mean()),
-                   "consistent": float(np.isfinite(f).mean())}
-                  for v, m, f in zip(ordered, maps, fused)],
+                   "consistent": float(np.isfinite(f).mean()), "rescued": r}
+                  for v, m, f, r in zip(ordered, maps, fused, fusion["rescued"])],
         "reference": ref.path, "method": matcher.name, "method_automatic": is_auto(method),
         "reference_gsd_m": round(gsd, 4), "device": matcher.device,
         "min_confidence": matcher.min_confidence, "height_range_m": [h_lo, h_hi],
