@@ -343,6 +343,7 @@ def test_estimate_then_fuse_height_maps(processing, tmp_path):
     est = processing.run("tcsatmvs:estimateheightmaps", {"INPUTS": views,
                                                          "OUTPUT_FOLDER": str(tmp_path / "maps")})
     assert len(est["HEIGHT_MAPS"]) == 3 and len(est["CONFIDENCES"]) == 3
+    assert len(est["SIGMAS"]) == 3  # the automatic matcher at 2.1 m is the network: its σ maps
     res = processing.run("tcsatmvs:fuseheightmaps", {
         "HEIGHT_MAPS": est["HEIGHT_MAPS"], "CONFIDENCES": est["CONFIDENCES"], "AGGREGATION": 1,
         "OUTPUT": str(tmp_path / "dsm.tif"), "OUTPUT_POINTS": str(tmp_path / "p.las")})
@@ -350,6 +351,17 @@ def test_estimate_then_fuse_height_maps(processing, tmp_path):
 
     assert (gdal.Open(res["OUTPUT"]).ReadAsArray() > -9999).mean() > 0.3
     assert (tmp_path / "p.las").exists()
+    # the σ maps heightmaps.json lists are found; given explicitly they give the same DSM
+    explicit = processing.run("tcsatmvs:fuseheightmaps", {
+        "HEIGHT_MAPS": est["HEIGHT_MAPS"], "CONFIDENCES": est["CONFIDENCES"], "SIGMAS": est["SIGMAS"],
+        "AGGREGATION": 1, "OUTPUT": str(tmp_path / "dsm2.tif")})
+    assert (gdal.Open(explicit["OUTPUT"]).ReadAsArray() == gdal.Open(res["OUTPUT"]).ReadAsArray()).all()
+    assert json.loads((tmp_path / "dsm2.json").read_text())["uncertainty_rescue"]["sigma_factor"] == 1.5
+    from qgis.core import QgsProcessingException
+
+    with pytest.raises(QgsProcessingException, match="2 sigma rasters for 3 height maps"):
+        processing.run("tcsatmvs:fuseheightmaps", {
+            "HEIGHT_MAPS": est["HEIGHT_MAPS"], "SIGMAS": est["SIGMAS"][:2], "OUTPUT": str(tmp_path / "dsm3.tif")})
 
 
 def test_reconstruct_dsm_network_method_and_bad_weights(processing, tmp_path):
