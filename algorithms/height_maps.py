@@ -123,7 +123,7 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
             if parameters.get("OUTPUT_POINTS") else None
         res = optional_number(self, parameters, "RESOLUTION", context)
         self.run_engine(lambda: fuse_height_maps(
-            maps, out, confs, sigmas, resolution=res, crs=crs.authid() if crs.isValid() else None,
+            maps, out, confs, sigmas=sigmas, resolution=res, crs=crs.authid() if crs.isValid() else None,
             aggregation=AGGREGATIONS[self.parameterAsEnum(parameters, "AGGREGATION", context)],
             min_views=self.parameterAsInt(parameters, "MIN_VIEWS", context), out_points=points,
             min_confidence=optional_number(self, parameters, "MIN_CONFIDENCE", context),

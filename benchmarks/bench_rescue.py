@@ -61,7 +61,7 @@ def main() -> None:
         def score(limit: float, factor: float) -> dict:
             rec.RESCUE_MAX_SIGMA_GSD, rec.RESCUE_SIGMA_FACTOR = limit, factor
             out = f"{tmp}/dsm_{limit:g}_{factor:g}.tif"
-            fuse_height_maps(kinds["height"], out, kinds["confidence"], kinds["sigma"],
+            fuse_height_maps(kinds["height"], out, kinds["confidence"], sigmas=kinds["sigma"],
                              resolution=s["resolution_m"], crs=s["crs"], min_confidence=s["min_confidence"])
             return evaluate_dsm(out, str(scene / "dsm.tif"), coregister=False, reference_resampling="max",
                                 **region).summary

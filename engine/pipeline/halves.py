@@ -71,11 +71,11 @@ def _read_map(path: str) -> tuple[View, np.ndarray]:
 
 
 def fuse_height_maps(height_maps: Sequence[str], out_dsm: str, confidences: Optional[Sequence[str]] = None,
-                     sigmas: Optional[Sequence[str]] = None,
                      resolution: Optional[float] = None, crs: Optional[str] = None,
                      aggregation: str = "max", min_views: int = 1, out_points: Optional[str] = None,
                      min_confidence: Optional[float] = None, median_size: Optional[int] = MEDIAN_SIZE,
-                     progress: Optional[Callable[[float, str], None]] = None) -> dict:
+                     progress: Optional[Callable[[float, str], None]] = None,
+                     sigmas: Optional[Sequence[str]] = None) -> dict:
     """DSM from per-view height rasters (each with its RPC); confidences optional (then all 1);
     σ rasters (m, the network's) optional: with them the consistency filter is the
     uncertainty-aware one of :func:`reconstruct_dsm`.

@@ -86,8 +86,8 @@ MEDIAN_GROUND_M = 2.5
 MEDIAN_SIZE = None
 #: uncertainty-aware consistency (:func:`.consistency.consistent_heights`, for a matcher that
 #: gives σ, the network): a rejected pixel is kept when its own σ is at most this many GSDs
-#: (0 = never) and no other view's height lies beyond RESCUE_SIGMA_FACTOR of its own σ from it
-#: (both chosen on the selection scene, seed 1910, README "Uncertainty-aware consistency")
+#: (0 = never) and no other view's height h_j lies beyond max(2 m, RESCUE_SIGMA_FACTOR · σ_j)
+#: from it (both chosen on the selection scene, seed 1910, README "Uncertainty-aware consistency")
 RESCUE_MAX_SIGMA_GSD = 4.0
 RESCUE_SIGMA_FACTOR = 1.5
 
