@@ -41,14 +41,15 @@ def estimate_height_maps(views: Sequence[str], out_folder: str, reference: Optio
     start = 0.0 if adaptation is None else 0.45
     maps = estimate_all(ordered, (lo, hi), matcher, tile_hw,
                         lambda f, m: report(start + (1 - start) * f, m), is_canceled)
-    kinds = ("height", "confidence", "sigma")
-    paths = write_height_maps(out_folder, ordered, maps, kinds)
-    per_view = len(paths) // len(ordered)  # 3 with σ maps, else 2
+    with_sigma = all(m[2] is not None for m in maps)  # the network's σ; GCCC gives none
+    per_view = 3 if with_sigma else 2
+    paths = write_height_maps(out_folder, ordered, [m[:per_view] for m in maps],
+                              ("height", "confidence", "sigma"))
     summary = {"views": [v.path for v in ordered], "reference": ordered[0].path,
                "method": matcher.name, "method_automatic": is_auto(method),
                "min_confidence": matcher.min_confidence, "height_range_m": [lo, hi],
                "adaptation": adaptation, "height_maps": paths[0::per_view],
-               "confidences": paths[1::per_view], "sigmas": paths[2::per_view] if per_view == 3 else None}
+               "confidences": paths[1::per_view], "sigmas": paths[2::3] if with_sigma else None}
     save_adapted(matcher, adaptation, ordered, (lo, hi))
     atomic_write_text(os.path.join(out_folder, "heightmaps.json"), json.dumps(summary, indent=2))
     return summary

@@ -109,9 +109,9 @@ def fuse_and_write(views: Sequence[View], heights, confidences, out_dsm: str, re
         report(0.8, f"{median} x {median} median of the height maps")
         heights = [nan_median_filter(h, median) for h in heights]
     report(0.82, "consistency filter")
-    if sigmas is not None and any(s is None for s in sigmas):
-        sigmas = None
-    rescue = None if sigmas is None or RESCUE_MAX_SIGMA_GSD <= 0 else {
+    if sigmas is not None and (RESCUE_MAX_SIGMA_GSD <= 0 or any(s is None for s in sigmas)):
+        sigmas = None  # no rescue: the plain consistency check
+    rescue = None if sigmas is None else {
         "max_own_sigma_m": round(RESCUE_MAX_SIGMA_GSD * gsd, 4), "sigma_factor": RESCUE_SIGMA_FACTOR}
     fused, rescued = consistent_heights(views, heights, confidences, min_confidence=min_confidence,
                                         min_views=min_views, sigmas=sigmas, sigma_factor=RESCUE_SIGMA_FACTOR,
