@@ -56,7 +56,8 @@ class BaseAlgorithm(QgsProcessingAlgorithm):
         0–1 shown as 0–``percent`` %)."""
         def progress(fraction, message):
             feedback.setProgress(percent * fraction)
-            feedback.setProgressText(message)
+            if message:
+                feedback.setProgressText(message)
         return progress
 
     @staticmethod

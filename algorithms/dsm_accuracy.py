@@ -1,8 +1,13 @@
 """tcsatmvs:dsmaccuracy — a DSM against a reference: metrics, co-registration, report."""
 from qgis.core import (
-    QgsProcessingException, QgsProcessingOutputNumber, QgsProcessingParameterBoolean,
-    QgsProcessingParameterEnum, QgsProcessingParameterFileDestination, QgsProcessingParameterNumber,
-    QgsProcessingParameterRasterDestination, QgsProcessingParameterRasterLayer,
+    QgsProcessingException,
+    QgsProcessingOutputNumber,
+    QgsProcessingParameterBoolean,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterFileDestination,
+    QgsProcessingParameterNumber,
+    QgsProcessingParameterRasterDestination,
+    QgsProcessingParameterRasterLayer,
 )
 
 from .base import BaseAlgorithm

@@ -1,16 +1,26 @@
 """tcsatmvs:estimateheightmaps and tcsatmvs:fuseheightmaps — the pipeline's two halves."""
 from qgis.core import (
-    QgsProcessing, QgsProcessingOutputMultipleLayers,
-    QgsProcessingParameterCrs, QgsProcessingParameterEnum, QgsProcessingParameterFileDestination,
-    QgsProcessingParameterFolderDestination, QgsProcessingParameterMultipleLayers,
-    QgsProcessingParameterNumber, QgsProcessingParameterRasterDestination,
+    QgsProcessing,
+    QgsProcessingOutputMultipleLayers,
+    QgsProcessingParameterCrs,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterFileDestination,
+    QgsProcessingParameterFolderDestination,
+    QgsProcessingParameterMultipleLayers,
+    QgsProcessingParameterNumber,
+    QgsProcessingParameterRasterDestination,
 )
 
 from .base import BaseAlgorithm, require_torch
 from .styles import DsmStyle, style_on_load
-from .view_parameters import (add_adaptation_parameters, add_memory_parameter, add_view_parameters,
-                              optional_number, read_adaptation_parameters, read_matcher_parameters,
-                              read_view_parameters)
+from .view_parameters import (
+    add_adaptation_parameters,
+    add_memory_parameter,
+    add_view_parameters,
+    optional_number,
+    read_matcher_parameters,
+    read_view_parameters,
+)
 
 AGGREGATIONS = ("max", "median", "mean")
 
@@ -49,13 +59,10 @@ class EstimateHeightMapsAlgorithm(BaseAlgorithm):
         from ..engine.pipeline import estimate_height_maps
 
         paths, reference, heights = read_view_parameters(self, parameters, context)
-        method, model, device = read_matcher_parameters(self, parameters, context)
-        adapt, adapted = read_adaptation_parameters(self, parameters, context)
+        matcher, adapted = read_matcher_parameters(self, parameters, context)
         folder = self.parameterAsString(parameters, "OUTPUT_FOLDER", context)
         s = self.run_engine(lambda: estimate_height_maps(
-            paths, folder, reference=reference, height_range=heights,
-            method=method, model_path=model, device=device,
-            adapt_iterations=adapt, out_adapted_model=adapted,
+            paths, folder, matcher, reference=reference, height_range=heights, out_adapted_model=adapted,
             max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context),
             progress=self.reporter(feedback),
             is_canceled=feedback.isCanceled), feedback, self.tr("Canceled: no height map was written"))
@@ -112,7 +119,7 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
             createByDefault=False))
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
-        from ..engine.pipeline import fuse_height_maps
+        from ..engine.pipeline import FusionSettings, fuse_height_maps
 
         maps = _paths(self, parameters, "HEIGHT_MAPS", context)
         confs = _paths(self, parameters, "CONFIDENCES", context) if parameters.get("CONFIDENCES") else None
@@ -122,12 +129,13 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
         points = self.parameterAsFileOutput(parameters, "OUTPUT_POINTS", context) \
             if parameters.get("OUTPUT_POINTS") else None
         res = optional_number(self, parameters, "RESOLUTION", context)
-        self.run_engine(lambda: fuse_height_maps(
-            maps, out, confs, sigmas=sigmas, resolution=res, crs=crs.authid() if crs.isValid() else None,
+        fusion = FusionSettings(
             aggregation=AGGREGATIONS[self.parameterAsEnum(parameters, "AGGREGATION", context)],
-            min_views=self.parameterAsInt(parameters, "MIN_VIEWS", context), out_points=points,
-            min_confidence=optional_number(self, parameters, "MIN_CONFIDENCE", context),
-            progress=self.reporter(feedback)))
+            min_views=self.parameterAsInt(parameters, "MIN_VIEWS", context),
+            min_confidence=optional_number(self, parameters, "MIN_CONFIDENCE", context))
+        self.run_engine(lambda: fuse_height_maps(
+            maps, out, confs, sigmas, fusion, resolution=res, crs=crs.authid() if crs.isValid() else None,
+            out_points=points, progress=self.reporter(feedback)))
         style_on_load(context, out, DsmStyle)
         result = {"OUTPUT": out}
         if points:

@@ -1,15 +1,22 @@
 """tcsatmvs:reconstructdsm — views with RPCs to a DSM (GCCC matcher, fusion, rasterization)."""
 from qgis.core import (
-    QgsProcessingParameterCrs, QgsProcessingParameterFileDestination,
-    QgsProcessingParameterFolderDestination, QgsProcessingParameterNumber,
+    QgsProcessingParameterCrs,
+    QgsProcessingParameterFileDestination,
+    QgsProcessingParameterFolderDestination,
+    QgsProcessingParameterNumber,
     QgsProcessingParameterRasterDestination,
 )
 
 from .base import BaseAlgorithm, require_torch
 from .styles import DsmStyle, style_on_load
-from .view_parameters import (add_adaptation_parameters, add_memory_parameter, add_view_parameters,
-                              optional_number, read_adaptation_parameters, read_matcher_parameters,
-                              read_view_parameters)
+from .view_parameters import (
+    add_adaptation_parameters,
+    add_memory_parameter,
+    add_view_parameters,
+    optional_number,
+    read_matcher_parameters,
+    read_view_parameters,
+)
 
 
 class ReconstructDsmAlgorithm(BaseAlgorithm):
@@ -79,11 +86,10 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
         require_torch(self.tr)
-        from ..engine.pipeline import reconstruct_dsm
+        from ..engine.pipeline import FusionSettings, reconstruct_dsm
 
         paths, reference, heights = read_view_parameters(self, parameters, context)
-        method, model, device = read_matcher_parameters(self, parameters, context)
-        adapt, adapted = read_adaptation_parameters(self, parameters, context)
+        matcher, adapted = read_matcher_parameters(self, parameters, context)
 
         crs = self.parameterAsCrs(parameters, "CRS", context)
         out = self.parameterAsOutputLayer(parameters, "OUTPUT", context)
@@ -94,15 +100,13 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
 
         progress = self.reporter(feedback)
 
+        fusion = FusionSettings(fill_holes_cells=self.parameterAsInt(parameters, "FILL_HOLES", context))
         summary = self.run_engine(lambda: reconstruct_dsm(
-            paths, out, reference=reference, height_range=heights,
-            method=method, model_path=model, device=device,
-            adapt_iterations=adapt, out_adapted_model=adapted,
+            paths, out, matcher, fusion, reference=reference, height_range=heights,
             resolution=optional_number(self, parameters, "RESOLUTION", context),
             crs=crs.authid() if crs.isValid() else None,
             max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context),
-            out_points=points, out_height_maps=maps,
-            fill_holes_cells=self.parameterAsInt(parameters, "FILL_HOLES", context), progress=progress,
+            out_points=points, out_height_maps=maps, out_adapted_model=adapted, progress=progress,
             is_canceled=feedback.isCanceled), feedback, self.tr("Canceled: no DSM was written"))
         if summary is None:
             return {}

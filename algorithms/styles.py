@@ -7,8 +7,15 @@
 * footprints: outlines only, no fill.
 """
 from qgis.core import (
-    QgsColorRampShader, QgsFillSymbol, QgsHillshadeRenderer, QgsProcessingLayerPostProcessorInterface,
-    QgsRasterLayer, QgsRasterShader, QgsSingleBandPseudoColorRenderer, QgsSingleSymbolRenderer, QgsStyle,
+    QgsColorRampShader,
+    QgsFillSymbol,
+    QgsHillshadeRenderer,
+    QgsProcessingLayerPostProcessorInterface,
+    QgsRasterLayer,
+    QgsRasterShader,
+    QgsSingleBandPseudoColorRenderer,
+    QgsSingleSymbolRenderer,
+    QgsStyle,
 )
 from qgis.PyQt.QtGui import QPainter
 

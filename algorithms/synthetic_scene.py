@@ -1,8 +1,11 @@
 """tcsatmvs:syntheticscene — a multi-view satellite scene with exact ground truth."""
 from qgis.core import (
-    QgsProcessingContext, QgsProcessingOutputMultipleLayers,
-    QgsProcessingOutputRasterLayer, QgsProcessingParameterEnum,
-    QgsProcessingParameterFolderDestination, QgsProcessingParameterNumber,
+    QgsProcessingContext,
+    QgsProcessingOutputMultipleLayers,
+    QgsProcessingOutputRasterLayer,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterFolderDestination,
+    QgsProcessingParameterNumber,
 )
 
 from .base import BaseAlgorithm

@@ -1,8 +1,14 @@
 """tcsatmvs:trainmodel — train the TC-SatMVS network on a WHU-TLC-format folder."""
 from qgis.core import (
-    QgsProcessing, QgsProcessingException, QgsProcessingOutputFile, QgsProcessingParameterBoolean,
-    QgsProcessingParameterEnum, QgsProcessingParameterFile, QgsProcessingParameterFolderDestination,
-    QgsProcessingParameterMultipleLayers, QgsProcessingParameterNumber,
+    QgsProcessing,
+    QgsProcessingException,
+    QgsProcessingOutputFile,
+    QgsProcessingParameterBoolean,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterFile,
+    QgsProcessingParameterFolderDestination,
+    QgsProcessingParameterMultipleLayers,
+    QgsProcessingParameterNumber,
 )
 
 from .base import BaseAlgorithm, require_torch

@@ -1,11 +1,16 @@
 """The view parameters shared by reconstructdsm and estimateheightmaps."""
 from qgis.core import (
-    QgsProcessing, QgsProcessingException, QgsProcessingParameterEnum, QgsProcessingParameterFile,
-    QgsProcessingParameterFileDestination, QgsProcessingParameterMultipleLayers,
-    QgsProcessingParameterNumber, QgsProcessingParameterRasterLayer,
+    QgsProcessing,
+    QgsProcessingException,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterFile,
+    QgsProcessingParameterFileDestination,
+    QgsProcessingParameterMultipleLayers,
+    QgsProcessingParameterNumber,
+    QgsProcessingParameterRasterLayer,
 )
 
-from ..engine.matching.matchers import METHODS as MATCHERS
+from ..engine.pipeline.matchers import METHODS as MATCHERS
 
 #: enum order is stable: 0 = GCCC, 1 = TC-SatMVS, 2 = automatic (the engine's names below)
 METHODS = ("GCCC (classical, no weights)", "TC-SatMVS (network)",
@@ -44,13 +49,6 @@ def add_adaptation_parameters(alg) -> None:
         optional=True, createByDefault=False))
 
 
-def read_adaptation_parameters(alg, parameters, context):
-    """(iterations, adapted weights path or None) from ADAPT_ITERATIONS, OUTPUT_ADAPTED_MODEL."""
-    out = alg.parameterAsFileOutput(parameters, "OUTPUT_ADAPTED_MODEL", context) \
-        if parameters.get("OUTPUT_ADAPTED_MODEL") else None
-    return alg.parameterAsInt(parameters, "ADAPT_ITERATIONS", context), out or None
-
-
 def add_memory_parameter(alg) -> None:
     alg.addParameter(QgsProcessingParameterNumber(
         "MAX_MEMORY_GB", alg.tr("Maximum memory (GB)"), QgsProcessingParameterNumber.Double, 4.0,
@@ -73,8 +71,15 @@ def read_view_parameters(alg, parameters, context):
 
 
 def read_matcher_parameters(alg, parameters, context):
-    """(engine method name, weights path or None, device) from METHOD, MODEL, DEVICE."""
-    method = ENGINE_METHODS[alg.parameterAsEnum(parameters, "METHOD", context)]
-    model = alg.parameterAsFile(parameters, "MODEL", context) or None
-    device = DEVICES[alg.parameterAsEnum(parameters, "DEVICE", context)]
-    return method, model, device
+    """(the engine's MatcherSettings, adapted weights path or None) from METHOD, MODEL, DEVICE,
+    ADAPT_ITERATIONS and OUTPUT_ADAPTED_MODEL."""
+    from ..engine.pipeline.settings import MatcherSettings
+
+    adapted = alg.parameterAsFileOutput(parameters, "OUTPUT_ADAPTED_MODEL", context) \
+        if parameters.get("OUTPUT_ADAPTED_MODEL") else None
+    settings = MatcherSettings(
+        method=ENGINE_METHODS[alg.parameterAsEnum(parameters, "METHOD", context)],
+        device=DEVICES[alg.parameterAsEnum(parameters, "DEVICE", context)],
+        model_path=alg.parameterAsFile(parameters, "MODEL", context) or None,
+        adapt_iterations=alg.parameterAsInt(parameters, "ADAPT_ITERATIONS", context))
+    return settings, adapted or None

@@ -19,7 +19,6 @@ import tempfile
 import time
 from pathlib import Path
 
-
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "scripts"))
 from _package import import_package  # noqa: E402
@@ -66,12 +65,13 @@ def main() -> None:
     ap.add_argument("--no-probe", action="store_true", help="network: search the given range as it is, "
                     "without the reduced-resolution GCCC probe of the tile's heights (NetworkMatcher.probe_range)")
     args = ap.parse_args()
-    from tcsatmvs.engine.accuracy import evaluate_dsm
-    from tcsatmvs.engine.matching.matchers import NetworkMatcher
-    from tcsatmvs.engine.matching import GCCCParams
-    from tcsatmvs.engine.pipeline import reconstruct_dsm
-    from tcsatmvs.engine.synthetic import make_scene
     from demo import rasterize_ground_truth
+
+    from tcsatmvs.engine.accuracy import evaluate_dsm
+    from tcsatmvs.engine.matching import GCCCParams
+    from tcsatmvs.engine.pipeline import FusionSettings, MatcherSettings, reconstruct_dsm
+    from tcsatmvs.engine.pipeline.matchers import NetworkMatcher
+    from tcsatmvs.engine.synthetic import make_scene
 
     with tempfile.TemporaryDirectory() as tmp:
         scene = Path(args.scene_dir) if args.scene_dir else Path(tmp) / "scene"
@@ -103,12 +103,12 @@ def main() -> None:
                 sys.exit(f"bench_dsm: --methods: unknown method {method!r}")
             base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
             t = time.perf_counter()
-            s = reconstruct_dsm(views, f"{tmp}/dsm_{method}.tif", method=method.split("+")[0],
-                                model_path=args.model, height_range=heights,
-                                adapt_iterations=args.adapt if method.endswith("+adapt") else 0,
-                                max_memory_gb=args.max_memory_gb, out_height_maps=f"{tmp}/maps_{method}",
-                                **({"median_size": args.median} if args.median else {}),
-                                **({"params": GCCCParams(window=args.window)} if args.window else {}))
+            matcher = MatcherSettings(method.split("+")[0], model_path=args.model,
+                                      gccc=GCCCParams(window=args.window) if args.window else None,
+                                      adapt_iterations=args.adapt if method.endswith("+adapt") else 0)
+            s = reconstruct_dsm(views, f"{tmp}/dsm_{method}.tif", matcher, FusionSettings(median_size=args.median),
+                                height_range=heights, max_memory_gb=args.max_memory_gb,
+                                out_height_maps=f"{tmp}/maps_{method}")
             wall = time.perf_counter() - t
             peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024 / 1024
             runs.append((method, f"{tmp}/dsm_{method}.tif", wall, peak, base, s))

@@ -40,7 +40,7 @@ def tile_child(folder: str, method: str, device: str, model: str | None) -> None
     """Runs in a child process: prints one JSON line with best time and peak RSS growth."""
     import torch
 
-    from tcsatmvs.engine.matching import make_matcher
+    from tcsatmvs.engine.pipeline import make_matcher
 
     item, rpcs = _sample(folder)
     imgs = [item["images"][v, 0].numpy() for v in range(item["images"].shape[0])]
@@ -50,7 +50,7 @@ def tile_child(folder: str, method: str, device: str, model: str | None) -> None
     times = []
     for _ in range(4):
         t = time.perf_counter()
-        h, c = matcher(imgs[0], rpcs[0], imgs[1:], rpcs[1:], (lo, hi))[:2]
+        h = matcher(imgs[0], rpcs[0], imgs[1:], rpcs[1:], (lo, hi)).height
         if device.startswith("cuda"):
             torch.cuda.synchronize()
         times.append(time.perf_counter() - t)
@@ -113,8 +113,8 @@ def main() -> None:
     import torch
 
     from tcsatmvs.engine.datasets import export_whu_tlc
-    from tcsatmvs.engine.matching import SHIPPED_WEIGHTS
     from tcsatmvs.engine.network import TCSatMVS, save_model
+    from tcsatmvs.engine.network.weights import SHIPPED as SHIPPED_WEIGHTS
     from tcsatmvs.engine.synthetic import make_scene
 
     devices = ["cpu"] + (["cuda"] if torch.cuda.is_available() else [])

@@ -27,10 +27,11 @@ from _package import import_package  # noqa: E402
 
 import_package()
 from osgeo import gdal  # noqa: E402
+
 from tcsatmvs.engine.accuracy.grids import open_raster, read_on_grid  # noqa: E402
 from tcsatmvs.engine.accuracy.metrics import height_metrics  # noqa: E402
-from tcsatmvs.engine.matching.matchers import NetworkMatcher  # noqa: E402
-from tcsatmvs.engine.pipeline import reconstruct_dsm  # noqa: E402
+from tcsatmvs.engine.pipeline import MatcherSettings, reconstruct_dsm  # noqa: E402
+from tcsatmvs.engine.pipeline.matchers import NetworkMatcher  # noqa: E402
 from tcsatmvs.engine.rpc.model import RPCModel  # noqa: E402
 
 gdal.UseExceptions()
@@ -98,7 +99,8 @@ def main() -> None:
     if any(not 0 < s <= 1 for s in scales):
         sys.exit(f"bench_real_gsd: --scales must lie in (0, 1], got {args.scales}")
     print(f"{len(views)} views from {args.data}, {args.gsd:g} m, heights {lo:g}-{hi:g} m; network: "
-          f"stage-2 planes {NetworkMatcher.stage2_planes}, height probe {'on' if NetworkMatcher.probe_range else 'off'}, "
+          f"stage-2 planes {NetworkMatcher.stage2_planes}, "
+          f"height probe {'on' if NetworkMatcher.probe_range else 'off'}, "
           f"min confidence {NetworkMatcher.min_confidence:g}", flush=True)
     with tempfile.TemporaryDirectory() as tmp:
         for f in scales:
@@ -110,10 +112,9 @@ def main() -> None:
             for method in methods:
                 out = os.path.join(folder, f"{method}.tif")
                 t = time.perf_counter()
-                s = reconstruct_dsm(vs, out, method=method.split("+")[0], height_range=(lo, hi),
-                                    resolution=2 * gsd,
-                                    model_path=args.model if method != "gccc" else None,
-                                    adapt_iterations=args.adapt if method.endswith("+adapt") else 0)
+                matcher = MatcherSettings(method.split("+")[0], model_path=args.model if method != "gccc" else None,
+                                          adapt_iterations=args.adapt if method.endswith("+adapt") else 0)
+                s = reconstruct_dsm(vs, out, matcher, height_range=(lo, hi), resolution=2 * gsd)
                 dt = time.perf_counter() - t
                 r = open_raster(out)
                 cover = float(np.mean(np.isfinite(read_on_grid(r, r.grid))))

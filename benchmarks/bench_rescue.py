@@ -40,9 +40,8 @@ def main() -> None:
     except ValueError:
         sys.exit("bench_rescue: --max-sigma-gsd and --factors take comma-separated numbers")
 
-    import tcsatmvs.engine.pipeline.reconstruct as rec
     from tcsatmvs.engine.accuracy import evaluate_dsm
-    from tcsatmvs.engine.pipeline import fuse_height_maps, reconstruct_dsm
+    from tcsatmvs.engine.pipeline import FusionSettings, MatcherSettings, fuse_height_maps, reconstruct_dsm
     from tcsatmvs.engine.synthetic import make_scene
 
     with tempfile.TemporaryDirectory() as tmp:
@@ -53,16 +52,17 @@ def main() -> None:
         meta = json.loads((scene / "scene.json").read_text())
         views = [str(scene / v["file"]) for v in meta["view"]]
         maps = Path(tmp) / "maps"
-        s = reconstruct_dsm(views, f"{tmp}/pipeline.tif", method="tcsatmvs", out_height_maps=str(maps))
+        s = reconstruct_dsm(views, f"{tmp}/pipeline.tif", MatcherSettings("tcsatmvs"), out_height_maps=str(maps))
         stems = [Path(p["path"]).stem for p in s["views"]]  # the pipeline's order, reference first
         kinds = {k: [str(maps / f"{st}_{k}.tif") for st in stems] for k in ("height", "confidence", "sigma")}
         region = dict(region=str(scene / "coverage.tif"), region_min=len(views))
 
         def score(limit: float, factor: float) -> dict:
-            rec.RESCUE_MAX_SIGMA_GSD, rec.RESCUE_SIGMA_FACTOR = limit, factor
             out = f"{tmp}/dsm_{limit:g}_{factor:g}.tif"
-            fuse_height_maps(kinds["height"], out, kinds["confidence"], sigmas=kinds["sigma"],
-                             resolution=s["resolution_m"], crs=s["crs"], min_confidence=s["min_confidence"])
+            fusion = FusionSettings(min_confidence=s["min_confidence"], rescue_max_sigma_gsd=limit,
+                                    rescue_sigma_factor=factor)
+            fuse_height_maps(kinds["height"], out, kinds["confidence"], kinds["sigma"], fusion,
+                             resolution=s["resolution_m"], crs=s["crs"])
             return evaluate_dsm(out, str(scene / "dsm.tif"), coregister=False, reference_resampling="max",
                                 **region).summary
 

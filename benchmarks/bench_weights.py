@@ -4,8 +4,9 @@ Run: ``.venv/bin/python benchmarks/bench_weights.py --scene-dir /tmp/s1910 --see
 models/tcsatmvs_synthetic.pt runs/cpu7/last.pt`` (the scene is generated in ``--scene-dir`` first
 when it holds none). Each view in turn is the reference: one tile (default 384 × 768 px) at the
 centre of its image, the other views whole as sources, the heights searched over the views' common
-RPC height range, the stage-2 range sampled as the pipeline does. Figures are the height-map metrics (MAE, < 2.5 m, < 7.5 m) against the scene's
-true height maps, on the pixels its mask marks valid; the ratio is against the first weights.
+RPC height range, the stage-2 range sampled as the pipeline does. Figures are the height-map
+metrics (MAE, < 2.5 m, < 7.5 m) against the scene's true height maps, on the pixels its mask
+marks valid; the ratio is against the first weights.
 This is how the shipped epoch was chosen (models/README.md): on a scene no training or
 benchmark figure uses, because the validation mean of training follows the mountain crops.
 """
@@ -53,12 +54,13 @@ def main() -> None:
                     "pipeline's, NetworkMatcher.local_expectation)")
     args = ap.parse_args()
     import torch
+
     from tcsatmvs.engine.accuracy.metrics import heightmap_metrics
-    from tcsatmvs.engine.matching.matchers import NetworkMatcher
     from tcsatmvs.engine.network import load_model
     from tcsatmvs.engine.network.inference import network_height_map
-    from tcsatmvs.engine.pipeline.views import height_range, load_views
+    from tcsatmvs.engine.pipeline.matchers import NetworkMatcher
     from tcsatmvs.engine.synthetic import make_scene
+    from tcsatmvs.engine.views import height_range, load_views
 
     if args.threads:
         torch.set_num_threads(args.threads)

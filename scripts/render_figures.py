@@ -20,8 +20,15 @@ from _package import import_package  # noqa: E402
 
 def render_dsm(dsm: str, out_png: str, size: int = 640) -> None:
     os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
-    from qgis.core import (QgsApplication, QgsMapRendererParallelJob, QgsMapSettings,
-                           QgsProcessingContext, QgsProcessingFeedback, QgsProject, QgsRasterLayer)
+    from qgis.core import (
+        QgsApplication,
+        QgsMapRendererParallelJob,
+        QgsMapSettings,
+        QgsProcessingContext,
+        QgsProcessingFeedback,
+        QgsProject,
+        QgsRasterLayer,
+    )
     from qgis.PyQt.QtCore import QSize
     from qgis.PyQt.QtGui import QColor
 

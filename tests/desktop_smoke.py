@@ -30,10 +30,9 @@ def _check():
         provider = QgsApplication.processingRegistry().providerById("tcsatmvs")
         result["provider"] = provider.name() if provider else None
         result["algorithms"] = sorted(a.id() for a in provider.algorithms()) if provider else []
-        from qgis.utils import iface
-
         # the toolbox tree: find the provider's node and its algorithms
         from qgis.PyQt.QtWidgets import QDockWidget
+        from qgis.utils import iface
 
         toolbox = iface.mainWindow().findChild(QDockWidget, "ProcessingToolbox")
         result["toolbox_found"] = toolbox is not None

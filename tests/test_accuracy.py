@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 from osgeo import gdal
 
-from tcsatmvs.engine.accuracy import MetricsError, evaluate_dsm, height_metrics, heightmap_metrics, write_report
+from tcsatmvs.engine.accuracy import evaluate_dsm, height_metrics, heightmap_metrics, write_report
+from tcsatmvs.engine.errors import MetricsError
 from tcsatmvs.engine.geotiff import write_geotiff
 
 gdal.UseExceptions()
@@ -59,10 +60,12 @@ def test_metrics_of_planted_noise_and_holes(reference):
     assert s["nmad"] == pytest.approx(sigma, rel=0.02)
     assert s["rmse"] == pytest.approx(math.hypot(bias, sigma), rel=0.01)
     # E|N(b, σ)| and the shares below 2.5 / 7.5 m for a normal distribution
-    phi = lambda t: 0.5 * (1 + math.erf(t / math.sqrt(2)))
+    def phi(t):
+        return 0.5 * (1 + math.erf(t / math.sqrt(2)))
     mae = sigma * math.sqrt(2 / math.pi) * math.exp(-bias**2 / (2 * sigma**2)) + bias * (1 - 2 * phi(-bias / sigma))
     assert s["mae"] == pytest.approx(mae, rel=0.01)
-    within = lambda a: phi((a - bias) / sigma) - phi((-a - bias) / sigma)
+    def within(a):
+        return phi((a - bias) / sigma) - phi((-a - bias) / sigma)
     assert s["within_2_5m"] == pytest.approx(within(2.5), abs=0.002)
     assert s["within_7_5m"] == pytest.approx(1.0, abs=1e-6)
     assert s["share_below_2m"] == pytest.approx(within(2.0), abs=0.003)

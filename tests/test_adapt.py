@@ -5,11 +5,12 @@ import json
 import pytest
 import torch
 
+from tcsatmvs.engine.errors import PipelineError, TrainingError
 from tcsatmvs.engine.network import load_model
-from tcsatmvs.engine.network.adapt import AdaptationError, adapt_model
-from tcsatmvs.engine.pipeline import PipelineError, estimate_height_maps, reconstruct_dsm
-from tcsatmvs.engine.pipeline.views import load_views
+from tcsatmvs.engine.network.adapt import adapt_model
+from tcsatmvs.engine.pipeline import MatcherSettings, estimate_height_maps, reconstruct_dsm
 from tcsatmvs.engine.synthetic import make_scene
+from tcsatmvs.engine.views import load_views
 
 
 @pytest.fixture(scope="module")
@@ -64,12 +65,12 @@ def test_adaptation_stops_when_canceled_and_refuses_bad_input(scene):
     s = adapt_model(model, views, tuple(meta["height_range_m"]), 10, is_canceled=canceled)
     assert s["iterations"] == 2 and s["canceled"] and not model.training
     for bad in (0, -3, 1.5, 10 ** 6):
-        with pytest.raises(AdaptationError, match="integer in 1.."):
+        with pytest.raises(TrainingError, match="integer in 1.."):
             adapt_model(model, views, (0, 1), bad)
-    with pytest.raises(AdaptationError, match="at least two views"):
+    with pytest.raises(TrainingError, match="at least two views"):
         adapt_model(model, views[:1], (0, 1), 1)
     tiny = [dataclasses.replace(views[0], width=60)] + views[1:]
-    with pytest.raises(AdaptationError, match="view_0.tif: 60 x .*at least 64 x 64"):
+    with pytest.raises(TrainingError, match="view_0.tif: 60 x .*at least 64 x 64"):
         adapt_model(model, tiny, (0, 100), 1)
 
 
@@ -77,8 +78,8 @@ def test_pipeline_adapts_the_network_and_saves_it(scene, tmp_path):
     _, _, paths = scene
     out = tmp_path / "adapted.pt"
     lines = []
-    s = estimate_height_maps(paths, str(tmp_path / "maps"), method="tcsatmvs", device="cpu",
-                             adapt_iterations=2, out_adapted_model=str(out),
+    s = estimate_height_maps(paths, str(tmp_path / "maps"), MatcherSettings("tcsatmvs", "cpu", adapt_iterations=2),
+                             out_adapted_model=str(out),
                              progress=lambda f, m: lines.append(m))
     assert s["adaptation"]["iterations"] == 2 and s["adaptation"]["model"] == str(out)
     assert any(m.startswith("adapted to the views: 2 iterations") for m in lines)
@@ -88,7 +89,7 @@ def test_pipeline_adapts_the_network_and_saves_it(scene, tmp_path):
     assert json.loads((tmp_path / "maps" / "heightmaps.json").read_text())["adaptation"]["iterations"] == 2
     # GCCC has nothing to adapt: it says so and goes on
     lines.clear()
-    s = estimate_height_maps(paths, str(tmp_path / "g"), method="gccc", adapt_iterations=5,
+    s = estimate_height_maps(paths, str(tmp_path / "g"), MatcherSettings("gccc", adapt_iterations=5),
                              progress=lambda f, m: lines.append(m))
     assert s["adaptation"] is None and any("adaptation (5 iterations) skipped" in m for m in lines)
 
@@ -96,13 +97,13 @@ def test_pipeline_adapts_the_network_and_saves_it(scene, tmp_path):
 def test_pipeline_adaptation_errors_and_cancellation(scene, tmp_path):
     _, _, paths = scene
     with pytest.raises(PipelineError, match="without adaptation iterations"):
-        reconstruct_dsm(paths, str(tmp_path / "d.tif"), method="tcsatmvs",
+        reconstruct_dsm(paths, str(tmp_path / "d.tif"), MatcherSettings("tcsatmvs"),
                         out_adapted_model=str(tmp_path / "a.pt"))
     with pytest.raises(PipelineError, match="adapt_iterations must be a whole number"):
-        reconstruct_dsm(paths, str(tmp_path / "d.tif"), method="tcsatmvs", adapt_iterations=-1)
+        reconstruct_dsm(paths, str(tmp_path / "d.tif"), MatcherSettings("tcsatmvs", adapt_iterations=-1))
     calls = []
     with pytest.raises(InterruptedError):
-        reconstruct_dsm(paths, str(tmp_path / "d.tif"), method="tcsatmvs", device="cpu", adapt_iterations=50,
+        reconstruct_dsm(paths, str(tmp_path / "d.tif"), MatcherSettings("tcsatmvs", "cpu", adapt_iterations=50),
                         out_adapted_model=str(tmp_path / "a.pt"),
                         is_canceled=lambda: calls.append(1) or len(calls) > 3)
     assert list(tmp_path.iterdir()) == []

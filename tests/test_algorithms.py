@@ -1,6 +1,7 @@
 """The Processing algorithms, driven through processing.run in a headless QGIS."""
 import json
 import os
+
 import numpy as np
 import pytest
 from helpers import synthetic_rpc, write_image
@@ -274,7 +275,6 @@ def test_dsm_accuracy_algorithm(processing, tmp_path):
 
 def test_dsm_accuracy_no_overlap_is_a_clear_error(processing, tmp_path):
     from qgis.core import QgsProcessingException
-
     from test_accuracy import X0, grid_xy, surface, write
 
     x, y = grid_xy(2.0, (50, 50))
@@ -309,7 +309,7 @@ def test_reconstruct_dsm_default_matcher_is_automatic(processing, tmp_path):
 
     from qgis.core import QgsApplication
 
-    from tcsatmvs.engine.matching import network_available
+    from tcsatmvs.engine.pipeline.matchers import network_available
     from tcsatmvs.engine.synthetic import make_scene
 
     alg = QgsApplication.processingRegistry().algorithmById("tcsatmvs:reconstructdsm")
@@ -367,7 +367,7 @@ def test_estimate_then_fuse_height_maps(processing, tmp_path):
 def test_reconstruct_dsm_network_method_and_bad_weights(processing, tmp_path):
     from qgis.core import QgsProcessingException
 
-    from tcsatmvs.engine.matching import SHIPPED_WEIGHTS
+    from tcsatmvs.engine.network.weights import SHIPPED as SHIPPED_WEIGHTS
     from tcsatmvs.engine.synthetic import make_scene
 
     make_scene(str(tmp_path / "s"), seed=47, size=(200, 200), terrain="urban")
@@ -415,8 +415,14 @@ def test_train_model_algorithm(processing, tmp_path):
 
 
 def test_output_styles(processing, tmp_path):
-    from qgis.core import (QgsFeedback, QgsProcessingContext, QgsProcessingFeedback, QgsProject,
-                           QgsRasterLayer, QgsVectorLayer)
+    from qgis.core import (
+        QgsFeedback,
+        QgsProcessingContext,
+        QgsProcessingFeedback,
+        QgsProject,
+        QgsRasterLayer,
+        QgsVectorLayer,
+    )
 
     from tcsatmvs.algorithms.styles import DifferenceStyle, DsmStyle, OutlineStyle
     from tcsatmvs.engine.geotiff import write_geotiff

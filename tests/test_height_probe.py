@@ -1,12 +1,12 @@
-"""The network's search range from a reduced-resolution GCCC probe (engine/matching/height_probe.py)."""
+"""The network's search range from a reduced-resolution GCCC probe (engine/pipeline/height_probe.py)."""
 import json
 
 import numpy as np
 import pytest
 from osgeo import gdal
 
-from tcsatmvs.engine.matching.height_probe import NARROW_IF_BELOW, downsample, probe_height_range
-from tcsatmvs.engine.pipeline.views import load_views
+from tcsatmvs.engine.pipeline.height_probe import NARROW_IF_BELOW, downsample, probe_height_range
+from tcsatmvs.engine.views import load_views
 
 
 @pytest.fixture(scope="module")
@@ -62,19 +62,19 @@ def test_the_network_is_accurate_over_a_wide_range_only_with_the_probe(scene):
     """±500 m around the scene's range (a real RPC's is wider still): without the probe the
     height-map MAE about doubles (1.27 → 2.45 m when this test was written), with it it is as
     good as over the scene's own range (1.14 m)."""
-    from tcsatmvs.engine.matching import MatcherError
-    from tcsatmvs.engine.matching.matchers import NetworkMatcher
+    from tcsatmvs.engine.errors import EngineError
     from tcsatmvs.engine.pipeline.heightmaps import estimate_height_map
+    from tcsatmvs.engine.pipeline.matchers import NetworkMatcher
 
     views, k, truth, (lo, hi) = scene
     try:
         m = NetworkMatcher(device="cpu")
-    except MatcherError as exc:
+    except EngineError as exc:  # no torch, no weights
         pytest.skip(str(exc))
 
     def mae(heights, probe):
         m.probe_range = probe
-        h = estimate_height_map(views[k], [v for i, v in enumerate(views) if i != k], heights, m)[0]
+        h = estimate_height_map(views[k], [v for i, v in enumerate(views) if i != k], heights, m)[0].height
         e = np.abs(h - truth)[np.isfinite(truth)]
         assert np.mean(np.isfinite(e)) > 0.95
         return float(np.nanmean(e))

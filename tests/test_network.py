@@ -8,7 +8,8 @@ import pytest
 import torch
 
 from tcsatmvs.engine.datasets import WHUTLCDataset, rpc_from_vector
-from tcsatmvs.engine.network import ModelError, TCSatMVS, load_model, save_model
+from tcsatmvs.engine.errors import ModelError
+from tcsatmvs.engine.network import TCSatMVS, load_model, save_model
 from tcsatmvs.engine.network.blocks import ContextualAttention, ConvGRUCell
 from tcsatmvs.engine.network.features import FeatureNet
 from tcsatmvs.engine.network.loss import tcsatmvs_loss
@@ -266,7 +267,7 @@ def test_training_logs_checkpoints_resumes_and_cancels(whu, tmp_path):
 
 
 def test_training_can_start_from_weights(whu, tmp_path):
-    from tcsatmvs.engine.network.train import TrainingError
+    from tcsatmvs.engine.errors import TrainingError
 
     start = tmp_path / "start.pt"
     torch.manual_seed(5)

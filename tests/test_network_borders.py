@@ -8,9 +8,9 @@ from osgeo import gdal
 
 torch = pytest.importorskip("torch")
 
-from tcsatmvs.engine.matching.matchers import NetworkMatcher, network_available  # noqa: E402
 from tcsatmvs.engine.pipeline.heightmaps import estimate_height_map  # noqa: E402
-from tcsatmvs.engine.pipeline.views import height_range, load_views  # noqa: E402
+from tcsatmvs.engine.pipeline.matchers import NetworkMatcher, network_available  # noqa: E402
+from tcsatmvs.engine.views import height_range, load_views  # noqa: E402
 
 
 @pytest.mark.skipif(not network_available(), reason="the shipped weights are missing")
@@ -19,8 +19,8 @@ def test_off_nadir_border_heights_are_as_good_as_the_interior(mixed512):
     views = load_views([str(mixed512 / v["file"]) for v in meta["view"]])
     k = max(range(len(views)), key=lambda i: abs(meta["view"][i]["pitch_deg"]))  # off nadir
     assert abs(meta["view"][k]["pitch_deg"]) > 10
-    h, _, _, _ = estimate_height_map(views[k], [v for i, v in enumerate(views) if i != k],
-                                  height_range(views), NetworkMatcher(device="cpu"))
+    h = estimate_height_map(views[k], [v for i, v in enumerate(views) if i != k],
+                            height_range(views), NetworkMatcher(device="cpu"))[0].height
     truth = gdal.Open(str(mixed512 / meta["view"][k]["height_map"])).ReadAsArray().astype(np.float64)
     err = np.abs(h - np.where(truth == meta["nodata"], np.nan, truth))
     interior = np.nanmean(err[32:-32, 32:-32])

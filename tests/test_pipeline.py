@@ -5,10 +5,13 @@ import numpy as np
 import pytest
 from osgeo import gdal
 
-from tcsatmvs.engine.matching import QuadraticWarp
-from tcsatmvs.engine.pipeline import PipelineError, prepare, reconstruct_dsm
+from tcsatmvs.engine.errors import PipelineError, RPCError
+from tcsatmvs.engine.network.card import ModelCard
+from tcsatmvs.engine.pipeline import FusionSettings, MatcherSettings, prepare, reconstruct_dsm
 from tcsatmvs.engine.pipeline.consistency import consistent_heights
-from tcsatmvs.engine.pipeline.heightmaps import cores, make_tiles, tile_size_for_memory
+from tcsatmvs.engine.pipeline.heightmaps import TILE_HW, tile_size_for_memory
+from tcsatmvs.engine.rpc.warp import QuadraticWarp
+from tcsatmvs.engine.rpc.windows import cores, make_tiles
 from tcsatmvs.engine.synthetic import make_scene
 
 
@@ -23,7 +26,7 @@ def scene(tmp_path_factory):
 def test_tiles_cover_the_image_exactly_once():
     for w, h in ((5120, 5120), (1000, 700), (300, 200)):
         count = np.zeros((h, w), np.int32)
-        for t in make_tiles(w, h):
+        for t in make_tiles(w, h, TILE_HW):
             (a, b), (c, d) = t.core_rows, t.core_cols
             assert t.r0 <= a < b <= t.r0 + t.h and t.c0 <= c < d <= t.c0 + t.w
             count[a:b, c:d] += 1
@@ -82,7 +85,7 @@ def test_consistency_removes_a_planted_outlier(scene):
     planted = [t.copy() for t in truth]
     planted[0][100:110, 100:110] += 25.0  # a blunder in the reference's height map
     conf = [np.ones_like(t) for t in truth]
-    fused = consistent_heights(ordered, planted, conf)
+    fused, _ = consistent_heights(ordered, planted, conf, 0.5)
     assert np.isnan(fused[0][100:110, 100:110]).all()
     keep = np.isfinite(fused[0])
     assert keep.mean() > 0.8
@@ -104,11 +107,12 @@ def test_uncertainty_aware_consistency_keeps_an_uncontradicted_view(scene):
 
     def ref_kept(sig_ref, sig_others, max_own=4.2):
         sig = [np.full_like(truth[0], sig_ref)] + [np.full_like(t, sig_others) for t in truth[1:]]
-        fused = consistent_heights(ordered, planted, conf, sigmas=sig, sigma_factor=2.0, max_own_sigma=max_own)
+        settings = FusionSettings(rescue_sigma_factor=2.0, rescue_max_sigma_gsd=max_own)
+        fused, _ = consistent_heights(ordered, planted, conf, 0.5, settings, sigmas=sig, gsd=1.0)
         return fused[0]
 
     valid = np.isfinite(truth[0])
-    plain = np.isfinite(consistent_heights(ordered, planted, conf)[0])
+    plain = np.isfinite(consistent_heights(ordered, planted, conf, 0.5)[0][0])
     assert plain[valid].mean() < 0.05
     kept = ref_kept(1.0, 10.0)
     assert np.isfinite(kept)[valid].mean() > 0.8
@@ -117,8 +121,8 @@ def test_uncertainty_aware_consistency_keeps_an_uncontradicted_view(scene):
     assert np.isfinite(ref_kept(1.0, 1.0))[valid].mean() < 0.05   # confidently contradicted
     assert np.isfinite(ref_kept(8.0, 10.0))[valid].mean() < 0.05  # itself uncertain
     assert np.isfinite(ref_kept(1.0, 10.0, max_own=0.0))[valid].mean() < 0.05  # rescue off
-    with pytest.raises(ValueError, match="2 sigma maps for 3 height maps"):
-        consistent_heights(ordered, planted, conf, sigmas=[truth[0], truth[1]], max_own_sigma=1.0)
+    with pytest.raises(PipelineError, match="2 sigma maps for 3 height maps"):
+        consistent_heights(ordered, planted, conf, 0.5, sigmas=[truth[0], truth[1]], gsd=1.0)
 
 
 def test_end_to_end_small_scene(scene, tmp_path):
@@ -158,7 +162,7 @@ def test_view_without_rpc_is_named(scene, tmp_path):
     out, meta, views = scene
     plain = str(tmp_path / "plain.tif")
     gdal.GetDriverByName("GTiff").Create(plain, 50, 50, 1)
-    with pytest.raises(PipelineError, match="plain.tif: no RPC found"):
+    with pytest.raises(RPCError, match="plain.tif: no RPC found"):
         reconstruct_dsm(views[:1] + [plain], str(tmp_path / "dsm.tif"))
 
 
@@ -186,11 +190,14 @@ def test_the_two_halves_equal_the_whole(scene, tmp_path):
 def test_auto_method_follows_the_cards_gsd_rule(scene, tmp_path, monkeypatch):
     """'auto' picks the network at or above the card's default_from_gsd_m, GCCC below it or
     without a network; recommended_default true picks the network at every GSD."""
-    import tcsatmvs.engine.matching.matchers as m
+    import tcsatmvs.engine.pipeline.matchers as m
     from tcsatmvs.engine.pipeline import estimate_height_maps
 
     card = {"recommended_default": False, "default_from_gsd_m": 1.0}
-    monkeypatch.setattr(m, "shipped_card", lambda: dict(card))
+
+    def as_card(rules):
+        return lambda: ModelCard("w.pt", **rules)
+    monkeypatch.setattr(m, "shipped_card", lambda: as_card(card)())
     monkeypatch.setattr(m, "network_available", lambda model_path=None: True)
     assert [m.default_method(g) for g in (0.5, 0.99, 1.0, 2.1, None)] == \
         ["gccc", "gccc", "tcsatmvs", "tcsatmvs", "gccc"]
@@ -221,16 +228,15 @@ def test_auto_method_follows_the_cards_gsd_rule(scene, tmp_path, monkeypatch):
     out, meta, views = scene  # 2.1 m GSD
     if not m.network_available():
         pytest.skip("torch or the shipped weights are missing")
-    s = estimate_height_maps(views, str(tmp_path / "net"), method="auto", max_memory_gb=1.0)
+    s = estimate_height_maps(views, str(tmp_path / "net"), MatcherSettings("auto"), max_memory_gb=1.0)
     assert (s["method"], s["method_automatic"]) == ("tcsatmvs", True)
-    monkeypatch.setattr(m, "shipped_card", lambda: {"recommended_default": False, "default_from_gsd_m": 5.0})
-    s = estimate_height_maps(views, str(tmp_path / "gccc"), method="auto", max_memory_gb=1.0)
+    monkeypatch.setattr(m, "shipped_card", as_card({"default_from_gsd_m": 5.0}))
+    s = estimate_height_maps(views, str(tmp_path / "gccc"), MatcherSettings("auto"), max_memory_gb=1.0)
     assert (s["method"], s["method_automatic"]) == ("gccc", True)
-    s = estimate_height_maps(views, str(tmp_path / "explicit"), method="tcsatmvs", max_memory_gb=1.0)
+    s = estimate_height_maps(views, str(tmp_path / "explicit"), MatcherSettings("tcsatmvs"), max_memory_gb=1.0)
     assert (s["method"], s["method_automatic"]) == ("tcsatmvs", False)
     # 'auto' with adaptation asked for: the card's adapted threshold (here below the scene's 2.1 m)
-    monkeypatch.setattr(m, "shipped_card", lambda: {"recommended_default": False, "default_from_gsd_m": 5.0,
-                                                    "adapted_default_from_gsd_m": 2.0})
-    s = estimate_height_maps(views, str(tmp_path / "adapted"), method="auto", max_memory_gb=1.0,
-                             adapt_iterations=1)
+    monkeypatch.setattr(m, "shipped_card", as_card({"default_from_gsd_m": 5.0, "adapted_default_from_gsd_m": 2.0}))
+    s = estimate_height_maps(views, str(tmp_path / "adapted"), MatcherSettings("auto", adapt_iterations=1),
+                             max_memory_gb=1.0)
     assert (s["method"], s["method_automatic"], s["adaptation"]["iterations"]) == ("tcsatmvs", True, 1)

@@ -5,7 +5,8 @@ import numpy as np
 import pytest
 from osgeo import gdal
 
-from tcsatmvs.engine.fusion import DSMGrid, RasterizeError, heightmap_to_points, rasterize
+from tcsatmvs.engine.errors import PipelineError
+from tcsatmvs.engine.fusion import DSMGrid, heightmap_to_points, rasterize
 from tcsatmvs.engine.rpc import RPCModel
 
 
@@ -29,9 +30,9 @@ def test_covering_grid_and_errors():
     dsm, g = rasterize([3.0, 27.0], [-1.0, -14.0], [1.0, 2.0], 5.0)
     assert (g.x0, g.y0, g.rows, g.cols) == (0.0, 0.0, 3, 6)
     assert dsm[0, 0] == 1.0 and dsm[2, 5] == 2.0 and np.isnan(dsm).sum() == 16
-    with pytest.raises(RasterizeError, match="aggregation must be one of"):
+    with pytest.raises(PipelineError, match="aggregation must be one of"):
         rasterize([0.0], [0.0], [0.0], 5.0, "sum")
-    with pytest.raises(RasterizeError, match="no valid point"):
+    with pytest.raises(PipelineError, match="no valid point"):
         rasterize([np.nan], [0.0], [0.0], 5.0)
 
 

@@ -4,7 +4,8 @@ import pytest
 from helpers import image_grid, synthetic_rpc
 from osgeo import gdal
 
-from tcsatmvs.engine.rpc import RPCError, RPCModel
+from tcsatmvs.engine.errors import RPCError
+from tcsatmvs.engine.rpc import RPCModel
 
 
 def test_crop_shifts_pixels_exactly():

@@ -3,7 +3,8 @@ import numpy as np
 import pytest
 from helpers import image_grid, synthetic_camera
 
-from tcsatmvs.engine.rpc import RPCError, RPCModel
+from tcsatmvs.engine.errors import RPCError
+from tcsatmvs.engine.rpc import RPCModel
 
 
 @pytest.mark.parametrize("pitch,roll", [(22.0, 0.0), (0.0, 5.0), (-22.0, -3.0)])

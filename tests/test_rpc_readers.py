@@ -7,7 +7,8 @@ import pytest
 from helpers import gdal_project, image_grid, synthetic_rpc, write_image
 from osgeo import gdal
 
-from tcsatmvs.engine.rpc import RPCError, RPCModel, whu_tlc_text, write_whu_tlc
+from tcsatmvs.engine.errors import RPCError
+from tcsatmvs.engine.rpc import RPCModel, whu_tlc_text, write_whu_tlc
 
 
 def same_projection(a, b, atol=1e-9):
@@ -91,7 +92,7 @@ def test_whu_tlc_170_values_round_trip(tmp_path, rpc):
 
 def test_whu_tlc_satmvs_order_by_hand(tmp_path, rpc):
     """A file written the way the SatMVS code does: inverse in (L = line, P = samp)."""
-    from tcsatmvs.engine.rpc.readers import WHU_KEYS
+    from tcsatmvs.engine.rpc.keys import WHU_KEYS
     m = rpc.with_inverse(True)
     inv = m.inverse
     x = (np.array([100.0, 700.0]) - inv.samp_off) / inv.samp_scale

@@ -7,11 +7,11 @@ import pytest
 import torch
 
 from tcsatmvs.engine.datasets.whu_tlc import standardize
-from tcsatmvs.engine.network.selfsup import (UnlabelledError, UnlabelledScene, parse_scenes,
-                                             photometric_error, selfsup_loss, ssim_error)
-from tcsatmvs.engine.network.train import TrainConfig, TrainingError, train
-from tcsatmvs.engine.network.windows import reach_window
-from tcsatmvs.engine.pipeline.views import load_views
+from tcsatmvs.engine.errors import TrainingError
+from tcsatmvs.engine.network.selfsup import UnlabelledScene, parse_scenes, photometric_error, selfsup_loss, ssim_error
+from tcsatmvs.engine.network.train import TrainConfig, train
+from tcsatmvs.engine.rpc.windows import reach_window
+from tcsatmvs.engine.views import load_views
 
 
 @pytest.fixture(scope="module")
@@ -70,15 +70,15 @@ def test_unlabelled_scene_windows_and_clear_errors(scene, tmp_path):
     v, r, hr = s.sample((128, 256), random.Random(3), "cpu")
     assert len(v) == len(r) == 3 and v[0].shape == (1, 1, 128, 256) and hr == tuple(meta["height_range_m"])
     assert abs(float(v[0].mean())) < 1e-4 and abs(float(v[0].std()) - 1) < 1e-2
-    with pytest.raises(UnlabelledError, match="at least two views"):
+    with pytest.raises(TrainingError, match="at least two views"):
         UnlabelledScene(_views(d)[:1], (0, 1))
-    with pytest.raises(UnlabelledError, match="empty height range"):
+    with pytest.raises(TrainingError, match="empty height range"):
         UnlabelledScene(_views(d), (300, 200))
-    with pytest.raises(UnlabelledError, match="one range per scene"):
+    with pytest.raises(TrainingError, match="one range per scene"):
         parse_scenes([_views(d)], [])
-    with pytest.raises(UnlabelledError, match="is required"):
+    with pytest.raises(TrainingError, match="is required"):
         parse_scenes([_views(d)], [None])
-    with pytest.raises(UnlabelledError, match="nothing.tif"):
+    with pytest.raises(TrainingError, match="nothing.tif"):
         UnlabelledScene([_views(d)[0], str(tmp_path / "nothing.tif")], (0, 1))
 
 

@@ -8,8 +8,9 @@ from osgeo import gdal
 from pyproj import Transformer
 from scipy import ndimage
 
+from tcsatmvs.engine.errors import SceneError
 from tcsatmvs.engine.rpc import RPCModel
-from tcsatmvs.engine.synthetic import SceneError, make_scene
+from tcsatmvs.engine.synthetic import make_scene
 from tcsatmvs.engine.synthetic.scene import MASK_NONE, MASK_SMOOTH, view_angles
 
 

@@ -5,11 +5,21 @@ import numpy as np
 import pytest
 from osgeo import gdal
 
-from tcsatmvs.engine.datasets import (INVALID, DatasetError, PFMError, WHUTLCDataset,
-                                      export_full_scene, export_whu_tlc, read_full_scene, read_pfm,
-                                      rpc_from_vector, rpc_to_vector, write_pfm)
-from tcsatmvs.engine.datasets.whu_tlc import crop_windows, folder_order
+from tcsatmvs.engine.datasets import (
+    INVALID,
+    WHUTLCDataset,
+    export_full_scene,
+    export_whu_tlc,
+    read_full_scene,
+    read_pfm,
+    rpc_from_vector,
+    rpc_to_vector,
+    write_pfm,
+)
+from tcsatmvs.engine.datasets.whu_tlc import folder_order
+from tcsatmvs.engine.errors import DatasetError
 from tcsatmvs.engine.rpc import RPCModel
+from tcsatmvs.engine.rpc.windows import crop_windows
 from tcsatmvs.engine.synthetic import make_scene
 
 
@@ -33,10 +43,10 @@ def test_pfm_round_trip_bottom_up_little_endian(tmp_path):
     (tmp_path / "b.pfm").write_bytes(big)
     np.testing.assert_array_equal(read_pfm(str(tmp_path / "b.pfm")), a)
     (tmp_path / "c.pfm").write_bytes(b"P6\n1 1\n255\n\x00\x00\x00")
-    with pytest.raises(PFMError, match="not a PFM file"):
+    with pytest.raises(DatasetError, match="not a PFM file"):
         read_pfm(str(tmp_path / "c.pfm"))
     (tmp_path / "d.pfm").write_bytes(b"Pf\n4 3\n-1.0\n" + b"\x00" * 8)
-    with pytest.raises(PFMError, match="expected 12 values"):
+    with pytest.raises(DatasetError, match="expected 12 values"):
         read_pfm(str(tmp_path / "d.pfm"))
 
 
@@ -48,8 +58,13 @@ def test_crop_windows_cover_with_overlap():
     for s in starts:
         covered[s:s + 768] = True
     assert covered.all()
-    with pytest.raises(DatasetError, match="smaller than the crop"):
+    with pytest.raises(ValueError, match="smaller than the crop"):
         crop_windows(300, 384, 0.05)
+
+
+def test_export_names_a_scene_smaller_than_the_crop(scene, tmp_path):
+    with pytest.raises(DatasetError, match="800 x 420 px views are smaller than the crop"):
+        export_whu_tlc(str(scene), str(tmp_path / "out"), crop_hw=(1000, 1000))
 
 
 def test_folder_order_puts_nadir_in_folder_2():

@@ -13,9 +13,10 @@ from typing import Callable, Optional
 
 import numpy as np
 
+from ..errors import MetricsError
 from .coregister import apply_shift, gradients, nuth_kaab
-from .grids import open_raster, read_on_grid, geoid_to_ellipsoid
-from .metrics import MetricsError, by_class, by_slope, height_metrics
+from .grids import geoid_to_ellipsoid, open_raster, read_on_grid
+from .metrics import by_class, by_slope, height_metrics
 
 VERTICAL = ("ellipsoid", "egm96", "egm2008")
 #: resampling of the reference onto the DSM's grid (GDAL names): bilinear by default; when the

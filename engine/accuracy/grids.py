@@ -14,7 +14,7 @@ from typing import Optional
 
 import numpy as np
 
-from .metrics import MetricsError
+from ..errors import MetricsError
 
 GEOIDS = {"egm96": "EPSG:5773", "egm2008": "EPSG:3855"}
 
@@ -100,8 +100,8 @@ def geoid_to_ellipsoid(heights: np.ndarray, grid: Grid, model: str) -> np.ndarra
     """Add the geoid undulation N (``model`` = egm96 / egm2008) to geoid heights."""
     from osgeo import osr
     from pyproj import CRS, Transformer
-    from pyproj.transformer import TransformerGroup
     from pyproj.exceptions import ProjError
+    from pyproj.transformer import TransformerGroup
 
     if model not in GEOIDS:
         raise MetricsError(f"unknown geoid {model!r}; use one of {', '.join(GEOIDS)}")

@@ -9,16 +9,12 @@ from typing import Optional
 
 import numpy as np
 
-from ..errors import EngineError
-
 #: the stable keys of a metrics block (JSON and algorithm outputs)
 KEYS = ("mae", "rmse", "within_2_5m", "within_7_5m", "completeness", "bias", "median", "std",
         "nmad", "le90", "max_abs_error", "valid_cells", "reference_cells")
 SLOPE_BINS = (0.0, 5.0, 10.0, 20.0, 30.0, 45.0, 90.0)
 
 
-class MetricsError(EngineError, ValueError):
-    """Inputs that cannot be compared (no overlap, no CRS, nothing valid)."""
 
 
 def height_metrics(estimate: np.ndarray, reference: np.ndarray,

@@ -23,9 +23,10 @@ from typing import Optional, Sequence
 import numpy as np
 
 from ..atomic import atomic_output
-from ..errors import EngineError
+from ..errors import DatasetError
 from ..geotiff import write_png
 from ..rpc import RPCModel, write_whu_tlc
+from ..rpc.windows import crop_windows
 from .pfm import read_pfm, write_pfm
 
 CROP_HW = (384, 768)
@@ -33,8 +34,6 @@ INVALID = -999.0
 IMAGE_EXT = ".png"
 
 
-class DatasetError(EngineError, ValueError):
-    """A WHU-TLC folder that does not have the expected layout."""
 
 
 # ------------------------------------------------------------------ reading
@@ -178,17 +177,6 @@ def _to_8bit(img: np.ndarray, lo: float, hi: float) -> np.ndarray:
     return np.clip(np.round((img.astype(np.float64) - lo) / max(hi - lo, 1e-6) * 255), 0, 255).astype(np.uint8)
 
 
-def crop_windows(size: int, crop: int, overlap: float) -> list[int]:
-    """Start offsets covering [0, size) with crops of ``crop`` pixels overlapping by ``overlap``."""
-    if size < crop:
-        raise DatasetError(f"image side of {size} px is smaller than the crop ({crop} px)")
-    stride = max(1, int(round(crop * (1.0 - overlap))))
-    starts = list(range(0, size - crop + 1, stride))
-    if starts[-1] != size - crop:
-        starts.append(size - crop)
-    return starts
-
-
 def _load_scene(scene_dir: str):
     from osgeo import gdal
 
@@ -238,6 +226,8 @@ def export_whu_tlc(scene_dir: str, out_root: str, split: str = "train", crop_hw=
     stretch = [np.percentile(img, (0.1, 99.9)) for img, _, _ in views]
     ref_img, ref_h, ref_rpc = views[nadir]
     H, W = ref_img.shape
+    if H < ch or W < cw:
+        raise DatasetError(f"{scene_dir}: the {W} x {H} px views are smaller than the crop ({cw} x {ch} px)")
     names = []
     for bi, r0 in enumerate(crop_windows(H, ch, overlap)):
         for bj, c0 in enumerate(crop_windows(W, cw, overlap)):

@@ -13,13 +13,9 @@ from typing import Optional
 
 import numpy as np
 
-from ..errors import EngineError
+from ..errors import PipelineError
 
 AGGREGATIONS = ("max", "median", "mean")
-
-
-class RasterizeError(EngineError, ValueError):
-    """Bad rasterization parameters or no point to rasterize."""
 
 
 @dataclasses.dataclass
@@ -39,7 +35,7 @@ class DSMGrid:
     def covering(cls, x: np.ndarray, y: np.ndarray, resolution: float) -> "DSMGrid":
         """The grid aligned on multiples of ``resolution`` that covers all points."""
         if not resolution > 0:
-            raise RasterizeError(f"resolution must be positive, got {resolution}")
+            raise PipelineError(f"resolution must be positive, got {resolution}")
         x0 = np.floor(np.min(x) / resolution) * resolution
         y0 = (np.floor(np.max(y) / resolution) + 1) * resolution
         cols = int(np.floor((np.max(x) - x0) / resolution)) + 1
@@ -59,12 +55,12 @@ def rasterize(x: np.ndarray, y: np.ndarray, z: np.ndarray, resolution: float,
         ((rows, cols) float32 DSM with NaN where no point fell, the grid).
     """
     if aggregation not in AGGREGATIONS:
-        raise RasterizeError(f"aggregation must be one of {', '.join(AGGREGATIONS)}; got {aggregation!r}")
+        raise PipelineError(f"aggregation must be one of {', '.join(AGGREGATIONS)}; got {aggregation!r}")
     x, y, z = (np.asarray(v, dtype=np.float64).ravel() for v in (x, y, z))
     ok = np.isfinite(x) & np.isfinite(y) & np.isfinite(z)
     x, y, z = x[ok], y[ok], z[ok]
     if x.size == 0:
-        raise RasterizeError("no valid point to rasterize")
+        raise PipelineError("no valid point to rasterize")
     grid = grid or DSMGrid.covering(x, y, resolution)
     c = np.floor((x - grid.x0) / grid.resolution).astype(np.int64)
     r = np.floor((grid.y0 - y) / grid.resolution).astype(np.int64)
@@ -97,7 +93,7 @@ class Rasterizer:
 
     def __init__(self, grid: DSMGrid, aggregation: str = "max") -> None:
         if aggregation not in AGGREGATIONS:
-            raise RasterizeError(f"aggregation must be one of {', '.join(AGGREGATIONS)}; got {aggregation!r}")
+            raise PipelineError(f"aggregation must be one of {', '.join(AGGREGATIONS)}; got {aggregation!r}")
         self.grid, self.aggregation = grid, aggregation
         n = grid.rows * grid.cols
         self.points = 0
@@ -132,7 +128,7 @@ class Rasterizer:
         g = self.grid
         if self.aggregation == "median":
             if not self.chunks:
-                raise RasterizeError("no valid point to rasterize")
+                raise PipelineError("no valid point to rasterize")
             x, y, z = (np.concatenate(v) for v in zip(*self.chunks))
             dsm, _ = rasterize(x, y, z, g.resolution, "median", grid=g)
         elif self.aggregation == "max":
@@ -146,7 +142,7 @@ class Rasterizer:
         rows = np.flatnonzero(np.isfinite(dsm).any(axis=1))
         cols = np.flatnonzero(np.isfinite(dsm).any(axis=0))
         if rows.size == 0:
-            raise RasterizeError("no valid point to rasterize")
+            raise PipelineError("no valid point to rasterize")
         r0, r1, c0, c1 = rows[0], rows[-1] + 1, cols[0], cols[-1] + 1
         sub = DSMGrid(float(g.x0 + c0 * g.resolution), float(g.y0 - r0 * g.resolution), g.resolution,
                       int(r1 - r0), int(c1 - c0))

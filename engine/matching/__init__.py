@@ -1,8 +1,4 @@
-"""Matchers: per-reference-view height maps from multi-view images with RPCs."""
-from .gccc import GCCCParams, gccc_height_map
-from .matchers import (METHODS, SHIPPED_WEIGHTS, MatcherError, default_method, make_matcher, network_available,
-                       resolve_device, shipped_card)
-from .warp import QuadraticWarp
+"""The classical matcher: GCCC, multi-image correlation guided from object space (SAT-PP)."""
+from .gccc import GCCCParams, gccc_height_map, window_for_gsd
 
-__all__ = ["gccc_height_map", "GCCCParams", "QuadraticWarp", "METHODS", "MatcherError", "make_matcher",
-           "resolve_device", "network_available", "SHIPPED_WEIGHTS", "default_method", "shipped_card"]
+__all__ = ["gccc_height_map", "GCCCParams", "window_for_gsd"]

@@ -23,7 +23,7 @@ import numpy as np
 
 from ..rpc import RPCModel
 from ..rpc.geodesy import ground_sampling_distance, odd_pixels_spanning
-from .warp import QuadraticWarp
+from ..rpc.warp import QuadraticWarp
 
 
 @dataclasses.dataclass

@@ -12,7 +12,7 @@ reference heights are needed) — test-time adaptation, as self-supervised MVS d
   paper's starting rate: enough to move the features in 300 iterations, not enough to unlearn
   the synthetic heights (no labelled sample anchors them here, unlike ``train --real``);
 * 128 x 256 windows (the CPU training crops), any view as reference;
-* each window's height range narrowed by the matcher's GCCC probe (``height_probe.py``) as at
+* each window's height range narrowed by the caller (the pipeline's GCCC probe) as at
   inference, so that a kilometre-wide RPC range does not train the network on ranges it never
   searches.
 
@@ -28,8 +28,9 @@ import random
 import time
 from typing import Callable, Optional, Sequence
 
-from ..errors import EngineError
-from .selfsup import UnlabelledError, UnlabelledScene, mean_sample_loss, sample_loss
+from ..errors import TrainingError
+from ..progress import Progress
+from .selfsup import UnlabelledScene, mean_sample_loss, sample_loss
 from .train import TrainConfig
 
 #: RMSprop learning rate of the adaptation (see the module docstring)
@@ -45,8 +46,6 @@ CHECK_WINDOWS = 4
 MAX_ITERATIONS = 100_000
 
 
-class AdaptationError(EngineError, ValueError):
-    """Views or settings the adaptation cannot use (which one, what is wrong)."""
 
 
 def _windows(scene: UnlabelledScene, n: int, rng: random.Random, device: str, narrow):
@@ -64,29 +63,32 @@ def adapt_model(model, views: Sequence, height_range: tuple[float, float], itera
                 device: str = "cpu",
                 narrow: Optional[Callable[[list, list, tuple], tuple]] = None,
                 lr: float = LEARNING_RATE, seed: int = 0,
-                progress: Optional[Callable[[float, str], None]] = None,
+                progress: "Optional[Progress | Callable[[float, str], None]]" = None,
                 is_canceled: Optional[Callable[[], bool]] = None) -> dict:
     """Fine-tune ``model`` (a :class:`.TCSatMVS`, in place; left in eval mode) on ``views``.
 
     Args:
-        views: two or more ``pipeline.views.View`` (RPCs attached), each at least 64 x 64 px.
+        views: two or more :class:`..views.View` (RPCs attached), each at least 64 x 64 px.
         height_range: (min, max) metres of the scene's surface.
         iterations: optimiser steps (≥ 1), one random window each.
         narrow: ``narrow(images, rpcs, (lo, hi)) → (lo, hi)`` for each window (the probe), optional.
         seed: windows are drawn from ``random.Random(seed)``: the same call adapts the same way.
+        progress, is_canceled: a :class:`..progress.Progress`, or the two callbacks; a
+            cancellation stops between iterations (the summary says ``canceled``).
     Returns:
         {"iterations": steps done, "seconds", "loss_before", "loss_after" (mean photometric loss
         of :data:`CHECK_WINDOWS` fixed windows), "canceled", "learning_rate"}.
     """
     import torch
 
+    progress = Progress.of(progress, is_canceled)
     if not isinstance(iterations, int) or not 1 <= iterations <= MAX_ITERATIONS:
-        raise AdaptationError(f"adaptation iterations must be an integer in 1..{MAX_ITERATIONS}, "
+        raise TrainingError(f"adaptation iterations must be an integer in 1..{MAX_ITERATIONS}, "
                               f"got {iterations!r}")
     try:
         scene = UnlabelledScene.of_views(views, height_range)
-    except UnlabelledError as exc:
-        raise AdaptationError(f"cannot adapt the network to these views: {exc}") from None
+    except TrainingError as exc:
+        raise TrainingError(f"cannot adapt the network to these views: {exc}") from exc
     t0 = time.perf_counter()
     check = _windows(scene, CHECK_WINDOWS, random.Random(seed + 1), device, narrow)
     before = mean_sample_loss(model, check, SMOOTH_WEIGHT)
@@ -96,7 +98,7 @@ def adapt_model(model, views: Sequence, height_range: tuple[float, float], itera
     done, canceled = 0, False
     try:
         for k in range(iterations):
-            if is_canceled is not None and is_canceled():
+            if progress.canceled():
                 canceled = True
                 break
             (sample,) = _windows(scene, 1, rng, device, narrow)
@@ -105,9 +107,8 @@ def adapt_model(model, views: Sequence, height_range: tuple[float, float], itera
             (SELFSUP_WEIGHT * loss).backward()
             opt.step()
             done += 1
-            if progress is not None:
-                progress(done / iterations, f"adapting to the views: iteration {done}/{iterations}, "
-                                            f"photometric loss {float(loss.detach()):.3f}")
+            progress(done / iterations, f"adapting to the views: iteration {done}/{iterations}, "
+                                        f"photometric loss {float(loss.detach()):.3f}")
     finally:
         model.eval()
     after = mean_sample_loss(model, check, SMOOTH_WEIGHT) if done else before

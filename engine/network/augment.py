@@ -26,7 +26,8 @@ class Photometric:
         r = self.rng
         x = np.clip(img.astype(np.float32) / 255.0, 0.0, 1.0)
         x = x ** np.float32(np.exp(r.uniform(-1, 1) * np.log(self.gamma)))
-        x = x * np.float32(np.exp(r.uniform(-1, 1) * np.log(self.gain))) + np.float32(r.uniform(-1, 1) * self.offset / 255.0)
+        x = (x * np.float32(np.exp(r.uniform(-1, 1) * np.log(self.gain)))
+             + np.float32(r.uniform(-1, 1) * self.offset / 255.0))
         if self.blur > 0 and r.random() < 0.5:
             x = ndimage.gaussian_filter(x, r.uniform(0.0, self.blur))
         x = x + r.normal(0.0, r.uniform(0.0, self.noise) / 255.0, x.shape).astype(np.float32)

@@ -25,9 +25,11 @@ from __future__ import annotations
 import random
 from typing import Optional, Sequence
 
-from ..errors import EngineError
+from ..datasets.whu_tlc import standardize
+from ..errors import EngineError, TrainingError
+from ..rpc.windows import reach_window
+from ..views import View, prepare
 from .warping import PairWarp, upsample_strided
-from .windows import reach_window
 
 #: stage weights of the photometric loss, those of Eq. (11)
 STAGE_WEIGHTS = (0.5, 2.0)
@@ -35,8 +37,6 @@ STAGE_WEIGHTS = (0.5, 2.0)
 SSIM_SHARE = 0.85
 
 
-class UnlabelledError(EngineError, ValueError):
-    """Unusable real views for self-supervised fine-tuning (which file, what is wrong)."""
 
 
 def ssim_error(a, b, window: int = 3):
@@ -146,40 +146,36 @@ class UnlabelledScene:
     """
 
     def __init__(self, paths: Sequence[str], height_range: tuple[float, float]) -> None:
-        from ..pipeline.views import PipelineError, prepare
-
         if len(paths) < 2:
-            raise UnlabelledError(f"a real scene needs at least two views, got {len(paths)}: {list(paths)}")
+            raise TrainingError(f"a real scene needs at least two views, got {len(paths)}: {list(paths)}")
         lo, hi = (float(v) for v in height_range)
         if not hi > lo:
-            raise UnlabelledError(f"real scene {list(paths)}: empty height range [{lo}, {hi}] m")
+            raise TrainingError(f"real scene {list(paths)}: empty height range [{lo}, {hi}] m")
         try:
             views, heights = prepare(list(paths), heights=(lo, hi))
-        except PipelineError as exc:
-            raise UnlabelledError(f"real scene: {exc}") from None
+        except EngineError as exc:  # views without RPCs, not overlapping
+            raise TrainingError(f"real scene: {exc}") from exc
         self._set(views, heights)
 
     @classmethod
-    def of_views(cls, views, height_range: tuple[float, float]) -> "UnlabelledScene":
-        """The scene of views already read (``pipeline.views.View``, the reference first)."""
+    def of_views(cls, views: Sequence[View], height_range: tuple[float, float]) -> "UnlabelledScene":
+        """The scene of views already read (:class:`..views.View`, the reference first)."""
         scene = cls.__new__(cls)
         scene._set(list(views), tuple(float(v) for v in height_range))
         return scene
 
     def _set(self, views, height_range) -> None:
         if len(views) < 2:
-            raise UnlabelledError(f"a real scene needs at least two views, got {len(views)}")
+            raise TrainingError(f"a real scene needs at least two views, got {len(views)}")
         for v in views:
             if min(v.width, v.height) < 64:
-                raise UnlabelledError(f"{v.path}: {v.width} x {v.height} px, at least 64 x 64 needed")
+                raise TrainingError(f"{v.path}: {v.width} x {v.height} px, at least 64 x 64 needed")
         self.views, self.height_range = views, height_range
 
     def sample(self, crop_hw: tuple[int, int], rng: random.Random, device: str):
         """(views, rpcs, height_range) of a random reference window (any view may be the
         reference; each source cut to what the window reaches), standardised per window."""
         import torch
-
-        from ..datasets.whu_tlc import standardize
 
         k = rng.randrange(len(self.views))
         order = [k] + [i for i in range(len(self.views)) if i != k]
@@ -201,12 +197,12 @@ class UnlabelledScene:
 def parse_scenes(groups: Sequence[Sequence[str]], ranges: Sequence[Optional[tuple]]) -> list[UnlabelledScene]:
     """One :class:`UnlabelledScene` per group of paths, each with its height range."""
     if len(groups) != len(ranges):
-        raise UnlabelledError(f"{len(groups)} real scenes but {len(ranges)} height ranges: one range per scene")
+        raise TrainingError(f"{len(groups)} real scenes but {len(ranges)} height ranges: one range per scene")
     for g, r in zip(groups, ranges):
         if r is None:
-            raise UnlabelledError(f"real scene {list(g)}: a height range (min, max in metres) is required")
+            raise TrainingError(f"real scene {list(g)}: a height range (min, max in metres) is required")
     return [UnlabelledScene(g, r) for g, r in zip(groups, ranges)]
 
 
-__all__ = ["UnlabelledScene", "UnlabelledError", "selfsup_loss", "sample_loss", "mean_sample_loss", "photometric_error", "ssim_error",
-           "parse_scenes"]
+__all__ = ["UnlabelledScene", "selfsup_loss", "sample_loss", "mean_sample_loss", "photometric_error",
+           "ssim_error", "parse_scenes"]

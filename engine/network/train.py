@@ -24,21 +24,18 @@ from typing import Callable, Optional
 
 import numpy as np
 
-from ..atomic import atomic_output, atomic_write_text
 from ..accuracy.metrics import heightmap_metrics
+from ..atomic import atomic_output, atomic_write_text
 from ..datasets.whu_tlc import WHUTLCDataset, rpc_from_vector
-from ..errors import EngineError
-from ..matching.matchers import MatcherError, resolve_device
+from ..device import resolve_device
+from ..errors import EngineError, ModelError, TrainingError
+from ..progress import Progress
+from ..rpc.windows import reach_window
 from .augment import Photometric
 from .loss import tcsatmvs_loss
 from .model import TCSatMVS
-from .selfsup import UnlabelledError, mean_sample_loss, parse_scenes, sample_loss
-from .weights import save_model
-from .windows import reach_window
-
-
-class TrainingError(EngineError, ValueError):
-    """Bad training set-up (data folder, output folder, parameters)."""
+from .selfsup import mean_sample_loss, parse_scenes, sample_loss
+from .weights import load_model, save_model
 
 
 @dataclasses.dataclass
@@ -66,13 +63,10 @@ class TrainConfig:
 
 
 def pick_device(name: str) -> str:
-    """auto, cpu or cuda, checked by the matchers' rule (:func:`..matching.resolve_device`)."""
+    """auto, cpu or cuda (:func:`..device.resolve_device`; a GPU index is not taken here)."""
     if name not in ("auto", "cpu", "cuda"):
         raise TrainingError(f"device must be auto, cpu or cuda, got {name!r}")
-    try:
-        return resolve_device(name)
-    except MatcherError as exc:
-        raise TrainingError(str(exc)) from None
+    return resolve_device(name)
 
 
 def seed_everything(seed: int) -> None:
@@ -185,7 +179,85 @@ def _write_logs(out_dir: str, log: list[dict]) -> None:
     plot_curves(log, os.path.join(out_dir, "curves.png"))
 
 
-def train(cfg: TrainConfig, progress: Optional[Callable[[float, str], None]] = None,
+def _datasets(cfg: TrainConfig):
+    """(train split, test split or None, real scenes) of the configuration, checked."""
+    try:
+        train_set = WHUTLCDataset(cfg.data_root, "train",
+                                  augment=Photometric(cfg.seed) if cfg.augment else None)
+    except EngineError as exc:
+        raise TrainingError(f"training data: {exc}") from exc
+    try:
+        val_set = WHUTLCDataset(cfg.data_root, "test")
+    except EngineError:
+        val_set = None  # no test split: no validation, the training loss picks best.pt
+    if cfg.epochs < 1:
+        raise TrainingError(f"epochs must be ≥ 1, got {cfg.epochs}")
+    real = parse_scenes([list(p) for p, _ in cfg.real_scenes], [r for _, r in cfg.real_scenes])
+    if real and not cfg.selfsup_weight > 0:
+        raise TrainingError(f"selfsup_weight must be > 0 with real scenes, got {cfg.selfsup_weight}")
+    return train_set, val_set, real
+
+
+def _initial_weights(model: TCSatMVS, path: str, device: str) -> None:
+    """Load ``path`` into ``model`` (fine-tuning), which must have the same configuration."""
+    try:
+        init, _ = load_model(path, device)
+    except ModelError as exc:
+        raise TrainingError(f"initial weights: {exc}") from exc
+    if init.config != model.config:
+        raise TrainingError(f"{path}: weights of another configuration ({init.config})")
+    model.load_state_dict(init.state_dict())
+    model.train()
+
+
+@dataclasses.dataclass
+class _State:
+    """What a checkpoint holds besides the weights: the log, the epochs done, the best score and
+    the two generators (labelled samples and crops; real scenes and their windows)."""
+
+    log: list
+    start_epoch: int
+    best: float
+    rng: random.Random
+    real_rng: random.Random
+
+
+def _resume(ckpt_path: str, model, opt, sched, state: _State, device: str) -> None:
+    import torch
+
+    ck = torch.load(ckpt_path, map_location=device, weights_only=True)
+    model.load_state_dict(ck["model"])
+    opt.load_state_dict(ck["optimizer"])
+    sched.load_state_dict(ck["scheduler"])
+    state.log, state.start_epoch, state.best = ck["log"], ck["epoch"], ck["best"]
+    state.rng.setstate(ck["py_rng"])
+    if "real_rng" in ck:
+        state.real_rng.setstate(ck["real_rng"])
+    torch.set_rng_state(ck["torch_rng"])
+
+
+def _save_epoch(cfg: TrainConfig, model, opt, sched, state: _State, row: dict, device: str) -> None:
+    """Weights (last.pt, best.pt when better), the resumable checkpoint and the logs of an epoch."""
+    import torch
+
+    state.log.append(row)
+    score = row.get("val_mae", row["train_loss"])
+    meta = {"epoch": row["epoch"], "config": {k: (list(v) if isinstance(v, tuple) else v)
+                                              for k, v in dataclasses.asdict(cfg).items()},
+            "device": device, "validation": {k: v for k, v in row.items() if k.startswith("val_")}}
+    save_model(model, os.path.join(cfg.out_dir, "last.pt"), meta)
+    if score < state.best:
+        state.best = score
+        save_model(model, os.path.join(cfg.out_dir, "best.pt"), meta)
+    with atomic_output(os.path.join(cfg.out_dir, "checkpoint.pt")) as tmp:
+        torch.save({"model": model.state_dict(), "optimizer": opt.state_dict(),
+                    "scheduler": sched.state_dict(), "log": state.log, "epoch": row["epoch"], "best": state.best,
+                    "py_rng": state.rng.getstate(), "real_rng": state.real_rng.getstate(),
+                    "torch_rng": torch.get_rng_state()}, tmp)
+    _write_logs(cfg.out_dir, state.log)
+
+
+def train(cfg: TrainConfig, progress: "Optional[Progress | Callable[[float, str], None]]" = None,
           is_canceled: Optional[Callable[[], bool]] = None) -> dict:
     """Train (or resume) and return a summary (epochs done, best validation, files, timings).
 
@@ -193,24 +265,9 @@ def train(cfg: TrainConfig, progress: Optional[Callable[[float, str], None]] = N
     """
     import torch
 
+    progress = Progress.of(progress, is_canceled)
     device = pick_device(cfg.device)
-    try:
-        train_set = WHUTLCDataset(cfg.data_root, "train",
-                                  augment=Photometric(cfg.seed) if cfg.augment else None)
-    except EngineError as exc:
-        raise TrainingError(f"training data: {exc}") from None
-    try:
-        val_set = WHUTLCDataset(cfg.data_root, "test")
-    except EngineError:
-        val_set = None
-    if cfg.epochs < 1:
-        raise TrainingError(f"epochs must be ≥ 1, got {cfg.epochs}")
-    try:
-        real = parse_scenes([list(p) for p, _ in cfg.real_scenes], [r for _, r in cfg.real_scenes])
-    except UnlabelledError as exc:
-        raise TrainingError(str(exc)) from None
-    if real and not cfg.selfsup_weight > 0:
-        raise TrainingError(f"selfsup_weight must be > 0 with real scenes, got {cfg.selfsup_weight}")
+    train_set, val_set, real = _datasets(cfg)
     real_hw = cfg.crop_hw or (384, 768)
     os.makedirs(cfg.out_dir, exist_ok=True)
     seed_everything(cfg.seed)
@@ -219,64 +276,43 @@ def train(cfg: TrainConfig, progress: Optional[Callable[[float, str], None]] = N
     sched = torch.optim.lr_scheduler.MultiStepLR(opt, milestones=list(cfg.milestones), gamma=cfg.lr_gamma)
     ckpt_path = os.path.join(cfg.out_dir, "checkpoint.pt")
     if cfg.init_weights:
-        from .weights import ModelError, load_model
-
-        try:
-            init, _ = load_model(cfg.init_weights, device)
-        except ModelError as exc:
-            raise TrainingError(f"initial weights: {exc}") from None
-        if init.config != model.config:
-            raise TrainingError(f"{cfg.init_weights}: weights of another configuration ({init.config})")
-        model.load_state_dict(init.state_dict())
-        model.train()
-    log: list[dict] = []
-    rng = random.Random(cfg.seed)  # sample order and crop windows
-    real_rng = random.Random(cfg.seed + 7)  # real scenes and their windows
-    start_epoch = 0
-    best = math.inf
+        _initial_weights(model, cfg.init_weights, device)
+    # sample order and crop windows; real scenes and their windows
+    state = _State([], 0, math.inf, random.Random(cfg.seed), random.Random(cfg.seed + 7))
     if cfg.resume and os.path.exists(ckpt_path):
-        ck = torch.load(ckpt_path, map_location=device, weights_only=True)
-        model.load_state_dict(ck["model"])
-        opt.load_state_dict(ck["optimizer"])
-        sched.load_state_dict(ck["scheduler"])
-        log, start_epoch, best = ck["log"], ck["epoch"], ck["best"]
-        rng.setstate(ck["py_rng"])
-        if "real_rng" in ck:
-            real_rng.setstate(ck["real_rng"])
-        torch.set_rng_state(ck["torch_rng"])
+        _resume(ckpt_path, model, opt, sched, state, device)
     n_iter = len(train_set) if cfg.iterations is None else int(cfg.iterations)
-    total = max(1, (cfg.epochs - start_epoch) * n_iter)
+    total = max(1, (cfg.epochs - state.start_epoch) * n_iter)
     done = 0
     t_start = time.perf_counter()
     canceled = False
-    for epoch in range(start_epoch, cfg.epochs):
+    for epoch in range(state.start_epoch, cfg.epochs):
         model.train()
         if cfg.augment:  # per-epoch seed: a resumed run draws what an uninterrupted one would
             train_set.augment = Photometric(cfg.seed + 1000 * (epoch + 1))
         order = list(range(len(train_set)))
-        rng.shuffle(order)
+        state.rng.shuffle(order)
         order = (order * (n_iter // max(len(order), 1) + 1))[:n_iter]
         losses, real_losses, t_ep = [], [], time.perf_counter()
         for k, idx in enumerate(order):
-            if is_canceled is not None and is_canceled():
+            if progress.canceled():
                 canceled = True
                 break
-            views, rpcs, hr, height, mask = prepare_sample(train_set[idx], cfg.crop_hw, rng, device)
+            views, rpcs, hr, height, mask = prepare_sample(train_set[idx], cfg.crop_hw, state.rng, device)
             out = model(views, rpcs, hr)
             loss, parts = tcsatmvs_loss(out, height, mask)
             opt.zero_grad()
             loss.backward()
             if real:  # gradients of the two samples add up; one graph in memory at a time
-                ss, _ = sample_loss(model, real_rng.choice(real).sample(real_hw, real_rng, device),
-                                    cfg.smooth_weight)
+                scene = state.real_rng.choice(real)
+                ss, _ = sample_loss(model, scene.sample(real_hw, state.real_rng, device), cfg.smooth_weight)
                 (cfg.selfsup_weight * ss).backward()
                 real_losses.append(float(ss.detach()))
             opt.step()
             losses.append(float(loss.detach()))
             done += 1
-            if progress is not None:
-                progress(done / total, f"epoch {epoch + 1}/{cfg.epochs} iteration {k + 1}/{n_iter} "
-                                       f"loss {losses[-1]:.3f}")
+            progress(done / total, f"epoch {epoch + 1}/{cfg.epochs} iteration {k + 1}/{n_iter} "
+                                   f"loss {losses[-1]:.3f}")
         if canceled:
             break
         sched.step()
@@ -288,23 +324,9 @@ def train(cfg: TrainConfig, progress: Optional[Callable[[float, str], None]] = N
             row["val_photometric"] = validate_real(model, real, real_hw, device, smooth_weight=cfg.smooth_weight)
         if val_set is not None:
             row.update({f"val_{k}": v for k, v in validate(model, val_set, cfg.val_samples, device).items()})
-        log.append(row)
-        score = row.get("val_mae", row["train_loss"])
-        meta = {"epoch": epoch + 1, "config": {k: (list(v) if isinstance(v, tuple) else v)
-                                               for k, v in dataclasses.asdict(cfg).items()},
-                "device": device, "validation": {k: v for k, v in row.items() if k.startswith("val_")}}
-        save_model(model, os.path.join(cfg.out_dir, "last.pt"), meta)
-        if score < best:
-            best = score
-            save_model(model, os.path.join(cfg.out_dir, "best.pt"), meta)
-        with atomic_output(ckpt_path) as tmp:
-            torch.save({"model": model.state_dict(), "optimizer": opt.state_dict(),
-                        "scheduler": sched.state_dict(), "log": log, "epoch": epoch + 1, "best": best,
-                        "py_rng": rng.getstate(), "real_rng": real_rng.getstate(),
-                        "torch_rng": torch.get_rng_state()}, tmp)
-        _write_logs(cfg.out_dir, log)
+        _save_epoch(cfg, model, opt, sched, state, row, device)
     wall = time.perf_counter() - t_start
-    return {"epochs_done": len(log), "canceled": canceled, "best_score": best, "log": log,
+    return {"epochs_done": len(state.log), "canceled": canceled, "best_score": state.best, "log": state.log,
             "device": device, "seconds": wall,
             "iterations_per_second": done / wall if wall > 0 else 0.0,
             "files": {k: os.path.join(cfg.out_dir, f) for k, f in

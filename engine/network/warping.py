@@ -23,8 +23,8 @@ from typing import Sequence
 import torch
 import torch.nn.functional as F
 
-from ..matching.warp import lagrange_weights
 from ..rpc import RPCModel
+from ..rpc.warp import lagrange_weights
 
 #: lattice step (grid pixels) of the exact RPC evaluations
 LATTICE = 8

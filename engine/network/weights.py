@@ -6,35 +6,36 @@ File: a torch pickle-free dict {"format": "tcsatmvs-weights", "version", "config
 from __future__ import annotations
 
 import os
-from typing import Optional
+from typing import TYPE_CHECKING, Optional
 
 from ..atomic import atomic_output
-from ..errors import EngineError
-from ..matching.matchers import SHIPPED_WEIGHTS
-from .model import TCSatMVS
+from ..errors import ModelError
+
+if TYPE_CHECKING:  # the model imports torch; loading it is deferred to load_model
+    from .model import TCSatMVS
 
 FORMAT = "tcsatmvs-weights"
-SHIPPED = SHIPPED_WEIGHTS
+#: the weights shipped with the plugin (``models/`` at the plugin root) and their card beside them
+SHIPPED = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
+                       "models", "tcsatmvs_synthetic.pt")
 
 
-class ModelError(EngineError, ValueError):
-    """A weights file that is missing, corrupt, of another format/version, or of other shapes."""
-
-
-def save_model(model: TCSatMVS, path: str, meta: Optional[dict] = None) -> None:
+def save_model(model: "TCSatMVS", path: str, meta: Optional[dict] = None) -> None:
     """Write the weights atomically (float32 state dict, configuration, free-form metadata)."""
     import torch
 
-    payload = {"format": FORMAT, "version": TCSatMVS.VERSION, "config": model.config,
+    payload = {"format": FORMAT, "version": model.VERSION, "config": model.config,
                "state_dict": {k: v.detach().cpu() for k, v in model.state_dict().items()},
                "meta": meta or {}}
     with atomic_output(path) as tmp:
         torch.save(payload, tmp)
 
 
-def load_model(path: Optional[str] = None, device: str = "cpu") -> tuple[TCSatMVS, dict]:
+def load_model(path: Optional[str] = None, device: str = "cpu") -> tuple["TCSatMVS", dict]:
     """(model in eval mode on ``device``, metadata) from ``path`` (default: the shipped weights)."""
     import torch
+
+    from .model import TCSatMVS
 
     path = path or SHIPPED
     if not os.path.isfile(path):

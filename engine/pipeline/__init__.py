@@ -1,7 +1,9 @@
-"""The views-to-DSM pipeline: set-up, tiles, height maps, consistency, fusion."""
+"""The views-to-DSM pipeline: matchers, tiles, height maps, consistency, fusion."""
+from ..views import View, prepare
 from .halves import estimate_height_maps, fuse_height_maps
-from ..matching import METHODS
+from .matchers import METHODS, MatchResult, default_method, make_matcher
 from .reconstruct import reconstruct_dsm
-from .views import PipelineError, View, prepare
+from .settings import FusionSettings, MatcherSettings
 
-__all__ = ["reconstruct_dsm", "estimate_height_maps", "fuse_height_maps", "METHODS", "PipelineError", "View", "prepare"]
+__all__ = ["reconstruct_dsm", "estimate_height_maps", "fuse_height_maps", "MatcherSettings", "FusionSettings",
+           "MatchResult", "METHODS", "default_method", "make_matcher", "View", "prepare"]

@@ -4,20 +4,20 @@ A pixel p of view i with height h is reprojected into view j (localize through
 i's RPC at h, project through j's); j's height there, h_j, is localized back
 through j and projected into i.  p is consistent with j when the round trip
 lands within ``max_reprojection_px`` of p and |h_j − h| is below
-``max_height_diff`` metres.  Pixels consistent with at least ``min_views``
+``max_height_diff_m`` metres.  Pixels consistent with at least ``min_views``
 other views are kept; their fused height is the mean of h and the consistent
 h_j.  Pixel convention RPC native.
 
 With per-view height uncertainties (``sigmas``, the network's σ of Eq. 8, metres) a pixel
 this test rejects is still kept, at its own height, when it is certain (σ_i ≤
-``max_own_sigma``), at least one other view has a height where it reprojects, and none of
+``rescue_max_sigma_gsd`` GSDs), at least one other view has a height where it reprojects, and none of
 them contradicts it with confidence: every such h_j lies within max(``max_height_diff``,
-``sigma_factor``·σ_j) of h.  Why (not in the paper): on an untextured roof, a reference
+``rescue_sigma_factor``·σ_j) of h.  Why (not in the paper): on an untextured roof, a reference
 whose sources all lie on one side of it (an off-nadir view of an along-track triplet) sees
 a plateau of equally good heights, and the expectation of Eq. (7) takes its middle — a
 ramp across the roof, tens of metres from end to end, with a large σ; the nadir view's
 sources lie on both sides, its plateau is centred on the truth and its σ small, yet two
-wrong neighbours left it no view to agree with.  ``return_rescued`` tells such pixels apart.
+wrong neighbours left it no view to agree with. The second result tells such pixels apart.
 """
 from __future__ import annotations
 
@@ -26,21 +26,30 @@ from typing import Optional, Sequence
 import numpy as np
 from scipy import ndimage
 
-from .views import View
+from ..errors import PipelineError
+from ..views import View
+from .settings import FusionSettings
 
 
 def consistent_heights(views: Sequence[View], heights: Sequence[np.ndarray], confidences: Sequence[np.ndarray],
-                       min_confidence: float = 0.5, max_reprojection_px: float = 1.0,
-                       max_height_diff: float = 2.0, min_views: int = 1,
-                       chunk: int = 1 << 20, sigmas: Optional[Sequence[np.ndarray]] = None,
-                       sigma_factor: float = 2.0, max_own_sigma: float = 0.0,
-                       return_rescued: bool = False):
-    """Filtered, fused height map of every view (float32, NaN where rejected); with
-    ``return_rescued`` also, per view, the bool map of the pixels only the rescue kept.
+                       min_confidence: float, settings: FusionSettings = FusionSettings(),
+                       sigmas: Optional[Sequence[np.ndarray]] = None, gsd: float = 0.0,
+                       chunk: int = 1 << 20) -> tuple[list[np.ndarray], list[np.ndarray]]:
+    """(fused, rescued): per view the filtered, fused height map (float32, NaN where rejected) and
+    the bool map of the pixels only the uncertainty rescue kept.
 
-    ``sigmas``: None, or one (rows, cols) σ map (m) per view for the rescue above."""
+    Args:
+        min_confidence: the photometric filter's threshold (the matcher's).
+        settings: ``min_views``, ``max_reprojection_px``, ``max_height_diff_m`` and the
+            rescue's two settings (:class:`.settings.FusionSettings`).
+        sigmas: None, or one (rows, cols) σ map (m) per view: the rescue above, for pixels whose
+            own σ is at most ``settings.rescue_max_sigma_gsd`` · ``gsd`` (m).
+    """
+    max_reprojection_px, max_height_diff = settings.max_reprojection_px, settings.max_height_diff_m
+    min_views, sigma_factor = settings.min_views, settings.rescue_sigma_factor
+    max_own_sigma = settings.rescue_max_sigma_gsd * gsd
     if sigmas is not None and len(sigmas) != len(heights):
-        raise ValueError(f"{len(sigmas)} sigma maps for {len(heights)} height maps")
+        raise PipelineError(f"{len(sigmas)} sigma maps for {len(heights)} height maps")
     rescue = sigmas is not None and max_own_sigma > 0
     out, rescued = [], []
     for i, (vi, hi, ci) in enumerate(zip(views, heights, confidences)):
@@ -95,4 +104,4 @@ def consistent_heights(views: Sequence[View], heights: Sequence[np.ndarray], con
             fused.reshape(-1)[idx[keep]] = value[keep].astype(np.float32)
         out.append(fused)
         rescued.append(kept_by_rescue)
-    return (out, rescued) if return_rescued else out
+    return out, rescued

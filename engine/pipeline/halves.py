@@ -3,7 +3,7 @@
 ``estimate_height_maps`` writes every view's height and confidence rasters (image geometry,
 the view's RPC attached), and the network's σ (Eq. 8); ``fuse_height_maps`` turns such
 rasters — edited or not — into a DSM with the same consistency filter and rasterization as
-:func:`reconstruct_dsm`.
+:func:`.reconstruct.reconstruct_dsm`.
 """
 from __future__ import annotations
 
@@ -14,54 +14,64 @@ from typing import Callable, Optional, Sequence
 import numpy as np
 
 from ..atomic import atomic_write_text
-from ..matching import GCCCParams
-from ..rpc import RPCError, RPCModel
+from ..errors import PipelineError, RPCError
+from ..progress import Progress
+from ..rpc import RPCModel
+from ..views import View, ground_sampling_distance
 from .heightmaps import estimate_all, tile_size_for_memory
-from ..rpc.geodesy import utm_epsg
-from .reconstruct import (MEDIAN_SIZE, adapt_matcher, fuse_and_write, ground_sampling_distance, is_auto,
-                          prepared_matcher, save_adapted, write_height_maps)
-from .views import PipelineError, View
+from .matchers import MatchResult, is_auto
+from .reconstruct import (
+    RESOLUTION_GSD,
+    adapt_matcher,
+    fuse_and_write,
+    output_crs,
+    prepared_matcher,
+    save_adapted,
+    write_height_maps,
+)
+from .settings import FusionSettings, MatcherSettings
+
+#: the summary ``estimate_height_maps`` writes beside the rasters, read back by ``fuse_height_maps``
+SUMMARY_NAME = "heightmaps.json"
+#: the photometric threshold of height maps whose matcher is not known
+DEFAULT_MIN_CONFIDENCE = 0.5
 
 
-def estimate_height_maps(views: Sequence[str], out_folder: str, reference: Optional[str] = None,
-                         height_range=None, max_memory_gb: float = 4.0,
-                         params: Optional[GCCCParams] = None, device: str = "auto",
-                         method: str = "auto", model_path: Optional[str] = None,
-                         adapt_iterations: int = 0, out_adapted_model: Optional[str] = None,
+def estimate_height_maps(views: Sequence[str], out_folder: str, matcher: MatcherSettings = MatcherSettings(),
+                         reference: Optional[str] = None, height_range=None, max_memory_gb: float = 4.0,
+                         out_adapted_model: Optional[str] = None,
                          progress: Optional[Callable[[float, str], None]] = None,
                          is_canceled: Optional[Callable[[], bool]] = None) -> dict:
-    """Height and confidence rasters of every view into ``out_folder``; returns their paths.
-    ``adapt_iterations``, ``out_adapted_model``: as for :func:`reconstruct_dsm`."""
-    report = progress or (lambda f, m: None)
-    matcher, ordered, (lo, hi), _ = prepared_matcher(method, device, model_path, params, views, reference,
-                                                     height_range, report, adapt_iterations)
-    tile_hw = tile_size_for_memory(max_memory_gb, bytes_per_pixel=matcher.bytes_per_tile_pixel)
-    adaptation = adapt_matcher(matcher, ordered, (lo, hi), adapt_iterations, out_adapted_model,
-                               lambda f, m: report(0.45 * f, m), is_canceled)
-    start = 0.0 if adaptation is None else 0.45
-    maps = estimate_all(ordered, (lo, hi), matcher, tile_hw,
-                        lambda f, m: report(start + (1 - start) * f, m), is_canceled)
-    with_sigma = all(m[2] is not None for m in maps)  # the network's σ; GCCC gives none
-    per_view = 3 if with_sigma else 2
-    paths = write_height_maps(out_folder, ordered, [m[:per_view] for m in maps],
-                              ("height", "confidence", "sigma"))
+    """Height and confidence rasters (and the network's σ) of every view into ``out_folder``,
+    with ``heightmaps.json``; returns its content (the paths). Arguments as for
+    :func:`.reconstruct.reconstruct_dsm`."""
+    progress = Progress.of(progress, is_canceled)
+    m, ordered, heights, _ = prepared_matcher(matcher, views, reference, height_range, progress)
+    tile_hw = tile_size_for_memory(max_memory_gb, bytes_per_pixel=m.bytes_per_tile_pixel)
+    adaptation = adapt_matcher(m, ordered, heights, matcher.adapt_iterations, out_adapted_model,
+                               progress.sub(0.0, 0.45))
+    maps = estimate_all(ordered, heights, m, tile_hw, progress.sub(0.0 if adaptation is None else 0.45, 1.0))
+    with_sigma = all(r.sigma is not None for r in maps)  # the network's σ; GCCC gives none
+    paths = write_height_maps(out_folder, ordered, [
+        {"height": r.height, "confidence": r.confidence, "sigma": r.sigma if with_sigma else None} for r in maps])
     summary = {"views": [v.path for v in ordered], "reference": ordered[0].path,
-               "method": matcher.name, "method_automatic": is_auto(method),
-               "min_confidence": matcher.min_confidence, "height_range_m": [lo, hi],
-               "adaptation": adaptation, "height_maps": paths[0::per_view],
-               "confidences": paths[1::per_view], "sigmas": paths[2::3] if with_sigma else None}
-    save_adapted(matcher, adaptation, ordered, (lo, hi))
-    atomic_write_text(os.path.join(out_folder, "heightmaps.json"), json.dumps(summary, indent=2))
+               "method": m.name, "method_automatic": is_auto(matcher.method),
+               "min_confidence": m.min_confidence, "height_range_m": list(heights),
+               "adaptation": adaptation, "height_maps": paths["height"],
+               "confidences": paths["confidence"], "sigmas": paths["sigma"] if with_sigma else None}
+    save_adapted(m, adaptation, ordered, heights)
+    atomic_write_text(os.path.join(out_folder, SUMMARY_NAME), json.dumps(summary, indent=2))
     return summary
 
 
 def _read_map(path: str) -> tuple[View, np.ndarray]:
+    """(the view a raster in image geometry belongs to, its band 1 as float32 with NaN for nodata)."""
     from osgeo import gdal
 
     try:
         rpc = RPCModel.from_file(path)
     except RPCError as exc:
-        raise PipelineError(f"{exc} (a height map must carry its view's RPC)") from None
+        raise PipelineError(f"{exc} (a height map must carry its view's RPC)") from exc
     ds = gdal.Open(path)
     band = ds.GetRasterBand(1)
     a = band.ReadAsArray().astype(np.float32)
@@ -71,65 +81,81 @@ def _read_map(path: str) -> tuple[View, np.ndarray]:
     return View(path, rpc, ds.RasterXSize, ds.RasterYSize), a
 
 
+def _summary_beside(height_maps: Sequence[str]) -> dict:
+    """The ``heightmaps.json`` beside the first height map ({} where absent or unreadable)."""
+    path = os.path.join(os.path.dirname(os.path.abspath(height_maps[0])), SUMMARY_NAME)
+    try:
+        with open(path, encoding="utf-8") as f:
+            meta = json.load(f)
+    except (OSError, ValueError):
+        return {}
+    return meta if isinstance(meta, dict) else {}
+
+
+def _listed_sigmas(meta: dict, height_maps: Sequence[str]) -> Optional[list[str]]:
+    """The σ rasters ``heightmaps.json`` lists when it lists these very height maps and they exist."""
+    listed = meta.get("sigmas")
+    same = [os.path.abspath(p) for p in meta.get("height_maps") or []] == [os.path.abspath(p) for p in height_maps]
+    return listed if listed and same and all(os.path.exists(p) for p in listed) else None
+
+
+def _read_maps(height_maps: Sequence[str], confidences: Optional[Sequence[str]],
+               sigmas: Optional[Sequence[str]]) -> tuple[list[View], list[MatchResult]]:
+    """The views and their height maps, confidences (all 1 without) and σ maps, sizes checked."""
+    views, maps = [], []
+    for k, path in enumerate(height_maps):
+        view, h = _read_map(path)
+        c = _read_map(confidences[k])[1] if confidences else np.ones_like(h)
+        s = _read_map(sigmas[k])[1] if sigmas else None
+        if c.shape != h.shape:
+            raise PipelineError(f"{path}: the confidence raster has another size than the height map")
+        if s is not None and s.shape != h.shape:
+            raise PipelineError(f"{sigmas[k]}: the sigma raster has another size than the height map {path}")
+        views.append(view)
+        maps.append(MatchResult(h, c, s))
+    return views, maps
+
+
 def fuse_height_maps(height_maps: Sequence[str], out_dsm: str, confidences: Optional[Sequence[str]] = None,
+                     sigmas: Optional[Sequence[str]] = None, fusion: FusionSettings = FusionSettings(),
                      resolution: Optional[float] = None, crs: Optional[str] = None,
-                     aggregation: str = "max", min_views: int = 1, out_points: Optional[str] = None,
-                     min_confidence: Optional[float] = None, median_size: Optional[int] = MEDIAN_SIZE,
-                     progress: Optional[Callable[[float, str], None]] = None,
-                     sigmas: Optional[Sequence[str]] = None) -> dict:
+                     out_points: Optional[str] = None,
+                     progress: Optional[Callable[[float, str], None]] = None) -> dict:
     """DSM from per-view height rasters (each with its RPC); confidences optional (then all 1);
     σ rasters (m, the network's) optional: with them the consistency filter is the
-    uncertainty-aware one of :func:`reconstruct_dsm`.
+    uncertainty-aware one of :func:`.reconstruct.reconstruct_dsm`.
 
-    ``min_confidence`` defaults to the matcher's, read from the ``heightmaps.json`` that
+    ``fusion.min_confidence`` defaults to the matcher's, read from the ``heightmaps.json`` that
     :func:`estimate_height_maps` wrote beside the first height map (0.5 without one), and
     ``sigmas`` to the σ rasters it lists when it lists these very height maps."""
-    from pyproj import CRS
-
     if len(height_maps) < 2:
         raise PipelineError(f"at least two height maps are needed, got {len(height_maps)}")
-    if confidences is not None and len(confidences) != len(height_maps):
-        raise PipelineError(f"{len(confidences)} confidence rasters for {len(height_maps)} height maps")
-    if sigmas is not None and len(sigmas) != len(height_maps):
-        raise PipelineError(f"{len(sigmas)} sigma rasters for {len(height_maps)} height maps")
-    meta = {}
-    meta_path = os.path.join(os.path.dirname(os.path.abspath(height_maps[0])), "heightmaps.json")
-    if os.path.exists(meta_path):
-        try:
-            meta = json.loads(open(meta_path).read())
-        except ValueError:
-            meta = {}
-    if not isinstance(meta, dict):
-        meta = {}
+    for name, given in (("confidence", confidences), ("sigma", sigmas)):
+        if given is not None and len(given) != len(height_maps):
+            raise PipelineError(f"{len(given)} {name} rasters for {len(height_maps)} height maps")
+    progress = Progress.of(progress)
+    meta = _summary_beside(height_maps)
+    min_confidence = fusion.min_confidence
     if min_confidence is None:
         try:
-            min_confidence = float(meta.get("min_confidence", 0.5))
+            min_confidence = float(meta.get("min_confidence", DEFAULT_MIN_CONFIDENCE))
         except (ValueError, TypeError):
-            min_confidence = 0.5
-    listed = meta.get("sigmas")
-    if sigmas is None and listed and [os.path.abspath(p) for p in meta.get("height_maps") or []] == \
-            [os.path.abspath(p) for p in height_maps] and all(os.path.exists(p) for p in listed):
-        sigmas = listed
-    loaded = [_read_map(p) for p in height_maps]
-    views = [v for v, _ in loaded]
-    heights = [h for _, h in loaded]
-    confs = [_read_map(p)[1] for p in confidences] if confidences else [np.ones_like(h) for h in heights]
-    sig = [_read_map(p)[1] for p in sigmas] if sigmas else None
-    for k, (p, h, c) in enumerate(zip(height_maps, heights, confs)):
-        if c.shape != h.shape:
-            raise PipelineError(f"{p}: the confidence raster has another size than the height map")
-        if sig is not None and sig[k].shape != h.shape:
-            raise PipelineError(f"{sigmas[k]}: the sigma raster has another size than the height map {p}")
-    ref = views[0]
-    mid = float(np.nanmedian(heights[0])) if np.isfinite(heights[0]).any() else ref.rpc.height_off
-    lon, lat = ref.rpc.localize((ref.width - 1) / 2, (ref.height - 1) / 2, mid)
-    out_crs = CRS.from_user_input(crs) if crs else CRS.from_epsg(utm_epsg(float(lon), float(lat)))
-    res = float(resolution) if resolution else 2.5 * ground_sampling_distance(ref, ref.rpc.height_off)
-    fusion = fuse_and_write(views, heights, confs, out_dsm, res, out_crs, aggregation, min_views,
-                            out_points, min_confidence, progress, median=median_size, sigmas=sig)
-    summary = {"height_maps": list(height_maps), "points": fusion["points"], "crs": out_crs.to_string(),
-               "resolution_m": res, "aggregation": aggregation,
-               "uncertainty_rescue": fusion["uncertainty_rescue"], "dsm": out_dsm,
-               "dsm_valid_cells": float(np.isfinite(fusion["dsm"]).mean())}
+            min_confidence = DEFAULT_MIN_CONFIDENCE
+    if sigmas is None:
+        sigmas = _listed_sigmas(meta, height_maps)
+    views, maps = _read_maps(height_maps, confidences, sigmas)
+    ref, h0 = views[0], maps[0].height
+    mid = float(np.nanmedian(h0)) if np.isfinite(h0).any() else ref.rpc.height_off
+    out_crs = output_crs(crs, ref, (mid, mid))
+    res = float(resolution) if resolution else RESOLUTION_GSD * ground_sampling_distance(ref, ref.rpc.height_off)
+    fused = fuse_and_write(views, maps, out_dsm, res, out_crs, min_confidence, fusion, out_points, progress)
+    summary = {"height_maps": list(height_maps), "points": fused.points, "crs": out_crs.to_string(),
+               "resolution_m": res, "aggregation": fusion.aggregation,
+               "uncertainty_rescue": fused.uncertainty_rescue, "dsm": out_dsm,
+               "dsm_valid_cells": float(np.isfinite(fused.dsm).mean())}
     atomic_write_text(os.path.splitext(out_dsm)[0] + ".json", json.dumps(summary, indent=2))
+    progress(1.0, "done")
     return summary
+
+
+__all__ = ["estimate_height_maps", "fuse_height_maps"]

@@ -23,6 +23,7 @@ import numpy as np
 
 from ..errors import RPCError
 from . import fit as _fit
+from .keys import COEF_KEYS, ERROR_KEYS, FLOAT_KEYS, IMAGE_SIZE, INVERSE_COEFF, SOURCE
 from .polynomial import D_L, D_P, coefficient_matrix, is_torch, monomials
 
 #: points per numpy batch: keeps the (20, n) monomial block in cache
@@ -30,12 +31,12 @@ CHUNK = 16384
 #: Newton stopping threshold on the image residual, pixels
 LOCALIZE_TOLERANCE_PX = 1e-9
 LOCALIZE_MAX_ITERATIONS = 30
-
-_FLOAT_KEYS = (
-    "LINE_OFF", "SAMP_OFF", "LAT_OFF", "LONG_OFF", "HEIGHT_OFF",
-    "LINE_SCALE", "SAMP_SCALE", "LAT_SCALE", "LONG_SCALE", "HEIGHT_SCALE",
-)
-_COEF_KEYS = ("LINE_NUM_COEFF", "LINE_DEN_COEFF", "SAMP_NUM_COEFF", "SAMP_DEN_COEFF")
+#: a Newton step longer than this (normalised units) is shortened to it: far outside the
+#: normalised domain the cubic's Jacobian misleads, and a full step would diverge
+MAX_STEP = 0.5
+#: the fitted inverse's ground points: Newton from the scene centre to this residual (pixels)
+FIT_GRID_TOLERANCE_PX = 1e-6
+FIT_GRID_MAX_ITERATIONS = 60
 
 
 @dataclasses.dataclass
@@ -170,7 +171,7 @@ class RPCModel:
                 raise RPCError(f"{source}: {key} is zero")
             setattr(self, key.lower(), value)
         coefs = []
-        for key, vec in zip(_COEF_KEYS, (line_num, line_den, samp_num, samp_den)):
+        for key, vec in zip(COEF_KEYS, (line_num, line_den, samp_num, samp_den)):
             try:
                 arr = np.asarray(vec, dtype=np.float64).reshape(-1)
             except (TypeError, ValueError):
@@ -320,20 +321,11 @@ class RPCModel:
         dp = -(a * rl - cc * rs) / det
         return rs, rl, dl, dp
 
-    def _localize_numpy(self, c, r, z, tol, max_iter):
-        x = (c - self.samp_off) / self.samp_scale
-        y = (r - self.line_off) / self.line_scale
-        zn = (z - self.height_off) / self.height_scale
-        l, p = self._initial_guess(c, r, z)
-        l = np.array(l, dtype=np.float64)
-        p = np.array(p, dtype=np.float64)
-        finite = np.isfinite(x) & np.isfinite(y) & np.isfinite(zn)
+    def _newton_numpy(self, l, p, zn, x, y, active, tol: float, max_iter: int) -> np.ndarray:
+        """Newton iterations in place on the normalised ground (l, p) of the points ``active``
+        (indices) until their image residual is below ``tol`` pixels; returns the bool mask of
+        the converged points. Only the points not yet converged are evaluated each step."""
         converged = np.zeros(x.shape, dtype=bool)
-        active = np.flatnonzero(finite)
-        # a bad start (non-finite inverse value) restarts from the scene centre
-        bad_start = ~(np.isfinite(l[active]) & np.isfinite(p[active]))
-        l[active[bad_start]] = 0.0
-        p[active[bad_start]] = 0.0
         for _ in range(max_iter):
             if active.size == 0:
                 break
@@ -344,13 +336,28 @@ class RPCModel:
             done = err < tol
             converged[active[done]] = True
             step_ok = ~done & np.isfinite(dl) & np.isfinite(dp)
-            # damp huge steps (far outside the normalised domain) to keep Newton stable
             norm = np.hypot(dl, dp)
-            damp = np.where(norm > 0.5, 0.5 / np.maximum(norm, 1e-300), 1.0)
+            damp = np.where(norm > MAX_STEP, MAX_STEP / np.maximum(norm, 1e-300), 1.0)
             idx = active[step_ok]
             l[idx] += (dl * damp)[step_ok]
             p[idx] += (dp * damp)[step_ok]
             active = idx
+        return converged
+
+    def _localize_numpy(self, c, r, z, tol, max_iter):
+        x = (c - self.samp_off) / self.samp_scale
+        y = (r - self.line_off) / self.line_scale
+        zn = (z - self.height_off) / self.height_scale
+        l, p = self._initial_guess(c, r, z)
+        l = np.array(l, dtype=np.float64)
+        p = np.array(p, dtype=np.float64)
+        finite = np.isfinite(x) & np.isfinite(y) & np.isfinite(zn)
+        active = np.flatnonzero(finite)
+        # a bad start (non-finite inverse value) restarts from the scene centre
+        bad_start = ~(np.isfinite(l[active]) & np.isfinite(p[active]))
+        l[active[bad_start]] = 0.0
+        p[active[bad_start]] = 0.0
+        converged = self._newton_numpy(l, p, zn, x, y, active, tol, max_iter)
         lon = np.where(converged, l * self.long_scale + self.long_off, np.nan)
         lat = np.where(converged, p * self.lat_scale + self.lat_off, np.nan)
         return lon, lat, int(np.count_nonzero(finite & ~converged))
@@ -378,7 +385,7 @@ class RPCModel:
                 if not bool(todo.any()):
                     break
                 norm = torch.hypot(dl, dp)
-                damp = torch.where(norm > 0.5, 0.5 / norm.clamp_min(1e-300), torch.ones_like(norm))
+                damp = torch.where(norm > MAX_STEP, MAX_STEP / norm.clamp_min(1e-300), torch.ones_like(norm))
                 l = torch.where(todo, l + dl * damp, l)
                 p = torch.where(todo, p + dp * damp, p)
         # one Newton step with autograd on: zero change in value at the solution,
@@ -439,18 +446,8 @@ class RPCModel:
         zn = (z - self.height_off) / self.height_scale
         l = np.zeros_like(x)
         p = np.zeros_like(x)
-        ok = np.zeros(x.shape, dtype=bool)
-        for _ in range(60):
-            rs, rl, dl, dp = self._newton_terms(l, p, zn, x, y, self._jacobian)
-            err = np.hypot(rs * self.samp_scale, rl * self.line_scale)
-            ok = err < 1e-6
-            if ok.all():
-                break
-            norm = np.hypot(dl, dp)
-            damp = np.where(norm > 0.5, 0.5 / np.maximum(norm, 1e-300), 1.0)
-            step = np.isfinite(dl) & np.isfinite(dp) & ~ok
-            l = np.where(step, l + dl * damp, l)
-            p = np.where(step, p + dp * damp, p)
+        ok = self._newton_numpy(l, p, zn, x, y, np.arange(x.size), FIT_GRID_TOLERANCE_PX,
+                                FIT_GRID_MAX_ITERATIONS)
         if ok.sum() < 100:
             return None
         lon = l[ok] * self.long_scale + self.long_off
@@ -635,19 +632,40 @@ class RPCModel:
         azimuth = np.degrees(np.arctan2(e, n)) % 360.0
         return zenith, azimuth
 
-    # ------------------------------------------------------------ GDAL metadata
+    # ------------------------------------------------------------ records, GDAL metadata
+    @classmethod
+    def from_record(cls, record: dict, source: Optional[str] = None) -> "RPCModel":
+        """From a reader's record (:mod:`.keys`: the RPC00B keys, ``INVERSE_COEFF``, ``IMAGE_SIZE``);
+        ``source`` names it in messages (default the record's ``SOURCE``)."""
+        source = record.get(SOURCE, "<RPC>") if source is None else source
+        model = cls(**{k.lower(): record[k] for k in FLOAT_KEYS},
+                    line_num=record["LINE_NUM_COEFF"], line_den=record["LINE_DEN_COEFF"],
+                    samp_num=record["SAMP_NUM_COEFF"], samp_den=record["SAMP_DEN_COEFF"],
+                    **{k.lower(): record.get(k) for k in ERROR_KEYS},
+                    image_size=record.get(IMAGE_SIZE), source=source)
+        inverse = record.get(INVERSE_COEFF)
+        if inverse is not None:
+            model.inverse = InverseRPC(
+                coefs=np.asarray(inverse, dtype=np.float64), samp_off=model.samp_off,
+                samp_scale=model.samp_scale, line_off=model.line_off, line_scale=model.line_scale,
+                height_off=model.height_off, height_scale=model.height_scale,
+                long_off=model.long_off, long_scale=model.long_scale,
+                lat_off=model.lat_off, lat_scale=model.lat_scale,
+            )
+        return model
+
     @classmethod
     def from_gdal_metadata(cls, metadata: dict, source: str = "<GDAL metadata>",
                            image_size: Optional[tuple[int, int]] = None) -> "RPCModel":
         """From GDAL's ``RPC`` metadata domain (a dict of strings)."""
-        from .readers import model_from_flat_dict
+        from .readers import flat_dict_record
 
-        return model_from_flat_dict(metadata, source, image_size=image_size)
+        return cls.from_record(flat_dict_record(metadata, source, image_size=image_size))
 
     def to_gdal_metadata(self) -> dict:
         """GDAL ``RPC`` domain dictionary (strings, full float64 precision)."""
-        md = {key: repr(float(getattr(self, key.lower()))) for key in _FLOAT_KEYS}
-        for key, vec in zip(_COEF_KEYS, (self.line_num, self.line_den, self.samp_num, self.samp_den)):
+        md = {key: repr(float(getattr(self, key.lower()))) for key in FLOAT_KEYS}
+        for key, vec in zip(COEF_KEYS, (self.line_num, self.line_den, self.samp_num, self.samp_den)):
             md[key] = " ".join(repr(float(v)) for v in vec)
         if self.err_bias is not None:
             md["ERR_BIAS"] = repr(float(self.err_bias))
@@ -663,9 +681,14 @@ class RPCModel:
         (IKONOS ``_RPC.TXT``/``.rpc``, WHU-TLC ``.rpc`` with 90 or 170 values);
         Pléiades / SPOT 6-7 DIMAP ``RPC_*.XML``.
         """
-        from .readers import read_rpc
+        from .readers import read_record
 
-        return read_rpc(path)
+        return cls.from_record(read_record(path))
+
+
+def read_rpc(path: str) -> RPCModel:
+    """The RPC of an image or sidecar file (:meth:`RPCModel.from_file`)."""
+    return RPCModel.from_file(path)
 
 
 def _same_norm(inv: InverseRPC, m: RPCModel) -> bool:

@@ -1,4 +1,5 @@
-"""Readers and writers of RPC files, all into one :class:`RPCModel`.
+"""Readers of RPC files, each returning a plain record (:mod:`.keys`), from which
+:meth:`.model.RPCModel.from_record` builds the model.
 
 Formats:
 
@@ -13,35 +14,28 @@ Formats:
 
 WHU-TLC inverse polynomials take (L = line, P = sample), DIMAP's (L = sample,
 P = line): the WHU-TLC coefficients are permuted (:data:`SWAP_LP`) on reading
-and writing so that :class:`InverseRPC` has one convention.
+(and by :mod:`.writers` on writing) so that a record has one convention.
 """
 from __future__ import annotations
 
 import os
 import re
 from typing import Optional
+
 # only Element building from xml.etree: parsing is GDAL's (see parse_xml)
 from xml.etree import ElementTree  # nosec B405
 
 import numpy as np
 
-from ..atomic import atomic_write_text
 from ..errors import RPCError
-from .model import _COEF_KEYS, _FLOAT_KEYS, InverseRPC, RPCModel
+from .keys import COEF_KEYS, ERROR_KEYS, FLOAT_KEYS, IMAGE_SIZE, INVERSE_COEFF, INVERSE_KEYS, SOURCE, WHU_KEYS
 from .polynomial import SWAP_LP
 
-#: WHU-TLC / SatMVS value order of the 170-value .rpc file
-WHU_KEYS = list(_FLOAT_KEYS) + [
-    f"{name}_{i}"
-    for name in _COEF_KEYS + ("LAT_NUM_COEFF", "LAT_DEN_COEFF", "LONG_NUM_COEFF", "LONG_DEN_COEFF")
-    for i in range(1, 21)
-]
-_UNITS = ("pixels", "pixels", "degrees", "degrees", "meters",
-          "pixels", "pixels", "degrees", "degrees", "meters")
+Record = dict
 
 
-def read_rpc(path: str) -> RPCModel:
-    """Read an RPC from an image or sidecar file (format chosen from the content)."""
+def read_record(path: str) -> Record:
+    """The RPC record of an image or sidecar file (format chosen from the content)."""
     path = os.fspath(path)
     if not os.path.exists(path):
         raise RPCError(f"{path}: file not found")
@@ -62,7 +56,7 @@ def read_rpc(path: str) -> RPCModel:
     return read_gdal(path)
 
 
-def read_gdal(path: str) -> RPCModel:
+def read_gdal(path: str) -> Record:
     """RPC of an image through GDAL's ``RPC`` metadata domain."""
     from osgeo import gdal
 
@@ -79,14 +73,12 @@ def read_gdal(path: str) -> RPCModel:
     if not md:
         sidecar = os.path.splitext(path)[0] + ".rpc"  # WHU-TLC full scenes: NAME.tif + NAME.rpc
         if os.path.exists(sidecar):
-            model = read_rpc(sidecar)
-            model.image_size = size
-            return model
+            return {**read_record(sidecar), IMAGE_SIZE: size}
         raise RPCError(
             f"{path}: no RPC found (GDAL's RPC metadata domain is empty: no GeoTIFF RPC tag, "
             "no .RPB or _RPC.TXT sidecar, no NITF RPC00B; no WHU-TLC .rpc beside it)"
         )
-    return model_from_flat_dict(md, path, image_size=size)
+    return flat_dict_record(md, path, image_size=size)
 
 
 def _floats(text: str, source: str, key: str) -> list[float]:
@@ -125,9 +117,9 @@ def _number(d: dict, key: str, source: str) -> float:
     return vals[0]
 
 
-def model_from_flat_dict(d: dict, source: str, image_size=None, inverse_swap: bool = True,
-                         pixel_base: float = 0.0) -> RPCModel:
-    """Model from a dict with the GDAL / RPC00B key names.
+def flat_dict_record(d: dict, source: str, image_size=None, inverse_swap: bool = True,
+                     pixel_base: float = 0.0) -> Record:
+    """Record of a dict with the GDAL / RPC00B key names (strings or numbers).
 
     Inverse polynomials are taken from ``LAT_NUM_COEFF`` ... ``LONG_DEN_COEFF``
     when present (WHU-TLC convention, L = line, P = sample, unless
@@ -135,37 +127,24 @@ def model_from_flat_dict(d: dict, source: str, image_size=None, inverse_swap: bo
     offsets (1 for 1-based formats).
     """
     d = {str(k).strip().upper(): v for k, v in d.items()}
-    num = {k: _number(d, k, source) for k in _FLOAT_KEYS}
-    num["LINE_OFF"] -= pixel_base
-    num["SAMP_OFF"] -= pixel_base
-    coefs = {k: _coefficients(d, k, source) for k in _COEF_KEYS}
-    model = RPCModel(
-        **{k.lower(): v for k, v in num.items()},
-        line_num=coefs["LINE_NUM_COEFF"], line_den=coefs["LINE_DEN_COEFF"],
-        samp_num=coefs["SAMP_NUM_COEFF"], samp_den=coefs["SAMP_DEN_COEFF"],
-        err_bias=_optional(d, "ERR_BIAS"), err_rand=_optional(d, "ERR_RAND"),
-        image_size=image_size, source=source,
-    )
-    inv = [_coefficients(d, k, source, required=False)
-           for k in ("LONG_NUM_COEFF", "LONG_DEN_COEFF", "LAT_NUM_COEFF", "LAT_DEN_COEFF")]
+    record: Record = {k: _number(d, k, source) for k in FLOAT_KEYS}
+    record["LINE_OFF"] -= pixel_base
+    record["SAMP_OFF"] -= pixel_base
+    record.update({k: _coefficients(d, k, source) for k in COEF_KEYS})
+    record.update({k: _optional(d, k) for k in ERROR_KEYS})
+    record[IMAGE_SIZE] = image_size
+    record[SOURCE] = source
+    record[INVERSE_COEFF] = None
+    inv = [_coefficients(d, k, source, required=False) for k in INVERSE_KEYS]
     if any(v is not None for v in inv):
-        names = ("LONG_NUM_COEFF", "LONG_DEN_COEFF", "LAT_NUM_COEFF", "LAT_DEN_COEFF")
-        for name, v in zip(names, inv):
+        for name, v in zip(INVERSE_KEYS, inv):
             if v is None:
                 raise RPCError(f"{source}: inverse polynomials incomplete, missing key {name}")
             if not np.all(np.isfinite(v)):
                 raise RPCError(f"{source}: {name} has a non-finite coefficient")
         c = np.stack(inv)
-        if inverse_swap:
-            c = c[:, SWAP_LP]
-        model.inverse = InverseRPC(
-            coefs=c, samp_off=model.samp_off, samp_scale=model.samp_scale,
-            line_off=model.line_off, line_scale=model.line_scale,
-            height_off=model.height_off, height_scale=model.height_scale,
-            long_off=model.long_off, long_scale=model.long_scale,
-            lat_off=model.lat_off, lat_scale=model.lat_scale,
-        )
-    return model
+        record[INVERSE_COEFF] = c[:, SWAP_LP] if inverse_swap else c
+    return record
 
 
 def _optional(d: dict, key: str) -> Optional[float]:
@@ -176,7 +155,7 @@ def _optional(d: dict, key: str) -> Optional[float]:
 
 
 # ------------------------------------------------------------------ KEY: value
-def parse_key_value(text: str, source: str) -> RPCModel:
+def parse_key_value(text: str, source: str) -> Record:
     """IKONOS ``_RPC.TXT`` style or WHU-TLC ``.rpc`` (keyed or bare values)."""
     d: dict[str, str] = {}
     bare: list[str] = []
@@ -197,11 +176,11 @@ def parse_key_value(text: str, source: str) -> RPCModel:
     if not d:
         raise RPCError(f"{source}: not an RPC text file (no 'KEY: value' lines and not 90 or "
                        f"170 bare values; found {len(bare)})")
-    return model_from_flat_dict(d, source)
+    return flat_dict_record(d, source)
 
 
 # ------------------------------------------------------------------------ RPB
-def parse_rpb(text: str, source: str) -> RPCModel:
+def parse_rpb(text: str, source: str) -> Record:
     """DigitalGlobe ``.RPB``: ``lineOffset = 4683;`` and ``lineNumCoef = ( ... );``."""
     names = {
         "lineoffset": "LINE_OFF", "sampoffset": "SAMP_OFF", "latoffset": "LAT_OFF",
@@ -218,7 +197,7 @@ def parse_rpb(text: str, source: str) -> RPCModel:
             d[k] = value.strip().strip("()").replace("\n", " ")
     if not d:
         raise RPCError(f"{source}: not a DigitalGlobe RPB file (no 'key = value;' entries)")
-    return model_from_flat_dict(d, source)
+    return flat_dict_record(d, source)
 
 
 # ---------------------------------------------------------------------- DIMAP
@@ -257,7 +236,7 @@ def parse_xml(text: str, source: str) -> ElementTree.Element:
     return _cpl_element(elements[0])
 
 
-def parse_dimap(text: str, source: str) -> RPCModel:
+def parse_dimap(text: str, source: str) -> Record:
     """Pléiades / SPOT 6-7 DIMAP v2 RPC XML (``Rational_Function_Model``)."""
     root = parse_xml(text, source)
     rfm = root.find(".//Global_RFM")
@@ -282,40 +261,14 @@ def parse_dimap(text: str, source: str) -> RPCModel:
                     int(float(dom.findtext("LAST_ROW")) - float(dom.findtext("FIRST_ROW")) + 1))
         except (TypeError, ValueError):
             size = None
-    model = model_from_flat_dict(d, source, image_size=size, pixel_base=1.0)
+    record = flat_dict_record(d, source, image_size=size, pixel_base=1.0)
     direct = rfm.find("Direct_Model")
     if direct is not None:
         dd = {el.tag.upper(): (el.text or "").strip() for el in direct}
         lon_key = "LON" if "LON_NUM_COEFF_1" in dd else "SAMP"
         lat_key = "LAT" if "LAT_NUM_COEFF_1" in dd else "LINE"
-        rows = [_coefficients(dd, f"{lon_key}_NUM_COEFF", source),
-                _coefficients(dd, f"{lon_key}_DEN_COEFF", source),
-                _coefficients(dd, f"{lat_key}_NUM_COEFF", source),
-                _coefficients(dd, f"{lat_key}_DEN_COEFF", source)]
-        model.inverse = InverseRPC(
-            coefs=np.stack(rows), samp_off=model.samp_off, samp_scale=model.samp_scale,
-            line_off=model.line_off, line_scale=model.line_scale,
-            height_off=model.height_off, height_scale=model.height_scale,
-            long_off=model.long_off, long_scale=model.long_scale,
-            lat_off=model.lat_off, lat_scale=model.lat_scale,
-        )
-    return model
-
-
-# --------------------------------------------------------------------- writers
-def whu_tlc_text(model: RPCModel) -> str:
-    """The 170-value WHU-TLC ``.rpc`` text (inverse fitted if absent)."""
-    m = model.with_inverse(same_normalization=True)
-    values = [getattr(m, k.lower()) for k in _FLOAT_KEYS]
-    lines = [f"{k}: {v!r} {u}" for k, v, u in zip(_FLOAT_KEYS, values, _UNITS)]
-    inv = m.inverse.coefs[:, SWAP_LP]  # back to WHU-TLC's (L = line, P = sample)
-    blocks = [m.line_num, m.line_den, m.samp_num, m.samp_den, inv[2], inv[3], inv[0], inv[1]]
-    keys = iter(WHU_KEYS[10:])
-    for block in blocks:
-        lines += [f"{next(keys)}: {float(v)!r}" for v in block]
-    return "\n".join(lines) + "\n"
-
-
-def write_whu_tlc(model: RPCModel, path: str) -> None:
-    """Write the WHU-TLC ``.rpc`` file atomically (temporary file, then rename)."""
-    atomic_write_text(path, whu_tlc_text(model))
+        record[INVERSE_COEFF] = np.stack([_coefficients(dd, f"{lon_key}_NUM_COEFF", source),
+                                          _coefficients(dd, f"{lon_key}_DEN_COEFF", source),
+                                          _coefficients(dd, f"{lat_key}_NUM_COEFF", source),
+                                          _coefficients(dd, f"{lat_key}_DEN_COEFF", source)])
+    return record

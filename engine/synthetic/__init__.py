@@ -1,4 +1,4 @@
 """Synthetic multi-view satellite scenes with exact ground truth."""
-from .scene import TERRAINS, SceneError, make_scene
+from .scene import TERRAINS, make_scene
 
-__all__ = ["make_scene", "TERRAINS", "SceneError"]
+__all__ = ["make_scene", "TERRAINS"]

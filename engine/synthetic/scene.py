@@ -10,6 +10,7 @@ that is renamed into place at the end (complete or absent).
 """
 from __future__ import annotations
 
+import dataclasses
 import json
 import os
 import shutil
@@ -21,8 +22,9 @@ import numpy as np
 from pyproj import Transformer
 from scipy import ndimage
 
-from ..errors import EngineError
+from ..errors import SceneError
 from ..geotiff import write_geotiff
+from ..progress import Progress
 from ..rpc import RPCModel
 from ..rpc.geodesy import utm_epsg
 from ..sensor import PushbroomCamera
@@ -40,8 +42,6 @@ VISIBILITY_TOLERANCE = 1.5
 MASK_NONE, MASK_STEEP, MASK_SMOOTH = 0, 1, 2
 
 
-class SceneError(EngineError, ValueError):
-    """Bad parameters for the scene generator."""
 
 
 def view_angles(views: int, roll: float = 0.0) -> list[tuple[float, float]]:
@@ -97,15 +97,13 @@ def make_scene(
     out_dir = os.path.abspath(out_dir)
     if os.path.exists(out_dir) and os.listdir(out_dir) and not overwrite:
         raise SceneError(f"{out_dir}: folder exists and is not empty")
-    report = progress or (lambda f, m: None)
-    canceled = is_canceled or (lambda: False)
+    progress = Progress.of(progress, is_canceled)
     parent = os.path.dirname(out_dir)
     os.makedirs(parent, exist_ok=True)
     tmp = tempfile.mkdtemp(dir=parent, prefix=".tmp-scene-")
     timings: dict[str, float] = {}
     try:
-        info = _generate(tmp, seed, width, height, terrain, views, gsd, center, roll, report,
-                         canceled, timings)
+        info = _generate(tmp, seed, width, height, terrain, views, gsd, center, roll, progress, timings)
         if os.path.exists(out_dir):
             shutil.rmtree(out_dir)
         os.replace(tmp, out_dir)
@@ -116,123 +114,107 @@ def make_scene(
     return info
 
 
-def _check(canceled: Callable[[], bool]) -> None:
-    if canceled():
-        raise InterruptedError("scene generation canceled")
+@dataclasses.dataclass
+class _Setup:
+    """What the seed draws before the world: heights (m), sun (degrees) and cameras."""
+
+    base: float
+    relief: float
+    h_lo: float
+    h_hi: float
+    sun_az: float
+    sun_el: float
+    cams: list
 
 
-def _generate(tmp, seed, width, height, terrain, views, gsd, center, roll, report, canceled,
-              timings) -> dict:
-    t0 = time.perf_counter()
-    rng = np.random.default_rng([int(seed), 20241])
+def _setup(rng: np.random.Generator, width: int, height: int, terrain: str, views: int, gsd: float,
+           center, roll: float) -> _Setup:
     style = STYLES[terrain]
     base = float(rng.uniform(*style.base))
     relief = effective_relief(style, max(width, height) * gsd)
     h_lo, h_hi = nominal_height_range(relief, base)
     heading = float(rng.uniform(185.0, 195.0))
     sun_az, sun_el = float(rng.uniform(120.0, 165.0)), float(rng.uniform(38.0, 62.0))
-    angles = view_angles(views, roll)
     cams = [PushbroomCamera(lon=center[0], lat=center[1], width=width, height=height, gsd=gsd,
                             pitch=p, roll=r, heading=heading, drift=float(rng.normal(0, 20)),
-                            target_height=base + relief / 2) for p, r in angles]
+                            target_height=base + relief / 2) for p, r in view_angles(views, roll)]
+    return _Setup(base, relief, h_lo, h_hi, sun_az, sun_el, cams)
 
-    # world bounds: union of the footprints at the lowest and highest heights
-    epsg = utm_epsg(*center)
-    to_utm = Transformer.from_crs("EPSG:4326", f"EPSG:{epsg}", always_xy=True)
+
+def _world_bounds(setup: _Setup, to_utm, width: int, height: int, cell: float) -> tuple[float, ...]:
+    """(x0, y0, x1, y1) of the world grid: the union of the footprints at the lowest and highest
+    heights, plus a margin of 20 cells, on multiples of the cell."""
     border = _border(width, height)
     es, ns = [], []
-    for cam in cams:
-        for h in (h_lo, h_hi):
+    for cam in setup.cams:
+        for h in (setup.h_lo, setup.h_hi):
             lon, lat, _ = cam.localize(border[0], border[1], np.full(border.shape[1], h))
             e, n = to_utm.transform(lon, lat)
             es.append(e)
             ns.append(n)
     es, ns = np.concatenate(es), np.concatenate(ns)
-    cell = gsd / 2.0
     margin = 20 * cell
-    bounds = (np.floor((es.min() - margin) / cell) * cell, np.floor((ns.min() - margin) / cell) * cell,
-              np.ceil((es.max() + margin) / cell) * cell, np.ceil((ns.max() + margin) / cell) * cell)
-    report(0.02, "world")
-    world = make_world(rng, terrain, bounds, cell, epsg, base, relief,
-                       progress=lambda f, m: report(0.02 + 0.2 * f, m))
-    _check(canceled)
-    timings["world"] = time.perf_counter() - t0
+    return (np.floor((es.min() - margin) / cell) * cell, np.floor((ns.min() - margin) / cell) * cell,
+            np.ceil((es.max() + margin) / cell) * cell, np.ceil((ns.max() + margin) / cell) * cell)
 
-    t1 = time.perf_counter()
-    report(0.22, "sun and shadows")
-    rad, slope = sun_radiance(world.albedo, world.dsm, cell, sun_az, sun_el)
-    world.albedo = None  # not needed past this point: keep memory bounded
-    ndimage.gaussian_filter(rad, 0.5, output=rad)  # pixel integration at the world-grid scale
-    caster = RayCaster(world, rad, slope)
-    del rad, slope
-    timings["shading"] = time.perf_counter() - t1
-    _check(canceled)
 
+def _render_views(caster, world, cams, width: int, height: int, progress: Progress):
+    """(renders, RPCs fitted to the cameras, their fit reports, ray lattices) of every view."""
     renders, rpcs, fits, lattices = [], [], [], []
-    t2 = time.perf_counter()
     for i, cam in enumerate(cams):
-        def sub(f, i=i):
-            report(0.25 + 0.5 * (i + f) / len(cams), f"rendering view {i}")
         lattices.append(caster.ray_lattice(cam))
-        renders.append(caster.render(cam, lattice=lattices[-1], progress=sub, is_canceled=canceled))
+        stage = progress.sub(i / len(cams), (i + 1) / len(cams), f"rendering view {i}")
+        renders.append(caster.render(cam, lattice=lattices[-1], progress=stage, is_canceled=progress.canceled))
         ground, image = cam.control_points(world.height_range[0] - 10.0,
                                            world.height_range[1] + 10.0, n_xy=25, n_h=7)
         rpc = RPCModel.fit(ground, image, image_size=(width, height), source=f"view_{i}")
         rpcs.append(rpc)
         fits.append(rpc.fit_report.as_dict())
-    timings["render"] = time.perf_counter() - t2
-    caster.radiance = caster.slope = None
+    return renders, rpcs, fits, lattices
 
-    t3 = time.perf_counter()
-    report(0.78, "visibility")
-    to_geo = Transformer.from_crs(f"EPSG:{epsg}", "EPSG:4326", always_xy=True)
-    visibility = [_visibility(i, renders, rpcs, lattices, caster, world, to_geo, gsd)
-                  for i in range(len(cams))]
-    timings["visibility"] = time.perf_counter() - t3
-    _check(canceled)
 
-    report(0.85, "writing")
-    t4 = time.perf_counter()
-    view_info = []
-    for i, (cam, r, rpc, vis) in enumerate(zip(cams, renders, rpcs, visibility)):
-        img = _sensor(r.radiance, np.random.default_rng([int(seed), 7, i]))
-        md = rpc.to_gdal_metadata()
-        write_geotiff(os.path.join(tmp, f"view_{i}.tif"), img, rpc=md)
-        valid = np.isfinite(r.height) & (vis > 0)
-        gt = np.where(valid, r.height, NODATA).astype(np.float32)
-        mask = np.where(valid, np.where(r.wall, MASK_STEEP, MASK_SMOOTH), MASK_NONE).astype(np.uint8)
-        write_geotiff(os.path.join(tmp, f"height_{i}.tif"), gt, rpc=md, nodata=NODATA)
-        write_geotiff(os.path.join(tmp, f"mask_{i}.tif"), mask, rpc=md)
-        write_geotiff(os.path.join(tmp, f"visibility_{i}.tif"), vis, rpc=md)
-        lon, lat = rpc.localize((width - 1) / 2, (height - 1) / 2, base + relief / 2)
-        zen, az = rpc.incidence_angles(lon, lat, base + relief / 2)
-        view_info.append({
-            "file": f"view_{i}.tif", "height_map": f"height_{i}.tif",
-            "visibility": f"visibility_{i}.tif", "mask": f"mask_{i}.tif", "pitch_deg": cam.pitch, "roll_deg": cam.roll,
-            "heading_deg": round(cam.heading, 6), "zenith_deg": round(float(zen), 4),
-            "azimuth_deg": round(float(az), 4), "drift_urad_per_1000_lines": round(cam.drift, 6),
-            "rpc_fit_px": {k: (round(v, 12) if isinstance(v, float) else v) for k, v in fits[i].items()},
-            "valid_ground_truth": round(float(valid.mean()), 6),
-            "steep_ground_truth": round(float((valid & r.wall).mean()), 6),
-        })
-    write_geotiff(os.path.join(tmp, "dsm.tif"), world.dsm, geotransform=world.geotransform(),
-                  epsg=epsg, nodata=NODATA, overviews=True)
-    write_geotiff(os.path.join(tmp, "coverage.tif"), _coverage(world, rpcs, to_geo, width, height),
-                  geotransform=world.geotransform(), epsg=epsg, nodata=255)
-    write_geotiff(os.path.join(tmp, "classes.tif"), world.classes, geotransform=world.geotransform(),
-                  epsg=epsg, nodata=0)
+def _write_view(tmp: str, i: int, cam, r, rpc, vis, fit: dict, seed: int, setup: _Setup,
+                width: int, height: int) -> dict:
+    """Write view ``i``'s image, ground-truth heights, mask and visibility; its scene.json entry."""
+    img = _sensor(r.radiance, np.random.default_rng([int(seed), 7, i]))
+    md = rpc.to_gdal_metadata()
+    write_geotiff(os.path.join(tmp, f"view_{i}.tif"), img, rpc=md)
+    valid = np.isfinite(r.height) & (vis > 0)
+    gt = np.where(valid, r.height, NODATA).astype(np.float32)
+    mask = np.where(valid, np.where(r.wall, MASK_STEEP, MASK_SMOOTH), MASK_NONE).astype(np.uint8)
+    write_geotiff(os.path.join(tmp, f"height_{i}.tif"), gt, rpc=md, nodata=NODATA)
+    write_geotiff(os.path.join(tmp, f"mask_{i}.tif"), mask, rpc=md)
+    write_geotiff(os.path.join(tmp, f"visibility_{i}.tif"), vis, rpc=md)
+    mid = setup.base + setup.relief / 2
+    lon, lat = rpc.localize((width - 1) / 2, (height - 1) / 2, mid)
+    zen, az = rpc.incidence_angles(lon, lat, mid)
+    return {
+        "file": f"view_{i}.tif", "height_map": f"height_{i}.tif",
+        "visibility": f"visibility_{i}.tif", "mask": f"mask_{i}.tif", "pitch_deg": cam.pitch, "roll_deg": cam.roll,
+        "heading_deg": round(cam.heading, 6), "zenith_deg": round(float(zen), 4),
+        "azimuth_deg": round(float(az), 4), "drift_urad_per_1000_lines": round(cam.drift, 6),
+        "rpc_fit_px": {k: (round(v, 12) if isinstance(v, float) else v) for k, v in fit.items()},
+        "valid_ground_truth": round(float(valid.mean()), 6),
+        "steep_ground_truth": round(float((valid & r.wall).mean()), 6),
+    }
+
+
+def _scene_info(seed: int, terrain: str, width: int, height: int, gsd: float, cell: float, center, epsg: int,
+                bounds, setup: _Setup, world, view_info: list) -> dict:
+    """The content of ``scene.json`` (no timings: the files stay byte-identical)."""
+    cams = setup.cams
     nadir = int(np.argmin([abs(v["zenith_deg"]) for v in view_info]))
     positions = [cam.satellite_position((height - 1) / 2) for cam in cams]
     b_over_h = {f"{i}-{j}": round(float(np.linalg.norm(positions[i] - positions[j]) / cams[0].altitude), 6)
                 for i in range(len(cams)) for j in range(i + 1, len(cams))}
-    info = {
+    return {
         "generator": "tcsatmvs.engine.synthetic", "version": GENERATOR_VERSION,
         "seed": int(seed), "terrain": terrain, "size": [width, height], "views": len(cams),
         "gsd_m": gsd, "world_cell_m": cell, "center_lonlat": [float(center[0]), float(center[1])],
         "crs": f"EPSG:{epsg}", "world_bounds": [float(b) for b in bounds],
-        "terrain_relief_m": round(relief, 4),
+        "terrain_relief_m": round(setup.relief, 4),
         "height_range_m": [round(world.height_range[0], 4), round(world.height_range[1], 4)],
-        "sun": {"azimuth_deg": round(sun_az, 6), "elevation_deg": round(sun_el, 6)},
+        "sun": {"azimuth_deg": round(setup.sun_az, 6), "elevation_deg": round(setup.sun_el, 6)},
         "orbit_altitude_m": cams[0].altitude, "nadir_view": nadir,
         "base_to_height": b_over_h, "view": view_info,
         "classes": {str(k): v for k, v in CLASS_NAMES.items()},
@@ -243,12 +225,64 @@ def _generate(tmp, seed, width, height, terrain, views, gsd, center, roll, repor
         "files": {"dsm": "dsm.tif", "classes": "classes.tif", "coverage": "coverage.tif",
                   "preview": "preview.png"},
     }
+
+
+def _generate(tmp: str, seed: int, width: int, height: int, terrain: str, views: int, gsd: float, center,
+              roll: float, progress: Progress, timings: dict) -> dict:
+    """Generate the scene's files into ``tmp``; returns the scene.json content."""
+    t0 = time.perf_counter()
+    rng = np.random.default_rng([int(seed), 20241])
+    setup = _setup(rng, width, height, terrain, views, gsd, center, roll)
+    epsg = utm_epsg(*center)
+    to_utm = Transformer.from_crs("EPSG:4326", f"EPSG:{epsg}", always_xy=True)
+    cell = gsd / 2.0
+    bounds = _world_bounds(setup, to_utm, width, height, cell)
+    progress(0.02, "world")
+    world = make_world(rng, terrain, bounds, cell, epsg, setup.base, setup.relief,
+                       progress=progress.sub(0.02, 0.22))
+    progress.check("scene generation canceled")
+    timings["world"] = time.perf_counter() - t0
+
+    t1 = time.perf_counter()
+    progress(0.22, "sun and shadows")
+    rad, slope = sun_radiance(world.albedo, world.dsm, cell, setup.sun_az, setup.sun_el)
+    world.albedo = None  # not needed past this point: keep memory bounded
+    ndimage.gaussian_filter(rad, 0.5, output=rad)  # pixel integration at the world-grid scale
+    caster = RayCaster(world, rad, slope)
+    del rad, slope
+    timings["shading"] = time.perf_counter() - t1
+    progress.check("scene generation canceled")
+
+    t2 = time.perf_counter()
+    renders, rpcs, fits, lattices = _render_views(caster, world, setup.cams, width, height, progress.sub(0.25, 0.75))
+    timings["render"] = time.perf_counter() - t2
+    caster.radiance = caster.slope = None
+
+    t3 = time.perf_counter()
+    progress(0.78, "visibility")
+    to_geo = Transformer.from_crs(f"EPSG:{epsg}", "EPSG:4326", always_xy=True)
+    visibility = [_visibility(i, renders, rpcs, lattices, caster, world, to_geo, gsd)
+                  for i in range(len(setup.cams))]
+    timings["visibility"] = time.perf_counter() - t3
+    progress.check("scene generation canceled")
+
+    progress(0.85, "writing")
+    t4 = time.perf_counter()
+    view_info = [_write_view(tmp, i, cam, r, rpc, vis, fit, seed, setup, width, height)
+                 for i, (cam, r, rpc, vis, fit) in enumerate(zip(setup.cams, renders, rpcs, visibility, fits))]
+    write_geotiff(os.path.join(tmp, "dsm.tif"), world.dsm, geotransform=world.geotransform(),
+                  epsg=epsg, nodata=NODATA, overviews=True)
+    write_geotiff(os.path.join(tmp, "coverage.tif"), _coverage(world, rpcs, to_geo, width, height),
+                  geotransform=world.geotransform(), epsg=epsg, nodata=255)
+    write_geotiff(os.path.join(tmp, "classes.tif"), world.classes, geotransform=world.geotransform(),
+                  epsg=epsg, nodata=0)
+    info = _scene_info(seed, terrain, width, height, gsd, cell, center, epsg, bounds, setup, world, view_info)
     with open(os.path.join(tmp, "scene.json"), "w", encoding="utf-8") as f:
         json.dump(info, f, indent=2, sort_keys=True)
     write_preview(os.path.join(tmp, "preview.png"), [os.path.join(tmp, v["file"]) for v in view_info],
                   world.dsm, cell)
     timings["write"] = time.perf_counter() - t4
-    report(1.0, "done")
+    progress(1.0, "done")
     return info
 
 

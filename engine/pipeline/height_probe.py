@@ -22,8 +22,8 @@ from typing import Optional, Sequence
 import numpy as np
 
 from ..fusion.median import nan_median_filter
+from ..matching import GCCCParams, gccc_height_map
 from ..rpc import RPCModel
-from .gccc import GCCCParams, gccc_height_map
 
 #: resolution factor of the probe (2: a quarter of the pixels)
 PROBE_FACTOR = 2

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..rpc import RPCModel
+from .model import RPCModel
 
 
 def lagrange_weights(nodes, h):

@@ -6,12 +6,9 @@ from typing import Optional, Sequence
 
 import numpy as np
 
-from ..errors import EngineError
-from ..rpc import RPCError, RPCModel
-
-
-class PipelineError(EngineError, ValueError):
-    """Bad input to the views-to-DSM pipeline (message names the file or the parameter)."""
+from .errors import PipelineError
+from .rpc import RPCModel
+from .rpc.geodesy import ground_sampling_distance as rpc_gsd
 
 
 @dataclasses.dataclass
@@ -35,8 +32,13 @@ class View:
         return ds.GetRasterBand(1).ReadAsArray(col0, row0, w, h).astype(np.float32)
 
 
+def ground_sampling_distance(view: View, h: float) -> float:
+    """Mean ground distance (m) between neighbouring pixels at the image centre, at height h."""
+    return rpc_gsd(view.rpc, (view.width - 1) / 2, (view.height - 1) / 2, h)
+
+
 def load_views(paths: Sequence[str]) -> list[View]:
-    """Open every view and its RPC (clear errors naming the file)."""
+    """Open every view and its RPC (an RPCError names a file without one)."""
     from osgeo import gdal
 
     gdal.UseExceptions()
@@ -44,10 +46,7 @@ def load_views(paths: Sequence[str]) -> list[View]:
         raise PipelineError(f"at least two views are needed, got {len(paths)}")
     views = []
     for p in paths:
-        try:
-            rpc = RPCModel.from_file(str(p))
-        except RPCError as exc:
-            raise PipelineError(str(exc)) from None
+        rpc = RPCModel.from_file(str(p))
         ds = gdal.Open(str(p))
         views.append(View(str(p), rpc, ds.RasterXSize, ds.RasterYSize))
     return views
