@@ -1,26 +1,34 @@
 """Shared pieces of the algorithms: translation, RPC loading, error mapping."""
 import os
+import re
 
-from qgis.core import QgsProcessingAlgorithm, QgsProcessingException
+from qgis.core import QgsProcessingAlgorithm, QgsProcessingException, QgsProcessingParameterDefinition
 from qgis.PyQt.QtCore import QCoreApplication
 from qgis.PyQt.QtGui import QIcon
 
 from ..engine.errors import EngineError
 from ..engine.rpc import RPCModel
 
-README_URL = "https://github.com/tcsatmvs/tcsatmvs-qgis#"
+#: the long form of every algorithm's help: docs/algorithms.md, one section per algorithm
+DOCS_URL = "https://github.com/tcsatmvs/tcsatmvs-qgis/blob/main/docs/algorithms.md#"
 ICON = os.path.join(os.path.dirname(os.path.dirname(__file__)), "icon.png")
 
 
+def anchor(heading: str) -> str:
+    """The anchor GitHub gives a Markdown heading: lower case, spaces to hyphens, punctuation dropped."""
+    return re.sub(r"[^a-z0-9 -]", "", heading.lower()).replace(" ", "-")
+
+
 class BaseAlgorithm(QgsProcessingAlgorithm):
-    """Common identity and helpers; subclasses set ``NAME``, ``LABEL``, ``GROUP``, ``HELP``."""
+    """Common identity and helpers; subclasses set ``NAME``, ``LABEL``, ``GROUP``, ``HELP`` (about
+    100 words: what it does, inputs, outputs, the defaults that matter); the long form is the
+    section of docs/algorithms.md headed by ``LABEL`` (:meth:`helpUrl`)."""
 
     NAME = ""
     LABEL = ""
     GROUP = "RPC geometry"
     GROUP_ID = "rpc"
     HELP = ""
-    ANCHOR = ""
 
     def tr(self, text):
         return QCoreApplication.translate("TCSatMVS", text)
@@ -44,12 +52,21 @@ class BaseAlgorithm(QgsProcessingAlgorithm):
         return self.tr(self.HELP)
 
     def helpUrl(self):  # noqa: N802
-        return README_URL + self.ANCHOR
+        return DOCS_URL + anchor(self.LABEL)
 
     def icon(self):
         return QIcon(ICON)
 
     # --------------------------------------------------------------- helpers
+    def add(self, parameter, help_text: str, advanced: bool = False):
+        """Add ``parameter`` with its help (QGIS shows it as the tooltip); ``advanced`` puts an
+        expert setting (model, device, adaptation, memory, thresholds) under Advanced parameters."""
+        parameter.setHelp(help_text)
+        if advanced:
+            parameter.setFlags(parameter.flags() | QgsProcessingParameterDefinition.FlagAdvanced)
+        self.addParameter(parameter)
+        return parameter
+
     @staticmethod
     def reporter(feedback, percent: float = 100.0):
         """The engine's ``progress(fraction, message)`` callback onto ``feedback`` (fraction

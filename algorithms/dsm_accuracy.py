@@ -28,59 +28,63 @@ class DsmAccuracyAlgorithm(BaseAlgorithm):
     LABEL = "DSM accuracy report"
     GROUP = "Accuracy"
     GROUP_ID = "accuracy"
-    ANCHOR = "dsm-accuracy"
     HELP = (
-        "Compares a DSM with a reference (LiDAR, a national DEM, another pipeline's DSM) on cells "
-        "valid in both; differences are DSM minus reference, in metres.<br><br>"
-        "<b>Figures</b>: MAE, RMSE, share within 2.5 m and 7.5 m, completeness (valid DSM cells "
-        "over valid reference cells) after Zhao et al. 2024, Eq. 12-15; mean (bias), median, "
-        "standard deviation, NMAD (1.4826 · median |d − median d|), LE90, max |d|, shares &lt; 2 m, "
-        "2-5 m, > 5 m; per class (optional class raster, integers > 0) and per slope bin of the "
-        "reference.<br>"
-        "<b>Co-registration</b> (default on): the horizontal and vertical shift by Nuth & Kääb "
-        "(2011), iterated to convergence, is reported in metres (the translation that moves the "
-        "DSM onto the reference) and applied before the co-registered figures; raw figures are "
-        "always reported too.<br>"
-        "<b>Evaluation grid</b>: the DSM's (the reference is resampled bilinearly, nodata-aware, or "
-        "by average, maximum or median when it is much finer) or the reference's.<br>"
-        "<b>Region</b> (optional raster): only cells whose value is at least REGION_MIN are evaluated "
-        "(an area of interest; a synthetic scene's coverage.tif with 3 = the tri-view overlap).<br>"
-        "<b>Vertical datum</b>: ellipsoidal unless flagged as EGM96 / EGM2008 (PROJ's geoid grids; "
-        "a clear error when missing).<br>"
-        "<b>Outputs</b>: a self-contained HTML report (difference map, histogram, hillshades, error "
-        "against slope, provenance), a JSON file with every figure (shares as fractions 0-1), an "
-        "optional difference raster, and the main figures as algorithm outputs."
+        "Compares a DSM with a reference surface (LiDAR, a national DEM, another pipeline's DSM) on "
+        "the cells valid in both; differences are DSM minus reference, in metres. Figures: MAE, RMSE, "
+        "shares within 2.5 and 7.5 m, completeness (as Zhao et al. 2024), bias, median, NMAD, LE90, "
+        "per class and per slope. By default the DSM is first co-registered to the reference (Nuth "
+        "& Kääb 2011); the shift is reported and the raw figures are kept. <b>Outputs</b>: an HTML "
+        "report with plots, a JSON file, an optional difference raster, and the main figures as "
+        "outputs for models. Heights are ellipsoidal unless flagged EGM96 or EGM2008."
     )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
-        self.addParameter(QgsProcessingParameterRasterLayer("DSM", self.tr("DSM to evaluate")))
-        self.addParameter(QgsProcessingParameterRasterLayer("REFERENCE", self.tr("Reference DSM")))
-        self.addParameter(QgsProcessingParameterRasterLayer(
-            "CLASSES", self.tr("Class raster (optional)"), optional=True))
-        self.addParameter(QgsProcessingParameterRasterLayer(
+        self.add(QgsProcessingParameterRasterLayer("DSM", self.tr("DSM to evaluate")), self.tr(
+            "The DSM to judge, in any CRS and cell size."))
+        self.add(QgsProcessingParameterRasterLayer("REFERENCE", self.tr("Reference DSM")), self.tr(
+            "The surface taken as true, in any CRS and cell size."))
+        self.add(QgsProcessingParameterRasterLayer(
+            "CLASSES", self.tr("Class raster (optional)"), optional=True), self.tr(
+            "Integer classes (> 0) reported separately: a land-cover raster, or a synthetic scene's classes.tif."))
+        self.add(QgsProcessingParameterRasterLayer(
             "REGION", self.tr("Region raster (optional: evaluate where value ≥ REGION_MIN)"),
-            optional=True))
-        self.addParameter(QgsProcessingParameterNumber(
-            "REGION_MIN", self.tr("Region minimum value"), QgsProcessingParameterNumber.Double, 1.0))
-        self.addParameter(QgsProcessingParameterBoolean(
-            "COREGISTER", self.tr("Co-register (Nuth & Kääb)"), defaultValue=True))
-        self.addParameter(QgsProcessingParameterEnum(
-            "EVALUATION_GRID", self.tr("Evaluation grid"), [self.tr(g) for g in GRIDS], defaultValue=0))
-        self.addParameter(QgsProcessingParameterEnum(
+            optional=True), self.tr(
+            "Evaluate only where this raster is at least the region minimum: an area of interest, or a "
+            "synthetic scene's coverage.tif (3 = seen by all three views)."))
+        self.add(QgsProcessingParameterNumber(
+            "REGION_MIN", self.tr("Region minimum value"), QgsProcessingParameterNumber.Double, 1.0), self.tr(
+            "Cells of the region raster below this value are left out."), advanced=True)
+        self.add(QgsProcessingParameterBoolean(
+            "COREGISTER", self.tr("Co-register (Nuth & Kääb)"), defaultValue=True), self.tr(
+            "Shift the DSM onto the reference (Nuth & Kääb 2011) before the co-registered figures; the raw "
+            "figures are always reported."))
+        self.add(QgsProcessingParameterEnum(
+            "EVALUATION_GRID", self.tr("Evaluation grid"), [self.tr(g) for g in GRIDS], defaultValue=0), self.tr(
+            "Resample the reference onto the DSM's grid (the default) or the DSM onto the reference's."),
+            advanced=True)
+        self.add(QgsProcessingParameterEnum(
             "REFERENCE_RESAMPLING", self.tr("Reference resampling onto the DSM grid"),
-            [self.tr(r) for r in RESAMPLING_LABELS], defaultValue=0))
-        self.addParameter(QgsProcessingParameterEnum(
-            "DSM_VERTICAL", self.tr("DSM heights"), [self.tr(v) for v in VERTICAL_LABELS], defaultValue=0))
-        self.addParameter(QgsProcessingParameterEnum(
+            [self.tr(r) for r in RESAMPLING_LABELS], defaultValue=0), self.tr(
+            "Bilinear for a reference of a similar cell size; average, maximum or median for a much finer "
+            "one (maximum matches a DSM rasterized with the maximum per cell)."), advanced=True)
+        vertical_help = self.tr(
+            "Ellipsoidal heights, or geoid heights (EGM96, EGM2008) converted with PROJ's geoid grid.")
+        self.add(QgsProcessingParameterEnum(
+            "DSM_VERTICAL", self.tr("DSM heights"), [self.tr(v) for v in VERTICAL_LABELS], defaultValue=0),
+            vertical_help, advanced=True)
+        self.add(QgsProcessingParameterEnum(
             "REFERENCE_VERTICAL", self.tr("Reference heights"), [self.tr(v) for v in VERTICAL_LABELS],
-            defaultValue=0))
-        self.addParameter(QgsProcessingParameterFileDestination(
-            "OUTPUT_HTML", self.tr("HTML report"), self.tr("HTML files (*.html)")))
-        self.addParameter(QgsProcessingParameterFileDestination(
-            "OUTPUT_JSON", self.tr("JSON figures"), self.tr("JSON files (*.json)")))
-        self.addParameter(QgsProcessingParameterRasterDestination(
+            defaultValue=0), vertical_help, advanced=True)
+        self.add(QgsProcessingParameterFileDestination(
+            "OUTPUT_HTML", self.tr("HTML report"), self.tr("HTML files (*.html)")), self.tr(
+            "A self-contained page: the figures raw and co-registered, per class and slope, a difference "
+            "map, a histogram, hillshades and the error against slope."))
+        self.add(QgsProcessingParameterFileDestination(
+            "OUTPUT_JSON", self.tr("JSON figures"), self.tr("JSON files (*.json)")), self.tr(
+            "Every figure under stable keys (shares as fractions 0–1; null where nothing was compared)."))
+        self.add(QgsProcessingParameterRasterDestination(
             "OUTPUT_DIFFERENCE", self.tr("Difference raster (DSM − reference)"), optional=True,
-            createByDefault=False))
+            createByDefault=False), self.tr("DSM minus reference on the evaluation grid (float32, nodata −9999)."))
         for key, label in zip(FIGURES, FIGURE_LABELS):
             self.addOutput(QgsProcessingOutputNumber(key.upper(), self.tr(label)))
             self.addOutput(QgsProcessingOutputNumber(

@@ -2,20 +2,19 @@
 from qgis.core import (
     QgsProcessing,
     QgsProcessingOutputMultipleLayers,
-    QgsProcessingParameterCrs,
     QgsProcessingParameterEnum,
-    QgsProcessingParameterFileDestination,
     QgsProcessingParameterFolderDestination,
     QgsProcessingParameterMultipleLayers,
     QgsProcessingParameterNumber,
-    QgsProcessingParameterRasterDestination,
 )
 
 from .base import BaseAlgorithm, require_torch
 from .styles import DsmStyle, style_on_load
 from .view_parameters import (
     add_adaptation_parameters,
+    add_dsm_outputs,
     add_memory_parameter,
+    add_output_grid_parameters,
     add_view_parameters,
     optional_number,
     read_matcher_parameters,
@@ -34,22 +33,21 @@ class EstimateHeightMapsAlgorithm(BaseAlgorithm):
     LABEL = "Estimate height maps"
     GROUP = "DSM"
     GROUP_ID = "dsm"
-    ANCHOR = "reconstruct-dsm"
     HELP = (
         "The first half of 'Reconstruct DSM from views': every view serves as reference in turn and "
-        "gets a height map (metres above the ellipsoid, image geometry, the view's RPC attached) and "
-        "a confidence raster (TC-SatMVS: probability mass near the estimate, 0 to 1; GCCC: best "
-        "SNCC, −1 to 1), and with TC-SatMVS a σ raster (the spread of the height probabilities, "
-        "metres, Eq. 8). Inspect or edit them, then run 'Fuse height maps' (its minimum confidence "
-        "defaults to the matcher's, read from heightmaps.json). Parameters as in 'Reconstruct DSM "
-        "from views'. Needs PyTorch."
+        "gets a height map (metres above the ellipsoid, image geometry, the view's RPC attached) and a "
+        "confidence raster, and with TC-SatMVS a σ raster (the spread of its height estimate, metres). "
+        "Inspect or edit them, then run 'Fuse height maps'; the folder's heightmaps.json records the "
+        "matcher and its confidence threshold, which 'Fuse height maps' reads. Parameters as in "
+        "'Reconstruct DSM from views'. Needs PyTorch."
     )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
         add_view_parameters(self)
         add_memory_parameter(self)
         add_adaptation_parameters(self)
-        self.addParameter(QgsProcessingParameterFolderDestination("OUTPUT_FOLDER", self.tr("Height maps folder")))
+        self.add(QgsProcessingParameterFolderDestination("OUTPUT_FOLDER", self.tr("Height maps folder")), self.tr(
+            "A folder for each view's height, confidence and σ rasters and heightmaps.json."))
         self.addOutput(QgsProcessingOutputMultipleLayers("HEIGHT_MAPS", self.tr("Height maps")))
         self.addOutput(QgsProcessingOutputMultipleLayers("CONFIDENCES", self.tr("Confidences")))
         self.addOutput(QgsProcessingOutputMultipleLayers("SIGMAS", self.tr("Height σ (TC-SatMVS)")))
@@ -80,43 +78,44 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
     LABEL = "Fuse height maps"
     GROUP = "DSM"
     GROUP_ID = "dsm"
-    ANCHOR = "reconstruct-dsm"
     HELP = (
-        "The second half of 'Reconstruct DSM from views': height maps in image geometry (each with its "
-        "view's RPC, as 'Estimate height maps' writes them) are checked for geometric consistency "
-        "(reprojection &lt; 1 px, height difference &lt; 2 m, with MIN_VIEWS other maps), turned into points "
-        "and rasterized (maximum per cell by default, as Zhao et al. 2024; median or mean). Confidence "
-        "rasters are optional (pixels below MIN_CONFIDENCE are dropped; default the matcher's "
-        "threshold recorded in heightmaps.json beside the maps, else 0.5). With TC-SatMVS's σ rasters "
-        "(SIGMAS, optional) the filter is uncertainty-aware, as in 'Reconstruct DSM from views': a "
-        "pixel no other map agrees with is kept at its own height when its σ is at most 4 GSD and "
-        "no other map's height lies beyond max(2 m, 1.5 σ) of it."
+        "The second half of 'Reconstruct DSM from views': height maps in image geometry, each with its "
+        "view's RPC (as 'Estimate height maps' writes them, edited or not), are checked for consistency "
+        "between views, turned into points and rasterized into a DSM (the maximum per cell by default). "
+        "Pixels below the minimum confidence are dropped; with TC-SatMVS's σ rasters, a pixel no other "
+        "map agrees with is kept where the network is certain of it and no other map contradicts it. "
+        "For unedited maps the DSM equals that of 'Reconstruct DSM from views'."
     )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
-        self.addParameter(QgsProcessingParameterMultipleLayers(
-            "HEIGHT_MAPS", self.tr("Height maps (with RPCs)"), QgsProcessing.TypeRaster))
-        self.addParameter(QgsProcessingParameterMultipleLayers(
+        self.add(QgsProcessingParameterMultipleLayers(
+            "HEIGHT_MAPS", self.tr("Height maps (with RPCs)"), QgsProcessing.TypeRaster), self.tr(
+            "Each view's height raster in image geometry, carrying its view's RPC."))
+        self.add(QgsProcessingParameterMultipleLayers(
             "CONFIDENCES", self.tr("Confidences (same order, optional)"), QgsProcessing.TypeRaster,
-            optional=True))
-        self.addParameter(QgsProcessingParameterMultipleLayers(
+            optional=True), self.tr(
+            "The matcher's confidence rasters in the order of the height maps; without them every pixel "
+            "has confidence 1."))
+        self.add(QgsProcessingParameterMultipleLayers(
             "SIGMAS", self.tr("Height σ rasters (same order, optional)"), QgsProcessing.TypeRaster,
-            optional=True))
-        self.addParameter(QgsProcessingParameterNumber(
-            "RESOLUTION", self.tr("DSM resolution (m)"), QgsProcessingParameterNumber.Double, optional=True))
-        self.addParameter(QgsProcessingParameterCrs("CRS", self.tr("Output CRS (optional)"), optional=True))
-        self.addParameter(QgsProcessingParameterEnum(
-            "AGGREGATION", self.tr("Aggregation"), [self.tr(a) for a in AGGREGATIONS], defaultValue=0))
-        self.addParameter(QgsProcessingParameterNumber(
+            optional=True), self.tr(
+            "TC-SatMVS's σ rasters in the order of the height maps; default those heightmaps.json lists "
+            "for these very maps."), advanced=True)
+        add_output_grid_parameters(self)
+        self.add(QgsProcessingParameterEnum(
+            "AGGREGATION", self.tr("Aggregation"), [self.tr(a) for a in AGGREGATIONS], defaultValue=0), self.tr(
+            "How the points in a cell make its height: the maximum (as the paper), the median or the mean."))
+        self.add(QgsProcessingParameterNumber(
             "MIN_VIEWS", self.tr("Consistent with at least (other views)"), QgsProcessingParameterNumber.Integer,
-            1, minValue=1))
-        self.addParameter(QgsProcessingParameterNumber(
+            1, minValue=1), self.tr(
+            "How many other views a pixel's height must agree with (round trip within 1 px, heights within "
+            "2 m)."), advanced=True)
+        self.add(QgsProcessingParameterNumber(
             "MIN_CONFIDENCE", self.tr("Minimum confidence (optional; default the matcher's)"),
-            QgsProcessingParameterNumber.Double, optional=True))
-        self.addParameter(QgsProcessingParameterRasterDestination("OUTPUT", self.tr("DSM")))
-        self.addParameter(QgsProcessingParameterFileDestination(
-            "OUTPUT_POINTS", self.tr("Point cloud (LAS)"), self.tr("LAS files (*.las)"), optional=True,
-            createByDefault=False))
+            QgsProcessingParameterNumber.Double, optional=True), self.tr(
+            "Pixels of lower confidence are dropped; default the matcher's threshold from heightmaps.json, "
+            "else 0.5."), advanced=True)
+        add_dsm_outputs(self)
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
         from ..engine.pipeline import FusionSettings, fuse_height_maps

@@ -26,29 +26,30 @@ from .styles import OutlineStyle, style_on_load
 class RpcFootprintAlgorithm(BaseAlgorithm):
     NAME = "rpcfootprint"
     LABEL = "RPC footprint"
-    ANCHOR = "rpc-footprint"
     HELP = (
-        "Outline of an image on the ground, intersected with the ellipsoid-height surface "
-        "HEIGHT through the image's RPC camera model.<br><br>"
-        "<b>Input image</b>: a raster with an RPC (GeoTIFF RPC tag, .RPB or _RPC.TXT sidecar, "
-        "NITF RPC00B).<br>"
-        "<b>RPC file</b> (optional): read the RPC from this file instead (.RPB, _RPC.TXT, "
-        "WHU-TLC .rpc, Pléiades/SPOT DIMAP RPC .XML).<br>"
-        "<b>Height</b> (metres above the WGS84 ellipsoid, optional): default HEIGHT_OFF of the RPC.<br>"
-        "<b>Output</b>: one polygon in EPSG:4326 along the outer pixel corners, with the file, the "
-        "height and the viewing angles at the image centre (zenith 0° = nadir; azimuth of the "
-        "direction towards the satellite, degrees clockwise from north)."
+        "The outline of an image on the ground: its outer pixel corners localized through the "
+        "image's RPC camera model at one height above the WGS84 ellipsoid (default the RPC's "
+        "HEIGHT_OFF; a warning says when the height lies outside the RPC's validity range). "
+        "<b>Input</b>: a raster with an RPC, or another RPC file that overrides it. <b>Output</b>: "
+        "one polygon in EPSG:4326 with the file name, the height and the viewing angles at the "
+        "image centre (zenith 0° = nadir; azimuth towards the satellite, clockwise from north)."
     )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
-        self.addParameter(QgsProcessingParameterRasterLayer("INPUT", self.tr("Input image with RPC")))
-        self.addParameter(QgsProcessingParameterFile(
-            "RPC_FILE", self.tr("RPC file (overrides the image's RPC)"), optional=True))
-        self.addParameter(QgsProcessingParameterNumber(
+        self.add(QgsProcessingParameterRasterLayer("INPUT", self.tr("Input image with RPC")), self.tr(
+            "A raster whose RPC GDAL reads (GeoTIFF RPC tag, .RPB or _RPC.TXT beside it, NITF RPC00B), "
+            "or an image with a WHU-TLC .rpc of the same name beside it."))
+        self.add(QgsProcessingParameterFile(
+            "RPC_FILE", self.tr("RPC file (overrides the image's RPC)"), optional=True), self.tr(
+            "Read the RPC from this file instead: .RPB, _RPC.TXT, WHU-TLC .rpc, Pléiades / SPOT DIMAP "
+            "RPC .XML."), advanced=True)
+        self.add(QgsProcessingParameterNumber(
             "HEIGHT", self.tr("Height above the ellipsoid (m); default HEIGHT_OFF"),
-            QgsProcessingParameterNumber.Double, optional=True))
-        self.addParameter(QgsProcessingParameterFeatureSink(
-            "OUTPUT", self.tr("Footprint"), QgsProcessing.TypeVectorPolygon))
+            QgsProcessingParameterNumber.Double, optional=True), self.tr(
+            "Metres above the WGS84 ellipsoid; empty: the RPC's HEIGHT_OFF."))
+        self.add(QgsProcessingParameterFeatureSink(
+            "OUTPUT", self.tr("Footprint"), QgsProcessing.TypeVectorPolygon), self.tr(
+            "One polygon in EPSG:4326 with the fields file, height, zenith and azimuth (degrees)."))
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
         layer = self.parameterAsRasterLayer(parameters, "INPUT", context)

@@ -30,50 +30,58 @@ BATCH = 10000
 class RpcProjectAlgorithm(BaseAlgorithm):
     NAME = "rpcproject"
     LABEL = "RPC project points"
-    ANCHOR = "rpc-project-points"
     DIRECTIONS = ("Ground to image (adds col, row, in_image)", "Image to ground (adds lon, lat, height)")
     CONVENTIONS = ("Pixel centre: (0, 0) is the centre of the top-left pixel (RPC)",
                    "Pixel corner: (0, 0) is the top-left corner of the image (GDAL)")
     HELP = (
-        "Projects points through an image's RPC camera model.<br><br>"
-        "<b>Ground to image</b>: points in any CRS, with a height (metres above the WGS84 "
-        "ellipsoid) from HEIGHT_FIELD or the constant HEIGHT (default HEIGHT_OFF), get the "
-        "image coordinates <i>col</i> (sample, to the right) and <i>row</i> (line, down) in "
-        "pixels, and <i>in_image</i>. Field names that exist in the input get a suffix (col_2).<br>"
-        "<b>Image to ground</b>: image coordinates from COL_FIELD / ROW_FIELD (default: the point "
-        "geometry's x and y) at the height from HEIGHT_FIELD or HEIGHT are localized to "
-        "WGS84; the output points are in EPSG:4326 with <i>lon</i>, <i>lat</i> (degrees) and "
-        "<i>height</i> (m).<br>"
-        "<b>Pixel convention</b>: RPC centre convention by default; the corner convention equals "
-        "the centre convention + 0.5 px on both axes.<br>"
-        "<b>RPC file</b> (optional) overrides the image's own RPC (.RPB, _RPC.TXT, WHU-TLC .rpc, "
-        "DIMAP .XML)."
+        "Projects points through an image's RPC camera model. <b>Ground to image</b>: points in any "
+        "CRS, at a height from a field or a constant (metres above the WGS84 ellipsoid; default the "
+        "RPC's HEIGHT_OFF), get the pixel coordinates col (to the right), row (down) and in_image. "
+        "<b>Image to ground</b>: pixel coordinates from two fields, or the point geometry's x and y, "
+        "at that height become points in EPSG:4326 with lon, lat and height. Pixels follow the RPC "
+        "convention, (0, 0) the centre of the top-left pixel, unless GDAL's corner convention "
+        "(+0.5 px) is chosen. A field name the input already has gets a suffix (col_2)."
     )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
-        self.addParameter(QgsProcessingParameterFeatureSource(
-            "INPUT", self.tr("Points"), [QgsProcessing.TypeVectorPoint]))
-        self.addParameter(QgsProcessingParameterRasterLayer("IMAGE", self.tr("Image with RPC")))
-        self.addParameter(QgsProcessingParameterFile(
-            "RPC_FILE", self.tr("RPC file (overrides the image's RPC)"), optional=True))
-        self.addParameter(QgsProcessingParameterEnum(
-            "DIRECTION", self.tr("Direction"), [self.tr(d) for d in self.DIRECTIONS], defaultValue=0))
-        self.addParameter(QgsProcessingParameterField(
+        self.add(QgsProcessingParameterFeatureSource(
+            "INPUT", self.tr("Points"), [QgsProcessing.TypeVectorPoint]), self.tr(
+            "Ground points in any CRS, or image points: x = column, y = row, or the two fields below."))
+        self.add(QgsProcessingParameterRasterLayer("IMAGE", self.tr("Image with RPC")), self.tr(
+            "A raster whose RPC GDAL reads (GeoTIFF RPC tag, .RPB or _RPC.TXT beside it, NITF RPC00B), "
+            "or an image with a WHU-TLC .rpc of the same name beside it."))
+        self.add(QgsProcessingParameterFile(
+            "RPC_FILE", self.tr("RPC file (overrides the image's RPC)"), optional=True), self.tr(
+            "Read the RPC from this file instead: .RPB, _RPC.TXT, WHU-TLC .rpc, Pléiades / SPOT DIMAP "
+            "RPC .XML."), advanced=True)
+        self.add(QgsProcessingParameterEnum(
+            "DIRECTION", self.tr("Direction"), [self.tr(d) for d in self.DIRECTIONS], defaultValue=0), self.tr(
+            "Ground to image adds col, row and in_image; image to ground makes points with lon, lat and height."))
+        self.add(QgsProcessingParameterField(
             "HEIGHT_FIELD", self.tr("Height field (m above the ellipsoid)"), parentLayerParameterName="INPUT",
-            type=QgsProcessingParameterField.Numeric, optional=True))
-        self.addParameter(QgsProcessingParameterNumber(
+            type=QgsProcessingParameterField.Numeric, optional=True), self.tr(
+            "Each point's height in metres above the WGS84 ellipsoid; empty: the constant height."))
+        self.add(QgsProcessingParameterNumber(
             "HEIGHT", self.tr("Constant height (m); default HEIGHT_OFF"),
-            QgsProcessingParameterNumber.Double, optional=True))
-        self.addParameter(QgsProcessingParameterField(
+            QgsProcessingParameterNumber.Double, optional=True), self.tr(
+            "Metres above the WGS84 ellipsoid, for every point when no height field is given; empty: "
+            "the RPC's HEIGHT_OFF."))
+        self.add(QgsProcessingParameterField(
             "COL_FIELD", self.tr("Column field (image to ground; default geometry x)"),
-            parentLayerParameterName="INPUT", type=QgsProcessingParameterField.Numeric, optional=True))
-        self.addParameter(QgsProcessingParameterField(
+            parentLayerParameterName="INPUT", type=QgsProcessingParameterField.Numeric, optional=True), self.tr(
+            "Image to ground: the field with each point's column in pixels; empty: the geometry's x."))
+        self.add(QgsProcessingParameterField(
             "ROW_FIELD", self.tr("Row field (image to ground; default geometry y)"),
-            parentLayerParameterName="INPUT", type=QgsProcessingParameterField.Numeric, optional=True))
-        self.addParameter(QgsProcessingParameterEnum(
+            parentLayerParameterName="INPUT", type=QgsProcessingParameterField.Numeric, optional=True), self.tr(
+            "Image to ground: the field with each point's row in pixels; empty: the geometry's y."))
+        self.add(QgsProcessingParameterEnum(
             "PIXEL_CONVENTION", self.tr("Pixel convention"), [self.tr(c) for c in self.CONVENTIONS],
-            defaultValue=0))
-        self.addParameter(QgsProcessingParameterFeatureSink("OUTPUT", self.tr("Projected points")))
+            defaultValue=0), self.tr(
+            "Centre: (0, 0) is the centre of the top-left pixel, the RPC standard's convention. Corner: "
+            "GDAL's, the centre convention + 0.5 px on both axes."), advanced=True)
+        self.add(QgsProcessingParameterFeatureSink("OUTPUT", self.tr("Projected points")), self.tr(
+            "Ground to image: the input points in their CRS with the new fields; image to ground: new "
+            "points in EPSG:4326."))
 
     # ------------------------------------------------------------------ helpers
     @staticmethod

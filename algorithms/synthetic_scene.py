@@ -18,43 +18,38 @@ class SyntheticSceneAlgorithm(BaseAlgorithm):
     LABEL = "Synthetic multi-view scene"
     GROUP = "Data"
     GROUP_ID = "data"
-    ANCHOR = "synthetic-scenes"
     HELP = (
-        "Generates a multi-view satellite scene with exact ground truth: a world on a UTM grid "
-        "of GSD/2 (fractal terrain with ridges and valleys, water, roads, buildings 5-80 m tall "
-        "with flat and gabled roofs and courtyards, trees), pushbroom views from a 500 km orbit "
-        "(forward +22°, nadir, backward −22° as ZY-3, then cross-track views) rendered by ray "
-        "casting with true occlusion, sun shading and cast shadows, blur and noise, 16-bit; an RPC "
-        "fitted to each view's physical camera (residuals in scene.json).<br><br>"
-        "<b>Seed</b>: the same seed and parameters give byte-identical files.<br>"
-        "<b>Width / Height</b>: size of every view in pixels.<br>"
-        "<b>Terrain</b>: hills, mountains, urban or mixed.<br>"
-        "<b>Views</b>: number of views (2 or more).<br>"
-        "<b>GSD</b>: ground sampling distance at nadir, metres (2.1 m as ZY-3).<br>"
-        "<b>Output folder</b> (new or empty): view_i.tif, height_i.tif (height seen by each pixel, "
-        "image geometry, nodata where no other view sees it), mask_i.tif (0 none, 1 steep, "
-        "2 smooth), visibility_i.tif (how many other views see the point), dsm.tif, classes.tif, "
-        "scene.json, preview.png."
+        "Generates a multi-view satellite scene with exact ground truth, to try the plugin without "
+        "imagery and to train the network: terrain, water, roads, buildings and trees on a UTM grid, "
+        "seen by pushbroom views from a 500 km orbit (forward +22°, nadir, backward −22° as ZY-3, then "
+        "cross-track views), ray-cast with true occlusion, sun shading, shadows, blur and noise, "
+        "16-bit, each with an RPC fitted to its camera. <b>Output folder</b> (new or empty): view_i.tif, "
+        "the height each pixel sees (height_i.tif), masks, visibility, dsm.tif, classes.tif, "
+        "coverage.tif, scene.json and preview.png. The same seed gives byte-identical files."
     )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
-        self.addParameter(QgsProcessingParameterNumber(
-            "SEED", self.tr("Seed"), QgsProcessingParameterNumber.Integer, 1, minValue=0))
-        self.addParameter(QgsProcessingParameterNumber(
+        self.add(QgsProcessingParameterNumber(
+            "SEED", self.tr("Seed"), QgsProcessingParameterNumber.Integer, 1, minValue=0), self.tr(
+            "The same seed and parameters give byte-identical files."))
+        self.add(QgsProcessingParameterNumber(
             "WIDTH", self.tr("Width (pixels)"), QgsProcessingParameterNumber.Integer, 1024,
-            minValue=64, maxValue=20000))
-        self.addParameter(QgsProcessingParameterNumber(
+            minValue=64, maxValue=20000), self.tr("Width of every view in pixels."))
+        self.add(QgsProcessingParameterNumber(
             "HEIGHT", self.tr("Height (pixels)"), QgsProcessingParameterNumber.Integer, 1024,
-            minValue=64, maxValue=20000))
-        self.addParameter(QgsProcessingParameterEnum(
-            "TERRAIN", self.tr("Terrain"), [self.tr(t) for t in TERRAINS], defaultValue=3))
-        self.addParameter(QgsProcessingParameterNumber(
-            "VIEWS", self.tr("Views"), QgsProcessingParameterNumber.Integer, 3, minValue=2, maxValue=12))
-        self.addParameter(QgsProcessingParameterNumber(
+            minValue=64, maxValue=20000), self.tr("Height of every view in pixels."))
+        self.add(QgsProcessingParameterEnum(
+            "TERRAIN", self.tr("Terrain"), [self.tr(t) for t in TERRAINS], defaultValue=3), self.tr(
+            "Hills, mountains, urban blocks, or a mix of fields, villages, a town and woods."))
+        self.add(QgsProcessingParameterNumber(
+            "VIEWS", self.tr("Views"), QgsProcessingParameterNumber.Integer, 3, minValue=2, maxValue=12), self.tr(
+            "Forward, nadir and backward along track (two views: forward and backward), then cross-track views."))
+        self.add(QgsProcessingParameterNumber(
             "GSD", self.tr("Ground sampling distance at nadir (m)"), QgsProcessingParameterNumber.Double,
-            2.1, minValue=0.1, maxValue=50.0))
-        self.addParameter(QgsProcessingParameterFolderDestination(
-            "OUTPUT_FOLDER", self.tr("Output folder")))
+            2.1, minValue=0.1, maxValue=50.0), self.tr(
+            "Metres per pixel of the nadir view: 2.1 as ZY-3, 0.5 as Pléiades."))
+        self.add(QgsProcessingParameterFolderDestination(
+            "OUTPUT_FOLDER", self.tr("Output folder")), self.tr("A new or empty folder for the scene's files."))
         self.addOutput(QgsProcessingOutputRasterLayer("DSM", self.tr("Ground-truth DSM")))
         self.addOutput(QgsProcessingOutputMultipleLayers("VIEW_LAYERS", self.tr("Views")))
 

@@ -20,69 +20,77 @@ class TrainModelAlgorithm(BaseAlgorithm):
     LABEL = "Train TC-SatMVS network"
     GROUP = "Network"
     GROUP_ID = "network"
-    ANCHOR = "the-tc-satmvs-network"
     HELP = (
-        "Trains the TC-SatMVS network (Zhao et al. 2024) on a folder in the WHU-TLC layout "
-        "(train/ and, for validation, test/ with image/{0,1,2}, rpc/{0,1,2}, height/{0,1,2}; real "
-        "WHU-TLC or the synthetic exporter's). The paper's recipe: RMSprop, learning rate 1e-3, "
-        "25 epochs, halved after epochs 6, 8 and 12, batch 1, loss 0.5 L1 + 2 L2 (Eq. 10–11). "
-        "Every epoch is validated (MAE, RMSE, &lt; 2.5 m, &lt; 7.5 m of the height maps) and logged to "
-        "log.csv, log.json and curves.png in the output folder; best.pt and last.pt are weights for "
-        "the MODEL parameter of 'Reconstruct DSM from views'; checkpoint.pt lets a run resume. "
-        "<br><br><b>Iterations per epoch</b>: 0 = the whole train split. <b>Crop rows / cols</b>: "
-        "a random reference window per sample (0 = the whole 384 x 768 sample; 128 x 256 makes "
-        "CPU training practical). <b>Validation samples</b>: 0 = the whole test split. "
-        "<b>Start from weights</b>: fine-tune a .pt file (the shipped model, or your own) instead "
-        "of starting from random weights. Canceling stops after the current iteration and keeps the "
-        "last epoch's checkpoint. "
-        "<br><br><b>Real views (optional)</b>: two or more images of one scene of your own, with "
-        "RPCs and no reference DSM, and their <b>height range</b> (required with them): every "
-        "iteration then adds a window of them with a photometric loss (each source warped onto "
-        "the reference at the predicted heights must look like it: SSIM and L1, both stages, "
-        "edge-aware smoothness), weighted by <b>Real-view loss weight</b>, beside the labelled "
-        "sample. This adapts the network to real imagery; validation still uses the labelled "
-        "test split, and log.csv gains train_selfsup and val_photometric. "
-        "Needs PyTorch; a CUDA GPU is used when present (DEVICE auto)."
+        "Trains the TC-SatMVS network on a folder in the WHU-TLC layout (train/ and, for validation, "
+        "test/) with the paper's recipe: RMSprop, learning rate 1e-3 halved after epochs 6, 8 and 12, "
+        "batch 1. Every epoch is validated and logged (log.csv, log.json, curves.png); best.pt and "
+        "last.pt are weights for the network parameter of the DSM algorithms, and checkpoint.pt lets "
+        "a canceled run resume. Real views of your own, with their height range, can be added "
+        "self-supervised (no reference DSM needed) to adapt the network to real imagery. Needs "
+        "PyTorch; uses a CUDA GPU when there is one."
     )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
-        self.addParameter(QgsProcessingParameterFile(
-            "DATA", self.tr("Training data (WHU-TLC-format folder)"), QgsProcessingParameterFile.Folder))
-        self.addParameter(QgsProcessingParameterNumber(
-            "EPOCHS", self.tr("Epochs"), QgsProcessingParameterNumber.Integer, 25, minValue=1))
-        self.addParameter(QgsProcessingParameterNumber(
+        self.add(QgsProcessingParameterFile(
+            "DATA", self.tr("Training data (WHU-TLC-format folder)"), QgsProcessingParameterFile.Folder), self.tr(
+            "A folder with train/ (and test/) in the WHU-TLC layout: image/, rpc/ and height/ per view; "
+            "'Synthetic multi-view scene' and scripts/make_training_set.py make one."))
+        self.add(QgsProcessingParameterNumber(
+            "EPOCHS", self.tr("Epochs"), QgsProcessingParameterNumber.Integer, 25, minValue=1), self.tr(
+            "Passes over the training split (25 in the paper)."))
+        self.add(QgsProcessingParameterNumber(
             "LEARNING_RATE", self.tr("Learning rate"), QgsProcessingParameterNumber.Double, 1e-3,
-            minValue=1e-7, maxValue=1.0))
-        self.addParameter(QgsProcessingParameterNumber(
+            minValue=1e-7, maxValue=1.0), self.tr(
+            "RMSprop's starting rate, halved after epochs 6, 8 and 12."), advanced=True)
+        self.add(QgsProcessingParameterNumber(
             "ITERATIONS", self.tr("Iterations per epoch (0 = all samples)"),
-            QgsProcessingParameterNumber.Integer, 0, minValue=0))
-        for name, label in (("CROP_ROWS", self.tr("Crop rows (0 = whole sample)")),
-                            ("CROP_COLS", self.tr("Crop columns (0 = whole sample)"))):
-            self.addParameter(QgsProcessingParameterNumber(
-                name, label, QgsProcessingParameterNumber.Integer, 0, minValue=0))
-        self.addParameter(QgsProcessingParameterNumber(
+            QgsProcessingParameterNumber.Integer, 0, minValue=0), self.tr(
+            "Samples per epoch; 0: the whole training split."))
+        self.add(QgsProcessingParameterNumber(
+            "CROP_ROWS", self.tr("Crop rows (0 = whole sample)"), QgsProcessingParameterNumber.Integer, 0,
+            minValue=0), self.tr(
+            "Rows of a random reference window cut from each sample; 0: the whole sample (128 x 256 "
+            "windows make training on a CPU practical)."))
+        self.add(QgsProcessingParameterNumber(
+            "CROP_COLS", self.tr("Crop columns (0 = whole sample)"), QgsProcessingParameterNumber.Integer, 0,
+            minValue=0), self.tr("Columns of that window; 0: the whole sample."))
+        self.add(QgsProcessingParameterNumber(
             "VAL_SAMPLES", self.tr("Validation samples per epoch (0 = all)"),
-            QgsProcessingParameterNumber.Integer, 0, minValue=0))
-        self.addParameter(QgsProcessingParameterNumber(
-            "SEED", self.tr("Random seed"), QgsProcessingParameterNumber.Integer, 0))
-        self.addParameter(QgsProcessingParameterEnum(
-            "DEVICE", self.tr("Device"), [self.tr(d) for d in DEVICES], defaultValue=0))
-        self.addParameter(QgsProcessingParameterFile(
+            QgsProcessingParameterNumber.Integer, 0, minValue=0), self.tr(
+            "Test samples validated each epoch, spread through the split; 0: all."), advanced=True)
+        self.add(QgsProcessingParameterNumber(
+            "SEED", self.tr("Random seed"), QgsProcessingParameterNumber.Integer, 0), self.tr(
+            "Seeds every random draw: the same seed and data train the same way."), advanced=True)
+        self.add(QgsProcessingParameterEnum(
+            "DEVICE", self.tr("Device"), [self.tr(d) for d in DEVICES], defaultValue=0), self.tr(
+            "auto: a CUDA GPU when PyTorch sees one, else the CPU."), advanced=True)
+        self.add(QgsProcessingParameterFile(
             "INIT_WEIGHTS", self.tr("Start from weights (optional: fine-tuning)"),
-            QgsProcessingParameterFile.File, extension="pt", optional=True))
-        self.addParameter(QgsProcessingParameterMultipleLayers(
+            QgsProcessingParameterFile.File, extension="pt", optional=True), self.tr(
+            "Fine-tune these weights (.pt, the shipped ones or your own) instead of starting from random ones."))
+        self.add(QgsProcessingParameterMultipleLayers(
             "REAL_VIEWS", self.tr("Real views of one scene, unlabelled (optional: self-supervised)"),
-            QgsProcessing.TypeRaster, optional=True))
-        for name, label in (("REAL_HEIGHT_MIN", self.tr("Real views: minimum height (m)")),
-                            ("REAL_HEIGHT_MAX", self.tr("Real views: maximum height (m)"))):
-            self.addParameter(QgsProcessingParameterNumber(
-                name, label, QgsProcessingParameterNumber.Double, optional=True))
-        self.addParameter(QgsProcessingParameterNumber(
+            QgsProcessing.TypeRaster, optional=True), self.tr(
+            "Two or more images of one scene of your own, with RPCs and no reference DSM: every iteration "
+            "adds a window of them, judged by how well the sources warped at the predicted heights match "
+            "the reference."))
+        self.add(QgsProcessingParameterNumber(
+            "REAL_HEIGHT_MIN", self.tr("Real views: minimum height (m)"), QgsProcessingParameterNumber.Double,
+            optional=True), self.tr(
+            "The lowest surface height of the real scene, metres above the ellipsoid (required with real views)."))
+        self.add(QgsProcessingParameterNumber(
+            "REAL_HEIGHT_MAX", self.tr("Real views: maximum height (m)"), QgsProcessingParameterNumber.Double,
+            optional=True), self.tr(
+            "The highest surface height of the real scene, metres above the ellipsoid (required with real views)."))
+        self.add(QgsProcessingParameterNumber(
             "SELFSUP_WEIGHT", self.tr("Real-view loss weight"), QgsProcessingParameterNumber.Double, 5.0,
-            minValue=1e-6))
-        self.addParameter(QgsProcessingParameterBoolean(
-            "RESUME", self.tr("Resume from the output folder's checkpoint"), True))
-        self.addParameter(QgsProcessingParameterFolderDestination("OUTPUT_FOLDER", self.tr("Training run folder")))
+            minValue=1e-6), self.tr("The weight of the real views' photometric loss beside the labelled loss."),
+            advanced=True)
+        self.add(QgsProcessingParameterBoolean(
+            "RESUME", self.tr("Resume from the output folder's checkpoint"), True), self.tr(
+            "Continue from checkpoint.pt in the output folder when there is one."))
+        self.add(QgsProcessingParameterFolderDestination("OUTPUT_FOLDER", self.tr("Training run folder")), self.tr(
+            "Logs, checkpoints and weights (best.pt, last.pt)."))
         self.addOutput(QgsProcessingOutputFile("WEIGHTS", self.tr("Best weights")))
         self.addOutput(QgsProcessingOutputFile("LOG", self.tr("Training log (CSV)")))
 

@@ -1,12 +1,14 @@
-"""The view parameters shared by reconstructdsm and estimateheightmaps."""
+"""The parameters the DSM algorithms share: views, matcher, adaptation, memory, output grid and files."""
 from qgis.core import (
     QgsProcessing,
     QgsProcessingException,
+    QgsProcessingParameterCrs,
     QgsProcessingParameterEnum,
     QgsProcessingParameterFile,
     QgsProcessingParameterFileDestination,
     QgsProcessingParameterMultipleLayers,
     QgsProcessingParameterNumber,
+    QgsProcessingParameterRasterDestination,
     QgsProcessingParameterRasterLayer,
 )
 
@@ -21,38 +23,74 @@ DEVICES = ("auto", "cpu", "cuda")
 
 def add_view_parameters(alg) -> None:
     """INPUTS, REFERENCE, METHOD, MODEL, DEVICE, HEIGHT_MIN, HEIGHT_MAX."""
-    alg.addParameter(QgsProcessingParameterMultipleLayers(
-        "INPUTS", alg.tr("Views (rasters with RPCs)"), QgsProcessing.TypeRaster))
-    alg.addParameter(QgsProcessingParameterRasterLayer(
-        "REFERENCE", alg.tr("Reference view (optional)"), optional=True))
-    alg.addParameter(QgsProcessingParameterEnum(
-        "METHOD", alg.tr("Matcher"), [alg.tr(m) for m in METHODS], defaultValue=2))
-    alg.addParameter(QgsProcessingParameterFile(
+    alg.add(QgsProcessingParameterMultipleLayers(
+        "INPUTS", alg.tr("Views (rasters with RPCs)"), QgsProcessing.TypeRaster), alg.tr(
+        "Two or more images of the same ground, each with an RPC (on the command line, repeat INPUTS=)."))
+    alg.add(QgsProcessingParameterRasterLayer(
+        "REFERENCE", alg.tr("Reference view (optional)"), optional=True), alg.tr(
+        "The view whose geometry leads; default the most nadir one. Every view serves as reference in "
+        "turn for the height maps."))
+    alg.add(QgsProcessingParameterEnum(
+        "METHOD", alg.tr("Matcher"), [alg.tr(m) for m in METHODS], defaultValue=2), alg.tr(
+        "Automatic: TC-SatMVS where the shipped weights' card takes it for the reference view's ground "
+        "sampling distance (from 1 m, or 0.45 m when the network is adapted to the views), else GCCC."))
+    alg.add(QgsProcessingParameterFile(
         "MODEL", alg.tr("Network weights (optional; default the shipped model)"),
-        QgsProcessingParameterFile.File, extension="pt", optional=True))
-    alg.addParameter(QgsProcessingParameterEnum(
-        "DEVICE", alg.tr("Device"), [alg.tr(d) for d in DEVICES], defaultValue=0))
-    for name, label in (("HEIGHT_MIN", alg.tr("Minimum height (m)")),
-                        ("HEIGHT_MAX", alg.tr("Maximum height (m)"))):
-        alg.addParameter(QgsProcessingParameterNumber(
-            name, label, QgsProcessingParameterNumber.Double, optional=True))
+        QgsProcessingParameterFile.File, extension="pt", optional=True), alg.tr(
+        "A .pt file from 'Train TC-SatMVS network' or an adapted model; default the shipped weights."),
+        advanced=True)
+    alg.add(QgsProcessingParameterEnum(
+        "DEVICE", alg.tr("Device"), [alg.tr(d) for d in DEVICES], defaultValue=0), alg.tr(
+        "auto: a CUDA GPU when PyTorch sees one, else the CPU."), advanced=True)
+    alg.add(QgsProcessingParameterNumber(
+        "HEIGHT_MIN", alg.tr("Minimum height (m)"), QgsProcessingParameterNumber.Double, optional=True), alg.tr(
+        "The lowest surface height to search, metres above the ellipsoid; default from the RPCs "
+        "(HEIGHT_OFF − HEIGHT_SCALE, the highest over the views). A tight range is faster and safer."))
+    alg.add(QgsProcessingParameterNumber(
+        "HEIGHT_MAX", alg.tr("Maximum height (m)"), QgsProcessingParameterNumber.Double, optional=True), alg.tr(
+        "The highest surface height to search, metres above the ellipsoid; default from the RPCs "
+        "(HEIGHT_OFF + HEIGHT_SCALE, the lowest over the views)."))
 
 
 def add_adaptation_parameters(alg) -> None:
     """ADAPT_ITERATIONS and OUTPUT_ADAPTED_MODEL (self-supervised fine-tuning on the views; the
     engine checks the upper bound, engine.network.adapt.MAX_ITERATIONS, which needs torch)."""
-    alg.addParameter(QgsProcessingParameterNumber(
+    alg.add(QgsProcessingParameterNumber(
         "ADAPT_ITERATIONS", alg.tr("Adapt the network to these views first (iterations; 0 = no)"),
-        QgsProcessingParameterNumber.Integer, 0, minValue=0))
-    alg.addParameter(QgsProcessingParameterFileDestination(
+        QgsProcessingParameterNumber.Integer, 0, minValue=0), alg.tr(
+        "Fine-tune TC-SatMVS on random windows of these views before matching, self-supervised (no "
+        "reference heights): 100 iterations take about 3 minutes on a 2-core CPU. 0: no adaptation."),
+        advanced=True)
+    alg.add(QgsProcessingParameterFileDestination(
         "OUTPUT_ADAPTED_MODEL", alg.tr("Adapted network weights"), alg.tr("Network weights (*.pt)"),
-        optional=True, createByDefault=False))
+        optional=True, createByDefault=False), alg.tr(
+        "Save the adapted weights, to give as network weights for more of the same scene."), advanced=True)
 
 
 def add_memory_parameter(alg) -> None:
-    alg.addParameter(QgsProcessingParameterNumber(
+    alg.add(QgsProcessingParameterNumber(
         "MAX_MEMORY_GB", alg.tr("Maximum memory (GB)"), QgsProcessingParameterNumber.Double, 4.0,
-        minValue=0.25))
+        minValue=0.25), alg.tr(
+        "Bounds the tiles (384 x 768 pixels, halved until their matching fits in half of this)."),
+        advanced=True)
+
+
+def add_output_grid_parameters(alg) -> None:
+    """RESOLUTION and CRS of the DSM."""
+    alg.add(QgsProcessingParameterNumber(
+        "RESOLUTION", alg.tr("DSM resolution (m)"), QgsProcessingParameterNumber.Double, optional=True), alg.tr(
+        "The DSM's cell in metres; default 2.5 times the reference view's ground sampling distance."))
+    alg.add(QgsProcessingParameterCrs("CRS", alg.tr("Output CRS (optional)"), optional=True), alg.tr(
+        "The DSM's CRS; default the UTM zone of the scene centre."))
+
+
+def add_dsm_outputs(alg) -> None:
+    """OUTPUT (the DSM) and OUTPUT_POINTS (LAS)."""
+    alg.add(QgsProcessingParameterRasterDestination("OUTPUT", alg.tr("DSM")), alg.tr(
+        "The DSM GeoTIFF (float32, nodata −9999, overviews); a JSON summary is written beside it."))
+    alg.add(QgsProcessingParameterFileDestination(
+        "OUTPUT_POINTS", alg.tr("Point cloud (LAS)"), alg.tr("LAS files (*.las)"), optional=True,
+        createByDefault=False), alg.tr("The fused points as a LAS 1.4 file in the output CRS."))
 
 
 def optional_number(alg, parameters, name, context):

@@ -451,17 +451,37 @@ def test_output_styles(processing, tmp_path):
     assert props["style"] == "no"
 
 
-def test_help_strings_are_complete_rich_text(qgis_app):
+#: expert settings: under "Advanced parameters" wherever an algorithm has them
+EXPERT = {"MODEL", "DEVICE", "ADAPT_ITERATIONS", "OUTPUT_ADAPTED_MODEL", "MAX_MEMORY_GB", "MIN_CONFIDENCE",
+          "MIN_VIEWS", "SIGMAS", "LEARNING_RATE", "VAL_SAMPLES", "SELFSUP_WEIGHT", "PIXEL_CONVENTION",
+          "EVALUATION_GRID", "REFERENCE_RESAMPLING", "REGION_MIN", "RPC_FILE"}
+#: what every user sets: never hidden
+ESSENTIAL = {"INPUT", "INPUTS", "IMAGE", "DSM", "REFERENCE", "DATA", "OUTPUT", "OUTPUT_FOLDER", "HEIGHT_MAPS"}
+
+
+def test_help_is_short_rich_text_with_a_help_per_parameter(qgis_app):
+    """About 100 words of help an algorithm (the long form in docs/algorithms.md, under the
+    heading helpUrl points to), a help (tooltip) for every parameter, expert ones advanced."""
     import re
+    from pathlib import Path
 
-    from qgis.core import QgsApplication
+    from qgis.core import QgsApplication, QgsProcessingParameterDefinition
 
+    from tcsatmvs.algorithms.base import anchor
+
+    docs = (Path(__file__).resolve().parent.parent / "docs" / "algorithms.md").read_text(encoding="utf-8")
+    anchors = {anchor(h) for h in re.findall(r"^## (.+)$", docs, flags=re.M)}
     provider = QgsApplication.processingRegistry().providerById("tcsatmvs")
     for alg in provider.algorithms():
         text = alg.shortHelpString()
-        assert len(text) > 200, alg.id()
+        words = len(re.sub(r"<[^>]+>", " ", text).split())
+        assert 50 <= words <= 120, (alg.id(), words)
         # a bare '<' starts a tag in Qt's rich text and swallows the rest of the help
         assert not re.search(r"<(?!/?(b|br|i|code|p)\b)", text), alg.id()
-        assert alg.helpUrl().startswith("https://"), alg.id()
+        url = alg.helpUrl()
+        assert url.startswith("https://") and "/docs/algorithms.md#" in url, alg.id()
+        assert url.split("#")[1] in anchors, (alg.id(), url)
         for p in alg.parameterDefinitions():
-            assert p.description(), (alg.id(), p.name())
+            assert p.description() and len(p.help()) > 20, (alg.id(), p.name())
+            advanced = bool(p.flags() & QgsProcessingParameterDefinition.FlagAdvanced)
+            assert advanced == (p.name() in EXPERT) or p.name() not in EXPERT | ESSENTIAL, (alg.id(), p.name())
