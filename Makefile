@@ -16,11 +16,11 @@ export XDG_RUNTIME_DIR ?= /tmp/runtime-$(shell id -un)
 
 BANDIT_VENV := .bandit-venv
 
-.PHONY: help setup debian-packages install test demo bench bench-peer package translations clean
+.PHONY: help setup debian-packages install lint test demo bench bench-peer package translations clean
 
 help:
 	@echo "make demo   set up, then run the RPC tools through qgis_process on a generated image"
-	@echo "make test   set up, then run the whole test suite"
+	@echo "make test   set up, then lint (ruff) and run the whole test suite"
 	@echo "make package   dist/tcsatmvs-<version>.zip for the QGIS plugin repository (Bandit-scanned)"
 	@echo "make setup | install | bench | bench-peer | translations | clean"
 
@@ -34,15 +34,19 @@ debian-packages:
 	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq $$missing; \
 	fi
 
-$(VENV)/.installed: requirements.txt | debian-packages
+$(VENV)/.installed: requirements.txt requirements-dev.txt | debian-packages
 	@test -x $(PY) || /usr/bin/python3 -m venv --system-site-packages $(VENV)
 	@# keep Debian's numpy: GDAL's bindings are built against it
 	@/usr/bin/python3 -c "import numpy; print('numpy==' + numpy.__version__)" > $(VENV)/constraints.txt
-	$(PY) -m pip install -q --disable-pip-version-check -r requirements.txt -c $(VENV)/constraints.txt
+	$(PY) -m pip install -q --disable-pip-version-check -r requirements.txt -r requirements-dev.txt \
+	  -c $(VENV)/constraints.txt
 	@touch $@
 
 setup: debian-packages $(VENV)/.installed
 	@mkdir -p $(XDG_RUNTIME_DIR) && chmod 700 $(XDG_RUNTIME_DIR)
+
+lint: setup
+	$(VENV)/bin/ruff check .
 
 # Link this checkout into the default QGIS profile as plugin `tcsatmvs`, and enable it.
 install: setup
@@ -61,6 +65,7 @@ $(BANDIT_VENV)/.installed:
 	@touch $@
 
 test: setup $(BANDIT_VENV)/.installed
+	$(VENV)/bin/ruff check .
 	$(PY) -m pytest -q tests
 
 # pylupdate5 (pyqt5-dev-tools) extracts, lrelease (qttools5-dev-tools) compiles i18n/*.ts

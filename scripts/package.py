@@ -2,8 +2,9 @@
 
 One top folder ``tcsatmvs/`` with ``metadata.txt``, ``__init__.py``, ``plugin.py``, ``LICENSE``,
 ``icon.png``, ``README.md``, ``requirements.txt``, the code (``algorithms/``, ``engine/``), the
-weights (``models/``) and the compiled translations (``i18n/*.qm``); no tests, benchmarks,
-scripts, caches, virtual environments or build files.  Usage: ``python scripts/package.py``
+weights (``models/``), the compiled translations (``i18n/*.qm``) and the files the README links
+to or shows (``docs/*.md`` and its pictures), so that the README reads whole inside the plugin;
+no tests, benchmarks, scripts, caches, virtual environments or build files.  Usage: ``python scripts/package.py``
 (prints the zip's path); ``--out DIR`` for another folder.
 """
 from __future__ import annotations
@@ -11,6 +12,7 @@ from __future__ import annotations
 import argparse
 import configparser
 import os
+import re
 import sys
 import zipfile
 from pathlib import Path
@@ -28,9 +30,17 @@ def version() -> str:
     return cfg["general"]["version"]
 
 
+def readme_links() -> list[Path]:
+    """The files in this checkout that README.md links to or shows (relative Markdown links)."""
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    targets = {t.split("#")[0] for t in re.findall(r"\]\(([^)\s]+)\)", text)}
+    return sorted(Path(t) for t in targets if t and "://" not in t and (ROOT / t).is_file())
+
+
 def plugin_files() -> list[Path]:
     """Paths relative to the repository root, sorted."""
     out = [Path(f) for f in TOP_FILES if (ROOT / f).is_file()]
+    out += [p for p in readme_links() if p not in out]
     for d in CODE_DIRS:
         for folder, dirs, files in os.walk(ROOT / d):
             dirs[:] = sorted(x for x in dirs if x != "__pycache__" and not x.startswith("."))
@@ -38,7 +48,7 @@ def plugin_files() -> list[Path]:
                 p = Path(folder) / f
                 if p.suffix in SUFFIXES[d] and not f.startswith("."):
                     out.append(p.relative_to(ROOT))
-    return sorted(out)
+    return sorted(set(out))
 
 
 def build(out_dir: Path) -> Path:

@@ -281,3 +281,20 @@ def test_training_can_start_from_weights(whu, tmp_path):
     assert torch.allclose(a.state_dict()[conv], b.state_dict()[conv], atol=1e-6)
     with pytest.raises(TrainingError, match="initial weights"):
         train(TrainConfig(str(whu), str(tmp_path / "x"), epochs=1, init_weights=str(tmp_path / "none.pt")))
+
+
+def test_shape_checks_name_the_argument():
+    from tcsatmvs.engine.network.model import regress
+    from tcsatmvs.engine.network.shapes import check_shape
+
+    sizes = check_shape(torch.zeros(1, 1, 8, 16), "1 1 H W", "ref")
+    assert sizes == {"H": 8, "W": 16}
+    with pytest.raises(ValueError, match=r"ref must have shape \(1, 1, H, W\), got \(2, 1, 8, 16\)"):
+        check_shape(torch.zeros(2, 1, 8, 16), "1 1 H W", "ref")
+    with pytest.raises(ValueError, match="dimension 1 is 9, expected H = 8"):
+        check_shape(torch.zeros(4, 9, 16), "D H W", "heights", sizes)
+    with pytest.raises(ValueError, match="heights must have shape"):
+        regress(torch.zeros(4, 8, 16), torch.zeros(4, 8, 15))
+    model = TCSatMVS()
+    with pytest.raises(ValueError, match=r"images\[1\] must have shape \(1, 1, H, W\)"):
+        model([torch.zeros(1, 1, 32, 32), torch.zeros(32, 32)], [None, None], (0.0, 10.0))

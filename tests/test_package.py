@@ -7,6 +7,7 @@ to install.
 import importlib.util
 import json
 import os
+import re
 import shutil
 import subprocess
 import zipfile
@@ -44,6 +45,10 @@ def test_zip_layout(package):
         assert "tcsatmvs/models/tcsatmvs_synthetic.pt" in names
     for q in (ROOT / "i18n").glob("*.qm"):
         assert f"tcsatmvs/i18n/{q.name}" in names
+    # the README reads whole inside the plugin: what it links to and shows travels with it
+    links = re.findall(r"\]\(([^)\s#]+)", (ROOT / "README.md").read_text(encoding="utf-8"))
+    local = [t for t in links if "://" not in t]
+    assert local and [t for t in local if f"tcsatmvs/{t}" not in names] == []
     forbidden = ("tests/", "benchmarks/", "scripts/", ".venv", "__pycache__", ".pyc", ".git", "dist/",
                  "Makefile", ".ci/", "data/", "runs/")
     assert not [n for n in names if any(f in n for f in forbidden)]

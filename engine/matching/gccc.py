@@ -28,28 +28,25 @@ from ..rpc.warp import QuadraticWarp
 
 @dataclasses.dataclass
 class GCCCParams:
-    """Matching parameters (defaults tuned on synthetic scenes of other seeds than the tests')."""
+    """Matching parameters (defaults tuned on synthetic scenes of other seeds than the tests';
+    docs/pipeline.md, "GCCC matcher")."""
 
     levels: int = 3            # pyramid levels (factor 2 between them)
     planes: int = 64           # height hypotheses at the coarsest level (at least; see max_step_px)
     #: more coarsest-level planes where the range needs them, so that neighbouring planes are at
-    #: most this many pixels of parallax apart there (up to max_planes); None = exactly ``planes``.
-    #: 64 planes over a kilometre-wide RPC range alias: the La Réunion pair over its RPCs'
-    #: −20–2,610 m (5 px apart at 1/4 resolution) gave 38/41 % consistent pixels.
+    #: most this many pixels of parallax apart there (up to max_planes; None = exactly ``planes``):
+    #: planes further apart alias over a kilometre-wide RPC range
     max_step_px: Optional[float] = 1.0
     max_planes: int = 512
     fine_planes: int = 15      # hypotheses per pixel at the finer levels
-    window: Optional[int] = None  # correlation window (pixels, odd); None: from the GSD
-    #                              (window_for_gsd: 5 at ZY-3's 2.1 m, 9 at Pléiades' 0.5 m)
+    window: Optional[int] = None  # correlation window (pixels, odd); None: from the GSD (window_for_gsd)
     band: float = 2.0          # finer search half-width, in pixels of parallax at the coarser level
     min_score: float = 0.5     # SNCC below this: no height
 
 
-#: ground extent (m) of the automatic correlation window, and its smallest size in pixels: 5 px
-#: (tuned at 2.1 m GSD on seed 31) up to 2.1 m, then growing to span this much ground (chosen by
-#: eye on the Pléiades triplet at 0.5 m: with 5 x 5 its DSM was speckled, with 9 x 9 the benches,
-#: roads and the conveyor of the quarry stand out; at 2.1 m a 9 x 9 window raised the synthetic
-#: MAE from 1.79 m to 2.48 m, which is why the window follows the GSD)
+#: ground extent (m) of the automatic correlation window, and its smallest size in pixels (5 px up
+#: to ZY-3's 2.1 m, 9 px at Pléiades' 0.5 m): a wider window speckles less on sub-metre views and
+#: blurs more at 2.1 m, so the window follows the GSD (docs/pipeline.md)
 WINDOW_GROUND_M = 4.5
 MIN_WINDOW = 5
 

@@ -16,9 +16,8 @@ reference heights are needed) — test-time adaptation, as self-supervised MVS d
   inference, so that a kilometre-wide RPC range does not train the network on ranges it never
   searches.
 
-Measured (README "Adapting the network to the views"): 300 iterations, about 8 min on a 2-core
-CPU, raised the share of consistent pixels on the held-out Pléiades triplet and the completeness
-of synthetic scenes with known heights.
+What it buys, measured on real and synthetic views: docs/network.md, "Adapting the network to
+the views".
 
 Shapes: images (1, 1, H, W) standardised per window; heights metres; pixel convention RPC native.
 """

@@ -25,6 +25,11 @@ def network_height_map(model, ref_img: np.ndarray, ref_rpc: RPCModel, src_imgs: 
     configuration, Eq. 7)."""
     import torch
 
+    from .shapes import check_shape
+
+    check_shape(ref_img, "H W", "ref_img")
+    for k, s in enumerate(src_imgs):
+        check_shape(s, "H W", f"src_imgs[{k}]")
     dev = torch.device(device)
 
     def tensor(a):

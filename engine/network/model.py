@@ -22,6 +22,7 @@ from torch.nn import functional as F
 from ..rpc import RPCModel
 from .features import FeatureNet
 from .regularization import RecurrentRegularizer
+from .shapes import check_shape
 from .warping import PairWarp, plane_heights, strided_shape, upsample_strided, variance_cost
 
 STRIDES = (4, 1)
@@ -43,6 +44,7 @@ def regress(logits: torch.Tensor, heights: torch.Tensor, radius: float = CONFIDE
     them that belongs to neither surface; the local expectation keeps the stronger one and still
     interpolates between planes. σ (Eq. 8) and the confidence stay those of the whole distribution.
     """
+    check_shape(heights, "D H W", "heights", check_shape(logits, "D H W", "logits"))
     prob = torch.softmax(logits, dim=0)
     h = (prob * heights).sum(0)                                  # Eq. (7)
     var = (prob * (heights - h[None]) ** 2).sum(0)               # Eq. (8)
@@ -91,8 +93,8 @@ class TCSatMVS(nn.Module):
             it, then upsampled bilinearly; 1 = each cell's own range. The paper is silent on
             how the 1/4-grid range reaches full resolution; with 1 an object narrower than a
             coarse cell (a tree, a small roof) that only a neighbouring cell's estimate caught
-            lies outside the search of its own pixels. 3 lowered the height-map MAE of the
-            selection scene from 1.61 m to 1.58 m with the same weights (models/README.md).
+            lies outside the search of its own pixels (3: chosen on the selection scene,
+            docs/network.md).
         channels: feature channels per stage {32, 8}.
         reg_base: GRU channels at the finest scale of each stage's regularizer.
     """
@@ -143,6 +145,8 @@ class TCSatMVS(nn.Module):
         """
         if len(images) < 2 or len(images) != len(rpcs):
             raise ValueError(f"need ≥ 2 views with one RPC each, got {len(images)} images, {len(rpcs)} RPCs")
+        for k, img in enumerate(images):  # each view its own size; batch 1, one band
+            check_shape(img, "1 1 H W", f"images[{k}]")
         lo, hi = (float(v) for v in height_range)
         if not hi > lo:
             raise ValueError(f"empty height range [{lo}, {hi}]")

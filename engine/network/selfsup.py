@@ -29,6 +29,7 @@ from ..datasets.whu_tlc import standardize
 from ..errors import EngineError, TrainingError
 from ..rpc.windows import reach_window
 from ..views import View, prepare
+from .shapes import check_shape
 from .warping import PairWarp, upsample_strided
 
 #: stage weights of the photometric loss, those of Eq. (11)
@@ -65,6 +66,7 @@ def photometric_error(views, rpcs, height, height_range):
     import torch
 
     ref = views[0]
+    check_shape(height, "H W", "height", check_shape(ref, "1 1 H W", "views[0]"))
     hw = tuple(ref.shape[-2:])
     lo, hi = height_range
     margin = 0.5 * (hi - lo)

@@ -61,6 +61,11 @@ class TrainConfig:
     selfsup_weight: float = 5.0         # weight of the photometric loss beside Eq. (11)
     smooth_weight: float = 0.02         # edge-aware smoothness inside the photometric loss
 
+    @property
+    def real_window(self) -> tuple:
+        """(rows, cols) of the real views' windows: ``crop_hw``, or a whole 384 x 768 sample."""
+        return self.crop_hw or (384, 768)
+
 
 def pick_device(name: str) -> str:
     """auto, cpu or cuda (:func:`..device.resolve_device`; a GPU index is not taken here)."""
@@ -257,6 +262,37 @@ def _save_epoch(cfg: TrainConfig, model, opt, sched, state: _State, row: dict, d
     _write_logs(cfg.out_dir, state.log)
 
 
+def _run_epoch(cfg: TrainConfig, model, opt, train_set, real, state: _State, epoch: int, n_iter: int,
+               device: str, progress: Progress) -> tuple[list, list, bool]:
+    """One epoch's optimiser steps: (labelled losses, real-view losses, canceled). ``progress``
+    covers the epoch; a cancellation stops between steps."""
+    model.train()
+    if cfg.augment:  # per-epoch seed: a resumed run draws what an uninterrupted one would
+        train_set.augment = Photometric(cfg.seed + 1000 * (epoch + 1))
+    order = list(range(len(train_set)))
+    state.rng.shuffle(order)
+    order = (order * (n_iter // max(len(order), 1) + 1))[:n_iter]
+    losses, real_losses = [], []
+    for idx in order:
+        if progress.canceled():
+            return losses, real_losses, True
+        views, rpcs, hr, height, mask = prepare_sample(train_set[idx], cfg.crop_hw, state.rng, device)
+        out = model(views, rpcs, hr)
+        loss, _ = tcsatmvs_loss(out, height, mask)
+        opt.zero_grad()
+        loss.backward()
+        if real:  # gradients of the two samples add up; one graph in memory at a time
+            scene = state.real_rng.choice(real)
+            ss, _ = sample_loss(model, scene.sample(cfg.real_window, state.real_rng, device), cfg.smooth_weight)
+            (cfg.selfsup_weight * ss).backward()
+            real_losses.append(float(ss.detach()))
+        opt.step()
+        losses.append(float(loss.detach()))
+        progress(len(losses) / n_iter, f"epoch {epoch + 1}/{cfg.epochs} iteration {len(losses)}/{n_iter} "
+                                       f"loss {losses[-1]:.3f}")
+    return losses, real_losses, False
+
+
 def train(cfg: TrainConfig, progress: "Optional[Progress | Callable[[float, str], None]]" = None,
           is_canceled: Optional[Callable[[], bool]] = None) -> dict:
     """Train (or resume) and return a summary (epochs done, best validation, files, timings).
@@ -268,7 +304,6 @@ def train(cfg: TrainConfig, progress: "Optional[Progress | Callable[[float, str]
     progress = Progress.of(progress, is_canceled)
     device = pick_device(cfg.device)
     train_set, val_set, real = _datasets(cfg)
-    real_hw = cfg.crop_hw or (384, 768)
     os.makedirs(cfg.out_dir, exist_ok=True)
     seed_everything(cfg.seed)
     model = TCSatMVS(planes=cfg.planes).to(device)
@@ -287,32 +322,11 @@ def train(cfg: TrainConfig, progress: "Optional[Progress | Callable[[float, str]
     t_start = time.perf_counter()
     canceled = False
     for epoch in range(state.start_epoch, cfg.epochs):
-        model.train()
-        if cfg.augment:  # per-epoch seed: a resumed run draws what an uninterrupted one would
-            train_set.augment = Photometric(cfg.seed + 1000 * (epoch + 1))
-        order = list(range(len(train_set)))
-        state.rng.shuffle(order)
-        order = (order * (n_iter // max(len(order), 1) + 1))[:n_iter]
-        losses, real_losses, t_ep = [], [], time.perf_counter()
-        for k, idx in enumerate(order):
-            if progress.canceled():
-                canceled = True
-                break
-            views, rpcs, hr, height, mask = prepare_sample(train_set[idx], cfg.crop_hw, state.rng, device)
-            out = model(views, rpcs, hr)
-            loss, parts = tcsatmvs_loss(out, height, mask)
-            opt.zero_grad()
-            loss.backward()
-            if real:  # gradients of the two samples add up; one graph in memory at a time
-                scene = state.real_rng.choice(real)
-                ss, _ = sample_loss(model, scene.sample(real_hw, state.real_rng, device), cfg.smooth_weight)
-                (cfg.selfsup_weight * ss).backward()
-                real_losses.append(float(ss.detach()))
-            opt.step()
-            losses.append(float(loss.detach()))
-            done += 1
-            progress(done / total, f"epoch {epoch + 1}/{cfg.epochs} iteration {k + 1}/{n_iter} "
-                                   f"loss {losses[-1]:.3f}")
+        t_ep = time.perf_counter()
+        stage = progress.sub(done / total, (done + n_iter) / total)
+        losses, real_losses, canceled = _run_epoch(cfg, model, opt, train_set, real, state, epoch, n_iter,
+                                                   device, stage)
+        done += len(losses)
         if canceled:
             break
         sched.step()
@@ -321,7 +335,8 @@ def train(cfg: TrainConfig, progress: "Optional[Progress | Callable[[float, str]
                "iterations": len(losses)}
         if real:
             row["train_selfsup"] = float(np.mean(real_losses))
-            row["val_photometric"] = validate_real(model, real, real_hw, device, smooth_weight=cfg.smooth_weight)
+            row["val_photometric"] = validate_real(model, real, cfg.real_window, device,
+                                                   smooth_weight=cfg.smooth_weight)
         if val_set is not None:
             row.update({f"val_{k}": v for k, v in validate(model, val_set, cfg.val_samples, device).items()})
         _save_epoch(cfg, model, opt, sched, state, row, device)

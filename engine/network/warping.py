@@ -100,9 +100,8 @@ def variance_cost(ref: torch.Tensor, warped: Sequence[torch.Tensor],
     ``inside[k]`` (D, 1, H, W).  Where a source ray leaves its image that view is left out of
     the mean and the variance (N counts the views present), instead of entering as zeros.
     Where the ray leaves every source image the reference is alone and its variance would be 0,
-    a perfect match: the network then chose heights no source sees at the images' borders
-    (height-map MAE 8.7 m within 32 px of an off-nadir view's border on a synthetic scene,
-    against 1.1 m for the nadir view).  There the cost is that of the reference against one
+    a perfect match, and the network would choose heights no source sees at the images'
+    borders (docs/network.md, "Rays that leave the source images").  There the cost is that of the reference against one
     zero feature, (V_0 / 2)², the variance of Eq. (6) with N = 2 and the absent source as
     zeros, as MVSNet's zero padding would give: a poor match, so the planes some source sees
     win (the paper is silent on rays that leave the images).

@@ -3,14 +3,12 @@
 The network is trained on crops whose height range is their scene's (tens to a hundred and
 fifty metres), and its first stage divides whatever range it is given into 32 planes. A real
 scene's range, as RPCs give it (HEIGHT_OFF ± HEIGHT_SCALE: a kilometre and more) or as a user
-sets it to be safe, is many times wider; on a synthetic 2.1 m scene (seed 101) 0–1,000 m
-instead of its RPCs' 292–421 m raised the network's height-map MAE from 1.40 to 33.3 m (DSM
-1.26 → 2.09 m, completeness 99.1 → 82.5 %), while GCCC, whose coarse-to-fine pyramid only
-sweeps the whole range at its coarsest level, kept its accuracy (DSM 1.61 → 1.58 m, though its
-completeness fell from 96.4 to 93.7 %). So before the network runs, GCCC matches the tile
-with the views downsampled (cheap: a quarter of the pixels at factor 2) over the given range,
-and the network searches the heights it found, widened by a margin, when they are much
-narrower than the range given.
+sets it to be safe, is many times wider, and over it the network falls apart, while GCCC,
+whose coarse-to-fine pyramid sweeps the whole range only at its coarsest level, does not
+(docs/network.md, "The search range"). So before the network runs, GCCC matches the tile with
+the views downsampled (cheap: a quarter of the pixels at factor 2) over the given range, and
+the network searches the heights it found, widened by a margin, when they are much narrower
+than the range given.
 
 Shapes: images (rows, cols), any numeric type; heights metres (ellipsoidal); pixel convention
 RPC native.
@@ -28,8 +26,7 @@ from ..rpc import RPCModel
 #: resolution factor of the probe (2: a quarter of the pixels)
 PROBE_FACTOR = 2
 #: percentiles of the probe's heights taken as the surface's extent, after a MEDIAN x MEDIAN
-#: median (stray matches are isolated, objects are not: on a synthetic 0.5 m tile over 0–280 m
-#: the raw 99.5th percentile was 198 m for a surface that ends at 88 m, after a 5 x 5 median 90 m)
+#: median: stray matches are isolated and the median removes them, objects are not
 PROBE_PERCENTILES = (0.5, 99.5)
 MEDIAN = 5
 #: margin added below and above: this share of the extent, and at least MIN_MARGIN_M metres
