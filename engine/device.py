@@ -13,8 +13,8 @@ def resolve_device(device: Optional[str]) -> str:
     "cuda:N" as given. "cuda" without a GPU, an unknown name or a missing torch: EngineError."""
     try:
         import torch
-    except ImportError:
-        raise EngineError("torch is not installed (see the README, 'Installing PyTorch')") from None
+    except ImportError as exc:
+        raise EngineError("torch is not installed (see the README, 'Installing PyTorch')") from exc
     if device in (None, "", "auto"):
         return "cuda" if torch.cuda.is_available() else "cpu"
     if device == "cuda" and not torch.cuda.is_available():

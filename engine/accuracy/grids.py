@@ -58,7 +58,7 @@ def open_raster(path: str) -> Raster:
     try:
         ds = gdal.Open(path)
     except RuntimeError as exc:
-        raise MetricsError(f"{path}: GDAL cannot open it ({str(exc).strip()})") from None
+        raise MetricsError(f"{path}: GDAL cannot open it ({str(exc).strip()})") from exc
     wkt = ds.GetProjection()
     if not wkt:
         raise MetricsError(f"{path}: the raster has no CRS (georeference it first)")
@@ -124,8 +124,8 @@ def geoid_to_ellipsoid(heights: np.ndarray, grid: Grid, model: str) -> np.ndarra
         raise missing
     try:
         _, _, n = group.transformers[0].transform(lon, lat, np.zeros_like(lon), errcheck=True)
-    except ProjError:
-        raise missing from None
+    except ProjError as exc:
+        raise missing from exc
     if not np.all(np.isfinite(n)):
         raise missing
     from scipy import ndimage

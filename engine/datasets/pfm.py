@@ -26,8 +26,8 @@ def read_pfm(path: str) -> np.ndarray:
         width, height = int(m.group(1)), int(m.group(2))
         try:
             scale = float(f.readline().strip())
-        except ValueError:
-            raise DatasetError(f"{path}: bad PFM scale line") from None
+        except ValueError as exc:
+            raise DatasetError(f"{path}: bad PFM scale line") from exc
         channels = 3 if header == b"PF" else 1
         dtype = "<f4" if scale < 0 else ">f4"
         data = np.frombuffer(f.read(), dtype=dtype)

@@ -61,7 +61,7 @@ def read_image(path: str) -> np.ndarray:
     try:
         a = gdal.Open(str(path)).ReadAsArray().astype(np.float32)
     except RuntimeError as exc:
-        raise DatasetError(f"{path}: cannot read image ({str(exc).strip()})") from None
+        raise DatasetError(f"{path}: cannot read image ({str(exc).strip()})") from exc
     return a.mean(axis=0) if a.ndim == 3 else a
 
 

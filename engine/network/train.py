@@ -26,7 +26,7 @@ import numpy as np
 
 from ..accuracy.metrics import heightmap_metrics
 from ..atomic import atomic_output, atomic_write_text
-from ..datasets.whu_tlc import WHUTLCDataset, rpc_from_vector
+from ..datasets.whu_tlc import CROP_HW, WHUTLCDataset, rpc_from_vector
 from ..device import resolve_device
 from ..errors import EngineError, ModelError, TrainingError
 from ..progress import Progress
@@ -63,8 +63,8 @@ class TrainConfig:
 
     @property
     def real_window(self) -> tuple:
-        """(rows, cols) of the real views' windows: ``crop_hw``, or a whole 384 x 768 sample."""
-        return self.crop_hw or (384, 768)
+        """(rows, cols) of the real views' windows: ``crop_hw``, or a whole WHU-TLC sample's size."""
+        return self.crop_hw or CROP_HW
 
 
 def pick_device(name: str) -> str:

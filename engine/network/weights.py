@@ -44,7 +44,7 @@ def load_model(path: Optional[str] = None, device: str = "cpu") -> tuple["TCSatM
         payload = torch.load(path, map_location="cpu", weights_only=True)
     except Exception as exc:  # torch raises many kinds on a corrupt file
         raise ModelError(f"{path}: not a readable TC-SatMVS weights file ({type(exc).__name__}: "
-                         f"{str(exc).splitlines()[0] if str(exc) else ''})") from None
+                         f"{str(exc).splitlines()[0] if str(exc) else ''})") from exc
     if not isinstance(payload, dict) or payload.get("format") != FORMAT:
         raise ModelError(f"{path}: not a TC-SatMVS weights file (no '{FORMAT}' header)")
     if payload.get("version") != TCSatMVS.VERSION:
@@ -53,7 +53,7 @@ def load_model(path: Optional[str] = None, device: str = "cpu") -> tuple["TCSatM
     try:
         model = TCSatMVS(**payload["config"])
     except (TypeError, KeyError) as exc:
-        raise ModelError(f"{path}: bad configuration in the weights file ({exc})") from None
+        raise ModelError(f"{path}: bad configuration in the weights file ({exc})") from exc
     state = payload.get("state_dict", {})
     own = model.state_dict()
     missing = sorted(set(own) - set(state))

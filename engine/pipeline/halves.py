@@ -19,7 +19,7 @@ from ..progress import Progress
 from ..rpc import RPCModel
 from ..views import View, ground_sampling_distance
 from .heightmaps import estimate_all, tile_size_for_memory
-from .matchers import MatchResult, is_auto
+from .matchers import GCCCMatcher, MatchResult, is_auto
 from .reconstruct import (
     RESOLUTION_GSD,
     adapt_matcher,
@@ -33,8 +33,8 @@ from .settings import FusionSettings, MatcherSettings
 
 #: the summary ``estimate_height_maps`` writes beside the rasters, read back by ``fuse_height_maps``
 SUMMARY_NAME = "heightmaps.json"
-#: the photometric threshold of height maps whose matcher is not known
-DEFAULT_MIN_CONFIDENCE = 0.5
+#: the photometric threshold of height maps whose matcher is not known: GCCC's
+DEFAULT_MIN_CONFIDENCE = GCCCMatcher.min_confidence
 
 
 def estimate_height_maps(views: Sequence[str], out_folder: str, matcher: MatcherSettings = MatcherSettings(),

@@ -19,11 +19,9 @@ from ..errors import PipelineError
 from ..progress import Progress
 from ..rpc.windows import border_reach, make_tiles
 from ..views import View
-from .matchers import MatchResult
+from .matchers import BYTES_PER_TILE_PIXEL, Matcher, MatchResult
 
 TILE_HW = (384, 768)
-#: bytes of working memory per tile pixel when the matcher does not say (GCCC and network alike)
-BYTES_PER_TILE_PIXEL = 2500
 #: source pixels read beyond what a tile's border rays reach (the matchers' windows)
 SOURCE_MARGIN_PX = 48
 
@@ -53,7 +51,8 @@ def source_window(ref: View, src: View, tile, heights: tuple[float, float],
 
 
 def estimate_height_map(ref: View, sources: Sequence[View], heights: tuple[float, float],
-                        matcher, tile_hw=TILE_HW, progress: Optional[Progress] = None) -> tuple[MatchResult, int]:
+                        matcher: Matcher, tile_hw=TILE_HW,
+                        progress: Optional[Progress] = None) -> tuple[MatchResult, int]:
     """(the full view's :class:`MatchResult`, number of tiles) of ``ref``.
 
     ``matcher``: a :mod:`.matchers` matcher (GCCC or the network), called on every tile."""
@@ -87,7 +86,7 @@ def estimate_height_map(ref: View, sources: Sequence[View], heights: tuple[float
     return result, len(tiles)
 
 
-def estimate_all(views: Sequence[View], heights: tuple[float, float], matcher, tile_hw=TILE_HW,
+def estimate_all(views: Sequence[View], heights: tuple[float, float], matcher: Matcher, tile_hw=TILE_HW,
                  progress: Optional[Progress] = None) -> list[MatchResult]:
     """The :class:`MatchResult` of every view as reference (the others as sources)."""
     if len(views) < 2:

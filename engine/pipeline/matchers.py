@@ -14,7 +14,7 @@ from __future__ import annotations
 import dataclasses
 import importlib.util
 import os
-from typing import Optional
+from typing import Optional, Protocol, Sequence
 
 import numpy as np
 
@@ -23,8 +23,12 @@ from ..errors import PipelineError
 from ..matching import GCCCParams, gccc_height_map
 from ..network.card import ModelCard, card_path, read_card
 from ..network.weights import SHIPPED
+from ..rpc import RPCModel
 
 METHODS = ("gccc", "tcsatmvs")
+#: peak working memory of a tile pixel, bytes, GCCC and the network alike on the CPU (measured on
+#: a 384 x 768 tile, with margin): what sizes the tiles to the memory allowed
+BYTES_PER_TILE_PIXEL = 2500
 
 
 @dataclasses.dataclass
@@ -41,6 +45,20 @@ class MatchResult:
     height: np.ndarray
     confidence: np.ndarray
     sigma: Optional[np.ndarray] = None
+
+
+class Matcher(Protocol):
+    """What the pipeline asks of a matcher (:class:`GCCCMatcher`, :class:`NetworkMatcher`)."""
+
+    name: str
+    device: str
+    min_confidence: float
+    bytes_per_tile_pixel: int
+
+    def __call__(self, ref_img: np.ndarray, ref_rpc: RPCModel, src_imgs: Sequence[np.ndarray],
+                 src_rpcs: Sequence[RPCModel], heights: tuple[float, float]) -> MatchResult:
+        """Heights of the reference window (rows, cols) from the source windows, searched over
+        ``heights`` (m); RPCs cropped to the windows."""
 
 
 def network_available(model_path: Optional[str] = None) -> bool:
@@ -67,10 +85,9 @@ def default_method(gsd: Optional[float] = None, adapted: bool = False) -> str:
 
 class GCCCMatcher:
     name = "gccc"
-    #: SNCC below which a pixel has no height (GCCCParams.min_score: the same threshold)
-    min_confidence = 0.5
-    #: peak working memory of a tile pixel, bytes (measured on a 384 x 768 tile, with margin)
-    bytes_per_tile_pixel = 2500
+    #: SNCC below which a pixel has no height: GCCC's own threshold
+    min_confidence = GCCCParams.min_score
+    bytes_per_tile_pixel = BYTES_PER_TILE_PIXEL
 
     def __init__(self, params: Optional[GCCCParams] = None, device: str = "cpu") -> None:
         self.params = params or GCCCParams()
@@ -86,8 +103,7 @@ class NetworkMatcher:
     #: probability mass near the estimate below which a pixel has no height (chosen on synthetic
     #: scenes of seeds no training or test uses; docs/network.md)
     min_confidence = 0.3
-    #: peak working memory of a tile pixel on the CPU, bytes (a 384 x 768 tile, with margin)
-    bytes_per_tile_pixel = 2500
+    bytes_per_tile_pixel = BYTES_PER_TILE_PIXEL
     #: planes sampling the stage-2 range at inference (trained with the paper's 8; None = the
     #: weights' configuration); chosen on the selection scene, seed 1910 (docs/network.md)
     stage2_planes: Optional[int] = 16
@@ -137,7 +153,8 @@ def is_auto(method: Optional[str]) -> bool:
 
 
 def make_matcher(method: str = "auto", device: str = "cpu", model_path: Optional[str] = None,
-                 params: Optional[GCCCParams] = None, gsd: Optional[float] = None, adapted: bool = False):
+                 params: Optional[GCCCParams] = None, gsd: Optional[float] = None,
+                 adapted: bool = False) -> Matcher:
     """The matcher for ``method`` ("gccc", "tcsatmvs" or "auto": :func:`default_method` at the
     views' ``gsd``, metres, for a network ``adapted`` to the views or not)."""
     if is_auto(method):

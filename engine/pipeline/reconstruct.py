@@ -28,7 +28,7 @@ from ..rpc.geodesy import odd_pixels_spanning, utm_epsg
 from ..views import View, ground_sampling_distance, prepare
 from .consistency import consistent_heights
 from .heightmaps import estimate_all, tile_size_for_memory
-from .matchers import MatchResult, is_auto, make_matcher
+from .matchers import Matcher, MatchResult, is_auto, make_matcher
 from .settings import MEDIAN_GROUND_M, FusionSettings, MatcherSettings
 
 NODATA = -9999.0
@@ -161,7 +161,7 @@ def fuse_and_write(views: Sequence[View], maps: Sequence[MatchResult], out_dsm: 
     return Fusion(fused, [float(r.mean()) for r in rescued], int(raster.points), grid, dsm, median, rescue)
 
 
-def matcher_message(matcher, method: Optional[str], gsd: float, model_path: Optional[str]) -> str:
+def matcher_message(matcher: Matcher, method: Optional[str], gsd: float, model_path: Optional[str]) -> str:
     """The progress line naming the matcher; says so when "auto" left given weights unused."""
     if not is_auto(method):
         return f"matcher {matcher.name}"
@@ -190,7 +190,7 @@ def prepared_matcher(settings: MatcherSettings, views: Sequence[str], reference:
     return matcher, ordered, heights, gsd
 
 
-def adapt_matcher(matcher, views: Sequence[View], heights: tuple[float, float], iterations: int,
+def adapt_matcher(matcher: Matcher, views: Sequence[View], heights: tuple[float, float], iterations: int,
                   out_model: Optional[str], progress: Progress) -> Optional[dict]:
     """Fine-tune the network matcher on ``views`` for ``iterations`` (0: none) before matching
     (:func:`..network.adapt.adapt_model`). Returns the adaptation's summary, with ``out_model`` as
@@ -213,7 +213,8 @@ def adapt_matcher(matcher, views: Sequence[View], heights: tuple[float, float], 
     return {**result, "model": out_model} if out_model else result
 
 
-def save_adapted(matcher, adaptation: Optional[dict], views: Sequence[View], heights: tuple[float, float]) -> None:
+def save_adapted(matcher: Matcher, adaptation: Optional[dict], views: Sequence[View],
+                 heights: tuple[float, float]) -> None:
     """Write the adapted weights where ``adaptation`` says (its "model"), once the outputs are
     written (a canceled or failed run leaves none)."""
     if adaptation and adaptation.get("model"):

@@ -163,8 +163,8 @@ class RPCModel:
         for key, value in values.items():
             try:
                 value = float(value)
-            except (TypeError, ValueError):
-                raise RPCError(f"{source}: {key} is not a number ({value!r})") from None
+            except (TypeError, ValueError) as exc:
+                raise RPCError(f"{source}: {key} is not a number ({value!r})") from exc
             if not np.isfinite(value):
                 raise RPCError(f"{source}: {key} is not finite ({value})")
             if key.endswith("SCALE") and value == 0.0:
@@ -174,8 +174,8 @@ class RPCModel:
         for key, vec in zip(COEF_KEYS, (line_num, line_den, samp_num, samp_den)):
             try:
                 arr = np.asarray(vec, dtype=np.float64).reshape(-1)
-            except (TypeError, ValueError):
-                raise RPCError(f"{source}: {key} has a value that is not a number") from None
+            except (TypeError, ValueError) as exc:
+                raise RPCError(f"{source}: {key} has a value that is not a number") from exc
             if arr.size != 20:
                 raise RPCError(f"{source}: {key} has {arr.size} coefficients, expected 20")
             if not np.all(np.isfinite(arr)):

@@ -47,7 +47,7 @@ def read_record(path: str) -> Record:
             with open(path, "r", encoding="utf-8", errors="replace") as f:
                 text = f.read()
         except OSError as exc:
-            raise RPCError(f"{path}: cannot be read ({exc.strerror})") from None
+            raise RPCError(f"{path}: cannot be read ({exc.strerror})") from exc
         if lower.endswith(".rpb") or re.search(r"\blineOffset\s*=", text):
             return parse_rpb(text, path)
         if lower.endswith(".xml"):
@@ -64,7 +64,7 @@ def read_gdal(path: str) -> Record:
     try:
         ds = gdal.Open(path)
     except RuntimeError as exc:
-        raise RPCError(f"{path}: GDAL cannot open it ({str(exc).strip()})") from None
+        raise RPCError(f"{path}: GDAL cannot open it ({str(exc).strip()})") from exc
     if ds is None:
         raise RPCError(f"{path}: GDAL cannot open it")
     md = ds.GetMetadata("RPC") or {}
@@ -84,8 +84,8 @@ def read_gdal(path: str) -> Record:
 def _floats(text: str, source: str, key: str) -> list[float]:
     try:
         return [float(v) for v in text.replace(",", " ").split()]
-    except ValueError:
-        raise RPCError(f"{source}: {key} has a value that is not a number ({text[:60]!r})") from None
+    except ValueError as exc:
+        raise RPCError(f"{source}: {key} has a value that is not a number ({text[:60]!r})") from exc
 
 
 def _coefficients(d: dict, key: str, source: str, required: bool = True) -> Optional[np.ndarray]:
@@ -225,7 +225,7 @@ def parse_xml(text: str, source: str) -> ElementTree.Element:
     try:
         tree = gdal.ParseXMLString(text)
     except RuntimeError as exc:  # with gdal.UseExceptions()
-        raise RPCError(f"{source}: not valid XML ({str(exc).strip()})") from None
+        raise RPCError(f"{source}: not valid XML ({str(exc).strip()})") from exc
     if tree is None:
         raise RPCError(f"{source}: not valid XML ({gdal.GetLastErrorMsg().strip() or 'parse error'})")
     # a document with a <?xml ...?> declaration comes as an unnamed node holding it and the root
