@@ -12,11 +12,13 @@ from .base import BaseAlgorithm, require_torch
 from .styles import DsmStyle, style_on_load
 from .view_parameters import (
     add_adaptation_parameters,
+    add_adjust_parameter,
     add_dsm_outputs,
     add_memory_parameter,
     add_output_grid_parameters,
     add_view_parameters,
     optional_number,
+    read_adjust_parameter,
     read_matcher_parameters,
     read_view_parameters,
 )
@@ -44,6 +46,7 @@ class EstimateHeightMapsAlgorithm(BaseAlgorithm):
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
         add_view_parameters(self)
+        add_adjust_parameter(self)
         add_memory_parameter(self)
         add_adaptation_parameters(self)
         self.add(QgsProcessingParameterFolderDestination("OUTPUT_FOLDER", self.tr("Height maps folder")), self.tr(
@@ -59,8 +62,9 @@ class EstimateHeightMapsAlgorithm(BaseAlgorithm):
         paths, reference, heights = read_view_parameters(self, parameters, context)
         matcher, adapted = read_matcher_parameters(self, parameters, context)
         folder = self.parameterAsString(parameters, "OUTPUT_FOLDER", context)
+        adjust = read_adjust_parameter(self, parameters, context)
         s = self.run_engine(lambda: estimate_height_maps(
-            paths, folder, matcher, reference=reference, height_range=heights, out_adapted_model=adapted,
+            paths, folder, matcher, adjust, reference=reference, height_range=heights, out_adapted_model=adapted,
             max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context),
             progress=self.reporter(feedback),
             is_canceled=feedback.isCanceled), feedback, self.tr("Canceled: no height map was written"))

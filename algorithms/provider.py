@@ -5,6 +5,7 @@ from qgis.core import QgsProcessingProvider
 from qgis.PyQt.QtCore import QCoreApplication
 from qgis.PyQt.QtGui import QIcon
 
+from .adjust_rpc import AdjustRpcAlgorithm
 from .dsm_accuracy import DsmAccuracyAlgorithm
 from .height_maps import EstimateHeightMapsAlgorithm, FuseHeightMapsAlgorithm
 from .reconstruct_dsm import ReconstructDsmAlgorithm
@@ -18,7 +19,7 @@ ICON = os.path.join(os.path.dirname(os.path.dirname(__file__)), "icon.png")
 
 class TCSatMVSProvider(QgsProcessingProvider):
     def loadAlgorithms(self):  # noqa: N802 (QGIS API name)
-        for alg in (RpcFootprintAlgorithm(), RpcProjectAlgorithm(), SyntheticSceneAlgorithm(),
+        for alg in (RpcFootprintAlgorithm(), RpcProjectAlgorithm(), AdjustRpcAlgorithm(), SyntheticSceneAlgorithm(),
                     DsmAccuracyAlgorithm(), ReconstructDsmAlgorithm(), EstimateHeightMapsAlgorithm(),
                     FuseHeightMapsAlgorithm(), TrainModelAlgorithm()):
             self.addAlgorithm(alg)

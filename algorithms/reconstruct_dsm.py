@@ -5,11 +5,13 @@ from .base import BaseAlgorithm, require_torch
 from .styles import DsmStyle, style_on_load
 from .view_parameters import (
     add_adaptation_parameters,
+    add_adjust_parameter,
     add_dsm_outputs,
     add_memory_parameter,
     add_output_grid_parameters,
     add_view_parameters,
     optional_number,
+    read_adjust_parameter,
     read_matcher_parameters,
     read_view_parameters,
 )
@@ -32,6 +34,7 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
         add_view_parameters(self)
+        add_adjust_parameter(self)
         add_output_grid_parameters(self)
         add_memory_parameter(self)
         self.add(QgsProcessingParameterNumber(
@@ -62,8 +65,9 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
         progress = self.reporter(feedback)
 
         fusion = FusionSettings(fill_holes_cells=self.parameterAsInt(parameters, "FILL_HOLES", context))
+        adjust = read_adjust_parameter(self, parameters, context)
         summary = self.run_engine(lambda: reconstruct_dsm(
-            paths, out, matcher, fusion, reference=reference, height_range=heights,
+            paths, out, matcher, fusion, adjust, reference=reference, height_range=heights,
             resolution=optional_number(self, parameters, "RESOLUTION", context),
             crs=crs.authid() if crs.isValid() else None,
             max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context),

@@ -19,6 +19,10 @@ METHODS = ("GCCC (classical, no weights)", "TC-SatMVS (network)",
            "Automatic (the better matcher for the views' ground sampling distance)")
 ENGINE_METHODS = (*MATCHERS, "auto")
 DEVICES = ("auto", "cpu", "cuda")
+#: enum order is stable: 0 = none, 1 = shift (the default), 2 = affine
+ADJUSTMENTS = ("None (the RPCs as delivered)", "Shift (tie points, 2 parameters a view)",
+               "Affine (tie points, 6 parameters a view)")
+ENGINE_ADJUSTMENTS = ("none", "shift", "affine")
 
 
 def add_view_parameters(alg) -> None:
@@ -50,6 +54,20 @@ def add_view_parameters(alg) -> None:
         "HEIGHT_MAX", alg.tr("Maximum height (m)"), QgsProcessingParameterNumber.Double, optional=True), alg.tr(
         "The highest surface height to search, metres above the ellipsoid; default from the RPCs "
         "(HEIGHT_OFF + HEIGHT_SCALE, the lowest over the views)."))
+
+
+def add_adjust_parameter(alg) -> None:
+    """ADJUST: orient the views to each other before matching."""
+    alg.add(QgsProcessingParameterEnum(
+        "ADJUST", alg.tr("Orient the views first"), [alg.tr(a) for a in ADJUSTMENTS], defaultValue=1), alg.tr(
+        "Tie points between the views and a block adjustment of their RPCs before matching, as s2p and "
+        "CARS do: delivered RPCs point a few tenths of a pixel to pixels apart, which costs correlation "
+        "and puts each view's heights at another level."))
+
+
+def read_adjust_parameter(alg, parameters, context) -> str:
+    """The engine's ``adjust`` from ADJUST."""
+    return ENGINE_ADJUSTMENTS[alg.parameterAsEnum(parameters, "ADJUST", context)]
 
 
 def add_adaptation_parameters(alg) -> None:

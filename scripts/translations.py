@@ -21,8 +21,8 @@ ROOT = Path(__file__).resolve().parent.parent
 CONTEXT = "TCSatMVS"
 LOCALES = ("fr", "zh_CN")
 #: module-level tuples whose items are enum options passed through tr()
-OPTION_TUPLES = {"METHODS", "DEVICES", "AGGREGATIONS", "TERRAINS", "GRIDS", "RESAMPLING_LABELS",
-                 "VERTICAL_LABELS", "CONVENTIONS", "DIRECTIONS", "FIGURE_LABELS"}
+OPTION_TUPLES = {"ADJUSTMENTS", "AGGREGATIONS", "CONVENTIONS", "DEVICES", "DIRECTIONS", "FIGURE_LABELS", "GRIDS",
+                 "METHODS", "MODELS", "RESAMPLING_LABELS", "TERRAINS", "VERTICAL_LABELS"}
 
 
 def _literal(node) -> str | None:

@@ -455,6 +455,8 @@ def test_output_styles(processing, tmp_path):
 EXPERT = {"MODEL", "DEVICE", "ADAPT_ITERATIONS", "OUTPUT_ADAPTED_MODEL", "MAX_MEMORY_GB", "MIN_CONFIDENCE",
           "MIN_VIEWS", "SIGMAS", "LEARNING_RATE", "VAL_SAMPLES", "SELFSUP_WEIGHT", "PIXEL_CONVENTION",
           "EVALUATION_GRID", "REFERENCE_RESAMPLING", "REGION_MIN", "RPC_FILE"}
+#: names that mean something else in one algorithm: Adjust RPCs' MODEL is its correction model
+NOT_EXPERT_IN = {"tcsatmvs:adjustrpc": {"MODEL"}}
 #: what every user sets: never hidden
 ESSENTIAL = {"INPUT", "INPUTS", "IMAGE", "DSM", "REFERENCE", "DATA", "OUTPUT", "OUTPUT_FOLDER", "HEIGHT_MAPS"}
 
@@ -484,4 +486,66 @@ def test_help_is_short_rich_text_with_a_help_per_parameter(qgis_app):
         for p in alg.parameterDefinitions():
             assert p.description() and len(p.help()) > 20, (alg.id(), p.name())
             advanced = bool(p.flags() & QgsProcessingParameterDefinition.FlagAdvanced)
-            assert advanced == (p.name() in EXPERT) or p.name() not in EXPERT | ESSENTIAL, (alg.id(), p.name())
+            expert = EXPERT - NOT_EXPERT_IN.get(alg.id(), set())
+            assert advanced == (p.name() in expert) or p.name() not in expert | ESSENTIAL, (alg.id(), p.name())
+
+
+def _gcp_layer(rows, fields=("height", "image", "col", "row")):
+    """A memory point layer in EPSG:4326: rows of (lon, lat, height, image, col, row)."""
+    from qgis.core import QgsFeature, QgsField, QgsGeometry, QgsPointXY, QgsVectorLayer
+    from qgis.PyQt.QtCore import QVariant
+
+    layer = QgsVectorLayer("Point?crs=EPSG:4326", "gcps", "memory")
+    kinds = {"height": QVariant.Double, "image": QVariant.String, "col": QVariant.Double, "row": QVariant.Double}
+    layer.dataProvider().addAttributes([QgsField(f, kinds[f]) for f in fields])
+    layer.updateFields()
+    feats = []
+    for lon, lat, h, img, c, r in rows:
+        f = QgsFeature(layer.fields())
+        f.setGeometry(QgsGeometry.fromPointXY(QgsPointXY(lon, lat)))
+        values = {"height": h, "image": img, "col": c, "row": r}
+        f.setAttributes([values[k] for k in fields])
+        feats.append(f)
+    layer.dataProvider().addFeatures(feats)
+    return layer
+
+
+def test_adjust_rpcs_writes_vrts_and_a_report(processing, mixed512, tmp_path):
+    """The views as VRTs with adjusted RPCs (opened as images with RPCs), the report in INPUTS
+    order; control points are used (absolute: no reference); bad control points are named."""
+    from qgis.core import QgsProcessingException
+
+    from tcsatmvs.engine.rpc import RPCModel
+
+    meta = json.loads((mixed512 / "scene.json").read_text())
+    views = [str(mixed512 / v["file"]) for v in meta["view"]]
+    out = tmp_path / "oriented"
+    res = processing.run("tcsatmvs:adjustrpc", {"INPUTS": views, "MODEL": 0, "OUTPUT_FOLDER": str(out)})
+    report = json.loads((out / "adjustment.json").read_text())
+    assert [v["file"] for v in report["views"]] == [os.path.basename(v) for v in views]
+    assert report["reference"] == meta["view"][meta["nadir_view"]]["file"]
+    assert sorted(os.path.basename(p) for p in res["VIEWS"]) == ["view_0.vrt", "view_1.vrt", "view_2.vrt"]
+    for v, src in zip(report["views"], views):
+        assert v["rms_after_px"] < 0.15 and v["tie_points"] > 100
+        vrt = RPCModel.from_file(str(out / v["vrt"]))
+        assert abs(vrt.samp_off - RPCModel.from_file(src).samp_off - v["parameters"]["a0"]) < 1e-9
+    # a control point: the nadir view's centre at its true height
+    nadir = views[meta["nadir_view"]]
+    rpc = RPCModel.from_file(nadir)
+    h = float(np.mean(meta["height_range_m"]))
+    lon, lat = rpc.localize(255.0, 255.0, h)
+    good = (float(lon), float(lat), h, os.path.basename(nadir), 255.0, 255.0)
+    res = processing.run("tcsatmvs:adjustrpc", {"INPUTS": views, "GCPS": _gcp_layer([good]),
+                                                "OUTPUT_FOLDER": str(tmp_path / "gcp")})
+    report = json.loads((tmp_path / "gcp" / "adjustment.json").read_text())
+    assert report["reference"] is None and len(report["gcps"]) == 1
+    assert np.hypot(*report["gcps"][0]["residual_m"]) < 0.5
+    bad = [({"fields": ("height", "col", "row")}, [good], "no field image"),
+           ({}, [good[:3] + ("other.tif",) + good[4:]], "'other.tif' is none of the views"),
+           ({}, [good[:4] + (900.0, 255.0)], r"\(900, 255\) lies outside view_")]
+    for k, (kw, rows, message) in enumerate(bad):
+        with pytest.raises(QgsProcessingException, match=message):
+            processing.run("tcsatmvs:adjustrpc", {"INPUTS": views, "GCPS": _gcp_layer(rows, **kw),
+                                                  "OUTPUT_FOLDER": str(tmp_path / f"bad{k}")})
+    with pytest.raises(QgsProcessingException, match="not empty"):
+        processing.run("tcsatmvs:adjustrpc", {"INPUTS": views, "OUTPUT_FOLDER": str(out)})

@@ -1,7 +1,7 @@
 """The engine's layers, read from its imports: each part imports only those below it.
 
 base (errors, atomic, geotiff, device, progress) → rpc → sensor, views, fusion, accuracy →
-synthetic → datasets → matching (GCCC), network → pipeline. A new import that breaks the order,
+synthetic → datasets → matching (GCCC), network, orientation → pipeline. A new import that breaks the order,
 an import cycle between modules, or an engine module importing qgis fails here with the file
 and line of the arrow.
 """
@@ -33,7 +33,8 @@ ALLOWED = {
     "datasets": BASE | {"rpc", "synthetic"},
     "matching": BASE | {"rpc"},
     "network": BASE | {"rpc", "views", "datasets", "accuracy"},
-    "pipeline": BASE | {"rpc", "views", "fusion", "accuracy", "matching", "network"},
+    "orientation": BASE | {"rpc", "views"},
+    "pipeline": BASE | {"rpc", "views", "fusion", "accuracy", "matching", "network", "orientation"},
 }
 
 

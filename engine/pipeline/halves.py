@@ -24,6 +24,7 @@ from .reconstruct import (
     RESOLUTION_GSD,
     adapt_matcher,
     fuse_and_write,
+    oriented,
     output_crs,
     prepared_matcher,
     save_adapted,
@@ -37,27 +38,29 @@ SUMMARY_NAME = "heightmaps.json"
 DEFAULT_MIN_CONFIDENCE = GCCCMatcher.min_confidence
 
 
-def estimate_height_maps(views: Sequence[str], out_folder: str, matcher: MatcherSettings = MatcherSettings(),
+def estimate_height_maps(views: Sequence[str], out_folder: str,
+                         matcher: MatcherSettings = MatcherSettings(), adjust: str = "shift",
                          reference: Optional[str] = None, height_range=None, max_memory_gb: float = 4.0,
                          out_adapted_model: Optional[str] = None,
                          progress: Optional[Callable[[float, str], None]] = None,
                          is_canceled: Optional[Callable[[], bool]] = None) -> dict:
     """Height and confidence rasters (and the network's σ) of every view into ``out_folder``,
     with ``heightmaps.json``; returns its content (the paths). Arguments as for
-    :func:`.reconstruct.reconstruct_dsm`."""
+    :func:`.reconstruct.reconstruct_dsm`; the rasters carry the views' oriented RPCs."""
     progress = Progress.of(progress, is_canceled)
     m, ordered, heights, _ = prepared_matcher(matcher, views, reference, height_range, progress)
+    ordered, orientation = oriented(ordered, heights, adjust, progress.sub(0.0, 0.05))
     tile_hw = tile_size_for_memory(max_memory_gb, bytes_per_pixel=m.bytes_per_tile_pixel)
     adaptation = adapt_matcher(m, ordered, heights, matcher.adapt_iterations, out_adapted_model,
-                               progress.sub(0.0, 0.45))
-    maps = estimate_all(ordered, heights, m, tile_hw, progress.sub(0.0 if adaptation is None else 0.45, 1.0))
+                               progress.sub(0.05, 0.45))
+    maps = estimate_all(ordered, heights, m, tile_hw, progress.sub(0.06 if adaptation is None else 0.45, 1.0))
     with_sigma = all(r.sigma is not None for r in maps)  # the network's σ; GCCC gives none
     paths = write_height_maps(out_folder, ordered, [
         {"height": r.height, "confidence": r.confidence, "sigma": r.sigma if with_sigma else None} for r in maps])
     summary = {"views": [v.path for v in ordered], "reference": ordered[0].path,
                "method": m.name, "method_automatic": is_auto(matcher.method),
                "min_confidence": m.min_confidence, "height_range_m": list(heights),
-               "adaptation": adaptation, "height_maps": paths["height"],
+               "adaptation": adaptation, "orientation": orientation, "height_maps": paths["height"],
                "confidences": paths["confidence"], "sigmas": paths["sigma"] if with_sigma else None}
     save_adapted(m, adaptation, ordered, heights)
     atomic_write_text(os.path.join(out_folder, SUMMARY_NAME), json.dumps(summary, indent=2))

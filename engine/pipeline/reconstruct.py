@@ -23,6 +23,8 @@ from ..fusion import DSMGrid, Rasterizer, fill_holes, iter_points
 from ..fusion.las import LasWriter
 from ..fusion.median import nan_median_filter
 from ..geotiff import write_geotiff
+from ..orientation import MODELS as ADJUST_MODELS
+from ..orientation import orient_views
 from ..progress import Progress
 from ..rpc.geodesy import odd_pixels_spanning, utm_epsg
 from ..views import View, ground_sampling_distance, prepare
@@ -190,6 +192,23 @@ def prepared_matcher(settings: MatcherSettings, views: Sequence[str], reference:
     return matcher, ordered, heights, gsd
 
 
+#: what ``adjust`` takes: no orientation, or the correction model of the block adjustment
+ADJUSTMENTS = ("none", *ADJUST_MODELS)
+
+
+def oriented(views: Sequence[View], heights: tuple[float, float], adjust: str,
+             progress: Progress) -> tuple[list[View], Optional[dict]]:
+    """The views with their RPCs oriented to each other (``adjust`` "shift" or "affine": tie
+    points and the block adjustment, the reference, first, held fixed) and the orientation's
+    summary; ``adjust`` "none": the views as they are, and None."""
+    if adjust not in ADJUSTMENTS:
+        raise PipelineError(f"adjust must be one of {', '.join(ADJUSTMENTS)}; got {adjust!r}")
+    if adjust == "none":
+        return list(views), None
+    o = orient_views(views, heights, adjust, 0, progress=progress)
+    return o.views, o.summary()
+
+
 def adapt_matcher(matcher: Matcher, views: Sequence[View], heights: tuple[float, float], iterations: int,
                   out_model: Optional[str], progress: Progress) -> Optional[dict]:
     """Fine-tune the network matcher on ``views`` for ``iterations`` (0: none) before matching
@@ -230,6 +249,7 @@ def reconstruct_dsm(
     out_dsm: str,
     matcher: MatcherSettings = MatcherSettings(),
     fusion: FusionSettings = FusionSettings(),
+    adjust: str = "shift",
     reference: Optional[str] = None,
     height_range: Optional[tuple[Optional[float], Optional[float]]] = None,
     resolution: Optional[float] = None,
@@ -249,6 +269,9 @@ def reconstruct_dsm(
         matcher: which matcher, device, weights and adaptation (:class:`.settings.MatcherSettings`;
             default: "auto", the better matcher for the reference view's GSD).
         fusion: consistency filter and rasterization (:class:`.settings.FusionSettings`).
+        adjust: orient the views to each other before matching ("shift", the default, or
+            "affine": tie points and a block adjustment of the RPCs in image space, the
+            reference held fixed; "none": the RPCs as delivered), as s2p and CARS do.
         reference: the view whose geometry leads (default: the most nadir); every view
             serves as reference in turn for the height maps.
         height_range: (min, max) metres, either may be None (then the RPCs' intersection).
@@ -276,12 +299,16 @@ def reconstruct_dsm(
     timings = {"setup": time.perf_counter() - t0}
 
     t1 = time.perf_counter()
+    ordered, orientation = oriented(ordered, heights, adjust, progress.sub(0.0, 0.05))
+    timings["orientation"] = time.perf_counter() - t1
+
+    t1 = time.perf_counter()
     adaptation = adapt_matcher(m, ordered, heights, matcher.adapt_iterations, out_adapted_model,
-                               progress.sub(0.02, 0.4))
+                               progress.sub(0.05, 0.4))
     timings["adaptation"] = time.perf_counter() - t1
 
     t1 = time.perf_counter()
-    maps = estimate_all(ordered, heights, m, tile_hw, progress.sub(0.05 if adaptation is None else 0.4, 0.8))
+    maps = estimate_all(ordered, heights, m, tile_hw, progress.sub(0.06 if adaptation is None else 0.4, 0.8))
     timings["height_maps"] = time.perf_counter() - t1
     progress.check()
 
@@ -302,7 +329,7 @@ def reconstruct_dsm(
         "reference": ordered[0].path, "method": m.name, "method_automatic": is_auto(matcher.method),
         "reference_gsd_m": round(gsd, 4), "device": m.device,
         "min_confidence": min_confidence, "height_range_m": list(heights),
-        "adaptation": adaptation,
+        "adaptation": adaptation, "orientation": orientation,
         "tile_size": list(tile_hw), "points": fused.points, "crs": out_crs.to_string(),
         "resolution_m": res, "aggregation": fusion.aggregation, "median_size": fused.median,
         "uncertainty_rescue": fused.uncertainty_rescue, "dsm": out_dsm,

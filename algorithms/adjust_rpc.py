@@ -1,0 +1,107 @@
+"""tcsatmvs:adjustrpc — orient views to each other (and to control points): adjusted RPCs as VRTs."""
+from qgis.core import (
+    QgsCoordinateReferenceSystem,
+    QgsCoordinateTransform,
+    QgsProcessing,
+    QgsProcessingException,
+    QgsProcessingOutputFile,
+    QgsProcessingOutputMultipleLayers,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterFeatureSource,
+    QgsProcessingParameterFolderDestination,
+    QgsProcessingParameterMultipleLayers,
+    QgsProcessingParameterRasterLayer,
+)
+
+from .base import BaseAlgorithm
+
+MODELS = ("Shift (2 parameters a view)", "Affine (6 parameters a view)")
+ENGINE_MODELS = ("shift", "affine")
+#: the fields a control point layer must have
+GCP_FIELDS = ("height", "image", "col", "row")
+
+
+class AdjustRpcAlgorithm(BaseAlgorithm):
+    NAME = "adjustrpc"
+    LABEL = "Adjust RPCs (tie points, bias compensation)"
+    HELP = (
+        "Orients two or more views with RPCs to each other: tie points are matched between every "
+        "pair of views by correlation guided by the RPCs, and a block adjustment corrects each view's "
+        "RPC in image space — a shift or an affine (Grodecki & Dial 2003) — with the reference view "
+        "held fixed. With ground control points the orientation is absolute and every view is "
+        "corrected. <b>Output folder</b>: one VRT per view over the untouched image, carrying the "
+        "adjusted RPC (open it as the image), and adjustment.json with each view's parameters and its "
+        "tie-point residuals before and after."
+    )
+
+    def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
+        self.add(QgsProcessingParameterMultipleLayers(
+            "INPUTS", self.tr("Views (rasters with RPCs)"), QgsProcessing.TypeRaster), self.tr(
+            "Two or more images of the same ground, each with an RPC (on the command line, repeat INPUTS=)."))
+        self.add(QgsProcessingParameterRasterLayer(
+            "REFERENCE", self.tr("Reference view (optional)"), optional=True), self.tr(
+            "The view held fixed when there are no control points; default the most nadir one."))
+        self.add(QgsProcessingParameterEnum(
+            "MODEL", self.tr("Correction model"), [self.tr(m) for m in MODELS], defaultValue=0), self.tr(
+            "Shift: a translation per view (SAT-PP's M_RPC1), enough for most same-pass views. Affine: "
+            "translation, scale and shear per view (M_RPC2), for drifts across a long image."))
+        self.add(QgsProcessingParameterFeatureSource(
+            "GCPS", self.tr("Ground control points (optional)"), [QgsProcessing.TypeVectorPoint],
+            optional=True), self.tr(
+            "Points whose geometry is the ground point (any CRS), with the fields height (m, ellipsoidal), "
+            "image (the view's file name), col and row (pixels, RPC convention)."))
+        self.add(QgsProcessingParameterFolderDestination("OUTPUT_FOLDER", self.tr("Output folder")), self.tr(
+            "A new or empty folder for one VRT per view and adjustment.json."))
+        self.addOutput(QgsProcessingOutputMultipleLayers("VIEWS", self.tr("Adjusted views")))
+        self.addOutput(QgsProcessingOutputFile("REPORT", self.tr("Adjustment report (JSON)")))
+
+    def _control_points(self, parameters, context, feedback):
+        """The control points of GCPS as the engine's records (lon, lat in EPSG:4326)."""
+        if not parameters.get("GCPS"):
+            return []
+        source = self.parameterAsSource(parameters, "GCPS", context)
+        if source is None:
+            raise QgsProcessingException(self.invalidSourceError(parameters, "GCPS"))
+        names = [f.name() for f in source.fields()]
+        missing = [f for f in GCP_FIELDS if f not in names]
+        if missing:
+            raise QgsProcessingException(self.tr("Ground control points: the layer has no field {}").format(
+                ", ".join(missing)))
+        wgs84 = QgsCoordinateReferenceSystem("EPSG:4326")
+        transform = QgsCoordinateTransform(source.sourceCrs(), wgs84, context.transformContext())
+        out = []
+        for f in source.getFeatures():
+            label = self.tr("Ground control point {}").format(f.id())
+            geom = f.geometry()
+            if geom is None or geom.isEmpty():
+                raise QgsProcessingException(self.tr("{}: no geometry").format(label))
+            pt = transform.transform(geom.asPoint() if not geom.isMultipart() else geom.asMultiPoint()[0])
+            try:
+                out.append({"lon": pt.x(), "lat": pt.y(), "height": float(f["height"]), "image": str(f["image"]),
+                            "col": float(f["col"]), "row": float(f["row"]), "name": label})
+            except (TypeError, ValueError):
+                raise QgsProcessingException(self.tr("{}: height, col and row must be numbers").format(label)) \
+                    from None
+        feedback.pushInfo(self.tr("{} ground control points").format(len(out)))
+        return out
+
+    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+        from ..engine.orientation.files import adjust_rpc_files
+
+        paths = [layer.source().split("|")[0] for layer in self.parameterAsLayerList(parameters, "INPUTS", context)]
+        if len(paths) < 2:
+            raise QgsProcessingException(self.tr("At least two views are needed, got {}").format(len(paths)))
+        ref = self.parameterAsRasterLayer(parameters, "REFERENCE", context)
+        gcps = self._control_points(parameters, context, feedback)
+        folder = self.parameterAsString(parameters, "OUTPUT_FOLDER", context)
+        report = self.run_engine(lambda: adjust_rpc_files(
+            paths, folder, ENGINE_MODELS[self.parameterAsEnum(parameters, "MODEL", context)],
+            ref.source().split("|")[0] if ref else None, gcps, progress=self.reporter(feedback),
+            is_canceled=feedback.isCanceled), feedback, self.tr("Canceled: nothing was written"))
+        if report is None:
+            return {}
+        for v in report["views"]:
+            feedback.pushInfo(self.tr("{}: tie residual RMS {:.3f} px → {:.3f} px ({} observations)").format(
+                v["file"], v["rms_before_px"], v["rms_after_px"], v["tie_points"]))
+        return {"OUTPUT_FOLDER": folder, "VIEWS": [f"{folder}/{v['vrt']}" for v in report["views"]],
+                "REPORT": f"{folder}/adjustment.json"}

@@ -1,0 +1,105 @@
+"""Adjusting the RPCs of image files: oriented views as VRTs and the adjustment's report.
+
+``adjust_rpc_files`` reads the views, finds the tie points, runs the block adjustment (with
+control points where given) and writes, per view, ``<name>.vrt`` — a VRT over the untouched
+image carrying the adjusted RPC, which QGIS and every algorithm open as the image — and
+``adjustment.json`` (per view, in the order given: file, model, parameters, tie points, residuals
+before and after; control points' residuals). Outputs are complete or absent.
+"""
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import tempfile
+from typing import Callable, Optional, Sequence
+
+from ..errors import PipelineError
+from ..progress import Progress
+from ..views import height_range, prepare
+from .adjustment import MODELS, GroundControlPoint
+from .correction import write_vrt
+from .orient import orient_views
+
+#: the keys of a control point record (:func:`adjust_rpc_files`)
+GCP_KEYS = ("lon", "lat", "height", "image", "col", "row")
+
+
+def _control_points(records: Sequence[dict], views, names: Sequence[str]) -> list[GroundControlPoint]:
+    """GroundControlPoints of ``records`` (:data:`GCP_KEYS`, ``name`` optional); the image named
+    by file name without folder, as among ``names``; each point inside its image."""
+    out = []
+    for k, g in enumerate(records):
+        label = g.get("name") or f"GCP {k + 1}"
+        missing = [key for key in GCP_KEYS if g.get(key) is None]
+        if missing:
+            raise PipelineError(f"{label}: no {', '.join(missing)}")
+        if g["image"] not in names:
+            raise PipelineError(f"{label}: the image {g['image']!r} is none of the views ({', '.join(names)})")
+        v = names.index(g["image"])
+        view = views[v]
+        col, row = float(g["col"]), float(g["row"])
+        if not (-0.5 <= col <= view.width - 0.5 and -0.5 <= row <= view.height - 0.5):
+            raise PipelineError(f"{label}: ({col:g}, {row:g}) lies outside {g['image']} "
+                                f"({view.width} x {view.height} px, RPC pixel convention)")
+        out.append(GroundControlPoint(float(g["lon"]), float(g["lat"]), float(g["height"]), v, col, row, label))
+    return out
+
+
+def adjust_rpc_files(paths: Sequence[str], out_folder: str, model: str = "shift", reference: Optional[str] = None,
+                     gcps: Sequence[dict] = (), height_range_m: Optional[tuple] = None,
+                     progress: Optional[Callable[[float, str], None]] = None,
+                     is_canceled: Optional[Callable[[], bool]] = None) -> dict:
+    """Orient the views ``paths`` and write ``<name>.vrt`` per view and ``adjustment.json`` into
+    ``out_folder`` (new or empty); returns the report.
+
+    Args:
+        model: "shift" (2 parameters a view) or "affine" (6).
+        reference: the view held fixed without control points (default the most nadir).
+        gcps: control points, dicts with ``lon``, ``lat`` (degrees), ``height`` (m, ellipsoidal),
+            ``image`` (the view's file name without folder), ``col``, ``row`` (pixels, RPC
+            convention) and optionally ``name``; with them the orientation is absolute.
+        height_range_m: (min, max) metres for the tie points' search; default the RPCs'.
+    """
+    progress = Progress.of(progress, is_canceled)
+    if model not in MODELS:
+        raise PipelineError(f"the correction model must be one of {', '.join(MODELS)}; got {model!r}")
+    names = [os.path.basename(str(p)) for p in paths]
+    stems = [os.path.splitext(n)[0] for n in names]
+    if len(set(stems)) != len(stems):
+        raise PipelineError(f"two views share a name ({', '.join(names)}): their VRTs would collide")
+    out_folder = os.path.abspath(out_folder)
+    if os.path.isdir(out_folder) and os.listdir(out_folder):
+        raise PipelineError(f"{out_folder}: the output folder exists and is not empty")
+    ordered, heights = prepare(list(paths), reference, height_range_m)
+    by_path = {v.path: v for v in ordered}
+    views = [by_path[str(p)] for p in paths]                      # the order given
+    ref = [str(p) for p in paths].index(ordered[0].path)
+    points = _control_points(gcps, views, names)
+    if points:  # search the heights the control points span too
+        heights = height_range(views, (min(heights[0], min(g.height for g in points) - 50.0),
+                                       max(heights[1], max(g.height for g in points) + 50.0)))
+    o = orient_views(views, heights, model, ref, points, progress=progress.sub(0.0, 0.9))
+    report = o.summary()
+    for entry, name in zip(report["views"], names):
+        entry["file"] = name
+    report["reference"] = None if report["reference"] is None else os.path.basename(report["reference"])
+    parent = os.path.dirname(out_folder)
+    os.makedirs(parent, exist_ok=True)
+    tmp = tempfile.mkdtemp(dir=parent, prefix=".tmp-adjust-")
+    try:
+        progress(0.95, "writing the adjusted views")
+        for v, stem, entry in zip(o.views, stems, report["views"]):
+            write_vrt(v.path, v.rpc, os.path.join(tmp, f"{stem}.vrt"))
+            entry["vrt"] = f"{stem}.vrt"
+        with open(os.path.join(tmp, "adjustment.json"), "w", encoding="utf-8") as f:
+            json.dump(report, f, indent=2)
+        progress.check()
+        if os.path.isdir(out_folder):
+            os.rmdir(out_folder)
+        os.replace(tmp, out_folder)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    progress(1.0, "done")
+    return report

@@ -1,0 +1,148 @@
+"""Orientation: tie points and the block adjustment recover pointing errors planted in the RPCs."""
+import json
+
+import numpy as np
+import pytest
+from osgeo import gdal
+
+from tcsatmvs.engine.errors import PipelineError
+from tcsatmvs.engine.orientation import GroundControlPoint, corrected_rpc, find_tie_points, orient_views
+from tcsatmvs.engine.orientation.adjustment import _first_ground, _Problem, _residuals, _solve
+from tcsatmvs.engine.orientation.correction import shifted_rpc
+from tcsatmvs.engine.orientation.tiepoints import TiePoints
+from tcsatmvs.engine.views import load_views
+
+#: what is planted: the nadir view exact, one off-nadir view's offsets moved by (+1.5, −1.0) px,
+#: the other's RPC off by an affine
+SHIFT = (1.5, -1.0)
+AFFINE = {"a0": -0.8, "a1": 0.6, "a2": -0.3, "b0": 0.5, "b1": 0.2, "b2": 0.4}
+
+
+def _write(path, src, rpc):
+    ds = gdal.Translate(str(path), src)
+    ds.SetMetadata(rpc.to_gdal_metadata(), "RPC")
+    ds = None
+    return str(path)
+
+
+@pytest.fixture(scope="module")
+def planted(mixed512, tmp_path_factory):
+    """(biased view paths nadir first, true views in the same order, scene metadata)."""
+    meta = json.loads((mixed512 / "scene.json").read_text())
+    order = [meta["nadir_view"]] + [i for i in range(len(meta["view"])) if i != meta["nadir_view"]]
+    truth = load_views([str(mixed512 / meta["view"][i]["file"]) for i in order])
+    out = tmp_path_factory.mktemp("planted")
+    size = (truth[0].width, truth[0].height)
+    lo, hi = meta["height_range_m"]
+    biased = [
+        _write(out / "view_a.tif", truth[0].path, truth[0].rpc),
+        _write(out / "view_b.tif", truth[1].path, shifted_rpc(truth[1].rpc, *SHIFT)),
+        _write(out / "view_c.tif", truth[2].path, corrected_rpc(truth[2].rpc, "affine", AFFINE, size,
+                                                              (lo - 20, hi + 20))),
+    ]
+    return biased, truth, meta
+
+
+def _true_observations(truth, meta, n=400, seed=0):
+    """Tie observations of true ground points (from the nadir view's ground truth) in every view,
+    projected through the true RPCs: what perfect tie points would be; and those points."""
+    height = gdal.Open(truth[0].path.replace("view_", "height_")).ReadAsArray().astype(float)
+    rng = np.random.default_rng(seed)
+    rows, cols = np.nonzero(height > meta["nodata"])
+    pick = rng.choice(rows.size, n, replace=False)
+    r, c = rows[pick].astype(float), cols[pick].astype(float)
+    h = height[rows[pick], cols[pick]]
+    lon, lat = truth[0].rpc.localize(c, r, h)
+    cols_, rows_ = zip(*(tv.rpc.project(lon, lat, h) for tv in truth))
+    tp = TiePoints(np.tile(np.arange(n), len(truth)), np.repeat(np.arange(len(truth)), n),
+                   np.concatenate(cols_), np.concatenate(rows_), h.copy())
+    return tp, lon, lat, h
+
+
+def _triangulate(views, tp):
+    """Residual RMS (px) and heights of ``tp`` triangulated with the views' RPCs as they are."""
+    prob = _Problem(views, "shift", [])
+    obs = {"track": tp.track, "view": tp.view, "col": tp.col, "row": tp.row}
+    ground, _ = _solve(prob, obs, {}, _first_ground(views, tp), np.zeros((0, 2)), estimate_params=False)
+    return float(np.sqrt(np.mean(_residuals(prob, obs, ground, np.zeros((0, 2))) ** 2))), ground[:, 2]
+
+
+def test_tie_points_lie_where_the_true_cameras_put_them(planted):
+    """Matched in the unbiased views, the tie points agree with the truth to a tenth of a pixel."""
+    _, truth, meta = planted
+    lo, hi = meta["height_range_m"]
+    tp = find_tie_points(truth, (lo - 20, hi + 20))
+    assert tp.tracks > 150 and (tp.pair_counts(3)[np.triu_indices(3, 1)] > 60).all()
+    rms, _ = _triangulate(truth, tp)
+    assert rms < 0.1, rms
+
+
+def test_tie_points_alone_orient_the_views_to_each_other(planted):
+    """From tie points alone the biased views become consistent again within 0.1 px: true tie
+    observations triangulate with the adjusted RPCs as with the true ones (before: ≫ 0.1 px),
+    their heights off by the datum only, which the affine model leaves free: a plane."""
+    biased, truth, meta = planted
+    views = load_views(biased)
+    lo, hi = meta["height_range_m"]
+    perfect, lon, lat, h_true = _true_observations(truth, meta)
+    before, _ = _triangulate(views, perfect)
+    assert before > 0.4, before
+    o = orient_views(views, (lo - 20, hi + 20), "affine")
+    after, h = _triangulate(o.views, perfect)
+    assert after < 0.1, (before, after)
+    plane = np.stack([np.ones_like(lon), lon - lon.mean(), lat - lat.mean()], axis=1)
+    dh = h - h_true
+    off_plane = dh - plane @ np.linalg.lstsq(plane, dh, rcond=None)[0]
+    assert np.std(off_plane) < 0.2, np.std(off_plane)  # a datum, not a deformation
+    report = o.summary()
+    assert report["model"] == "affine" and report["reference"] == biased[0]
+    assert report["views"][0]["parameters"] == {k: 0.0 for k in AFFINE}  # the reference held fixed
+    for v in report["views"]:  # the tie points' own residuals: their measurement noise is left
+        assert v["rms_after_px"] < 0.15 and v["rms_before_px"] > 0.3 and v["tie_points"] > 100
+    # the shift model: the shifted view is mended, the affine one as far as a shift can
+    o = orient_views(views, (lo - 20, hi + 20), "shift")
+    assert _triangulate(o.views[:2], _subset(perfect, (0, 1)))[0] < 0.1
+
+
+def _subset(tp, keep):
+    sel = np.isin(tp.view, keep)
+    return TiePoints(tp.track[sel], np.searchsorted(keep, tp.view[sel]), tp.col[sel], tp.row[sel], tp.height)
+
+
+def test_control_points_orient_the_views_absolutely(planted):
+    """With ground control points every view, the nadir one too, gets its true RPC back: true
+    ground points project within 0.1 px of where the true cameras put them."""
+    biased, truth, meta = planted
+    views = load_views(biased)
+    lo, hi = meta["height_range_m"]
+    _, lon, lat, h = _true_observations(truth, meta, n=12, seed=3)
+    gcps = []
+    for v, tv in enumerate(truth):
+        pc, pr = tv.rpc.project(lon, lat, h)
+        gcps += [GroundControlPoint(float(a), float(b), float(z), v, float(c), float(r), f"g{k}")
+                 for k, (a, b, z, c, r) in enumerate(zip(lon, lat, h, pc, pr))]
+    o = orient_views(views, (lo - 20, hi + 20), "affine", gcps=gcps)
+    assert o.summary()["reference"] is None
+    _, glon, glat, gh = _true_observations(truth, meta, n=300, seed=5)
+    for adjusted, tv in zip(o.views, truth):
+        ac, ar = adjusted.rpc.project(glon, glat, gh)
+        tc, tr = tv.rpc.project(glon, glat, gh)
+        assert np.max(np.hypot(ac - tc, ar - tr)) < 0.1, adjusted.path
+    assert all(np.hypot(*g["residual_m"]) < 0.2 for g in o.adjustment.gcps)
+
+
+def test_bad_input_is_named(planted, tmp_path):
+    biased, truth, meta = planted
+    lo, hi = meta["height_range_m"]
+    with pytest.raises(PipelineError, match="at least two"):
+        orient_views(load_views(biased)[:1], (lo, hi))
+    with pytest.raises(PipelineError, match="correction model must be one of"):
+        orient_views(load_views(biased), (lo, hi), "projective")
+    flat = []
+    for k, p in enumerate(biased[:2]):
+        ds = gdal.Translate(str(tmp_path / f"flat_{k}.tif"), p)
+        ds.GetRasterBand(1).Fill(1000)
+        ds = None
+        flat.append(str(tmp_path / f"flat_{k}.tif"))
+    with pytest.raises(PipelineError, match="flat_0.tif and .*flat_1.tif: 0 tie points found"):
+        orient_views(load_views(flat), (lo, hi))
