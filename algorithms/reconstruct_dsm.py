@@ -23,7 +23,8 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
     GROUP = "DSM"
     GROUP_ID = "dsm"
     HELP = (
-        "Turns two or more satellite images with RPC camera models into a DSM. Every view serves as "
+        "Turns two or more satellite images with RPC camera models into a DSM. The views are first "
+        "oriented to each other (tie points, RPC bias compensation); then every view serves as "
         "reference in turn and gets a height map, tile by tile, from a matcher: <b>TC-SatMVS</b> (the "
         "network of Zhao et al. 2024) or <b>GCCC</b> (multi-image correlation after SAT-PP, no "
         "weights); by default the one the benchmarks found better for the views' ground sampling "

@@ -58,6 +58,8 @@ def main() -> None:
     ap.add_argument("--median", type=int, help="median size of the height maps (default the pipeline's)")
     ap.add_argument("--window", type=int, help="GCCC correlation window (default GCCCParams')")
     ap.add_argument("--model", help="network weights (default models/tcsatmvs_synthetic.pt)")
+    ap.add_argument("--adjust", default="shift", help="orient the views first: none, shift (the pipeline's "
+                    "default) or affine")
     ap.add_argument("--scene-dir", help="reuse the scene in this folder (generated there first if it "
                     "holds none), so that the peak memory reported is the pipeline's alone")
     ap.add_argument("--heights", help="height range MIN,MAX (m) given to the pipeline (default the RPCs', "
@@ -107,6 +109,7 @@ def main() -> None:
                                       gccc=GCCCParams(window=args.window) if args.window else None,
                                       adapt_iterations=args.adapt if method.endswith("+adapt") else 0)
             s = reconstruct_dsm(views, f"{tmp}/dsm_{method}.tif", matcher, FusionSettings(median_size=args.median),
+                                args.adjust,
                                 height_range=heights, max_memory_gb=args.max_memory_gb,
                                 out_height_maps=f"{tmp}/maps_{method}")
             wall = time.perf_counter() - t

@@ -92,12 +92,60 @@ def run_cars(views: list[str], out_dir: str, resolution: float, epsg: int, heigh
     return wall, peak, str(found[0])
 
 
-def run_ours(views: list[str], out: str, resolution: float) -> tuple[float, float]:
+def run_ours(views: list[str], out: str, resolution: float, method: str = "auto", adjust: str = "shift",
+             heights=None) -> tuple[float, float]:
     code = ("import sys; sys.path.insert(0, %r); from _package import import_package; import_package(); "
-            "from tcsatmvs.engine.pipeline import reconstruct_dsm; "
-            "reconstruct_dsm(%r, %r, resolution=%r)") % (str(ROOT / "scripts"), views, out, resolution)
+            "from tcsatmvs.engine.pipeline import MatcherSettings, reconstruct_dsm; "
+            "reconstruct_dsm(%r, %r, MatcherSettings(%r), adjust=%r, height_range=%r, resolution=%r)") % (
+        str(ROOT / "scripts"), views, out, method, adjust, heights, resolution)
     wall, peak, _ = timed([str(ROOT / ".venv" / "bin" / "python"), "-c", code])
     return wall, peak
+
+
+def against_peer(ours: str, peer: str) -> dict:
+    """Our DSM against the peer's: median, NMAD and the share within 1 m of the difference (raw
+    and after Nuth & Kääb), the shift, and the share of the peer's valid cells we cover."""
+    from tcsatmvs.engine.accuracy import evaluate_dsm
+    from tcsatmvs.engine.accuracy.grids import open_raster, read_on_grid
+
+    ev = evaluate_dsm(ours, peer, coregister=True)
+    s = ev.summary
+    p = open_raster(peer)
+    mine = read_on_grid(open_raster(ours), p.grid, "near")
+    theirs = read_on_grid(p, p.grid)
+    cover = float(np.isfinite(mine[np.isfinite(theirs)]).mean())
+    d = mine - theirs
+    d = d[np.isfinite(d)]
+    within = float(np.mean(np.abs(d) < 1.0))
+    within_co = float(np.mean(np.abs(d - np.median(d)) < 1.0))
+    return {"median": s["median"], "nmad": s["nmad"], "cells": s["valid_cells"], "shift": s["shift"],
+            "co_nmad": s["coregistered"]["nmad"], "within_1m": within, "within_1m_about_median": within_co,
+            "covers_peer": cover}
+
+
+def real_scene(name: str, views: list[str], heights, methods: list[str], adjusts: list[str],
+               resolution: float) -> None:
+    with tempfile.TemporaryDirectory() as tmp:
+        runs = []
+        for adjust in adjusts:
+            for method in methods:
+                out = os.path.join(tmp, f"ours_{method}_{adjust}.tif")
+                t, m = run_ours(views, out, resolution, method, adjust, heights)
+                runs.append((adjust, out, t, m, json.loads(Path(out).with_suffix(".json").read_text())))
+        epsg = int(runs[0][4]["crs"].split(":")[1])
+        mid = float(np.mean(heights)) if heights else float(np.mean(runs[0][4]["height_range_m"]))
+        t_cars, m_cars, cars_dsm = run_cars(views, tmp, resolution, epsg, mid)
+        print(f"{name}, {resolution:g} m cells, our DSMs against CARS's; CARS {t_cars:.1f} s "
+              f"{m_cars:.2f} GiB", flush=True)
+        for adjust, out, t, m, summary in runs:
+            a = against_peer(out, cars_dsm)
+            sh = a["shift"]
+            print(f"  {summary['method']:8s} adjust={adjust:6s} {t:6.1f} s {m:4.2f} GiB ({t / t_cars:.2f} × CARS): "
+                  f"median "
+                  f"{a['median']:+.2f} m, NMAD {a['nmad']:.2f} m (co-registered {a['co_nmad']:.2f} m), within 1 m "
+                  f"{100 * a['within_1m']:.1f} % ({100 * a['within_1m_about_median']:.1f} % about the median), "
+                  f"covers {100 * a['covers_peer']:.1f} % of CARS's cells, Nuth & Kääb shift "
+                  f"({sh['dx']:+.2f}, {sh['dy']:+.2f}, {sh['dz']:+.2f}) m over {a['cells']} cells", flush=True)
 
 
 def score(dsm: str, truth: str, coverage: str, n_views: int) -> dict:
@@ -115,7 +163,11 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--size", type=int, default=1024)
     ap.add_argument("--seed", type=int, default=101)
+    ap.add_argument("--skip-synthetic", action="store_true")
     ap.add_argument("--skip-real", action="store_true")
+    ap.add_argument("--methods", default="gccc,tcsatmvs", help="our matchers on the real views (comma-separated)")
+    ap.add_argument("--adjust", default="shift", help="our orientation: none, shift (default) or affine; "
+                    "comma-separated to compare them on the real views in one run")
     args = ap.parse_args()
     sys.path.insert(0, str(ROOT / "scripts"))
     from _package import import_package
@@ -123,42 +175,37 @@ def main() -> None:
     import_package()
     from tcsatmvs.engine.synthetic import make_scene
 
-    with tempfile.TemporaryDirectory() as tmp:
-        scene = Path(tmp) / "scene"
-        make_scene(str(scene), seed=args.seed, size=(args.size, args.size), terrain="mixed")
-        meta = json.loads((scene / "scene.json").read_text())
-        views = [str(scene / v["file"]) for v in meta["view"]]
-        nadir = meta["nadir_view"]
-        views = [views[nadir]] + [v for i, v in enumerate(views) if i != nadir]
-        epsg = int(meta["crs"].split(":")[1])
-        res = 2.5 * meta["gsd_m"]
-        mean_h = float(np.mean(meta["height_range_m"]))
-        ours = os.path.join(tmp, "ours.tif")
-        t_ours, m_ours = run_ours(views, ours, res)
-        t_cars, m_cars, cars_dsm = run_cars(views, tmp, res, epsg, mean_h)
-        print(f"synthetic {args.size}² 'mixed' seed {args.seed}, {res:.2f} m cells, scored against the truth:")
-        for name, path, t, m in (("ours (GCCC)", ours, t_ours, m_ours), ("CARS 1.3", cars_dsm, t_cars, m_cars)):
-            s = score(path, str(scene / "dsm.tif"), str(scene / "coverage.tif"), len(views))
-            print(f"  {name:12s} {t:7.1f} s {m:5.2f} GiB  MAE {s['mae']:.2f} m, RMSE {s['rmse']:.2f} m, "
-                  f"< 2.5 m {100 * s['within_2_5m']:.1f}%, completeness {100 * s['completeness']:.1f}%")
-    triplet = sorted((ROOT.parent / "shared" / "data" / "pleiades_triplet").glob("img_*.tif"))
-    if args.skip_real or len(triplet) != 3:
+    if not args.skip_synthetic:
+        with tempfile.TemporaryDirectory() as tmp:
+            scene = Path(tmp) / "scene"
+            make_scene(str(scene), seed=args.seed, size=(args.size, args.size), terrain="mixed")
+            meta = json.loads((scene / "scene.json").read_text())
+            views = [str(scene / v["file"]) for v in meta["view"]]
+            nadir = meta["nadir_view"]
+            views = [views[nadir]] + [v for i, v in enumerate(views) if i != nadir]
+            epsg = int(meta["crs"].split(":")[1])
+            res = 2.5 * meta["gsd_m"]
+            mean_h = float(np.mean(meta["height_range_m"]))
+            ours = os.path.join(tmp, "ours.tif")
+            t_ours, m_ours = run_ours(views, ours, res, "gccc", args.adjust.split(",")[0])
+            t_cars, m_cars, cars_dsm = run_cars(views, tmp, res, epsg, mean_h)
+            print(f"synthetic {args.size}² 'mixed' seed {args.seed}, {res:.2f} m cells, scored against the truth:")
+            for name, path, t, m in (("ours (GCCC)", ours, t_ours, m_ours), ("CARS 1.3", cars_dsm, t_cars, m_cars)):
+                s = score(path, str(scene / "dsm.tif"), str(scene / "coverage.tif"), len(views))
+                print(f"  {name:12s} {t:7.1f} s {m:5.2f} GiB  MAE {s['mae']:.2f} m, RMSE {s['rmse']:.2f} m, "
+                      f"< 2.5 m {100 * s['within_2_5m']:.1f}%, completeness {100 * s['completeness']:.1f}%",
+                      flush=True)
+    if args.skip_real:
         return
-    with tempfile.TemporaryDirectory() as tmp:
-        views = [str(triplet[1]), str(triplet[0]), str(triplet[2])]  # img_02 is the reference
-        ours = os.path.join(tmp, "ours.tif")
-        t_ours, m_ours = run_ours(views, ours, 0.5)
-        summary = json.loads(Path(ours).with_suffix(".json").read_text())
-        epsg = int(summary["crs"].split(":")[1])
-        t_cars, m_cars, cars_dsm = run_cars(views, tmp, 0.5, epsg, 200.0)
-        from tcsatmvs.engine.accuracy import evaluate_dsm
-
-        s = evaluate_dsm(ours, cars_dsm, coregister=True).summary
-        print("Pléiades triplet, 0.5 m cells, our DSM against CARS':")
-        print(f"  ours {t_ours:.1f} s {m_ours:.2f} GiB; CARS {t_cars:.1f} s {m_cars:.2f} GiB; "
-              f"median difference {s['median']:+.2f} m, NMAD {s['nmad']:.2f} m, "
-              f"cells valid in both {s['valid_cells']}, co-registered shift "
-              f"({s['shift']['dx']:.2f}, {s['shift']['dy']:.2f}, {s['shift']['dz']:.2f}) m")
+    data = ROOT.parent / "shared" / "data"
+    triplet = sorted((data / "pleiades_triplet").glob("img_*.tif"))
+    methods = args.methods.split(",")
+    if len(triplet) == 3:  # img_02 is the reference
+        real_scene("Pléiades triplet", [str(triplet[1]), str(triplet[0]), str(triplet[2])], None, methods,
+                   args.adjust.split(","), 0.5)
+    pair = sorted((data / "pleiades_pair").glob("img_*.tif"))
+    if len(pair) == 2:
+        real_scene("Pléiades pair", [str(p) for p in pair], (2200.0, 2450.0), methods, args.adjust.split(","), 0.5)
 
 
 if __name__ == "__main__":

@@ -3,7 +3,7 @@
 Layers, each importing only those below it (``tests/test_layers.py`` checks it):
 base (``errors``, ``atomic``, ``geotiff``, ``device``, ``progress``) → ``rpc`` → ``sensor``,
 ``views``, ``fusion``, ``accuracy`` → ``synthetic`` → ``datasets`` → ``matching`` (GCCC),
-``network`` → ``pipeline`` (the matcher registry, tiles, consistency, the DSM).
+``network``, ``orientation`` → ``pipeline`` (the matcher registry, tiles, consistency, the DSM).
 """
 from .errors import EngineError, RPCError
 

@@ -13,9 +13,10 @@ from tcsatmvs.engine.orientation.tiepoints import TiePoints
 from tcsatmvs.engine.views import load_views
 
 #: what is planted: the nadir view exact, one off-nadir view's offsets moved by (+1.5, −1.0) px,
-#: the other's RPC off by an affine
+#: the other's RPC off by an affine (its linear part up to 0.25 px at the image's edges, about
+#: what the real triplet's views show)
 SHIFT = (1.5, -1.0)
-AFFINE = {"a0": -0.8, "a1": 0.6, "a2": -0.3, "b0": 0.5, "b1": 0.2, "b2": 0.4}
+AFFINE = {"a0": -0.8, "a1": 0.15, "a2": -0.1, "b0": 0.5, "b1": 0.1, "b2": 0.15}
 
 
 def _write(path, src, rpc):
@@ -146,3 +147,31 @@ def test_bad_input_is_named(planted, tmp_path):
         flat.append(str(tmp_path / f"flat_{k}.tif"))
     with pytest.raises(PipelineError, match="flat_0.tif and .*flat_1.tif: 0 tie points found"):
         orient_views(load_views(flat), (lo, hi))
+
+
+def test_the_default_orientation_mends_the_dsm_of_biased_views(planted, mixed512, tmp_path):
+    """The DSM from the biased views with the pipeline's default (adjust="shift") is within 5 % of
+    the unbiased views' MAE, once its height datum — which tie points alone cannot observe (the
+    views' errors along the epipolar curves are a common height) — is removed by Nuth & Kääb;
+    without the orientation it is worse; the summary records what was applied."""
+    from tcsatmvs.engine.accuracy import evaluate_dsm
+    from tcsatmvs.engine.pipeline import MatcherSettings, reconstruct_dsm
+
+    biased, truth, meta = planted
+    gccc = MatcherSettings("gccc")
+    region = dict(region=str(mixed512 / "coverage.tif"), region_min=3, coregister=True,
+                  reference_resampling="max")
+
+    def mae(views, name, **kw):
+        s = reconstruct_dsm(views, str(tmp_path / f"{name}.tif"), gccc, **kw)
+        ev = evaluate_dsm(str(tmp_path / f"{name}.tif"), str(mixed512 / "dsm.tif"), **region).summary
+        return ev["coregistered"]["mae"], s
+
+    unbiased, _ = mae([v.path for v in truth], "unbiased", adjust="none")
+    adjusted, summary = mae(biased, "adjusted")
+    raw, _ = mae(biased, "raw", adjust="none")
+    assert adjusted <= 1.05 * unbiased < raw, (unbiased, adjusted, raw)
+    o = summary["orientation"]
+    assert o["model"] == "shift" and o["reference"] == biased[0] and len(o["views"]) == 3
+    with pytest.raises(PipelineError, match="adjust must be one of none, shift, affine"):
+        reconstruct_dsm(biased, str(tmp_path / "x.tif"), gccc, adjust="projective")
