@@ -43,6 +43,18 @@ def heightmap_scores(scene: Path, meta: dict, maps: str) -> dict:
     return heightmap_metrics(np.concatenate(est), np.concatenate(truth))
 
 
+def gccc_params(args):
+    """GCCCParams with --window and --sgm, or None for the defaults."""
+    from tcsatmvs.engine.matching import GCCCParams
+
+    kw = {}
+    if args.window:
+        kw["window"] = args.window
+    if args.sgm:
+        kw["sgm_p1"], kw["sgm_p2"] = (float(v) for v in args.sgm.split(","))
+    return GCCCParams(**kw) if kw else None
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--size", type=int, default=1024)
@@ -57,6 +69,7 @@ def main() -> None:
     ap.add_argument("--adapt", type=int, default=300, help="adaptation iterations of tcsatmvs+adapt (default 300)")
     ap.add_argument("--median", type=int, help="median size of the height maps (default the pipeline's)")
     ap.add_argument("--window", type=int, help="GCCC correlation window (default GCCCParams')")
+    ap.add_argument("--sgm", help="GCCC's semi-global penalties P1,P2 (default GCCCParams'; 0,0 = none)")
     ap.add_argument("--model", help="network weights (default models/tcsatmvs_synthetic.pt)")
     ap.add_argument("--adjust", default="shift", help="orient the views first: none, shift (the pipeline's "
                     "default) or affine")
@@ -70,7 +83,6 @@ def main() -> None:
     from demo import rasterize_ground_truth
 
     from tcsatmvs.engine.accuracy import evaluate_dsm
-    from tcsatmvs.engine.matching import GCCCParams
     from tcsatmvs.engine.pipeline import FusionSettings, MatcherSettings, reconstruct_dsm
     from tcsatmvs.engine.pipeline.matchers import NetworkMatcher
     from tcsatmvs.engine.synthetic import make_scene
@@ -106,7 +118,7 @@ def main() -> None:
             base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
             t = time.perf_counter()
             matcher = MatcherSettings(method.split("+")[0], model_path=args.model,
-                                      gccc=GCCCParams(window=args.window) if args.window else None,
+                                      gccc=gccc_params(args),
                                       adapt_iterations=args.adapt if method.endswith("+adapt") else 0)
             s = reconstruct_dsm(views, f"{tmp}/dsm_{method}.tif", matcher, FusionSettings(median_size=args.median),
                                 args.adjust,

@@ -42,6 +42,16 @@ class GCCCParams:
     window: Optional[int] = None  # correlation window (pixels, odd); None: from the GSD (window_for_gsd)
     band: float = 2.0          # finer search half-width, in pixels of parallax at the coarser level
     min_score: float = 0.5     # SNCC below this: no height
+    #: Newton steps on the continuous SNCC(h) after the finest level (0 = none): the best plane and
+    #: a parabola through its neighbours lock onto the plane grid; these steps, on bicubic samples
+    #: ``refine_step_px`` of parallax either side of the estimate, move it to the score's maximum
+    refine_iterations: int = 0
+    refine_step_px: float = 0.15
+    #: semi-global aggregation of the cost 1 − SNCC over 8 directions at every level (sgm.py): P1
+    #: for a step of one plane between neighbours, P2 for a larger jump; 0, 0 = none. Chosen on the
+    #: real triplet against CARS and checked on a synthetic scene (docs/orientation.md)
+    sgm_p1: float = 0.1
+    sgm_p2: float = 0.6
 
 
 #: ground extent (m) of the automatic correlation window, and its smallest size in pixels (5 px up
@@ -78,8 +88,9 @@ def _ncc(ref, warped, window: int):
     return cov / (vr * vw).sqrt()
 
 
-def _sweep(ref, sources, warps, heights, window: int, chunk: int = 8):
-    """SNCC of every plane: ``heights`` (K, H, W) → scores (K, H, W) (−1 where no source sees)."""
+def _sweep(ref, sources, warps, heights, window: int, chunk: int = 8, mode: str = "bilinear"):
+    """SNCC of every plane: ``heights`` (K, H, W) → scores (K, H, W) (−1 where no source sees);
+    the sources sampled by ``mode`` ("bilinear" or "bicubic")."""
     import torch
     import torch.nn.functional as F
 
@@ -95,7 +106,7 @@ def _sweep(ref, sources, warps, heights, window: int, chunk: int = 8):
             inside = (col >= -0.5) & (col <= cols_s - 0.5) & (row >= -0.5) & (row <= rows_s - 0.5)
             grid = torch.stack([2 * col / max(cols_s - 1, 1) - 1, 2 * row / max(rows_s - 1, 1) - 1], -1)
             warped = F.grid_sample(src[None, None].expand(h.shape[0], 1, rows_s, cols_s), grid,
-                                   mode="bilinear", padding_mode="border", align_corners=True)[:, 0]
+                                   mode=mode, padding_mode="border", align_corners=True)[:, 0]
             score = _ncc(ref[None], warped, window)
             total += torch.where(inside, score, torch.zeros_like(score))
             count += inside.to(torch.float32)
@@ -191,15 +202,46 @@ def gccc_height_map(
             heights = (centre[None] + offsets[:, None, None]).clamp(h_lo, h_hi)
         coarse_metres_per_px = metres_per_px
         scores = _sweep(ref_l, srcs_l, warps, heights, window)
-        height, conf, interior = _refine(scores, heights)
+        if params.sgm_p1 > 0 or params.sgm_p2 > 0:
+            from .sgm import sgm
+
+            aggregated = -sgm(1.0 - scores, params.sgm_p1, max(params.sgm_p2, params.sgm_p1))
+            height, _, interior = _refine(aggregated, heights)
+            conf = scores.gather(0, aggregated.argmax(0)[None])[0]
+        else:
+            height, conf, interior = _refine(scores, heights)
         if level == 0:
             # pixels with no usable match at the coarsest level keep their neighbours' height
             height = _fill(height, conf > params.min_score)
         if progress is not None:
             progress((level + 1) / levels)
+    if params.refine_iterations > 0:
+        height, conf = _refine_continuous(ref_l, srcs_l, warps, height, conf, window,
+                                          params.refine_step_px / max(px_per_m, 1e-9), params.refine_iterations)
     valid = (conf > params.min_score) & interior
     out = torch.where(valid, height, torch.full_like(height, float("nan")))
     return out.cpu().numpy().astype(np.float32), conf.cpu().numpy().astype(np.float32)
+
+
+def _refine_continuous(ref, sources, warps, height, conf, window: int, step_m: float, iterations: int):
+    """Newton steps towards the maximum of the continuous SNCC(h) at every pixel: the score on
+    bicubic samples at h − δ, h, h + δ (δ = ``step_m`` metres), the step of the parabola through
+    them, at most δ · 2 each time. Pixels whose score falls keep their height (→ (height, conf))."""
+    import torch
+
+    h = height.clone()
+    best = conf.clone()
+    for _ in range(iterations):
+        hs = torch.stack([h - step_m, h, h + step_m])
+        s = _sweep(ref, sources, warps, hs, window, mode="bicubic")
+        sm, s0, sp = s[0], s[1], s[2]
+        denom = sm - 2 * s0 + sp
+        offset = torch.where(denom < -1e-6, 0.5 * (sm - sp) / denom, torch.zeros_like(s0)).clamp(-2.0, 2.0)
+        h = h + offset * step_m
+        best = s0
+    final = _sweep(ref, sources, warps, h[None], window, mode="bicubic")[0]
+    better = final >= best - 1e-3
+    return torch.where(better, h, height), torch.where(better, final, conf)
 
 
 def _fill(height, ok):

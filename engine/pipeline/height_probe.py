@@ -37,6 +37,9 @@ MIN_MARGIN_M = 25.0
 NARROW_IF_BELOW = 0.5
 #: fewer probe pixels with a height than this share of the probe: keep the given range
 MIN_VALID_SHARE = 0.05
+#: the probe's GCCC: two levels, no semi-global aggregation (the network's search ranges were
+#: measured with it so; its percentiles already discard stray matches)
+PROBE_PARAMS = GCCCParams(levels=2, sgm_p1=0.0, sgm_p2=0.0)
 
 
 def downsample(img: np.ndarray, f: int) -> np.ndarray:
@@ -60,7 +63,7 @@ def probe_height_range(ref_img: np.ndarray, ref_rpc: RPCModel, src_imgs: Sequenc
     srcs = [downsample(s, factor) for s in src_imgs]
     rpc_f = 1.0 / factor
     h, _ = gccc_height_map(ref, ref_rpc.scale(rpc_f), srcs, [r.scale(rpc_f) for r in src_rpcs], (lo, hi),
-                           params or GCCCParams(levels=2), device)
+                           params or PROBE_PARAMS, device)
     h = nan_median_filter(h, MEDIAN)
     v = h[np.isfinite(h)]
     if v.size < MIN_VALID_SHARE * h.size:
