@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import contextlib
 import os
+import shutil
 import tempfile
 from typing import Iterator
 
@@ -40,6 +41,25 @@ def atomic_output(path: str) -> Iterator[str]:
         for leftover in (tmp, tmp + ".aux.xml"):
             if os.path.exists(leftover):
                 os.unlink(leftover)
+        raise
+
+
+@contextlib.contextmanager
+def atomic_folder(path: str, prefix: str = ".tmp-") -> Iterator[str]:
+    """Yield a temporary folder beside ``path``; when the block succeeds it replaces ``path`` (a
+    folder there is removed first: the caller has checked that it may go). On any error (or
+    cancellation) the temporary folder is removed and ``path`` is left as it was."""
+    path = os.path.abspath(path)
+    parent = os.path.dirname(path)
+    os.makedirs(parent, exist_ok=True)
+    tmp = tempfile.mkdtemp(dir=parent, prefix=prefix)
+    try:
+        yield tmp
+        if os.path.exists(path):
+            shutil.rmtree(path)
+        os.replace(tmp, path)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
         raise
 
 

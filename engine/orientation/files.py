@@ -10,10 +10,9 @@ from __future__ import annotations
 
 import json
 import os
-import shutil
-import tempfile
 from typing import Callable, Optional, Sequence
 
+from ..atomic import atomic_folder
 from ..errors import PipelineError
 from ..progress import Progress
 from ..views import height_range, prepare
@@ -84,10 +83,7 @@ def adjust_rpc_files(paths: Sequence[str], out_folder: str, model: str = "shift"
     for entry, name in zip(report["views"], names):
         entry["file"] = name
     report["reference"] = None if report["reference"] is None else os.path.basename(report["reference"])
-    parent = os.path.dirname(out_folder)
-    os.makedirs(parent, exist_ok=True)
-    tmp = tempfile.mkdtemp(dir=parent, prefix=".tmp-adjust-")
-    try:
+    with atomic_folder(out_folder, ".tmp-adjust-") as tmp:  # an empty folder there may go
         progress(0.95, "writing the adjusted views")
         for v, stem, entry in zip(o.views, stems, report["views"]):
             write_vrt(v.path, v.rpc, os.path.join(tmp, f"{stem}.vrt"))
@@ -95,11 +91,5 @@ def adjust_rpc_files(paths: Sequence[str], out_folder: str, model: str = "shift"
         with open(os.path.join(tmp, "adjustment.json"), "w", encoding="utf-8") as f:
             json.dump(report, f, indent=2)
         progress.check()
-        if os.path.isdir(out_folder):
-            os.rmdir(out_folder)
-        os.replace(tmp, out_folder)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
     progress(1.0, "done")
     return report

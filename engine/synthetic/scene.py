@@ -13,8 +13,6 @@ from __future__ import annotations
 import dataclasses
 import json
 import os
-import shutil
-import tempfile
 import time
 from typing import Callable, Optional, Sequence
 
@@ -22,6 +20,7 @@ import numpy as np
 from pyproj import Transformer
 from scipy import ndimage
 
+from ..atomic import atomic_folder
 from ..errors import SceneError
 from ..geotiff import write_geotiff
 from ..progress import Progress
@@ -98,18 +97,9 @@ def make_scene(
     if os.path.exists(out_dir) and os.listdir(out_dir) and not overwrite:
         raise SceneError(f"{out_dir}: folder exists and is not empty")
     progress = Progress.of(progress, is_canceled)
-    parent = os.path.dirname(out_dir)
-    os.makedirs(parent, exist_ok=True)
-    tmp = tempfile.mkdtemp(dir=parent, prefix=".tmp-scene-")
     timings: dict[str, float] = {}
-    try:
+    with atomic_folder(out_dir, ".tmp-scene-") as tmp:
         info = _generate(tmp, seed, width, height, terrain, views, gsd, center, roll, progress, timings)
-        if os.path.exists(out_dir):
-            shutil.rmtree(out_dir)
-        os.replace(tmp, out_dir)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
     info["timings_s"] = timings  # returned, not stored: the files stay byte-identical
     return info
 
