@@ -9,11 +9,11 @@ from qgis.core import (
     QgsProcessingParameterEnum,
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterFolderDestination,
-    QgsProcessingParameterMultipleLayers,
     QgsProcessingParameterRasterLayer,
 )
 
 from .base import BaseAlgorithm
+from .view_parameters import add_inputs_parameter, read_inputs_parameter
 
 MODELS = ("Shift (2 parameters a view)", "Affine (6 parameters a view)")
 ENGINE_MODELS = ("shift", "affine")
@@ -35,9 +35,7 @@ class AdjustRpcAlgorithm(BaseAlgorithm):
     )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
-        self.add(QgsProcessingParameterMultipleLayers(
-            "INPUTS", self.tr("Views (rasters with RPCs)"), QgsProcessing.TypeRaster), self.tr(
-            "Two or more images of the same ground, each with an RPC (on the command line, repeat INPUTS=)."))
+        add_inputs_parameter(self)
         self.add(QgsProcessingParameterRasterLayer(
             "REFERENCE", self.tr("Reference view (optional)"), optional=True), self.tr(
             "The view held fixed when there are no control points; default the most nadir one."))
@@ -88,9 +86,7 @@ class AdjustRpcAlgorithm(BaseAlgorithm):
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
         from ..engine.orientation.files import adjust_rpc_files
 
-        paths = [layer.source().split("|")[0] for layer in self.parameterAsLayerList(parameters, "INPUTS", context)]
-        if len(paths) < 2:
-            raise QgsProcessingException(self.tr("At least two views are needed, got {}").format(len(paths)))
+        paths = read_inputs_parameter(self, parameters, context)
         ref = self.parameterAsRasterLayer(parameters, "REFERENCE", context)
         gcps = self._control_points(parameters, context, feedback)
         folder = self.parameterAsString(parameters, "OUTPUT_FOLDER", context)

@@ -17,6 +17,7 @@ from .view_parameters import (
     add_memory_parameter,
     add_output_grid_parameters,
     add_view_parameters,
+    layer_paths,
     optional_number,
     read_adjust_parameter,
     read_matcher_parameters,
@@ -24,10 +25,6 @@ from .view_parameters import (
 )
 
 AGGREGATIONS = ("max", "median", "mean")
-
-
-def _paths(alg, parameters, name, context):
-    return [layer.source().split("|")[0] for layer in alg.parameterAsLayerList(parameters, name, context)]
 
 
 class EstimateHeightMapsAlgorithm(BaseAlgorithm):
@@ -124,9 +121,9 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
         from ..engine.pipeline import FusionSettings, fuse_height_maps
 
-        maps = _paths(self, parameters, "HEIGHT_MAPS", context)
-        confs = _paths(self, parameters, "CONFIDENCES", context) if parameters.get("CONFIDENCES") else None
-        sigmas = _paths(self, parameters, "SIGMAS", context) if parameters.get("SIGMAS") else None
+        maps = layer_paths(self, parameters, "HEIGHT_MAPS", context)
+        confs = layer_paths(self, parameters, "CONFIDENCES", context) if parameters.get("CONFIDENCES") else None
+        sigmas = layer_paths(self, parameters, "SIGMAS", context) if parameters.get("SIGMAS") else None
         crs = self.parameterAsCrs(parameters, "CRS", context)
         out = self.parameterAsOutputLayer(parameters, "OUTPUT", context)
         points = self.parameterAsFileOutput(parameters, "OUTPUT_POINTS", context) \

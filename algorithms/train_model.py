@@ -12,7 +12,7 @@ from qgis.core import (
 )
 
 from .base import BaseAlgorithm, require_torch
-from .view_parameters import DEVICES, optional_number
+from .view_parameters import DEVICES, layer_paths, optional_number
 
 
 class TrainModelAlgorithm(BaseAlgorithm):
@@ -105,8 +105,7 @@ class TrainModelAlgorithm(BaseAlgorithm):
         rows, cols = number("CROP_ROWS"), number("CROP_COLS")
         if (rows is None) != (cols is None):
             raise QgsProcessingException(self.tr("Give both crop rows and crop columns, or neither"))
-        real_paths = [layer.source().split("|")[0] for layer in
-                      self.parameterAsLayerList(parameters, "REAL_VIEWS", context)]
+        real_paths = layer_paths(self, parameters, "REAL_VIEWS", context)
         real = ()
         if real_paths:
             lo, hi = (optional_number(self, parameters, n, context) for n in ("REAL_HEIGHT_MIN", "REAL_HEIGHT_MAX"))

@@ -25,11 +25,29 @@ ADJUSTMENTS = ("None (the RPCs as delivered)", "Shift (tie points, 2 parameters 
 ENGINE_ADJUSTMENTS = ("none", "shift", "affine")
 
 
-def add_view_parameters(alg) -> None:
-    """INPUTS, REFERENCE, METHOD, MODEL, DEVICE, HEIGHT_MIN, HEIGHT_MAX."""
+def layer_paths(alg, parameters, name, context) -> list[str]:
+    """The files of a multiple-layers parameter (a layer's source without its ``|`` options)."""
+    return [layer.source().split("|")[0] for layer in alg.parameterAsLayerList(parameters, name, context)]
+
+
+def add_inputs_parameter(alg) -> None:
+    """INPUTS: the views."""
     alg.add(QgsProcessingParameterMultipleLayers(
         "INPUTS", alg.tr("Views (rasters with RPCs)"), QgsProcessing.TypeRaster), alg.tr(
         "Two or more images of the same ground, each with an RPC (on the command line, repeat INPUTS=)."))
+
+
+def read_inputs_parameter(alg, parameters, context) -> list[str]:
+    """The view paths of INPUTS; fewer than two is an error."""
+    paths = layer_paths(alg, parameters, "INPUTS", context)
+    if len(paths) < 2:
+        raise QgsProcessingException(alg.tr("At least two views are needed, got {}").format(len(paths)))
+    return paths
+
+
+def add_view_parameters(alg) -> None:
+    """INPUTS, REFERENCE, METHOD, MODEL, DEVICE, HEIGHT_MIN, HEIGHT_MAX."""
+    add_inputs_parameter(alg)
     alg.add(QgsProcessingParameterRasterLayer(
         "REFERENCE", alg.tr("Reference view (optional)"), optional=True), alg.tr(
         "The view whose geometry leads; default the most nadir one. Every view serves as reference in "
@@ -118,9 +136,7 @@ def optional_number(alg, parameters, name, context):
 
 def read_view_parameters(alg, parameters, context):
     """(view paths, reference path or None, (height min, height max) with None for unset)."""
-    paths = [layer.source().split("|")[0] for layer in alg.parameterAsLayerList(parameters, "INPUTS", context)]
-    if len(paths) < 2:
-        raise QgsProcessingException(alg.tr("At least two views are needed, got {}").format(len(paths)))
+    paths = read_inputs_parameter(alg, parameters, context)
     ref = alg.parameterAsRasterLayer(parameters, "REFERENCE", context)
     heights = tuple(optional_number(alg, parameters, n, context) for n in ("HEIGHT_MIN", "HEIGHT_MAX"))
     return paths, (ref.source().split("|")[0] if ref else None), heights
