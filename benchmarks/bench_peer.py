@@ -3,8 +3,15 @@
 Run: ``make bench-peer`` (it makes ``.cars-venv`` with ``pip install cars``, never touching the
 plugin's venv).  On a synthetic scene both DSMs are scored against the ground truth (where all
 views see the ground, the truth aggregated by maximum onto each DSM's grid, as for our
-benchmark); on the real Pléiades triplet the two DSMs are compared with each other.  Wall time
+benchmark); on the real Pléiades views the two DSMs are compared with each other.  Wall time
 and peak memory (of the whole process tree, from ``/usr/bin/time``) are printed for both.
+
+On real views CARS runs twice: on the RPCs as delivered (what a user of CARS gets by default) and
+on the views oriented by our Adjust RPCs (the same VRTs a user of the plugin gets), so that the
+comparison can tell the matchers apart from the orientation. ``--peer-pairs`` also runs CARS on
+each pair of the reference with another view and prints how far those pairs' DSMs lie apart:
+CARS corrects each pair's epipolar rows, not the views' pointing along the epipolar lines
+(docs/orientation.md).
 
 CARS is configured as its 1.3 documentation and our earlier runs say: multiprocessing with 2
 workers, the reference paired with every other view, a flat initial elevation at the scene's
@@ -123,8 +130,44 @@ def against_peer(ours: str, peer: str) -> dict:
             "covers_peer": cover}
 
 
+def oriented_views(views: list[str], folder: str) -> list[str]:
+    """The views oriented by our Adjust RPCs (shift, the first view held fixed): the VRTs, in order."""
+    from tcsatmvs.engine.orientation.files import adjust_rpc_files
+
+    summary = adjust_rpc_files(views, folder, reference=views[0])
+    return [os.path.join(folder, v["vrt"]) for v in summary["views"]]
+
+
+def difference(a: str, b: str) -> tuple[float, float, int]:
+    """(median, NMAD, cells) of DSM ``a`` − DSM ``b`` where both are valid, on ``b``'s grid."""
+    from tcsatmvs.engine.accuracy.grids import open_raster, read_on_grid
+
+    g = open_raster(b)
+    d = read_on_grid(open_raster(a), g.grid, "near") - read_on_grid(g, g.grid)
+    d = d[np.isfinite(d)]
+    med = float(np.median(d))
+    return med, float(1.4826 * np.median(np.abs(d - med))), int(d.size)
+
+
+def cars_pairs(views: list[str], tmp: str, tag: str, resolution: float, epsg: int, mid: float) -> None:
+    """CARS on each pair (the first view with every other) alone, and how far apart their DSMs
+    lie: CARS corrects each pair's epipolar rows from its sparse matches, not the views' pointing
+    along the epipolar lines, so each pair's heights carry its own bias."""
+    dsms = []
+    for i, v in enumerate(views[1:], 1):
+        out = os.path.join(tmp, f"cars_{tag}_pair{i}")
+        os.makedirs(out)
+        dsms.append((Path(v).stem, run_cars([views[0], v], out, resolution, epsg, mid)[2]))
+    for i in range(len(dsms)):
+        for j in range(i + 1, len(dsms)):
+            med, nmad, cells = difference(dsms[i][1], dsms[j][1])
+            print(f"  CARS on the {tag} RPCs, pair ({Path(views[0]).stem}, {dsms[i][0]}) − pair "
+                  f"({Path(views[0]).stem}, {dsms[j][0]}): median {med:+.2f} m, NMAD {nmad:.2f} m over "
+                  f"{cells} cells", flush=True)
+
+
 def real_scene(name: str, views: list[str], heights, methods: list[str], adjusts: list[str],
-               resolution: float) -> None:
+               resolution: float, peers: list[str], pairs: bool) -> None:
     with tempfile.TemporaryDirectory() as tmp:
         runs = []
         for adjust in adjusts:
@@ -134,18 +177,26 @@ def real_scene(name: str, views: list[str], heights, methods: list[str], adjusts
                 runs.append((adjust, out, t, m, json.loads(Path(out).with_suffix(".json").read_text())))
         epsg = int(runs[0][4]["crs"].split(":")[1])
         mid = float(np.mean(heights)) if heights else float(np.mean(runs[0][4]["height_range_m"]))
-        t_cars, m_cars, cars_dsm = run_cars(views, tmp, resolution, epsg, mid)
-        print(f"{name}, {resolution:g} m cells, our DSMs against CARS's; CARS {t_cars:.1f} s "
-              f"{m_cars:.2f} GiB", flush=True)
-        for adjust, out, t, m, summary in runs:
-            a = against_peer(out, cars_dsm)
-            sh = a["shift"]
-            print(f"  {summary['method']:8s} adjust={adjust:6s} {t:6.1f} s {m:4.2f} GiB ({t / t_cars:.2f} × CARS): "
-                  f"median "
-                  f"{a['median']:+.2f} m, NMAD {a['nmad']:.2f} m (co-registered {a['co_nmad']:.2f} m), within 1 m "
-                  f"{100 * a['within_1m']:.1f} % ({100 * a['within_1m_about_median']:.1f} % about the median), "
-                  f"covers {100 * a['covers_peer']:.1f} % of CARS's cells, Nuth & Kääb shift "
-                  f"({sh['dx']:+.2f}, {sh['dy']:+.2f}, {sh['dz']:+.2f}) m over {a['cells']} cells", flush=True)
+        inputs = {"delivered": views}
+        if "oriented" in peers or pairs:
+            inputs["oriented"] = oriented_views(views, os.path.join(tmp, "oriented"))
+        for peer in peers:
+            out = os.path.join(tmp, f"cars_{peer}")
+            os.makedirs(out)
+            t_cars, m_cars, cars_dsm = run_cars(inputs[peer], out, resolution, epsg, mid)
+            print(f"{name}, {resolution:g} m cells, our DSMs against CARS's on the {peer} RPCs; CARS "
+                  f"{t_cars:.1f} s {m_cars:.2f} GiB", flush=True)
+            for adjust, ours, t, m, summary in runs:
+                a = against_peer(ours, cars_dsm)
+                sh = a["shift"]
+                print(f"  {summary['method']:8s} adjust={adjust:6s} {t:6.1f} s {m:4.2f} GiB ({t / t_cars:.2f} × CARS): "
+                      f"median {a['median']:+.2f} m, NMAD {a['nmad']:.2f} m (co-registered {a['co_nmad']:.2f} m), "
+                      f"within 1 m {100 * a['within_1m']:.1f} % ({100 * a['within_1m_about_median']:.1f} % about "
+                      f"the median), covers {100 * a['covers_peer']:.1f} % of CARS's cells, Nuth & Kääb shift "
+                      f"({sh['dx']:+.2f}, {sh['dy']:+.2f}, {sh['dz']:+.2f}) m over {a['cells']} cells", flush=True)
+        if pairs and len(views) > 2:
+            for tag in ("delivered", "oriented"):
+                cars_pairs(inputs[tag], tmp, tag, resolution, epsg, mid)
 
 
 def score(dsm: str, truth: str, coverage: str, n_views: int) -> dict:
@@ -168,6 +219,12 @@ def main() -> None:
     ap.add_argument("--methods", default="gccc,tcsatmvs", help="our matchers on the real views (comma-separated)")
     ap.add_argument("--adjust", default="shift", help="our orientation: none, shift (default) or affine; "
                     "comma-separated to compare them on the real views in one run")
+    ap.add_argument("--peer", default="delivered,oriented",
+                    help="CARS's input on the real views: the RPCs as delivered, the views oriented by our "
+                    "Adjust RPCs (shift), or both (comma-separated; default both)")
+    ap.add_argument("--peer-pairs", action="store_true",
+                    help="also CARS on each pair of the reference with another view, delivered and oriented, "
+                    "and the height difference between those pairs' DSMs (four more CARS runs on the triplet)")
     args = ap.parse_args()
     sys.path.insert(0, str(ROOT / "scripts"))
     from _package import import_package
@@ -202,10 +259,11 @@ def main() -> None:
     methods = args.methods.split(",")
     if len(triplet) == 3:  # img_02 is the reference
         real_scene("Pléiades triplet", [str(triplet[1]), str(triplet[0]), str(triplet[2])], None, methods,
-                   args.adjust.split(","), 0.5)
+                   args.adjust.split(","), 0.5, args.peer.split(","), args.peer_pairs)
     pair = sorted((data / "pleiades_pair").glob("img_*.tif"))
     if len(pair) == 2:
-        real_scene("Pléiades pair", [str(p) for p in pair], (2200.0, 2450.0), methods, args.adjust.split(","), 0.5)
+        real_scene("Pléiades pair", [str(p) for p in pair], (2200.0, 2450.0), methods, args.adjust.split(","), 0.5,
+                   args.peer.split(","), args.peer_pairs)
 
 
 if __name__ == "__main__":
