@@ -82,6 +82,48 @@ def test_incremental_rasterizer_equals_one_shot(agg):
     np.testing.assert_allclose(two, one, rtol=1e-6, equal_nan=True)
 
 
+def test_gaussian_incremental_equals_one_shot_on_the_same_grid():
+    from tcsatmvs.engine.fusion import Rasterizer
+
+    rng = np.random.default_rng(6)
+    x, y, z = rng.uniform(100, 400, 5000), rng.uniform(-300, -50, 5000), rng.normal(50, 10, 5000)
+    big = DSMGrid.covering(np.array([0.0, 500.0]), np.array([-400.0, 0.0]), 5.0)
+    one, _ = rasterize(x, y, z, 5.0, "gaussian", grid=big)
+    r = Rasterizer(big, "gaussian")
+    for k in range(0, 5000, 700):
+        r.add(x[k:k + 700], y[k:k + 700], z[k:k + 700])
+    two, _ = r.result(crop=False)
+    np.testing.assert_allclose(two, one, rtol=1e-6, equal_nan=True)
+
+
+def test_gaussian_weights_a_point_by_its_distance_to_each_cell_centre():
+    grid = DSMGrid(x0=0.0, y0=0.0, resolution=1.0, rows=5, cols=5)
+    # a point at the centre of cell (2, 2) and one a quarter cell east of cell (2, 3)'s centre
+    dsm, _ = rasterize([2.5, 3.75], [-2.5, -2.5], [10.0, 20.0], 1.0, "gaussian", grid=grid)
+    w = lambda d: np.exp(-d * d / (2 * 0.25))  # noqa: E731 (σ = half a cell)
+    assert dsm[2, 2] == pytest.approx(10.0)       # the second point is 1.25 cells away
+    assert dsm[2, 3] == pytest.approx((10 * w(1) + 20 * w(0.25)) / (w(1) + w(0.25)))
+    assert dsm[2, 4] == pytest.approx(20.0)       # only the second point is within a cell
+    assert dsm[1, 2] == pytest.approx(10.0) and np.isnan(dsm[0, 0]) and np.isnan(dsm[1, 4])
+
+
+def test_gaussian_is_unbiased_on_a_slope_where_the_maximum_is_not():
+    """On a plane of slope 1 sampled densely, the cell maximum lies about s · res / 2 above the
+    surface at the cell centre; the Gaussian mean lies on it."""
+    rng = np.random.default_rng(7)
+    x, y = rng.uniform(0, 100, 200_000), rng.uniform(-100, 0, 200_000)
+    z = 3.0 + 1.0 * x
+    grid = DSMGrid(0.0, 0.0, 2.0, 50, 50)
+    centre_x = grid.x0 + (np.arange(50) + 0.5) * 2.0
+    truth = 3.0 + centre_x[None, :].repeat(50, 0)
+    inner = np.s_[2:-2, 2:-2]
+    top, _ = rasterize(x, y, z, 2.0, "max", grid=grid)
+    gauss, _ = rasterize(x, y, z, 2.0, "gaussian", grid=grid)
+    assert np.median((top - truth)[inner]) > 0.9               # about s · res / 2 = 1 m
+    assert abs(np.median((gauss - truth)[inner])) < 0.02
+    assert np.quantile(np.abs(gauss - truth)[inner], 0.95) < 0.15   # the points fall at random
+
+
 def test_fill_holes_only_on_request():
     from tcsatmvs.engine.fusion import fill_holes
 

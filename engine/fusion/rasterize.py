@@ -2,7 +2,12 @@
 
 Points (UTM easting, northing, height) are binned into cells of ``resolution``
 metres; each cell keeps the maximum (as the paper does), the median or the
-mean of its points; cells without a point are NaN (nodata): no interpolation.
+mean of its points, or ("gaussian") the mean of the points within one cell of its
+centre weighted by exp(−d² / 2σ²), σ = half a cell, d the distance to the centre.
+A cell value that is not a weighted mean around its centre carries the slope: the
+maximum of the points in a cell on a slope s lies up to s · res / 2 above the
+surface at the centre, biased upwards and towards the downhill side. Cells with no
+point (within one cell, for "gaussian") are NaN (nodata): no interpolation.
 Grid convention: GDAL geotransform (x0, res, 0, y0, 0, −res), north up; cell
 (r, c) covers [x0 + c·res, x0 + (c+1)·res) × (y0 − (r+1)·res, y0 − r·res].
 """
@@ -15,7 +20,9 @@ import numpy as np
 
 from ..errors import PipelineError
 
-AGGREGATIONS = ("max", "median", "mean")
+AGGREGATIONS = ("max", "median", "mean", "gaussian")
+#: "gaussian": the radius (cells) of the points a cell takes, and the weights' σ (cells)
+GAUSSIAN_RADIUS, GAUSSIAN_SIGMA = 1.0, 0.5
 
 
 @dataclasses.dataclass
@@ -43,13 +50,38 @@ class DSMGrid:
         return cls(float(x0), float(y0), float(resolution), rows, cols)
 
 
+def gaussian_splat(grid: DSMGrid, x: np.ndarray, y: np.ndarray, z: np.ndarray,
+                   weighted: np.ndarray, weights: np.ndarray) -> None:
+    """Add every point to the cells whose centres lie within GAUSSIAN_RADIUS cells of it:
+    ``weighted`` += w·z and ``weights`` += w (both flat float64 arrays of the grid's size),
+    w = exp(−d² / 2σ²) with d the point's distance to the cell's centre, in cells."""
+    fc = (x - grid.x0) / grid.resolution - 0.5   # cell coordinates, cell centres at integers
+    fr = (grid.y0 - y) / grid.resolution - 0.5
+    c0, r0 = np.rint(fc).astype(np.int64), np.rint(fr).astype(np.int64)
+    reach = int(np.ceil(GAUSSIAN_RADIUS))
+    for dr in range(-reach, reach + 1):
+        for dc in range(-reach, reach + 1):
+            c, r = c0 + dc, r0 + dr
+            d2 = (fc - c) ** 2 + (fr - r) ** 2
+            ok = (d2 <= GAUSSIAN_RADIUS ** 2) & (r >= 0) & (r < grid.rows) & (c >= 0) & (c < grid.cols)
+            idx = r[ok] * grid.cols + c[ok]
+            w = np.exp(-d2[ok] / (2 * GAUSSIAN_SIGMA ** 2))
+            weighted += np.bincount(idx, weights=w * z[ok], minlength=weighted.size)
+            weights += np.bincount(idx, weights=w, minlength=weights.size)
+
+
+def _weighted_mean(weighted: np.ndarray, weights: np.ndarray) -> np.ndarray:
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(weights > 0, weighted / np.where(weights > 0, weights, 1), np.nan)
+
+
 def rasterize(x: np.ndarray, y: np.ndarray, z: np.ndarray, resolution: float,
               aggregation: str = "max", grid: Optional[DSMGrid] = None) -> tuple[np.ndarray, DSMGrid]:
     """Bin points into a DSM.
 
     Args:
         x, y: (N,) easting and northing in metres; z: (N,) heights in metres.
-        resolution: cell size in metres; aggregation: "max", "median" or "mean".
+        resolution: cell size in metres; aggregation: "max", "median", "mean" or "gaussian".
         grid: a given grid (points outside it are dropped), else one covering the points.
     Returns:
         ((rows, cols) float32 DSM with NaN where no point fell, the grid).
@@ -62,6 +94,10 @@ def rasterize(x: np.ndarray, y: np.ndarray, z: np.ndarray, resolution: float,
     if x.size == 0:
         raise PipelineError("no valid point to rasterize")
     grid = grid or DSMGrid.covering(x, y, resolution)
+    if aggregation == "gaussian":
+        weighted, weights = np.zeros(grid.rows * grid.cols), np.zeros(grid.rows * grid.cols)
+        gaussian_splat(grid, x, y, z, weighted, weights)
+        return _weighted_mean(weighted, weights).reshape(grid.rows, grid.cols).astype(np.float32), grid
     c = np.floor((x - grid.x0) / grid.resolution).astype(np.int64)
     r = np.floor((grid.y0 - y) / grid.resolution).astype(np.int64)
     inside = (r >= 0) & (r < grid.rows) & (c >= 0) & (c < grid.cols)
@@ -88,7 +124,8 @@ def rasterize(x: np.ndarray, y: np.ndarray, z: np.ndarray, resolution: float,
 class Rasterizer:
     """Incremental rasterization on a fixed grid: add points in chunks, bounded memory.
 
-    "max" and "mean" keep one or two float64 grids; "median" keeps the points (it needs them all).
+    "max", "mean" and "gaussian" keep one or two float64 grids; "median" keeps the points (it
+    needs them all).
     """
 
     def __init__(self, grid: DSMGrid, aggregation: str = "max") -> None:
@@ -101,6 +138,8 @@ class Rasterizer:
             self.acc = np.full(n, np.nan)
         elif aggregation == "mean":
             self.acc, self.count = np.zeros(n), np.zeros(n, np.int64)
+        elif aggregation == "gaussian":
+            self.acc, self.weights = np.zeros(n), np.zeros(n)
         else:
             self.chunks: list[tuple[np.ndarray, ...]] = []
 
@@ -113,6 +152,9 @@ class Rasterizer:
             self.chunks.append((x, y, z))
             return
         g = self.grid
+        if self.aggregation == "gaussian":
+            gaussian_splat(g, x, y, z, self.acc, self.weights)
+            return
         c = np.floor((x - g.x0) / g.resolution).astype(np.int64)
         r = np.floor((g.y0 - y) / g.resolution).astype(np.int64)
         inside = (r >= 0) & (r < g.rows) & (c >= 0) & (c < g.cols)
@@ -133,6 +175,8 @@ class Rasterizer:
             dsm, _ = rasterize(x, y, z, g.resolution, "median", grid=g)
         elif self.aggregation == "max":
             dsm = self.acc.reshape(g.rows, g.cols).astype(np.float32)
+        elif self.aggregation == "gaussian":
+            dsm = _weighted_mean(self.acc, self.weights).reshape(g.rows, g.cols).astype(np.float32)
         else:
             with np.errstate(invalid="ignore", divide="ignore"):
                 dsm = np.where(self.count > 0, self.acc / np.maximum(self.count, 1), np.nan)
