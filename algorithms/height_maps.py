@@ -24,7 +24,7 @@ from .view_parameters import (
     read_view_parameters,
 )
 
-AGGREGATIONS = ("max", "median", "mean")
+AGGREGATIONS = ("max", "median", "mean", "gaussian")
 
 
 class EstimateHeightMapsAlgorithm(BaseAlgorithm):
@@ -104,8 +104,10 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
             "for these very maps."), advanced=True)
         add_output_grid_parameters(self)
         self.add(QgsProcessingParameterEnum(
-            "AGGREGATION", self.tr("Aggregation"), [self.tr(a) for a in AGGREGATIONS], defaultValue=0), self.tr(
-            "How the points in a cell make its height: the maximum (as the paper), the median or the mean."))
+            "AGGREGATION", self.tr("Aggregation"), [self.tr(a) for a in AGGREGATIONS], defaultValue=3), self.tr(
+            "How the points make a cell's height: gaussian (default: the points within a cell of its centre, "
+            "weighted by distance, so the surface at the centre, unbiased on slopes), the maximum in the cell "
+            "(as the paper; it lies above the surface on slopes), the median or the mean."))
         self.add(QgsProcessingParameterNumber(
             "MIN_VIEWS", self.tr("Consistent with at least (other views)"), QgsProcessingParameterNumber.Integer,
             1, minValue=1), self.tr(

@@ -7,7 +7,8 @@ tri-view scene end to end within 3 minutes and 4 GB on a 2-core machine).  The s
 generated first (not timed); the DSM is scored against the scene's ground truth, and so is a
 DSM rasterized from the scene's true height maps on the same grid (the floor of the method),
 both where every view sees the ground (the scene's coverage.tif), with the 1.05 m truth
-resampled onto the DSM grid by maximum (as the DSM aggregates its points) and by bilinear.
+resampled onto the DSM grid as the DSM's cells are defined first (bilinearly, at the cell
+centres, for the default "gaussian" cells; by maximum for "max" cells) and the other way second.
 """
 from __future__ import annotations
 
@@ -67,6 +68,7 @@ def main() -> None:
                     "shipped weights unless --model), tcsatmvs+adapt (the network adapted to the views first, "
                     "--adapt iterations)")
     ap.add_argument("--adapt", type=int, default=300, help="adaptation iterations of tcsatmvs+adapt (default 300)")
+    ap.add_argument("--aggregation", help="the DSM cells' aggregation of the points (default FusionSettings')")
     ap.add_argument("--median", type=int, help="median size of the height maps (default the pipeline's)")
     ap.add_argument("--window", type=int, help="GCCC correlation window (default GCCCParams')")
     ap.add_argument("--sgm", help="GCCC's semi-global penalties P1,P2 (default GCCCParams'; 0,0 = none)")
@@ -112,6 +114,8 @@ def main() -> None:
         # clipped to the views' overlap
         region = dict(region=str(scene / "coverage.tif"), region_min=len(views))
         runs = []
+        fusion = FusionSettings(median_size=args.median,
+                                **({"aggregation": args.aggregation} if args.aggregation else {}))
         for method in args.methods.split(","):
             if method not in ("gccc", "tcsatmvs", "tcsatmvs+adapt"):
                 sys.exit(f"bench_dsm: --methods: unknown method {method!r}")
@@ -120,7 +124,7 @@ def main() -> None:
             matcher = MatcherSettings(method.split("+")[0], model_path=args.model,
                                       gccc=gccc_params(args),
                                       adapt_iterations=args.adapt if method.endswith("+adapt") else 0)
-            s = reconstruct_dsm(views, f"{tmp}/dsm_{method}.tif", matcher, FusionSettings(median_size=args.median),
+            s = reconstruct_dsm(views, f"{tmp}/dsm_{method}.tif", matcher, fusion,
                                 args.adjust,
                                 height_range=heights, max_memory_gb=args.max_memory_gb,
                                 out_height_maps=f"{tmp}/maps_{method}")
@@ -134,7 +138,8 @@ def main() -> None:
                   + "/".join(f"{100 * v['consistent']:.0f}" for v in s["views"]) + " %", flush=True)
         floor = rasterize_ground_truth(scene, meta, Path(tmp) / "true.tif")
         rows = []
-        for resampling in ("max", "bilinear"):  # the truth aggregated as the DSM is, and plain
+        matching = "max" if fusion.aggregation == "max" else "bilinear"
+        for resampling in (matching, {"max": "bilinear", "bilinear": "max"}[matching]):
             for name, path in [(r[0], r[1]) for r in runs] + [("true height maps", str(floor))]:
                 m = evaluate_dsm(path, str(scene / "dsm.tif"), coregister=False,
                                  reference_resampling=resampling, **region).summary
@@ -150,7 +155,7 @@ def main() -> None:
     by = {name: m for name, m in rows}
     a = runs[0][0]
     for b, _, wall, _, _, _ in runs[1:]:  # every later method against the first, same run
-        ma, mb = by[f"{a}, reference by max"], by[f"{b}, reference by max"]
+        ma, mb = by[f"{a}, reference by {matching}"], by[f"{b}, reference by {matching}"]
         print(f"  {b} / {a}: MAE ratio {mb['mae'] / ma['mae']:.3f}, completeness "
               f"{100 * (mb['completeness'] - ma['completeness']):+.2f} points ({100 * ma['completeness']:.2f} -> "
               f"{100 * mb['completeness']:.2f} %), time ratio "

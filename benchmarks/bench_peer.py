@@ -2,8 +2,9 @@
 
 Run: ``make bench-peer`` (it makes ``.cars-venv`` with ``pip install cars``, never touching the
 plugin's venv).  On a synthetic scene both DSMs are scored against the ground truth (where all
-views see the ground, the truth aggregated by maximum onto each DSM's grid, as for our
-benchmark); on the real Pléiades views the two DSMs are compared with each other.  Wall time
+views see the ground, the truth sampled bilinearly at each DSM's cell centres: both estimate the
+surface there, CARS by a Gaussian-weighted mean of its points, as our default); on the real
+Pléiades views the two DSMs are compared with each other.  Wall time
 and peak memory (of the whole process tree, from ``/usr/bin/time``) are printed for both.
 
 On real views CARS runs twice: on the RPCs as delivered (what a user of CARS gets by default) and
@@ -206,7 +207,7 @@ def score(dsm: str, truth: str, coverage: str, n_views: int) -> dict:
     import_package()
     from tcsatmvs.engine.accuracy import evaluate_dsm
 
-    return evaluate_dsm(dsm, truth, coregister=False, reference_resampling="max", region=coverage,
+    return evaluate_dsm(dsm, truth, coregister=False, reference_resampling="bilinear", region=coverage,
                         region_min=n_views).summary
 
 

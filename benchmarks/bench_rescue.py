@@ -5,7 +5,8 @@ shipped settings were chosen on; README "Uncertainty-aware consistency").  The n
 height, confidence and σ maps of a synthetic tri-view scene are computed once (the pipeline's
 tiles, shipped weights); then the same maps are fused without the rescue and with every pair of
 (largest own σ in GSDs, factor on the other views' σ), and each DSM is scored against the
-scene's truth where every view sees the ground (max-aggregated, as ``bench_dsm.py``).  Printed:
+scene's truth where every view sees the ground (max cells against the max-aggregated truth, the
+protocol the settings were chosen by before the default cells became Gaussian).  Printed:
 MAE, RMSE, < 2.5 m, completeness per pair, and the pair the selection rule picks — the highest
 completeness among the pairs whose MAE and RMSE are no higher than without the rescue.
 """
@@ -59,8 +60,9 @@ def main() -> None:
 
         def score(limit: float, factor: float) -> dict:
             out = f"{tmp}/dsm_{limit:g}_{factor:g}.tif"
-            fusion = FusionSettings(min_confidence=s["min_confidence"], rescue_max_sigma_gsd=limit,
-                                    rescue_sigma_factor=factor)
+            # max cells against the max-aggregated truth: the protocol the shipped settings were chosen by
+            fusion = FusionSettings(aggregation="max", min_confidence=s["min_confidence"],
+                                    rescue_max_sigma_gsd=limit, rescue_sigma_factor=factor)
             fuse_height_maps(kinds["height"], out, kinds["confidence"], kinds["sigma"], fusion,
                              resolution=s["resolution_m"], crs=s["crs"])
             return evaluate_dsm(out, str(scene / "dsm.tif"), coregister=False, reference_resampling="max",

@@ -109,14 +109,14 @@ def main() -> None:
     print(f"  {dsm} ({summary['points']} points, {summary['resolution_m']:.2f} m cells, "
           f"{sum(summary['timings_s'].values()):.0f} s)")
 
-    print("5. tcsatmvs:dsmaccuracy against the scene's 1.05 m ground truth (aggregated by maximum onto")
-    print("   the DSM grid, as the DSM aggregates its points), where all views see the ground")
+    print("5. tcsatmvs:dsmaccuracy against the scene's 1.05 m ground truth (sampled bilinearly at the")
+    print("   DSM's cell centres, where its cells estimate the surface), where all views see the ground")
     gt_dsm = rasterize_ground_truth(scene, meta, out / "dsm_from_true_heights.tif")
     for name, path in ((f"{matcher} DSM", dsm), ("DSM from the true height maps (the floor on this grid)", gt_dsm)):
         stem = "accuracy_report" if path == dsm else "accuracy_report_true_heights"
         res = qgis_run(args.qgis_process, "tcsatmvs:dsmaccuracy", DSM=path, REFERENCE=scene / "dsm.tif",
                        CLASSES=scene / "classes.tif", REGION=scene / "coverage.tif",
-                       REGION_MIN=len(views), REFERENCE_RESAMPLING=2, COREGISTER="true",
+                       REGION_MIN=len(views), REFERENCE_RESAMPLING=0, COREGISTER="true",
                        EVALUATION_GRID=0,
                        OUTPUT_HTML=out / f"{stem}.html", OUTPUT_JSON=out / f"{stem}.json")
         r = res["results"]
@@ -127,11 +127,13 @@ def main() -> None:
 
 
 def rasterize_ground_truth(scene: Path, meta: dict, dest: Path) -> Path:
-    """All views' ground-truth heights as points, binned (max) on a 2.5 x GSD grid."""
+    """All views' ground-truth heights as points, rasterized as the pipeline does by default on
+    a 2.5 x GSD grid: the floor of the method on this grid."""
     from osgeo import gdal
 
     from tcsatmvs.engine.fusion import heightmap_to_points, rasterize
     from tcsatmvs.engine.geotiff import write_geotiff
+    from tcsatmvs.engine.pipeline import FusionSettings
     from tcsatmvs.engine.rpc import RPCModel
 
     epsg = int(meta["crs"].split(":")[1])
@@ -142,7 +144,7 @@ def rasterize_ground_truth(scene: Path, meta: dict, dest: Path) -> Path:
         x, y, z = heightmap_to_points(h, RPCModel.from_file(str(scene / v["file"])), epsg)
         xs.append(x), ys.append(y), zs.append(z)
     dsm, grid = rasterize(np.concatenate(xs), np.concatenate(ys), np.concatenate(zs),
-                          2.5 * meta["gsd_m"], "max")
+                          2.5 * meta["gsd_m"], FusionSettings().aggregation)
     write_geotiff(str(dest), np.where(np.isfinite(dsm), dsm, -9999.0).astype(np.float32),
                   geotransform=grid.geotransform(), epsg=epsg, nodata=-9999.0)
     return dest

@@ -3,7 +3,7 @@
 Stages (each usable alone): :mod:`..views` (set-up, overlap, reference, height range) →
 :mod:`.matchers` and :mod:`.heightmaps` (a matcher per tile, every view as reference) →
 :mod:`.consistency` (photometric and geometric filter, fused heights) → :mod:`..fusion`
-(points in the output CRS, rasterization; the maximum per cell, as the paper) → GeoTIFF
+(points in the output CRS, rasterization: the surface at each cell's centre) → GeoTIFF
 (tiled, DEFLATE, nodata, overviews) and a JSON summary, written at the end and atomically:
 complete or absent.
 """

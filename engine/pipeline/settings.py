@@ -54,7 +54,9 @@ class FusionSettings:
     """How per-view height maps become one DSM (paper section 2.5, MVSNet's fusion).
 
     Attributes:
-        aggregation: "max" (as the paper), "median" or "mean" of the points in a cell.
+        aggregation: "gaussian" (the points within a cell of the cell's centre, weighted by their
+            distance to it: the surface at the centre, unbiased on slopes), "max" (as the paper),
+            "median" or "mean" of the points in a cell (docs/pipeline.md, "Cell values").
         min_views: how many other views a pixel must agree with.
         median_size: a NaN-aware k x k median of the height maps before the consistency filter
             (odd; 1 = none; None = spanning :data:`MEDIAN_GROUND_M` at the reference's GSD).
@@ -70,7 +72,7 @@ class FusionSettings:
             selection scene, seed 1910; docs/pipeline.md).
     """
 
-    aggregation: str = "max"
+    aggregation: str = "gaussian"
     min_views: int = 1
     median_size: Optional[int] = None
     fill_holes_cells: int = 0
