@@ -117,7 +117,7 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
             "MIN_CONFIDENCE", self.tr("Minimum confidence (optional; default the matcher's)"),
             QgsProcessingParameterNumber.Double, optional=True), self.tr(
             "Pixels of lower confidence are dropped; default the matcher's threshold from heightmaps.json, "
-            "else 0.5."), advanced=True)
+            "else GCCC's 0.35."), advanced=True)
         add_dsm_outputs(self)
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802

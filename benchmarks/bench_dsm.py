@@ -45,12 +45,14 @@ def heightmap_scores(scene: Path, meta: dict, maps: str) -> dict:
 
 
 def gccc_params(args):
-    """GCCCParams with --window and --sgm, or None for the defaults."""
+    """GCCCParams with --window, --min-score and --sgm, or None for the defaults."""
     from tcsatmvs.engine.matching import GCCCParams
 
     kw = {}
     if args.window:
         kw["window"] = args.window
+    if args.min_score is not None:
+        kw["min_score"] = args.min_score
     if args.sgm:
         kw["sgm_p1"], kw["sgm_p2"] = (float(v) for v in args.sgm.split(","))
     return GCCCParams(**kw) if kw else None
@@ -71,6 +73,7 @@ def main() -> None:
     ap.add_argument("--aggregation", help="the DSM cells' aggregation of the points (default FusionSettings')")
     ap.add_argument("--median", type=int, help="median size of the height maps (default the pipeline's)")
     ap.add_argument("--window", type=int, help="GCCC correlation window (default GCCCParams')")
+    ap.add_argument("--min-score", type=float, help="GCCC's SNCC threshold (default GCCCParams')")
     ap.add_argument("--sgm", help="GCCC's semi-global penalties P1,P2 (default GCCCParams'; 0,0 = none)")
     ap.add_argument("--model", help="network weights (default models/tcsatmvs_synthetic.pt)")
     ap.add_argument("--adjust", default="shift", help="orient the views first: none, shift (the pipeline's "

@@ -854,11 +854,6 @@
         <translation>Avec combien d'autres vues la hauteur d'un pixel doit concorder (aller-retour à moins de 1 px, hauteurs à moins de 2 m).</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="95"/>
-        <source>Pixels of lower confidence are dropped; default the matcher&apos;s threshold from heightmaps.json, else 0.5.</source>
-        <translation>Les pixels de confiance inférieure sont écartés ; par défaut le seuil de l'apparieur lu dans heightmaps.json, sinon 0,5.</translation>
-    </message>
-    <message>
         <location filename="../build/i18n/strings.py" line="108"/>
         <source>Turns two or more satellite images with RPC camera models into a DSM. The views are first oriented to each other (tie points, RPC bias compensation); then every view serves as reference in turn and gets a height map, tile by tile, from a matcher: &lt;b&gt;TC-SatMVS&lt;/b&gt; (the network of Zhao et al. 2024) or &lt;b&gt;GCCC&lt;/b&gt; (multi-image correlation after SAT-PP, no weights); by default the one the benchmarks found better for the views&apos; ground sampling distance. Heights consistent between views become points in the output CRS (default the scene&apos;s UTM zone), rasterized with the maximum per cell at 2.5 times the GSD; cells without points stay nodata. Optional: a LAS point cloud and each view&apos;s height maps. Needs PyTorch.</source>
         <translation>Transforme deux images satellite ou plus, avec leurs modèles de caméra RPC, en un MNS. Les vues sont d'abord orientées les unes par rapport aux autres (points de liaison, compensation des biais des RPC) ; puis chaque vue sert tour à tour de référence et reçoit une carte de hauteurs, tuile par tuile, d'un apparieur : &lt;b&gt;TC-SatMVS&lt;/b&gt; (le réseau de Zhao et al. 2024) ou &lt;b&gt;GCCC&lt;/b&gt; (corrélation multi-images d'après SAT-PP, sans poids) ; par défaut celui que les bancs d'essai ont trouvé meilleur pour la résolution au sol des vues. Les hauteurs cohérentes entre vues deviennent des points dans le SCR de sortie (par défaut la zone UTM de la scène), rastérisés avec le maximum par cellule à 2,5 fois la résolution au sol ; les cellules sans point restent nodata. En option : un nuage de points LAS et les cartes de hauteurs de chaque vue. Nécessite PyTorch.</translation>
@@ -1262,6 +1257,11 @@
         <location filename="../build/i18n/strings.py" line="93"/>
         <source>How the points make a cell&apos;s height: gaussian (default: the points within a cell of its centre, weighted by distance, so the surface at the centre, unbiased on slopes), the maximum in the cell (as the paper; it lies above the surface on slopes), the median or the mean.</source>
         <translation>Comment les points font la hauteur d'une cellule : gaussienne (par défaut : les points à moins d'une cellule de son centre, pondérés selon la distance, donc la surface au centre, sans biais sur les pentes), le maximum dans la cellule (comme l'article ; il se place au-dessus de la surface sur les pentes), la médiane ou la moyenne.</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="95"/>
+        <source>Pixels of lower confidence are dropped; default the matcher&apos;s threshold from heightmaps.json, else GCCC&apos;s 0.35.</source>
+        <translation>Les pixels de confiance plus faible sont écartés ; par défaut le seuil de l'apparieur lu dans heightmaps.json, sinon celui de GCCC, 0,35.</translation>
     </message>
 </context>
 </TS>

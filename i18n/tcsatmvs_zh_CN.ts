@@ -854,11 +854,6 @@
         <translation>像素高度须与多少个其他视角一致（往返投影误差小于 1 像素，高度差小于 2 m）。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="95"/>
-        <source>Pixels of lower confidence are dropped; default the matcher&apos;s threshold from heightmaps.json, else 0.5.</source>
-        <translation>置信度较低的像素被舍弃；默认取 heightmaps.json 中匹配方法的阈值，否则为 0.5。</translation>
-    </message>
-    <message>
         <location filename="../build/i18n/strings.py" line="108"/>
         <source>Turns two or more satellite images with RPC camera models into a DSM. The views are first oriented to each other (tie points, RPC bias compensation); then every view serves as reference in turn and gets a height map, tile by tile, from a matcher: &lt;b&gt;TC-SatMVS&lt;/b&gt; (the network of Zhao et al. 2024) or &lt;b&gt;GCCC&lt;/b&gt; (multi-image correlation after SAT-PP, no weights); by default the one the benchmarks found better for the views&apos; ground sampling distance. Heights consistent between views become points in the output CRS (default the scene&apos;s UTM zone), rasterized with the maximum per cell at 2.5 times the GSD; cells without points stay nodata. Optional: a LAS point cloud and each view&apos;s height maps. Needs PyTorch.</source>
         <translation>将两幅或更多带 RPC 相机模型的卫星影像生成 DSM。先对各视角进行相对定向（连接点，RPC 系统误差补偿），然后每个视角轮流作为参考影像，由匹配方法逐块得到高度图：&lt;b&gt;TC-SatMVS&lt;/b&gt;（Zhao 等 2024 的网络）或 &lt;b&gt;GCCC&lt;/b&gt;（参照 SAT-PP 的多影像相关，无需权重）；默认使用基准测试中对这些影像的地面采样距离表现更好的方法。视角间一致的高度转为输出坐标系（默认为场景所在的 UTM 带）中的点，以 2.5 倍地面采样距离的格网按每格最大值栅格化；无点的格网保持 nodata。可选：LAS 点云和各视角的高度图。需要 PyTorch。</translation>
@@ -1262,6 +1257,11 @@
         <location filename="../build/i18n/strings.py" line="93"/>
         <source>How the points make a cell&apos;s height: gaussian (default: the points within a cell of its centre, weighted by distance, so the surface at the centre, unbiased on slopes), the maximum in the cell (as the paper; it lies above the surface on slopes), the median or the mean.</source>
         <translation>点如何构成格网单元的高度：高斯加权（默认：距单元中心一个单元以内的点按距离加权，即中心处的地表高度，在坡面上无偏）、单元内的最大值（与论文相同；在坡面上会高于地表）、中位数或平均值。</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="95"/>
+        <source>Pixels of lower confidence are dropped; default the matcher&apos;s threshold from heightmaps.json, else GCCC&apos;s 0.35.</source>
+        <translation>置信度较低的像素被剔除；默认使用 heightmaps.json 中记录的匹配方法阈值，否则使用 GCCC 的 0.35。</translation>
     </message>
 </context>
 </TS>

@@ -240,3 +240,11 @@ def test_auto_method_follows_the_cards_gsd_rule(scene, tmp_path, monkeypatch):
     s = estimate_height_maps(views, str(tmp_path / "adapted"), MatcherSettings("auto", adapt_iterations=1),
                              max_memory_gb=1.0)
     assert (s["method"], s["method_automatic"], s["adaptation"]["iterations"]) == ("tcsatmvs", True, 1)
+
+
+def test_gccc_matchers_photometric_filter_follows_its_threshold():
+    from tcsatmvs.engine.matching import GCCCParams
+    from tcsatmvs.engine.pipeline.matchers import GCCCMatcher
+
+    assert GCCCMatcher().min_confidence == GCCCParams().min_score
+    assert GCCCMatcher(GCCCParams(min_score=0.2)).min_confidence == 0.2

@@ -85,12 +85,13 @@ def default_method(gsd: Optional[float] = None, adapted: bool = False) -> str:
 
 class GCCCMatcher:
     name = "gccc"
-    #: SNCC below which a pixel has no height: GCCC's own threshold
+    #: SNCC below which a pixel has no height: GCCC's own threshold (the instance's params')
     min_confidence = GCCCParams.min_score
     bytes_per_tile_pixel = BYTES_PER_TILE_PIXEL
 
     def __init__(self, params: Optional[GCCCParams] = None, device: str = "cpu") -> None:
         self.params = params or GCCCParams()
+        self.min_confidence = self.params.min_score  # the photometric filter follows the given threshold
         self.device = resolve_device(device)
 
     def __call__(self, ref_img, ref_rpc, src_imgs, src_rpcs, heights) -> MatchResult:
