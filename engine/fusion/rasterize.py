@@ -75,9 +75,34 @@ def _weighted_mean(weighted: np.ndarray, weights: np.ndarray) -> np.ndarray:
         return np.where(weights > 0, weighted / np.where(weights > 0, weights, 1), np.nan)
 
 
+def _cell_index(grid: DSMGrid, x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(flat index of the cell each point falls in, mask of the points inside the grid)."""
+    c = np.floor((x - grid.x0) / grid.resolution).astype(np.int64)
+    r = np.floor((grid.y0 - y) / grid.resolution).astype(np.int64)
+    inside = (r >= 0) & (r < grid.rows) & (c >= 0) & (c < grid.cols)
+    return r[inside] * grid.cols + c[inside], inside
+
+
+def _median_cells(grid: DSMGrid, x: np.ndarray, y: np.ndarray, z: np.ndarray) -> np.ndarray:
+    """The median of the points in every cell (flat float64, NaN where none): sort by cell then
+    height, take the middle of each run (the mean of the two middle ones for an even count)."""
+    idx, inside = _cell_index(grid, x, y)
+    z = z[inside]
+    out = np.full(grid.rows * grid.cols, np.nan)
+    if idx.size == 0:
+        return out
+    order = np.lexsort((z, idx))
+    idx_s, z_s = idx[order], z[order]
+    starts = np.flatnonzero(np.r_[True, idx_s[1:] != idx_s[:-1]])
+    ends = np.r_[starts[1:], idx_s.size]
+    lo, hi = (starts + ends - 1) // 2, (starts + ends) // 2
+    out[idx_s[starts]] = 0.5 * (z_s[lo] + z_s[hi])
+    return out
+
+
 def rasterize(x: np.ndarray, y: np.ndarray, z: np.ndarray, resolution: float,
               aggregation: str = "max", grid: Optional[DSMGrid] = None) -> tuple[np.ndarray, DSMGrid]:
-    """Bin points into a DSM.
+    """Bin points into a DSM (one :class:`Rasterizer` pass over all the points).
 
     Args:
         x, y: (N,) easting and northing in metres; z: (N,) heights in metres.
@@ -93,32 +118,9 @@ def rasterize(x: np.ndarray, y: np.ndarray, z: np.ndarray, resolution: float,
     x, y, z = x[ok], y[ok], z[ok]
     if x.size == 0:
         raise PipelineError("no valid point to rasterize")
-    grid = grid or DSMGrid.covering(x, y, resolution)
-    if aggregation == "gaussian":
-        weighted, weights = np.zeros(grid.rows * grid.cols), np.zeros(grid.rows * grid.cols)
-        gaussian_splat(grid, x, y, z, weighted, weights)
-        return _weighted_mean(weighted, weights).reshape(grid.rows, grid.cols).astype(np.float32), grid
-    c = np.floor((x - grid.x0) / grid.resolution).astype(np.int64)
-    r = np.floor((grid.y0 - y) / grid.resolution).astype(np.int64)
-    inside = (r >= 0) & (r < grid.rows) & (c >= 0) & (c < grid.cols)
-    idx = r[inside] * grid.cols + c[inside]
-    z = z[inside]
-    out = np.full(grid.rows * grid.cols, np.nan)
-    if aggregation == "max":
-        np.fmax.at(out, idx, z)
-    elif aggregation == "mean":
-        total = np.bincount(idx, weights=z, minlength=out.size)
-        count = np.bincount(idx, minlength=out.size)
-        has = count > 0
-        out[has] = total[has] / count[has]
-    else:  # median: sort by cell then height, take the middle of each run
-        order = np.lexsort((z, idx))
-        idx_s, z_s = idx[order], z[order]
-        starts = np.flatnonzero(np.r_[True, idx_s[1:] != idx_s[:-1]])
-        ends = np.r_[starts[1:], idx_s.size]
-        lo, hi = (starts + ends - 1) // 2, (starts + ends) // 2
-        out[idx_s[starts]] = 0.5 * (z_s[lo] + z_s[hi])
-    return out.reshape(grid.rows, grid.cols).astype(np.float32), grid
+    raster = Rasterizer(grid or DSMGrid.covering(x, y, resolution), aggregation)
+    raster.add(x, y, z)
+    return raster.result(crop=False)
 
 
 class Rasterizer:
@@ -151,14 +153,10 @@ class Rasterizer:
         if self.aggregation == "median":
             self.chunks.append((x, y, z))
             return
-        g = self.grid
         if self.aggregation == "gaussian":
-            gaussian_splat(g, x, y, z, self.acc, self.weights)
+            gaussian_splat(self.grid, x, y, z, self.acc, self.weights)
             return
-        c = np.floor((x - g.x0) / g.resolution).astype(np.int64)
-        r = np.floor((g.y0 - y) / g.resolution).astype(np.int64)
-        inside = (r >= 0) & (r < g.rows) & (c >= 0) & (c < g.cols)
-        idx = r[inside] * g.cols + c[inside]
+        idx, inside = _cell_index(self.grid, x, y)
         if self.aggregation == "max":
             np.fmax.at(self.acc, idx, z[inside])
         else:
@@ -169,10 +167,10 @@ class Rasterizer:
         """The DSM (float32, NaN = no point) and its grid, cropped to the cells with points."""
         g = self.grid
         if self.aggregation == "median":
-            if not self.chunks:
+            if self.points == 0:
                 raise PipelineError("no valid point to rasterize")
             x, y, z = (np.concatenate(v) for v in zip(*self.chunks))
-            dsm, _ = rasterize(x, y, z, g.resolution, "median", grid=g)
+            dsm = _median_cells(g, x, y, z).reshape(g.rows, g.cols).astype(np.float32)
         elif self.aggregation == "max":
             dsm = self.acc.reshape(g.rows, g.cols).astype(np.float32)
         elif self.aggregation == "gaussian":
