@@ -117,6 +117,15 @@ def _sweep(ref, sources, warps, heights, window: int, chunk: int = 8, mode: str 
     return out
 
 
+def _parabola_peak(sm, s0, sp, limit: float):
+    """Where the parabola through scores (sm, s0, sp) at −1, 0, +1 peaks, clamped to ±``limit``
+    (0 where the three do not curve down)."""
+    import torch
+
+    denom = sm - 2 * s0 + sp
+    return torch.where(denom < -1e-6, 0.5 * (sm - sp) / denom, torch.zeros_like(s0)).clamp(-limit, limit)
+
+
 def _refine(scores, heights):
     """Best plane per pixel with parabolic sub-plane refinement → (height, score)."""
     import torch
@@ -126,8 +135,7 @@ def _refine(scores, heights):
     s0 = scores.gather(0, best[None])[0]
     km, kp = (best - 1).clamp(0, k - 1), (best + 1).clamp(0, k - 1)
     sm, sp = scores.gather(0, km[None])[0], scores.gather(0, kp[None])[0]
-    denom = sm - 2 * s0 + sp
-    offset = torch.where(denom < -1e-6, 0.5 * (sm - sp) / denom, torch.zeros_like(s0)).clamp(-0.5, 0.5)
+    offset = _parabola_peak(sm, s0, sp, 0.5)
     interior = (best > 0) & (best < k - 1)
     offset = torch.where(interior, offset, torch.zeros_like(offset))
     h0 = heights.gather(0, best[None])[0]
@@ -238,8 +246,7 @@ def _refine_continuous(ref, sources, warps, height, conf, window: int, step_m: f
         hs = torch.stack([h - step_m, h, h + step_m])
         s = _sweep(ref, sources, warps, hs, window, mode="bicubic")
         sm, s0, sp = s[0], s[1], s[2]
-        denom = sm - 2 * s0 + sp
-        offset = torch.where(denom < -1e-6, 0.5 * (sm - sp) / denom, torch.zeros_like(s0)).clamp(-2.0, 2.0)
+        offset = _parabola_peak(sm, s0, sp, 2.0)
         h = h + offset * step_m
         best = s0
     final = _sweep(ref, sources, warps, h[None], window, mode="bicubic")[0]
