@@ -110,17 +110,21 @@ def run_ours(views: list[str], out: str, resolution: float, method: str = "auto"
     return wall, peak
 
 
+def on_grid_of(dsm: str, peer: str) -> tuple[np.ndarray, np.ndarray]:
+    """(``dsm`` read onto ``peer``'s grid by nearest cell, ``peer``) as arrays, NaN = nodata."""
+    from tcsatmvs.engine.accuracy.grids import open_raster, read_on_grid
+
+    p = open_raster(peer)
+    return read_on_grid(open_raster(dsm), p.grid, "near"), read_on_grid(p, p.grid)
+
+
 def against_peer(ours: str, peer: str) -> dict:
     """Our DSM against the peer's: median, NMAD and the share within 1 m of the difference (raw
     and after Nuth & Kääb), the shift, and the share of the peer's valid cells we cover."""
     from tcsatmvs.engine.accuracy import evaluate_dsm
-    from tcsatmvs.engine.accuracy.grids import open_raster, read_on_grid
 
-    ev = evaluate_dsm(ours, peer, coregister=True)
-    s = ev.summary
-    p = open_raster(peer)
-    mine = read_on_grid(open_raster(ours), p.grid, "near")
-    theirs = read_on_grid(p, p.grid)
+    s = evaluate_dsm(ours, peer, coregister=True).summary
+    mine, theirs = on_grid_of(ours, peer)
     cover = float(np.isfinite(mine[np.isfinite(theirs)]).mean())
     d = mine - theirs
     d = d[np.isfinite(d)]
@@ -141,10 +145,8 @@ def oriented_views(views: list[str], folder: str) -> list[str]:
 
 def difference(a: str, b: str) -> tuple[float, float, int]:
     """(median, NMAD, cells) of DSM ``a`` − DSM ``b`` where both are valid, on ``b``'s grid."""
-    from tcsatmvs.engine.accuracy.grids import open_raster, read_on_grid
-
-    g = open_raster(b)
-    d = read_on_grid(open_raster(a), g.grid, "near") - read_on_grid(g, g.grid)
+    mine, theirs = on_grid_of(a, b)
+    d = mine - theirs
     d = d[np.isfinite(d)]
     med = float(np.median(d))
     return med, float(1.4826 * np.median(np.abs(d - med))), int(d.size)
