@@ -13,7 +13,7 @@ from qgis.core import (
 )
 
 from .base import BaseAlgorithm
-from .view_parameters import add_inputs_parameter, read_inputs_parameter
+from .view_parameters import DATUM_HELP, DATUMS, ENGINE_DATUMS, add_inputs_parameter, read_inputs_parameter
 
 MODELS = ("Shift (2 parameters a view)", "Affine (6 parameters a view)")
 ENGINE_MODELS = ("shift", "affine")
@@ -28,10 +28,11 @@ class AdjustRpcAlgorithm(BaseAlgorithm):
         "Orients two or more views with RPCs to each other: tie points are matched between every "
         "pair of views by correlation guided by the RPCs, and a block adjustment corrects each view's "
         "RPC in image space — a shift or an affine (Grodecki & Dial 2003) — with the reference view "
-        "held fixed. With ground control points the orientation is absolute and every view is "
-        "corrected. <b>Output folder</b>: one VRT per view over the untouched image, carrying the "
-        "adjusted RPC (open it as the image), and adjustment.json with each view's parameters and its "
-        "tie-point residuals before and after."
+        "held fixed (or, with DATUM, every view corrected as little as possible in total). With ground "
+        "control points the orientation is absolute and every view is corrected. <b>Output "
+        "folder</b>: one VRT per view over the untouched image, carrying the adjusted RPC (open it "
+        "as the image), and adjustment.json with each view's parameters and its tie-point residuals "
+        "before and after."
     )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
@@ -43,6 +44,9 @@ class AdjustRpcAlgorithm(BaseAlgorithm):
             "MODEL", self.tr("Correction model"), [self.tr(m) for m in MODELS], defaultValue=0), self.tr(
             "Shift: a translation per view (SAT-PP's M_RPC1), enough for most same-pass views. Affine: "
             "translation, scale and shear per view (M_RPC2), for drifts across a long image."))
+        self.add(QgsProcessingParameterEnum(
+            "DATUM", self.tr("Datum without control points"), [self.tr(d) for d in DATUMS], defaultValue=0),
+            self.tr(DATUM_HELP))
         self.add(QgsProcessingParameterFeatureSource(
             "GCPS", self.tr("Ground control points (optional)"), [QgsProcessing.TypeVectorPoint],
             optional=True), self.tr(
@@ -93,6 +97,7 @@ class AdjustRpcAlgorithm(BaseAlgorithm):
         report = self.run_engine(lambda: adjust_rpc_files(
             paths, folder, ENGINE_MODELS[self.parameterAsEnum(parameters, "MODEL", context)],
             ref.source().split("|")[0] if ref else None, gcps, progress=self.reporter(feedback),
+            datum=ENGINE_DATUMS[self.parameterAsEnum(parameters, "DATUM", context)],
             is_canceled=feedback.isCanceled), feedback, self.tr("Canceled: nothing was written"))
         if report is None:
             return {}

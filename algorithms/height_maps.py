@@ -59,9 +59,10 @@ class EstimateHeightMapsAlgorithm(BaseAlgorithm):
         paths, reference, heights = read_view_parameters(self, parameters, context)
         matcher, adapted = read_matcher_parameters(self, parameters, context)
         folder = self.parameterAsString(parameters, "OUTPUT_FOLDER", context)
-        adjust = read_adjust_parameter(self, parameters, context)
+        adjust, datum = read_adjust_parameter(self, parameters, context)
         s = self.run_engine(lambda: estimate_height_maps(
             paths, folder, matcher, adjust, reference=reference, height_range=heights, out_adapted_model=adapted,
+            adjust_datum=datum,
             max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context),
             progress=self.reporter(feedback),
             is_canceled=feedback.isCanceled), feedback, self.tr("Canceled: no height map was written"))

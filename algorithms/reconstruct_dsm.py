@@ -29,8 +29,9 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
         "network of Zhao et al. 2024) or <b>GCCC</b> (multi-image correlation after SAT-PP, no "
         "weights); by default the one the benchmarks found better for the views' ground sampling "
         "distance. Heights consistent between views become points in the output CRS (default the "
-        "scene's UTM zone), rasterized with the maximum per cell at 2.5 times the GSD; cells without "
-        "points stay nodata. Optional: a LAS point cloud and each view's height maps. Needs PyTorch."
+        "scene's UTM zone), rasterized at 2.5 times the GSD, each cell a Gaussian-weighted mean of "
+        "the points near its centre. Optional: a LAS point cloud and each view's height maps. Needs "
+        "PyTorch."
     )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
@@ -66,9 +67,9 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
         progress = self.reporter(feedback)
 
         fusion = FusionSettings(fill_holes_cells=self.parameterAsInt(parameters, "FILL_HOLES", context))
-        adjust = read_adjust_parameter(self, parameters, context)
+        adjust, datum = read_adjust_parameter(self, parameters, context)
         summary = self.run_engine(lambda: reconstruct_dsm(
-            paths, out, matcher, fusion, adjust, reference=reference, height_range=heights,
+            paths, out, matcher, fusion, adjust, reference=reference, adjust_datum=datum, height_range=heights,
             resolution=optional_number(self, parameters, "RESOLUTION", context),
             crs=crs.authid() if crs.isValid() else None,
             max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context),

@@ -23,6 +23,14 @@ DEVICES = ("auto", "cpu", "cuda")
 ADJUSTMENTS = ("None (the RPCs as delivered)", "Shift (tie points, 2 parameters a view)",
                "Affine (tie points, 6 parameters a view)")
 ENGINE_ADJUSTMENTS = ("none", "shift", "affine")
+#: what holds the oriented block without control points (engine.orientation.adjustment.DATUMS)
+DATUMS = ("The reference view, held fixed", "The views' mean pointing (corrections smallest in total)")
+ENGINE_DATUMS = ("reference", "mean")
+DATUM_HELP = (
+    "Tie points fix the views relative to each other, not to the ground. Reference: the reference "
+    "view keeps its delivered RPC and the block sits where it points. Mean: every view is corrected, "
+    "the corrections as small as possible in total, so the block sits where the views' average "
+    "pointing puts it: with independent pointing errors of like size, 1/√n as far off on average.")
 
 
 def layer_paths(alg, parameters, name, context) -> list[str]:
@@ -81,11 +89,15 @@ def add_adjust_parameter(alg) -> None:
         "Tie points between the views and a block adjustment of their RPCs before matching, as s2p and "
         "CARS do: delivered RPCs point a few tenths of a pixel to pixels apart, which costs correlation "
         "and puts each view's heights at another level."))
+    alg.add(QgsProcessingParameterEnum(
+        "ADJUST_DATUM", alg.tr("Orientation datum"), [alg.tr(d) for d in DATUMS], defaultValue=0),
+        alg.tr(DATUM_HELP), advanced=True)
 
 
-def read_adjust_parameter(alg, parameters, context) -> str:
-    """The engine's ``adjust`` from ADJUST."""
-    return ENGINE_ADJUSTMENTS[alg.parameterAsEnum(parameters, "ADJUST", context)]
+def read_adjust_parameter(alg, parameters, context) -> tuple[str, str]:
+    """The engine's ``adjust`` and ``adjust_datum`` from ADJUST and ADJUST_DATUM."""
+    return (ENGINE_ADJUSTMENTS[alg.parameterAsEnum(parameters, "ADJUST", context)],
+            ENGINE_DATUMS[alg.parameterAsEnum(parameters, "ADJUST_DATUM", context)])
 
 
 def add_adaptation_parameters(alg) -> None:

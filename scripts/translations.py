@@ -2,7 +2,7 @@
 
 Every string goes through one translation context, ``TCSatMVS`` (``BaseAlgorithm.tr``).  The
 strings are collected from the source (``tr("...")`` calls and the algorithms' ``LABEL``,
-``GROUP`` and ``HELP``) and from the option tuples the enums show; they are written as
+``GROUP``, ``HELP`` and module-level ``*_HELP`` texts) and from the option tuples the enums show; they are written as
 ``QCoreApplication.translate("TCSatMVS", "...")`` calls into ``build/i18n/strings.py``, which
 ``pylupdate5`` turns into (or merges with) ``i18n/tcsatmvs_<locale>.ts`` — translations already
 there are kept — and ``lrelease`` compiles to ``.qm``.  Usage: ``python scripts/translations.py``
@@ -21,8 +21,8 @@ ROOT = Path(__file__).resolve().parent.parent
 CONTEXT = "TCSatMVS"
 LOCALES = ("fr", "zh_CN")
 #: module-level tuples whose items are enum options passed through tr()
-OPTION_TUPLES = {"ADJUSTMENTS", "AGGREGATIONS", "CONVENTIONS", "DEVICES", "DIRECTIONS", "FIGURE_LABELS", "GRIDS",
-                 "METHODS", "MODELS", "RESAMPLING_LABELS", "TERRAINS", "VERTICAL_LABELS"}
+OPTION_TUPLES = {"ADJUSTMENTS", "AGGREGATIONS", "CONVENTIONS", "DATUMS", "DEVICES", "DIRECTIONS", "FIGURE_LABELS",
+                 "GRIDS", "METHODS", "MODELS", "RESAMPLING_LABELS", "TERRAINS", "VERTICAL_LABELS"}
 
 
 def _literal(node) -> str | None:
@@ -47,7 +47,7 @@ def source_strings() -> list[str]:
                     found[s] = None
             elif isinstance(node, ast.Assign) and len(node.targets) == 1 and isinstance(node.targets[0], ast.Name):
                 target = node.targets[0].id
-                if target in ("LABEL", "GROUP", "HELP") and (s := _literal(node.value)):
+                if (target in ("LABEL", "GROUP", "HELP") or target.endswith("_HELP")) and (s := _literal(node.value)):
                     found[s] = None
                 elif target in OPTION_TUPLES and isinstance(node.value, ast.Tuple):
                     for el in node.value.elts:

@@ -512,7 +512,8 @@ def _gcp_layer(rows, fields=("height", "image", "col", "row")):
 
 def test_adjust_rpcs_writes_vrts_and_a_report(processing, mixed512, tmp_path):
     """The views as VRTs with adjusted RPCs (opened as images with RPCs), the report in INPUTS
-    order; control points are used (absolute: no reference); bad control points are named."""
+    order; the mean datum holds no view; control points are used (absolute: no reference); bad
+    control points are named."""
     from qgis.core import QgsProcessingException
 
     from tcsatmvs.engine.rpc import RPCModel
@@ -523,12 +524,18 @@ def test_adjust_rpcs_writes_vrts_and_a_report(processing, mixed512, tmp_path):
     res = processing.run("tcsatmvs:adjustrpc", {"INPUTS": views, "MODEL": 0, "OUTPUT_FOLDER": str(out)})
     report = json.loads((out / "adjustment.json").read_text())
     assert [v["file"] for v in report["views"]] == [os.path.basename(v) for v in views]
-    assert report["reference"] == meta["view"][meta["nadir_view"]]["file"]
+    assert report["reference"] == meta["view"][meta["nadir_view"]]["file"] and report["datum"] == "reference"
     assert sorted(os.path.basename(p) for p in res["VIEWS"]) == ["view_0.vrt", "view_1.vrt", "view_2.vrt"]
     for v, src in zip(report["views"], views):
         assert v["rms_after_px"] < 0.15 and v["tie_points"] > 100
         vrt = RPCModel.from_file(str(out / v["vrt"]))
         assert abs(vrt.samp_off - RPCModel.from_file(src).samp_off - v["parameters"]["a0"]) < 1e-9
+    # the mean datum: no view held, every one corrected, the relative orientation the same
+    res = processing.run("tcsatmvs:adjustrpc", {"INPUTS": views, "DATUM": 1, "OUTPUT_FOLDER": str(tmp_path / "mean")})
+    mean = json.loads((tmp_path / "mean" / "adjustment.json").read_text())
+    assert mean["datum"] == "mean" and mean["reference"] is None
+    for m, r in zip(mean["views"], report["views"]):
+        assert m["rms_after_px"] == pytest.approx(r["rms_after_px"], abs=0.01)
     # a control point: the nadir view's centre at its true height
     nadir = views[meta["nadir_view"]]
     rpc = RPCModel.from_file(nadir)

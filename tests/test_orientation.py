@@ -1,4 +1,5 @@
 """Orientation: tie points and the block adjustment recover pointing errors planted in the RPCs."""
+import dataclasses
 import json
 
 import numpy as np
@@ -175,3 +176,49 @@ def test_the_default_orientation_mends_the_dsm_of_biased_views(planted, mixed512
     assert o["model"] == "shift" and o["reference"] == biased[0] and len(o["views"]) == 3
     with pytest.raises(PipelineError, match="adjust must be one of none, shift, affine"):
         reconstruct_dsm(biased, str(tmp_path / "x.tif"), gccc, adjust="projective")
+
+
+def _remaining_error_px(views, truth, a, lon, lat, h):
+    """(views,) RMS pixels between where each corrected view and its true camera put true ground
+    points: what the orientation leaves of the planted pointing errors."""
+    out = []
+    for v, (bv, tv) in enumerate(zip(views, truth)):
+        bc, br = bv.rpc.project(lon, lat, h)
+        dc, dr = a.correction(v, bc, br, (bv.width, bv.height))
+        tc, tr = tv.rpc.project(lon, lat, h)
+        out.append(float(np.sqrt(np.mean((bc + dc - tc) ** 2 + (br + dr - tr) ** 2))))
+    return np.array(out)
+
+
+def test_the_mean_datum_leaves_less_of_random_pointing_errors(planted):
+    """Every view given an independent random shift (σ 1 px): holding one view fixed leaves the
+    whole block off by that view's error; the mean datum (corrections smallest in total) by
+    about their average, so over a dozen draws what is left is clearly smaller; the relative
+    orientation is the same either way, and the corrections are the minimum-norm ones in plan."""
+    from tcsatmvs.engine.orientation.adjustment import _ground_jacobian, adjust
+
+    _, truth, meta = planted
+    perfect, lon, lat, h = _true_observations(truth, meta, n=200, seed=7)
+    rng = np.random.default_rng(11)
+    left = {"reference": [], "mean": []}
+    for draw in range(12):
+        errors = rng.normal(0.0, 1.0, (len(truth), 2))
+        views = [dataclasses.replace(tv, rpc=shifted_rpc(tv.rpc, *e)) for tv, e in zip(truth, errors)]
+        tp = TiePoints(perfect.track, perfect.view, perfect.col, perfect.row, perfect.height + 15.0)
+        for datum in left:
+            a = adjust(views, tp, "shift", 0, datum=datum)
+            assert a.datum == datum and (a.reference == 0) == (datum == "reference")
+            assert max(a.rms_after_px) < 0.01
+            left[datum].append(_remaining_error_px(views, truth, a, lon, lat, h))
+            if datum == "mean" and draw == 0:
+                theta = np.array([[p["a0"], p["b0"]] for p in a.parameters])
+                prob = _Problem(views, "shift", [])
+                idx = np.arange(len(lon))
+                jac = np.stack([_ground_jacobian(prob, np.full(idx.size, v), lon, lat, h, np.zeros((0, 2)))
+                                .mean(axis=0) for v in range(len(views))])             # (V, 2, 3)
+                gradient = np.einsum("vki,vk->i", jac[:, :, :2], theta)  # of Σ|θ_v + J_v Δ|² at Δ = 0 (plan)
+                assert np.abs(gradient).max() < 1e-3 * np.abs(jac).max() * np.abs(theta).max(), gradient
+    ref, mean = np.sqrt(np.mean(np.square(left["reference"]))), np.sqrt(np.mean(np.square(left["mean"])))
+    assert mean < 0.8 * ref, (mean, ref)
+    with pytest.raises(PipelineError, match="datum must be one of reference, mean"):
+        adjust(views, tp, "shift", 0, datum="median")

@@ -20,6 +20,12 @@ That datum is fixed by keeping the tie points' mean height (and tilt) where the 
 triangulation put it: the adjustment orients the views to each other, not to the ground.
 With control points every view is corrected and the datum is theirs.
 
+The datum "mean" corrects every view instead: the heights are held as with a reference view,
+and the block is placed in plan where the views' constant corrections are smallest in total (a
+minimum-norm datum in plan): where the views' average pointing puts it. With independent
+pointing errors of equal spread σ, a view held fixed leaves the block off the ground by that
+view's error (spread σ), the mean by the average error (spread σ/√n).
+
 Pixel convention RPC native; ground WGS84 lon, lat (degrees), ellipsoidal height (metres).
 """
 from __future__ import annotations
@@ -35,6 +41,9 @@ from ..views import View
 from .tiepoints import TiePoints
 
 MODELS = ("shift", "affine")
+#: what holds the block without control points: the reference view fixed, or the corrections'
+#: minimum total size (the views' mean pointing)
+DATUMS = ("reference", "mean")
 #: parameters per view of each model
 N_PARAMS = {"shift": 2, "affine": 6}
 #: a priori spread of the corrections (pixels): a weak prior that keeps the normal equations
@@ -75,6 +84,8 @@ class Adjustment:
     max_after_px: list[float]
     rejected: int
     gcps: list[dict]
+    #: "reference", "mean", or "gcps" (absolute: the control points hold the block)
+    datum: str = "reference"
 
     def correction(self, view: int, col, row, size: tuple[int, int]):
         """(dcol, drow) pixels the model adds at the view's RPC image coordinates (col, row)."""
@@ -264,14 +275,7 @@ def _fix_datum(prob: _Problem, obs: dict, ground: np.ndarray, theta: np.ndarray,
     from ``start`` have no mean (and, for the affine model, no tilt), re-estimate the other views'
     corrections from those points, and triangulate every point again with the corrections held:
     the residuals stay as they were (a datum of the problem)."""
-    dh = ground[:, 2] - start[:, 2]
-    if prob.model == "affine":
-        e = (ground[:, 0] - ground[:, 0].mean()) * np.cos(np.radians(ground[:, 1].mean()))
-        n = ground[:, 1] - ground[:, 1].mean()
-        a = np.stack([np.ones_like(e), e, n], axis=1)
-    else:
-        a = np.ones((dh.size, 1))
-    fit = a @ np.linalg.lstsq(a, dh, rcond=None)[0]
+    fit = _height_datum(prob, ground, start)
     ref = prob.views[reference]
     first = obs["view"] == reference
     moved = ground.copy()
@@ -283,6 +287,51 @@ def _fix_datum(prob: _Problem, obs: dict, ground: np.ndarray, theta: np.ndarray,
     theta = _fit_params(prob, {k: a[seen] for k, a in obs.items()}, moved, theta)
     moved, _ = _solve(prob, obs, {}, moved, theta, estimate_params=False)
     return moved, theta
+
+
+def _height_datum(prob: _Problem, ground: np.ndarray, start: np.ndarray) -> np.ndarray:
+    """(T,) the common part of the ground points' height changes from ``start``: their mean
+    (and, for the affine model, their tilt), which the data leave free."""
+    dh = ground[:, 2] - start[:, 2]
+    if prob.model == "affine":
+        e = (ground[:, 0] - ground[:, 0].mean()) * np.cos(np.radians(ground[:, 1].mean()))
+        n = ground[:, 1] - ground[:, 1].mean()
+        a = np.stack([np.ones_like(e), e, n], axis=1)
+    else:
+        a = np.ones((dh.size, 1))
+    return a @ np.linalg.lstsq(a, dh, rcond=None)[0]
+
+
+def _moved(prob: _Problem, obs: dict, ground: np.ndarray, theta: np.ndarray, moved: np.ndarray):
+    """The free views' corrections re-estimated for the ground points moved to ``moved``, and
+    every point triangulated again with them held: the residuals stay as they were."""
+    theta = _fit_params(prob, obs, moved, theta)
+    moved, _ = _solve(prob, obs, {}, moved, theta, estimate_params=False)
+    return moved, theta
+
+
+def _mean_datum(prob: _Problem, obs: dict, ground: np.ndarray, theta: np.ndarray, start: np.ndarray):
+    """Every view corrected: the tie points' heights moved back (vertically) to their mean (and
+    tilt) of the first triangulation, as with a reference view held; then the block moved in
+    plan so that the views' constant corrections are smallest in total, Σ_v |t_v − J_v Δ|² over
+    the ground shift Δ (east, north metres), J_v the view's d(col, row)/d(east, north)."""
+    moved = ground.copy()
+    moved[:, 2] -= _height_datum(prob, ground, start)
+    ground, theta = _moved(prob, obs, ground, theta, moved)
+    t, v = obs["track"], obs["view"]
+    jac = _ground_jacobian(prob, v, ground[t, 0], ground[t, 1], ground[t, 2], theta)[:, :, :2]
+    const = [0, 1] if prob.model == "shift" else [0, 3]
+    jtj, jtt = np.zeros((2, 2)), np.zeros(2)
+    for s, view in enumerate(prob.free):
+        j = jac[v == view].mean(axis=0)                                   # (2, 2) px per metre
+        jtj += j.T @ j
+        jtt += j.T @ theta[s, const]
+    shift = np.linalg.solve(jtj, jtt)
+    dlon, dlat = _enu_steps(ground[:, 1])
+    moved = ground.copy()
+    moved[:, 0] += shift[0] * dlon
+    moved[:, 1] += shift[1] * dlat
+    return _moved(prob, obs, ground, theta, moved)
 
 
 def _fit_params(prob: _Problem, obs: dict, ground: np.ndarray, theta: np.ndarray) -> np.ndarray:
@@ -303,21 +352,29 @@ def _fit_params(prob: _Problem, obs: dict, ground: np.ndarray, theta: np.ndarray
 
 
 def adjust(views: Sequence[View], tp: TiePoints, model: str = "shift", reference: int = 0,
-           gcps: Sequence[GroundControlPoint] = ()) -> Adjustment:
+           gcps: Sequence[GroundControlPoint] = (), datum: str = "reference") -> Adjustment:
     """Estimate each view's image-space correction from tie points (and control points).
 
     Args:
         views: the views (their RPCs as delivered).
         tp: tie observations (:func:`.tiepoints.find_tie_points`).
         model: "shift" (2 parameters a view) or "affine" (6).
-        reference: the view held fixed when there are no control points.
+        reference: the view held fixed when there are no control points and ``datum`` is
+            "reference".
         gcps: control points; with them every view is corrected (absolute orientation).
+        datum: without control points, "reference" (the reference view fixed) or "mean" (every
+            view corrected, the corrections smallest in total); ignored with control points.
     """
     if model not in MODELS:
         raise PipelineError(f"the correction model must be one of {', '.join(MODELS)}; got {model!r}")
+    if datum not in DATUMS:
+        raise PipelineError(f"the datum must be one of {', '.join(DATUMS)}; got {datum!r}")
     if len(views) < 2:
         raise PipelineError(f"orienting views needs at least two, got {len(views)}")
-    free = list(range(len(views))) if gcps else [v for v in range(len(views)) if v != reference]
+    if gcps:
+        datum = "gcps"
+    all_free = datum != "reference"
+    free = list(range(len(views))) if all_free else [v for v in range(len(views)) if v != reference]
     prob = _Problem(views, model, free)
     obs = {"track": tp.track.copy(), "view": tp.view.copy(), "col": tp.col.copy(), "row": tp.row.copy()}
     gcp = {}
@@ -343,8 +400,10 @@ def adjust(views: Sequence[View], tp: TiePoints, model: str = "shift", reference
         before = before[keep]
         obs = {k: a[keep] for k, a in obs.items()}
         obs, ground, start, before = _drop_single(obs, ground, start, before)
-    if not gcps:
+    if datum == "reference":
         ground, theta = _fix_datum(prob, obs, ground, theta, start, reference)
+    elif datum == "mean":
+        ground, theta = _mean_datum(prob, obs, ground, theta, start)
     after = _residuals(prob, obs, ground, theta)
     params, counts, rb, ra, mx = [], [], [], [], []
     for v in range(len(views)):
@@ -356,7 +415,8 @@ def adjust(views: Sequence[View], tp: TiePoints, model: str = "shift", reference
         ra.append(float(np.sqrt(np.mean(after[sel] ** 2))) if sel.any() else float("nan"))
         mx.append(float(after[sel].max()) if sel.any() else float("nan"))
     gcp_res = _gcp_report(prob, gcps, gcp, theta) if gcps else []
-    return Adjustment(model, None if gcps else reference, params, counts, rb, ra, mx, rejected, gcp_res)
+    return Adjustment(model, None if all_free else reference, params, counts, rb, ra, mx, rejected, gcp_res,
+                      datum)
 
 
 def _drop_single(obs: dict, ground: np.ndarray, start: np.ndarray, before: np.ndarray):

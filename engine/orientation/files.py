@@ -48,7 +48,7 @@ def _control_points(records: Sequence[dict], views, names: Sequence[str]) -> lis
 def adjust_rpc_files(paths: Sequence[str], out_folder: str, model: str = "shift", reference: Optional[str] = None,
                      gcps: Sequence[dict] = (), height_range_m: Optional[tuple] = None,
                      progress: Optional[Callable[[float, str], None]] = None,
-                     is_canceled: Optional[Callable[[], bool]] = None) -> dict:
+                     is_canceled: Optional[Callable[[], bool]] = None, datum: str = "reference") -> dict:
     """Orient the views ``paths`` and write ``<name>.vrt`` per view and ``adjustment.json`` into
     ``out_folder`` (new or empty); returns the report.
 
@@ -59,6 +59,8 @@ def adjust_rpc_files(paths: Sequence[str], out_folder: str, model: str = "shift"
             ``image`` (the view's file name without folder), ``col``, ``row`` (pixels, RPC
             convention) and optionally ``name``; with them the orientation is absolute.
         height_range_m: (min, max) metres for the tie points' search; default the RPCs'.
+        datum: without control points, "reference" (held fixed) or "mean" (every view corrected,
+            the corrections smallest in total).
     """
     progress = Progress.of(progress, is_canceled)
     if model not in MODELS:
@@ -78,7 +80,7 @@ def adjust_rpc_files(paths: Sequence[str], out_folder: str, model: str = "shift"
     if points:  # search the heights the control points span too
         heights = height_range(views, (min(heights[0], min(g.height for g in points) - 50.0),
                                        max(heights[1], max(g.height for g in points) + 50.0)))
-    o = orient_views(views, heights, model, ref, points, progress=progress.sub(0.0, 0.9))
+    o = orient_views(views, heights, model, ref, points, progress=progress.sub(0.0, 0.9), datum=datum)
     report = o.summary()
     for entry, name in zip(report["views"], names):
         entry["file"] = name

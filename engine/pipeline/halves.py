@@ -41,6 +41,7 @@ DEFAULT_MIN_CONFIDENCE = GCCCMatcher.min_confidence
 def estimate_height_maps(views: Sequence[str], out_folder: str,
                          matcher: MatcherSettings = MatcherSettings(), adjust: str = "shift",
                          reference: Optional[str] = None, height_range=None, max_memory_gb: float = 4.0,
+                         adjust_datum: str = "reference",
                          out_adapted_model: Optional[str] = None,
                          progress: Optional[Callable[[float, str], None]] = None,
                          is_canceled: Optional[Callable[[], bool]] = None) -> dict:
@@ -49,7 +50,7 @@ def estimate_height_maps(views: Sequence[str], out_folder: str,
     :func:`.reconstruct.reconstruct_dsm`; the rasters carry the views' oriented RPCs."""
     progress = Progress.of(progress, is_canceled)
     m, ordered, heights, _ = prepared_matcher(matcher, views, reference, height_range, progress)
-    ordered, orientation = oriented(ordered, heights, adjust, progress.sub(0.0, 0.05))
+    ordered, orientation = oriented(ordered, heights, adjust, progress.sub(0.0, 0.05), adjust_datum)
     tile_hw = tile_size_for_memory(max_memory_gb, bytes_per_pixel=m.bytes_per_tile_pixel)
     adaptation = adapt_matcher(m, ordered, heights, matcher.adapt_iterations, out_adapted_model,
                                progress.sub(0.05, 0.45))

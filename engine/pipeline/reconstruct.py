@@ -197,15 +197,16 @@ ADJUSTMENTS = ("none", *ADJUST_MODELS)
 
 
 def oriented(views: Sequence[View], heights: tuple[float, float], adjust: str,
-             progress: Progress) -> tuple[list[View], Optional[dict]]:
+             progress: Progress, datum: str = "reference") -> tuple[list[View], Optional[dict]]:
     """The views with their RPCs oriented to each other (``adjust`` "shift" or "affine": tie
-    points and the block adjustment, the reference, first, held fixed) and the orientation's
-    summary; ``adjust`` "none": the views as they are, and None."""
+    points and the block adjustment; ``datum`` "reference": the reference, first, held fixed;
+    "mean": the corrections smallest in total) and the orientation's summary; ``adjust``
+    "none": the views as they are, and None."""
     if adjust not in ADJUSTMENTS:
         raise PipelineError(f"adjust must be one of {', '.join(ADJUSTMENTS)}; got {adjust!r}")
     if adjust == "none":
         return list(views), None
-    o = orient_views(views, heights, adjust, 0, progress=progress)
+    o = orient_views(views, heights, adjust, 0, progress=progress, datum=datum)
     return o.views, o.summary()
 
 
@@ -251,6 +252,7 @@ def reconstruct_dsm(
     fusion: FusionSettings = FusionSettings(),
     adjust: str = "shift",
     reference: Optional[str] = None,
+    adjust_datum: str = "reference",
     height_range: Optional[tuple[Optional[float], Optional[float]]] = None,
     resolution: Optional[float] = None,
     crs: Optional[str] = None,
@@ -274,6 +276,10 @@ def reconstruct_dsm(
             reference held fixed; "none": the RPCs as delivered), as s2p and CARS do.
         reference: the view whose geometry leads (default: the most nadir); every view
             serves as reference in turn for the height maps.
+        adjust_datum: what holds the oriented block: "reference" (the reference view fixed)
+            or "mean" (every view corrected, the corrections smallest in total: the views'
+            average pointing: with independent pointing errors of like size, 1/√n as far off
+            from the ground on average as one view held fixed).
         height_range: (min, max) metres, either may be None (then the RPCs' intersection).
         resolution: DSM cell in metres (default 2.5 × the reference's GSD at HEIGHT_OFF).
         crs: output CRS ("EPSG:32650", ...; default the UTM zone of the scene centre).
@@ -299,7 +305,7 @@ def reconstruct_dsm(
     timings = {"setup": time.perf_counter() - t0}
 
     t1 = time.perf_counter()
-    ordered, orientation = oriented(ordered, heights, adjust, progress.sub(0.0, 0.05))
+    ordered, orientation = oriented(ordered, heights, adjust, progress.sub(0.0, 0.05), adjust_datum)
     timings["orientation"] = time.perf_counter() - t1
 
     t1 = time.perf_counter()
