@@ -101,11 +101,11 @@ def run_cars(views: list[str], out_dir: str, resolution: float, epsg: int, heigh
 
 
 def run_ours(views: list[str], out: str, resolution: float, method: str = "auto", adjust: str = "shift",
-             heights=None) -> tuple[float, float]:
+             heights=None, datum: str = "reference") -> tuple[float, float]:
     code = ("import sys; sys.path.insert(0, %r); from _package import import_package; import_package(); "
             "from tcsatmvs.engine.pipeline import MatcherSettings, reconstruct_dsm; "
-            "reconstruct_dsm(%r, %r, MatcherSettings(%r), adjust=%r, height_range=%r, resolution=%r)") % (
-        str(ROOT / "scripts"), views, out, method, adjust, heights, resolution)
+            "reconstruct_dsm(%r, %r, MatcherSettings(%r), adjust=%r, adjust_datum=%r, height_range=%r, "
+            "resolution=%r)") % (str(ROOT / "scripts"), views, out, method, adjust, datum, heights, resolution)
     wall, peak, _ = timed([str(ROOT / ".venv" / "bin" / "python"), "-c", code])
     return wall, peak
 
@@ -170,14 +170,16 @@ def cars_pairs(views: list[str], tmp: str, tag: str, resolution: float, epsg: in
 
 
 def real_scene(name: str, views: list[str], heights, methods: list[str], adjusts: list[str],
-               resolution: float, peers: list[str], pairs: bool) -> None:
+               resolution: float, peers: list[str], pairs: bool, datums: list[str] = ("reference",)) -> None:
     with tempfile.TemporaryDirectory() as tmp:
         runs = []
         for adjust in adjusts:
-            for method in methods:
-                out = os.path.join(tmp, f"ours_{method}_{adjust}.tif")
-                t, m = run_ours(views, out, resolution, method, adjust, heights)
-                runs.append((adjust, out, t, m, json.loads(Path(out).with_suffix(".json").read_text())))
+            for datum in (datums if adjust != "none" else ["reference"]):
+                for method in methods:
+                    out = os.path.join(tmp, f"ours_{method}_{adjust}_{datum}.tif")
+                    t, m = run_ours(views, out, resolution, method, adjust, heights, datum)
+                    tag = adjust if datum == "reference" else f"{adjust}/{datum}"
+                    runs.append((tag, out, t, m, json.loads(Path(out).with_suffix(".json").read_text())))
         epsg = int(runs[0][4]["crs"].split(":")[1])
         mid = float(np.mean(heights)) if heights else float(np.mean(runs[0][4]["height_range_m"]))
         inputs = {"delivered": views}
@@ -192,7 +194,7 @@ def real_scene(name: str, views: list[str], heights, methods: list[str], adjusts
             for adjust, ours, t, m, summary in runs:
                 a = against_peer(ours, cars_dsm)
                 sh = a["shift"]
-                print(f"  {summary['method']:8s} adjust={adjust:6s} {t:6.1f} s {m:4.2f} GiB ({t / t_cars:.2f} × CARS): "
+                print(f"  {summary['method']:8s} adjust={adjust:11s} {t:6.1f}s {m:4.2f} GiB ({t / t_cars:.2f} × CARS): "
                       f"median {a['median']:+.2f} m, NMAD {a['nmad']:.2f} m (co-registered {a['co_nmad']:.2f} m), "
                       f"within 1 m {100 * a['within_1m']:.1f} % ({100 * a['within_1m_about_median']:.1f} % about "
                       f"the median), covers {100 * a['covers_peer']:.1f} % of CARS's cells, Nuth & Kääb shift "
@@ -222,6 +224,9 @@ def main() -> None:
     ap.add_argument("--methods", default="gccc,tcsatmvs", help="our matchers on the real views (comma-separated)")
     ap.add_argument("--adjust", default="shift", help="our orientation: none, shift (default) or affine; "
                     "comma-separated to compare them on the real views in one run")
+    ap.add_argument("--datum", default="reference",
+                    help="what holds our orientation without control points: reference (the reference view "
+                    "fixed, default) or mean (the views' mean pointing); comma-separated to compare them")
     ap.add_argument("--peer", default="delivered,oriented",
                     help="CARS's input on the real views: the RPCs as delivered, the views oriented by our "
                     "Adjust RPCs (shift), or both (comma-separated; default both)")
@@ -262,11 +267,11 @@ def main() -> None:
     methods = args.methods.split(",")
     if len(triplet) == 3:  # img_02 is the reference
         real_scene("Pléiades triplet", [str(triplet[1]), str(triplet[0]), str(triplet[2])], None, methods,
-                   args.adjust.split(","), 0.5, args.peer.split(","), args.peer_pairs)
+                   args.adjust.split(","), 0.5, args.peer.split(","), args.peer_pairs, args.datum.split(","))
     pair = sorted((data / "pleiades_pair").glob("img_*.tif"))
     if len(pair) == 2:
         real_scene("Pléiades pair", [str(p) for p in pair], (2200.0, 2450.0), methods, args.adjust.split(","), 0.5,
-                   args.peer.split(","), args.peer_pairs)
+                   args.peer.split(","), args.peer_pairs, args.datum.split(","))
 
 
 if __name__ == "__main__":
