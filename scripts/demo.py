@@ -2,7 +2,8 @@
 
 1. `tcsatmvs:syntheticscene`: a 1024 x 1024 "mixed" scene seen by three pushbroom
    views (forward +22°, nadir, backward −22°, ZY-3-like, 2.1 m GSD) with exact
-   ground truth; each view's RPC is fitted to its physical camera (Tao & Hu); the
+   ground truth, ideal (REALISM=0: the scene the README's figures were measured on); each
+   view's RPC is fitted to its physical camera (Tao & Hu); the
    fit residuals are printed.
 2. `tcsatmvs:rpcfootprint` for every view (and for the real Pléiades triplet in
    ../shared/data where present), printing the viewing angles.
@@ -52,7 +53,7 @@ def main() -> None:
     if scene.exists():
         shutil.rmtree(scene)  # the demo's own previous output
     res = qgis_run(args.qgis_process, "tcsatmvs:syntheticscene", SEED=1, WIDTH=1024, HEIGHT=1024,
-                   TERRAIN=3, VIEWS=3, GSD=2.1, OUTPUT_FOLDER=scene)
+                   TERRAIN=3, VIEWS=3, GSD=2.1, REALISM=0, OUTPUT_FOLDER=scene)
     meta = json.loads((scene / "scene.json").read_text())
     for v in meta["view"]:
         print(f"  {v['file']}: pitch {v['pitch_deg']:+5.1f}°, RPC fit RMS {v['rpc_fit_px']['rms']:.1e} px, "

@@ -22,7 +22,7 @@ CONTEXT = "TCSatMVS"
 LOCALES = ("fr", "zh_CN")
 #: module-level tuples whose items are enum options passed through tr()
 OPTION_TUPLES = {"ADJUSTMENTS", "AGGREGATIONS", "CONVENTIONS", "DATUMS", "DEVICES", "DIRECTIONS", "FIGURE_LABELS",
-                 "GRIDS", "METHODS", "MODELS", "RESAMPLING_LABELS", "TERRAINS", "VERTICAL_LABELS"}
+                 "GRIDS", "METHODS", "MODELS", "REALISMS", "RESAMPLING_LABELS", "TERRAINS", "VERTICAL_LABELS"}
 
 
 def _literal(node) -> str | None:

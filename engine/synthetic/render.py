@@ -180,8 +180,11 @@ class RayCaster:
     def render(self, camera: PushbroomCamera, block_rows: int = 128,
                lattice: Optional[tuple[np.ndarray, ...]] = None,
                progress: Optional[Callable[[float], None]] = None,
-               is_canceled: Optional[Callable[[], bool]] = None) -> ViewRender:
-        """Radiance, seen height and hit positions of every pixel of ``camera``."""
+               is_canceled: Optional[Callable[[], bool]] = None,
+               jitter: Optional[tuple[np.ndarray, np.ndarray]] = None) -> ViewRender:
+        """Radiance, seen height and hit positions of every pixel of ``camera``; ``jitter``:
+        per row (col, row) pixels by which the line of sight points off the camera's smooth
+        one (attitude jitter): pixel (r, c) sees what the camera's (r + drow[r], c + dcol[r]) does."""
         w, hgt = camera.width, camera.height
         lat_top_r, lat_top_c, lat_bot_r, lat_bot_c = lattice or self.ray_lattice(camera)
         out = ViewRender(*(np.empty((hgt, w), np.float32) for _ in range(4)),
@@ -193,6 +196,9 @@ class RayCaster:
             r1 = min(hgt, r0 + block_rows)
             rr, cc = np.meshgrid(np.arange(r0, r1, dtype=np.float64), cols, indexing="ij")
             rr, cc = rr.ravel(), cc.ravel()
+            if jitter is not None:
+                cc = cc + jitter[0][rr.astype(np.int64)]
+                rr = rr + jitter[1][rr.astype(np.int64)]
             top = np.stack([self._interp(lat_top_r, rr, cc), self._interp(lat_top_c, rr, cc)])
             bot = np.stack([self._interp(lat_bot_r, rr, cc), self._interp(lat_bot_c, rr, cc)])
             height, hit = self.cast(top, bot)

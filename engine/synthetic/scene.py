@@ -27,8 +27,13 @@ from ..progress import Progress
 from ..rpc import RPCModel
 from ..rpc.geodesy import utm_epsg
 from ..sensor import PushbroomCamera
+from .pointing import attitude_jitter, delivered_rpc, pointing_error
 from .preview import write_preview
+from .product import DN_MAX_12BIT, detector_prefilter, jpeg2000_roundtrip, sensor
+from .realism import Realism, resolve
+from .reflectance import date_albedo, date_sun, view_radiance, view_vector
 from .render import RayCaster
+from .shading import cast_shadows
 from .shading import radiance as sun_radiance
 from .world import CLASS_NAMES, STYLES, effective_relief, make_world, nominal_height_range
 
@@ -66,6 +71,7 @@ def make_scene(
     gsd: float = 2.1,
     center: tuple[float, float] = (114.35, 30.52),
     roll: float = 0.0,
+    realism="ideal",
     overwrite: bool = False,
     progress: Optional[Callable[[float, str], None]] = None,
     is_canceled: Optional[Callable[[], bool]] = None,
@@ -82,9 +88,14 @@ def make_scene(
         gsd: ground sampling distance at nadir, metres; the world grid is gsd / 2.
         center: (lon, lat) of the scene centre, degrees.
         roll: cross-track roll added to every view, degrees.
+        realism: "ideal" (exact RPCs, one sun, Lambertian, a Gaussian PSF: generator version
+            2's scenes), "real" (pointing errors, a non-Lambertian surface, a detector MTF with
+            aliasing, MTF restoration, column stripes, attitude jitter, 12-bit saturation,
+            JPEG 2000; :mod:`.realism`), or a :class:`.realism.Realism` / dict of its fields.
         progress: callback(fraction 0-1, message); is_canceled: callback → bool.
     """
     width, height = (int(v) for v in size)
+    realism = resolve(realism)
     if terrain not in TERRAINS:
         raise SceneError(f"terrain must be one of {', '.join(TERRAINS)}; got {terrain!r}")
     if views < 2:
@@ -99,7 +110,7 @@ def make_scene(
     progress = Progress.of(progress, is_canceled)
     timings: dict[str, float] = {}
     with atomic_folder(out_dir, ".tmp-scene-") as tmp:
-        info = _generate(tmp, seed, width, height, terrain, views, gsd, center, roll, progress, timings)
+        info = _generate(tmp, seed, width, height, terrain, views, gsd, center, roll, progress, timings, realism)
     info["timings_s"] = timings  # returned, not stored: the files stay byte-identical
     return info
 
@@ -148,25 +159,64 @@ def _world_bounds(setup: _Setup, to_utm, width: int, height: int, cell: float) -
             np.ceil((es.max() + margin) / cell) * cell, np.ceil((ns.max() + margin) / cell) * cell)
 
 
-def _render_views(caster, world, cams, width: int, height: int, progress: Progress):
-    """(renders, RPCs fitted to the cameras, their fit reports, ray lattices) of every view."""
-    renders, rpcs, fits, lattices = [], [], [], []
+def _render_views(caster, world, cams, width: int, height: int, progress: Progress, setup: _Setup, seed: int,
+                  realism: Realism, albedo: Optional[np.ndarray], gsd: float):
+    """(renders, RPCs fitted to the true cameras, the RPCs delivered with the views, the fit
+    reports, ray lattices, per view what realism planted) of every view."""
+    renders, rpcs, delivered, fits, lattices, planted = [], [], [], [], [], []
+    base_shadow = None
     for i, cam in enumerate(cams):
-        lattices.append(caster.ray_lattice(cam))
-        stage = progress.sub(i / len(cams), (i + 1) / len(cams), f"rendering view {i}")
-        renders.append(caster.render(cam, lattice=lattices[-1], progress=stage, is_canceled=progress.canceled))
         ground, image = cam.control_points(world.height_range[0] - 10.0,
                                            world.height_range[1] + 10.0, n_xy=25, n_h=7)
         rpc = RPCModel.fit(ground, image, image_size=(width, height), source=f"view_{i}")
+        rng = np.random.default_rng([int(seed), 8, i])  # realism's own stream: "ideal" draws nothing
+        extra, jitter = {}, None
+        if realism.is_ideal:
+            delivered.append(rpc)
+        else:
+            error = pointing_error(rng, realism)
+            delivered.append(delivered_rpc(ground, image, error, (width, height), f"view_{i}")
+                             if any(error.values()) else rpc)
+            extra["pointing_error_px"] = {k: round(v, 6) for k, v in error.items()}
+            if realism.jitter_px > 0:
+                jitter, extra["attitude_jitter"] = attitude_jitter(rng, realism, height)
+        if realism.view_dependent:
+            sun, alb = (setup.sun_az, setup.sun_el), albedo
+            if realism.multi_date and i > 0:
+                sun, alb = date_sun(*sun, rng), date_albedo(albedo, world.classes, rng)
+            extra["sun"] = {"azimuth_deg": round(sun[0], 6), "elevation_deg": round(sun[1], 6)}
+            if sun == (setup.sun_az, setup.sun_el):
+                if base_shadow is None:
+                    base_shadow = cast_shadows(world.dsm, world.cell, *sun)
+                shadow = base_shadow
+            else:
+                shadow = cast_shadows(world.dsm, world.cell, *sun)
+            mid = setup.base + setup.relief / 2
+            lon, lat = rpc.localize((width - 1) / 2, (height - 1) / 2, mid)
+            zen, az = rpc.incidence_angles(lon, lat, mid)
+            rad = view_radiance(alb, world.classes, world.dsm, world.cell, sun[0], sun[1],
+                                view_vector(float(zen), float(az)), realism.non_lambertian, shadow)
+            ndimage.gaussian_filter(rad, 0.5, output=rad)  # pixel integration at the world-grid scale
+            caster.radiance = detector_prefilter(rad, gsd / world.cell) if realism.detector_mtf else rad
+            del rad, shadow
+        lattices.append(caster.ray_lattice(cam))
+        stage = progress.sub(i / len(cams), (i + 1) / len(cams), f"rendering view {i}")
+        renders.append(caster.render(cam, lattice=lattices[-1], progress=stage, is_canceled=progress.canceled,
+                                     jitter=jitter))
         rpcs.append(rpc)
         fits.append(rpc.fit_report.as_dict())
-    return renders, rpcs, fits, lattices
+        planted.append(extra)
+    return renders, rpcs, delivered, fits, lattices, planted
 
 
 def _write_view(tmp: str, i: int, cam, r, rpc, vis, fit: dict, seed: int, setup: _Setup,
-                width: int, height: int) -> dict:
-    """Write view ``i``'s image, ground-truth heights, mask and visibility; its scene.json entry."""
-    img = _sensor(r.radiance, np.random.default_rng([int(seed), 7, i]))
+                width: int, height: int, realism: Realism, true_rpc, planted: dict) -> dict:
+    """Write view ``i``'s image, ground-truth heights, mask and visibility (all carrying the
+    delivered RPC ``rpc``); its scene.json entry (with the true camera's RPC where they differ)."""
+    img = sensor(r.radiance, np.random.default_rng([int(seed), 7, i]), realism)
+    if realism.jpeg2000_bpp > 0:
+        img, bpp = jpeg2000_roundtrip(img, realism.jpeg2000_bpp, DN_MAX_12BIT if realism.saturation else 65535)
+        planted = {**planted, "jpeg2000_bpp": round(bpp, 4)}
     md = rpc.to_gdal_metadata()
     write_geotiff(os.path.join(tmp, f"view_{i}.tif"), img, rpc=md)
     valid = np.isfinite(r.height) & (vis > 0)
@@ -176,9 +226,9 @@ def _write_view(tmp: str, i: int, cam, r, rpc, vis, fit: dict, seed: int, setup:
     write_geotiff(os.path.join(tmp, f"mask_{i}.tif"), mask, rpc=md)
     write_geotiff(os.path.join(tmp, f"visibility_{i}.tif"), vis, rpc=md)
     mid = setup.base + setup.relief / 2
-    lon, lat = rpc.localize((width - 1) / 2, (height - 1) / 2, mid)
-    zen, az = rpc.incidence_angles(lon, lat, mid)
-    return {
+    lon, lat = true_rpc.localize((width - 1) / 2, (height - 1) / 2, mid)
+    zen, az = true_rpc.incidence_angles(lon, lat, mid)
+    entry = {
         "file": f"view_{i}.tif", "height_map": f"height_{i}.tif",
         "visibility": f"visibility_{i}.tif", "mask": f"mask_{i}.tif", "pitch_deg": cam.pitch, "roll_deg": cam.roll,
         "heading_deg": round(cam.heading, 6), "zenith_deg": round(float(zen), 4),
@@ -187,17 +237,22 @@ def _write_view(tmp: str, i: int, cam, r, rpc, vis, fit: dict, seed: int, setup:
         "valid_ground_truth": round(float(valid.mean()), 6),
         "steep_ground_truth": round(float((valid & r.wall).mean()), 6),
     }
+    if not realism.is_ideal:
+        entry.update(planted)
+        entry["true_rpc"] = true_rpc.to_gdal_metadata()
+        entry["saturated_share"] = round(float(np.mean(img >= DN_MAX_12BIT)), 6) if realism.saturation else 0.0
+    return entry
 
 
 def _scene_info(seed: int, terrain: str, width: int, height: int, gsd: float, cell: float, center, epsg: int,
-                bounds, setup: _Setup, world, view_info: list) -> dict:
+                bounds, setup: _Setup, world, view_info: list, realism: Realism) -> dict:
     """The content of ``scene.json`` (no timings: the files stay byte-identical)."""
     cams = setup.cams
     nadir = int(np.argmin([abs(v["zenith_deg"]) for v in view_info]))
     positions = [cam.satellite_position((height - 1) / 2) for cam in cams]
     b_over_h = {f"{i}-{j}": round(float(np.linalg.norm(positions[i] - positions[j]) / cams[0].altitude), 6)
                 for i in range(len(cams)) for j in range(i + 1, len(cams))}
-    return {
+    info = {
         "generator": "tcsatmvs.engine.synthetic", "version": GENERATOR_VERSION,
         "seed": int(seed), "terrain": terrain, "size": [width, height], "views": len(cams),
         "gsd_m": gsd, "world_cell_m": cell, "center_lonlat": [float(center[0]), float(center[1])],
@@ -215,10 +270,13 @@ def _scene_info(seed: int, terrain: str, width: int, height: int, gsd: float, ce
         "files": {"dsm": "dsm.tif", "classes": "classes.tif", "coverage": "coverage.tif",
                   "preview": "preview.png"},
     }
+    if not realism.is_ideal:  # an ideal scene's file stays as version 2 wrote it
+        info["realism"] = realism.as_dict()
+    return info
 
 
 def _generate(tmp: str, seed: int, width: int, height: int, terrain: str, views: int, gsd: float, center,
-              roll: float, progress: Progress, timings: dict) -> dict:
+              roll: float, progress: Progress, timings: dict, realism: Realism) -> dict:
     """Generate the scene's files into ``tmp``; returns the scene.json content."""
     t0 = time.perf_counter()
     rng = np.random.default_rng([int(seed), 20241])
@@ -236,15 +294,20 @@ def _generate(tmp: str, seed: int, width: int, height: int, terrain: str, views:
     t1 = time.perf_counter()
     progress(0.22, "sun and shadows")
     rad, slope = sun_radiance(world.albedo, world.dsm, cell, setup.sun_az, setup.sun_el)
-    world.albedo = None  # not needed past this point: keep memory bounded
+    albedo = world.albedo if realism.view_dependent else None  # each view shades its own
+    world.albedo = None  # not needed past this point otherwise: keep memory bounded
     ndimage.gaussian_filter(rad, 0.5, output=rad)  # pixel integration at the world-grid scale
+    if realism.detector_mtf and not realism.view_dependent:
+        rad = detector_prefilter(rad, gsd / cell)
     caster = RayCaster(world, rad, slope)
     del rad, slope
     timings["shading"] = time.perf_counter() - t1
     progress.check("scene generation canceled")
 
     t2 = time.perf_counter()
-    renders, rpcs, fits, lattices = _render_views(caster, world, setup.cams, width, height, progress.sub(0.25, 0.75))
+    renders, rpcs, delivered, fits, lattices, planted = _render_views(
+        caster, world, setup.cams, width, height, progress.sub(0.25, 0.75), setup, seed, realism, albedo, gsd)
+    del albedo
     timings["render"] = time.perf_counter() - t2
     caster.radiance = caster.slope = None
 
@@ -258,15 +321,17 @@ def _generate(tmp: str, seed: int, width: int, height: int, terrain: str, views:
 
     progress(0.85, "writing")
     t4 = time.perf_counter()
-    view_info = [_write_view(tmp, i, cam, r, rpc, vis, fit, seed, setup, width, height)
-                 for i, (cam, r, rpc, vis, fit) in enumerate(zip(setup.cams, renders, rpcs, visibility, fits))]
+    view_info = [_write_view(tmp, i, cam, r, out_rpc, vis, fit, seed, setup, width, height, realism, rpc, extra)
+                 for i, (cam, r, out_rpc, vis, fit, rpc, extra)
+                 in enumerate(zip(setup.cams, renders, delivered, visibility, fits, rpcs, planted))]
     write_geotiff(os.path.join(tmp, "dsm.tif"), world.dsm, geotransform=world.geotransform(),
                   epsg=epsg, nodata=NODATA, overviews=True)
     write_geotiff(os.path.join(tmp, "coverage.tif"), _coverage(world, rpcs, to_geo, width, height),
                   geotransform=world.geotransform(), epsg=epsg, nodata=255)
     write_geotiff(os.path.join(tmp, "classes.tif"), world.classes, geotransform=world.geotransform(),
                   epsg=epsg, nodata=0)
-    info = _scene_info(seed, terrain, width, height, gsd, cell, center, epsg, bounds, setup, world, view_info)
+    info = _scene_info(seed, terrain, width, height, gsd, cell, center, epsg, bounds, setup, world, view_info,
+                       realism)
     with open(os.path.join(tmp, "scene.json"), "w", encoding="utf-8") as f:
         json.dump(info, f, indent=2, sort_keys=True)
     write_preview(os.path.join(tmp, "preview.png"), [os.path.join(tmp, v["file"]) for v in view_info],
@@ -348,14 +413,3 @@ def _visibility(i, renders, rpcs, lattices, caster, world, to_geo, gsd,
             seen_by += (inside & seen).astype(np.uint8)
         flat_count[idx] = seen_by
     return count
-
-
-def _sensor(radiance: np.ndarray, rng: np.random.Generator) -> np.ndarray:
-    """Optics and detector: Gaussian PSF, photon and read noise, gain and offset, uint16."""
-    blurred = ndimage.gaussian_filter(radiance, 0.5)
-    full_well = 24000.0 * float(rng.uniform(0.93, 1.07))  # electrons at radiance 1, per view
-    electrons = np.clip(blurred, 0, None) * full_well
-    noisy = electrons + rng.normal(0.0, 1.0, radiance.shape) * np.sqrt(electrons + 12.0**2)
-    offset = float(rng.uniform(80.0, 140.0))
-    dn = noisy / 4.0 + offset  # 4 electrons per DN
-    return np.clip(np.round(dn), 0, 65535).astype(np.uint16)
