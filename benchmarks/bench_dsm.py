@@ -65,6 +65,9 @@ def main() -> None:
     ap.add_argument("--terrain", default="mixed")
     ap.add_argument("--gsd", type=float, default=2.1,
                     help="ground sampling distance of a generated scene in metres (default 2.1)")
+    ap.add_argument("--realism", default="ideal", help="the scene: ideal (default) or real "
+                    "(engine.synthetic.realism: pointing errors, reflectance, detector, jitter, JPEG 2000)")
+    ap.add_argument("--multi-date", action="store_true", help="with --realism real: views on different dates")
     ap.add_argument("--max-memory-gb", type=float, default=4.0)
     ap.add_argument("--methods", default="gccc", help="comma-separated: gccc, tcsatmvs (the network, "
                     "shipped weights unless --model), tcsatmvs+adapt (the network adapted to the views first, "
@@ -95,8 +98,9 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         scene = Path(args.scene_dir) if args.scene_dir else Path(tmp) / "scene"
         if not (scene / "scene.json").exists():
+            realism = {"multi_date": True} if args.multi_date else args.realism
             make_scene(str(scene), seed=args.seed, size=(args.size, args.size), terrain=args.terrain,
-                       gsd=args.gsd)
+                       gsd=args.gsd, realism=realism)
             if args.scene_dir:
                 print(f"scene written to {scene}; run again to measure the pipeline in a fresh process")
                 return
@@ -144,7 +148,7 @@ def main() -> None:
         matching = "max" if fusion.aggregation == "max" else "bilinear"
         for resampling in (matching, {"max": "bilinear", "bilinear": "max"}[matching]):
             for name, path in [(r[0], r[1]) for r in runs] + [("true height maps", str(floor))]:
-                m = evaluate_dsm(path, str(scene / "dsm.tif"), coregister=False,
+                m = evaluate_dsm(path, str(scene / "dsm.tif"), coregister=True,
                                  reference_resampling=resampling, **region).summary
                 rows.append((f"{name}, reference by {resampling}", m))
     for method, _, wall, peak, base, s in runs:
@@ -154,7 +158,9 @@ def main() -> None:
               + ", ".join(f"{k} {v:.1f} s" for k, v in s["timings_s"].items()))
     for name, m in rows:
         print(f"  {name:36s} MAE {m['mae']:.2f} m, RMSE {m['rmse']:.2f} m, < 2.5 m {100 * m['within_2_5m']:.1f}%,"
-              f" completeness {100 * m['completeness']:.1f}%, bias {m['bias']:+.2f} m, NMAD {m['nmad']:.2f} m")
+              f" completeness {100 * m['completeness']:.1f}%, bias {m['bias']:+.2f} m, NMAD {m['nmad']:.2f} m "
+              f"(co-registered {m['coregistered']['nmad']:.2f} m, Nuth & Kääb shift "
+              f"({m['shift']['dx']:+.2f}, {m['shift']['dy']:+.2f}, {m['shift']['dz']:+.2f}) m)")
     by = {name: m for name, m in rows}
     a = runs[0][0]
     for b, _, wall, _, _, _ in runs[1:]:  # every later method against the first, same run

@@ -100,6 +100,24 @@ def train_speed(folder: str, iterations: int, device: str, real=None) -> float:
     return iterations / (time.perf_counter() - t)
 
 
+#: the regularizers' GRU widths (finest scale, stage 1 and 2) the paper leaves open, and ours
+GRU_WIDTHS = ((8, 8), (10, 10), (12, 12), (16, 8), (8, 16), (16, 16))
+
+
+def print_width_counts() -> None:
+    """Parameter counts at other GRU widths: the paper fixes the features' channels {32, 8}, the
+    planes {32, 8} and the regularizer's kind (a convolutional GRU encoder–decoder, grouped
+    convolutions, PixelShuffle), not its widths or scales (docs/network.md)."""
+    from tcsatmvs.engine.network import TCSatMVS
+
+    for widths in GRU_WIDTHS:
+        c = TCSatMVS(reg_base=widths).parameter_counts()
+        tag = " (shipped)" if widths == (8, 8) else ""
+        print(f"  GRU width {widths[0]:2d}/{widths[1]:2d}{tag}: total {c['total']:,} "
+              f"({c['total'] / 624546:.2f} × the paper's), regularizers {c['regularizer stage 1']:,} + "
+              f"{c['regularizer stage 2']:,}, features {c['features']:,}")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--model", help="weights (default the shipped model; random weights if absent)")
@@ -127,8 +145,12 @@ def main() -> None:
             save_model(TCSatMVS(), model)
             print("(no shipped weights: timing random weights)")
         counts = TCSatMVS().parameter_counts()
+        size = Path(model).stat().st_size
         print("parameters: " + ", ".join(f"{k} {v:,}" for k, v in counts.items())
-              + f" (paper: 624,546); weights file {Path(model).stat().st_size / 1e6:.2f} MB")
+              + f" (paper: 624,546); weights file {size / 1e6:.2f} MB ({size / counts['total']:.2f} bytes a "
+              "parameter; the paper's Table 3 sizes are 8.1 bytes a parameter, in MiB, for all four networks: "
+              "checkpoints holding two float32 values a parameter)")
+        print_width_counts()
         for device in devices:
             for method in ("tcsatmvs", "gccc"):
                 out = subprocess.run([sys.executable, __file__, "--child", f"{tmp}/whu", method, device,

@@ -41,7 +41,16 @@ def main() -> None:
                     help="height range (m, ellipsoidal) of the matching --real scene")
     ap.add_argument("--selfsup-weight", type=float, default=5.0,
                     help="weight of the photometric loss of the real scenes (default 5)")
+    ap.add_argument("--gru-width", default="8,8", metavar="S1,S2",
+                    help="the regularizers' GRU width at their finest scale, stage 1 and 2 (default 8,8, the "
+                    "shipped model's 369,614 parameters; 12,12 gives 603,310, nearest the paper's 624,546)")
     args = ap.parse_args()
+    try:
+        gru = tuple(int(v) for v in args.gru_width.split(","))
+        if len(gru) != 2 or min(gru) < 2 or any(g % 2 for g in gru):
+            raise ValueError
+    except ValueError:  # even: the decoder's grouped convolutions split the channels in two
+        ap.error(f"--gru-width {args.gru_width!r}: two even widths of at least 2, S1,S2, expected")
     if len(args.real) != len(args.real_heights):
         ap.error(f"{len(args.real)} --real scenes but {len(args.real_heights)} --real-heights: one range per scene")
     scenes = []
@@ -59,10 +68,11 @@ def main() -> None:
                       iterations=args.iterations, crop_hw=crop, val_samples=args.val_samples,
                       seed=args.seed, device=args.device, augment=not args.no_augment,
                       resume=not args.fresh, init_weights=args.init, real_scenes=tuple(scenes),
-                      selfsup_weight=args.selfsup_weight)
+                      selfsup_weight=args.selfsup_weight, reg_base=gru)
     from tcsatmvs.engine.network import TCSatMVS
 
-    print("parameters: " + ", ".join(f"{k} {v:,}" for k, v in TCSatMVS(planes=cfg.planes).parameter_counts().items())
+    print("parameters: " + ", ".join(f"{k} {v:,}" for k, v in TCSatMVS(planes=cfg.planes, reg_base=cfg.reg_base)
+                                                    .parameter_counts().items())
           + " (paper: 624,546)", flush=True)
     t = time.perf_counter()
     last = [0.0]

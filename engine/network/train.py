@@ -54,6 +54,9 @@ class TrainConfig:
     augment: bool = True
     resume: bool = True
     planes: tuple = (32, 8)
+    #: the regularizers' GRU width at their finest scale, stage 1 and 2 (the paper leaves it open:
+    #: 8/8, 369,614 parameters, is the shipped model; 12/12 has 603,310, the paper's 624,546 nearest)
+    reg_base: tuple = (8, 8)
     init_weights: Optional[str] = None  # start from these weights (fine-tuning); ignored on resume
     # unlabelled real scenes for self-supervised fine-tuning (selfsup.py): ((paths…), (min, max) m) each;
     # every iteration then adds one real window (crop_hw, or 384 x 768) to the labelled sample
@@ -306,7 +309,7 @@ def train(cfg: TrainConfig, progress: "Optional[Progress | Callable[[float, str]
     train_set, val_set, real = _datasets(cfg)
     os.makedirs(cfg.out_dir, exist_ok=True)
     seed_everything(cfg.seed)
-    model = TCSatMVS(planes=cfg.planes).to(device)
+    model = TCSatMVS(planes=cfg.planes, reg_base=cfg.reg_base).to(device)
     opt = torch.optim.RMSprop(model.parameters(), lr=cfg.lr)
     sched = torch.optim.lr_scheduler.MultiStepLR(opt, milestones=list(cfg.milestones), gamma=cfg.lr_gamma)
     ckpt_path = os.path.join(cfg.out_dir, "checkpoint.pt")
