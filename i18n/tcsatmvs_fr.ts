@@ -219,12 +219,12 @@
         <translation>Confiances (même ordre, facultatif)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="255"/>
+        <location filename="../build/i18n/strings.py" line="263"/>
         <source>DSM resolution (m)</source>
         <translation>Résolution du MNS (m)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="256"/>
+        <location filename="../build/i18n/strings.py" line="264"/>
         <source>Output CRS (optional)</source>
         <translation>SCR de sortie (facultatif)</translation>
     </message>
@@ -244,12 +244,12 @@
         <translation>Confiance minimale (facultatif ; par défaut celle de l'apparieur)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="257"/>
+        <location filename="../build/i18n/strings.py" line="265"/>
         <source>Point cloud (LAS)</source>
         <translation>Nuage de points (LAS)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="258"/>
+        <location filename="../build/i18n/strings.py" line="266"/>
         <source>LAS files (*.las)</source>
         <translation>Fichiers LAS (*.las)</translation>
     </message>
@@ -419,42 +419,42 @@
         <translation>mixte</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="157"/>
+        <location filename="../build/i18n/strings.py" line="159"/>
         <source>Synthetic multi-view scene</source>
         <translation>Scène multivue synthétique</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="158"/>
+        <location filename="../build/i18n/strings.py" line="160"/>
         <source>Data</source>
         <translation>Données</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="168"/>
+        <location filename="../build/i18n/strings.py" line="172"/>
         <source>Seed</source>
         <translation>Graine</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="169"/>
+        <location filename="../build/i18n/strings.py" line="173"/>
         <source>Width (pixels)</source>
         <translation>Largeur (pixels)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="170"/>
+        <location filename="../build/i18n/strings.py" line="174"/>
         <source>Height (pixels)</source>
         <translation>Hauteur (pixels)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="171"/>
+        <location filename="../build/i18n/strings.py" line="175"/>
         <source>Terrain</source>
         <translation>Relief</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="172"/>
+        <location filename="../build/i18n/strings.py" line="176"/>
         <source>Views</source>
         <translation>Vues</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="173"/>
+        <location filename="../build/i18n/strings.py" line="177"/>
         <source>Ground sampling distance at nadir (m)</source>
         <translation>Distance d'échantillonnage au sol au nadir (m)</translation>
     </message>
@@ -464,142 +464,142 @@
         <translation>Dossier de sortie</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="174"/>
+        <location filename="../build/i18n/strings.py" line="180"/>
         <source>Ground-truth DSM</source>
         <translation>MNS de vérité terrain</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="167"/>
+        <location filename="../build/i18n/strings.py" line="171"/>
         <source>Canceled: no scene was written</source>
         <translation>Annulé : aucune scène n'a été écrite</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="175"/>
+        <location filename="../build/i18n/strings.py" line="182"/>
         <source>Synthetic DSM</source>
         <translation>MNS synthétique</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="176"/>
+        <location filename="../build/i18n/strings.py" line="183"/>
         <source>{}: pitch {:+.1f}°, roll {:+.1f}°, RPC fit RMS {:.1e} px, max {:.1e} px</source>
         <translation>{} : tangage {:+.1f}°, roulis {:+.1f}°, ajustement RPC RMS {:.1e} px, max {:.1e} px</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="177"/>
+        <location filename="../build/i18n/strings.py" line="185"/>
         <source>Train TC-SatMVS network</source>
         <translation>Entraîner le réseau TC-SatMVS</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="178"/>
+        <location filename="../build/i18n/strings.py" line="186"/>
         <source>Network</source>
         <translation>Réseau</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="196"/>
+        <location filename="../build/i18n/strings.py" line="204"/>
         <source>Training data (WHU-TLC-format folder)</source>
         <translation>Données d'entraînement (dossier au format WHU-TLC)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="197"/>
+        <location filename="../build/i18n/strings.py" line="205"/>
         <source>Epochs</source>
         <translation>Époques</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="198"/>
+        <location filename="../build/i18n/strings.py" line="206"/>
         <source>Learning rate</source>
         <translation>Taux d'apprentissage</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="199"/>
+        <location filename="../build/i18n/strings.py" line="207"/>
         <source>Iterations per epoch (0 = all samples)</source>
         <translation>Itérations par époque (0 = tous les échantillons)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="200"/>
+        <location filename="../build/i18n/strings.py" line="208"/>
         <source>Crop rows (0 = whole sample)</source>
         <translation>Lignes de recadrage (0 = tout l'échantillon)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="201"/>
+        <location filename="../build/i18n/strings.py" line="209"/>
         <source>Crop columns (0 = whole sample)</source>
         <translation>Colonnes de recadrage (0 = tout l'échantillon)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="202"/>
+        <location filename="../build/i18n/strings.py" line="210"/>
         <source>Validation samples per epoch (0 = all)</source>
         <translation>Échantillons de validation par époque (0 = tous)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="203"/>
+        <location filename="../build/i18n/strings.py" line="211"/>
         <source>Random seed</source>
         <translation>Graine aléatoire</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="204"/>
+        <location filename="../build/i18n/strings.py" line="212"/>
         <source>Device</source>
         <translation>Périphérique</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="210"/>
+        <location filename="../build/i18n/strings.py" line="218"/>
         <source>Resume from the output folder&apos;s checkpoint</source>
         <translation>Reprendre depuis le point de reprise du dossier de sortie</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="211"/>
+        <location filename="../build/i18n/strings.py" line="219"/>
         <source>Training run folder</source>
         <translation>Dossier de l'entraînement</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="212"/>
+        <location filename="../build/i18n/strings.py" line="220"/>
         <source>Best weights</source>
         <translation>Meilleurs poids</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="213"/>
+        <location filename="../build/i18n/strings.py" line="221"/>
         <source>Training log (CSV)</source>
         <translation>Journal d'entraînement (CSV)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="214"/>
+        <location filename="../build/i18n/strings.py" line="222"/>
         <source>Give both crop rows and crop columns, or neither</source>
         <translation>Donnez à la fois les lignes et les colonnes de recadrage, ou aucune des deux</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="215"/>
+        <location filename="../build/i18n/strings.py" line="223"/>
         <source>Canceled: the checkpoint of the last finished epoch is kept</source>
         <translation>Annulé : le point de reprise de la dernière époque terminée est conservé</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="217"/>
+        <location filename="../build/i18n/strings.py" line="225"/>
         <source>epoch {}: loss {:.3f}, validation MAE {}</source>
         <translation>époque {} : perte {:.3f}, MAE de validation {}</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="218"/>
+        <location filename="../build/i18n/strings.py" line="226"/>
         <source>GCCC (classical, no weights)</source>
         <translation>GCCC (classique, sans poids)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="219"/>
+        <location filename="../build/i18n/strings.py" line="227"/>
         <source>TC-SatMVS (network)</source>
         <translation>TC-SatMVS (réseau)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="221"/>
+        <location filename="../build/i18n/strings.py" line="229"/>
         <source>auto</source>
         <translation>auto</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="222"/>
+        <location filename="../build/i18n/strings.py" line="230"/>
         <source>cpu</source>
         <translation>cpu</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="223"/>
+        <location filename="../build/i18n/strings.py" line="231"/>
         <source>cuda</source>
         <translation>cuda</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="244"/>
+        <location filename="../build/i18n/strings.py" line="252"/>
         <source>Views (rasters with RPCs)</source>
         <translation>Vues (rasters avec RPC)</translation>
     </message>
@@ -609,32 +609,32 @@
         <translation>Vue de référence (facultatif)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="245"/>
+        <location filename="../build/i18n/strings.py" line="253"/>
         <source>Matcher</source>
         <translation>Apparieur</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="246"/>
+        <location filename="../build/i18n/strings.py" line="254"/>
         <source>Network weights (optional; default the shipped model)</source>
         <translation>Poids du réseau (facultatif ; par défaut le modèle livré)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="247"/>
+        <location filename="../build/i18n/strings.py" line="255"/>
         <source>Minimum height (m)</source>
         <translation>Hauteur minimale (m)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="248"/>
+        <location filename="../build/i18n/strings.py" line="256"/>
         <source>Maximum height (m)</source>
         <translation>Hauteur maximale (m)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="254"/>
+        <location filename="../build/i18n/strings.py" line="262"/>
         <source>Maximum memory (GB)</source>
         <translation>Mémoire maximale (Go)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="259"/>
+        <location filename="../build/i18n/strings.py" line="267"/>
         <source>At least two views are needed, got {}</source>
         <translation>Il faut au moins deux vues, {} fournie(s)</translation>
     </message>
@@ -689,7 +689,7 @@
         <translation>Décalage {} (m)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="205"/>
+        <location filename="../build/i18n/strings.py" line="213"/>
         <source>Start from weights (optional: fine-tuning)</source>
         <translation>Partir de poids (facultatif : affinage)</translation>
     </message>
@@ -699,47 +699,47 @@
         <translation>Annulé : aucune carte de hauteurs n'a été écrite</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="206"/>
+        <location filename="../build/i18n/strings.py" line="214"/>
         <source>Real views of one scene, unlabelled (optional: self-supervised)</source>
         <translation>Vues réelles d'une scène, sans vérité terrain (facultatif : auto-supervisé)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="207"/>
+        <location filename="../build/i18n/strings.py" line="215"/>
         <source>Real views: minimum height (m)</source>
         <translation>Vues réelles : hauteur minimale (m)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="208"/>
+        <location filename="../build/i18n/strings.py" line="216"/>
         <source>Real views: maximum height (m)</source>
         <translation>Vues réelles : hauteur maximale (m)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="209"/>
+        <location filename="../build/i18n/strings.py" line="217"/>
         <source>Real-view loss weight</source>
         <translation>Poids de la perte des vues réelles</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="216"/>
+        <location filename="../build/i18n/strings.py" line="224"/>
         <source>Real views need their height range: give both the minimum and the maximum height</source>
         <translation>Les vues réelles exigent leur intervalle de hauteurs : donnez la hauteur minimale et la hauteur maximale</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="220"/>
+        <location filename="../build/i18n/strings.py" line="228"/>
         <source>Automatic (the better matcher for the views&apos; ground sampling distance)</source>
         <translation>Automatique (le meilleur apparieur pour le GSD des vues)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="251"/>
+        <location filename="../build/i18n/strings.py" line="259"/>
         <source>Adapt the network to these views first (iterations; 0 = no)</source>
         <translation>Adapter d'abord le réseau à ces vues (itérations ; 0 = non)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="252"/>
+        <location filename="../build/i18n/strings.py" line="260"/>
         <source>Adapted network weights</source>
         <translation>Poids du réseau adapté</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="253"/>
+        <location filename="../build/i18n/strings.py" line="261"/>
         <source>Network weights (*.pt)</source>
         <translation>Poids du réseau (*.pt)</translation>
     </message>
@@ -934,192 +934,187 @@
         <translation>Sol vers image : les points d'entrée dans leur SCR avec les nouveaux champs ; image vers sol : de nouveaux points en EPSG:4326.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="159"/>
-        <source>Generates a multi-view satellite scene with exact ground truth, to try the plugin without imagery and to train the network: terrain, water, roads, buildings and trees on a UTM grid, seen by pushbroom views from a 500 km orbit (forward +22°, nadir, backward −22° as ZY-3, then cross-track views), ray-cast with true occlusion, sun shading, shadows, blur and noise, 16-bit, each with an RPC fitted to its camera. &lt;b&gt;Output folder&lt;/b&gt; (new or empty): view_i.tif, the height each pixel sees (height_i.tif), masks, visibility, dsm.tif, classes.tif, coverage.tif, scene.json and preview.png. The same seed gives byte-identical files.</source>
-        <translation>Génère une scène satellite multivue avec une vérité terrain exacte, pour essayer l'extension sans images et pour entraîner le réseau : relief, eau, routes, bâtiments et arbres sur une grille UTM, vus par des vues pushbroom depuis une orbite de 500 km (avant +22°, nadir, arrière −22° comme ZY-3, puis des vues latérales), rendus par lancer de rayons avec occultation vraie, éclairage solaire, ombres, flou et bruit, sur 16 bits, chacune avec une RPC ajustée à sa caméra. &lt;b&gt;Dossier de sortie&lt;/b&gt; (nouveau ou vide) : view_i.tif, la hauteur que voit chaque pixel (height_i.tif), masques, visibilité, dsm.tif, classes.tif, coverage.tif, scene.json et preview.png. La même graine donne des fichiers identiques à l'octet près.</translation>
-    </message>
-    <message>
-        <location filename="../build/i18n/strings.py" line="160"/>
+        <location filename="../build/i18n/strings.py" line="162"/>
         <source>The same seed and parameters give byte-identical files.</source>
         <translation>La même graine et les mêmes paramètres donnent des fichiers identiques à l'octet près.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="161"/>
+        <location filename="../build/i18n/strings.py" line="163"/>
         <source>Width of every view in pixels.</source>
         <translation>Largeur de chaque vue en pixels.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="162"/>
+        <location filename="../build/i18n/strings.py" line="164"/>
         <source>Height of every view in pixels.</source>
         <translation>Hauteur de chaque vue en pixels.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="163"/>
+        <location filename="../build/i18n/strings.py" line="165"/>
         <source>Hills, mountains, urban blocks, or a mix of fields, villages, a town and woods.</source>
         <translation>Collines, montagnes, îlots urbains, ou un mélange de champs, de villages, d'une ville et de bois.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="164"/>
+        <location filename="../build/i18n/strings.py" line="166"/>
         <source>Forward, nadir and backward along track (two views: forward and backward), then cross-track views.</source>
         <translation>Avant, nadir et arrière le long de la trace (deux vues : avant et arrière), puis des vues latérales.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="165"/>
+        <location filename="../build/i18n/strings.py" line="167"/>
         <source>Metres per pixel of the nadir view: 2.1 as ZY-3, 0.5 as Pléiades.</source>
         <translation>Mètres par pixel de la vue nadir : 2,1 comme ZY-3, 0,5 comme Pléiades.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="166"/>
+        <location filename="../build/i18n/strings.py" line="170"/>
         <source>A new or empty folder for the scene&apos;s files.</source>
         <translation>Un dossier nouveau ou vide pour les fichiers de la scène.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="179"/>
+        <location filename="../build/i18n/strings.py" line="187"/>
         <source>Trains the TC-SatMVS network on a folder in the WHU-TLC layout (train/ and, for validation, test/) with the paper&apos;s recipe: RMSprop, learning rate 1e-3 halved after epochs 6, 8 and 12, batch 1. Every epoch is validated and logged (log.csv, log.json, curves.png); best.pt and last.pt are weights for the network parameter of the DSM algorithms, and checkpoint.pt lets a canceled run resume. Real views of your own, with their height range, can be added self-supervised (no reference DSM needed) to adapt the network to real imagery. Needs PyTorch; uses a CUDA GPU when there is one.</source>
         <translation>Entraîne le réseau TC-SatMVS sur un dossier au format WHU-TLC (train/ et, pour la validation, test/) selon la recette de l'article : RMSprop, taux d'apprentissage 1e-3 divisé par deux après les époques 6, 8 et 12, lots de 1. Chaque époque est validée et consignée (log.csv, log.json, curves.png) ; best.pt et last.pt sont des poids pour le paramètre réseau des algorithmes de MNS, et checkpoint.pt permet de reprendre un entraînement annulé. Des vues réelles à vous, avec leur plage de hauteurs, peuvent être ajoutées en auto-supervision (sans MNS de référence) pour adapter le réseau aux images réelles. Nécessite PyTorch ; utilise un GPU CUDA s'il y en a un.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="180"/>
+        <location filename="../build/i18n/strings.py" line="188"/>
         <source>A folder with train/ (and test/) in the WHU-TLC layout: image/, rpc/ and height/ per view; &apos;Synthetic multi-view scene&apos; and scripts/make_training_set.py make one.</source>
         <translation>Un dossier avec train/ (et test/) au format WHU-TLC : image/, rpc/ et height/ par vue ; « Scène multivue synthétique » et scripts/make_training_set.py en créent un.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="181"/>
+        <location filename="../build/i18n/strings.py" line="189"/>
         <source>Passes over the training split (25 in the paper).</source>
         <translation>Passes sur la partie d'entraînement (25 dans l'article).</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="182"/>
+        <location filename="../build/i18n/strings.py" line="190"/>
         <source>RMSprop&apos;s starting rate, halved after epochs 6, 8 and 12.</source>
         <translation>Le taux initial de RMSprop, divisé par deux après les époques 6, 8 et 12.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="183"/>
+        <location filename="../build/i18n/strings.py" line="191"/>
         <source>Samples per epoch; 0: the whole training split.</source>
         <translation>Échantillons par époque ; 0 : toute la partie d'entraînement.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="184"/>
+        <location filename="../build/i18n/strings.py" line="192"/>
         <source>Rows of a random reference window cut from each sample; 0: the whole sample (128 x 256 windows make training on a CPU practical).</source>
         <translation>Lignes d'une fenêtre de référence aléatoire découpée dans chaque échantillon ; 0 : l'échantillon entier (des fenêtres de 128 x 256 rendent l'entraînement sur CPU praticable).</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="185"/>
+        <location filename="../build/i18n/strings.py" line="193"/>
         <source>Columns of that window; 0: the whole sample.</source>
         <translation>Colonnes de cette fenêtre ; 0 : l'échantillon entier.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="186"/>
+        <location filename="../build/i18n/strings.py" line="194"/>
         <source>Test samples validated each epoch, spread through the split; 0: all.</source>
         <translation>Échantillons de test validés à chaque époque, répartis dans la partie ; 0 : tous.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="187"/>
+        <location filename="../build/i18n/strings.py" line="195"/>
         <source>Seeds every random draw: the same seed and data train the same way.</source>
         <translation>Initialise chaque tirage aléatoire : la même graine et les mêmes données entraînent de la même façon.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="188"/>
+        <location filename="../build/i18n/strings.py" line="196"/>
         <source>auto: a CUDA GPU when PyTorch sees one, else the CPU.</source>
         <translation>auto : un GPU CUDA quand PyTorch en voit un, sinon le CPU.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="189"/>
+        <location filename="../build/i18n/strings.py" line="197"/>
         <source>Fine-tune these weights (.pt, the shipped ones or your own) instead of starting from random ones.</source>
         <translation>Affiner ces poids (.pt, ceux livrés ou les vôtres) au lieu de partir de poids aléatoires.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="190"/>
+        <location filename="../build/i18n/strings.py" line="198"/>
         <source>Two or more images of one scene of your own, with RPCs and no reference DSM: every iteration adds a window of them, judged by how well the sources warped at the predicted heights match the reference.</source>
         <translation>Deux images ou plus d'une scène à vous, avec RPC et sans MNS de référence : chaque itération en ajoute une fenêtre, jugée sur la ressemblance entre les sources déformées aux hauteurs prédites et la référence.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="191"/>
+        <location filename="../build/i18n/strings.py" line="199"/>
         <source>The lowest surface height of the real scene, metres above the ellipsoid (required with real views).</source>
         <translation>La hauteur de surface la plus basse de la scène réelle, en mètres au-dessus de l'ellipsoïde (requise avec des vues réelles).</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="192"/>
+        <location filename="../build/i18n/strings.py" line="200"/>
         <source>The highest surface height of the real scene, metres above the ellipsoid (required with real views).</source>
         <translation>La hauteur de surface la plus haute de la scène réelle, en mètres au-dessus de l'ellipsoïde (requise avec des vues réelles).</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="193"/>
+        <location filename="../build/i18n/strings.py" line="201"/>
         <source>The weight of the real views&apos; photometric loss beside the labelled loss.</source>
         <translation>Le poids de la perte photométrique des vues réelles à côté de la perte étiquetée.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="194"/>
+        <location filename="../build/i18n/strings.py" line="202"/>
         <source>Continue from checkpoint.pt in the output folder when there is one.</source>
         <translation>Reprendre à partir du checkpoint.pt du dossier de sortie quand il y en a un.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="195"/>
+        <location filename="../build/i18n/strings.py" line="203"/>
         <source>Logs, checkpoints and weights (best.pt, last.pt).</source>
         <translation>Journaux, points de reprise et poids (best.pt, last.pt).</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="230"/>
+        <location filename="../build/i18n/strings.py" line="238"/>
         <source>Two or more images of the same ground, each with an RPC (on the command line, repeat INPUTS=).</source>
         <translation>Deux images ou plus du même terrain, chacune avec une RPC (en ligne de commande, répéter INPUTS=).</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="231"/>
+        <location filename="../build/i18n/strings.py" line="239"/>
         <source>The view whose geometry leads; default the most nadir one. Every view serves as reference in turn for the height maps.</source>
         <translation>La vue dont la géométrie sert de guide ; par défaut la plus proche du nadir. Chaque vue sert tour à tour de référence pour les cartes de hauteurs.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="232"/>
+        <location filename="../build/i18n/strings.py" line="240"/>
         <source>Automatic: TC-SatMVS where the shipped weights&apos; card takes it for the reference view&apos;s ground sampling distance (from 1 m, or 0.45 m when the network is adapted to the views), else GCCC.</source>
         <translation>Automatique : TC-SatMVS là où la fiche des poids livrés le retient pour la résolution au sol de la vue de référence (à partir de 1 m, ou de 0,45 m quand le réseau est adapté aux vues), sinon GCCC.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="233"/>
+        <location filename="../build/i18n/strings.py" line="241"/>
         <source>A .pt file from &apos;Train TC-SatMVS network&apos; or an adapted model; default the shipped weights.</source>
         <translation>Un fichier .pt issu d'« Entraîner le réseau TC-SatMVS » ou un modèle adapté ; par défaut les poids livrés.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="234"/>
+        <location filename="../build/i18n/strings.py" line="242"/>
         <source>The lowest surface height to search, metres above the ellipsoid; default from the RPCs (HEIGHT_OFF − HEIGHT_SCALE, the highest over the views). A tight range is faster and safer.</source>
         <translation>La hauteur de surface la plus basse à chercher, en mètres au-dessus de l'ellipsoïde ; par défaut d'après les RPC (HEIGHT_OFF − HEIGHT_SCALE, la plus haute sur les vues). Une plage serrée est plus rapide et plus sûre.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="235"/>
+        <location filename="../build/i18n/strings.py" line="243"/>
         <source>The highest surface height to search, metres above the ellipsoid; default from the RPCs (HEIGHT_OFF + HEIGHT_SCALE, the lowest over the views).</source>
         <translation>La hauteur de surface la plus haute à chercher, en mètres au-dessus de l'ellipsoïde ; par défaut d'après les RPC (HEIGHT_OFF + HEIGHT_SCALE, la plus basse sur les vues).</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="237"/>
+        <location filename="../build/i18n/strings.py" line="245"/>
         <source>Fine-tune TC-SatMVS on random windows of these views before matching, self-supervised (no reference heights): 100 iterations take about 3 minutes on a 2-core CPU. 0: no adaptation.</source>
         <translation>Affiner TC-SatMVS sur des fenêtres aléatoires de ces vues avant l'appariement, en auto-supervision (sans hauteurs de référence) : 100 itérations prennent environ 3 minutes sur un CPU à 2 cœurs. 0 : pas d'adaptation.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="238"/>
+        <location filename="../build/i18n/strings.py" line="246"/>
         <source>Save the adapted weights, to give as network weights for more of the same scene.</source>
         <translation>Enregistrer les poids adaptés, à donner comme poids du réseau pour d'autres parties de la même scène.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="239"/>
+        <location filename="../build/i18n/strings.py" line="247"/>
         <source>Bounds the tiles (384 x 768 pixels, halved until their matching fits in half of this).</source>
         <translation>Borne les tuiles (384 x 768 pixels, divisées par deux jusqu'à ce que leur appariement tienne dans la moitié de cette valeur).</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="240"/>
+        <location filename="../build/i18n/strings.py" line="248"/>
         <source>The DSM&apos;s cell in metres; default 2.5 times the reference view&apos;s ground sampling distance.</source>
         <translation>La cellule du MNS en mètres ; par défaut 2,5 fois la résolution au sol de la vue de référence.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="241"/>
+        <location filename="../build/i18n/strings.py" line="249"/>
         <source>The DSM&apos;s CRS; default the UTM zone of the scene centre.</source>
         <translation>Le SCR du MNS ; par défaut la zone UTM du centre de la scène.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="242"/>
+        <location filename="../build/i18n/strings.py" line="250"/>
         <source>The DSM GeoTIFF (float32, nodata −9999, overviews); a JSON summary is written beside it.</source>
         <translation>Le GeoTIFF du MNS (float32, nodata −9999, aperçus) ; un résumé JSON est écrit à côté.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="243"/>
+        <location filename="../build/i18n/strings.py" line="251"/>
         <source>The fused points as a LAS 1.4 file in the output CRS.</source>
         <translation>Les points fusionnés en fichier LAS 1.4 dans le SCR de sortie.</translation>
     </message>
@@ -1214,27 +1209,27 @@
         <translation>{} : height, col et row doivent être des nombres</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="224"/>
+        <location filename="../build/i18n/strings.py" line="232"/>
         <source>None (the RPCs as delivered)</source>
         <translation>Aucune (les RPC telles que livrées)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="225"/>
+        <location filename="../build/i18n/strings.py" line="233"/>
         <source>Shift (tie points, 2 parameters a view)</source>
         <translation>Translation (points de liaison, 2 paramètres par vue)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="226"/>
+        <location filename="../build/i18n/strings.py" line="234"/>
         <source>Affine (tie points, 6 parameters a view)</source>
         <translation>Affine (points de liaison, 6 paramètres par vue)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="236"/>
+        <location filename="../build/i18n/strings.py" line="244"/>
         <source>Tie points between the views and a block adjustment of their RPCs before matching, as s2p and CARS do: delivered RPCs point a few tenths of a pixel to pixels apart, which costs correlation and puts each view&apos;s heights at another level.</source>
         <translation>Des points de liaison entre les vues et une compensation en bloc de leurs RPC avant l'appariement, comme le font s2p et CARS : les RPC livrées visent à quelques dixièmes de pixel, voire à des pixels, les unes des autres, ce qui coûte en corrélation et place les hauteurs de chaque vue à un autre niveau.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="249"/>
+        <location filename="../build/i18n/strings.py" line="257"/>
         <source>Orient the views first</source>
         <translation>Orienter d'abord les vues</translation>
     </message>
@@ -1269,24 +1264,69 @@
         <translation>Transforme deux images satellite ou plus, avec leurs modèles de caméra RPC, en un MNS. Les vues sont d'abord orientées les unes par rapport aux autres (points de liaison, compensation des biais des RPC) ; puis chaque vue sert tour à tour de référence et reçoit une carte de hauteurs, tuile par tuile, d'un apparieur : &lt;b&gt;TC-SatMVS&lt;/b&gt; (le réseau de Zhao et al. 2024) ou &lt;b&gt;GCCC&lt;/b&gt; (corrélation multi-images d'après SAT-PP, sans poids) ; par défaut celui que les bancs d'essai ont trouvé meilleur pour la résolution au sol des vues. Les hauteurs cohérentes entre vues deviennent des points dans le SCR de sortie (par défaut la zone UTM de la scène), rastérisés à 2,5 fois la résolution au sol, chaque cellule étant une moyenne pondérée par une gaussienne des points proches de son centre. En option : un nuage de points LAS et les cartes de hauteurs de chaque vue. Nécessite PyTorch.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="227"/>
+        <location filename="../build/i18n/strings.py" line="235"/>
         <source>The reference view, held fixed</source>
         <translation>La vue de référence, tenue fixe</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="228"/>
+        <location filename="../build/i18n/strings.py" line="236"/>
         <source>The views&apos; mean pointing (corrections smallest in total)</source>
         <translation>Le pointage moyen des vues (corrections les plus petites au total)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="229"/>
+        <location filename="../build/i18n/strings.py" line="237"/>
         <source>Tie points fix the views relative to each other, not to the ground. Reference: the reference view keeps its delivered RPC and the block sits where it points. Mean: every view is corrected, the corrections as small as possible in total, so the block sits where the views' average pointing puts it: with independent pointing errors of like size, 1/√n as far off on average.</source>
         <translation>Les points de liaison fixent les vues les unes par rapport aux autres, pas par rapport au sol. Référence : la vue de référence garde sa RPC livrée et le bloc se place là où elle pointe. Moyenne : chaque vue est corrigée, les corrections aussi petites que possible au total, et le bloc se place là où le pointage moyen des vues le met : avec des erreurs de pointage indépendantes de même ampleur, 1/√n fois moins loin en moyenne.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="250"/>
+        <location filename="../build/i18n/strings.py" line="258"/>
         <source>Orientation datum</source>
         <translation>Référentiel de l'orientation</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="157"/>
+        <source>Ideal (exact RPCs, one sun, Lambertian, Gaussian blur)</source>
+        <translation>Idéale (RPC exactes, un seul soleil, lambertienne, flou gaussien)</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="158"/>
+        <source>Real (pointing errors, reflectance, detector, jitter, JPEG 2000)</source>
+        <translation>Réelle (erreurs de pointage, réflectance, détecteur, vibrations, JPEG 2000)</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="161"/>
+        <source>Generates a multi-view satellite scene with exact ground truth, to try the plugin without imagery and to train the network: terrain, water, roads, buildings and trees on a UTM grid, seen by pushbroom views from a 500 km orbit (forward +22°, nadir, backward −22° as ZY-3, then cross-track views), ray-cast with true occlusion, sun shading, shadows, blur and noise. &lt;b&gt;Realism&lt;/b&gt; Real adds what makes real views hard: RPCs that point off their camera, view-dependent reflectance, a detector's MTF, stripes, jitter, saturation, JPEG 2000. &lt;b&gt;Output folder&lt;/b&gt; (new or empty): view_i.tif, the height each pixel sees (height_i.tif), masks, visibility, dsm.tif, classes.tif, coverage.tif, scene.json and preview.png. The same seed gives byte-identical files.</source>
+        <translation>Génère une scène satellite multivue avec une vérité terrain exacte, pour essayer l'extension sans images et pour entraîner le réseau : relief, eau, routes, bâtiments et arbres sur une grille UTM, vus par des vues pushbroom depuis une orbite de 500 km (avant +22°, nadir, arrière −22° comme ZY-3, puis des vues latérales), rendus par lancer de rayons avec occultation vraie, éclairage solaire, ombres, flou et bruit. &lt;b&gt;Réalisme&lt;/b&gt; Réelle ajoute ce qui rend les vues réelles difficiles : des RPC qui pointent à côté de leur caméra, une réflectance qui dépend de la vue, la FTM d'un détecteur, des rayures, des vibrations, la saturation, le JPEG 2000. &lt;b&gt;Dossier de sortie&lt;/b&gt; (nouveau ou vide) : view_i.tif, la hauteur que voit chaque pixel (height_i.tif), masques, visibilité, dsm.tif, classes.tif, coverage.tif, scene.json et preview.png. La même graine donne des fichiers identiques à l'octet près.</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="168"/>
+        <source>Ideal: every RPC is its camera&apos;s, one instant, a Lambertian world, a Gaussian PSF, 16-bit. Real: each RPC off its true camera by about a pixel (scene.json keeps the truth), Minnaert and specular reflectance, the detector&apos;s footprint and optics before sampling (aliasing), MTF restoration, column stripes, attitude jitter, 12-bit saturation, JPEG 2000 at 2.5 bits a pixel.</source>
+        <translation>Idéale : chaque RPC est celle de sa caméra, un seul instant, un monde lambertien, une FEP gaussienne, 16 bits. Réelle : chaque RPC décalée d'environ un pixel de sa vraie caméra (scene.json garde la vérité), réflectance de Minnaert et spéculaire, empreinte du détecteur et optique avant l'échantillonnage (repliement), restauration de la FTM, rayures par colonne, vibrations d'attitude, saturation sur 12 bits, JPEG 2000 à 2,5 bits par pixel.</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="169"/>
+        <source>With Real: every view on another date, weeks to months apart: the sun moves (shadows too), vegetation, fields and water change brightness. Off: a same-pass set, seconds apart.</source>
+        <translation>Avec Réelle : chaque vue à une autre date, à des semaines ou des mois d'écart : le soleil se déplace (les ombres aussi), la végétation, les champs et l'eau changent de luminosité. Désactivé : des vues d'un même passage, à quelques secondes d'écart.</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="178"/>
+        <source>Realism</source>
+        <translation>Réalisme</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="179"/>
+        <source>Views from different dates</source>
+        <translation>Vues de dates différentes</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="181"/>
+        <source>Views from different dates need the Real realism</source>
+        <translation>Des vues de dates différentes demandent le réalisme Réelle</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="184"/>
+        <source>{}: its RPC points ({:+.2f}, {:+.2f}) px off its camera</source>
+        <translation>{} : sa RPC pointe à ({:+.2f}, {:+.2f}) px de sa caméra</translation>
     </message>
 </context>
 </TS>

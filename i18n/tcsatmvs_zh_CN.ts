@@ -219,12 +219,12 @@
         <translation>置信度（顺序相同，可选）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="255"/>
+        <location filename="../build/i18n/strings.py" line="263"/>
         <source>DSM resolution (m)</source>
         <translation>DSM 分辨率（米）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="256"/>
+        <location filename="../build/i18n/strings.py" line="264"/>
         <source>Output CRS (optional)</source>
         <translation>输出坐标参考系（可选）</translation>
     </message>
@@ -244,12 +244,12 @@
         <translation>最小置信度（可选；默认取匹配方法的阈值）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="257"/>
+        <location filename="../build/i18n/strings.py" line="265"/>
         <source>Point cloud (LAS)</source>
         <translation>点云（LAS）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="258"/>
+        <location filename="../build/i18n/strings.py" line="266"/>
         <source>LAS files (*.las)</source>
         <translation>LAS 文件 (*.las)</translation>
     </message>
@@ -419,42 +419,42 @@
         <translation>混合</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="157"/>
+        <location filename="../build/i18n/strings.py" line="159"/>
         <source>Synthetic multi-view scene</source>
         <translation>合成多视场景</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="158"/>
+        <location filename="../build/i18n/strings.py" line="160"/>
         <source>Data</source>
         <translation>数据</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="168"/>
+        <location filename="../build/i18n/strings.py" line="172"/>
         <source>Seed</source>
         <translation>随机种子</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="169"/>
+        <location filename="../build/i18n/strings.py" line="173"/>
         <source>Width (pixels)</source>
         <translation>宽度（像素）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="170"/>
+        <location filename="../build/i18n/strings.py" line="174"/>
         <source>Height (pixels)</source>
         <translation>高度（像素）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="171"/>
+        <location filename="../build/i18n/strings.py" line="175"/>
         <source>Terrain</source>
         <translation>地形</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="172"/>
+        <location filename="../build/i18n/strings.py" line="176"/>
         <source>Views</source>
         <translation>视图数</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="173"/>
+        <location filename="../build/i18n/strings.py" line="177"/>
         <source>Ground sampling distance at nadir (m)</source>
         <translation>天底地面采样间隔（米）</translation>
     </message>
@@ -464,142 +464,142 @@
         <translation>输出文件夹</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="174"/>
+        <location filename="../build/i18n/strings.py" line="180"/>
         <source>Ground-truth DSM</source>
         <translation>真值 DSM</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="167"/>
+        <location filename="../build/i18n/strings.py" line="171"/>
         <source>Canceled: no scene was written</source>
         <translation>已取消：未写出场景</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="175"/>
+        <location filename="../build/i18n/strings.py" line="182"/>
         <source>Synthetic DSM</source>
         <translation>合成 DSM</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="176"/>
+        <location filename="../build/i18n/strings.py" line="183"/>
         <source>{}: pitch {:+.1f}°, roll {:+.1f}°, RPC fit RMS {:.1e} px, max {:.1e} px</source>
         <translation>{}：俯仰 {:+.1f}°，侧摆 {:+.1f}°，RPC 拟合均方根 {:.1e} 像素，最大 {:.1e} 像素</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="177"/>
+        <location filename="../build/i18n/strings.py" line="185"/>
         <source>Train TC-SatMVS network</source>
         <translation>训练 TC-SatMVS 网络</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="178"/>
+        <location filename="../build/i18n/strings.py" line="186"/>
         <source>Network</source>
         <translation>网络</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="196"/>
+        <location filename="../build/i18n/strings.py" line="204"/>
         <source>Training data (WHU-TLC-format folder)</source>
         <translation>训练数据（WHU-TLC 格式文件夹）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="197"/>
+        <location filename="../build/i18n/strings.py" line="205"/>
         <source>Epochs</source>
         <translation>轮次</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="198"/>
+        <location filename="../build/i18n/strings.py" line="206"/>
         <source>Learning rate</source>
         <translation>学习率</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="199"/>
+        <location filename="../build/i18n/strings.py" line="207"/>
         <source>Iterations per epoch (0 = all samples)</source>
         <translation>每轮迭代次数（0 = 全部样本）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="200"/>
+        <location filename="../build/i18n/strings.py" line="208"/>
         <source>Crop rows (0 = whole sample)</source>
         <translation>裁剪行数（0 = 整个样本）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="201"/>
+        <location filename="../build/i18n/strings.py" line="209"/>
         <source>Crop columns (0 = whole sample)</source>
         <translation>裁剪列数（0 = 整个样本）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="202"/>
+        <location filename="../build/i18n/strings.py" line="210"/>
         <source>Validation samples per epoch (0 = all)</source>
         <translation>每轮验证样本数（0 = 全部）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="203"/>
+        <location filename="../build/i18n/strings.py" line="211"/>
         <source>Random seed</source>
         <translation>随机种子</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="204"/>
+        <location filename="../build/i18n/strings.py" line="212"/>
         <source>Device</source>
         <translation>设备</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="210"/>
+        <location filename="../build/i18n/strings.py" line="218"/>
         <source>Resume from the output folder&apos;s checkpoint</source>
         <translation>从输出文件夹的检查点继续训练</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="211"/>
+        <location filename="../build/i18n/strings.py" line="219"/>
         <source>Training run folder</source>
         <translation>训练运行文件夹</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="212"/>
+        <location filename="../build/i18n/strings.py" line="220"/>
         <source>Best weights</source>
         <translation>最佳权重</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="213"/>
+        <location filename="../build/i18n/strings.py" line="221"/>
         <source>Training log (CSV)</source>
         <translation>训练日志（CSV）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="214"/>
+        <location filename="../build/i18n/strings.py" line="222"/>
         <source>Give both crop rows and crop columns, or neither</source>
         <translation>请同时给出裁剪行数和列数，或都不给</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="215"/>
+        <location filename="../build/i18n/strings.py" line="223"/>
         <source>Canceled: the checkpoint of the last finished epoch is kept</source>
         <translation>已取消：保留最后完成轮次的检查点</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="217"/>
+        <location filename="../build/i18n/strings.py" line="225"/>
         <source>epoch {}: loss {:.3f}, validation MAE {}</source>
         <translation>第 {} 轮：损失 {:.3f}，验证 MAE {}</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="218"/>
+        <location filename="../build/i18n/strings.py" line="226"/>
         <source>GCCC (classical, no weights)</source>
         <translation>GCCC（经典方法，无需权重）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="219"/>
+        <location filename="../build/i18n/strings.py" line="227"/>
         <source>TC-SatMVS (network)</source>
         <translation>TC-SatMVS（网络）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="221"/>
+        <location filename="../build/i18n/strings.py" line="229"/>
         <source>auto</source>
         <translation>自动</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="222"/>
+        <location filename="../build/i18n/strings.py" line="230"/>
         <source>cpu</source>
         <translation>cpu</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="223"/>
+        <location filename="../build/i18n/strings.py" line="231"/>
         <source>cuda</source>
         <translation>cuda</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="244"/>
+        <location filename="../build/i18n/strings.py" line="252"/>
         <source>Views (rasters with RPCs)</source>
         <translation>视图（带 RPC 的栅格）</translation>
     </message>
@@ -609,32 +609,32 @@
         <translation>参考视图（可选）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="245"/>
+        <location filename="../build/i18n/strings.py" line="253"/>
         <source>Matcher</source>
         <translation>匹配方法</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="246"/>
+        <location filename="../build/i18n/strings.py" line="254"/>
         <source>Network weights (optional; default the shipped model)</source>
         <translation>网络权重（可选；默认使用随插件提供的模型）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="247"/>
+        <location filename="../build/i18n/strings.py" line="255"/>
         <source>Minimum height (m)</source>
         <translation>最小高度（米）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="248"/>
+        <location filename="../build/i18n/strings.py" line="256"/>
         <source>Maximum height (m)</source>
         <translation>最大高度（米）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="254"/>
+        <location filename="../build/i18n/strings.py" line="262"/>
         <source>Maximum memory (GB)</source>
         <translation>最大内存（GB）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="259"/>
+        <location filename="../build/i18n/strings.py" line="267"/>
         <source>At least two views are needed, got {}</source>
         <translation>至少需要两个视图，实际为 {} 个</translation>
     </message>
@@ -689,7 +689,7 @@
         <translation>偏移 {}（米）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="205"/>
+        <location filename="../build/i18n/strings.py" line="213"/>
         <source>Start from weights (optional: fine-tuning)</source>
         <translation>初始权重（可选：用于微调）</translation>
     </message>
@@ -699,47 +699,47 @@
         <translation>已取消：未写出高度图</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="206"/>
+        <location filename="../build/i18n/strings.py" line="214"/>
         <source>Real views of one scene, unlabelled (optional: self-supervised)</source>
         <translation>同一场景的真实影像，无真值（可选：自监督）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="207"/>
+        <location filename="../build/i18n/strings.py" line="215"/>
         <source>Real views: minimum height (m)</source>
         <translation>真实影像：最小高程（m）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="208"/>
+        <location filename="../build/i18n/strings.py" line="216"/>
         <source>Real views: maximum height (m)</source>
         <translation>真实影像：最大高程（m）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="209"/>
+        <location filename="../build/i18n/strings.py" line="217"/>
         <source>Real-view loss weight</source>
         <translation>真实影像损失权重</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="216"/>
+        <location filename="../build/i18n/strings.py" line="224"/>
         <source>Real views need their height range: give both the minimum and the maximum height</source>
         <translation>真实影像需要其高程范围：请同时给出最小和最大高程</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="220"/>
+        <location filename="../build/i18n/strings.py" line="228"/>
         <source>Automatic (the better matcher for the views&apos; ground sampling distance)</source>
         <translation>自动（按视图地面采样距离选择更好的匹配方法）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="251"/>
+        <location filename="../build/i18n/strings.py" line="259"/>
         <source>Adapt the network to these views first (iterations; 0 = no)</source>
         <translation>先使网络适应这些视图（迭代次数；0 = 否）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="252"/>
+        <location filename="../build/i18n/strings.py" line="260"/>
         <source>Adapted network weights</source>
         <translation>适应后的网络权重</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="253"/>
+        <location filename="../build/i18n/strings.py" line="261"/>
         <source>Network weights (*.pt)</source>
         <translation>网络权重 (*.pt)</translation>
     </message>
@@ -934,192 +934,187 @@
         <translation>地面到影像：输入点（保持原坐标系）加上新字段；影像到地面：EPSG:4326 中的新点。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="159"/>
-        <source>Generates a multi-view satellite scene with exact ground truth, to try the plugin without imagery and to train the network: terrain, water, roads, buildings and trees on a UTM grid, seen by pushbroom views from a 500 km orbit (forward +22°, nadir, backward −22° as ZY-3, then cross-track views), ray-cast with true occlusion, sun shading, shadows, blur and noise, 16-bit, each with an RPC fitted to its camera. &lt;b&gt;Output folder&lt;/b&gt; (new or empty): view_i.tif, the height each pixel sees (height_i.tif), masks, visibility, dsm.tif, classes.tif, coverage.tif, scene.json and preview.png. The same seed gives byte-identical files.</source>
-        <translation>生成带精确真值的多视卫星场景，用于在没有影像时试用插件和训练网络：UTM 格网上的地形、水体、道路、建筑和树木，由 500 km 轨道上的推扫视角观测（前视 +22°、下视、后视 −22°，同资源三号，随后为旁向视角），以光线投射渲染，含真实遮挡、太阳光照、阴影、模糊与噪声，16 位，每个视角附有拟合其相机的 RPC。&lt;b&gt;输出文件夹&lt;/b&gt;（新建或为空）：view_i.tif、每个像素所见的高度（height_i.tif）、掩膜、可见性、dsm.tif、classes.tif、coverage.tif、scene.json 和 preview.png。相同的种子生成逐字节相同的文件。</translation>
-    </message>
-    <message>
-        <location filename="../build/i18n/strings.py" line="160"/>
+        <location filename="../build/i18n/strings.py" line="162"/>
         <source>The same seed and parameters give byte-identical files.</source>
         <translation>相同的种子和参数生成逐字节相同的文件。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="161"/>
+        <location filename="../build/i18n/strings.py" line="163"/>
         <source>Width of every view in pixels.</source>
         <translation>每个视角的宽度（像素）。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="162"/>
+        <location filename="../build/i18n/strings.py" line="164"/>
         <source>Height of every view in pixels.</source>
         <translation>每个视角的高度（像素）。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="163"/>
+        <location filename="../build/i18n/strings.py" line="165"/>
         <source>Hills, mountains, urban blocks, or a mix of fields, villages, a town and woods.</source>
         <translation>丘陵、山地、城市街区，或农田、村庄、城镇和树林的混合。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="164"/>
+        <location filename="../build/i18n/strings.py" line="166"/>
         <source>Forward, nadir and backward along track (two views: forward and backward), then cross-track views.</source>
         <translation>沿轨前视、下视和后视（两个视角时：前视和后视），随后为旁向视角。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="165"/>
+        <location filename="../build/i18n/strings.py" line="167"/>
         <source>Metres per pixel of the nadir view: 2.1 as ZY-3, 0.5 as Pléiades.</source>
         <translation>下视视角每像素的米数：资源三号为 2.1，Pléiades 为 0.5。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="166"/>
+        <location filename="../build/i18n/strings.py" line="170"/>
         <source>A new or empty folder for the scene&apos;s files.</source>
         <translation>存放场景文件的新文件夹或空文件夹。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="179"/>
+        <location filename="../build/i18n/strings.py" line="187"/>
         <source>Trains the TC-SatMVS network on a folder in the WHU-TLC layout (train/ and, for validation, test/) with the paper&apos;s recipe: RMSprop, learning rate 1e-3 halved after epochs 6, 8 and 12, batch 1. Every epoch is validated and logged (log.csv, log.json, curves.png); best.pt and last.pt are weights for the network parameter of the DSM algorithms, and checkpoint.pt lets a canceled run resume. Real views of your own, with their height range, can be added self-supervised (no reference DSM needed) to adapt the network to real imagery. Needs PyTorch; uses a CUDA GPU when there is one.</source>
         <translation>按论文的方案在 WHU-TLC 格式的文件夹（train/，以及用于验证的 test/）上训练 TC-SatMVS 网络：RMSprop，学习率 1e-3，在第 6、8、12 轮后减半，批大小 1。每轮都进行验证并记录日志（log.csv、log.json、curves.png）；best.pt 和 last.pt 是 DSM 算法网络参数可用的权重，checkpoint.pt 可使取消的训练继续进行。可加入您自己的真实影像及其高程范围进行自监督训练（无需参考 DSM），使网络适应真实影像。需要 PyTorch；有 CUDA GPU 时使用 GPU。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="180"/>
+        <location filename="../build/i18n/strings.py" line="188"/>
         <source>A folder with train/ (and test/) in the WHU-TLC layout: image/, rpc/ and height/ per view; &apos;Synthetic multi-view scene&apos; and scripts/make_training_set.py make one.</source>
         <translation>WHU-TLC 格式、含 train/（和 test/）的文件夹：每个视角有 image/、rpc/ 和 height/；“合成多视场景”和 scripts/make_training_set.py 可生成这样的文件夹。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="181"/>
+        <location filename="../build/i18n/strings.py" line="189"/>
         <source>Passes over the training split (25 in the paper).</source>
         <translation>遍历训练集的轮数（论文中为 25）。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="182"/>
+        <location filename="../build/i18n/strings.py" line="190"/>
         <source>RMSprop&apos;s starting rate, halved after epochs 6, 8 and 12.</source>
         <translation>RMSprop 的初始学习率，在第 6、8、12 轮后减半。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="183"/>
+        <location filename="../build/i18n/strings.py" line="191"/>
         <source>Samples per epoch; 0: the whole training split.</source>
         <translation>每轮的样本数；0：整个训练集。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="184"/>
+        <location filename="../build/i18n/strings.py" line="192"/>
         <source>Rows of a random reference window cut from each sample; 0: the whole sample (128 x 256 windows make training on a CPU practical).</source>
         <translation>从每个样本中裁取的随机参考窗口的行数；0：整个样本（128 x 256 的窗口使在 CPU 上训练可行）。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="185"/>
+        <location filename="../build/i18n/strings.py" line="193"/>
         <source>Columns of that window; 0: the whole sample.</source>
         <translation>该窗口的列数；0：整个样本。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="186"/>
+        <location filename="../build/i18n/strings.py" line="194"/>
         <source>Test samples validated each epoch, spread through the split; 0: all.</source>
         <translation>每轮验证的测试样本数，均匀取自测试集；0：全部。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="187"/>
+        <location filename="../build/i18n/strings.py" line="195"/>
         <source>Seeds every random draw: the same seed and data train the same way.</source>
         <translation>为所有随机抽取设定种子：相同的种子和数据得到相同的训练。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="188"/>
+        <location filename="../build/i18n/strings.py" line="196"/>
         <source>auto: a CUDA GPU when PyTorch sees one, else the CPU.</source>
         <translation>auto：PyTorch 检测到 CUDA GPU 时使用 GPU，否则使用 CPU。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="189"/>
+        <location filename="../build/i18n/strings.py" line="197"/>
         <source>Fine-tune these weights (.pt, the shipped ones or your own) instead of starting from random ones.</source>
         <translation>在这些权重（.pt，随插件提供的或您自己的）基础上微调，而不是从随机权重开始。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="190"/>
+        <location filename="../build/i18n/strings.py" line="198"/>
         <source>Two or more images of one scene of your own, with RPCs and no reference DSM: every iteration adds a window of them, judged by how well the sources warped at the predicted heights match the reference.</source>
         <translation>您自己的同一场景的两幅或更多影像，带 RPC、无参考 DSM：每次迭代加入其中的一个窗口，以按预测高度变换后的源影像与参考影像的相似程度来评判。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="191"/>
+        <location filename="../build/i18n/strings.py" line="199"/>
         <source>The lowest surface height of the real scene, metres above the ellipsoid (required with real views).</source>
         <translation>真实场景的最低表面高度，椭球高，单位米（使用真实影像时必填）。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="192"/>
+        <location filename="../build/i18n/strings.py" line="200"/>
         <source>The highest surface height of the real scene, metres above the ellipsoid (required with real views).</source>
         <translation>真实场景的最高表面高度，椭球高，单位米（使用真实影像时必填）。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="193"/>
+        <location filename="../build/i18n/strings.py" line="201"/>
         <source>The weight of the real views&apos; photometric loss beside the labelled loss.</source>
         <translation>真实影像光度损失相对于有标注损失的权重。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="194"/>
+        <location filename="../build/i18n/strings.py" line="202"/>
         <source>Continue from checkpoint.pt in the output folder when there is one.</source>
         <translation>输出文件夹中有 checkpoint.pt 时从其继续。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="195"/>
+        <location filename="../build/i18n/strings.py" line="203"/>
         <source>Logs, checkpoints and weights (best.pt, last.pt).</source>
         <translation>日志、检查点和权重（best.pt、last.pt）。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="230"/>
+        <location filename="../build/i18n/strings.py" line="238"/>
         <source>Two or more images of the same ground, each with an RPC (on the command line, repeat INPUTS=).</source>
         <translation>同一地面的两幅或更多影像，每幅带 RPC（命令行中重复 INPUTS=）。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="231"/>
+        <location filename="../build/i18n/strings.py" line="239"/>
         <source>The view whose geometry leads; default the most nadir one. Every view serves as reference in turn for the height maps.</source>
         <translation>以其几何为准的视角；默认为最接近下视的视角。计算高度图时每个视角都轮流作为参考。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="232"/>
+        <location filename="../build/i18n/strings.py" line="240"/>
         <source>Automatic: TC-SatMVS where the shipped weights&apos; card takes it for the reference view&apos;s ground sampling distance (from 1 m, or 0.45 m when the network is adapted to the views), else GCCC.</source>
         <translation>自动：随插件提供的权重的说明卡针对参考影像的地面采样距离选择 TC-SatMVS 时使用它（1 m 起；网络先适应这些影像时 0.45 m 起），否则使用 GCCC。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="233"/>
+        <location filename="../build/i18n/strings.py" line="241"/>
         <source>A .pt file from &apos;Train TC-SatMVS network&apos; or an adapted model; default the shipped weights.</source>
         <translation>由“训练 TC-SatMVS 网络”得到的 .pt 文件或适应后的模型；默认使用随插件提供的权重。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="234"/>
+        <location filename="../build/i18n/strings.py" line="242"/>
         <source>The lowest surface height to search, metres above the ellipsoid; default from the RPCs (HEIGHT_OFF − HEIGHT_SCALE, the highest over the views). A tight range is faster and safer.</source>
         <translation>要搜索的最低表面高度，椭球高，单位米；默认取自 RPC（HEIGHT_OFF − HEIGHT_SCALE，各视角中的最大值）。范围越紧越快越稳妥。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="235"/>
+        <location filename="../build/i18n/strings.py" line="243"/>
         <source>The highest surface height to search, metres above the ellipsoid; default from the RPCs (HEIGHT_OFF + HEIGHT_SCALE, the lowest over the views).</source>
         <translation>要搜索的最高表面高度，椭球高，单位米；默认取自 RPC（HEIGHT_OFF + HEIGHT_SCALE，各视角中的最小值）。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="237"/>
+        <location filename="../build/i18n/strings.py" line="245"/>
         <source>Fine-tune TC-SatMVS on random windows of these views before matching, self-supervised (no reference heights): 100 iterations take about 3 minutes on a 2-core CPU. 0: no adaptation.</source>
         <translation>匹配前在这些影像的随机窗口上以自监督方式微调 TC-SatMVS（无需参考高度）：100 次迭代在双核 CPU 上约需 3 分钟。0：不适应。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="238"/>
+        <location filename="../build/i18n/strings.py" line="246"/>
         <source>Save the adapted weights, to give as network weights for more of the same scene.</source>
         <translation>保存适应后的权重，可作为同一场景其他部分的网络权重使用。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="239"/>
+        <location filename="../build/i18n/strings.py" line="247"/>
         <source>Bounds the tiles (384 x 768 pixels, halved until their matching fits in half of this).</source>
         <translation>限制分块大小（384 x 768 像素，逐次减半，直到其匹配所需内存不超过此值的一半）。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="240"/>
+        <location filename="../build/i18n/strings.py" line="248"/>
         <source>The DSM&apos;s cell in metres; default 2.5 times the reference view&apos;s ground sampling distance.</source>
         <translation>DSM 的格网尺寸（米）；默认为参考影像地面采样距离的 2.5 倍。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="241"/>
+        <location filename="../build/i18n/strings.py" line="249"/>
         <source>The DSM&apos;s CRS; default the UTM zone of the scene centre.</source>
         <translation>DSM 的坐标系；默认为场景中心所在的 UTM 带。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="242"/>
+        <location filename="../build/i18n/strings.py" line="250"/>
         <source>The DSM GeoTIFF (float32, nodata −9999, overviews); a JSON summary is written beside it.</source>
         <translation>DSM GeoTIFF（float32，nodata −9999，含金字塔）；旁边同时写出 JSON 摘要。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="243"/>
+        <location filename="../build/i18n/strings.py" line="251"/>
         <source>The fused points as a LAS 1.4 file in the output CRS.</source>
         <translation>融合后的点，输出坐标系下的 LAS 1.4 文件。</translation>
     </message>
@@ -1214,27 +1209,27 @@
         <translation>{}：height、col 和 row 必须为数值</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="224"/>
+        <location filename="../build/i18n/strings.py" line="232"/>
         <source>None (the RPCs as delivered)</source>
         <translation>不调整（使用提供的 RPC）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="225"/>
+        <location filename="../build/i18n/strings.py" line="233"/>
         <source>Shift (tie points, 2 parameters a view)</source>
         <translation>平移（连接点，每个视角 2 个参数）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="226"/>
+        <location filename="../build/i18n/strings.py" line="234"/>
         <source>Affine (tie points, 6 parameters a view)</source>
         <translation>仿射（连接点，每个视角 6 个参数）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="236"/>
+        <location filename="../build/i18n/strings.py" line="244"/>
         <source>Tie points between the views and a block adjustment of their RPCs before matching, as s2p and CARS do: delivered RPCs point a few tenths of a pixel to pixels apart, which costs correlation and puts each view&apos;s heights at another level.</source>
         <translation>匹配前在视角之间量测连接点并对其 RPC 进行区域网平差，s2p 和 CARS 也是这样做的：提供的 RPC 之间相差零点几个像素到数个像素，这会降低相关性，并使各视角的高程处于不同水平。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="249"/>
+        <location filename="../build/i18n/strings.py" line="257"/>
         <source>Orient the views first</source>
         <translation>先对视角定向</translation>
     </message>
@@ -1269,24 +1264,69 @@
         <translation>将两幅或更多带 RPC 相机模型的卫星影像生成 DSM。先对各视角进行相对定向（连接点，RPC 系统误差补偿），然后每个视角轮流作为参考影像，由匹配方法逐块得到高度图：&lt;b&gt;TC-SatMVS&lt;/b&gt;（Zhao 等 2024 的网络）或 &lt;b&gt;GCCC&lt;/b&gt;（参照 SAT-PP 的多影像相关，无需权重）；默认使用基准测试中对这些影像的地面采样距离表现更好的方法。视角间一致的高度转为输出坐标系（默认为场景所在的 UTM 带）中的点，以 2.5 倍地面采样距离的格网栅格化，每格取其中心附近点的高斯加权平均。可选：LAS 点云和各视角的高度图。需要 PyTorch。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="227"/>
+        <location filename="../build/i18n/strings.py" line="235"/>
         <source>The reference view, held fixed</source>
         <translation>参考视角，保持不变</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="228"/>
+        <location filename="../build/i18n/strings.py" line="236"/>
         <source>The views&apos; mean pointing (corrections smallest in total)</source>
         <translation>各视角的平均指向（改正量总和最小）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="229"/>
+        <location filename="../build/i18n/strings.py" line="237"/>
         <source>Tie points fix the views relative to each other, not to the ground. Reference: the reference view keeps its delivered RPC and the block sits where it points. Mean: every view is corrected, the corrections as small as possible in total, so the block sits where the views' average pointing puts it: with independent pointing errors of like size, 1/√n as far off on average.</source>
         <translation>连接点只确定各视角之间的相对关系，而不确定其与地面的关系。参考：参考视角保留其原始 RPC，区域网位于其指向的位置。平均：改正所有视角，使改正量总和尽量小，区域网位于各视角平均指向的位置：若各视角的指向误差相互独立且大小相近，平均偏差为前者的 1/√n。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="250"/>
+        <location filename="../build/i18n/strings.py" line="258"/>
         <source>Orientation datum</source>
         <translation>定向基准</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="157"/>
+        <source>Ideal (exact RPCs, one sun, Lambertian, Gaussian blur)</source>
+        <translation>理想（精确 RPC、单一太阳、朗伯反射、高斯模糊）</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="158"/>
+        <source>Real (pointing errors, reflectance, detector, jitter, JPEG 2000)</source>
+        <translation>真实（指向误差、反射特性、探测器、姿态抖动、JPEG 2000）</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="161"/>
+        <source>Generates a multi-view satellite scene with exact ground truth, to try the plugin without imagery and to train the network: terrain, water, roads, buildings and trees on a UTM grid, seen by pushbroom views from a 500 km orbit (forward +22°, nadir, backward −22° as ZY-3, then cross-track views), ray-cast with true occlusion, sun shading, shadows, blur and noise. &lt;b&gt;Realism&lt;/b&gt; Real adds what makes real views hard: RPCs that point off their camera, view-dependent reflectance, a detector's MTF, stripes, jitter, saturation, JPEG 2000. &lt;b&gt;Output folder&lt;/b&gt; (new or empty): view_i.tif, the height each pixel sees (height_i.tif), masks, visibility, dsm.tif, classes.tif, coverage.tif, scene.json and preview.png. The same seed gives byte-identical files.</source>
+        <translation>生成带精确真值的多视卫星场景，用于在没有影像时试用插件和训练网络：UTM 格网上的地形、水体、道路、建筑和树木，由 500 km 轨道上的推扫视角观测（前视 +22°、下视、后视 −22°，同资源三号，随后为旁向视角），以光线投射渲染，含真实遮挡、太阳光照、阴影、模糊与噪声。&lt;b&gt;真实度&lt;/b&gt; “真实”加入使真实影像变难的因素：偏离相机的 RPC、随视角变化的反射、探测器的 MTF、条带、抖动、饱和与 JPEG 2000。&lt;b&gt;输出文件夹&lt;/b&gt;（新建或为空）：view_i.tif、每个像素所见的高度（height_i.tif）、掩膜、可见性、dsm.tif、classes.tif、coverage.tif、scene.json 和 preview.png。相同的种子生成逐字节相同的文件。</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="168"/>
+        <source>Ideal: every RPC is its camera&apos;s, one instant, a Lambertian world, a Gaussian PSF, 16-bit. Real: each RPC off its true camera by about a pixel (scene.json keeps the truth), Minnaert and specular reflectance, the detector&apos;s footprint and optics before sampling (aliasing), MTF restoration, column stripes, attitude jitter, 12-bit saturation, JPEG 2000 at 2.5 bits a pixel.</source>
+        <translation>理想：每个 RPC 即其相机模型，同一时刻，朗伯世界，高斯点扩散函数，16 位。真实：每个 RPC 偏离其真实相机约一个像素（scene.json 保存真值），Minnaert 与镜面反射，采样前的探测器足迹与光学模糊（混叠），MTF 复原，列条带，姿态抖动，12 位饱和，每像素 2.5 比特的 JPEG 2000。</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="169"/>
+        <source>With Real: every view on another date, weeks to months apart: the sun moves (shadows too), vegetation, fields and water change brightness. Off: a same-pass set, seconds apart.</source>
+        <translation>用于“真实”：每个视角来自不同日期，相隔数周到数月：太阳位置（及阴影）变化，植被、农田和水体亮度改变。关闭：同一轨道过境的影像，相隔数秒。</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="178"/>
+        <source>Realism</source>
+        <translation>真实度</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="179"/>
+        <source>Views from different dates</source>
+        <translation>不同日期的视角</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="181"/>
+        <source>Views from different dates need the Real realism</source>
+        <translation>不同日期的视角需要“真实”真实度</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="184"/>
+        <source>{}: its RPC points ({:+.2f}, {:+.2f}) px off its camera</source>
+        <translation>{}：其 RPC 偏离相机 ({:+.2f}, {:+.2f}) 像素</translation>
     </message>
 </context>
 </TS>

@@ -197,6 +197,16 @@ def test_synthetic_scene_algorithm(processing, tmp_path):
     meta = json.loads((out / "scene.json").read_text())
     assert meta["terrain"] == "urban" and meta["size"] == [128, 96] and meta["seed"] == 3
     assert res["DSM"].endswith("dsm.tif") and len(res["VIEW_LAYERS"]) == 3
+    assert meta["realism"]["jpeg2000_bpp"] > 0 and "true_rpc" in meta["view"][0]  # Real by default
+    processing.run("tcsatmvs:syntheticscene", {"SEED": 3, "WIDTH": 64, "HEIGHT": 64, "REALISM": 0,
+                                               "OUTPUT_FOLDER": str(tmp_path / "ideal")})
+    assert "realism" not in json.loads((tmp_path / "ideal" / "scene.json").read_text())
+    processing.run("tcsatmvs:syntheticscene", {"SEED": 3, "WIDTH": 64, "HEIGHT": 64, "MULTI_DATE": True,
+                                               "OUTPUT_FOLDER": str(tmp_path / "dates")})
+    assert json.loads((tmp_path / "dates" / "scene.json").read_text())["realism"]["multi_date"] is True
+    with pytest.raises(Exception, match="need the Real realism"):
+        processing.run("tcsatmvs:syntheticscene", {"WIDTH": 64, "HEIGHT": 64, "REALISM": 0, "MULTI_DATE": True,
+                                                   "OUTPUT_FOLDER": str(tmp_path / "bad")})
 
 
 def test_synthetic_scene_refuses_a_full_folder(processing, tmp_path):
