@@ -1,7 +1,8 @@
 """Make a synthetic WHU-TLC-format training set: one command, any size.
 
 Example: ``python scripts/make_training_set.py --out data/synthetic --seeds 1000-1299 --split train``
-(300 scenes of 1536 x 1152 px, cycling hills / mountains / urban / mixed, 12 crops each).
+(300 realistic scenes of 1536 x 1152 px, cycling hills / mountains / urban / mixed, 12 crops each;
+``--realism ideal`` for the scenes the shipped weights were trained on).
 """
 from __future__ import annotations
 
@@ -35,6 +36,10 @@ def main() -> None:
     ap.add_argument("--terrains", default="hills,mountains,urban,mixed")
     ap.add_argument("--gsd", type=float, default=2.1,
                     help="ground sampling distance of the views in metres (default 2.1, ZY-3-like)")
+    ap.add_argument("--realism", default="real", choices=("ideal", "real"),
+                    help="the scenes: real (default: pointing errors, reflectance, detector, jitter, JPEG 2000; "
+                    "the crops carry the true cameras' RPCs) or ideal (the shipped weights' training scenes)")
+    ap.add_argument("--multi-date", action="store_true", help="with --realism real: views on different dates")
     ap.add_argument("--keep-scenes", action="store_true", help="keep the full scenes in ROOT/scenes")
     args = ap.parse_args()
     import_package()
@@ -49,6 +54,7 @@ def main() -> None:
         names = make_training_set(args.out, parse_seeds(args.seeds), split=args.split,
                                   terrains=args.terrains.split(","), size=(w, h), gsd=args.gsd,
                                   keep_scenes=args.keep_scenes,
+                                  realism={"multi_date": True} if args.multi_date else args.realism,
                                   progress=lambda f, m: print(f"[{100 * f:5.1f}%] {m}", flush=True))
     except SceneError as e:
         if created:  # a rejected call leaves no empty folder behind (the checks run before any write)

@@ -17,8 +17,10 @@ from .whu_tlc import export_whu_tlc
 def make_training_set(root: str, seeds: Sequence[int], split: str = "train",
                       terrains: Sequence[str] = TERRAINS, size: tuple[int, int] = (1536, 1152),
                       views: int = 3, gsd: float = 2.1, keep_scenes: bool = False,
-                      progress: Optional[Callable[[float, str], None]] = None) -> list[str]:
-    """Generate one scene per seed and export its crops into ``root/split``.
+                      progress: Optional[Callable[[float, str], None]] = None,
+                      realism="ideal") -> list[str]:
+    """Generate one scene per seed (``realism`` as :func:`..synthetic.make_scene`'s) and export
+    its crops into ``root/split``.
 
     Returns the names of all crops written.
     """
@@ -31,12 +33,12 @@ def make_training_set(root: str, seeds: Sequence[int], split: str = "train",
         if keep_scenes:
             os.makedirs(scenes, exist_ok=True)
             folder = os.path.join(scenes, f"s{seed:05d}_{terrain}")
-            make_scene(folder, seed=seed, size=size, terrain=terrain, views=views, gsd=gsd)
+            make_scene(folder, seed=seed, size=size, terrain=terrain, views=views, gsd=gsd, realism=realism)
             names += export_whu_tlc(folder, root, split=split)
         else:
             with tempfile.TemporaryDirectory(dir=root if os.path.isdir(root) else None) as tmp:
                 folder = os.path.join(tmp, "scene")
-                make_scene(folder, seed=seed, size=size, terrain=terrain, views=views, gsd=gsd)
+                make_scene(folder, seed=seed, size=size, terrain=terrain, views=views, gsd=gsd, realism=realism)
                 names += export_whu_tlc(folder, root, split=split)
                 shutil.rmtree(folder, ignore_errors=True)
     if progress:

@@ -189,7 +189,11 @@ def _load_scene(scene_dir: str):
     for v in meta["view"]:
         img = gdal.Open(str(scene_dir / v["file"])).ReadAsArray()
         hgt = gdal.Open(str(scene_dir / v["height_map"])).ReadAsArray()
-        rpc = RPCModel.from_file(str(scene_dir / v["file"]))
+        # a realistic scene's views carry RPCs that point off their cameras: the samples get the
+        # true camera's, as WHU-TLC's RPCs are calibrated to sub-pixel reprojection (and as the
+        # pipeline orients the views before matching)
+        rpc = (RPCModel.from_gdal_metadata(v["true_rpc"], source=v["file"]) if "true_rpc" in v
+               else RPCModel.from_file(str(scene_dir / v["file"])))
         views.append((img, hgt, rpc))
     return meta, views
 
@@ -212,7 +216,8 @@ def export_whu_tlc(scene_dir: str, out_root: str, split: str = "train", crop_hw=
     The crop windows tile the nadir view; in each other view the window of the
     same size is centred on the projection of the window's centre at its
     median ground-truth height (kept inside the image).  Every crop carries
-    its own cropped 170-value RPC and its height map (invalid = -999).
+    its own cropped 170-value RPC and its height map (invalid = -999); a realistic scene's
+    crops carry their true cameras' RPCs (``scene.json``'s ``true_rpc``), not the biased ones.
     """
     meta, views = _load_scene(scene_dir)
     nadir = int(meta["nadir_view"])
