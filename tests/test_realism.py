@@ -15,8 +15,7 @@ from tcsatmvs.engine.synthetic.realism import Realism, resolve
 
 SMALL = dict(seed=21, size=(128, 128), terrain="mixed")
 #: each effect's "off" value (multi_date is off by default: its own test)
-OFF = {f.name: (False if isinstance(f.default, bool) else 0.0) for f in dataclasses.fields(Realism)
-       if f.name != "multi_date"}
+OFF = {f.name: getattr(Realism.ideal(), f.name) for f in dataclasses.fields(Realism) if f.name != "multi_date"}
 
 
 def _digest(folder) -> dict:
@@ -78,8 +77,8 @@ def test_every_effect_switches_off_on_its_own(real, tmp_path, effect):
     meta = json.loads((out / "scene.json").read_text())
     assert meta["realism"][effect] == OFF[effect]
     mine, full = _digest(out), _digest(real)
-    if effect == "saturation":  # this small scene has nothing bright enough to clip: test_saturation
-        assert all(v["saturated_share"] == 0.0 for v in json.loads((real / "scene.json").read_text())["view"])
+    clipped = sum(v["saturated_share"] for v in json.loads((real / "scene.json").read_text())["view"])
+    if effect == "saturation" and clipped == 0.0:  # nothing bright enough to clip: test_saturation
         return
     assert any(mine[f"view_{i}"] != full[f"view_{i}"] for i in range(3)), effect
     if effect.startswith("pointing"):

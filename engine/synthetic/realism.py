@@ -13,9 +13,12 @@ size published for Pléiades, SPOT 6/7, WorldView or ZY-3 products (README, "Syn
 - a non-Lambertian surface (``non_lambertian``): Minnaert's law per class (vegetation and soil
   brighten towards the limb) and a specular lobe on water and roofs, so a surface point's
   brightness depends on the view;
-- the detector (``detector_mtf``): the radiance integrated over the pixel's footprint and an
-  optics PSF before sampling (MTF about 0.2 at Nyquist, aliasing left in), then the product's
-  MTF restoration (``mtfc_gain``, a sharpening that amplifies noise);
+- the detector (``detector_mtf``): the radiance integrated over the detector's footprint and an
+  optics PSF before sampling (MTF about 0.2 at the detector's Nyquist, aliasing left in), then
+  the product's MTF restoration (``mtfc_gain``, a sharpening that amplifies noise);
+- the product's resampling (``native_gsd_ratio``): Pléiades and SPOT 6/7 deliver 0.5 m and 1.5 m
+  pixels from detectors of 0.7 m and 2.2 m, so the footprint and the PSF span that many product
+  pixels (1: the product at the detector's sampling, as ZY-3);
 - detector non-uniformity (``stripes_percent``): a gain and offset per column (pushbroom
   detectors), after radiometric calibration;
 - attitude jitter (``jitter_px``): the line of sight oscillates with the row (periods of tens to
@@ -34,8 +37,9 @@ from ..errors import SceneError
 #: what ``realism`` accepts by name
 REALISMS = ("ideal", "real")
 #: the largest sizes accepted (beyond them the views are no longer satellite-like)
-LIMITS = {"pointing_shift_px": 20.0, "pointing_affine_px": 5.0, "mtfc_gain": 3.0, "stripes_percent": 10.0,
-          "jitter_px": 5.0, "jpeg2000_bpp": 16.0}
+LIMITS = {"pointing_shift_px": (0.0, 20.0), "pointing_affine_px": (0.0, 5.0), "mtfc_gain": (0.0, 3.0),
+          "native_gsd_ratio": (1.0, 4.0), "stripes_percent": (0.0, 10.0), "jitter_px": (0.0, 5.0),
+          "jpeg2000_bpp": (0.0, 16.0)}
 
 
 @dataclasses.dataclass(frozen=True)
@@ -49,16 +53,17 @@ class Realism:
     non_lambertian: bool = True
     detector_mtf: bool = True
     mtfc_gain: float = 0.6
+    native_gsd_ratio: float = 1.4
     stripes_percent: float = 0.3
     jitter_px: float = 0.15
     saturation: bool = True
     jpeg2000_bpp: float = 2.5
 
     def __post_init__(self) -> None:
-        for name, top in LIMITS.items():
+        for name, (low, top) in LIMITS.items():
             value = getattr(self, name)
-            if not (0.0 <= float(value) <= top):
-                raise SceneError(f"realism: {name} must be between 0 and {top:g}; got {value!r}")
+            if not (low <= float(value) <= top):
+                raise SceneError(f"realism: {name} must be between {low:g} and {top:g}; got {value!r}")
         if 0.0 < self.jpeg2000_bpp < 0.1:
             raise SceneError(f"realism: jpeg2000_bpp must be 0 (no compression) or at least 0.1; "
                              f"got {self.jpeg2000_bpp!r}")
@@ -66,7 +71,7 @@ class Realism:
     @classmethod
     def ideal(cls) -> "Realism":
         """Every effect off: exact RPCs, one sun, Lambertian, a Gaussian PSF, no compression."""
-        return cls(0.0, 0.0, False, False, False, 0.0, 0.0, 0.0, False, 0.0)
+        return cls(0.0, 0.0, False, False, False, 0.0, 1.0, 0.0, 0.0, False, 0.0)
 
     @property
     def is_ideal(self) -> bool:

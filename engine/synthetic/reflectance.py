@@ -6,15 +6,19 @@ Minnaert's law (Minnaert 1941; used for vegetation and soils in remote sensing)
     L = ρ · E · cos(i)^k · cos(e)^(k − 1)
 
 with i the sun's incidence and e the view's emission angle to the surface normal, k ≤ 1
-per class (k = 1 is Lambert), brightens rough surfaces seen obliquely; water and roofs add a
-specular lobe around the sun's mirror direction, (r · v)^p (Phong). Arrays (rows, cols) on the
-world grid, float32; directions unit vectors in (east, north, up).
+per class (k = 1 is Lambert), brightens rough surfaces seen obliquely. It describes a surface
+at the scale of terrain and roofs, not of single leaves: the shading stays Lambert's on the
+world grid's own normals, multiplied by Minnaert's departure from Lambert, (cos i · cos e)^(k − 1),
+on the normals of the surface smoothed over ``MACRO_SCALE_M``. Water and roofs add a specular
+lobe around the sun's mirror direction, (r · v)^p (Phong), on the same smoothed normals. Arrays
+(rows, cols) on the world grid, float32; directions unit vectors in (east, north, up).
 """
 from __future__ import annotations
 
 from typing import Optional
 
 import numpy as np
+from scipy import ndimage
 
 from .shading import cast_shadows, sun_vector
 from .world import BUILDING, GROUND, ROAD, TREE, WATER
@@ -24,6 +28,16 @@ MINNAERT_K = {TREE: 0.65, GROUND: 0.85, ROAD: 0.95, BUILDING: 1.0, WATER: 1.0}
 #: specular lobe per class: (weight in radiance units, Phong exponent)
 SPECULAR = {WATER: (0.6, 60.0), BUILDING: (0.15, 8.0)}
 AMBIENT = 0.22
+#: the scale (σ, metres) of the surface whose normals Minnaert's law and the specular lobes see
+MACRO_SCALE_M = 2.0
+
+
+def _normals(dsm: np.ndarray, cell: float):
+    """Unit normals (east, north, up components) of a height grid, central differences."""
+    dz_drow, dz_dcol = np.gradient(dsm.astype(np.float32), cell)
+    de, dn = dz_dcol, -dz_drow
+    norm = np.sqrt(de * de + dn * dn + 1.0)
+    return -de / norm, -dn / norm, 1.0 / norm
 
 
 def view_vector(zenith: float, azimuth: float) -> np.ndarray:
@@ -49,23 +63,23 @@ def view_radiance(albedo: np.ndarray, classes: np.ndarray, dsm: np.ndarray, cell
         spec_w[c], spec_p[c] = w, p
     rows = dsm.shape[0]
     out = np.empty(dsm.shape, np.float32)
+    halo = int(np.ceil(4 * MACRO_SCALE_M / cell)) + 1
     for r0 in range(0, rows, chunk):
         r1 = min(rows, r0 + chunk)
-        a, b = max(0, r0 - 1), min(rows, r1 + 1)
-        dz_drow, dz_dcol = np.gradient(dsm[a:b].astype(np.float32), cell)
-        de, dn = dz_dcol[r0 - a:r1 - a], -dz_drow[r0 - a:r1 - a]
-        norm = np.sqrt(de * de + dn * dn + 1.0)
-        nx, ny, nz = -de / norm, -dn / norm, 1.0 / norm
+        a, b = max(0, r0 - halo), min(rows, r1 + halo)
+        nx, ny, nz = (c[r0 - a:r1 - a] for c in _normals(dsm[a:b], cell))
         cos_i = np.clip(nx * sun[0] + ny * sun[1] + nz * sun[2], 0.0, 1.0)
         lit = 1.0 - shadow[r0:r1]
         if non_lambertian:
             cls = classes[r0:r1]
             k = k_map[cls]
-            cos_e = np.clip(nx * view[0] + ny * view[1] + nz * view[2], 0.05, 1.0)
-            diffuse = np.power(cos_i, k) * np.power(cos_e, k - 1.0)
-            # r = 2 (n·s) n − s, the sun's mirror direction; the lobe (r·v)^p where lit
-            ns = nx * sun[0] + ny * sun[1] + nz * sun[2]
-            rv = (2 * ns * nx - sun[0]) * view[0] + (2 * ns * ny - sun[1]) * view[1] + (2 * ns * nz - sun[2]) * view[2]
+            smooth = ndimage.gaussian_filter(dsm[a:b].astype(np.float32), MACRO_SCALE_M / cell)
+            mx, my, mz = (c[r0 - a:r1 - a] for c in _normals(smooth, cell))
+            ms = mx * sun[0] + my * sun[1] + mz * sun[2]
+            cos_e = np.clip(mx * view[0] + my * view[1] + mz * view[2], 0.05, 1.0)
+            diffuse = cos_i * np.power(np.clip(ms, 0.05, 1.0) * cos_e, k - 1.0)
+            # r = 2 (m·s) m − s, the sun's mirror direction; the lobe (r·v)^p where lit
+            rv = (2 * ms * mx - sun[0]) * view[0] + (2 * ms * my - sun[1]) * view[1] + (2 * ms * mz - sun[2]) * view[2]
             spec = spec_w[cls] * np.power(np.clip(rv, 0.0, 1.0), spec_p[cls])
         else:
             diffuse, spec = cos_i, 0.0

@@ -29,7 +29,7 @@ from ..rpc.geodesy import utm_epsg
 from ..sensor import PushbroomCamera
 from .pointing import attitude_jitter, delivered_rpc, pointing_error
 from .preview import write_preview
-from .product import DN_MAX_12BIT, detector_prefilter, jpeg2000_roundtrip, sensor
+from .product import DN_MAX_12BIT, detector_prefilter, facade_psf, jpeg2000_roundtrip, sensor
 from .realism import Realism, resolve
 from .reflectance import date_albedo, date_sun, view_radiance, view_vector
 from .render import RayCaster
@@ -197,7 +197,8 @@ def _render_views(caster, world, cams, width: int, height: int, progress: Progre
             rad = view_radiance(alb, world.classes, world.dsm, world.cell, sun[0], sun[1],
                                 view_vector(float(zen), float(az)), realism.non_lambertian, shadow)
             ndimage.gaussian_filter(rad, 0.5, output=rad)  # pixel integration at the world-grid scale
-            caster.radiance = detector_prefilter(rad, gsd / world.cell) if realism.detector_mtf else rad
+            caster.radiance = (detector_prefilter(rad, gsd / world.cell, realism.native_gsd_ratio)
+                               if realism.detector_mtf else rad)
             del rad, shadow
         lattices.append(caster.ray_lattice(cam))
         stage = progress.sub(i / len(cams), (i + 1) / len(cams), f"rendering view {i}")
@@ -213,7 +214,8 @@ def _write_view(tmp: str, i: int, cam, r, rpc, vis, fit: dict, seed: int, setup:
                 width: int, height: int, realism: Realism, true_rpc, planted: dict) -> dict:
     """Write view ``i``'s image, ground-truth heights, mask and visibility (all carrying the
     delivered RPC ``rpc``); its scene.json entry (with the true camera's RPC where they differ)."""
-    img = sensor(r.radiance, np.random.default_rng([int(seed), 7, i]), realism)
+    radiance = facade_psf(r.radiance, r.wall, realism.native_gsd_ratio) if realism.detector_mtf else r.radiance
+    img = sensor(radiance, np.random.default_rng([int(seed), 7, i]), realism)
     if realism.jpeg2000_bpp > 0:
         img, bpp = jpeg2000_roundtrip(img, realism.jpeg2000_bpp, DN_MAX_12BIT if realism.saturation else 65535)
         planted = {**planted, "jpeg2000_bpp": round(bpp, 4)}
@@ -298,7 +300,7 @@ def _generate(tmp: str, seed: int, width: int, height: int, terrain: str, views:
     world.albedo = None  # not needed past this point otherwise: keep memory bounded
     ndimage.gaussian_filter(rad, 0.5, output=rad)  # pixel integration at the world-grid scale
     if realism.detector_mtf and not realism.view_dependent:
-        rad = detector_prefilter(rad, gsd / cell)
+        rad = detector_prefilter(rad, gsd / cell, realism.native_gsd_ratio)
     caster = RayCaster(world, rad, slope)
     del rad, slope
     timings["shading"] = time.perf_counter() - t1
