@@ -16,7 +16,7 @@ from .realism import Realism
 FULL_WELL = 24000.0
 E_PER_DN = 4.0
 READ_NOISE = 12.0
-#: 12-bit products (Pléiades, SPOT 6/7, WorldView): the largest digital number
+#: 12-bit products (Pléiades): the largest digital number
 DN_MAX_12BIT = 4095
 #: optics PSF of a realistic detector (σ, detector pixels) applied on the world grid with the
 #: detector's footprint before sampling: MTF about 0.2 at its Nyquist, with aliasing left in

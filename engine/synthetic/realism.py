@@ -2,7 +2,8 @@
 
 ``Realism`` switches every effect on its own (a zero or False turns it off); ``"ideal"`` is all
 off (the scenes of generator version 2, byte for byte), ``"real"`` the defaults below, each a
-size published for Pléiades, SPOT 6/7, WorldView or ZY-3 products (README, "Synthetic scenes"):
+size taken from what is published for Pléiades and ZY-3 products, or stated as our choice
+(README, "Synthetic scenes"; docs/synthetic-scenes.md):
 
 - pointing errors: the RPC delivered with a view differs from its true camera by a bias in image
   space, a shift (σ ``pointing_shift_px`` per axis) and an affine part (σ ``pointing_affine_px``
@@ -16,14 +17,15 @@ size published for Pléiades, SPOT 6/7, WorldView or ZY-3 products (README, "Syn
 - the detector (``detector_mtf``): the radiance integrated over the detector's footprint and an
   optics PSF before sampling (MTF about 0.2 at the detector's Nyquist, aliasing left in), then
   the product's MTF restoration (``mtfc_gain``, a sharpening that amplifies noise);
-- the product's resampling (``native_gsd_ratio``): Pléiades and SPOT 6/7 deliver 0.5 m and 1.5 m
-  pixels from detectors of 0.7 m and 2.2 m, so the footprint and the PSF span that many product
-  pixels (1: the product at the detector's sampling, as ZY-3);
+- the product's resampling (``native_gsd_ratio``): Pléiades delivers 0.5 m pixels from a 0.7 m
+  detector, so the footprint, the PSF and the noise's correlation span 1.4 product pixels (1: the
+  product keeps the detector's sampling, as ZY-3's);
 - detector non-uniformity (``stripes_percent``): a gain and offset per column (pushbroom
   detectors), after radiometric calibration;
 - attitude jitter (``jitter_px``): the line of sight oscillates with the row (periods of tens to
   hundreds of rows), which no RPC follows;
-- saturation (``saturation``): 12-bit digital numbers, bright roofs and glints clip at 4095;
+- saturation (``saturation``): 12-bit digital numbers (Pléiades'), bright roofs and glints clip
+  at 4095;
 - compression (``jpeg2000_bpp``): the view is encoded in JPEG 2000 at that rate (bits per
   pixel) through GDAL's JP2OpenJPEG driver and decoded again, as a delivered product is.
 """
