@@ -21,6 +21,9 @@ def main() -> None:
     ap.add_argument("--size", type=int, default=1024)
     ap.add_argument("--terrain", default="mixed")
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--gsd", type=float, default=2.1)
+    ap.add_argument("--realism", default="ideal", help="ideal (default) or real")
+    ap.add_argument("--multi-date", action="store_true", help="with --realism real: views on different dates")
     args = ap.parse_args()
     sys.path.insert(0, str(ROOT / "scripts"))
     from _package import import_package
@@ -31,11 +34,13 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         t = time.perf_counter()
         info = make_scene(f"{tmp}/scene", seed=args.seed, size=(args.size, args.size),
-                          terrain=args.terrain)
+                          terrain=args.terrain, gsd=args.gsd,
+                          realism={"multi_date": True} if args.multi_date else args.realism)
         wall = time.perf_counter() - t
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024 / 1024
     stages = ", ".join(f"{k} {v:.1f} s" for k, v in info["timings_s"].items())
-    print(f"{args.size} x {args.size} tri-view '{args.terrain}' seed {args.seed}: {wall:.1f} s, "
+    print(f"{args.size} x {args.size} tri-view '{args.terrain}' seed {args.seed}, {args.realism}"
+          f"{' multi-date' if args.multi_date else ''}: {wall:.1f} s, "
           f"peak RSS {peak:.2f} GiB ({stages})")
     print(f"  valid ground truth per view: {[v['valid_ground_truth'] for v in info['view']]}")
     print(f"  RPC fit max residual per view (px): {[v['rpc_fit_px']['max'] for v in info['view']]}")
