@@ -127,7 +127,7 @@ def test_the_planted_pointing_errors_are_recovered_by_the_orientation(tmp_path):
     from tcsatmvs.engine.views import load_views
 
     out = tmp_path / "scene"
-    make_scene(str(out), seed=5, size=(512, 512), terrain="mixed", realism="real")
+    make_scene(str(out), seed=5, size=(384, 384), terrain="mixed", realism="real")
     meta = json.loads((out / "scene.json").read_text())
     views = load_views([str(out / v["file"]) for v in meta["view"]])
     true = [RPCModel.from_gdal_metadata(v["true_rpc"]) for v in meta["view"]]
