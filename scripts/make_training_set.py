@@ -44,7 +44,7 @@ def main() -> None:
     args = ap.parse_args()
     import_package()
     from tcsatmvs.engine.datasets.training_set import make_training_set
-    from tcsatmvs.engine.synthetic import SceneError
+    from tcsatmvs.engine.errors import SceneError
 
     w, h = (int(v) for v in args.size.lower().split("x"))
     created = not os.path.exists(args.out)

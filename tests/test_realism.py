@@ -153,3 +153,17 @@ def test_the_planted_pointing_errors_are_recovered_by_the_orientation(tmp_path):
     o = orient_views(views, (lo - 20, hi + 20), "affine", reference=meta["nadir_view"])
     after = rms(o.views)
     assert before > 0.3 and after < 0.1, (before, after)
+
+
+def test_make_training_set_script_names_bad_input(tmp_path):
+    """The training-set command rejects a bad GSD with make_scene's message and leaves no folder."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    script = Path(__file__).resolve().parent.parent / "scripts" / "make_training_set.py"
+    out = tmp_path / "set"
+    proc = subprocess.run([sys.executable, str(script), "--out", str(out), "--seeds", "1", "--gsd", "90"],
+                          capture_output=True, text=True)
+    assert proc.returncode == 2 and "gsd must be between 0.1 and 50 m" in proc.stderr, proc.stderr
+    assert not out.exists()
