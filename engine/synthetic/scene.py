@@ -185,21 +185,13 @@ def _render_views(caster, world, cams, width: int, height: int, progress: Progre
             if realism.multi_date and i > 0:
                 sun, alb = date_sun(*sun, rng), date_albedo(albedo, world.classes, rng)
             extra["sun"] = {"azimuth_deg": round(sun[0], 6), "elevation_deg": round(sun[1], 6)}
-            if sun == (setup.sun_az, setup.sun_el):
-                if base_shadow is None:
-                    base_shadow = cast_shadows(world.dsm, world.cell, *sun)
-                shadow = base_shadow
-            else:
+            if sun != (setup.sun_az, setup.sun_el):
                 shadow = cast_shadows(world.dsm, world.cell, *sun)
-            mid = setup.base + setup.relief / 2
-            lon, lat = rpc.localize((width - 1) / 2, (height - 1) / 2, mid)
-            zen, az = rpc.incidence_angles(lon, lat, mid)
-            rad = view_radiance(alb, world.classes, world.dsm, world.cell, sun[0], sun[1],
-                                view_vector(float(zen), float(az)), realism.non_lambertian, shadow)
-            ndimage.gaussian_filter(rad, 0.5, output=rad)  # pixel integration at the world-grid scale
-            caster.radiance = (detector_prefilter(rad, gsd / world.cell, realism.native_gsd_ratio)
-                               if realism.detector_mtf else rad)
-            del rad, shadow
+            else:
+                base_shadow = cast_shadows(world.dsm, world.cell, *sun) if base_shadow is None else base_shadow
+                shadow = base_shadow
+            caster.radiance = _view_radiance(world, setup, rpc, realism, alb, sun, shadow, gsd, (width, height))
+            del shadow
         lattices.append(caster.ray_lattice(cam))
         stage = progress.sub(i / len(cams), (i + 1) / len(cams), f"rendering view {i}")
         renders.append(caster.render(cam, lattice=lattices[-1], progress=stage, is_canceled=progress.canceled,
@@ -208,6 +200,19 @@ def _render_views(caster, world, cams, width: int, height: int, progress: Progre
         fits.append(rpc.fit_report.as_dict())
         planted.append(extra)
     return renders, rpcs, delivered, fits, lattices, planted
+
+
+def _view_radiance(world, setup: _Setup, rpc: RPCModel, realism: Realism, albedo: np.ndarray,
+                   sun: tuple[float, float], shadow: np.ndarray, gsd: float, size: tuple[int, int]) -> np.ndarray:
+    """The world-grid radiance one view sees (its direction at the scene's centre, its sun and
+    albedo), integrated at the grid's scale and, with ``detector_mtf``, over the detector's footprint."""
+    mid = setup.base + setup.relief / 2
+    lon, lat = rpc.localize((size[0] - 1) / 2, (size[1] - 1) / 2, mid)
+    zen, az = rpc.incidence_angles(lon, lat, mid)
+    rad = view_radiance(albedo, world.classes, world.dsm, world.cell, sun[0], sun[1],
+                        view_vector(float(zen), float(az)), realism.non_lambertian, shadow)
+    ndimage.gaussian_filter(rad, 0.5, output=rad)  # pixel integration at the world-grid scale
+    return detector_prefilter(rad, gsd / world.cell, realism.native_gsd_ratio) if realism.detector_mtf else rad
 
 
 def _write_view(tmp: str, i: int, cam, r, rpc, vis, fit: dict, seed: int, setup: _Setup,
