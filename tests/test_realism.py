@@ -49,7 +49,7 @@ def test_realistic_scenes_are_deterministic_and_ideal_stays_the_default(real, tm
 def test_the_delivered_rpcs_point_off_their_cameras_by_the_recorded_error(real):
     """Every view's file carries an RPC that projects ground points where its true camera's RPC
     (in scene.json) does, plus the recorded bias (Eq. 2.1: a shift and an affine part)."""
-    from tcsatmvs.engine.orientation.adjustment import apply_correction
+    from tcsatmvs.engine.rpc.bias import apply_correction
 
     meta = json.loads((real / "scene.json").read_text())
     assert meta["realism"] == Realism().as_dict()

@@ -1,6 +1,6 @@
 """Block adjustment of RPC views in image space (Grodecki & Dial 2003; SAT-PP's M_RPC1, M_RPC2).
 
-Each view's RPC is corrected in image space, for its ground points X_t:
+Each view's RPC is corrected in image space (``..rpc.bias``), for its ground points X_t:
 
     col = RPC_col(X) + a0 + a1 c̃ + a2 r̃,    row = RPC_row(X) + b0 + b1 c̃ + b2 r̃      (SAT-PP Eq. 2.1)
 
@@ -36,6 +36,7 @@ from typing import Optional, Sequence
 import numpy as np
 
 from ..errors import PipelineError
+from ..rpc.bias import apply_correction, normalised
 from ..rpc.geodesy import WGS84_A
 from ..views import View
 from .tiepoints import TiePoints
@@ -92,24 +93,6 @@ class Adjustment:
         return apply_correction(self.model, self.parameters[view], col, row, size)
 
 
-def _normalised(col, row, size: tuple[int, int]):
-    w, h = size
-    return (np.asarray(col) - (w - 1) / 2) / max((w - 1) / 2, 1.0), \
-        (np.asarray(row) - (h - 1) / 2) / max((h - 1) / 2, 1.0)
-
-
-def apply_correction(model: str, p: dict, col, row, size: tuple[int, int]):
-    """(dcol, drow): Eq. 2.1's correction of image coordinates (col, row) of an image of ``size``
-    (width, height) with the parameters ``p``."""
-    dc = p["a0"] + 0.0 * np.asarray(col, dtype=np.float64)
-    dr = p["b0"] + 0.0 * np.asarray(row, dtype=np.float64)
-    if model == "affine":
-        cn, rn = _normalised(col, row, size)
-        dc = dc + p["a1"] * cn + p["a2"] * rn
-        dr = dr + p["b1"] * cn + p["b2"] * rn
-    return dc, dr
-
-
 def _param_dict(model: str, theta: np.ndarray) -> dict:
     if model == "shift":
         return {"a0": float(theta[0]), "b0": float(theta[1])}
@@ -157,7 +140,7 @@ class _Problem:
         rn = np.empty(view.size)
         for v in np.unique(view):
             sel = view == v
-            cn[sel], rn[sel] = _normalised(col[sel], row[sel], self._size(v))
+            cn[sel], rn[sel] = normalised(col[sel], row[sel], self._size(v))
         j[:, 0, 0], j[:, 0, 1], j[:, 0, 2] = 1.0, cn, rn
         j[:, 1, 3], j[:, 1, 4], j[:, 1, 5] = 1.0, cn, rn
         return j

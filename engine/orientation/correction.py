@@ -12,7 +12,7 @@ import numpy as np
 
 from ..atomic import atomic_output
 from ..rpc import RPCModel
-from .adjustment import apply_correction
+from ..rpc.bias import apply_correction
 
 #: virtual control points of the affine refit: an n x n image grid on this many height layers
 FIT_GRID = 21

@@ -3,14 +3,14 @@
 A delivered RPC is fitted to the camera as the ground segment knows it; the true line of sight
 differs by a bias in image space (Grodecki & Dial 2003: an offset and, over long images, a drift)
 and by attitude jitter no RPC follows. Pixel convention RPC native; the bias as in
-:mod:`..orientation.adjustment` (Eq. 2.1), delivered (col, row) = true (col, row) + the bias.
+:mod:`..rpc.bias` (Eq. 2.1), delivered (col, row) = true (col, row) + the bias.
 """
 from __future__ import annotations
 
 import numpy as np
 
-from ..orientation.adjustment import apply_correction
 from ..rpc import RPCModel
+from ..rpc.bias import apply_correction
 from .realism import Realism
 
 #: jitter components per view and their periods (rows): micro-vibrations of tens to hundreds of rows
