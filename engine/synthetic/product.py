@@ -29,10 +29,7 @@ def facade_psf(radiance: np.ndarray, wall: np.ndarray, native_ratio: float) -> n
     """The view's radiance with the detector's PSF applied in image space where it sees walls
     (and a pixel around them): their windows are textured after the ray cast, so the world-grid
     prefilter never blurred them (float32, (rows, cols))."""
-    blurred = ndimage.gaussian_filter(radiance, OPTICS_SIGMA_PX * native_ratio)
-    box = box_kernel(native_ratio)
-    blurred = ndimage.convolve1d(ndimage.convolve1d(blurred, box, axis=0, mode="nearest"), box, axis=1,
-                                 mode="nearest")
+    blurred = _detector_psf(radiance, native_ratio)
     near_wall = ndimage.binary_dilation(wall, iterations=1)
     return np.where(near_wall, blurred, radiance).astype(np.float32)
 
@@ -49,9 +46,14 @@ def box_kernel(width: float) -> np.ndarray:
 def detector_prefilter(radiance: np.ndarray, cells_per_pixel: float, native_ratio: float = 1.0) -> np.ndarray:
     """The world-grid radiance integrated over a detector pixel's footprint (``native_ratio``
     product pixels wide, a box) and blurred by the optics, before the views sample it (float32)."""
-    cells = cells_per_pixel * native_ratio                       # grid cells per detector pixel
-    out = ndimage.gaussian_filter(radiance, OPTICS_SIGMA_PX * cells)
-    box = box_kernel(cells)
+    return _detector_psf(radiance, cells_per_pixel * native_ratio)  # grid cells per detector pixel
+
+
+def _detector_psf(image: np.ndarray, samples: float) -> np.ndarray:
+    """``image`` blurred by the optics (σ OPTICS_SIGMA_PX detector pixels) and integrated over a
+    detector pixel's footprint (a box), a detector pixel being ``samples`` samples of ``image``."""
+    out = ndimage.gaussian_filter(image, OPTICS_SIGMA_PX * samples)
+    box = box_kernel(samples)
     out = ndimage.convolve1d(out, box, axis=0, mode="nearest")
     return ndimage.convolve1d(out, box, axis=1, mode="nearest")
 

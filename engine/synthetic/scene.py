@@ -33,7 +33,7 @@ from .product import DN_MAX_12BIT, detector_prefilter, facade_psf, jpeg2000_roun
 from .realism import Realism, resolve
 from .reflectance import date_albedo, date_sun, view_radiance, view_vector
 from .render import RayCaster
-from .shading import cast_shadows
+from .shading import cast_shadows, lambert, sun_vector
 from .shading import radiance as sun_radiance
 from .world import CLASS_NAMES, STYLES, effective_relief, make_world, nominal_height_range
 
@@ -300,12 +300,15 @@ def _generate(tmp: str, seed: int, width: int, height: int, terrain: str, views:
 
     t1 = time.perf_counter()
     progress(0.22, "sun and shadows")
-    rad, slope = sun_radiance(world.albedo, world.dsm, cell, setup.sun_az, setup.sun_el)
     albedo = world.albedo if realism.view_dependent else None  # each view shades its own
+    if realism.view_dependent:  # only the slope here: every view's radiance comes in _render_views
+        rad, slope = None, lambert(world.dsm, cell, sun_vector(setup.sun_az, setup.sun_el))[1]
+    else:
+        rad, slope = sun_radiance(world.albedo, world.dsm, cell, setup.sun_az, setup.sun_el)
+        ndimage.gaussian_filter(rad, 0.5, output=rad)  # pixel integration at the world-grid scale
+        if realism.detector_mtf:
+            rad = detector_prefilter(rad, gsd / cell, realism.native_gsd_ratio)
     world.albedo = None  # not needed past this point otherwise: keep memory bounded
-    ndimage.gaussian_filter(rad, 0.5, output=rad)  # pixel integration at the world-grid scale
-    if realism.detector_mtf and not realism.view_dependent:
-        rad = detector_prefilter(rad, gsd / cell, realism.native_gsd_ratio)
     caster = RayCaster(world, rad, slope)
     del rad, slope
     timings["shading"] = time.perf_counter() - t1
