@@ -53,3 +53,31 @@ def image_grid(rpc, n=41, margin=0.0, heights=7):
     cols, rows, hs = np.meshgrid(np.linspace(c0, c1, n), np.linspace(r0, r1, n),
                                  np.linspace(*rpc.height_range, heights), indexing="ij")
     return cols.ravel(), rows.ravel(), hs.ravel()
+
+
+def true_tie_observations(rpcs, height, nodata, n, seed, ref=0):
+    """Perfect tie observations: ``n`` random valid pixels of view ``ref``'s ground-truth
+    ``height`` map (2-D array, ``nodata`` invalid) localized through ``rpcs[ref]`` and projected
+    through every true RPC in ``rpcs``. Returns (TiePoints, lon, lat, h)."""
+    from tcsatmvs.engine.orientation.tiepoints import TiePoints
+
+    rng = np.random.default_rng(seed)
+    rows, cols = np.nonzero(height > nodata)
+    pick = rng.choice(rows.size, n, replace=False)
+    r, c = rows[pick].astype(float), cols[pick].astype(float)
+    h = height[rows[pick], cols[pick]]
+    lon, lat = rpcs[ref].localize(c, r, h)
+    cols_, rows_ = zip(*(rpc.project(lon, lat, h) for rpc in rpcs))
+    tp = TiePoints(np.tile(np.arange(n), len(rpcs)), np.repeat(np.arange(len(rpcs)), n),
+                   np.concatenate(cols_), np.concatenate(rows_), h.copy())
+    return tp, lon, lat, h
+
+
+def triangulate(views, tp):
+    """Residual RMS (px) and heights of ``tp`` triangulated with the views' RPCs as they are."""
+    from tcsatmvs.engine.orientation.adjustment import _first_ground, _Problem, _residuals, _solve
+
+    prob = _Problem(views, "shift", [])
+    obs = {"track": tp.track, "view": tp.view, "col": tp.col, "row": tp.row}
+    ground, _ = _solve(prob, obs, {}, _first_ground(views, tp), np.zeros((0, 2)), estimate_params=False)
+    return float(np.sqrt(np.mean(_residuals(prob, obs, ground, np.zeros((0, 2))) ** 2))), ground[:, 2]

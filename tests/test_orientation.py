@@ -4,11 +4,12 @@ import json
 
 import numpy as np
 import pytest
+from helpers import triangulate, true_tie_observations
 from osgeo import gdal
 
 from tcsatmvs.engine.errors import PipelineError
 from tcsatmvs.engine.orientation import GroundControlPoint, corrected_rpc, find_tie_points, orient_views
-from tcsatmvs.engine.orientation.adjustment import _first_ground, _Problem, _residuals, _solve
+from tcsatmvs.engine.orientation.adjustment import _Problem
 from tcsatmvs.engine.orientation.correction import shifted_rpc
 from tcsatmvs.engine.orientation.tiepoints import TiePoints
 from tcsatmvs.engine.views import load_views
@@ -49,24 +50,7 @@ def _true_observations(truth, meta, n=400, seed=0):
     """Tie observations of true ground points (from the nadir view's ground truth) in every view,
     projected through the true RPCs: what perfect tie points would be; and those points."""
     height = gdal.Open(truth[0].path.replace("view_", "height_")).ReadAsArray().astype(float)
-    rng = np.random.default_rng(seed)
-    rows, cols = np.nonzero(height > meta["nodata"])
-    pick = rng.choice(rows.size, n, replace=False)
-    r, c = rows[pick].astype(float), cols[pick].astype(float)
-    h = height[rows[pick], cols[pick]]
-    lon, lat = truth[0].rpc.localize(c, r, h)
-    cols_, rows_ = zip(*(tv.rpc.project(lon, lat, h) for tv in truth))
-    tp = TiePoints(np.tile(np.arange(n), len(truth)), np.repeat(np.arange(len(truth)), n),
-                   np.concatenate(cols_), np.concatenate(rows_), h.copy())
-    return tp, lon, lat, h
-
-
-def _triangulate(views, tp):
-    """Residual RMS (px) and heights of ``tp`` triangulated with the views' RPCs as they are."""
-    prob = _Problem(views, "shift", [])
-    obs = {"track": tp.track, "view": tp.view, "col": tp.col, "row": tp.row}
-    ground, _ = _solve(prob, obs, {}, _first_ground(views, tp), np.zeros((0, 2)), estimate_params=False)
-    return float(np.sqrt(np.mean(_residuals(prob, obs, ground, np.zeros((0, 2))) ** 2))), ground[:, 2]
+    return true_tie_observations([tv.rpc for tv in truth], height, meta["nodata"], n, seed)
 
 
 def test_tie_points_lie_where_the_true_cameras_put_them(planted):
@@ -75,7 +59,7 @@ def test_tie_points_lie_where_the_true_cameras_put_them(planted):
     lo, hi = meta["height_range_m"]
     tp = find_tie_points(truth, (lo - 20, hi + 20))
     assert tp.tracks > 150 and (tp.pair_counts(3)[np.triu_indices(3, 1)] > 60).all()
-    rms, _ = _triangulate(truth, tp)
+    rms, _ = triangulate(truth, tp)
     assert rms < 0.1, rms
 
 
@@ -87,10 +71,10 @@ def test_tie_points_alone_orient_the_views_to_each_other(planted):
     views = load_views(biased)
     lo, hi = meta["height_range_m"]
     perfect, lon, lat, h_true = _true_observations(truth, meta)
-    before, _ = _triangulate(views, perfect)
+    before, _ = triangulate(views, perfect)
     assert before > 0.4, before
     o = orient_views(views, (lo - 20, hi + 20), "affine")
-    after, h = _triangulate(o.views, perfect)
+    after, h = triangulate(o.views, perfect)
     assert after < 0.1, (before, after)
     plane = np.stack([np.ones_like(lon), lon - lon.mean(), lat - lat.mean()], axis=1)
     dh = h - h_true
@@ -103,7 +87,7 @@ def test_tie_points_alone_orient_the_views_to_each_other(planted):
         assert v["rms_after_px"] < 0.15 and v["rms_before_px"] > 0.3 and v["tie_points"] > 100
     # the shift model: the shifted view is mended, the affine one as far as a shift can
     o = orient_views(views, (lo - 20, hi + 20), "shift")
-    assert _triangulate(o.views[:2], _subset(perfect, (0, 1)))[0] < 0.1
+    assert triangulate(o.views[:2], _subset(perfect, (0, 1)))[0] < 0.1
 
 
 def _subset(tp, keep):

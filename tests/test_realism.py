@@ -6,6 +6,7 @@ import json
 
 import numpy as np
 import pytest
+from helpers import triangulate, true_tie_observations
 from osgeo import gdal
 
 from tcsatmvs.engine.errors import SceneError
@@ -122,8 +123,6 @@ def test_the_planted_pointing_errors_are_recovered_by_the_orientation(tmp_path):
     block adjustment makes the views consistent again: true tie observations triangulate with
     the adjusted RPCs within 0.1 px (with the delivered ones, well beyond)."""
     from tcsatmvs.engine.orientation import orient_views
-    from tcsatmvs.engine.orientation.adjustment import _first_ground, _Problem, _residuals, _solve
-    from tcsatmvs.engine.orientation.tiepoints import TiePoints
     from tcsatmvs.engine.views import load_views
 
     out = tmp_path / "scene"
@@ -132,26 +131,11 @@ def test_the_planted_pointing_errors_are_recovered_by_the_orientation(tmp_path):
     views = load_views([str(out / v["file"]) for v in meta["view"]])
     true = [RPCModel.from_gdal_metadata(v["true_rpc"]) for v in meta["view"]]
     height = gdal.Open(str(out / "height_1.tif")).ReadAsArray().astype(float)
-    rng = np.random.default_rng(0)
-    rows, cols = np.nonzero(height > meta["nodata"])
-    pick = rng.choice(rows.size, 300, replace=False)
-    h = height[rows[pick], cols[pick]]
-    lon, lat = true[1].localize(cols[pick].astype(float), rows[pick].astype(float), h)
-    cc, rr = zip(*(t.project(lon, lat, h) for t in true))
-    n = len(h)
-    perfect = TiePoints(np.tile(np.arange(n), 3), np.repeat(np.arange(3), n), np.concatenate(cc),
-                        np.concatenate(rr), h.copy())
-
-    def rms(vs):
-        prob = _Problem(vs, "shift", [])
-        obs = {"track": perfect.track, "view": perfect.view, "col": perfect.col, "row": perfect.row}
-        ground, _ = _solve(prob, obs, {}, _first_ground(vs, perfect), np.zeros((0, 2)), estimate_params=False)
-        return float(np.sqrt(np.mean(_residuals(prob, obs, ground, np.zeros((0, 2))) ** 2)))
-
+    perfect = true_tie_observations(true, height, meta["nodata"], 300, 0, ref=1)[0]
     lo, hi = meta["height_range_m"]
-    before = rms(views)
+    before = triangulate(views, perfect)[0]
     o = orient_views(views, (lo - 20, hi + 20), "affine", reference=meta["nadir_view"])
-    after = rms(o.views)
+    after = triangulate(o.views, perfect)[0]
     assert before > 0.3 and after < 0.1, (before, after)
 
 
