@@ -7,6 +7,7 @@ from qgis.PyQt.QtCore import QCoreApplication
 from qgis.PyQt.QtGui import QIcon
 
 from ..engine.errors import EngineError
+from ..engine.requirements import install_command
 from ..engine.rpc import RPCModel
 
 #: the long form of every algorithm's help: docs/algorithms.md, one section per algorithm
@@ -56,6 +57,18 @@ class BaseAlgorithm(QgsProcessingAlgorithm):
 
     def icon(self):
         return QIcon(ICON)
+
+    def checkParameterValues(self, parameters, context):  # noqa: N802
+        """:meth:`check_parameters` first, so that a bad value is named (a missing file, a range
+        the wrong way round) rather than QGIS's "Incorrect parameter value"; then QGIS's checks."""
+        ok, message = self.check_parameters(parameters, context)
+        if not ok:
+            return ok, message
+        return super().checkParameterValues(parameters, context)
+
+    def check_parameters(self, parameters, context) -> tuple[bool, str]:
+        """(ok, message naming the parameter and the value at fault); the default accepts."""
+        return True, ""
 
     # --------------------------------------------------------------- helpers
     def add(self, parameter, help_text: str, advanced: bool = False):
@@ -112,22 +125,9 @@ class BaseAlgorithm(QgsProcessingAlgorithm):
         return rpc
 
 
-def qgis_python() -> str:
-    """The Python executable of the running QGIS, found from the interpreter's prefix (inside
-    QGIS ``sys.executable`` is the QGIS binary, not Python): ``<prefix>/python.exe`` on Windows
-    (OSGeo4W, the standalone installer), ``<prefix>/bin/python3.X`` elsewhere (Linux
-    packages, the macOS bundle)."""
-    import sys
-
-    prefix = sys.base_prefix
-    if os.name == "nt":
-        return os.path.join(prefix, "python.exe")
-    return os.path.join(prefix, "bin", f"python{sys.version_info.major}.{sys.version_info.minor}")
-
-
 def torch_install_hint() -> str:
-    """The command that installs PyTorch for the running QGIS."""
-    return f'"{qgis_python()}" -m pip install torch' if os.name == "nt" else f"{qgis_python()} -m pip install torch"
+    """The command that installs PyTorch for the running QGIS (PEP 668-aware: the engine's)."""
+    return install_command("torch")
 
 
 def require_torch(tr) -> None:

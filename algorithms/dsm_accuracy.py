@@ -94,6 +94,7 @@ class DsmAccuracyAlgorithm(BaseAlgorithm):
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
         from ..engine.accuracy import evaluate_dsm, write_report
+        from ..engine.pipeline.preflight import preflight
 
         def source(name):
             layer = self.parameterAsRasterLayer(parameters, name, context)
@@ -109,6 +110,8 @@ class DsmAccuracyAlgorithm(BaseAlgorithm):
             diff_path = self.parameterAsOutputLayer(parameters, "OUTPUT_DIFFERENCE", context)
 
         progress = self.reporter(feedback, 90.0)
+        self.run_engine(lambda: preflight([("HTML report", html_path), ("JSON figures", json_path),
+                                           ("difference raster", diff_path)], torch=False))
 
         ev = self.run_engine(lambda: evaluate_dsm(
             dsm, ref, classes=source("CLASSES"),
@@ -118,10 +121,12 @@ class DsmAccuracyAlgorithm(BaseAlgorithm):
             reference_vertical=VERTICAL[self.parameterAsEnum(parameters, "REFERENCE_VERTICAL", context)],
             reference_resampling=RESAMPLING[self.parameterAsEnum(parameters, "REFERENCE_RESAMPLING", context)],
             region=source("REGION"), region_min=self.parameterAsDouble(parameters, "REGION_MIN", context),
-            progress=progress))
-        if feedback.isCanceled():
+            progress=progress, is_canceled=feedback.isCanceled), feedback, self.tr("Canceled: no report was written"))
+        if ev is None:
             return {}
-        self.run_engine(lambda: write_report(ev, html_path, json_path, diff_path))
+        if self.run_engine(lambda: write_report(ev, html_path, json_path, diff_path, feedback.isCanceled) or True,
+                           feedback, self.tr("Canceled: no report was written")) is None:
+            return {}
         s = ev.summary
         feedback.pushInfo(self.tr("MAE {:.3f} m, RMSE {:.3f} m, completeness {:.1f}%").format(
             s["mae"], s["rmse"], 100 * s["completeness"]))

@@ -16,11 +16,16 @@ from .view_parameters import (
     add_dsm_outputs,
     add_memory_parameter,
     add_output_grid_parameters,
+    add_scaleout_parameters,
     add_view_parameters,
+    check_files_parameter,
+    check_grid_parameters,
+    check_view_parameters,
     layer_paths,
     optional_number,
     read_adjust_parameter,
     read_matcher_parameters,
+    read_scaleout_parameters,
     read_view_parameters,
 )
 
@@ -46,11 +51,15 @@ class EstimateHeightMapsAlgorithm(BaseAlgorithm):
         add_adjust_parameter(self)
         add_memory_parameter(self)
         add_adaptation_parameters(self)
+        add_scaleout_parameters(self)
         self.add(QgsProcessingParameterFolderDestination("OUTPUT_FOLDER", self.tr("Height maps folder")), self.tr(
             "A folder for each view's height, confidence and σ rasters and heightmaps.json."))
         self.addOutput(QgsProcessingOutputMultipleLayers("HEIGHT_MAPS", self.tr("Height maps")))
         self.addOutput(QgsProcessingOutputMultipleLayers("CONFIDENCES", self.tr("Confidences")))
         self.addOutput(QgsProcessingOutputMultipleLayers("SIGMAS", self.tr("Height σ (TC-SatMVS)")))
+
+    def check_parameters(self, parameters, context):
+        return check_view_parameters(self, parameters, context)
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
         require_torch(self.tr)
@@ -60,9 +69,10 @@ class EstimateHeightMapsAlgorithm(BaseAlgorithm):
         matcher, adapted = read_matcher_parameters(self, parameters, context)
         folder = self.parameterAsString(parameters, "OUTPUT_FOLDER", context)
         adjust, datum = read_adjust_parameter(self, parameters, context)
+        scheduler, work = read_scaleout_parameters(self, parameters, context)
         s = self.run_engine(lambda: estimate_height_maps(
             paths, folder, matcher, adjust, reference=reference, height_range=heights, out_adapted_model=adapted,
-            adjust_datum=datum,
+            adjust_datum=datum, scheduler=scheduler, work_folder=work,
             max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context),
             progress=self.reporter(feedback),
             is_canceled=feedback.isCanceled), feedback, self.tr("Canceled: no height map was written"))
@@ -83,7 +93,8 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
     HELP = (
         "The second half of 'Reconstruct DSM from views': height maps in image geometry, each with its "
         "view's RPC (as 'Estimate height maps' writes them, edited or not), are checked for consistency "
-        "between views, turned into points and rasterized into a DSM (the maximum per cell by default). "
+        "between views, turned into points and rasterized into a DSM (by default each cell a Gaussian-weighted "
+        "mean of the points near its centre). "
         "Pixels below the minimum confidence are dropped; with TC-SatMVS's σ rasters, a pixel no other "
         "map agrees with is kept where the network is certain of it and no other map contradicts it. "
         "For unedited maps the DSM equals that of 'Reconstruct DSM from views'."
@@ -121,6 +132,13 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
             "else GCCC's 0.35."), advanced=True)
         add_dsm_outputs(self)
 
+    def check_parameters(self, parameters, context):
+        for name in ("HEIGHT_MAPS", "CONFIDENCES", "SIGMAS"):
+            ok, message = check_files_parameter(self, parameters, name, context)
+            if not ok:
+                return ok, message
+        return check_grid_parameters(self, parameters, context)
+
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
         from ..engine.pipeline import FusionSettings, fuse_height_maps
 
@@ -136,9 +154,12 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
             aggregation=AGGREGATIONS[self.parameterAsEnum(parameters, "AGGREGATION", context)],
             min_views=self.parameterAsInt(parameters, "MIN_VIEWS", context),
             min_confidence=optional_number(self, parameters, "MIN_CONFIDENCE", context))
-        self.run_engine(lambda: fuse_height_maps(
+        summary = self.run_engine(lambda: fuse_height_maps(
             maps, out, confs, sigmas, fusion, resolution=res, crs=crs.authid() if crs.isValid() else None,
-            out_points=points, progress=self.reporter(feedback)))
+            out_points=points, progress=self.reporter(feedback), is_canceled=feedback.isCanceled),
+            feedback, self.tr("Canceled: no DSM was written"))
+        if summary is None:
+            return {}
         style_on_load(context, out, DsmStyle)
         result = {"OUTPUT": out}
         if points:

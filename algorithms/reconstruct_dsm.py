@@ -9,10 +9,14 @@ from .view_parameters import (
     add_dsm_outputs,
     add_memory_parameter,
     add_output_grid_parameters,
+    add_scaleout_parameters,
     add_view_parameters,
+    check_grid_parameters,
+    check_view_parameters,
     optional_number,
     read_adjust_parameter,
     read_matcher_parameters,
+    read_scaleout_parameters,
     read_view_parameters,
 )
 
@@ -44,11 +48,16 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
             QgsProcessingParameterNumber.Integer, 0, minValue=0), self.tr(
             "Interpolate nodata cells up to this many cells from valid ones; 0 leaves them empty."))
         add_adaptation_parameters(self)
+        add_scaleout_parameters(self)
         add_dsm_outputs(self)
         self.add(QgsProcessingParameterFolderDestination(
             "OUTPUT_HEIGHT_MAPS", self.tr("Height maps folder"), optional=True, createByDefault=False), self.tr(
             "A folder for each view's height, confidence, σ and fused rasters (image geometry, the view's RPC "
             "attached)."))
+
+    def check_parameters(self, parameters, context):
+        ok, message = check_view_parameters(self, parameters, context)
+        return (ok, message) if not ok else check_grid_parameters(self, parameters, context)
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
         require_torch(self.tr)
@@ -68,12 +77,14 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
 
         fusion = FusionSettings(fill_holes_cells=self.parameterAsInt(parameters, "FILL_HOLES", context))
         adjust, datum = read_adjust_parameter(self, parameters, context)
+        scheduler, work = read_scaleout_parameters(self, parameters, context)
         summary = self.run_engine(lambda: reconstruct_dsm(
             paths, out, matcher, fusion, adjust, reference=reference, adjust_datum=datum, height_range=heights,
             resolution=optional_number(self, parameters, "RESOLUTION", context),
             crs=crs.authid() if crs.isValid() else None,
             max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context),
-            out_points=points, out_height_maps=maps, out_adapted_model=adapted, progress=progress,
+            out_points=points, out_height_maps=maps, out_adapted_model=adapted, scheduler=scheduler,
+            work_folder=work, progress=progress,
             is_canceled=feedback.isCanceled), feedback, self.tr("Canceled: no DSM was written"))
         if summary is None:
             return {}

@@ -1,4 +1,6 @@
 """The parameters the DSM algorithms share: views, matcher, adaptation, memory, output grid and files."""
+import os
+
 from qgis.core import (
     QgsProcessing,
     QgsProcessingException,
@@ -6,10 +8,12 @@ from qgis.core import (
     QgsProcessingParameterEnum,
     QgsProcessingParameterFile,
     QgsProcessingParameterFileDestination,
+    QgsProcessingParameterFolderDestination,
     QgsProcessingParameterMultipleLayers,
     QgsProcessingParameterNumber,
     QgsProcessingParameterRasterDestination,
     QgsProcessingParameterRasterLayer,
+    QgsProcessingParameterString,
 )
 
 from ..engine.pipeline.matchers import METHODS as MATCHERS
@@ -123,6 +127,34 @@ def add_memory_parameter(alg) -> None:
         advanced=True)
 
 
+SCHEDULER_HELP = (
+    "Where the tiles are matched. Empty: here, one after the other. local: a dask cluster of worker "
+    "processes on this machine, one a core (local:4 for four). An address such as tcp://host:8786: a "
+    "running dask scheduler (its workers need this plugin, see the README, 'Scale-out'). The result "
+    "is the same.")
+WORK_FOLDER_HELP = (
+    "Where finished tiles are kept, on storage every worker sees. A run stopped midway (canceled, "
+    "killed, a crash) and started again with the same folder, or the same output without one, reuses "
+    "them. Default: a hidden folder beside the output, removed once the run succeeds.")
+
+
+def add_scaleout_parameters(alg) -> None:
+    """SCHEDULER and WORK_FOLDER (advanced): dask scale-out and resumable runs."""
+    alg.add(QgsProcessingParameterString(
+        "SCHEDULER", alg.tr("Dask scheduler (empty = in this process)"), defaultValue="", optional=True),
+        alg.tr(SCHEDULER_HELP), advanced=True)
+    alg.add(QgsProcessingParameterFolderDestination(
+        "WORK_FOLDER", alg.tr("Work folder (finished tiles, for resumed runs)"), optional=True,
+        createByDefault=False), alg.tr(WORK_FOLDER_HELP), advanced=True)
+
+
+def read_scaleout_parameters(alg, parameters, context) -> tuple:
+    """(scheduler or None, work folder or None) from SCHEDULER and WORK_FOLDER."""
+    scheduler = alg.parameterAsString(parameters, "SCHEDULER", context).strip() or None
+    work = alg.parameterAsString(parameters, "WORK_FOLDER", context) if parameters.get("WORK_FOLDER") else None
+    return scheduler, work or None
+
+
 def add_output_grid_parameters(alg) -> None:
     """RESOLUTION and CRS of the DSM."""
     alg.add(QgsProcessingParameterNumber(
@@ -139,6 +171,52 @@ def add_dsm_outputs(alg) -> None:
     alg.add(QgsProcessingParameterFileDestination(
         "OUTPUT_POINTS", alg.tr("Point cloud (LAS)"), alg.tr("LAS files (*.las)"), optional=True,
         createByDefault=False), alg.tr("The fused points as a LAS 1.4 file in the output CRS."))
+
+
+def missing_files(parameters, name, context) -> list[str]:
+    """The entries of a layer-list parameter that are neither a layer QGIS knows nor a file that
+    exists (GDAL virtual paths, /vsi..., are left to GDAL)."""
+    from qgis.core import QgsMapLayer, QgsProcessingUtils
+
+    value = parameters.get(name)
+    entries = value if isinstance(value, (list, tuple)) else ([] if value in (None, "") else [value])
+    missing = []
+    for entry in entries:
+        if isinstance(entry, QgsMapLayer) or not isinstance(entry, str):
+            continue
+        path = entry.split("|")[0]
+        if path.startswith("/vsi") or os.path.exists(path):
+            continue
+        if QgsProcessingUtils.mapLayerFromString(entry, context) is None:
+            missing.append(entry)
+    return missing
+
+
+def check_files_parameter(alg, parameters, name, context) -> tuple[bool, str]:
+    """(False, message naming each file) when a layer-list parameter names files that do not exist."""
+    missing = missing_files(parameters, name, context)
+    if missing:
+        return False, alg.tr("{}: file not found: {}").format(name, ", ".join(missing))
+    return True, ""
+
+
+def check_grid_parameters(alg, parameters, context) -> tuple[bool, str]:
+    """RESOLUTION, when given, positive."""
+    res = optional_number(alg, parameters, "RESOLUTION", context)
+    if res is not None and not res > 0:
+        return False, alg.tr("RESOLUTION must be a positive number of metres, got {}").format(res)
+    return True, ""
+
+
+def check_view_parameters(alg, parameters, context) -> tuple[bool, str]:
+    """INPUTS' files exist; HEIGHT_MIN below HEIGHT_MAX when both are given."""
+    ok, msg = check_files_parameter(alg, parameters, "INPUTS", context)
+    if not ok:
+        return ok, msg
+    lo, hi = (optional_number(alg, parameters, n, context) for n in ("HEIGHT_MIN", "HEIGHT_MAX"))
+    if lo is not None and hi is not None and not lo < hi:
+        return False, alg.tr("HEIGHT_MIN ({} m) must be below HEIGHT_MAX ({} m)").format(lo, hi)
+    return True, ""
 
 
 def optional_number(alg, parameters, name, context):

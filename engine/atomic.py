@@ -68,3 +68,25 @@ def atomic_write_text(path: str, text: str) -> None:
     with atomic_output(path) as tmp:
         with open(tmp, "w", encoding="utf-8") as f:
             f.write(text)
+
+
+def check_writable(path: str, what: str = "output", folder: bool = False) -> None:
+    """Raise an :class:`..errors.EngineError` naming ``path`` unless the output can be written
+    there: its folder (``path`` itself when ``folder``) is created where missing, then a file is
+    made in it and removed again (permissions, read-only file systems and quotas alike; asking
+    ``os.access`` answers yes to root everywhere). Called before any work starts."""
+    from .errors import EngineError
+
+    target = os.path.abspath(path if folder else os.path.dirname(os.path.abspath(path)))
+    if os.path.exists(target) and not os.path.isdir(target):
+        raise EngineError(f"the {what} {path} cannot be written: {target} is a file, not a folder")
+    if not folder and os.path.isdir(path):
+        raise EngineError(f"the {what} {path} is a folder; give a file name")
+    try:
+        os.makedirs(target, exist_ok=True)
+        fd, probe = tempfile.mkstemp(dir=target, prefix=".tmp-probe-")
+        os.close(fd)
+        os.unlink(probe)
+    except OSError as exc:
+        raise EngineError(f"the {what} {path} cannot be written: {target} is not writable "
+                          f"({exc.strerror or exc})") from None

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import dataclasses
+import os
 from typing import Optional, Sequence
 
 import numpy as np
@@ -9,6 +10,10 @@ import numpy as np
 from .errors import PipelineError
 from .rpc import RPCModel
 from .rpc.geodesy import ground_sampling_distance as rpc_gsd
+
+#: the smallest angle (degrees) between two views' lines of sight that gives a stereo base:
+#: at 1° a pixel of parallax is about 57 GSDs of height (base-to-height ratio 0.017)
+MIN_CONVERGENCE_DEG = 1.0
 
 
 @dataclasses.dataclass
@@ -44,12 +49,45 @@ def load_views(paths: Sequence[str]) -> list[View]:
     gdal.UseExceptions()
     if len(paths) < 2:
         raise PipelineError(f"at least two views are needed, got {len(paths)}")
+    seen: dict[str, str] = {}
+    for p in paths:
+        real = os.path.realpath(str(p))
+        if real in seen:
+            raise PipelineError(f"{p} is given twice (as {seen[real]} and {p}): each view once")
+        seen[real] = str(p)
     views = []
     for p in paths:
         rpc = RPCModel.from_file(str(p))
         ds = gdal.Open(str(p))
-        views.append(View(str(p), rpc, ds.RasterXSize, ds.RasterYSize))
+        view = View(str(p), rpc, ds.RasterXSize, ds.RasterYSize)
+        for other in views:
+            if (other.width, other.height) == (view.width, view.height) and \
+                    other.rpc.to_gdal_metadata() == rpc.to_gdal_metadata():
+                raise PipelineError(f"{other.path} and {p} have the same size and the same RPC: the same "
+                                    "image given twice (each view once)")
+        views.append(view)
     return views
+
+
+def line_of_sight(view: View, lon: float, lat: float, h: float) -> np.ndarray:
+    """(3,) unit vector (east, north, up) from the ground point towards the view's satellite."""
+    zen, az = (np.radians(float(a)) for a in view.rpc.incidence_angles(lon, lat, h))
+    return np.array([np.sin(zen) * np.sin(az), np.sin(zen) * np.cos(az), np.cos(zen)])
+
+
+def check_stereo_base(views: Sequence[View], lon: float, lat: float, h: float,
+                      min_deg: float = MIN_CONVERGENCE_DEG) -> None:
+    """Raise :class:`PipelineError` naming a view whose line of sight at the ground point is
+    within ``min_deg`` degrees of every other view's: it has no stereo base to match with."""
+    rays = [line_of_sight(v, lon, lat, h) for v in views]
+    for i, v in enumerate(views):
+        best = max(np.degrees(np.arccos(np.clip(rays[i] @ rays[j], -1.0, 1.0)))
+                   for j in range(len(views)) if j != i)
+        if best < min_deg:
+            raise PipelineError(
+                f"{v.path} has no stereo base with the other views: at the scene centre its line of "
+                f"sight is within {best:.2f}° of every other view's (at least {min_deg:g}° of convergence "
+                "is needed; heights come from the parallax between different viewing directions)")
 
 
 def footprint_polygon(view: View, h: float):
@@ -75,7 +113,10 @@ def height_range(views: Sequence[View], given: Optional[tuple[float, float]] = N
             lo = float(given[0]) if given[0] is not None else lo
             hi = float(given[1]) if given[1] is not None else hi
     if not hi > lo:
-        raise PipelineError(f"the height range [{lo:.1f}, {hi:.1f}] m is empty")
+        if given is not None and given[0] is not None and given[1] is not None:
+            raise PipelineError(f"the minimum height ({lo:g} m) must be below the maximum height ({hi:g} m)")
+        raise PipelineError(f"the height range [{lo:.1f}, {hi:.1f}] m is empty (the views' RPCs, "
+                            "HEIGHT_OFF ± HEIGHT_SCALE, share no heights: give the range)")
     return lo, hi
 
 
@@ -99,6 +140,7 @@ def prepare(paths: Sequence[str], reference: Optional[str] = None,
     for v in views:
         zen, _ = v.rpc.incidence_angles(centre.GetX(), centre.GetY(), mid)
         v.zenith = float(zen)
+    check_stereo_base(views, centre.GetX(), centre.GetY(), mid)
     if reference is not None:
         ref = [v for v in views if v.path == str(reference)]
         if not ref:

@@ -81,3 +81,17 @@ def triangulate(views, tp):
     obs = {"track": tp.track, "view": tp.view, "col": tp.col, "row": tp.row}
     ground, _ = _solve(prob, obs, {}, _first_ground(views, tp), np.zeros((0, 2)), estimate_params=False)
     return float(np.sqrt(np.mean(_residuals(prob, obs, ground, np.zeros((0, 2))) ** 2))), ground[:, 2]
+
+
+def package_preamble() -> str:
+    """Python source that imports this checkout as the package ``tcsatmvs`` (as conftest.py does),
+    for a script run in a subprocess."""
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parent.parent
+    return (
+        "import importlib.util, sys\n"
+        f"_spec = importlib.util.spec_from_file_location('tcsatmvs', {str(root / '__init__.py')!r}, "
+        f"submodule_search_locations=[{str(root)!r}])\n"
+        "_mod = importlib.util.module_from_spec(_spec); sys.modules['tcsatmvs'] = _mod\n"
+        "_spec.loader.exec_module(_mod)\n")

@@ -566,3 +566,21 @@ def test_adjust_rpcs_writes_vrts_and_a_report(processing, mixed512, tmp_path):
                                                   "OUTPUT_FOLDER": str(tmp_path / f"bad{k}")})
     with pytest.raises(QgsProcessingException, match="not empty"):
         processing.run("tcsatmvs:adjustrpc", {"INPUTS": views, "OUTPUT_FOLDER": str(out)})
+
+
+def test_dsm_parameters_out_of_range_are_named_before_running(processing, tmp_path):
+    from qgis.core import QgsProcessingException
+
+    from tcsatmvs.engine.synthetic import make_scene
+
+    make_scene(str(tmp_path / "s"), seed=43, size=(96, 96), terrain="hills")
+    views = [str(tmp_path / "s" / f"view_{i}.tif") for i in range(3)]
+    base = {"INPUTS": views, "OUTPUT": str(tmp_path / "dsm.tif")}
+    for extra, message in (({"HEIGHT_MIN": 500, "HEIGHT_MAX": 100}, r"HEIGHT_MIN \(500.0 m\) must be below HEIGHT_MAX"),
+                           ({"RESOLUTION": -2}, r"RESOLUTION must be a positive number of metres, got -2")):
+        with pytest.raises(QgsProcessingException, match=message):
+            processing.run("tcsatmvs:reconstructdsm", {**base, **extra})
+    with pytest.raises(QgsProcessingException, match=r"HEIGHT_MAPS: file not found: .*nowhere.tif"):
+        processing.run("tcsatmvs:fuseheightmaps", {"HEIGHT_MAPS": [views[0], str(tmp_path / "nowhere.tif")],
+                                                   "OUTPUT": str(tmp_path / "f.tif")})
+    assert not (tmp_path / "dsm.tif").exists() and not (tmp_path / "f.tif").exists()

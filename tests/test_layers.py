@@ -1,6 +1,6 @@
 """The engine's layers, read from its imports: each part imports only those below it.
 
-base (errors, atomic, geotiff, device, progress) → rpc → sensor, views, fusion, accuracy →
+base (errors, atomic, geotiff, device, progress, requirements) → rpc → sensor, views, fusion, accuracy →
 synthetic → datasets → matching (GCCC), network, orientation → pipeline. A new import that breaks the order,
 an import cycle between modules, or an engine module importing qgis fails here with the file
 and line of the arrow.
@@ -15,12 +15,13 @@ import pytest
 ROOT = Path(__file__).resolve().parent.parent
 ENGINE = ROOT / "engine"
 
-BASE = {"errors", "atomic", "geotiff", "device", "progress"}
+BASE = {"errors", "atomic", "geotiff", "device", "progress", "requirements"}
 #: what each part of the engine may import, besides itself
 ALLOWED = {
     "__init__": {"errors"},
     "errors": set(),
-    "atomic": set(),
+    "atomic": {"errors"},
+    "requirements": {"errors"},
     "progress": set(),
     "geotiff": {"atomic"},
     "device": {"errors"},

@@ -84,7 +84,9 @@ def test_installed_zip_runs_in_a_fresh_profile_without_torch(package, tmp_path):
         proc = _run([QGIS_PROCESS, "run", "tcsatmvs:reconstructdsm", "--", f"INPUTS={img}", f"INPUTS={img}",
                      f"OUTPUT={tmp_path / 'dsm.tif'}"], env, ok=False)
         text = proc.stdout + proc.stderr
-        assert proc.returncode != 0 and "needs PyTorch" in text and "-m pip install torch" in text, text
+        # Debian's Python is EXTERNALLY-MANAGED (PEP 668): the command installs into the user's site
+        assert proc.returncode != 0 and "needs PyTorch" in text, text
+        assert "python3.11 -m pip install --user --break-system-packages torch" in text, text
         assert not (tmp_path / "dsm.tif").exists()
 
 

@@ -56,7 +56,7 @@ def test_setup_orders_nadir_first_and_checks_overlap(scene, tmp_path):
     assert ordered[0].path == views[meta["nadir_view"]] and hi > lo
     with pytest.raises(PipelineError, match="at least two views"):
         prepare(views[:1])
-    with pytest.raises(PipelineError, match=r"height range .* is empty"):
+    with pytest.raises(PipelineError, match=r"minimum height \(500 m\) must be below the maximum height \(100 m\)"):
         prepare(views, heights=(500.0, 100.0))
     # a view elsewhere on Earth does not overlap
     far = str(tmp_path / "far.tif")

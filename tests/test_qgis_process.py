@@ -90,3 +90,38 @@ def test_reconstructdsm_with_repeated_inputs(profile, tmp_path):
     assert (tmp_path / "dsm.json").exists()
     a = gdal.Open(str(dsm)).ReadAsArray()
     assert (a > -9999).mean() > 0.3
+
+
+def test_a_missing_input_file_is_named(profile, tmp_path):
+    """QGIS alone would say "Incorrect parameter value for INPUTS"; the algorithm names the file."""
+    from tcsatmvs.engine.synthetic import make_scene
+
+    scene = tmp_path / "scene"
+    make_scene(str(scene), seed=43, size=(96, 96), terrain="hills")
+    missing = tmp_path / "view_9.tif"
+    dsm = tmp_path / "dsm.tif"
+    proc = subprocess.run([QGIS_PROCESS, "run", "tcsatmvs:reconstructdsm", "--", f"INPUTS={scene / 'view_0.tif'}",
+                           f"INPUTS={missing}", f"OUTPUT={dsm}"], env=profile, capture_output=True, text=True,
+                          timeout=300)
+    text = proc.stdout + proc.stderr
+    assert proc.returncode != 0 and f"INPUTS: file not found: {missing}" in text, text[-2000:]
+    assert "Traceback" not in text and not dsm.exists()
+
+
+def test_reconstructdsm_on_a_local_dask_cluster(profile, tmp_path):
+    """Inside QGIS sys.executable is QGIS itself: the local cluster must start real Python workers."""
+    pytest.importorskip("distributed")
+    from osgeo import gdal
+
+    from tcsatmvs.engine.synthetic import make_scene
+
+    scene = tmp_path / "scene"
+    make_scene(str(scene), seed=43, size=(160, 160), terrain="hills")
+    dsm = tmp_path / "dsm.tif"
+    text = run([QGIS_PROCESS, "--json", "run", "tcsatmvs:reconstructdsm", "--",
+                *(f"INPUTS={scene / f'view_{i}.tif'}" for i in range(3)), "METHOD=0", "SCHEDULER=local:2",
+                f"OUTPUT={dsm}"], profile)
+    result = parse_json(text)
+    assert Path(result["results"]["OUTPUT"]) == dsm and (gdal.Open(str(dsm)).ReadAsArray() > -9999).mean() > 0.3
+    assert json.loads((tmp_path / "dsm.json").read_text())["scheduler"] == "local:2"
+    assert not (tmp_path / ".dsm.tif.work").exists()

@@ -14,6 +14,7 @@ from typing import Callable, Optional
 import numpy as np
 
 from ..errors import MetricsError
+from ..progress import Progress
 from .coregister import apply_shift, gradients, nuth_kaab
 from .grids import geoid_to_ellipsoid, open_raster, read_on_grid
 from .metrics import by_class, by_slope, height_metrics
@@ -50,6 +51,7 @@ def evaluate_dsm(
     region_min: float = 1.0,
     reference_resampling: str = "bilinear",
     progress: Optional[Callable[[float, str], None]] = None,
+    is_canceled: Optional[Callable[[], bool]] = None,
 ) -> Evaluation:
     """Compare ``dsm`` with ``reference`` (paths of single-band rasters, heights in metres).
 
@@ -65,8 +67,10 @@ def evaluate_dsm(
         region: optional raster restricting the evaluation to cells whose value is at least
             ``region_min`` (an area of interest, or a synthetic scene's ``coverage.tif`` with
             ``region_min`` = the number of views: the area every view sees).
+        progress: ``progress(fraction, message)``; is_canceled: ``is_canceled() → bool``, asked
+            between the stages (a cancellation raises InterruptedError).
     """
-    report = progress or (lambda f, m: None)
+    report = Progress.of(progress, is_canceled)
     for name, v in (("dsm_vertical", dsm_vertical), ("reference_vertical", reference_vertical)):
         if v not in VERTICAL:
             raise MetricsError(f"{name} must be one of {', '.join(VERTICAL)}; got {v!r}")
@@ -77,8 +81,10 @@ def evaluate_dsm(
         raise MetricsError(f"grid must be 'dsm' or 'reference'; got {grid!r}")
     est_r, ref_r = open_raster(dsm), open_raster(reference)
     target = est_r.grid if grid == "dsm" else ref_r.grid
+    report.check()
     report(0.05, "resampling onto the evaluation grid")
     est = read_on_grid(est_r, target)
+    report.check()
     ref = read_on_grid(ref_r, target, resampling=reference_resampling)
     if region:
         reg = read_on_grid(open_raster(region), target, resampling="near")
@@ -97,6 +103,7 @@ def evaluate_dsm(
         ref = geoid_to_ellipsoid(ref, target, reference_vertical)
     cell = target.cell
     north_up = target.geotransform[5] < 0
+    report.check()
     report(0.2, "metrics")
     tan_slope, aspect = gradients(ref, cell, north_up)
     slope = np.degrees(np.arctan(tan_slope)).astype(np.float32)
@@ -111,6 +118,7 @@ def evaluate_dsm(
     summary["slope_bins"] = by_slope(est, ref, slope)
     moved = None
     if coregister:
+        report.check()
         report(0.4, "co-registration (Nuth & Kääb)")
         shift = nuth_kaab(est, ref, cell, north_up=north_up, tan_slope=tan_slope, aspect=aspect)
         moved = apply_shift(est, shift, cell, north_up=north_up)
@@ -120,6 +128,7 @@ def evaluate_dsm(
         co["slope_bins"] = by_slope(moved, ref, slope)
         summary["coregistered"] = co
         summary["shift"] = shift.as_dict()
+    report.check()
     summary["provenance"] = {
         "dsm": {"path": dsm, "crs": est_r.crs_name, "cell_m": list(est_r.grid.cell),
                 "size": [est_r.grid.width, est_r.grid.height], "vertical": dsm_vertical},

@@ -9,7 +9,7 @@ import base64
 import html
 import io
 import json
-from typing import Optional
+from typing import Callable, Optional
 
 import numpy as np
 
@@ -154,6 +154,11 @@ def _rows_table(rows: dict, keys=("mae", "rmse", "within_2_5m", "within_7_5m", "
 
 
 def write_html(ev: Evaluation, path: str, title: str = "DSM accuracy report") -> None:
+    """Write :func:`html_page` atomically."""
+    atomic_write_text(path, html_page(ev, title))
+
+
+def html_page(ev: Evaluation, title: str = "DSM accuracy report") -> str:
     """A self-contained HTML page (images embedded as data URIs)."""
     s = ev.summary
     blocks = {"raw": s}
@@ -197,16 +202,25 @@ def write_html(ev: Evaluation, path: str, title: str = "DSM accuracy report") ->
     style = ("body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}"
              "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:3px 8px;"
              "text-align:right}th{background:#f0f0f0}img{max-width:100%;display:block;margin:0.5em 0}")
-    page = (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{html.escape(title)}</title>"
+    return (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{html.escape(title)}</title>"
             f"<style>{style}</style></head><body>{''.join(parts)}</body></html>")
-    atomic_write_text(path, page)
 
 
 def write_report(ev: Evaluation, html_path: Optional[str] = None, json_path: Optional[str] = None,
-                 difference_path: Optional[str] = None) -> None:
+                 difference_path: Optional[str] = None,
+                 is_canceled: Optional[Callable[[], bool]] = None) -> None:
+    """Write the asked-for outputs. The page (its plots: the slow part) is rendered first and
+    cancellation asked before anything is written, so a canceled report leaves none of them."""
+    def check():
+        if is_canceled is not None and is_canceled():
+            raise InterruptedError("canceled")
+
+    check()
+    page = html_page(ev) if html_path else None
+    check()
     if json_path:
         write_json(ev, json_path)
     if difference_path:
         write_difference(ev, difference_path)
-    if html_path:
-        write_html(ev, html_path)
+    if page is not None:
+        atomic_write_text(html_path, page)

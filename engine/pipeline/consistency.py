@@ -27,6 +27,7 @@ import numpy as np
 from scipy import ndimage
 
 from ..errors import PipelineError
+from ..progress import Progress
 from ..views import View
 from .settings import FusionSettings
 
@@ -34,7 +35,8 @@ from .settings import FusionSettings
 def consistent_heights(views: Sequence[View], heights: Sequence[np.ndarray], confidences: Sequence[np.ndarray],
                        min_confidence: float, settings: FusionSettings = FusionSettings(),
                        sigmas: Optional[Sequence[np.ndarray]] = None, gsd: float = 0.0,
-                       chunk: int = 1 << 20) -> tuple[list[np.ndarray], list[np.ndarray]]:
+                       chunk: int = 1 << 20,
+                       progress: Optional[Progress] = None) -> tuple[list[np.ndarray], list[np.ndarray]]:
     """(fused, rescued): per view the filtered, fused height map (float32, NaN where rejected) and
     the bool map of the pixels only the uncertainty rescue kept.
 
@@ -44,7 +46,9 @@ def consistent_heights(views: Sequence[View], heights: Sequence[np.ndarray], con
             rescue's two settings (:class:`.settings.FusionSettings`).
         sigmas: None, or one (rows, cols) σ map (m) per view: the rescue above, for pixels whose
             own σ is at most ``settings.rescue_max_sigma_gsd`` · ``gsd`` (m).
+        progress: reports each view's share and is asked for cancellation every ``chunk`` pixels.
     """
+    progress = progress or Progress()
     max_reprojection_px, max_height_diff = settings.max_reprojection_px, settings.max_height_diff_m
     min_views, sigma_factor = settings.min_views, settings.rescue_sigma_factor
     max_own_sigma = settings.rescue_max_sigma_gsd * gsd
@@ -57,6 +61,8 @@ def consistent_heights(views: Sequence[View], heights: Sequence[np.ndarray], con
         kept_by_rescue = np.zeros(hi.shape, bool)
         flat_h, flat_c = hi.reshape(-1), ci.reshape(-1)
         for s0 in range(0, flat_h.size, chunk):  # pixel chunks: bounded memory on large scenes
+            progress.check()
+            progress((i + s0 / flat_h.size) / len(heights))
             part = slice(s0, s0 + chunk)
             ok = np.isfinite(flat_h[part]) & (flat_c[part] >= min_confidence)  # photometric filter
             idx = s0 + np.flatnonzero(ok)

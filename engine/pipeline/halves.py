@@ -18,12 +18,15 @@ from ..errors import PipelineError, RPCError
 from ..progress import Progress
 from ..rpc import RPCModel
 from ..views import View, ground_sampling_distance
-from .heightmaps import estimate_all, tile_size_for_memory
+from .cluster import open_client, parse_scheduler
+from .heightmaps import tile_size_for_memory
 from .matchers import GCCCMatcher, MatchResult, is_auto
+from .preflight import preflight
 from .reconstruct import (
     RESOLUTION_GSD,
     adapt_matcher,
     fuse_and_write,
+    match_views,
     oriented,
     output_crs,
     prepared_matcher,
@@ -31,6 +34,7 @@ from .reconstruct import (
     write_height_maps,
 )
 from .settings import FusionSettings, MatcherSettings
+from .tiles import WorkFolder
 
 #: the summary ``estimate_height_maps`` writes beside the rasters, read back by ``fuse_height_maps``
 SUMMARY_NAME = "heightmaps.json"
@@ -43,21 +47,38 @@ def estimate_height_maps(views: Sequence[str], out_folder: str,
                          reference: Optional[str] = None, height_range=None, max_memory_gb: float = 4.0,
                          adjust_datum: str = "reference",
                          out_adapted_model: Optional[str] = None,
+                         scheduler: Optional[str] = None, work_folder: Optional[str] = None,
                          progress: Optional[Callable[[float, str], None]] = None,
                          is_canceled: Optional[Callable[[], bool]] = None) -> dict:
     """Height and confidence rasters (and the network's σ) of every view into ``out_folder``,
     with ``heightmaps.json``; returns its content (the paths). Arguments as for
-    :func:`.reconstruct.reconstruct_dsm`; the rasters carry the views' oriented RPCs."""
+    :func:`.reconstruct.reconstruct_dsm` (the default work folder is ``.work`` in
+    ``out_folder``); the rasters carry the views' oriented RPCs."""
     progress = Progress.of(progress, is_canceled)
+    preflight([("adapted model", out_adapted_model)], [("height maps folder", out_folder),
+                                                       ("work folder", work_folder)])
+    parse_scheduler(scheduler)
+    with open_client(scheduler) as client:  # a cluster that cannot be reached fails here, before any work
+        return _estimate(views, out_folder, matcher, adjust, reference, height_range, max_memory_gb, adjust_datum,
+                         out_adapted_model, client, work_folder, progress)
+
+
+def _estimate(views, out_folder, matcher, adjust, reference, height_range, max_memory_gb, adjust_datum,
+              out_adapted_model, client, work_folder, progress: Progress) -> dict:
+    """:func:`estimate_height_maps` once its outputs are checked and its dask client (or None) is up."""
     m, ordered, heights, _ = prepared_matcher(matcher, views, reference, height_range, progress)
     ordered, orientation = oriented(ordered, heights, adjust, progress.sub(0.0, 0.05), adjust_datum)
     tile_hw = tile_size_for_memory(max_memory_gb, bytes_per_pixel=m.bytes_per_tile_pixel)
     adaptation = adapt_matcher(m, ordered, heights, matcher.adapt_iterations, out_adapted_model,
                                progress.sub(0.05, 0.45))
-    maps = estimate_all(ordered, heights, m, tile_hw, progress.sub(0.06 if adaptation is None else 0.45, 1.0))
+    work_path = work_folder or os.path.join(out_folder, ".work")
+    maps = match_views(ordered, heights, m, matcher, tile_hw, adaptation, client, work_path,
+                       progress.sub(0.06 if adaptation is None else 0.45, 1.0))
     with_sigma = all(r.sigma is not None for r in maps)  # the network's σ; GCCC gives none
+    progress.check()
     paths = write_height_maps(out_folder, ordered, [
-        {"height": r.height, "confidence": r.confidence, "sigma": r.sigma if with_sigma else None} for r in maps])
+        {"height": r.height, "confidence": r.confidence, "sigma": r.sigma if with_sigma else None} for r in maps],
+        progress)
     summary = {"views": [v.path for v in ordered], "reference": ordered[0].path,
                "method": m.name, "method_automatic": is_auto(matcher.method),
                "min_confidence": m.min_confidence, "height_range_m": list(heights),
@@ -65,6 +86,8 @@ def estimate_height_maps(views: Sequence[str], out_folder: str,
                "confidences": paths["confidence"], "sigmas": paths["sigma"] if with_sigma else None}
     save_adapted(m, adaptation, ordered, heights)
     atomic_write_text(os.path.join(out_folder, SUMMARY_NAME), json.dumps(summary, indent=2))
+    if not work_folder:
+        WorkFolder(work_path).remove()
     return summary
 
 
@@ -104,10 +127,11 @@ def _listed_sigmas(meta: dict, height_maps: Sequence[str]) -> Optional[list[str]
 
 
 def _read_maps(height_maps: Sequence[str], confidences: Optional[Sequence[str]],
-               sigmas: Optional[Sequence[str]]) -> tuple[list[View], list[MatchResult]]:
+               sigmas: Optional[Sequence[str]], progress: Progress) -> tuple[list[View], list[MatchResult]]:
     """The views and their height maps, confidences (all 1 without) and σ maps, sizes checked."""
     views, maps = [], []
     for k, path in enumerate(height_maps):
+        progress.check()
         view, h = _read_map(path)
         c = _read_map(confidences[k])[1] if confidences else np.ones_like(h)
         s = _read_map(sigmas[k])[1] if sigmas else None
@@ -124,7 +148,8 @@ def fuse_height_maps(height_maps: Sequence[str], out_dsm: str, confidences: Opti
                      sigmas: Optional[Sequence[str]] = None, fusion: FusionSettings = FusionSettings(),
                      resolution: Optional[float] = None, crs: Optional[str] = None,
                      out_points: Optional[str] = None,
-                     progress: Optional[Callable[[float, str], None]] = None) -> dict:
+                     progress: Optional[Callable[[float, str], None]] = None,
+                     is_canceled: Optional[Callable[[], bool]] = None) -> dict:
     """DSM from per-view height rasters (each with its RPC); confidences optional (then all 1);
     σ rasters (m, the network's) optional: with them the consistency filter is the
     uncertainty-aware one of :func:`.reconstruct.reconstruct_dsm`.
@@ -137,7 +162,8 @@ def fuse_height_maps(height_maps: Sequence[str], out_dsm: str, confidences: Opti
     for name, given in (("confidence", confidences), ("sigma", sigmas)):
         if given is not None and len(given) != len(height_maps):
             raise PipelineError(f"{len(given)} {name} rasters for {len(height_maps)} height maps")
-    progress = Progress.of(progress)
+    progress = Progress.of(progress, is_canceled)
+    preflight([("DSM", out_dsm), ("point cloud", out_points)], torch=False, resolution=resolution)
     meta = _summary_beside(height_maps)
     min_confidence = fusion.min_confidence
     if min_confidence is None:
@@ -147,7 +173,7 @@ def fuse_height_maps(height_maps: Sequence[str], out_dsm: str, confidences: Opti
             min_confidence = DEFAULT_MIN_CONFIDENCE
     if sigmas is None:
         sigmas = _listed_sigmas(meta, height_maps)
-    views, maps = _read_maps(height_maps, confidences, sigmas)
+    views, maps = _read_maps(height_maps, confidences, sigmas, progress)
     ref, h0 = views[0], maps[0].height
     mid = float(np.nanmedian(h0)) if np.isfinite(h0).any() else ref.rpc.height_off
     out_crs = output_crs(crs, ref, (mid, mid))

@@ -1,10 +1,12 @@
-"""Height maps per reference view, tile by tile, with bounded memory.
+"""Height maps per reference view, tile by tile, with bounded memory, in-process or on a cluster.
 
 Every view serves as reference in turn, the others as sources. The reference image is cut
 into tiles (default 384 x 768, 5 % overlap, as the paper does for ZY-3 scenes); each tile reads
 only the source windows its rays can reach (the tile's border projected at the lowest and
 highest height) and uses the RPCs cropped to those windows. Overlaps are trimmed so that the
-tile cores cover the image exactly once.
+tile cores cover the image exactly once. Each (view, tile) is a task (:mod:`.tiles`): run here
+one after the other, or as ``dask.distributed`` tasks (:mod:`.cluster`); with a work folder the
+finished tiles are kept on disk and a resumed run reuses them.
 
 Shapes: height maps (rows, cols) float32 of the full view, NaN = no height; pixel convention
 RPC native.
@@ -13,17 +15,15 @@ from __future__ import annotations
 
 from typing import Optional, Sequence
 
-import numpy as np
-
 from ..errors import PipelineError
 from ..progress import Progress
-from ..rpc.windows import border_reach, make_tiles
 from ..views import View
 from .matchers import BYTES_PER_TILE_PIXEL, Matcher, MatchResult
+from .tiles import MatcherSpec, WorkFolder, assemble, match_tile, source_window, tile_tasks
 
 TILE_HW = (384, 768)
-#: source pixels read beyond what a tile's border rays reach (the matchers' windows)
-SOURCE_MARGIN_PX = 48
+
+__all__ = ["TILE_HW", "tile_size_for_memory", "source_window", "estimate_height_map", "estimate_all"]
 
 
 def tile_size_for_memory(max_memory_gb: float, tile_hw=TILE_HW,
@@ -37,64 +37,67 @@ def tile_size_for_memory(max_memory_gb: float, tile_hw=TILE_HW,
     return th, tw
 
 
-def source_window(ref: View, src: View, tile, heights: tuple[float, float],
-                  margin: int = SOURCE_MARGIN_PX) -> Optional[tuple[int, int, int, int]]:
-    """(c0, r0, w, h) of the source pixels the tile's rays reach, or None if none."""
-    cols, rows = border_reach(ref.rpc, src.rpc, tile.c0, tile.r0, tile.w, tile.h, heights)
-    c0 = int(max(0, np.floor(np.nanmin(cols)) - margin))
-    r0 = int(max(0, np.floor(np.nanmin(rows)) - margin))
-    c1 = int(min(src.width, np.ceil(np.nanmax(cols)) + margin + 1))
-    r1 = int(min(src.height, np.ceil(np.nanmax(rows)) + margin + 1))
-    if c1 - c0 < 16 or r1 - r0 < 16:
-        return None
-    return c0, r0, c1 - c0, r1 - r0
-
-
 def estimate_height_map(ref: View, sources: Sequence[View], heights: tuple[float, float],
                         matcher: Matcher, tile_hw=TILE_HW,
                         progress: Optional[Progress] = None) -> tuple[MatchResult, int]:
-    """(the full view's :class:`MatchResult`, number of tiles) of ``ref``.
+    """(the full view's :class:`MatchResult`, number of tiles) of ``ref``, in-process.
 
     ``matcher``: a :mod:`.matchers` matcher (GCCC or the network), called on every tile."""
-    progress = progress or Progress()
-    full = (ref.height, ref.width)
-    result = MatchResult(np.full(full, np.nan, np.float32), np.full(full, -1.0, np.float32))
-    tiles = make_tiles(ref.width, ref.height, tile_hw)
-    for k, tile in enumerate(tiles):
-        progress.check()
-        imgs, rpcs = [], []
-        for src in sources:
-            win = source_window(ref, src, tile, heights)
-            if win is None:
-                continue
-            c0, r0, w, h = win
-            imgs.append(src.read(c0, r0, w, h))
-            rpcs.append(src.rpc.crop(c0, r0, w, h))
-        if imgs:
-            ref_img = ref.read(tile.c0, tile.r0, tile.w, tile.h)
-            rpc = ref.rpc.crop(tile.c0, tile.r0, tile.w, tile.h)
-            out = matcher(ref_img, rpc, imgs, rpcs, heights)
-            (a, b), (c, d) = tile.core_rows, tile.core_cols
-            sl = (slice(a - tile.r0, b - tile.r0), slice(c - tile.c0, d - tile.c0))
-            result.height[a:b, c:d] = out.height[sl]
-            result.confidence[a:b, c:d] = out.confidence[sl]
-            if out.sigma is not None:
-                if result.sigma is None:
-                    result.sigma = np.full(full, np.nan, np.float32)
-                result.sigma[a:b, c:d] = out.sigma[sl]
-        progress((k + 1) / len(tiles))
-    return result, len(tiles)
+    tasks = [t for t in tile_tasks([ref, *sources], heights, tile_hw) if t.view_index == 0]
+    result = estimate_all([ref, *sources], heights, matcher, tile_hw, progress, tasks=tasks)
+    return result[0], len(tasks)
 
 
 def estimate_all(views: Sequence[View], heights: tuple[float, float], matcher: Matcher, tile_hw=TILE_HW,
-                 progress: Optional[Progress] = None) -> list[MatchResult]:
-    """The :class:`MatchResult` of every view as reference (the others as sources)."""
+                 progress: Optional[Progress] = None, work: Optional[WorkFolder] = None,
+                 client=None, spec: Optional[MatcherSpec] = None, tasks=None) -> list[MatchResult]:
+    """The :class:`MatchResult` of every view as reference (the others as sources).
+
+    Args:
+        matcher: the matcher tiles are run with in-process.
+        work: keep each finished tile in this work folder (opened by the caller), and reuse the
+            tiles already there.
+        client: a ``distributed.Client``: the tiles not yet in ``work`` run as its tasks, with
+            the matcher ``spec`` builds on each worker (``work`` is then required: the workers
+            write the tiles there). None: in-process.
+        tasks: only these tasks (:func:`.tiles.tile_tasks`); the result then has an entry per
+            view with tasks, in view order.
+    """
     if len(views) < 2:
         raise PipelineError("at least two views are needed")
     progress = progress or Progress()
+    tasks = tile_tasks(views, heights, tile_hw) if tasks is None else list(tasks)
+    pending = [t for t in tasks if work is None or not work.done(t)]
+    done = len(tasks) - len(pending)
+    if done:
+        progress(done / len(tasks), f"{done} of {len(tasks)} tiles reused from {work.path}")
+    results: dict[tuple[int, int], Optional[dict]] = {}
+    if client is not None:
+        from .cluster import run_on_cluster
+
+        if work is None or spec is None:
+            raise PipelineError("matching on a cluster needs a work folder and a matcher spec")
+        run_on_cluster(client, pending, spec, work, progress, done, len(tasks))
+    else:
+        refs = {i: v for i, v in enumerate(views)}
+        for n, task in enumerate(pending):
+            progress.check()
+            progress((done + n) / len(tasks), f"height map {task.view_index + 1}/{len(views)}, "
+                                              f"tile {task.tile_index + 1}")
+            own = [refs[task.view_index]] + [v for j, v in refs.items() if j != task.view_index]
+            arrays = match_tile(task, matcher, own)
+            if work is not None:
+                work.save(task, arrays)
+            else:
+                results[(task.view_index, task.tile_index)] = arrays
+        progress(1.0)
+    progress.check()
     out = []
-    for i, ref in enumerate(views):
-        others = [v for j, v in enumerate(views) if j != i]
-        stage = progress.sub(i / len(views), (i + 1) / len(views), f"height map {i + 1}/{len(views)}")
-        out.append(estimate_height_map(ref, others, heights, matcher, tile_hw, stage)[0])
+    for i, v in enumerate(views):
+        mine = [t for t in tasks if t.view_index == i]
+        if not mine:
+            continue
+        arrays = [results[(t.view_index, t.tile_index)] if (t.view_index, t.tile_index) in results
+                  else work.load(t) for t in mine]
+        out.append(assemble(v, mine, arrays))
     return out

@@ -26,12 +26,16 @@ from ..geotiff import write_geotiff
 from ..orientation import MODELS as ADJUST_MODELS
 from ..orientation import orient_views
 from ..progress import Progress
+from ..requirements import require
 from ..rpc.geodesy import odd_pixels_spanning, utm_epsg
 from ..views import View, ground_sampling_distance, prepare
+from .cluster import open_client, parse_scheduler
 from .consistency import consistent_heights
 from .heightmaps import estimate_all, tile_size_for_memory
 from .matchers import Matcher, MatchResult, is_auto, make_matcher
+from .preflight import preflight
 from .settings import MEDIAN_GROUND_M, FusionSettings, MatcherSettings
+from .tiles import MatcherSpec, WorkFolder, run_key
 
 NODATA = -9999.0
 #: the DSM cell when none is given, in reference GSDs (5.25 m for ZY-3's 2.1 m)
@@ -78,12 +82,16 @@ def _superset_grid(views: Sequence[View], heights, transformer, resolution: floa
                             np.array([y.min() - pad, y.max() + pad]), resolution)
 
 
-def write_height_maps(folder: str, views: Sequence[View], maps: Sequence[dict]) -> dict[str, list[str]]:
-    """Per-view rasters ``<stem>_<kind>.tif`` in image geometry with the view's RPC attached;
-    ``maps[i]`` is {kind: (rows, cols) array or None (not written)}. Returns {kind: paths}."""
+def write_height_maps(folder: str, views: Sequence[View], maps: Sequence[dict],
+                      progress: Optional[Progress] = None) -> dict[str, list[str]]:
+    """Per-view rasters ``<stem>_<kind>.tif`` in image geometry with the view's RPC attached,
+    each written atomically; ``maps[i]`` is {kind: (rows, cols) array or None (not written)}.
+    Returns {kind: paths}."""
+    progress = progress or Progress()
     os.makedirs(folder, exist_ok=True)
     written: dict[str, list[str]] = {}
     for v, arrays in zip(views, maps):
+        progress.check()
         md = v.rpc.to_gdal_metadata()
         stem = os.path.splitext(os.path.basename(v.path))[0]
         for kind, arr in arrays.items():
@@ -123,8 +131,14 @@ def fuse_and_write(views: Sequence[View], maps: Sequence[MatchResult], out_dsm: 
     median = median_for_gsd(gsd) if fusion.median_size is None else fusion.median_size
     heights = [m.height for m in maps]
     if median > 1:
+        require("torch", f"the {median} x {median} median of the height maps (median_size 1 skips it)")
         progress(0.0, f"{median} x {median} median of the height maps")
-        heights = [nan_median_filter(h, median) for h in heights]
+        filtered = []
+        for h in heights:
+            progress.check()
+            filtered.append(nan_median_filter(h, median))
+        heights = filtered
+    progress.check()
     progress(0.1, "consistency filter")
     sigmas = [m.sigma for m in maps]
     if fusion.rescue_max_sigma_gsd <= 0 or any(s is None for s in sigmas):
@@ -132,7 +146,7 @@ def fuse_and_write(views: Sequence[View], maps: Sequence[MatchResult], out_dsm: 
     rescue = None if sigmas is None else {
         "max_own_sigma_m": round(fusion.rescue_max_sigma_gsd * gsd, 4), "sigma_factor": fusion.rescue_sigma_factor}
     fused, rescued = consistent_heights(views, heights, [m.confidence for m in maps], min_confidence, fusion,
-                                        sigmas=sigmas, gsd=gsd)
+                                        sigmas=sigmas, gsd=gsd, progress=progress.sub(0.1, 0.5))
     to_out = Transformer.from_crs("EPSG:4326", out_crs, always_xy=True)
     grid = _superset_grid(views, fused, to_out, resolution)
     # rescued points are rasterized with the others (docs/pipeline.md: filling only the cells no
@@ -143,15 +157,18 @@ def fuse_and_write(views: Sequence[View], maps: Sequence[MatchResult], out_dsm: 
     try:
         for v, h in zip(views, fused):
             for x, y, z in iter_points(h, v.rpc, to_out):
+                progress.check()
                 raster.add(x, y, z)
                 if writer is not None:
                     writer.add(x, y, z)
         if raster.points == 0:
             raise PipelineError("no pixel passed the consistency filter: nothing to rasterize "
                                 "(check the views' overlap and the height range)")
+        progress.check()
         dsm, grid = raster.result()
         if fusion.fill_holes_cells:
             dsm = fill_holes(dsm, fusion.fill_holes_cells)
+        progress.check()
         write_geotiff(out_dsm, np.where(np.isfinite(dsm), dsm, NODATA).astype(np.float32),
                       geotransform=grid.geotransform(), wkt=out_crs.to_wkt(), nodata=NODATA, overviews=True)
         if writer is not None:
@@ -245,6 +262,36 @@ def save_adapted(matcher: Matcher, adaptation: Optional[dict], views: Sequence[V
                                                         "height_range_m": list(heights), **meta})
 
 
+def default_work_folder(output: str) -> str:
+    """The work folder of a run writing ``output`` when none is given: ``.<name>.work`` beside it
+    (the same output resumes from it; it is removed once the run succeeds)."""
+    output = os.path.abspath(output)
+    return os.path.join(os.path.dirname(output), f".{os.path.basename(output)}.work")
+
+
+def match_views(views: Sequence[View], heights: tuple[float, float], matcher: Matcher, settings: MatcherSettings,
+                tile_hw, adaptation: Optional[dict], client, work_path: str,
+                progress: Progress) -> list[MatchResult]:
+    """Every view's height map, its tiles kept in the work folder ``work_path`` (the tiles of an
+    interrupted run of the same views, range, matcher and adaptation are reused), in-process or
+    (``client``: a ``distributed.Client`` of :func:`.cluster.open_client`) on a dask cluster. A
+    network adapted here is saved into the work folder for the workers to load."""
+    spec = MatcherSpec(matcher.name, settings.device, settings.model_path, settings.gccc)
+    key = run_key(views, heights, spec, tile_hw, {"adapt_iterations": settings.adapt_iterations if adaptation else 0})
+    work = WorkFolder(work_path, key)
+    work.open()
+    if client is not None:
+        if adaptation is not None:
+            from ..network.weights import save_model
+
+            adapted = os.path.join(work.path, "adapted.pt")
+            save_model(matcher.model, adapted)
+            spec = dataclasses.replace(spec, model_path=adapted)
+        progress(0.0, f"matching on the dask cluster {client.scheduler.address} "
+                      f"({len(client.scheduler_info().get('workers', {}))} workers)")
+    return estimate_all(views, heights, matcher, tile_hw, progress, work=work, client=client, spec=spec)
+
+
 def reconstruct_dsm(
     views: Sequence[str],
     out_dsm: str,
@@ -260,6 +307,8 @@ def reconstruct_dsm(
     out_height_maps: Optional[str] = None,
     out_points: Optional[str] = None,
     out_adapted_model: Optional[str] = None,
+    scheduler: Optional[str] = None,
+    work_folder: Optional[str] = None,
     progress: Optional[Callable[[float, str], None]] = None,
     is_canceled: Optional[Callable[[], bool]] = None,
 ) -> dict:
@@ -289,6 +338,12 @@ def reconstruct_dsm(
         out_points: LAS file of the fused points, optional.
         out_adapted_model: with ``matcher.adapt_iterations`` > 0, write the adapted weights
             there (.pt), to match more of the same scene with them (``model_path``).
+        scheduler: where the tiles are matched: None in-process; "local" or "local:N" a
+            ``dask.distributed`` LocalCluster of a worker process per core or of N; else the
+            address of a running scheduler ("tcp://host:8786") (:mod:`.cluster`).
+        work_folder: where finished tiles are kept (on storage every worker sees); a run killed
+            midway and started again with the same folder reuses them. Default
+            :func:`default_work_folder` of ``out_dsm``, removed once the run succeeds.
         progress: ``progress(fraction 0–1, message)``; is_canceled: ``is_canceled() → bool``
             (a cancellation raises InterruptedError and leaves no output).
     Returns:
@@ -297,6 +352,19 @@ def reconstruct_dsm(
     progress = Progress.of(progress, is_canceled)
     if max_memory_gb <= 0:
         raise PipelineError(f"max_memory_gb must be positive, got {max_memory_gb}")
+    preflight([("DSM", out_dsm), ("point cloud", out_points), ("adapted model", out_adapted_model)],
+              [("height maps folder", out_height_maps), ("work folder", work_folder)], resolution=resolution)
+    parse_scheduler(scheduler)
+    with open_client(scheduler) as client:  # a cluster that cannot be reached fails here, before any work
+        return _reconstruct(views, out_dsm, matcher, fusion, adjust, reference, adjust_datum, height_range,
+                            resolution, crs, max_memory_gb, out_height_maps, out_points, out_adapted_model,
+                            scheduler, client, work_folder, progress)
+
+
+def _reconstruct(views, out_dsm, matcher, fusion, adjust, reference, adjust_datum, height_range, resolution, crs,
+                 max_memory_gb, out_height_maps, out_points, out_adapted_model, scheduler, client, work_folder,
+                 progress: Progress) -> dict:
+    """:func:`reconstruct_dsm` once its outputs are checked and its dask client (or None) is up."""
     t0 = time.perf_counter()
     m, ordered, heights, gsd = prepared_matcher(matcher, views, reference, height_range, progress)
     out_crs = output_crs(crs, ordered[0], heights)
@@ -314,7 +382,9 @@ def reconstruct_dsm(
     timings["adaptation"] = time.perf_counter() - t1
 
     t1 = time.perf_counter()
-    maps = estimate_all(ordered, heights, m, tile_hw, progress.sub(0.06 if adaptation is None else 0.4, 0.8))
+    work_path = work_folder or default_work_folder(out_dsm)
+    maps = match_views(ordered, heights, m, matcher, tile_hw, adaptation, client, work_path,
+                       progress.sub(0.06 if adaptation is None else 0.4, 0.8))
     timings["height_maps"] = time.perf_counter() - t1
     progress.check()
 
@@ -325,7 +395,7 @@ def reconstruct_dsm(
     if out_height_maps:
         write_height_maps(out_height_maps, ordered, [
             {"height": r.height, "confidence": r.confidence, "sigma": r.sigma, "fused": f}
-            for r, f in zip(maps, fused.fused)])
+            for r, f in zip(maps, fused.fused)], progress)
     timings["fusion"] = time.perf_counter() - t2
     summary = {
         "views": [{"path": v.path, "zenith_deg": round(v.zenith, 4), "size": [v.width, v.height],
@@ -336,7 +406,7 @@ def reconstruct_dsm(
         "reference_gsd_m": round(gsd, 4), "device": m.device,
         "min_confidence": min_confidence, "height_range_m": list(heights),
         "adaptation": adaptation, "orientation": orientation,
-        "tile_size": list(tile_hw), "points": fused.points, "crs": out_crs.to_string(),
+        "tile_size": list(tile_hw), "scheduler": scheduler or None, "points": fused.points, "crs": out_crs.to_string(),
         "resolution_m": res, "aggregation": fusion.aggregation, "median_size": fused.median,
         "uncertainty_rescue": fused.uncertainty_rescue, "dsm": out_dsm,
         "dsm_size": [fused.grid.cols, fused.grid.rows], "dsm_valid_cells": float(np.isfinite(fused.dsm).mean()),
@@ -344,5 +414,7 @@ def reconstruct_dsm(
     }
     save_adapted(m, adaptation, ordered, heights)
     atomic_write_text(os.path.splitext(out_dsm)[0] + ".json", json.dumps(summary, indent=2))
+    if not work_folder:
+        WorkFolder(work_path).remove()
     progress(1.0, "done")
     return summary

@@ -181,9 +181,16 @@ class RPCModel:
             if not np.all(np.isfinite(arr)):
                 raise RPCError(f"{source}: {key} has a non-finite coefficient")
             coefs.append(arr.copy())
-        for key, arr in (("LINE_DEN_COEFF", coefs[1]), ("SAMP_DEN_COEFF", coefs[3])):
+        # GDAL reads a coefficient list of the wrong length as 20 zeros: an all-zero polynomial
+        # (or a denominator without its constant term, 1 in every delivered RPC00B) would project
+        # every ground point to one place, and the views would seem not to overlap
+        for key, arr in zip(COEF_KEYS, coefs):
             if not np.any(arr):
-                raise RPCError(f"{source}: {key} is identically zero")
+                raise RPCError(f"{source}: {key} is identically zero (a malformed coefficient list: "
+                               "GDAL reads one of the wrong length as zeros)")
+        for key, arr in (("LINE_DEN_COEFF", coefs[1]), ("SAMP_DEN_COEFF", coefs[3])):
+            if arr[0] == 0.0:
+                raise RPCError(f"{source}: {key} has a zero constant term (it is 1 in an RPC00B model)")
         self.line_num, self.line_den, self.samp_num, self.samp_den = coefs
         self.inverse = inverse
         self.image_size = None if image_size is None else (int(image_size[0]), int(image_size[1]))

@@ -1,0 +1,260 @@
+"""Matching as tasks: one (reference view, tile) a task, its result a file in a work folder.
+
+A task carries only what a process elsewhere can use: image paths, RPC models, the tile window, the height range and the matcher's settings — never an open
+dataset or a model. :func:`run_tile_task` is what a worker runs: it builds the matcher once per
+process (:func:`cached_matcher`), matches the tile and writes the tile's core to the work folder
+(atomically: a tile file is complete or absent). The work folder's ``run.json`` holds a key over
+everything that decides the tiles (views, RPCs, heights, matcher, weights, tile size, plugin
+version), so a run that was killed resumes from the tiles it finished, and a changed run starts
+afresh.
+
+Shapes: tile arrays (core rows, core cols) float32; heights metres; pixel convention RPC native.
+"""
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+import os
+import shutil
+from typing import Optional, Sequence
+
+import numpy as np
+
+from ..matching import GCCCParams
+from ..rpc import RPCModel
+from ..rpc.windows import Tile, border_reach, make_tiles
+from ..views import View
+from .matchers import Matcher, MatchResult, make_matcher
+
+KEY_VERSION = 1
+#: source pixels read beyond what a tile's border rays reach (the matchers' windows)
+SOURCE_MARGIN_PX = 48
+
+
+def source_window(ref: View, src: View, tile, heights: tuple[float, float],
+                  margin: int = SOURCE_MARGIN_PX) -> Optional[tuple[int, int, int, int]]:
+    """(c0, r0, w, h) of the source pixels the tile's rays reach, or None if none."""
+    cols, rows = border_reach(ref.rpc, src.rpc, tile.c0, tile.r0, tile.w, tile.h, heights)
+    c0 = int(max(0, np.floor(np.nanmin(cols)) - margin))
+    r0 = int(max(0, np.floor(np.nanmin(rows)) - margin))
+    c1 = int(min(src.width, np.ceil(np.nanmax(cols)) + margin + 1))
+    r1 = int(min(src.height, np.ceil(np.nanmax(rows)) + margin + 1))
+    if c1 - c0 < 16 or r1 - r0 < 16:
+        return None
+    return c0, r0, c1 - c0, r1 - r0
+
+
+@dataclasses.dataclass(frozen=True)
+class ViewRef:
+    """A view as a task carries it: path, RPC (the model itself, pickled with its inverse, so a
+    worker localizes exactly as this process does), size (pixels)."""
+
+    path: str
+    rpc: RPCModel
+    width: int
+    height: int
+
+    @classmethod
+    def of(cls, view: View) -> "ViewRef":
+        return cls(view.path, view.rpc, view.width, view.height)
+
+    def view(self) -> View:
+        """The view, its RPC shared by every task of this process that carries the same one: an
+        RPC fits its inverse on first use, and a fresh copy per task would fit it again."""
+        key = hashlib.sha1(json.dumps([self.path, sorted(self.rpc.to_gdal_metadata().items())]).encode()).hexdigest()
+        rpc = _RPCS.setdefault(key, self.rpc)
+        return View(self.path, rpc, self.width, self.height)
+
+
+#: RPC models of the views this process has matched, by path and coefficients (:meth:`ViewRef.view`)
+_RPCS: dict[str, RPCModel] = {}
+
+
+@dataclasses.dataclass(frozen=True)
+class MatcherSpec:
+    """What a worker needs to build the matcher: the resolved method ("gccc" or "tcsatmvs"),
+    the device ("auto": the worker's GPU when it has one), the weights (None = shipped) and
+    GCCC's parameters."""
+
+    method: str
+    device: str = "cpu"
+    model_path: Optional[str] = None
+    gccc: Optional[GCCCParams] = None
+
+    def build(self) -> Matcher:
+        return make_matcher(self.method, self.device, self.model_path, self.gccc)
+
+
+@dataclasses.dataclass(frozen=True)
+class TileTask:
+    """Match tile ``tile_index`` of view ``view_index`` (``ref``) against ``sources``."""
+
+    view_index: int
+    tile_index: int
+    ref: ViewRef
+    sources: tuple[ViewRef, ...]
+    tile: Tile
+    heights: tuple[float, float]
+
+
+_MATCHERS: dict[MatcherSpec, Matcher] = {}
+
+
+def cached_matcher(spec: MatcherSpec) -> Matcher:
+    """The matcher of ``spec``, built once per process (a worker loads the weights once)."""
+    if spec not in _MATCHERS:
+        _MATCHERS[spec] = spec.build()
+    return _MATCHERS[spec]
+
+
+def match_tile(task: TileTask, matcher: Matcher, views: Optional[Sequence[View]] = None) -> Optional[dict]:
+    """{"height", "confidence", "sigma" (or None)} of the tile's core, or None when no source
+    window reaches it. ``views``: the task's views already built (ref first), to save rebuilding
+    their RPCs in-process."""
+    ref, *sources = views if views is not None else [task.ref.view()] + [s.view() for s in task.sources]
+    tile = task.tile
+    imgs, rpcs = [], []
+    for src in sources:
+        win = source_window(ref, src, tile, task.heights)
+        if win is None:
+            continue
+        c0, r0, w, h = win
+        imgs.append(src.read(c0, r0, w, h))
+        rpcs.append(src.rpc.crop(c0, r0, w, h))
+    if not imgs:
+        return None
+    out = matcher(ref.read(tile.c0, tile.r0, tile.w, tile.h), ref.rpc.crop(tile.c0, tile.r0, tile.w, tile.h),
+                  imgs, rpcs, task.heights)
+    (a, b), (c, d) = tile.core_rows, tile.core_cols
+    sl = (slice(a - tile.r0, b - tile.r0), slice(c - tile.c0, d - tile.c0))
+    return {"height": out.height[sl], "confidence": out.confidence[sl],
+            "sigma": None if out.sigma is None else out.sigma[sl]}
+
+
+class WorkFolder:
+    """Tile results of one run in ``path`` (a folder the workers share): ``run.json`` with the
+    run's key, ``tiles/v<view>_t<tile>.npz`` (or ``.none`` where no source reaches the tile)."""
+
+    def __init__(self, path: str, key: str = "") -> None:
+        self.path = os.path.abspath(path)
+        self.key = key
+        self.tiles = os.path.join(self.path, "tiles")
+
+    def open(self) -> int:
+        """Make the folder ready; tiles of another run (another key) are removed. Returns the
+        number of finished tiles kept."""
+        meta = os.path.join(self.path, "run.json")
+        try:
+            with open(meta, encoding="utf-8") as f:
+                same = json.load(f).get("key") == self.key
+        except (OSError, ValueError, AttributeError):
+            same = False
+        if not same and os.path.isdir(self.tiles):
+            shutil.rmtree(self.tiles)
+        os.makedirs(self.tiles, exist_ok=True)
+        if not same:
+            from ..atomic import atomic_write_text
+
+            atomic_write_text(meta, json.dumps({"key": self.key, "what": "tcsatmvs matching tiles"}, indent=2))
+        return sum(1 for name in os.listdir(self.tiles) if not name.startswith("."))
+
+    def tile_path(self, view_index: int, tile_index: int) -> str:
+        return os.path.join(self.tiles, f"v{view_index}_t{tile_index}.npz")
+
+    def done(self, task: TileTask) -> bool:
+        p = self.tile_path(task.view_index, task.tile_index)
+        return os.path.exists(p) or os.path.exists(p[:-4] + ".none")
+
+    def save(self, task: TileTask, arrays: Optional[dict]) -> str:
+        """Write a tile's arrays (None: no source reached it) atomically; returns the path."""
+        path = self.tile_path(task.view_index, task.tile_index)
+        if arrays is None:
+            path = path[:-4] + ".none"
+            open(path, "wb").close()
+            return path
+        tmp = os.path.join(self.tiles, f".tmp-v{task.view_index}_t{task.tile_index}-{os.getpid()}.npz")
+        np.savez(tmp, **{k: v for k, v in arrays.items() if v is not None})
+        os.replace(tmp, path)
+        return path
+
+    def load(self, task: TileTask) -> Optional[dict]:
+        path = self.tile_path(task.view_index, task.tile_index)
+        if not os.path.exists(path):
+            return None
+        with np.load(path) as z:
+            return {"height": z["height"], "confidence": z["confidence"],
+                    "sigma": z["sigma"] if "sigma" in z.files else None}
+
+    def remove(self) -> None:
+        shutil.rmtree(self.path, ignore_errors=True)
+
+
+def run_tile_task(task: TileTask, spec: MatcherSpec, work_path: str) -> str:
+    """What a worker runs: match the tile with the process's matcher and save it in the work
+    folder ``work_path`` (returns the tile's file)."""
+    return WorkFolder(work_path).save(task, match_tile(task, cached_matcher(spec)))
+
+
+def tile_tasks(views: Sequence[View], heights: tuple[float, float], tile_hw) -> list[TileTask]:
+    """Every (reference view, tile) task: each view as reference in turn, the others as sources."""
+    refs = [ViewRef.of(v) for v in views]
+    tasks = []
+    for i, v in enumerate(views):
+        sources = tuple(r for j, r in enumerate(refs) if j != i)
+        for k, tile in enumerate(make_tiles(v.width, v.height, tile_hw)):
+            tasks.append(TileTask(i, k, refs[i], sources, tile, (float(heights[0]), float(heights[1]))))
+    return tasks
+
+
+def assemble(view: View, tasks: Sequence[TileTask], results: Sequence[Optional[dict]]) -> MatchResult:
+    """The full view's :class:`.matchers.MatchResult` from its tiles' cores."""
+    full = (view.height, view.width)
+    out = MatchResult(np.full(full, np.nan, np.float32), np.full(full, -1.0, np.float32))
+    for task, arrays in zip(tasks, results):
+        if arrays is None:
+            continue
+        (a, b), (c, d) = task.tile.core_rows, task.tile.core_cols
+        out.height[a:b, c:d] = arrays["height"]
+        out.confidence[a:b, c:d] = arrays["confidence"]
+        if arrays["sigma"] is not None:
+            if out.sigma is None:
+                out.sigma = np.full(full, np.nan, np.float32)
+            out.sigma[a:b, c:d] = arrays["sigma"]
+    return out
+
+
+def _file_stamp(path: Optional[str]) -> Optional[list]:
+    if not path or not os.path.exists(path):
+        return None
+    st = os.stat(path)
+    return [os.path.abspath(path), st.st_size, st.st_mtime_ns]
+
+
+def plugin_version() -> str:
+    """The plugin's version from its metadata.txt ("unknown" where absent)."""
+    path = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "metadata.txt")
+    try:
+        with open(path, encoding="utf-8") as f:
+            for line in f:
+                if line.startswith("version="):
+                    return line.split("=", 1)[1].strip()
+    except OSError:
+        pass
+    return "unknown"
+
+
+def run_key(views: Sequence[View], heights, spec: MatcherSpec, tile_hw, extra: Optional[dict] = None) -> str:
+    """A hash of everything that decides the tiles: the views (path, size, file stamp, RPC as
+    oriented), the height range, the matcher (method, weights file stamp, GCCC's parameters),
+    the tile size, the plugin's version and ``extra`` (the adaptation's settings)."""
+    from ..network.weights import SHIPPED
+
+    spec_d = {"method": spec.method, "device": spec.device,
+              "weights": _file_stamp(spec.model_path or SHIPPED) if spec.method == "tcsatmvs" else None,
+              "gccc": None if spec.gccc is None else dataclasses.asdict(spec.gccc)}
+    doc = {"v": KEY_VERSION, "version": plugin_version(), "extra": extra, "heights": [float(h) for h in heights],
+           "tile": list(tile_hw), "matcher": spec_d,
+           "views": [[_file_stamp(v.path), v.width, v.height, sorted(v.rpc.to_gdal_metadata().items())]
+                     for v in views]}
+    return hashlib.sha256(json.dumps(doc, sort_keys=True, default=str).encode()).hexdigest()

@@ -1,0 +1,107 @@
+"""Scale-out and resumed runs: dask.distributed workers give the in-process result; a killed or
+canceled run resumes from the tiles it finished; a changed run starts afresh."""
+import json
+import os
+
+import numpy as np
+import pytest
+from osgeo import gdal
+
+from tcsatmvs.engine.errors import PipelineError
+from tcsatmvs.engine.pipeline import MatcherSettings, reconstruct_dsm
+from tcsatmvs.engine.pipeline.cluster import parse_scheduler
+from tcsatmvs.engine.synthetic import make_scene
+
+#: 96 x 192 tiles: three a view, nine tasks for the three views of 192 x 192
+SMALL_TILES_GB = 0.25
+
+
+@pytest.fixture(scope="module")
+def views(tmp_path_factory):
+    out = tmp_path_factory.mktemp("scaleout") / "scene"
+    make_scene(str(out), seed=44, size=(192, 192), terrain="hills")
+    meta = json.loads((out / "scene.json").read_text())
+    return [str(out / v["file"]) for v in meta["view"]]
+
+
+def _dsm(path):
+    return gdal.Open(str(path)).ReadAsArray()
+
+
+def test_a_local_cluster_of_two_workers_gives_the_in_process_result(views, tmp_path):
+    pytest.importorskip("distributed")
+    import torch
+
+    net = MatcherSettings(method="tcsatmvs", device="cpu")
+    # the workers of local:2 share the cores, threads = cores // 2 each; torch's sums depend on its
+    # thread count (a few cells move by up to 2 cm between 1 and 2 threads), so match it here
+    threads = torch.get_num_threads()
+    torch.set_num_threads(max(1, (os.cpu_count() or 1) // 2))
+    try:
+        here = reconstruct_dsm(views, str(tmp_path / "here.tif"), net, max_memory_gb=SMALL_TILES_GB)
+    finally:
+        torch.set_num_threads(threads)
+    messages = []
+    there = reconstruct_dsm(views, str(tmp_path / "there.tif"), net, max_memory_gb=SMALL_TILES_GB,
+                            scheduler="local:2", progress=lambda f, m: messages.append(m))
+    assert here["tile_size"] == [96, 192] and there["scheduler"] == "local:2"
+    assert any("matching on the dask cluster" in m and "(2 workers)" in m for m in messages)
+    assert any("9 of 9 tiles matched on the cluster" in m for m in messages)
+    a, b = _dsm(tmp_path / "here.tif"), _dsm(tmp_path / "there.tif")
+    assert here["points"] == there["points"]
+    np.testing.assert_array_equal(a == -9999, b == -9999)  # the same cells
+    np.testing.assert_array_equal(a, b)  # the same sums in the same order: the same bytes
+    assert not (tmp_path / ".there.tif.work").exists()       # the work folder goes once the run succeeds
+
+
+def test_a_canceled_run_resumes_from_its_finished_tiles(views, tmp_path):
+    gccc = MatcherSettings(method="gccc", device="cpu")
+    whole = reconstruct_dsm(views, str(tmp_path / "whole.tif"), gccc, max_memory_gb=SMALL_TILES_GB)
+    work = tmp_path / "work"
+    state = {"n": 0}
+
+    def count_tiles(fraction, message):
+        state["n"] += "tile" in (message or "")
+
+    with pytest.raises(InterruptedError):
+        reconstruct_dsm(views, str(tmp_path / "dsm.tif"), gccc, max_memory_gb=SMALL_TILES_GB,
+                        work_folder=str(work), progress=count_tiles, is_canceled=lambda: state["n"] >= 4)
+    finished = sorted(os.listdir(work / "tiles"))
+    assert len(finished) == 4 and not (tmp_path / "dsm.tif").exists()
+    messages = []
+    resumed = reconstruct_dsm(views, str(tmp_path / "dsm.tif"), gccc, max_memory_gb=SMALL_TILES_GB,
+                              work_folder=str(work), progress=lambda f, m: messages.append(m))
+    assert any(m.startswith("4 of 9 tiles reused") for m in messages)
+    assert sum("tile" in m and "height map" in m for m in messages) == 5  # only the others matched
+    assert resumed["points"] == whole["points"]
+    np.testing.assert_array_equal(_dsm(tmp_path / "dsm.tif"), _dsm(tmp_path / "whole.tif"))
+    assert len(os.listdir(work / "tiles")) == 9  # a given work folder is the user's: kept
+    # another height range (or matcher, weights, RPC...) decides other tiles: none is reused
+    from tcsatmvs.engine.pipeline.tiles import MatcherSpec, WorkFolder, run_key
+    from tcsatmvs.engine.views import load_views
+
+    loaded = load_views(views)
+    spec = MatcherSpec("gccc")
+    key = run_key(loaded, (0.0, 100.0), spec, (96, 192))
+    assert key == run_key(loaded, (0.0, 100.0), spec, (96, 192))
+    for other in (run_key(loaded, (0.0, 101.0), spec, (96, 192)), run_key(loaded, (0.0, 100.0), spec, (192, 384)),
+                  run_key(loaded, (0.0, 100.0), MatcherSpec("tcsatmvs"), (96, 192)),
+                  run_key(loaded[::-1], (0.0, 100.0), spec, (96, 192))):
+        assert other != key
+    assert WorkFolder(str(work), key).open() == 0 and os.listdir(work / "tiles") == []
+
+
+def test_bad_schedulers_are_named(views, tmp_path, monkeypatch):
+    assert parse_scheduler(None) is None and parse_scheduler("") is None
+    assert parse_scheduler("local") == ("local", None) and parse_scheduler("local:3") == ("local", 3)
+    for bad in ("local:0", "local:x", "cluster"):
+        with pytest.raises(PipelineError, match="scheduler"):
+            reconstruct_dsm(views, str(tmp_path / "dsm.tif"), scheduler=bad)
+    pytest.importorskip("distributed")
+    import tcsatmvs.engine.pipeline.cluster as cluster
+
+    monkeypatch.setattr(cluster, "CONNECT_TIMEOUT_S", 2)
+    with pytest.raises(PipelineError, match=r"cannot reach the dask scheduler at tcp://127.0.0.1:9"):
+        reconstruct_dsm(views, str(tmp_path / "dsm.tif"), MatcherSettings(method="gccc", device="cpu"),
+                        adjust="none", scheduler="tcp://127.0.0.1:9")
+    assert not (tmp_path / "dsm.tif").exists()
