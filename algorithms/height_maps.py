@@ -115,6 +115,7 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
             "TC-SatMVS's σ rasters in the order of the height maps; default those heightmaps.json lists "
             "for these very maps."), advanced=True)
         add_output_grid_parameters(self)
+        add_memory_parameter(self)
         self.add(QgsProcessingParameterEnum(
             "AGGREGATION", self.tr("Aggregation"), [self.tr(a) for a in AGGREGATIONS], defaultValue=3), self.tr(
             "How the points make a cell's height: gaussian (default: the points within a cell of its centre, "
@@ -156,7 +157,8 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
             min_confidence=optional_number(self, parameters, "MIN_CONFIDENCE", context))
         summary = self.run_engine(lambda: fuse_height_maps(
             maps, out, confs, sigmas, fusion, resolution=res, crs=crs.authid() if crs.isValid() else None,
-            out_points=points, progress=self.reporter(feedback), is_canceled=feedback.isCanceled),
+            out_points=points, max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context),
+            progress=self.reporter(feedback), is_canceled=feedback.isCanceled),
             feedback, self.tr("Canceled: no DSM was written"))
         if summary is None:
             return {}

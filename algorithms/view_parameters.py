@@ -123,8 +123,8 @@ def add_memory_parameter(alg) -> None:
     alg.add(QgsProcessingParameterNumber(
         "MAX_MEMORY_GB", alg.tr("Maximum memory (GB)"), QgsProcessingParameterNumber.Double, 4.0,
         minValue=0.25), alg.tr(
-        "Bounds the tiles (384 x 768 pixels, halved until their matching fits in half of this)."),
-        advanced=True)
+        "Bounds the matching tiles (384 x 768 pixels, halved until their matching fits in half of this) "
+        "and the blocks the fusion reads the height maps in."), advanced=True)
 
 
 SCHEDULER_HELP = (

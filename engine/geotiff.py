@@ -1,8 +1,10 @@
-"""Writing rasters atomically: GeoTIFFs (tiled, DEFLATE, nodata, overviews) and PNGs."""
+"""Writing rasters atomically: GeoTIFFs (tiled, DEFLATE, nodata, overviews) and PNGs; GeoTIFFs
+written and read window by window, for rasters larger than memory."""
 from __future__ import annotations
 
+import contextlib
 import os
-from typing import Optional
+from typing import Callable, Iterator, Optional
 
 import numpy as np
 
@@ -65,6 +67,62 @@ def write_geotiff(
                 ds.BuildOverviews("AVERAGE", factors)
         ds.FlushCache()
         ds = None
+
+@contextlib.contextmanager
+def geotiff_writer(path: str, width: int, height: int, rpc: Optional[dict] = None, nodata: Optional[float] = None,
+                   geotransform: Optional[tuple] = None, wkt: Optional[str] = None,
+                   atomic: bool = True) -> Iterator[Callable[[np.ndarray, int, int], None]]:
+    """A float32 single-band GeoTIFF (tiled, DEFLATE) written window by window: yields
+    ``write(block, row0, col0)``; NaN in a block becomes ``nodata`` where one is given (else NaN is
+    the nodata value). Complete or absent at ``path`` (``atomic``; a work file may be written in
+    place). Windows never written read as nodata."""
+    from osgeo import gdal
+
+    gdal.UseExceptions()
+    ctx = atomic_output(path) if atomic else contextlib.nullcontext(path)
+    with ctx as target:
+        opts = ["TILED=YES", "COMPRESS=DEFLATE", "PREDICTOR=3", "BIGTIFF=IF_SAFER"]
+        ds = gdal.GetDriverByName("GTiff").Create(target, int(width), int(height), 1, gdal.GDT_Float32, opts)
+        if geotransform is not None:
+            ds.SetGeoTransform(tuple(float(v) for v in geotransform))
+        if wkt:
+            ds.SetProjection(wkt)
+        if rpc is not None:
+            ds.SetMetadata(rpc, "RPC")
+        band = ds.GetRasterBand(1)
+        # unwritten (sparse) blocks read as the nodata value: NaN for a work raster
+        band.SetNoDataValue(float("nan") if nodata is None else float(nodata))
+
+        def write(block: np.ndarray, row0: int, col0: int = 0) -> None:
+            block = np.asarray(block, np.float32)
+            if nodata is not None:
+                block = np.where(np.isfinite(block), block, np.float32(nodata))
+            band.WriteArray(block, int(col0), int(row0))
+
+        try:
+            yield write
+            ds.FlushCache()
+        finally:
+            band = None
+            ds = None
+
+
+def read_window(path: str, row0: int, row1: int, col0: int = 0, col1: Optional[int] = None) -> np.ndarray:
+    """Rows [row0, row1) and columns [col0, col1) of band 1 as float32, nodata as NaN (the window
+    clipped to the raster)."""
+    from osgeo import gdal
+
+    gdal.UseExceptions()
+    ds = gdal.Open(path)
+    band = ds.GetRasterBand(1)
+    col1 = ds.RasterXSize if col1 is None else min(int(col1), ds.RasterXSize)
+    row0, col0, row1 = max(0, int(row0)), max(0, int(col0)), min(int(row1), ds.RasterYSize)
+    a = band.ReadAsArray(col0, row0, col1 - col0, row1 - row0).astype(np.float32)
+    nodata = band.GetNoDataValue()
+    if nodata is not None and not np.isnan(nodata):
+        a[a == np.float32(nodata)] = np.nan
+    return a
+
 
 def write_png(path: str, array: np.ndarray) -> None:
     """Write a (rows, cols) or (rows, cols, 3) uint8 array as PNG, atomically."""

@@ -1089,11 +1089,6 @@
         <translation>Enregistrer les poids adaptés, à donner comme poids du réseau pour d'autres parties de la même scène.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="250"/>
-        <source>Bounds the tiles (384 x 768 pixels, halved until their matching fits in half of this).</source>
-        <translation>Borne les tuiles (384 x 768 pixels, divisées par deux jusqu'à ce que leur appariement tienne dans la moitié de cette valeur).</translation>
-    </message>
-    <message>
         <location filename="../build/i18n/strings.py" line="251"/>
         <source>The DSM&apos;s cell in metres; default 2.5 times the reference view&apos;s ground sampling distance.</source>
         <translation>La cellule du MNS en mètres ; par défaut 2,5 fois la résolution au sol de la vue de référence.</translation>
@@ -1367,6 +1362,11 @@
         <location filename="../build/i18n/strings.py" line="267"/>
         <source>Work folder (finished tiles, for resumed runs)</source>
         <translation>Dossier de travail (tuiles terminées, pour reprendre une exécution)</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="250"/>
+        <source>Bounds the matching tiles (384 x 768 pixels, halved until their matching fits in half of this) and the blocks the fusion reads the height maps in.</source>
+        <translation>Borne les tuiles de l'appariement (384 x 768 pixels, divisées par deux jusqu'à ce que leur appariement tienne dans la moitié de cette valeur) et les blocs par lesquels la fusion lit les cartes de hauteurs.</translation>
     </message>
 </context>
 </TS>

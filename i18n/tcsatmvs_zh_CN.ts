@@ -1089,11 +1089,6 @@
         <translation>保存适应后的权重，可作为同一场景其他部分的网络权重使用。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="250"/>
-        <source>Bounds the tiles (384 x 768 pixels, halved until their matching fits in half of this).</source>
-        <translation>限制分块大小（384 x 768 像素，逐次减半，直到其匹配所需内存不超过此值的一半）。</translation>
-    </message>
-    <message>
         <location filename="../build/i18n/strings.py" line="251"/>
         <source>The DSM&apos;s cell in metres; default 2.5 times the reference view&apos;s ground sampling distance.</source>
         <translation>DSM 的格网尺寸（米）；默认为参考影像地面采样距离的 2.5 倍。</translation>
@@ -1367,6 +1362,11 @@
         <location filename="../build/i18n/strings.py" line="267"/>
         <source>Work folder (finished tiles, for resumed runs)</source>
         <translation>工作文件夹（已完成的瓦片，用于续跑）</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="250"/>
+        <source>Bounds the matching tiles (384 x 768 pixels, halved until their matching fits in half of this) and the blocks the fusion reads the height maps in.</source>
+        <translation>限制匹配分块大小（384 x 768 像素，逐次减半，直到其匹配所需内存不超过此值的一半）以及融合时读取高度图的块大小。</translation>
     </message>
 </context>
 </TS>

@@ -47,6 +47,7 @@ def test_a_local_cluster_of_two_workers_gives_the_in_process_result(views, tmp_p
     assert here["tile_size"] == [96, 192] and there["scheduler"] == "local:2"
     assert any("matching on the dask cluster" in m and "(2 workers)" in m for m in messages)
     assert any("9 of 9 tiles matched on the cluster" in m for m in messages)
+    assert any("3 of 3 fusion blocks on the cluster" in m for m in messages)  # one block a view
     a, b = _dsm(tmp_path / "here.tif"), _dsm(tmp_path / "there.tif")
     assert here["points"] == there["points"]
     np.testing.assert_array_equal(a == -9999, b == -9999)  # the same cells
@@ -105,3 +106,38 @@ def test_bad_schedulers_are_named(views, tmp_path, monkeypatch):
         reconstruct_dsm(views, str(tmp_path / "dsm.tif"), MatcherSettings(method="gccc", device="cpu"),
                         adjust="none", scheduler="tcp://127.0.0.1:9")
     assert not (tmp_path / "dsm.tif").exists()
+
+
+def test_fusion_block_by_block_equals_fusion_of_whole_maps(views, tmp_path):
+    """Median, consistency and points through 64-pixel blocks of rasters: the in-memory result."""
+    from pyproj import CRS
+
+    from tcsatmvs.engine.fusion.median import nan_median_filter
+    from tcsatmvs.engine.geotiff import read_window
+    from tcsatmvs.engine.pipeline import estimate_height_maps
+    from tcsatmvs.engine.pipeline.consistency import consistent_heights
+    from tcsatmvs.engine.pipeline.halves import _map_rasters
+    from tcsatmvs.engine.pipeline.settings import FusionSettings
+    from tcsatmvs.engine.pipeline.streamed import fuse_rasters
+    from tcsatmvs.engine.progress import Progress
+
+    s = estimate_height_maps(views, str(tmp_path / "maps"), MatcherSettings(method="tcsatmvs", device="cpu"))
+    maps = _map_rasters(s["height_maps"], s["confidences"], s["sigmas"], Progress())
+    fusion = FusionSettings(median_size=3)
+    crs = CRS.from_epsg(32650)
+    small = fuse_rasters(maps, str(tmp_path / "small.tif"), 5.0, crs, s["min_confidence"], str(tmp_path / "w1"),
+                         fusion, side=64)
+    large = fuse_rasters(maps, str(tmp_path / "large.tif"), 5.0, crs, s["min_confidence"], str(tmp_path / "w2"),
+                         fusion, side=4096)
+    assert small.uncertainty_rescue is not None and small.points == large.points > 1000
+    np.testing.assert_array_equal(_dsm(tmp_path / "small.tif"), _dsm(tmp_path / "large.tif"))
+    whole = [read_window(p, 0, 10**6) for p in s["height_maps"]]
+    conf = [read_window(p, 0, 10**6) for p in s["confidences"]]
+    sig = [read_window(p, 0, 10**6) for p in s["sigmas"]]
+    from tcsatmvs.engine.views import ground_sampling_distance
+
+    gsd = ground_sampling_distance(maps[0].view, maps[0].view.rpc.height_off)
+    fused, _ = consistent_heights([m.view for m in maps], [nan_median_filter(h, 3) for h in whole], conf,
+                                  s["min_confidence"], fusion, sigmas=sig, gsd=gsd)
+    for path, f in zip(small.fused, fused):
+        np.testing.assert_array_equal(read_window(path, 0, 10**6), f)

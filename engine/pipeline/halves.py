@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 from typing import Callable, Optional, Sequence
 
 import numpy as np
@@ -20,21 +21,21 @@ from ..rpc import RPCModel
 from ..views import View, ground_sampling_distance
 from .cluster import open_client, parse_scheduler
 from .heightmaps import tile_size_for_memory
-from .matchers import GCCCMatcher, MatchResult, is_auto
+from .matchers import GCCCMatcher, is_auto
 from .preflight import preflight
 from .reconstruct import (
     RESOLUTION_GSD,
     adapt_matcher,
-    fuse_and_write,
+    default_work_folder,
     match_views,
     oriented,
     output_crs,
     prepared_matcher,
     save_adapted,
-    write_height_maps,
 )
 from .settings import FusionSettings, MatcherSettings
-from .tiles import WorkFolder
+from .streamed import NODATA, MapRasters, fuse_rasters
+from .tiles import WorkFolder, tiles_to_rasters
 
 #: the summary ``estimate_height_maps`` writes beside the rasters, read back by ``fuse_height_maps``
 SUMMARY_NAME = "heightmaps.json"
@@ -72,13 +73,15 @@ def _estimate(views, out_folder, matcher, adjust, reference, height_range, max_m
     adaptation = adapt_matcher(m, ordered, heights, matcher.adapt_iterations, out_adapted_model,
                                progress.sub(0.05, 0.45))
     work_path = work_folder or os.path.join(out_folder, ".work")
-    maps = match_views(ordered, heights, m, matcher, tile_hw, adaptation, client, work_path,
-                       progress.sub(0.06 if adaptation is None else 0.45, 1.0))
-    with_sigma = all(r.sigma is not None for r in maps)  # the network's σ; GCCC gives none
+    tasks, work = match_views(ordered, heights, m, matcher, tile_hw, adaptation, client, work_path,
+                              progress.sub(0.06 if adaptation is None else 0.45, 1.0))
     progress.check()
-    paths = write_height_maps(out_folder, ordered, [
-        {"height": r.height, "confidence": r.confidence, "sigma": r.sigma if with_sigma else None} for r in maps],
-        progress)
+    names = [os.path.splitext(os.path.basename(v.path))[0] for v in ordered]
+    rasters, _ = tiles_to_rasters(ordered, tasks, work, out_folder, names, nodata=NODATA, with_rpc=True,
+                                  progress=progress)
+    with_sigma = all("sigma" in r for r in rasters)  # the network's σ; GCCC gives none
+    paths = {k: [r[k] for r in rasters] for k in ("height", "confidence")}
+    paths["sigma"] = [r["sigma"] for r in rasters] if with_sigma else None
     summary = {"views": [v.path for v in ordered], "reference": ordered[0].path,
                "method": m.name, "method_automatic": is_auto(matcher.method),
                "min_confidence": m.min_confidence, "height_range_m": list(heights),
@@ -91,8 +94,8 @@ def _estimate(views, out_folder, matcher, adjust, reference, height_range, max_m
     return summary
 
 
-def _read_map(path: str) -> tuple[View, np.ndarray]:
-    """(the view a raster in image geometry belongs to, its band 1 as float32 with NaN for nodata)."""
+def _map_view(path: str) -> View:
+    """The view a raster in image geometry belongs to (its RPC and size)."""
     from osgeo import gdal
 
     try:
@@ -100,12 +103,17 @@ def _read_map(path: str) -> tuple[View, np.ndarray]:
     except RPCError as exc:
         raise PipelineError(f"{exc} (a height map must carry its view's RPC)") from exc
     ds = gdal.Open(path)
-    band = ds.GetRasterBand(1)
-    a = band.ReadAsArray().astype(np.float32)
-    nodata = band.GetNoDataValue()
-    if nodata is not None:
-        a[a == np.float32(nodata)] = np.nan
-    return View(path, rpc, ds.RasterXSize, ds.RasterYSize), a
+    return View(path, rpc, ds.RasterXSize, ds.RasterYSize)
+
+
+def _raster_size(path: str) -> tuple[int, int]:
+    from osgeo import gdal
+
+    try:
+        ds = gdal.Open(path)
+    except RuntimeError as exc:
+        raise PipelineError(f"{path}: GDAL cannot open it ({exc})") from None
+    return ds.RasterXSize, ds.RasterYSize
 
 
 def _summary_beside(height_maps: Sequence[str]) -> dict:
@@ -126,28 +134,38 @@ def _listed_sigmas(meta: dict, height_maps: Sequence[str]) -> Optional[list[str]
     return listed if listed and same and all(os.path.exists(p) for p in listed) else None
 
 
-def _read_maps(height_maps: Sequence[str], confidences: Optional[Sequence[str]],
-               sigmas: Optional[Sequence[str]], progress: Progress) -> tuple[list[View], list[MatchResult]]:
-    """The views and their height maps, confidences (all 1 without) and σ maps, sizes checked."""
-    views, maps = [], []
+def _map_rasters(height_maps: Sequence[str], confidences: Optional[Sequence[str]],
+                 sigmas: Optional[Sequence[str]], progress: Progress) -> list[MapRasters]:
+    """The views of the height maps, with their confidence and σ rasters, sizes checked."""
+    out = []
     for k, path in enumerate(height_maps):
         progress.check()
-        view, h = _read_map(path)
-        c = _read_map(confidences[k])[1] if confidences else np.ones_like(h)
-        s = _read_map(sigmas[k])[1] if sigmas else None
-        if c.shape != h.shape:
-            raise PipelineError(f"{path}: the confidence raster has another size than the height map")
-        if s is not None and s.shape != h.shape:
-            raise PipelineError(f"{sigmas[k]}: the sigma raster has another size than the height map {path}")
-        views.append(view)
-        maps.append(MatchResult(h, c, s))
-    return views, maps
+        view = _map_view(path)
+        for name, given in (("confidence", confidences), ("sigma", sigmas)):
+            if given and _raster_size(given[k]) != (view.width, view.height):
+                raise PipelineError(f"{given[k]}: the {name} raster has another size than the height map {path}")
+        out.append(MapRasters(view, path, confidences[k] if confidences else None, sigmas[k] if sigmas else None))
+    return out
+
+
+def _typical_height(path: str, fallback: float) -> float:
+    """The median height of a raster read at about 512 x 512 (nearest), ``fallback`` if none."""
+    from osgeo import gdal
+
+    ds = gdal.Open(path)
+    band = ds.GetRasterBand(1)
+    w, h = min(512, ds.RasterXSize), min(512, ds.RasterYSize)
+    a = band.ReadAsArray(0, 0, ds.RasterXSize, ds.RasterYSize, buf_xsize=w, buf_ysize=h).astype(np.float32)
+    nodata = band.GetNoDataValue()
+    if nodata is not None and not np.isnan(nodata):
+        a[a == np.float32(nodata)] = np.nan
+    return float(np.nanmedian(a)) if np.isfinite(a).any() else fallback
 
 
 def fuse_height_maps(height_maps: Sequence[str], out_dsm: str, confidences: Optional[Sequence[str]] = None,
                      sigmas: Optional[Sequence[str]] = None, fusion: FusionSettings = FusionSettings(),
                      resolution: Optional[float] = None, crs: Optional[str] = None,
-                     out_points: Optional[str] = None,
+                     out_points: Optional[str] = None, max_memory_gb: float = 4.0,
                      progress: Optional[Callable[[float, str], None]] = None,
                      is_canceled: Optional[Callable[[], bool]] = None) -> dict:
     """DSM from per-view height rasters (each with its RPC); confidences optional (then all 1);
@@ -156,7 +174,9 @@ def fuse_height_maps(height_maps: Sequence[str], out_dsm: str, confidences: Opti
 
     ``fusion.min_confidence`` defaults to the matcher's, read from the ``heightmaps.json`` that
     :func:`estimate_height_maps` wrote beside the first height map (0.5 without one), and
-    ``sigmas`` to the σ rasters it lists when it lists these very height maps."""
+    ``sigmas`` to the σ rasters it lists when it lists these very height maps. The rasters are
+    read block by block (blocks sized by ``max_memory_gb``), the intermediates kept in a work
+    folder beside ``out_dsm`` and removed at the end."""
     if len(height_maps) < 2:
         raise PipelineError(f"at least two height maps are needed, got {len(height_maps)}")
     for name, given in (("confidence", confidences), ("sigma", sigmas)):
@@ -173,12 +193,17 @@ def fuse_height_maps(height_maps: Sequence[str], out_dsm: str, confidences: Opti
             min_confidence = DEFAULT_MIN_CONFIDENCE
     if sigmas is None:
         sigmas = _listed_sigmas(meta, height_maps)
-    views, maps = _read_maps(height_maps, confidences, sigmas, progress)
-    ref, h0 = views[0], maps[0].height
-    mid = float(np.nanmedian(h0)) if np.isfinite(h0).any() else ref.rpc.height_off
+    maps = _map_rasters(height_maps, confidences, sigmas, progress)
+    ref = maps[0].view
+    mid = _typical_height(height_maps[0], ref.rpc.height_off)
     out_crs = output_crs(crs, ref, (mid, mid))
     res = float(resolution) if resolution else RESOLUTION_GSD * ground_sampling_distance(ref, ref.rpc.height_off)
-    fused = fuse_and_write(views, maps, out_dsm, res, out_crs, min_confidence, fusion, out_points, progress)
+    work = default_work_folder(out_dsm)
+    try:
+        fused = fuse_rasters(maps, out_dsm, res, out_crs, min_confidence, work, fusion, out_points,
+                             max_memory_gb, progress)
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
     summary = {"height_maps": list(height_maps), "points": fused.points, "crs": out_crs.to_string(),
                "resolution_m": res, "aggregation": fusion.aggregation,
                "uncertainty_rescue": fused.uncertainty_rescue, "dsm": out_dsm,

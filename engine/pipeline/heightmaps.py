@@ -50,7 +50,8 @@ def estimate_height_map(ref: View, sources: Sequence[View], heights: tuple[float
 
 def estimate_all(views: Sequence[View], heights: tuple[float, float], matcher: Matcher, tile_hw=TILE_HW,
                  progress: Optional[Progress] = None, work: Optional[WorkFolder] = None,
-                 client=None, spec: Optional[MatcherSpec] = None, tasks=None) -> list[MatchResult]:
+                 client=None, spec: Optional[MatcherSpec] = None, tasks=None,
+                 assemble_maps: bool = True) -> Optional[list[MatchResult]]:
     """The :class:`MatchResult` of every view as reference (the others as sources).
 
     Args:
@@ -62,6 +63,8 @@ def estimate_all(views: Sequence[View], heights: tuple[float, float], matcher: M
             write the tiles there). None: in-process.
         tasks: only these tasks (:func:`.tiles.tile_tasks`); the result then has an entry per
             view with tasks, in view order.
+        assemble_maps: False: leave the tiles in ``work`` (:func:`.tiles.tiles_to_rasters` makes
+            rasters of them) and return None, holding no whole map in memory.
     """
     if len(views) < 2:
         raise PipelineError("at least two views are needed")
@@ -92,6 +95,10 @@ def estimate_all(views: Sequence[View], heights: tuple[float, float], matcher: M
                 results[(task.view_index, task.tile_index)] = arrays
         progress(1.0)
     progress.check()
+    if not assemble_maps:
+        if work is None:
+            raise PipelineError("tiles left unassembled need a work folder")
+        return None
     out = []
     for i, v in enumerate(views):
         mine = [t for t in tasks if t.view_index == i]

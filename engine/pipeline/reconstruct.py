@@ -19,33 +19,22 @@ import numpy as np
 
 from ..atomic import atomic_write_text
 from ..errors import PipelineError
-from ..fusion import DSMGrid, Rasterizer, fill_holes, iter_points
-from ..fusion.las import LasWriter
-from ..fusion.median import nan_median_filter
-from ..geotiff import write_geotiff
 from ..orientation import MODELS as ADJUST_MODELS
 from ..orientation import orient_views
 from ..progress import Progress
-from ..requirements import require
-from ..rpc.geodesy import odd_pixels_spanning, utm_epsg
+from ..rpc.geodesy import utm_epsg
 from ..views import View, ground_sampling_distance, prepare
 from .cluster import open_client, parse_scheduler
-from .consistency import consistent_heights
 from .heightmaps import estimate_all, tile_size_for_memory
-from .matchers import Matcher, MatchResult, is_auto, make_matcher
+from .matchers import Matcher, is_auto, make_matcher
 from .preflight import preflight
-from .settings import MEDIAN_GROUND_M, FusionSettings, MatcherSettings
-from .tiles import MatcherSpec, WorkFolder, run_key
+from .settings import FusionSettings, MatcherSettings
+from .streamed import MapRasters, copy_raster, fuse_rasters
+from .tiles import MatcherSpec, WorkFolder, run_key, tile_tasks, tiles_to_rasters
 
 NODATA = -9999.0
 #: the DSM cell when none is given, in reference GSDs (5.25 m for ZY-3's 2.1 m)
 RESOLUTION_GSD = 2.5
-
-
-def median_for_gsd(gsd: float) -> int:
-    """The height maps' median size: an odd number of pixels spanning about MEDIAN_GROUND_M on
-    the ground (1 = none at ZY-3's 2.1 m; 5 at Pléiades' 0.5 m)."""
-    return odd_pixels_spanning(MEDIAN_GROUND_M, gsd)
 
 
 def output_crs(crs: Optional[str], ref: View, heights: tuple[float, float]):
@@ -62,122 +51,20 @@ def output_crs(crs: Optional[str], ref: View, heights: tuple[float, float]):
         raise PipelineError(f"unknown CRS {crs!r}") from exc
 
 
-def _superset_grid(views: Sequence[View], heights, transformer, resolution: float) -> DSMGrid:
-    """A grid (aligned on multiples of the resolution) containing every point the maps can give:
-    the image outlines at each map's lowest and highest height."""
-    xs, ys = [], []
-    for v, h in zip(views, heights):
-        if not np.isfinite(h).any():
-            continue
-        for z in (float(np.nanmin(h)), float(np.nanmax(h))):
-            ring = v.rpc.footprint(z, points_per_edge=32)
-            x, y = transformer.transform(ring[:, 0], ring[:, 1])
-            xs.append(np.asarray(x)), ys.append(np.asarray(y))
-    if not xs:
-        raise PipelineError("no pixel passed the consistency filter: nothing to rasterize "
-                            "(check the views' overlap and the height range)")
-    x, y = np.concatenate(xs), np.concatenate(ys)
-    pad = 2 * resolution
-    return DSMGrid.covering(np.array([x.min() - pad, x.max() + pad]),
-                            np.array([y.min() - pad, y.max() + pad]), resolution)
-
-
-def write_height_maps(folder: str, views: Sequence[View], maps: Sequence[dict],
+def write_height_maps(folder: str, views: Sequence[View], rasters: Sequence[dict],
                       progress: Optional[Progress] = None) -> dict[str, list[str]]:
-    """Per-view rasters ``<stem>_<kind>.tif`` in image geometry with the view's RPC attached,
-    each written atomically; ``maps[i]`` is {kind: (rows, cols) array or None (not written)}.
-    Returns {kind: paths}."""
-    progress = progress or Progress()
+    """Per-view rasters ``<stem>_<kind>.tif`` in image geometry with the view's RPC attached and
+    nodata −9999, each written atomically, from the work rasters ``rasters[i]`` ({kind: path,
+    NaN = none}). Returns {kind: paths}."""
     os.makedirs(folder, exist_ok=True)
     written: dict[str, list[str]] = {}
-    for v, arrays in zip(views, maps):
-        progress.check()
+    for v, kinds in zip(views, rasters):
         md = v.rpc.to_gdal_metadata()
         stem = os.path.splitext(os.path.basename(v.path))[0]
-        for kind, arr in arrays.items():
-            if arr is None:
-                continue
-            data = np.where(np.isfinite(arr), arr, NODATA).astype(np.float32)
-            path = os.path.join(folder, f"{stem}_{kind}.tif")
-            write_geotiff(path, data, rpc=md, nodata=NODATA)
-            written.setdefault(kind, []).append(path)
+        for kind, src in kinds.items():
+            dst = copy_raster(src, os.path.join(folder, f"{stem}_{kind}.tif"), md, progress=progress)
+            written.setdefault(kind, []).append(dst)
     return written
-
-
-@dataclasses.dataclass
-class Fusion:
-    """What :func:`fuse_and_write` made: per view the fused heights and the share of its pixels
-    the uncertainty rescue kept; the number of points; the DSM's grid and array; the median size
-    applied; the rescue's settings (None when it did not run)."""
-
-    fused: list[np.ndarray]
-    rescued: list[float]
-    points: int
-    grid: DSMGrid
-    dsm: np.ndarray
-    median: int
-    uncertainty_rescue: Optional[dict]
-
-
-def fuse_and_write(views: Sequence[View], maps: Sequence[MatchResult], out_dsm: str, resolution: float,
-                   out_crs, min_confidence: float, fusion: FusionSettings = FusionSettings(),
-                   out_points: Optional[str] = None, progress: Optional[Progress] = None) -> Fusion:
-    """Median filter, consistency filter, points in ``out_crs``, rasterization; writes the DSM
-    (and the LAS). The uncertainty rescue runs when every map has a σ (the network's)."""
-    from pyproj import Transformer
-
-    progress = progress or Progress()
-    gsd = ground_sampling_distance(views[0], views[0].rpc.height_off)
-    median = median_for_gsd(gsd) if fusion.median_size is None else fusion.median_size
-    heights = [m.height for m in maps]
-    if median > 1:
-        require("torch", f"the {median} x {median} median of the height maps (median_size 1 skips it)")
-        progress(0.0, f"{median} x {median} median of the height maps")
-        filtered = []
-        for h in heights:
-            progress.check()
-            filtered.append(nan_median_filter(h, median))
-        heights = filtered
-    progress.check()
-    progress(0.1, "consistency filter")
-    sigmas = [m.sigma for m in maps]
-    if fusion.rescue_max_sigma_gsd <= 0 or any(s is None for s in sigmas):
-        sigmas = None  # no rescue: the plain consistency check
-    rescue = None if sigmas is None else {
-        "max_own_sigma_m": round(fusion.rescue_max_sigma_gsd * gsd, 4), "sigma_factor": fusion.rescue_sigma_factor}
-    fused, rescued = consistent_heights(views, heights, [m.confidence for m in maps], min_confidence, fusion,
-                                        sigmas=sigmas, gsd=gsd, progress=progress.sub(0.1, 0.5))
-    to_out = Transformer.from_crs("EPSG:4326", out_crs, always_xy=True)
-    grid = _superset_grid(views, fused, to_out, resolution)
-    # rescued points are rasterized with the others (docs/pipeline.md: filling only the cells no
-    # consistent point reaches was measured and did worse)
-    raster = Rasterizer(grid, fusion.aggregation)
-    writer = LasWriter(out_points, grid, out_crs.to_wkt()) if out_points else None
-    progress(0.5, "rasterizing")
-    try:
-        for v, h in zip(views, fused):
-            for x, y, z in iter_points(h, v.rpc, to_out):
-                progress.check()
-                raster.add(x, y, z)
-                if writer is not None:
-                    writer.add(x, y, z)
-        if raster.points == 0:
-            raise PipelineError("no pixel passed the consistency filter: nothing to rasterize "
-                                "(check the views' overlap and the height range)")
-        progress.check()
-        dsm, grid = raster.result()
-        if fusion.fill_holes_cells:
-            dsm = fill_holes(dsm, fusion.fill_holes_cells)
-        progress.check()
-        write_geotiff(out_dsm, np.where(np.isfinite(dsm), dsm, NODATA).astype(np.float32),
-                      geotransform=grid.geotransform(), wkt=out_crs.to_wkt(), nodata=NODATA, overviews=True)
-        if writer is not None:
-            writer.close()
-    except BaseException:
-        if writer is not None:
-            writer.abort()
-        raise
-    return Fusion(fused, [float(r.mean()) for r in rescued], int(raster.points), grid, dsm, median, rescue)
 
 
 def matcher_message(matcher: Matcher, method: Optional[str], gsd: float, model_path: Optional[str]) -> str:
@@ -271,8 +158,8 @@ def default_work_folder(output: str) -> str:
 
 def match_views(views: Sequence[View], heights: tuple[float, float], matcher: Matcher, settings: MatcherSettings,
                 tile_hw, adaptation: Optional[dict], client, work_path: str,
-                progress: Progress) -> list[MatchResult]:
-    """Every view's height map, its tiles kept in the work folder ``work_path`` (the tiles of an
+                progress: Progress) -> tuple[list, WorkFolder]:
+    """(tasks, work folder): every view's tiles matched into the work folder ``work_path`` (the tiles of an
     interrupted run of the same views, range, matcher and adaptation are reused), in-process or
     (``client``: a ``distributed.Client`` of :func:`.cluster.open_client`) on a dask cluster. A
     network adapted here is saved into the work folder for the workers to load."""
@@ -289,7 +176,10 @@ def match_views(views: Sequence[View], heights: tuple[float, float], matcher: Ma
             spec = dataclasses.replace(spec, model_path=adapted)
         progress(0.0, f"matching on the dask cluster {client.scheduler.address} "
                       f"({len(client.scheduler_info().get('workers', {}))} workers)")
-    return estimate_all(views, heights, matcher, tile_hw, progress, work=work, client=client, spec=spec)
+    tasks = tile_tasks(views, heights, tile_hw)
+    estimate_all(views, heights, matcher, tile_hw, progress, work=work, client=client, spec=spec, tasks=tasks,
+                 assemble_maps=False)
+    return tasks, work
 
 
 def reconstruct_dsm(
@@ -383,25 +273,25 @@ def _reconstruct(views, out_dsm, matcher, fusion, adjust, reference, adjust_datu
 
     t1 = time.perf_counter()
     work_path = work_folder or default_work_folder(out_dsm)
-    maps = match_views(ordered, heights, m, matcher, tile_hw, adaptation, client, work_path,
-                       progress.sub(0.06 if adaptation is None else 0.4, 0.8))
+    tasks, work = match_views(ordered, heights, m, matcher, tile_hw, adaptation, client, work_path,
+                              progress.sub(0.06 if adaptation is None else 0.4, 0.8))
     timings["height_maps"] = time.perf_counter() - t1
     progress.check()
 
     t2 = time.perf_counter()
     min_confidence = m.min_confidence if fusion.min_confidence is None else fusion.min_confidence
-    fused = fuse_and_write(ordered, maps, out_dsm, res, out_crs, min_confidence, fusion, out_points,
-                           progress.sub(0.8, 1.0))
+    rasters, valid = tiles_to_rasters(ordered, tasks, work, os.path.join(work.path, "maps"), progress=progress)
+    maps = [MapRasters(v, r["height"], r["confidence"], r.get("sigma")) for v, r in zip(ordered, rasters)]
+    fused = fuse_rasters(maps, out_dsm, res, out_crs, min_confidence, os.path.join(work.path, "fusion"), fusion,
+                         out_points, max_memory_gb, progress.sub(0.8, 0.97), client=client)
     if out_height_maps:
         write_height_maps(out_height_maps, ordered, [
-            {"height": r.height, "confidence": r.confidence, "sigma": r.sigma, "fused": f}
-            for r, f in zip(maps, fused.fused)], progress)
+            {**r, "fused": f} for r, f in zip(rasters, fused.fused)], progress)
     timings["fusion"] = time.perf_counter() - t2
     summary = {
         "views": [{"path": v.path, "zenith_deg": round(v.zenith, 4), "size": [v.width, v.height],
-                   "height_map_valid": float(np.isfinite(r.height).mean()),
-                   "consistent": float(np.isfinite(f).mean()), "rescued": share}
-                  for v, r, f, share in zip(ordered, maps, fused.fused, fused.rescued)],
+                   "height_map_valid": share_valid, "consistent": share_kept, "rescued": share}
+                  for v, share_valid, share_kept, share in zip(ordered, valid, fused.consistent, fused.rescued)],
         "reference": ordered[0].path, "method": m.name, "method_automatic": is_auto(matcher.method),
         "reference_gsd_m": round(gsd, 4), "device": m.device,
         "min_confidence": min_confidence, "height_range_m": list(heights),

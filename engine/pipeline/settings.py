@@ -18,6 +18,14 @@ from ..matching import GCCCParams
 MEDIAN_GROUND_M = 2.5
 
 
+def median_for_gsd(gsd: float) -> int:
+    """The height maps' median size: an odd number of pixels spanning about MEDIAN_GROUND_M on
+    the ground (1 = none at ZY-3's 2.1 m; 5 at Pléiades' 0.5 m)."""
+    from ..rpc.geodesy import odd_pixels_spanning
+
+    return odd_pixels_spanning(MEDIAN_GROUND_M, gsd)
+
+
 def _whole(value, name: str, minimum: int) -> int:
     """``value`` as an int when it is a whole number ≥ ``minimum`` (numpy integers too)."""
     if isinstance(value, bool) or not isinstance(value, numbers.Integral) or value < minimum:

@@ -1,8 +1,9 @@
 """Matching as tasks: one (reference view, tile) a task, its result a file in a work folder.
 
-A task carries only what a process elsewhere can use: image paths, RPC models, the tile window, the height range and the matcher's settings — never an open
-dataset or a model. :func:`run_tile_task` is what a worker runs: it builds the matcher once per
-process (:func:`cached_matcher`), matches the tile and writes the tile's core to the work folder
+A task carries only what a process elsewhere can use: image paths, RPC models, the tile window,
+the height range and the matcher's settings — never an open dataset or a model.
+:func:`run_tile_task` is what a worker runs: it builds the matcher once per process
+(:func:`cached_matcher`), matches the tile and writes the tile's core to the work folder
 (atomically: a tile file is complete or absent). The work folder's ``run.json`` holds a key over
 everything that decides the tiles (views, RPCs, heights, matcher, weights, tile size, plugin
 version), so a run that was killed resumes from the tiles it finished, and a changed run starts
@@ -12,6 +13,7 @@ Shapes: tile arrays (core rows, core cols) float32; heights metres; pixel conven
 """
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import hashlib
 import json
@@ -62,13 +64,18 @@ class ViewRef:
     def view(self) -> View:
         """The view, its RPC shared by every task of this process that carries the same one: an
         RPC fits its inverse on first use, and a fresh copy per task would fit it again."""
-        key = hashlib.sha1(json.dumps([self.path, sorted(self.rpc.to_gdal_metadata().items())]).encode()).hexdigest()
+        key = hashlib.sha256(json.dumps([self.path, sorted(self.rpc.to_gdal_metadata().items())]).encode()).hexdigest()
         rpc = _RPCS.setdefault(key, self.rpc)
         return View(self.path, rpc, self.width, self.height)
 
 
 #: RPC models of the views this process has matched, by path and coefficients (:meth:`ViewRef.view`)
 _RPCS: dict[str, RPCModel] = {}
+
+
+def shared_view(view: View) -> View:
+    """``view`` with the RPC this process already holds for it (:meth:`ViewRef.view`)."""
+    return ViewRef.of(view).view()
 
 
 @dataclasses.dataclass(frozen=True)
@@ -222,6 +229,50 @@ def assemble(view: View, tasks: Sequence[TileTask], results: Sequence[Optional[d
                 out.sigma = np.full(full, np.nan, np.float32)
             out.sigma[a:b, c:d] = arrays["sigma"]
     return out
+
+
+def tiles_to_rasters(views: Sequence[View], tasks: Sequence[TileTask], work: WorkFolder, folder: str,
+                     names: Optional[Sequence[str]] = None, nodata: Optional[float] = None,
+                     with_rpc: bool = False, progress=None) -> tuple[list[dict], list[float]]:
+    """Each view's tiles (in ``work``) as height, confidence and (where the matcher gave one) σ
+    rasters in ``folder``, tile core by tile core: ``<name>_<kind>.tif`` with ``names`` (default
+    ``v<i>``), ``nodata`` (None: NaN, a work raster) and the view's RPC attached when
+    ``with_rpc`` (each written atomically then). Returns ({kind: path} per view, the share of
+    each view's pixels with a height)."""
+    from ..geotiff import geotiff_writer
+
+    os.makedirs(folder, exist_ok=True)
+    paths, valid = [], []
+    for i, v in enumerate(views):
+        mine = [t for t in tasks if t.view_index == i]
+        files = [work.tile_path(t.view_index, t.tile_index) for t in mine]
+        has_sigma = False
+        for f in files:
+            if os.path.exists(f):
+                with np.load(f) as z:
+                    has_sigma = "sigma" in z.files
+                break
+        kinds = ("height", "confidence", "sigma") if has_sigma else ("height", "confidence")
+        name = names[i] if names else f"v{i}"
+        out = {k: os.path.join(folder, f"{name}_{k}.tif") for k in kinds}
+        rpc = v.rpc.to_gdal_metadata() if with_rpc else None
+        count = 0
+        with contextlib.ExitStack() as stack:
+            writers = {k: stack.enter_context(geotiff_writer(p, v.width, v.height, rpc=rpc, nodata=nodata,
+                                                             atomic=with_rpc)) for k, p in out.items()}
+            for t in mine:
+                if progress is not None:
+                    progress.check()
+                arrays = work.load(t)
+                if arrays is None:
+                    continue
+                (a, _), (c, _) = t.tile.core_rows, t.tile.core_cols
+                for k, write in writers.items():
+                    write(arrays[k], a, c)
+                count += int(np.isfinite(arrays["height"]).sum())
+        paths.append(out)
+        valid.append(count / (v.width * v.height))
+    return paths, valid
 
 
 def _file_stamp(path: Optional[str]) -> Optional[list]:

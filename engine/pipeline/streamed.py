@@ -1,0 +1,318 @@
+"""Fusion through windows of per-view rasters: memory bounded by blocks, not by the scene.
+
+The height maps (and confidences, σ) are rasters on disk — the work folder's, assembled from the
+matching tiles, or a user's edited ones. Each stage reads them block by block:
+
+1. the median (:func:`..fusion.median.nan_median_filter`) of each block with a margin of half the
+   window, so that every pixel sees the neighbours it sees in the whole map;
+2. the consistency filter (:func:`.consistency.consistent_pixels`) of each block, reading of
+   every other view only the window its pixels reproject into;
+3. the points of each block of the fused maps, into the DSM's :class:`..fusion.Rasterizer` and
+   the LAS writer.
+
+The blocks' side follows the memory allowed (:func:`block_side`). The result equals that of the
+same stages on whole maps in memory: each pixel's computation is its own.
+
+Pixel convention RPC native; heights metres; rasters float32, NaN (or their nodata) = none.
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+import os
+from typing import Iterator, Optional, Sequence
+
+import numpy as np
+from scipy import ndimage
+
+from ..errors import PipelineError
+from ..fusion import DSMGrid, Rasterizer, fill_holes, iter_points
+from ..fusion.las import LasWriter
+from ..fusion.median import nan_median_filter
+from ..geotiff import geotiff_writer, read_window, write_geotiff
+from ..progress import Progress
+from ..requirements import require
+from ..views import View, ground_sampling_distance
+from .consistency import consistent_pixels
+from .settings import FusionSettings, median_for_gsd
+
+NODATA = -9999.0
+#: working bytes of a block pixel in the consistency filter (float64 temporaries of its rays)
+BYTES_PER_BLOCK_PIXEL = 400
+
+
+@dataclasses.dataclass
+class MapRasters:
+    """One view's maps on disk: its :class:`..views.View` (RPC, size) and raster paths; no
+    confidence raster = confidence 1 everywhere, no σ raster = no uncertainty rescue."""
+
+    view: View
+    height: str
+    confidence: Optional[str] = None
+    sigma: Optional[str] = None
+
+
+@dataclasses.dataclass
+class StreamedFusion:
+    """What :func:`fuse_rasters` made: per view the fused raster, the share of its pixels
+    consistent and the share only the rescue kept; the points; the DSM's grid and array; the
+    median applied; the rescue's settings (None when it did not run)."""
+
+    fused: list[str]
+    consistent: list[float]
+    rescued: list[float]
+    points: int
+    grid: DSMGrid
+    dsm: np.ndarray
+    median: int
+    uncertainty_rescue: Optional[dict]
+
+
+def block_side(max_memory_gb: float) -> int:
+    """The side (pixels, a multiple of 256 in [256, 4096]) of a square block whose consistency
+    temporaries take an eighth of ``max_memory_gb``."""
+    side = math.sqrt(max_memory_gb * 1024**3 / 8 / BYTES_PER_BLOCK_PIXEL)
+    return int(min(4096, max(256, side // 256 * 256)))
+
+
+def blocks(rows: int, cols: int, side: int) -> Iterator[tuple[int, int, int, int]]:
+    """(r0, r1, c0, c1) of the blocks covering a rows x cols raster, row by row."""
+    for r0 in range(0, rows, side):
+        for c0 in range(0, cols, side):
+            yield r0, min(rows, r0 + side), c0, min(cols, c0 + side)
+
+
+def raster_sampler(paths: Sequence[Optional[str]]):
+    """A :data:`.consistency.Sampler` of rasters: reads the window the pixels fall in (a pixel's
+    margin around them) and takes the nearest value, as :func:`.consistency.array_sampler` does on
+    the whole map."""
+    def sample(j, rows, cols):
+        r0, c0 = int(np.floor(rows.min())) - 1, int(np.floor(cols.min())) - 1
+        r0, c0 = max(0, r0), max(0, c0)
+        win = read_window(paths[j], r0, int(np.ceil(rows.max())) + 2, c0, int(np.ceil(cols.max())) + 2)
+        return ndimage.map_coordinates(win, [rows - r0, cols - c0], order=0, mode="nearest")
+    return sample
+
+
+def median_rasters(maps: Sequence[MapRasters], size: int, work: str, side: int,
+                   progress: Progress) -> list[str]:
+    """Each view's height raster through a ``size`` x ``size`` NaN-aware median, block by block
+    (a margin of size // 2 around each), into ``work``; returns the paths."""
+    require("torch", f"the {size} x {size} median of the height maps (median_size 1 skips it)")
+    m = size // 2
+    out = []
+    for i, mr in enumerate(maps):
+        v = mr.view
+        path = os.path.join(work, f"median_v{i}.tif")
+        with geotiff_writer(path, v.width, v.height, atomic=False) as write:
+            for r0, r1, c0, c1 in blocks(v.height, v.width, side):
+                progress.check()
+                a0, b0 = max(0, r0 - m), max(0, c0 - m)
+                block = read_window(mr.height, a0, r1 + m, b0, c1 + m)
+                med = nan_median_filter(block, size)
+                write(med[r0 - a0:r0 - a0 + (r1 - r0), c0 - b0:c0 - b0 + (c1 - c0)], r0, c0)
+            progress((i + 1) / len(maps))
+        out.append(path)
+    return out
+
+
+@dataclasses.dataclass(frozen=True)
+class BlockJob:
+    """The consistency filter of one block (r0, r1, c0, c1) of view ``i``: everything a worker
+    needs (views with their RPCs, raster paths, thresholds), nothing open."""
+
+    i: int
+    block: tuple[int, int, int, int]
+    views: tuple[View, ...]
+    heights: tuple[str, ...]
+    confidence: Optional[str]
+    sigmas: Optional[tuple[str, ...]]
+    min_confidence: float
+    fusion: FusionSettings
+    max_own_sigma: float
+
+
+def fuse_block(job: BlockJob) -> tuple[np.ndarray, int, int, float, float]:
+    """(the block's fused heights (NaN = rejected), pixels kept, pixels only the rescue kept,
+    lowest and highest fused height (inf, −inf without any))."""
+    from .tiles import shared_view
+
+    views = [shared_view(v) for v in job.views]
+    r0, r1, c0, c1 = job.block
+    h = read_window(job.heights[job.i], r0, r1, c0, c1)
+    c = read_window(job.confidence, r0, r1, c0, c1) if job.confidence else np.ones_like(h)
+    ok = np.isfinite(h) & (c >= job.min_confidence)  # photometric filter
+    fused = np.full(h.shape, np.nan, np.float32)
+    rr, cc = np.nonzero(ok)
+    if rr.size == 0:
+        return fused, 0, 0, np.inf, -np.inf
+    rescue = job.sigmas is not None
+    own = read_window(job.sigmas[job.i], r0, r1, c0, c1)[rr, cc] if rescue else None
+    value, keep, saved = consistent_pixels(job.i, views, rr + r0, cc + c0, h[rr, cc].astype(np.float64), own,
+                                           raster_sampler(job.heights),
+                                           raster_sampler(job.sigmas) if rescue else None, job.fusion,
+                                           job.max_own_sigma)
+    fused[rr[keep], cc[keep]] = value[keep].astype(np.float32)
+    if not keep.any():
+        return fused, 0, 0, np.inf, -np.inf
+    fk = fused[rr[keep], cc[keep]]
+    return fused, int(keep.sum()), int(saved.sum()), float(fk.min()), float(fk.max())
+
+
+def run_block_task(job: BlockJob, path: str) -> tuple[int, int, float, float]:
+    """What a worker runs: :func:`fuse_block`, its array saved to ``path`` (.npy, atomically)."""
+    fused, kept, saved, lo, hi = fuse_block(job)
+    tmp = f"{path[:-4]}.tmp-{os.getpid()}.npy"
+    np.save(tmp, fused)
+    os.replace(tmp, path)
+    return kept, saved, lo, hi
+
+
+def _run_blocks(jobs: Sequence[BlockJob], client, work: str, progress: Progress) -> list:
+    """Every job's (fused array or a loader of it, kept, saved, lo, hi), in-process or as the
+    tasks of ``client`` (their arrays in ``work``/blocks; a cancellation cancels them)."""
+    if client is None:
+        out = []
+        for n, job in enumerate(jobs):
+            progress.check()
+            progress(n / max(len(jobs), 1))
+            out.append(fuse_block(job))
+        return out
+    from distributed import as_completed
+
+    folder = os.path.join(work, "blocks")
+    os.makedirs(folder, exist_ok=True)
+    paths = [os.path.join(folder, f"v{j.i}_r{j.block[0]}_c{j.block[2]}.npy") for j in jobs]
+    futures = [client.submit(run_block_task, j, p, pure=False) for j, p in zip(jobs, paths)]
+    try:
+        for n, _ in enumerate(as_completed(futures), start=1):
+            progress.check()
+            progress(n / len(futures), f"{n} of {len(futures)} fusion blocks on the cluster")
+        stats = client.gather(futures)
+    except BaseException:
+        client.cancel(futures)
+        raise
+    return [((lambda p=p: np.load(p)), *st) for p, st in zip(paths, stats)]
+
+
+def _superset_grid(views: Sequence[View], ranges: Sequence[Optional[tuple[float, float]]], transformer,
+                   resolution: float) -> DSMGrid:
+    """A grid (aligned on multiples of the resolution) containing every point the fused maps can
+    give: the image outlines at each map's lowest and highest height."""
+    xs, ys = [], []
+    for v, rng in zip(views, ranges):
+        if rng is None:
+            continue
+        for z in rng:
+            ring = v.rpc.footprint(z, points_per_edge=32)
+            x, y = transformer.transform(ring[:, 0], ring[:, 1])
+            xs.append(np.asarray(x)), ys.append(np.asarray(y))
+    if not xs:
+        raise PipelineError("no pixel passed the consistency filter: nothing to rasterize "
+                            "(check the views' overlap and the height range)")
+    x, y = np.concatenate(xs), np.concatenate(ys)
+    pad = 2 * resolution
+    return DSMGrid.covering(np.array([x.min() - pad, x.max() + pad]),
+                            np.array([y.min() - pad, y.max() + pad]), resolution)
+
+
+def fuse_rasters(maps: Sequence[MapRasters], out_dsm: str, resolution: float, out_crs, min_confidence: float,
+                 work: str, fusion: FusionSettings = FusionSettings(), out_points: Optional[str] = None,
+                 max_memory_gb: float = 4.0, progress: Optional[Progress] = None,
+                 side: Optional[int] = None, client=None) -> StreamedFusion:
+    """Median, consistency filter, points in ``out_crs``, rasterization, block by block (of
+    ``side`` pixels; None = :func:`block_side` of ``max_memory_gb``); writes the DSM (and the
+    LAS) atomically, and the intermediate rasters into the folder ``work`` (on storage every
+    worker sees where ``client``, a ``distributed.Client``, runs the consistency blocks as its
+    tasks). The uncertainty rescue runs when every view has a σ raster (the network's)."""
+    from pyproj import Transformer
+
+    progress = progress or Progress()
+    views = [m.view for m in maps]
+    os.makedirs(work, exist_ok=True)
+    side = block_side(max_memory_gb) if side is None else int(side)
+    gsd = ground_sampling_distance(views[0], views[0].rpc.height_off)
+    median = median_for_gsd(gsd) if fusion.median_size is None else fusion.median_size
+    heights = [m.height for m in maps]
+    if median > 1:
+        progress(0.0, f"{median} x {median} median of the height maps")
+        heights = median_rasters(maps, median, work, side, progress.sub(0.0, 0.1))
+    progress.check()
+    progress(0.1, "consistency filter")
+    max_own_sigma = fusion.rescue_max_sigma_gsd * gsd
+    rescue_on = max_own_sigma > 0 and all(m.sigma for m in maps)
+    rescue = {"max_own_sigma_m": round(fusion.rescue_max_sigma_gsd * gsd, 4),
+              "sigma_factor": fusion.rescue_sigma_factor} if rescue_on else None
+    stage = progress.sub(0.1, 0.5)
+    sigmas = tuple(m.sigma for m in maps) if rescue_on else None
+    jobs = [BlockJob(i, b, tuple(views), tuple(heights), mr.confidence, sigmas, float(min_confidence), fusion,
+                     float(max_own_sigma))
+            for i, mr in enumerate(maps) for b in blocks(mr.view.height, mr.view.width, side)]
+    results = _run_blocks(jobs, client, work, stage)
+    fused_paths, consistent, rescued, ranges = [], [], [], []
+    for i, v in enumerate(views):
+        path = os.path.join(work, f"fused_v{i}.tif")
+        kept = saved_total = 0
+        lo, hi = np.inf, -np.inf
+        with geotiff_writer(path, v.width, v.height, atomic=False) as write:
+            for job, (fused, k, sv, blo, bhi) in zip(jobs, results):
+                if job.i != i:
+                    continue
+                progress.check()
+                write(fused() if callable(fused) else fused, job.block[0], job.block[2])
+                kept, saved_total, lo, hi = kept + k, saved_total + sv, min(lo, blo), max(hi, bhi)
+        fused_paths.append(path)
+        consistent.append(kept / (v.width * v.height))
+        rescued.append(saved_total / (v.width * v.height))
+        ranges.append((lo, hi) if kept else None)
+    to_out = Transformer.from_crs("EPSG:4326", out_crs, always_xy=True)
+    grid = _superset_grid(views, ranges, to_out, resolution)
+    # rescued points are rasterized with the others (docs/pipeline.md: filling only the cells no
+    # consistent point reaches was measured and did worse)
+    raster = Rasterizer(grid, fusion.aggregation)
+    writer = LasWriter(out_points, grid, out_crs.to_wkt()) if out_points else None
+    progress(0.5, "rasterizing")
+    stage = progress.sub(0.5, 0.95)
+    try:
+        for i, (v, path) in enumerate(zip(views, fused_paths)):
+            for r0, r1, c0, c1 in blocks(v.height, v.width, side):
+                stage((i + r0 / v.height) / len(views))
+                block = read_window(path, r0, r1, c0, c1)
+                for x, y, z in iter_points(block, v.rpc, to_out, row0=r0, col0=c0):
+                    stage.check()
+                    raster.add(x, y, z)
+                    if writer is not None:
+                        writer.add(x, y, z)
+        if raster.points == 0:
+            raise PipelineError("no pixel passed the consistency filter: nothing to rasterize "
+                                "(check the views' overlap and the height range)")
+        progress.check()
+        dsm, grid = raster.result()
+        if fusion.fill_holes_cells:
+            dsm = fill_holes(dsm, fusion.fill_holes_cells)
+        progress.check()
+        write_geotiff(out_dsm, np.where(np.isfinite(dsm), dsm, NODATA).astype(np.float32),
+                      geotransform=grid.geotransform(), wkt=out_crs.to_wkt(), nodata=NODATA, overviews=True)
+        if writer is not None:
+            writer.close()
+    except BaseException:
+        if writer is not None:
+            writer.abort()
+        raise
+    return StreamedFusion(fused_paths, consistent, rescued, int(raster.points), grid, dsm, median, rescue)
+
+
+def copy_raster(src: str, dst: str, rpc: dict, side: int = 2048, progress: Optional[Progress] = None) -> str:
+    """``src`` (float32, NaN = none) as a GeoTIFF in image geometry with ``rpc`` attached and
+    nodata −9999, block by block and atomically; returns ``dst``."""
+    from osgeo import gdal
+
+    ds = gdal.Open(src)
+    width, height = ds.RasterXSize, ds.RasterYSize
+    ds = None
+    with geotiff_writer(dst, width, height, rpc=rpc, nodata=NODATA) as write:
+        for r0, r1, c0, c1 in blocks(height, width, side):
+            if progress is not None:
+                progress.check()
+            write(read_window(src, r0, r1, c0, c1), r0, c0)
+    return dst
