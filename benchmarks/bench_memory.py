@@ -27,15 +27,16 @@ import_package()
 
 RUN = textwrap.dedent("""
     import importlib.util, json, resource, sys, time
-    root, maps, out, gb = sys.argv[1], json.loads(sys.argv[2]), sys.argv[3], float(sys.argv[4])
+    root, maps, out = sys.argv[1], json.loads(sys.argv[2]), sys.argv[3]
+    gb, median = float(sys.argv[4]), int(sys.argv[5])
     spec = importlib.util.spec_from_file_location("tcsatmvs", root + "/__init__.py", submodule_search_locations=[root])
     mod = importlib.util.module_from_spec(spec); sys.modules["tcsatmvs"] = mod; spec.loader.exec_module(mod)
-    from tcsatmvs.engine.pipeline import fuse_height_maps
+    from tcsatmvs.engine.pipeline import FusionSettings, fuse_height_maps
     import inspect
     kw = {"max_memory_gb": gb} if "max_memory_gb" in inspect.signature(fuse_height_maps).parameters else {}
     base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
     t = time.perf_counter()
-    s = fuse_height_maps(maps, out, **kw)
+    s = fuse_height_maps(maps, out, fusion=FusionSettings(median_size=median), **kw)
     print(json.dumps({"seconds": time.perf_counter() - t, "points": s["points"],
                       "peak_gib": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024**2,
                       "before_gib": base / 1024**2}))
@@ -48,6 +49,9 @@ def main() -> None:
     ap.add_argument("--factor", type=int, default=10)
     ap.add_argument("--seed", type=int, default=101)
     ap.add_argument("--max-memory-gb", type=float, default=2.0)
+    ap.add_argument("--median", type=int, default=5,
+                    help="the height maps' median (odd; 5 as at Pléiades' 0.5 m: the resampled maps' own GSD "
+                         "would ask for 13 x 13)")
     ap.add_argument("--peer-rev", default="af6c963", help="the commit of the in-memory fusion ('' = none)")
     args = ap.parse_args()
 
@@ -76,7 +80,7 @@ def main() -> None:
             maps.append(dst)
         w = gdal.Open(maps[0]).RasterXSize
         print(f"{len(maps)} height maps of {w}² pixels ({args.size}² scene x {args.factor}), "
-              f"MAX_MEMORY_GB {args.max_memory_gb}")
+              f"MAX_MEMORY_GB {args.max_memory_gb}, median {args.median} x {args.median}", flush=True)
         runs = [("this checkout (block by block)", str(ROOT))]
         if args.peer_rev:
             peer = Path(tmp) / "peer"
@@ -88,8 +92,8 @@ def main() -> None:
         results = []
         for label, root in runs:
             dsm = str(Path(tmp) / f"dsm_{len(results)}.tif")
-            proc = subprocess.run([sys.executable, "-c", RUN, root, json.dumps(maps), dsm, str(args.max_memory_gb)],
-                                  capture_output=True, text=True)
+            proc = subprocess.run([sys.executable, "-c", RUN, root, json.dumps(maps), dsm, str(args.max_memory_gb),
+                                   str(args.median)], capture_output=True, text=True)
             if proc.returncode != 0:
                 print(f"{label}: failed\n{proc.stderr[-2000:]}")
                 continue
@@ -98,7 +102,8 @@ def main() -> None:
             results.append((label, r))
             verdict = "within" if r["peak_gib"] <= args.max_memory_gb else "ABOVE"
             print(f"{label}: peak RSS {r['peak_gib']:.2f} GiB ({verdict} {args.max_memory_gb} GB; "
-                  f"{r['before_gib']:.2f} GiB before the fusion), {r['seconds']:.0f} s, {r['points']} points")
+                  f"{r['before_gib']:.2f} GiB before the fusion), {r['seconds']:.0f} s, {r['points']} points",
+                  flush=True)
         if len(results) == 2:
             (_, a), (_, b) = results
             print(f"peak ratio {a['peak_gib'] / b['peak_gib']:.2f}, time ratio {a['seconds'] / b['seconds']:.2f}")

@@ -17,6 +17,7 @@ Pixel convention RPC native; heights metres; rasters float32, NaN (or their noda
 """
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import math
 import os
@@ -168,31 +169,34 @@ def run_block_task(job: BlockJob, path: str) -> tuple[int, int, float, float]:
     return kept, saved, lo, hi
 
 
-def _run_blocks(jobs: Sequence[BlockJob], client, work: str, progress: Progress) -> list:
-    """Every job's (fused array or a loader of it, kept, saved, lo, hi), in-process or as the
-    tasks of ``client`` (their arrays in ``work``/blocks; a cancellation cancels them)."""
+def _run_blocks(jobs: Sequence[BlockJob], client, work: str, progress: Progress) -> Iterator:
+    """(job, (fused array, kept, saved, lo, hi)) of every job as it is done, in-process or as the
+    tasks of ``client`` (their arrays through ``work``/blocks; a cancellation cancels them)."""
     if client is None:
-        out = []
         for n, job in enumerate(jobs):
             progress.check()
             progress(n / max(len(jobs), 1))
-            out.append(fuse_block(job))
-        return out
+            yield job, fuse_block(job)
+        return
     from distributed import as_completed
 
     folder = os.path.join(work, "blocks")
     os.makedirs(folder, exist_ok=True)
     paths = [os.path.join(folder, f"v{j.i}_r{j.block[0]}_c{j.block[2]}.npy") for j in jobs]
     futures = [client.submit(run_block_task, j, p, pure=False) for j, p in zip(jobs, paths)]
+    index = {f.key: k for k, f in enumerate(futures)}
     try:
-        for n, _ in enumerate(as_completed(futures), start=1):
+        for n, future in enumerate(as_completed(futures), start=1):
+            kept, saved, lo, hi = future.result()
             progress.check()
             progress(n / len(futures), f"{n} of {len(futures)} fusion blocks on the cluster")
-        stats = client.gather(futures)
+            k = index[future.key]
+            fused = np.load(paths[k])
+            os.unlink(paths[k])
+            yield jobs[k], (fused, kept, saved, lo, hi)
     except BaseException:
         client.cancel(futures)
         raise
-    return [((lambda p=p: np.load(p)), *st) for p, st in zip(paths, stats)]
 
 
 def _superset_grid(views: Sequence[View], ranges: Sequence[Optional[tuple[float, float]]], transformer,
@@ -248,23 +252,20 @@ def fuse_rasters(maps: Sequence[MapRasters], out_dsm: str, resolution: float, ou
     jobs = [BlockJob(i, b, tuple(views), tuple(heights), mr.confidence, sigmas, float(min_confidence), fusion,
                      float(max_own_sigma))
             for i, mr in enumerate(maps) for b in blocks(mr.view.height, mr.view.width, side)]
-    results = _run_blocks(jobs, client, work, stage)
-    fused_paths, consistent, rescued, ranges = [], [], [], []
-    for i, v in enumerate(views):
-        path = os.path.join(work, f"fused_v{i}.tif")
-        kept = saved_total = 0
-        lo, hi = np.inf, -np.inf
-        with geotiff_writer(path, v.width, v.height, atomic=False) as write:
-            for job, (fused, k, sv, blo, bhi) in zip(jobs, results):
-                if job.i != i:
-                    continue
-                progress.check()
-                write(fused() if callable(fused) else fused, job.block[0], job.block[2])
-                kept, saved_total, lo, hi = kept + k, saved_total + sv, min(lo, blo), max(hi, bhi)
-        fused_paths.append(path)
-        consistent.append(kept / (v.width * v.height))
-        rescued.append(saved_total / (v.width * v.height))
-        ranges.append((lo, hi) if kept else None)
+    fused_paths = [os.path.join(work, f"fused_v{i}.tif") for i in range(len(views))]
+    kept, saved, lo, hi = ([0] * len(views), [0] * len(views), [np.inf] * len(views), [-np.inf] * len(views))
+    with contextlib.ExitStack() as stack:
+        writers = [stack.enter_context(geotiff_writer(p, v.width, v.height, atomic=False))
+                   for p, v in zip(fused_paths, views)]
+        for job, (fused, k, sv, blo, bhi) in _run_blocks(jobs, client, work, stage):
+            progress.check()
+            i = job.i
+            writers[i](fused, job.block[0], job.block[2])  # each block written as it comes: no whole map held
+            kept[i], saved[i], lo[i], hi[i] = kept[i] + k, saved[i] + sv, min(lo[i], blo), max(hi[i], bhi)
+    sizes = [v.width * v.height for v in views]
+    consistent = [k / n for k, n in zip(kept, sizes)]
+    rescued = [sv / n for sv, n in zip(saved, sizes)]
+    ranges = [(a, b) if k else None for k, a, b in zip(kept, lo, hi)]
     to_out = Transformer.from_crs("EPSG:4326", out_crs, always_xy=True)
     grid = _superset_grid(views, ranges, to_out, resolution)
     # rescued points are rasterized with the others (docs/pipeline.md: filling only the cells no
