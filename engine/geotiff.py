@@ -107,6 +107,20 @@ def geotiff_writer(path: str, width: int, height: int, rpc: Optional[dict] = Non
             ds = None
 
 
+@contextlib.contextmanager
+def gdal_cache_limit(max_bytes: int) -> Iterator[None]:
+    """GDAL's raster block cache held to at most ``max_bytes`` inside the block (its default is 5 %
+    of the machine's memory, which a memory bound must count), then restored."""
+    from osgeo import gdal
+
+    before = gdal.GetCacheMax()
+    gdal.SetCacheMax(int(min(before, max(16 * 1024**2, max_bytes))))
+    try:
+        yield
+    finally:
+        gdal.SetCacheMax(before)
+
+
 def read_window(path: str, row0: int, row1: int, col0: int = 0, col1: Optional[int] = None) -> np.ndarray:
     """Rows [row0, row1) and columns [col0, col1) of band 1 as float32, nodata as NaN (the window
     clipped to the raster)."""

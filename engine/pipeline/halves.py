@@ -16,6 +16,7 @@ import numpy as np
 
 from ..atomic import atomic_write_text
 from ..errors import PipelineError, RPCError
+from ..geotiff import gdal_cache_limit
 from ..progress import Progress
 from ..rpc import RPCModel
 from ..views import View, ground_sampling_distance
@@ -59,7 +60,8 @@ def estimate_height_maps(views: Sequence[str], out_folder: str,
     preflight([("adapted model", out_adapted_model)], [("height maps folder", out_folder),
                                                        ("work folder", work_folder)])
     parse_scheduler(scheduler)
-    with open_client(scheduler) as client:  # a cluster that cannot be reached fails here, before any work
+    # a cluster that cannot be reached fails here, before any work; GDAL's block cache counts in the bound
+    with open_client(scheduler) as client, gdal_cache_limit(int(max_memory_gb * 1024**3 / 8)):
         return _estimate(views, out_folder, matcher, adjust, reference, height_range, max_memory_gb, adjust_datum,
                          out_adapted_model, client, work_folder, progress)
 

@@ -19,6 +19,7 @@ import numpy as np
 
 from ..atomic import atomic_write_text
 from ..errors import PipelineError
+from ..geotiff import gdal_cache_limit
 from ..orientation import MODELS as ADJUST_MODELS
 from ..orientation import orient_views
 from ..progress import Progress
@@ -245,7 +246,8 @@ def reconstruct_dsm(
     preflight([("DSM", out_dsm), ("point cloud", out_points), ("adapted model", out_adapted_model)],
               [("height maps folder", out_height_maps), ("work folder", work_folder)], resolution=resolution)
     parse_scheduler(scheduler)
-    with open_client(scheduler) as client:  # a cluster that cannot be reached fails here, before any work
+    # a cluster that cannot be reached fails here, before any work; GDAL's block cache counts in the bound
+    with open_client(scheduler) as client, gdal_cache_limit(int(max_memory_gb * 1024**3 / 8)):
         return _reconstruct(views, out_dsm, matcher, fusion, adjust, reference, adjust_datum, height_range,
                             resolution, crs, max_memory_gb, out_height_maps, out_points, out_adapted_model,
                             scheduler, client, work_folder, progress)

@@ -30,7 +30,7 @@ from ..errors import PipelineError
 from ..fusion import DSMGrid, Rasterizer, fill_holes, iter_points
 from ..fusion.las import LasWriter
 from ..fusion.median import nan_median_filter
-from ..geotiff import geotiff_writer, read_window, write_geotiff
+from ..geotiff import gdal_cache_limit, geotiff_writer, read_window, write_geotiff
 from ..progress import Progress
 from ..requirements import require
 from ..views import View, ground_sampling_distance
@@ -228,10 +228,17 @@ def fuse_rasters(maps: Sequence[MapRasters], out_dsm: str, resolution: float, ou
     ``side`` pixels; None = :func:`block_side` of ``max_memory_gb``); writes the DSM (and the
     LAS) atomically, and the intermediate rasters into the folder ``work`` (on storage every
     worker sees where ``client``, a ``distributed.Client``, runs the consistency blocks as its
-    tasks). The uncertainty rescue runs when every view has a σ raster (the network's)."""
+    tasks). The uncertainty rescue runs when every view has a σ raster (the network's). GDAL's
+    block cache is held to an eighth of ``max_memory_gb`` meanwhile."""
+    with gdal_cache_limit(int(max_memory_gb * 1024**3 / 8)):
+        return _fuse_rasters(maps, out_dsm, resolution, out_crs, min_confidence, work, fusion, out_points,
+                             max_memory_gb, progress or Progress(), side, client)
+
+
+def _fuse_rasters(maps, out_dsm, resolution, out_crs, min_confidence, work, fusion, out_points, max_memory_gb,
+                  progress: Progress, side, client) -> StreamedFusion:
     from pyproj import Transformer
 
-    progress = progress or Progress()
     views = [m.view for m in maps]
     os.makedirs(work, exist_ok=True)
     side = block_side(max_memory_gb) if side is None else int(side)
