@@ -82,13 +82,11 @@ def estimate_all(views: Sequence[View], heights: tuple[float, float], matcher: M
             raise PipelineError("matching on a cluster needs a work folder and a matcher spec")
         run_on_cluster(client, pending, spec, work, progress, done, len(tasks))
     else:
-        refs = {i: v for i, v in enumerate(views)}
         for n, task in enumerate(pending):
             progress.check()
             progress((done + n) / len(tasks), f"height map {task.view_index + 1}/{len(views)}, "
                                               f"tile {task.tile_index + 1}")
-            own = [refs[task.view_index]] + [v for j, v in refs.items() if j != task.view_index]
-            arrays = match_tile(task, matcher, own)
+            arrays = match_tile(task, matcher)
             if work is not None:
                 work.save(task, arrays)
             else:

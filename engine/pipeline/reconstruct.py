@@ -33,7 +33,6 @@ from .settings import FusionSettings, MatcherSettings
 from .streamed import MapRasters, copy_raster, fuse_rasters
 from .tiles import MatcherSpec, WorkFolder, run_key, tile_tasks, tiles_to_rasters
 
-NODATA = -9999.0
 #: the DSM cell when none is given, in reference GSDs (5.25 m for ZY-3's 2.1 m)
 RESOLUTION_GSD = 2.5
 

@@ -136,9 +136,7 @@ class BlockJob:
 def fuse_block(job: BlockJob) -> tuple[np.ndarray, int, int, float, float]:
     """(the block's fused heights (NaN = rejected), pixels kept, pixels only the rescue kept,
     lowest and highest fused height (inf, −inf without any))."""
-    from .tiles import shared_view
-
-    views = [shared_view(v) for v in job.views]
+    views = job.views
     r0, r1, c0, c1 = job.block
     h = read_window(job.heights[job.i], r0, r1, c0, c1)
     c = read_window(job.confidence, r0, r1, c0, c1) if job.confidence else np.ones_like(h)

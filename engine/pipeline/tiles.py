@@ -62,20 +62,7 @@ class ViewRef:
         return cls(view.path, view.rpc, view.width, view.height)
 
     def view(self) -> View:
-        """The view, its RPC shared by every task of this process that carries the same one: an
-        RPC fits its inverse on first use, and a fresh copy per task would fit it again."""
-        key = hashlib.sha256(json.dumps([self.path, sorted(self.rpc.to_gdal_metadata().items())]).encode()).hexdigest()
-        rpc = _RPCS.setdefault(key, self.rpc)
-        return View(self.path, rpc, self.width, self.height)
-
-
-#: RPC models of the views this process has matched, by path and coefficients (:meth:`ViewRef.view`)
-_RPCS: dict[str, RPCModel] = {}
-
-
-def shared_view(view: View) -> View:
-    """``view`` with the RPC this process already holds for it (:meth:`ViewRef.view`)."""
-    return ViewRef.of(view).view()
+        return View(self.path, self.rpc, self.width, self.height)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -115,11 +102,10 @@ def cached_matcher(spec: MatcherSpec) -> Matcher:
     return _MATCHERS[spec]
 
 
-def match_tile(task: TileTask, matcher: Matcher, views: Optional[Sequence[View]] = None) -> Optional[dict]:
+def match_tile(task: TileTask, matcher: Matcher) -> Optional[dict]:
     """{"height", "confidence", "sigma" (or None)} of the tile's core, or None when no source
-    window reaches it. ``views``: the task's views already built (ref first), to save rebuilding
-    their RPCs in-process."""
-    ref, *sources = views if views is not None else [task.ref.view()] + [s.view() for s in task.sources]
+    window reaches it."""
+    ref, *sources = [task.ref.view()] + [s.view() for s in task.sources]
     tile = task.tile
     imgs, rpcs = [], []
     for src in sources:
