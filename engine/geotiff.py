@@ -71,11 +71,12 @@ def write_geotiff(
 @contextlib.contextmanager
 def geotiff_writer(path: str, width: int, height: int, rpc: Optional[dict] = None, nodata: Optional[float] = None,
                    geotransform: Optional[tuple] = None, wkt: Optional[str] = None,
-                   atomic: bool = True) -> Iterator[Callable[[np.ndarray, int, int], None]]:
+                   atomic: bool = True, overviews: bool = False) -> Iterator[Callable[[np.ndarray, int, int], None]]:
     """A float32 single-band GeoTIFF (tiled, DEFLATE) written window by window: yields
     ``write(block, row0, col0)``; NaN in a block becomes ``nodata`` where one is given (else NaN is
     the nodata value). Complete or absent at ``path`` (``atomic``; a work file may be written in
-    place). Windows never written read as nodata."""
+    place). Windows never written read as nodata. ``overviews``: internal overviews (average)
+    built once every window is written (GDAL reads the raster for them block by block)."""
     from osgeo import gdal
 
     gdal.UseExceptions()
@@ -101,6 +102,10 @@ def geotiff_writer(path: str, width: int, height: int, rpc: Optional[dict] = Non
 
         try:
             yield write
+            if overviews:
+                factors = [f for f in (2, 4, 8, 16, 32) if min(int(width), int(height)) // f >= 64]
+                if factors:
+                    ds.BuildOverviews("AVERAGE", factors)
             ds.FlushCache()
         finally:
             band = None
@@ -119,6 +124,13 @@ def gdal_cache_limit(max_bytes: int) -> Iterator[None]:
         yield
     finally:
         gdal.SetCacheMax(before)
+
+
+def blocks(rows: int, cols: int, side: int) -> Iterator[tuple[int, int, int, int]]:
+    """(r0, r1, c0, c1) of the square blocks (windows) covering a rows x cols raster, row by row."""
+    for r0 in range(0, rows, side):
+        for c0 in range(0, cols, side):
+            yield r0, min(rows, r0 + side), c0, min(cols, c0 + side)
 
 
 def read_window(path: str, row0: int, row1: int, col0: int = 0, col1: Optional[int] = None) -> np.ndarray:

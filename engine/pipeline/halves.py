@@ -209,7 +209,7 @@ def fuse_height_maps(height_maps: Sequence[str], out_dsm: str, confidences: Opti
     summary = {"height_maps": list(height_maps), "points": fused.points, "crs": out_crs.to_string(),
                "resolution_m": res, "aggregation": fusion.aggregation,
                "uncertainty_rescue": fused.uncertainty_rescue, "dsm": out_dsm,
-               "dsm_valid_cells": float(np.isfinite(fused.dsm).mean())}
+               "dsm_valid_cells": fused.valid_cells}
     atomic_write_text(os.path.splitext(out_dsm)[0] + ".json", json.dumps(summary, indent=2))
     progress(1.0, "done")
     return summary

@@ -15,8 +15,6 @@ import os
 import time
 from typing import Callable, Optional, Sequence
 
-import numpy as np
-
 from ..atomic import atomic_write_text
 from ..errors import PipelineError
 from ..geotiff import gdal_cache_limit
@@ -300,7 +298,7 @@ def _reconstruct(views, out_dsm, matcher, fusion, adjust, reference, adjust_datu
         "tile_size": list(tile_hw), "scheduler": scheduler or None, "points": fused.points, "crs": out_crs.to_string(),
         "resolution_m": res, "aggregation": fusion.aggregation, "median_size": fused.median,
         "uncertainty_rescue": fused.uncertainty_rescue, "dsm": out_dsm,
-        "dsm_size": [fused.grid.cols, fused.grid.rows], "dsm_valid_cells": float(np.isfinite(fused.dsm).mean()),
+        "dsm_size": [fused.grid.cols, fused.grid.rows], "dsm_valid_cells": fused.valid_cells,
         "timings_s": timings,
     }
     save_adapted(m, adaptation, ordered, heights)

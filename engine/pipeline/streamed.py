@@ -7,8 +7,8 @@ matching tiles, or a user's edited ones. Each stage reads them block by block:
    window, so that every pixel sees the neighbours it sees in the whole map;
 2. the consistency filter (:func:`.consistency.consistent_pixels`) of each block, reading of
    every other view only the window its pixels reproject into;
-3. the points of each block of the fused maps, into the DSM's :class:`..fusion.Rasterizer` and
-   the LAS writer.
+3. the rasterization, tile by tile of the DSM (:mod:`.dsm_tiles`), reading of each fused map
+   only the window a tile covers, and the LAS writer.
 
 The blocks' side follows the memory allowed (:func:`block_side`). The result equals that of the
 same stages on whole maps in memory: each pixel's computation is its own.
@@ -27,14 +27,15 @@ import numpy as np
 from scipy import ndimage
 
 from ..errors import PipelineError
-from ..fusion import DSMGrid, Rasterizer, fill_holes, iter_points
+from ..fusion import DSMGrid
 from ..fusion.las import LasWriter
 from ..fusion.median import nan_median_filter
-from ..geotiff import gdal_cache_limit, geotiff_writer, read_window, write_geotiff
+from ..geotiff import blocks, gdal_cache_limit, geotiff_writer, read_window
 from ..progress import Progress
 from ..requirements import require
 from ..views import View, ground_sampling_distance
 from .consistency import consistent_pixels
+from .dsm_tiles import rasterize_tiles, write_dsm
 from .settings import FusionSettings, median_for_gsd
 
 NODATA = -9999.0
@@ -56,15 +57,15 @@ class MapRasters:
 @dataclasses.dataclass
 class StreamedFusion:
     """What :func:`fuse_rasters` made: per view the fused raster, the share of its pixels
-    consistent and the share only the rescue kept; the points; the DSM's grid and array; the
-    median applied; the rescue's settings (None when it did not run)."""
+    consistent and the share only the rescue kept; the points; the DSM's grid and the share of its
+    cells holding a height; the median applied; the rescue's settings (None when it did not run)."""
 
     fused: list[str]
     consistent: list[float]
     rescued: list[float]
     points: int
     grid: DSMGrid
-    dsm: np.ndarray
+    valid_cells: float
     median: int
     uncertainty_rescue: Optional[dict]
 
@@ -74,13 +75,6 @@ def block_side(max_memory_gb: float) -> int:
     temporaries take an eighth of ``max_memory_gb``."""
     side = math.sqrt(max_memory_gb * 1024**3 / 8 / BYTES_PER_BLOCK_PIXEL)
     return int(min(4096, max(256, side // 256 * 256)))
-
-
-def blocks(rows: int, cols: int, side: int) -> Iterator[tuple[int, int, int, int]]:
-    """(r0, r1, c0, c1) of the blocks covering a rows x cols raster, row by row."""
-    for r0 in range(0, rows, side):
-        for c0 in range(0, cols, side):
-            yield r0, min(rows, r0 + side), c0, min(cols, c0 + side)
 
 
 def raster_sampler(paths: Sequence[Optional[str]]):
@@ -275,37 +269,24 @@ def _fuse_rasters(maps, out_dsm, resolution, out_crs, min_confidence, work, fusi
     grid = _superset_grid(views, ranges, to_out, resolution)
     # rescued points are rasterized with the others (docs/pipeline.md: filling only the cells no
     # consistent point reaches was measured and did worse)
-    raster = Rasterizer(grid, fusion.aggregation)
     writer = LasWriter(out_points, grid, out_crs.to_wkt()) if out_points else None
     progress(0.5, "rasterizing")
-    stage = progress.sub(0.5, 0.95)
+    # a DSM tile reads about side x side pixels of each view: its side in cells is side's GSDs
+    tile = max(64, int(side * gsd / resolution))
     try:
-        for i, (v, path) in enumerate(zip(views, fused_paths)):
-            for r0, r1, c0, c1 in blocks(v.height, v.width, side):
-                stage((i + r0 / v.height) / len(views))
-                block = read_window(path, r0, r1, c0, c1)
-                for x, y, z in iter_points(block, v.rpc, to_out, row0=r0, col0=c0):
-                    stage.check()
-                    raster.add(x, y, z)
-                    if writer is not None:
-                        writer.add(x, y, z)
-        if raster.points == 0:
-            raise PipelineError("no pixel passed the consistency filter: nothing to rasterize "
-                                "(check the views' overlap and the height range)")
+        tiled = rasterize_tiles(views, fused_paths, ranges, grid, out_crs, fusion.aggregation, tile,
+                                os.path.join(work, "dsm_grid.tif"), writer, progress.sub(0.5, 0.9))
+        progress(0.9, "writing the DSM")
+        grid, valid = write_dsm(tiled, out_dsm, out_crs.to_wkt(), NODATA, tile, fusion.fill_holes_cells,
+                                progress.sub(0.9, 0.97))
         progress.check()
-        dsm, grid = raster.result()
-        if fusion.fill_holes_cells:
-            dsm = fill_holes(dsm, fusion.fill_holes_cells)
-        progress.check()
-        write_geotiff(out_dsm, np.where(np.isfinite(dsm), dsm, NODATA).astype(np.float32),
-                      geotransform=grid.geotransform(), wkt=out_crs.to_wkt(), nodata=NODATA, overviews=True)
         if writer is not None:
             writer.close()
     except BaseException:
         if writer is not None:
             writer.abort()
         raise
-    return StreamedFusion(fused_paths, consistent, rescued, int(raster.points), grid, dsm, median, rescue)
+    return StreamedFusion(fused_paths, consistent, rescued, tiled.points, grid, valid, median, rescue)
 
 
 def copy_raster(src: str, dst: str, rpc: dict, side: int = 2048, progress: Optional[Progress] = None) -> str:

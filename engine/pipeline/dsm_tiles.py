@@ -1,0 +1,165 @@
+"""Rasterization of the fused height maps tile by tile of the DSM: memory bounded by one tile.
+
+The DSM's grid (every cell the fused maps can reach) is cut into square tiles. For each tile,
+each view's fused raster is read only in the window the tile's ground projects into between
+that map's lowest and highest fused height; the window's points go into a
+:class:`..fusion.Rasterizer` on the tile grown by the aggregation's reach (one cell for
+"gaussian", whose cells take the points within one cell of their centre), so that a cell at a
+tile's edge gets the same points as on the whole grid, and into the LAS only when they fall in
+the tile itself (each point written once). The tiles go into a work raster of the whole grid;
+the DSM is its window of the rows and columns with values, holes filled tile by tile with a
+margin of the fill distance (GDAL's fill searches no farther), with overviews.
+
+Grid convention :class:`..fusion.DSMGrid`; pixels RPC native ((0, 0) = centre of the top-left
+pixel); heights metres; rasters float32, NaN = none.
+"""
+from __future__ import annotations
+
+import dataclasses
+from typing import Optional, Sequence
+
+import numpy as np
+
+from ..errors import PipelineError
+from ..fusion import DSMGrid, Rasterizer, fill_holes, iter_points
+from ..fusion.rasterize import GAUSSIAN_RADIUS
+from ..geotiff import blocks, geotiff_writer, read_window
+from ..progress import Progress
+from ..rpc import RPCModel
+from ..views import View
+
+#: points sampled along each edge of a tile when projecting it into a view
+EDGE_POINTS = 9
+#: pixels added around a tile's projected window (the RPC's curvature over a tile is far less)
+WINDOW_PAD = 2
+
+
+@dataclasses.dataclass
+class TiledDSM:
+    """The rasterized grid in a work raster: its path, grid, the points rasterized and the
+    window (r0, r1, c0, c1) of the rows and columns holding a value (None: no value)."""
+
+    path: str
+    grid: DSMGrid
+    points: int
+    extent: Optional[tuple[int, int, int, int]]
+
+
+def reach_cells(aggregation: str) -> int:
+    """How many cells beyond its own a point reaches: one for "gaussian", none otherwise."""
+    return int(np.ceil(GAUSSIAN_RADIUS)) if aggregation == "gaussian" else 0
+
+
+def sub_grid(grid: DSMGrid, r0: int, r1: int, c0: int, c1: int) -> DSMGrid:
+    """Rows [r0, r1) and columns [c0, c1) of ``grid`` (indices may lie outside it) as a grid."""
+    return DSMGrid(grid.x0 + c0 * grid.resolution, grid.y0 - r0 * grid.resolution, grid.resolution,
+                   r1 - r0, c1 - c0)
+
+
+def tile_window(rpc: RPCModel, tile: DSMGrid, to_geo, z_range: tuple[float, float], width: int,
+                height: int) -> Optional[tuple[int, int, int, int]]:
+    """The window (r0, r1, c0, c1) of a ``width`` x ``height`` image holding every pixel whose
+    point, at a height within ``z_range`` (metres), falls in ``tile``; None when it misses the
+    image. ``to_geo``: a pyproj Transformer from the grid's CRS to EPSG:4326 (always_xy)."""
+    t = np.linspace(0.0, 1.0, EDGE_POINTS)
+    x0, x1 = tile.x0, tile.x0 + tile.cols * tile.resolution
+    y1, y0 = tile.y0, tile.y0 - tile.rows * tile.resolution
+    xs = np.concatenate([x0 + (x1 - x0) * t, np.full_like(t, x1), x1 - (x1 - x0) * t, np.full_like(t, x0)])
+    ys = np.concatenate([np.full_like(t, y1), y1 - (y1 - y0) * t, np.full_like(t, y0), y0 + (y1 - y0) * t])
+    lon, lat = (np.asarray(a) for a in to_geo.transform(xs, ys))
+    cols, rows = [], []
+    for z in z_range:
+        c, r = rpc.project(lon, lat, np.full_like(lon, z))
+        cols.append(c), rows.append(r)
+    c, r = np.concatenate(cols), np.concatenate(rows)
+    # pixel (r, c) covers [r - 0.5, r + 0.5): the window's integer rows and columns
+    r0 = max(0, int(np.floor(r.min() + 0.5)) - WINDOW_PAD)
+    r1 = min(height, int(np.floor(r.max() + 0.5)) + 1 + WINDOW_PAD)
+    c0 = max(0, int(np.floor(c.min() + 0.5)) - WINDOW_PAD)
+    c1 = min(width, int(np.floor(c.max() + 0.5)) + 1 + WINDOW_PAD)
+    return (r0, r1, c0, c1) if r0 < r1 and c0 < c1 else None
+
+
+def _cells(grid: DSMGrid, x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(row, column) of the cell of ``grid`` each point falls in (may lie outside it)."""
+    return (np.floor((grid.y0 - y) / grid.resolution).astype(np.int64),
+            np.floor((x - grid.x0) / grid.resolution).astype(np.int64))
+
+
+def rasterize_tiles(views: Sequence[View], fused: Sequence[str], ranges: Sequence[Optional[tuple[float, float]]],
+                    grid: DSMGrid, out_crs, aggregation: str, side: int, path: str, las=None,
+                    progress: Optional[Progress] = None) -> TiledDSM:
+    """Rasterize the fused rasters ``fused`` (one per view, image geometry; ``ranges`` their
+    lowest and highest height, None when empty) onto ``grid`` in ``out_crs``, ``side`` x ``side``
+    cells at a time, into the work raster ``path``; every point also goes to ``las`` (a
+    :class:`..fusion.las.LasWriter`) once."""
+    from pyproj import Transformer
+
+    progress = progress or Progress()
+    to_out = Transformer.from_crs("EPSG:4326", out_crs, always_xy=True)
+    to_geo = Transformer.from_crs(out_crs, "EPSG:4326", always_xy=True)
+    m = reach_cells(aggregation)
+    rows_any, cols_any = np.zeros(grid.rows, bool), np.zeros(grid.cols, bool)
+    points = 0
+    tiles = list(blocks(grid.rows, grid.cols, side))
+    with geotiff_writer(path, grid.cols, grid.rows, geotransform=grid.geotransform(), wkt=out_crs.to_wkt(),
+                        atomic=False) as write:
+        for n, (r0, r1, c0, c1) in enumerate(tiles):
+            progress.check()
+            progress(n / len(tiles))
+            core = sub_grid(grid, r0, r1, c0, c1)
+            raster = Rasterizer(sub_grid(grid, r0 - m, r1 + m, c0 - m, c1 + m), aggregation)
+            for v, f, rng in zip(views, fused, ranges):
+                if rng is None:
+                    continue
+                win = tile_window(v.rpc, raster.grid, to_geo, rng, v.width, v.height)
+                if win is None:
+                    continue
+                block = read_window(f, *win)
+                for x, y, z in iter_points(block, v.rpc, to_out, row0=win[0], col0=win[2]):
+                    progress.check()
+                    raster.add(x, y, z)
+                    r, c = _cells(core, x, y)
+                    own = (r >= 0) & (r < core.rows) & (c >= 0) & (c < core.cols)
+                    points += int(own.sum())
+                    if las is not None and own.any():
+                        las.add(x[own], y[own], z[own])
+            if raster.points == 0:
+                continue
+            dsm, _ = raster.result(crop=False)
+            dsm = dsm[m:m + core.rows, m:m + core.cols]
+            valid = np.isfinite(dsm)
+            rows_any[r0:r1] |= valid.any(axis=1)
+            cols_any[c0:c1] |= valid.any(axis=0)
+            write(dsm, r0, c0)
+    rows, cols = np.flatnonzero(rows_any), np.flatnonzero(cols_any)
+    extent = (int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1) if rows.size else None
+    return TiledDSM(path, grid, points, extent)
+
+
+def write_dsm(tiled: TiledDSM, out_dsm: str, wkt: str, nodata: float, side: int, fill_cells: int = 0,
+              progress: Optional[Progress] = None) -> tuple[DSMGrid, float]:
+    """The DSM at ``out_dsm`` (atomically, with overviews): the work raster's window of cells with
+    values, holes filled up to ``fill_cells`` cells (0 = none) tile by tile; returns (its grid,
+    the share of its cells holding a value)."""
+    progress = progress or Progress()
+    if tiled.extent is None:
+        raise PipelineError("no pixel passed the consistency filter: nothing to rasterize "
+                            "(check the views' overlap and the height range)")
+    e0, e1, f0, f1 = tiled.extent
+    grid = sub_grid(tiled.grid, e0, e1, f0, f1)
+    valid, m = 0, int(fill_cells)
+    tiles = list(blocks(grid.rows, grid.cols, side))
+    with geotiff_writer(out_dsm, grid.cols, grid.rows, nodata=nodata, geotransform=grid.geotransform(), wkt=wkt,
+                        overviews=True) as write:
+        for n, (r0, r1, c0, c1) in enumerate(tiles):
+            progress.check()
+            progress(n / len(tiles))
+            a0, b0 = max(0, r0 - m), max(0, c0 - m)
+            block = read_window(tiled.path, e0 + a0, e0 + min(grid.rows, r1 + m), f0 + b0, f0 + min(grid.cols, c1 + m))
+            if m:
+                block = fill_holes(block, m)
+            block = block[r0 - a0:r0 - a0 + (r1 - r0), c0 - b0:c0 - b0 + (c1 - c0)]
+            valid += int(np.isfinite(block).sum())
+            write(block, r0, c0)
+    return grid, valid / (grid.rows * grid.cols)
