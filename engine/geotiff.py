@@ -71,34 +71,46 @@ def write_geotiff(
 @contextlib.contextmanager
 def geotiff_writer(path: str, width: int, height: int, rpc: Optional[dict] = None, nodata: Optional[float] = None,
                    geotransform: Optional[tuple] = None, wkt: Optional[str] = None,
-                   atomic: bool = True, overviews: bool = False) -> Iterator[Callable[[np.ndarray, int, int], None]]:
+                   atomic: bool = True, overviews: bool = False, bands: int = 1,
+                   dtype=np.float32) -> Iterator[Callable[[np.ndarray, int, int], None]]:
     """A float32 single-band GeoTIFF (tiled, DEFLATE) written window by window: yields
     ``write(block, row0, col0)``; NaN in a block becomes ``nodata`` where one is given (else NaN is
     the nodata value). Complete or absent at ``path`` (``atomic``; a work file may be written in
     place). Windows never written read as nodata. ``overviews``: internal overviews (average)
-    built once every window is written (GDAL reads the raster for them block by block)."""
+    built once every window is written (GDAL reads the raster for them block by block).
+    ``bands`` > 1: blocks are (bands, rows, cols); ``dtype``: any of :func:`write_geotiff`'s."""
     from osgeo import gdal
 
     gdal.UseExceptions()
     ctx = atomic_output(path) if atomic else contextlib.nullcontext(path)
     with ctx as target:
-        opts = ["TILED=YES", "COMPRESS=DEFLATE", "PREDICTOR=3", "BIGTIFF=IF_SAFER"]
-        ds = gdal.GetDriverByName("GTiff").Create(target, int(width), int(height), 1, gdal.GDT_Float32, opts)
+        dtype = np.dtype(dtype)
+        opts = ["TILED=YES", "COMPRESS=DEFLATE", f"PREDICTOR={3 if dtype.kind == 'f' else 2}", "BIGTIFF=IF_SAFER"]
+        if bands > 1:
+            opts.append("INTERLEAVE=PIXEL" if dtype.itemsize == 1 else "INTERLEAVE=BAND")
+        ds = gdal.GetDriverByName("GTiff").Create(target, int(width), int(height), int(bands), _GDAL_TYPES[dtype],
+                                                  opts)
         if geotransform is not None:
             ds.SetGeoTransform(tuple(float(v) for v in geotransform))
         if wkt:
             ds.SetProjection(wkt)
         if rpc is not None:
             ds.SetMetadata(rpc, "RPC")
-        band = ds.GetRasterBand(1)
-        # unwritten (sparse) blocks read as the nodata value: NaN for a work raster
-        band.SetNoDataValue(float("nan") if nodata is None else float(nodata))
+        targets = [ds.GetRasterBand(b + 1) for b in range(int(bands))]
+        for band in targets:
+            # unwritten (sparse) blocks read as the nodata value: NaN for a float work raster
+            if nodata is not None or dtype.kind == "f":
+                band.SetNoDataValue(float("nan") if nodata is None else float(nodata))
 
         def write(block: np.ndarray, row0: int, col0: int = 0) -> None:
-            block = np.asarray(block, np.float32)
-            if nodata is not None:
-                block = np.where(np.isfinite(block), block, np.float32(nodata))
-            band.WriteArray(block, int(col0), int(row0))
+            block = np.asarray(block)
+            if dtype.kind == "f":
+                block = block.astype(dtype, copy=False)
+                if nodata is not None:
+                    block = np.where(np.isfinite(block), block, dtype.type(nodata))
+            layers = block[None] if block.ndim == 2 else block
+            for band, layer in zip(targets, layers):
+                band.WriteArray(layer.astype(dtype, copy=False), int(col0), int(row0))
 
         try:
             yield write
@@ -108,7 +120,7 @@ def geotiff_writer(path: str, width: int, height: int, rpc: Optional[dict] = Non
                     ds.BuildOverviews("AVERAGE", factors)
             ds.FlushCache()
         finally:
-            band = None
+            targets = band = None
             ds = None
 
 

@@ -1,7 +1,8 @@
 """The engine's layers, read from its imports: each part imports only those below it.
 
 base (errors, atomic, geotiff, device, progress, requirements) → rpc → sensor, views, fusion, accuracy →
-synthetic → datasets → matching (GCCC), network, orientation → pipeline. A new import that breaks the order,
+synthetic → datasets → matching (GCCC), network, orientation → pipeline; ortho (orthoimages, mono-plotting)
+sits on rpc. A new import that breaks the order,
 an import cycle between modules, or an engine module importing qgis fails here with the file
 and line of the arrow.
 """
@@ -35,6 +36,7 @@ ALLOWED = {
     "matching": BASE | {"rpc"},
     "network": BASE | {"rpc", "views", "datasets", "accuracy"},
     "orientation": BASE | {"rpc", "views"},
+    "ortho": BASE | {"rpc"},
     "pipeline": BASE | {"rpc", "views", "fusion", "accuracy", "matching", "network", "orientation"},
 }
 

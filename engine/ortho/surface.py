@@ -1,0 +1,93 @@
+"""The surface under points on the map: a DSM raster sampled bilinearly, or one constant height.
+
+A DSM's cell (r, c) holds the height at its centre (GDAL geotransform, north up or not);
+heights are metres above the WGS84 ellipsoid, as the RPCs take them. Points outside the DSM or
+next to one of its nodata cells get NaN: nothing is extrapolated.
+"""
+from __future__ import annotations
+
+import os
+from typing import Optional
+
+import numpy as np
+from scipy import ndimage
+
+from ..errors import PipelineError
+
+
+class Surface:
+    """Heights under points of a CRS. ``dsm``: a raster path (its CRS is required), or None with
+    ``height``, a constant (metres)."""
+
+    def __init__(self, dsm: Optional[str] = None, height: Optional[float] = None) -> None:
+        from osgeo import gdal
+        from pyproj import CRS
+
+        self.path, self.constant = dsm, None if dsm else float(height if height is not None else np.nan)
+        if not dsm:
+            if not np.isfinite(self.constant):
+                raise PipelineError("a DSM or a constant height is needed")
+            self.crs, self.range = None, (self.constant, self.constant)
+            return
+        if not os.path.isfile(dsm):
+            raise PipelineError(f"DSM: file not found: {dsm}")
+        gdal.UseExceptions()
+        try:
+            ds = gdal.Open(dsm)
+        except RuntimeError as exc:
+            raise PipelineError(f"DSM {dsm}: GDAL cannot read it ({exc})") from None
+        wkt = ds.GetProjection()
+        if not wkt:
+            raise PipelineError(f"DSM {dsm}: it has no CRS (a DSM must say in which CRS its cells lie)")
+        try:
+            self.crs = CRS.from_wkt(wkt)
+        except Exception as exc:  # pyproj.exceptions.CRSError
+            raise PipelineError(f"DSM {dsm}: its CRS is unknown to PROJ ({exc})") from None
+        gt = ds.GetGeoTransform()
+        if gt[2] or gt[4]:
+            raise PipelineError(f"DSM {dsm}: a rotated geotransform is not supported")
+        self.geotransform, self.width, self.height = gt, ds.RasterXSize, ds.RasterYSize
+        band = ds.GetRasterBand(1)
+        self.nodata = band.GetNoDataValue()
+        lo, hi = band.ComputeRasterMinMax(False)  # exact: every cell is read once, block by block
+        self.range = (float(lo), float(hi))
+
+    def bounds(self) -> tuple[float, float, float, float]:
+        """(xmin, ymin, xmax, ymax) of the DSM's cells' outer edges in its CRS."""
+        x0, dx, _, y0, _, dy = self.geotransform
+        xs, ys = (x0, x0 + dx * self.width), (y0, y0 + dy * self.height)
+        return min(xs), min(ys), max(xs), max(ys)
+
+    def sample(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """(N,) float64 heights at points (x, y) of the DSM's CRS (N, any shape): bilinear between
+        cell centres, NaN outside or beside nodata; the constant everywhere without a DSM."""
+        x, y = np.asarray(x, np.float64), np.asarray(y, np.float64)
+        if self.path is None:
+            return np.full(x.shape, self.constant)
+        x0, dx, _, y0, _, dy = self.geotransform
+        col, row = (x - x0) / dx - 0.5, (y - y0) / dy - 0.5  # fractional cell, centres at integers
+        out = np.full(x.shape, np.nan)
+        ok = (col >= -0.5) & (col <= self.width - 0.5) & (row >= -0.5) & (row <= self.height - 0.5)
+        if not ok.any():
+            return out
+        c0 = max(0, int(np.floor(col[ok].min())))
+        r0 = max(0, int(np.floor(row[ok].min())))
+        c1 = min(self.width, int(np.floor(col[ok].max())) + 2)
+        r1 = min(self.height, int(np.floor(row[ok].max())) + 2)
+        win = self.read(r0, r1, c0, c1)
+        # a point within half a cell of the edge takes the edge cell ("nearest" beyond it)
+        out[ok] = ndimage.map_coordinates(win, [np.clip(row[ok], 0, self.height - 1) - r0,
+                                                np.clip(col[ok], 0, self.width - 1) - c0],
+                                          order=1, mode="nearest")
+        return out
+
+    def read(self, r0: int, r1: int, c0: int, c1: int) -> np.ndarray:
+        """Cells [r0, r1) x [c0, c1) as float64, nodata as NaN."""
+        from osgeo import gdal
+
+        if getattr(self, "_ds", None) is None:
+            self._ds = gdal.Open(self.path)  # kept open: a walk samples the DSM dozens of times
+        a = self._ds.GetRasterBand(1).ReadAsArray(c0, r0, c1 - c0, r1 - r0).astype(np.float64)
+        if self.nodata is not None and not np.isnan(self.nodata):
+            a[a == self.nodata] = np.nan
+        return a
