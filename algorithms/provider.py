@@ -8,6 +8,8 @@ from qgis.PyQt.QtGui import QIcon
 from .adjust_rpc import AdjustRpcAlgorithm
 from .dsm_accuracy import DsmAccuracyAlgorithm
 from .height_maps import EstimateHeightMapsAlgorithm, FuseHeightMapsAlgorithm
+from .monoplot import MonoplotAlgorithm
+from .orthorectify import OrthorectifyAlgorithm
 from .reconstruct_dsm import ReconstructDsmAlgorithm
 from .rpc_footprint import RpcFootprintAlgorithm
 from .rpc_project import RpcProjectAlgorithm
@@ -21,7 +23,7 @@ class TCSatMVSProvider(QgsProcessingProvider):
     def loadAlgorithms(self):  # noqa: N802 (QGIS API name)
         for alg in (RpcFootprintAlgorithm(), RpcProjectAlgorithm(), AdjustRpcAlgorithm(), SyntheticSceneAlgorithm(),
                     DsmAccuracyAlgorithm(), ReconstructDsmAlgorithm(), EstimateHeightMapsAlgorithm(),
-                    FuseHeightMapsAlgorithm(), TrainModelAlgorithm()):
+                    FuseHeightMapsAlgorithm(), TrainModelAlgorithm(), OrthorectifyAlgorithm(), MonoplotAlgorithm()):
             self.addAlgorithm(alg)
 
     def id(self):

@@ -27,7 +27,7 @@ CHUNK = 512
 
 
 def monoplot(rpc: RPCModel, dsm: str, cols: np.ndarray, rows: np.ndarray, width: Optional[int] = None,
-             height: Optional[int] = None, progress: Optional[Progress] = None) -> dict:
+             height: Optional[int] = None, progress=None, is_canceled=None) -> dict:
     """Ground points of image points on the DSM.
 
     Args:
@@ -40,7 +40,7 @@ def monoplot(rpc: RPCModel, dsm: str, cols: np.ndarray, rows: np.ndarray, width:
     """
     from pyproj import Transformer
 
-    progress = progress or Progress()
+    progress = Progress.of(progress, is_canceled)
     surface = Surface(dsm)
     to_dsm = Transformer.from_crs("EPSG:4326", surface.crs, always_xy=True)
     cols, rows = np.asarray(cols, np.float64).ravel(), np.asarray(rows, np.float64).ravel()

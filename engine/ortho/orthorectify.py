@@ -86,7 +86,7 @@ def _output_grid(rpc: RPCModel, surface: Surface, to_out, resolution: float) -> 
 def orthorectify(image: str, out: str, dsm: Optional[str] = None, height: Optional[float] = None,
                  resolution: Optional[float] = None, crs: Union[str, int, None] = None,
                  resampling: str = "bilinear", true_ortho: bool = True, max_memory_gb: float = 2.0,
-                 rpc: Optional[RPCModel] = None, progress: Optional[Progress] = None) -> dict:
+                 rpc: Optional[RPCModel] = None, progress=None, is_canceled=None) -> dict:
     """Write the orthoimage of ``image`` (every band, its data type and nodata) to ``out``.
 
     Args:
@@ -103,7 +103,7 @@ def orthorectify(image: str, out: str, dsm: Optional[str] = None, height: Option
 
     from pyproj import CRS, Transformer
 
-    progress = progress or Progress()
+    progress = Progress.of(progress, is_canceled)
     if resampling not in RESAMPLINGS:
         raise PipelineError(f"resampling must be one of {', '.join(RESAMPLINGS)}; got {resampling!r}")
     if resolution is not None and not resolution > 0:
