@@ -14,6 +14,7 @@ from .view_parameters import (
     add_adaptation_parameters,
     add_adjust_parameter,
     add_dsm_outputs,
+    add_height_maps_on_map_output,
     add_memory_parameter,
     add_output_grid_parameters,
     add_scaleout_parameters,
@@ -24,6 +25,7 @@ from .view_parameters import (
     layer_paths,
     optional_number,
     read_adjust_parameter,
+    read_height_maps_on_map_output,
     read_matcher_parameters,
     read_scaleout_parameters,
     read_view_parameters,
@@ -54,6 +56,7 @@ class EstimateHeightMapsAlgorithm(BaseAlgorithm):
         add_scaleout_parameters(self)
         self.add(QgsProcessingParameterFolderDestination("OUTPUT_FOLDER", self.tr("Height maps folder")), self.tr(
             "A folder for each view's height, confidence and σ rasters and heightmaps.json."))
+        add_height_maps_on_map_output(self)
         self.addOutput(QgsProcessingOutputMultipleLayers("HEIGHT_MAPS", self.tr("Height maps")))
         self.addOutput(QgsProcessingOutputMultipleLayers("CONFIDENCES", self.tr("Confidences")))
         self.addOutput(QgsProcessingOutputMultipleLayers("SIGMAS", self.tr("Height σ (TC-SatMVS)")))
@@ -70,8 +73,10 @@ class EstimateHeightMapsAlgorithm(BaseAlgorithm):
         folder = self.parameterAsString(parameters, "OUTPUT_FOLDER", context)
         adjust, datum = read_adjust_parameter(self, parameters, context)
         scheduler, work = read_scaleout_parameters(self, parameters, context)
+        on_map = read_height_maps_on_map_output(self, parameters, context)
         s = self.run_engine(lambda: estimate_height_maps(
             paths, folder, matcher, adjust, reference=reference, height_range=heights, out_adapted_model=adapted,
+            out_height_maps_ortho=on_map,
             adjust_datum=datum, scheduler=scheduler, work_folder=work,
             max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context),
             progress=self.reporter(feedback),
@@ -82,6 +87,8 @@ class EstimateHeightMapsAlgorithm(BaseAlgorithm):
                   "SIGMAS": s["sigmas"] or []}
         if adapted and s.get("adaptation"):
             result["OUTPUT_ADAPTED_MODEL"] = adapted
+        if on_map:
+            result["OUTPUT_HEIGHT_MAPS_ORTHO"] = on_map
         return result
 
 

@@ -12,7 +12,7 @@ from qgis.core import (
 from .base import BaseAlgorithm
 from .view_parameters import optional_number
 
-RESAMPLINGS = ("Bilinear", "Cubic (spline)", "Nearest neighbour")
+RESAMPLING_LABELS = ("Bilinear", "Cubic (spline)", "Nearest neighbour")
 
 
 class OrthorectifyAlgorithm(BaseAlgorithm):
@@ -49,7 +49,7 @@ class OrthorectifyAlgorithm(BaseAlgorithm):
                  self.tr("A projected CRS (metres); empty: the DSM's CRS, or without a DSM the UTM zone of the "
                          "image centre."))
         self.add(QgsProcessingParameterEnum(
-            "RESAMPLING", self.tr("Resampling"), [self.tr(r) for r in RESAMPLINGS], defaultValue=0), self.tr(
+            "RESAMPLING", self.tr("Resampling"), [self.tr(r) for r in RESAMPLING_LABELS], defaultValue=0), self.tr(
             "Bilinear (default), cubic spline, or nearest neighbour (keeps the image's values, for classes)."))
         self.add(QgsProcessingParameterBoolean(
             "TRUE_ORTHO", self.tr("True orthoimage: hidden cells nodata"), defaultValue=True), self.tr(

@@ -7,6 +7,7 @@ from .view_parameters import (
     add_adaptation_parameters,
     add_adjust_parameter,
     add_dsm_outputs,
+    add_height_maps_on_map_output,
     add_memory_parameter,
     add_output_grid_parameters,
     add_scaleout_parameters,
@@ -15,6 +16,7 @@ from .view_parameters import (
     check_view_parameters,
     optional_number,
     read_adjust_parameter,
+    read_height_maps_on_map_output,
     read_matcher_parameters,
     read_scaleout_parameters,
     read_view_parameters,
@@ -54,6 +56,7 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
             "OUTPUT_HEIGHT_MAPS", self.tr("Height maps folder"), optional=True, createByDefault=False), self.tr(
             "A folder for each view's height, confidence, σ and fused rasters (image geometry, the view's RPC "
             "attached)."))
+        add_height_maps_on_map_output(self)
 
     def check_parameters(self, parameters, context):
         ok, message = check_view_parameters(self, parameters, context)
@@ -73,6 +76,7 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
         maps = self.parameterAsString(parameters, "OUTPUT_HEIGHT_MAPS", context) \
             if parameters.get("OUTPUT_HEIGHT_MAPS") else None
 
+        on_map = read_height_maps_on_map_output(self, parameters, context)
         progress = self.reporter(feedback)
 
         fusion = FusionSettings(fill_holes_cells=self.parameterAsInt(parameters, "FILL_HOLES", context))
@@ -83,7 +87,8 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
             resolution=optional_number(self, parameters, "RESOLUTION", context),
             crs=crs.authid() if crs.isValid() else None,
             max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context),
-            out_points=points, out_height_maps=maps, out_adapted_model=adapted, scheduler=scheduler,
+            out_points=points, out_height_maps=maps, out_height_maps_ortho=on_map, out_adapted_model=adapted,
+            scheduler=scheduler,
             work_folder=work, progress=progress,
             is_canceled=feedback.isCanceled), feedback, self.tr("Canceled: no DSM was written"))
         if summary is None:
@@ -96,6 +101,8 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
             result["OUTPUT_POINTS"] = points
         if maps:
             result["OUTPUT_HEIGHT_MAPS"] = maps
+        if on_map:
+            result["OUTPUT_HEIGHT_MAPS_ORTHO"] = on_map
         if adapted and summary.get("adaptation"):
             result["OUTPUT_ADAPTED_MODEL"] = adapted
         return result

@@ -173,6 +173,22 @@ def add_dsm_outputs(alg) -> None:
         createByDefault=False), alg.tr("The fused points as a LAS 1.4 file in the output CRS."))
 
 
+def add_height_maps_on_map_output(alg) -> None:
+    """OUTPUT_HEIGHT_MAPS_ORTHO: each view's height map on the map, to inspect it over the DSM."""
+    alg.add(QgsProcessingParameterFolderDestination(
+        "OUTPUT_HEIGHT_MAPS_ORTHO", alg.tr("Height maps on the map folder"), optional=True,
+        createByDefault=False), alg.tr(
+        "A folder for each view's height map on the DSM's grid (<view>_height_ortho.tif): its pixels placed "
+        "at their own heights, so that each view's heights can be compared with the DSM on the map."))
+
+
+def read_height_maps_on_map_output(alg, parameters, context):
+    """The OUTPUT_HEIGHT_MAPS_ORTHO folder, or None."""
+    if not parameters.get("OUTPUT_HEIGHT_MAPS_ORTHO"):
+        return None
+    return alg.parameterAsString(parameters, "OUTPUT_HEIGHT_MAPS_ORTHO", context) or None
+
+
 def missing_files(parameters, name, context) -> list[str]:
     """The entries of a layer-list parameter that are neither a layer QGIS knows nor a file that
     exists (GDAL virtual paths, /vsi..., are left to GDAL)."""

@@ -16,6 +16,7 @@ pixel); heights metres; rasters float32, NaN = none.
 from __future__ import annotations
 
 import dataclasses
+import os
 from typing import Optional, Sequence
 
 import numpy as np
@@ -84,6 +85,27 @@ def _cells(grid: DSMGrid, x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.
     """(row, column) of the cell of ``grid`` each point falls in (may lie outside it)."""
     return (np.floor((grid.y0 - y) / grid.resolution).astype(np.int64),
             np.floor((x - grid.x0) / grid.resolution).astype(np.int64))
+
+
+def superset_grid(views: Sequence[View], ranges: Sequence[Optional[tuple[float, float]]], transformer,
+                   resolution: float) -> DSMGrid:
+    """A grid (aligned on multiples of the resolution) containing every point the fused maps can
+    give: the image outlines at each map's lowest and highest height."""
+    xs, ys = [], []
+    for v, rng in zip(views, ranges):
+        if rng is None:
+            continue
+        for z in rng:
+            ring = v.rpc.footprint(z, points_per_edge=32)
+            x, y = transformer.transform(ring[:, 0], ring[:, 1])
+            xs.append(np.asarray(x)), ys.append(np.asarray(y))
+    if not xs:
+        raise PipelineError("no pixel passed the consistency filter: nothing to rasterize "
+                            "(check the views' overlap and the height range)")
+    x, y = np.concatenate(xs), np.concatenate(ys)
+    pad = 2 * resolution
+    return DSMGrid.covering(np.array([x.min() - pad, x.max() + pad]),
+                            np.array([y.min() - pad, y.max() + pad]), resolution)
 
 
 def rasterize_tiles(views: Sequence[View], fused: Sequence[str], ranges: Sequence[Optional[tuple[float, float]]],
@@ -163,3 +185,38 @@ def write_dsm(tiled: TiledDSM, out_dsm: str, wkt: str, nodata: float, side: int,
             valid += int(np.isfinite(block).sum())
             write(block, r0, c0)
     return grid, valid / (grid.rows * grid.cols)
+
+
+def height_map_on_map(view: View, height: str, out: str, resolution: float, out_crs, nodata: float, side: int,
+                      work: str, progress: Optional[Progress] = None) -> str:
+    """One view's height raster (image geometry) at ``out`` on a map grid of ``resolution`` metres
+    in ``out_crs``: every pixel localized at its own height, Gaussian cells (its
+    orthorectification needs no DSM: each pixel carries its height). Returns ``out``."""
+    from pyproj import Transformer
+
+    progress = progress or Progress()
+    lo, hi = _raster_range(height)
+    if lo is None:
+        raise PipelineError(f"{height}: the height map holds no height")
+    grid = superset_grid([view], [(lo, hi)], Transformer.from_crs("EPSG:4326", out_crs, always_xy=True),
+                         resolution)
+    tiled = rasterize_tiles([view], [height], [(lo, hi)], grid, out_crs, "gaussian", side,
+                            os.path.join(work, "map_grid.tif"), progress=progress.sub(0.0, 0.8))
+    try:
+        write_dsm(tiled, out, out_crs.to_wkt(), nodata, side, progress=progress.sub(0.8, 1.0))
+    finally:
+        os.unlink(tiled.path)
+    return out
+
+
+def _raster_range(path: str) -> tuple[Optional[float], Optional[float]]:
+    """(lowest, highest) value of band 1 (nodata left out), or (None, None) when it has none."""
+    from osgeo import gdal
+
+    ds = gdal.Open(path)  # held while its band is used: GDAL frees a band with its dataset
+    band = ds.GetRasterBand(1)
+    try:
+        lo, hi = band.ComputeRasterMinMax(False)
+    except RuntimeError:  # every cell nodata
+        return None, None
+    return (float(lo), float(hi)) if np.isfinite(lo) and np.isfinite(hi) else (None, None)

@@ -33,6 +33,7 @@ from .reconstruct import (
     output_crs,
     prepared_matcher,
     save_adapted,
+    write_height_maps_on_map,
 )
 from .settings import FusionSettings, MatcherSettings
 from .streamed import NODATA, MapRasters, fuse_rasters
@@ -51,23 +52,26 @@ def estimate_height_maps(views: Sequence[str], out_folder: str,
                          out_adapted_model: Optional[str] = None,
                          scheduler: Optional[str] = None, work_folder: Optional[str] = None,
                          progress: Optional[Callable[[float, str], None]] = None,
-                         is_canceled: Optional[Callable[[], bool]] = None) -> dict:
+                         is_canceled: Optional[Callable[[], bool]] = None,
+                         out_height_maps_ortho: Optional[str] = None) -> dict:
     """Height and confidence rasters (and the network's σ) of every view into ``out_folder``,
     with ``heightmaps.json``; returns its content (the paths). Arguments as for
     :func:`.reconstruct.reconstruct_dsm` (the default work folder is ``.work`` in
-    ``out_folder``); the rasters carry the views' oriented RPCs."""
+    ``out_folder``); the rasters carry the views' oriented RPCs. ``out_height_maps_ortho``: each
+    height map also on the map (the scene's UTM zone, cells of 2.5 GSDs), optional."""
     progress = Progress.of(progress, is_canceled)
     preflight([("adapted model", out_adapted_model)], [("height maps folder", out_folder),
-                                                       ("work folder", work_folder)])
+                                                       ("work folder", work_folder),
+                                                       ("height maps on the map folder", out_height_maps_ortho)])
     parse_scheduler(scheduler)
     # a cluster that cannot be reached fails here, before any work; GDAL's block cache counts in the bound
     with open_client(scheduler) as client, gdal_cache_limit(int(max_memory_gb * 1024**3 / 8)):
         return _estimate(views, out_folder, matcher, adjust, reference, height_range, max_memory_gb, adjust_datum,
-                         out_adapted_model, client, work_folder, progress)
+                         out_adapted_model, client, work_folder, progress, out_height_maps_ortho)
 
 
 def _estimate(views, out_folder, matcher, adjust, reference, height_range, max_memory_gb, adjust_datum,
-              out_adapted_model, client, work_folder, progress: Progress) -> dict:
+              out_adapted_model, client, work_folder, progress: Progress, out_height_maps_ortho=None) -> dict:
     """:func:`estimate_height_maps` once its outputs are checked and its dask client (or None) is up."""
     m, ordered, heights, _ = prepared_matcher(matcher, views, reference, height_range, progress)
     ordered, orientation = oriented(ordered, heights, adjust, progress.sub(0.0, 0.05), adjust_datum)
@@ -89,6 +93,12 @@ def _estimate(views, out_folder, matcher, adjust, reference, height_range, max_m
                "min_confidence": m.min_confidence, "height_range_m": list(heights),
                "adaptation": adaptation, "orientation": orientation, "height_maps": paths["height"],
                "confidences": paths["confidence"], "sigmas": paths["sigma"] if with_sigma else None}
+    if out_height_maps_ortho:
+        ref = ordered[0]
+        res = RESOLUTION_GSD * ground_sampling_distance(ref, ref.rpc.height_off)
+        summary["height_maps_ortho"] = write_height_maps_on_map(
+            out_height_maps_ortho, ordered, paths["height"], res, output_crs(None, ref, heights), max_memory_gb,
+            os.path.join(work.path, "on_map"), progress)
     save_adapted(m, adaptation, ordered, heights)
     atomic_write_text(os.path.join(out_folder, SUMMARY_NAME), json.dumps(summary, indent=2))
     if not work_folder:

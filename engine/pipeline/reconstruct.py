@@ -24,11 +24,12 @@ from ..progress import Progress
 from ..rpc.geodesy import utm_epsg
 from ..views import View, ground_sampling_distance, prepare
 from .cluster import open_client, parse_scheduler
+from .dsm_tiles import height_map_on_map
 from .heightmaps import estimate_all, tile_size_for_memory
 from .matchers import Matcher, is_auto, make_matcher
 from .preflight import preflight
 from .settings import FusionSettings, MatcherSettings
-from .streamed import MapRasters, copy_raster, fuse_rasters
+from .streamed import MapRasters, block_side, copy_raster, fuse_rasters
 from .tiles import MatcherSpec, WorkFolder, run_key, tile_tasks, tiles_to_rasters
 
 #: the DSM cell when none is given, in reference GSDs (5.25 m for ZY-3's 2.1 m)
@@ -63,6 +64,26 @@ def write_height_maps(folder: str, views: Sequence[View], rasters: Sequence[dict
             dst = copy_raster(src, os.path.join(folder, f"{stem}_{kind}.tif"), md, progress=progress)
             written.setdefault(kind, []).append(dst)
     return written
+
+
+def write_height_maps_on_map(folder: str, views: Sequence[View], heights: Sequence[str], resolution: float,
+                             out_crs, max_memory_gb: float, work: str,
+                             progress: Optional[Progress] = None) -> list[str]:
+    """Each view's height raster on the map, ``<stem>_height_ortho.tif`` in ``folder``: Gaussian
+    cells of ``resolution`` metres in ``out_crs``, nodata −9999 (:func:`.dsm_tiles.height_map_on_map`),
+    atomically; returns the paths."""
+    progress = progress or Progress()
+    os.makedirs(folder, exist_ok=True)
+    os.makedirs(work, exist_ok=True)
+    out = []
+    for i, (v, h) in enumerate(zip(views, heights)):
+        gsd = ground_sampling_distance(v, v.rpc.height_off)
+        side = max(64, int(block_side(max_memory_gb) * gsd / resolution))
+        stem = os.path.splitext(os.path.basename(v.path))[0]
+        progress(i / len(views), f"height map {i + 1} of {len(views)} on the map")
+        out.append(height_map_on_map(v, h, os.path.join(folder, f"{stem}_height_ortho.tif"), resolution, out_crs,
+                                     -9999.0, side, work, progress.sub(i / len(views), (i + 1) / len(views))))
+    return out
 
 
 def matcher_message(matcher: Matcher, method: Optional[str], gsd: float, model_path: Optional[str]) -> str:
@@ -194,6 +215,7 @@ def reconstruct_dsm(
     max_memory_gb: float = 4.0,
     out_height_maps: Optional[str] = None,
     out_points: Optional[str] = None,
+    out_height_maps_ortho: Optional[str] = None,
     out_adapted_model: Optional[str] = None,
     scheduler: Optional[str] = None,
     work_folder: Optional[str] = None,
@@ -224,6 +246,8 @@ def reconstruct_dsm(
         out_height_maps: folder for per-view height, confidence, σ (the network's) and fused
             rasters (image geometry, RPC attached), optional.
         out_points: LAS file of the fused points, optional.
+        out_height_maps_ortho: folder for each view's height map on the DSM's grid
+            (``<stem>_height_ortho.tif``: its pixels at their own heights), optional.
         out_adapted_model: with ``matcher.adapt_iterations`` > 0, write the adapted weights
             there (.pt), to match more of the same scene with them (``model_path``).
         scheduler: where the tiles are matched: None in-process; "local" or "local:N" a
@@ -241,18 +265,19 @@ def reconstruct_dsm(
     if max_memory_gb <= 0:
         raise PipelineError(f"max_memory_gb must be positive, got {max_memory_gb}")
     preflight([("DSM", out_dsm), ("point cloud", out_points), ("adapted model", out_adapted_model)],
-              [("height maps folder", out_height_maps), ("work folder", work_folder)], resolution=resolution)
+              [("height maps folder", out_height_maps), ("work folder", work_folder),
+               ("height maps on the map folder", out_height_maps_ortho)], resolution=resolution)
     parse_scheduler(scheduler)
     # a cluster that cannot be reached fails here, before any work; GDAL's block cache counts in the bound
     with open_client(scheduler) as client, gdal_cache_limit(int(max_memory_gb * 1024**3 / 8)):
         return _reconstruct(views, out_dsm, matcher, fusion, adjust, reference, adjust_datum, height_range,
                             resolution, crs, max_memory_gb, out_height_maps, out_points, out_adapted_model,
-                            scheduler, client, work_folder, progress)
+                            scheduler, client, work_folder, progress, out_height_maps_ortho)
 
 
 def _reconstruct(views, out_dsm, matcher, fusion, adjust, reference, adjust_datum, height_range, resolution, crs,
                  max_memory_gb, out_height_maps, out_points, out_adapted_model, scheduler, client, work_folder,
-                 progress: Progress) -> dict:
+                 progress: Progress, out_height_maps_ortho=None) -> dict:
     """:func:`reconstruct_dsm` once its outputs are checked and its dask client (or None) is up."""
     t0 = time.perf_counter()
     m, ordered, heights, gsd = prepared_matcher(matcher, views, reference, height_range, progress)
@@ -286,6 +311,9 @@ def _reconstruct(views, out_dsm, matcher, fusion, adjust, reference, adjust_datu
     if out_height_maps:
         write_height_maps(out_height_maps, ordered, [
             {**r, "fused": f} for r, f in zip(rasters, fused.fused)], progress)
+    if out_height_maps_ortho:
+        write_height_maps_on_map(out_height_maps_ortho, ordered, [r["height"] for r in rasters], res, out_crs,
+                                 max_memory_gb, os.path.join(work.path, "on_map"), progress.sub(0.97, 0.99))
     timings["fusion"] = time.perf_counter() - t2
     summary = {
         "views": [{"path": v.path, "zenith_deg": round(v.zenith, 4), "size": [v.width, v.height],

@@ -26,7 +26,6 @@ from typing import Iterator, Optional, Sequence
 import numpy as np
 from scipy import ndimage
 
-from ..errors import PipelineError
 from ..fusion import DSMGrid
 from ..fusion.las import LasWriter
 from ..fusion.median import nan_median_filter
@@ -35,7 +34,7 @@ from ..progress import Progress
 from ..requirements import require
 from ..views import View, ground_sampling_distance
 from .consistency import consistent_pixels
-from .dsm_tiles import rasterize_tiles, write_dsm
+from .dsm_tiles import rasterize_tiles, superset_grid, write_dsm
 from .settings import FusionSettings, median_for_gsd
 
 NODATA = -9999.0
@@ -191,27 +190,6 @@ def _run_blocks(jobs: Sequence[BlockJob], client, work: str, progress: Progress)
         raise
 
 
-def _superset_grid(views: Sequence[View], ranges: Sequence[Optional[tuple[float, float]]], transformer,
-                   resolution: float) -> DSMGrid:
-    """A grid (aligned on multiples of the resolution) containing every point the fused maps can
-    give: the image outlines at each map's lowest and highest height."""
-    xs, ys = [], []
-    for v, rng in zip(views, ranges):
-        if rng is None:
-            continue
-        for z in rng:
-            ring = v.rpc.footprint(z, points_per_edge=32)
-            x, y = transformer.transform(ring[:, 0], ring[:, 1])
-            xs.append(np.asarray(x)), ys.append(np.asarray(y))
-    if not xs:
-        raise PipelineError("no pixel passed the consistency filter: nothing to rasterize "
-                            "(check the views' overlap and the height range)")
-    x, y = np.concatenate(xs), np.concatenate(ys)
-    pad = 2 * resolution
-    return DSMGrid.covering(np.array([x.min() - pad, x.max() + pad]),
-                            np.array([y.min() - pad, y.max() + pad]), resolution)
-
-
 def fuse_rasters(maps: Sequence[MapRasters], out_dsm: str, resolution: float, out_crs, min_confidence: float,
                  work: str, fusion: FusionSettings = FusionSettings(), out_points: Optional[str] = None,
                  max_memory_gb: float = 4.0, progress: Optional[Progress] = None,
@@ -266,7 +244,7 @@ def _fuse_rasters(maps, out_dsm, resolution, out_crs, min_confidence, work, fusi
     rescued = [sv / n for sv, n in zip(saved, sizes)]
     ranges = [(a, b) if k else None for k, a, b in zip(kept, lo, hi)]
     to_out = Transformer.from_crs("EPSG:4326", out_crs, always_xy=True)
-    grid = _superset_grid(views, ranges, to_out, resolution)
+    grid = superset_grid(views, ranges, to_out, resolution)
     # rescued points are rasterized with the others (docs/pipeline.md: filling only the cells no
     # consistent point reaches was measured and did worse)
     writer = LasWriter(out_points, grid, out_crs.to_wkt()) if out_points else None
