@@ -178,7 +178,7 @@ def add_height_maps_on_map_output(alg) -> None:
     alg.add(QgsProcessingParameterFolderDestination(
         "OUTPUT_HEIGHT_MAPS_ORTHO", alg.tr("Height maps on the map folder"), optional=True,
         createByDefault=False), alg.tr(
-        "A folder for each view's height map on the DSM's grid (<view>_height_ortho.tif): its pixels placed "
+        "A folder for each view's height map on the DSM's grid (one _height_ortho.tif a view): its pixels placed "
         "at their own heights, so that each view's heights can be compared with the DSM on the map."))
 
 
