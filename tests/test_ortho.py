@@ -297,3 +297,17 @@ def test_height_maps_on_the_map_lie_on_the_dsm(tmp_path):
         on[r0:r1, c0:c1] = a[r0 - dr:r1 - dr, c0 - dc:c1 - dc]
         both = np.isfinite(on) & np.isfinite(dsm)
         assert both.mean() > 0.5 and np.median(np.abs(on - dsm)[both]) < 0.5
+
+
+def test_a_canceled_orthorectification_leaves_nothing(scene, tmp_path):
+    out, meta = scene
+    calls = []
+
+    def canceled():
+        calls.append(1)
+        return len(calls) > 1  # after the first tile's check
+
+    with pytest.raises(InterruptedError):
+        orthorectify(str(out / meta["view"][0]["file"]), str(tmp_path / "o.tif"), dsm=str(out / "dsm.tif"),
+                     resolution=RES / 4, max_memory_gb=0.01, is_canceled=canceled)
+    assert len(calls) > 1 and not list(tmp_path.iterdir())
