@@ -274,31 +274,6 @@ def test_the_geolocation_of_gdals_rpc_warp_on_a_real_view(real_images, tmp_path)
     assert np.abs(shift).max() <= 0.1, shift
 
 
-def test_height_maps_on_the_map_lie_on_the_dsm(tmp_path):
-    """Reconstruct DSM's OUTPUT_HEIGHT_MAPS_ORTHO: each view's height map on the DSM's grid, its
-    pixels at their own heights, agrees with the DSM it was fused into."""
-    from tcsatmvs.engine.pipeline import MatcherSettings, reconstruct_dsm
-
-    make_scene(str(tmp_path / "s"), seed=12, size=(128, 128), terrain="hills")
-    meta = json.loads((tmp_path / "s" / "scene.json").read_text())
-    views = [str(tmp_path / "s" / v["file"]) for v in meta["view"]]
-    s = reconstruct_dsm(views, str(tmp_path / "dsm.tif"), MatcherSettings(method="gccc", device="cpu"),
-                        adjust="none", out_height_maps_ortho=str(tmp_path / "on_map"))
-    dsm, gt = _read(str(tmp_path / "dsm.tif"))
-    maps = sorted((tmp_path / "on_map").glob("*_height_ortho.tif"))
-    assert len(maps) == 3
-    for p in maps:
-        a, g = _read(str(p))
-        assert g[1] == pytest.approx(s["resolution_m"]) and gdal.Open(str(p)).GetProjection()
-        on = np.full(dsm.shape, np.nan)
-        dc, dr = int(round((g[0] - gt[0]) / g[1])), int(round((gt[3] - g[3]) / g[1]))
-        r0, c0 = max(0, dr), max(0, dc)
-        r1, c1 = min(dsm.shape[0], dr + a.shape[0]), min(dsm.shape[1], dc + a.shape[1])
-        on[r0:r1, c0:c1] = a[r0 - dr:r1 - dr, c0 - dc:c1 - dc]
-        both = np.isfinite(on) & np.isfinite(dsm)
-        assert both.mean() > 0.5 and np.median(np.abs(on - dsm)[both]) < 0.5
-
-
 def test_a_canceled_orthorectification_leaves_nothing(scene, tmp_path):
     out, meta = scene
     calls = []

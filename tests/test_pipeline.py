@@ -1,5 +1,7 @@
 """The views-to-DSM pipeline: each stage alone, then end to end on small synthetic scenes."""
 import json
+import os
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -166,21 +168,45 @@ def test_view_without_rpc_is_named(scene, tmp_path):
         reconstruct_dsm(views[:1] + [plain], str(tmp_path / "dsm.tif"))
 
 
+def _on_dsm_grid_difference(raster, dsm) -> float:
+    """Median |raster − dsm| (m) over the cells both have, the raster placed on the DSM's grid."""
+    a, b = gdal.Open(raster), gdal.Open(dsm)
+    ga, gb = a.GetGeoTransform(), b.GetGeoTransform()
+    assert ga[1] == pytest.approx(gb[1]) and a.GetProjection() == b.GetProjection()
+    za, zb = a.ReadAsArray().astype(float), b.ReadAsArray().astype(float)
+    za[za == -9999], zb[zb == -9999] = np.nan, np.nan
+    on = np.full(zb.shape, np.nan)
+    dc, dr = int(round((ga[0] - gb[0]) / gb[1])), int(round((gb[3] - ga[3]) / gb[1]))
+    r0, c0 = max(0, dr), max(0, dc)
+    r1, c1 = min(zb.shape[0], dr + za.shape[0]), min(zb.shape[1], dc + za.shape[1])
+    on[r0:r1, c0:c1] = za[r0 - dr:r1 - dr, c0 - dc:c1 - dc]
+    both = np.isfinite(on) & np.isfinite(zb)
+    assert both.mean() > 0.5
+    return float(np.median(np.abs(on - zb)[both]))
+
+
 def test_the_two_halves_equal_the_whole(scene, tmp_path):
     from tcsatmvs.engine.pipeline import estimate_height_maps, fuse_height_maps
 
     out, meta, views = scene
-    s = estimate_height_maps(views, str(tmp_path / "maps"))
+    s = estimate_height_maps(views, str(tmp_path / "maps"), out_height_maps_ortho=str(tmp_path / "maps_on_map"))
     assert len(s["height_maps"]) == 3 and s["reference"] == views[meta["nadir_view"]]
     assert s["method"] == "tcsatmvs" and len(s["sigmas"]) == 3  # the network's σ (Eq. 8) beside
     fused = fuse_height_maps(s["height_maps"], str(tmp_path / "dsm.tif"), s["confidences"])
-    whole = reconstruct_dsm(views, str(tmp_path / "whole.tif"))
+    whole = reconstruct_dsm(views, str(tmp_path / "whole.tif"), out_height_maps_ortho=str(tmp_path / "on_map"))
     assert fused["uncertainty_rescue"] == whole["uncertainty_rescue"] == {
         "max_own_sigma_m": pytest.approx(4 * whole["reference_gsd_m"], abs=1e-3), "sigma_factor": 1.5}
     a = gdal.Open(str(tmp_path / "dsm.tif")).ReadAsArray()
     b = gdal.Open(str(tmp_path / "whole.tif")).ReadAsArray()
     assert fused["points"] == whole["points"]
     np.testing.assert_array_equal(a, b)
+    # each view's height map on the map (OUTPUT_HEIGHT_MAPS_ORTHO) lies on the DSM it was fused into
+    assert [os.path.basename(p) for p in s["height_maps_ortho"]] == [
+        os.path.basename(p).replace("_height.tif", "_height_ortho.tif") for p in s["height_maps"]]
+    on_map = sorted((tmp_path / "on_map").glob("*_height_ortho.tif"))
+    assert len(on_map) == 3
+    for p in on_map + [Path(p) for p in s["height_maps_ortho"]]:  # the same grid: 2.5 GSDs, UTM
+        assert _on_dsm_grid_difference(str(p), str(tmp_path / "whole.tif")) < 0.5
     with pytest.raises(PipelineError, match="a height map must carry its view's RPC"):
         plain = str(tmp_path / "plain.tif")
         gdal.GetDriverByName("GTiff").Create(plain, 20, 20, 1, gdal.GDT_Float32)
@@ -191,7 +217,6 @@ def test_auto_method_follows_the_cards_gsd_rule(scene, tmp_path, monkeypatch):
     """'auto' picks the network at or above the card's default_from_gsd_m, GCCC below it or
     without a network; recommended_default true picks the network at every GSD."""
     import tcsatmvs.engine.pipeline.matchers as m
-    from tcsatmvs.engine.pipeline import estimate_height_maps
 
     card = {"recommended_default": False, "default_from_gsd_m": 1.0}
 
@@ -228,18 +253,22 @@ def test_auto_method_follows_the_cards_gsd_rule(scene, tmp_path, monkeypatch):
     out, meta, views = scene  # 2.1 m GSD
     if not m.network_available():
         pytest.skip("torch or the shipped weights are missing")
-    s = estimate_height_maps(views, str(tmp_path / "net"), MatcherSettings("auto"), max_memory_gb=1.0)
-    assert (s["method"], s["method_automatic"]) == ("tcsatmvs", True)
+    # "auto" is resolved once the reference view's GSD is known, before any matching (the run that
+    # follows, and its summary's method_automatic: test_algorithms' default-matcher test)
+    from tcsatmvs.engine.pipeline.reconstruct import prepared_matcher
+    from tcsatmvs.engine.progress import Progress
+
+    matcher, _, _, gsd = prepared_matcher(MatcherSettings("auto"), views, None, None, Progress())
+    assert matcher.name == "tcsatmvs" and gsd == pytest.approx(2.1, abs=0.1)
     monkeypatch.setattr(m, "shipped_card", as_card({"default_from_gsd_m": 5.0}))
-    s = estimate_height_maps(views, str(tmp_path / "gccc"), MatcherSettings("auto"), max_memory_gb=1.0)
-    assert (s["method"], s["method_automatic"]) == ("gccc", True)
-    s = estimate_height_maps(views, str(tmp_path / "explicit"), MatcherSettings("tcsatmvs"), max_memory_gb=1.0)
-    assert (s["method"], s["method_automatic"]) == ("tcsatmvs", False)
+    matcher, _, _, _ = prepared_matcher(MatcherSettings("auto"), views, None, None, Progress())
+    assert matcher.name == "gccc"
+    matcher, _, _, _ = prepared_matcher(MatcherSettings("tcsatmvs"), views, None, None, Progress())
+    assert matcher.name == "tcsatmvs"   # an explicit method whatever the card says
     # 'auto' with adaptation asked for: the card's adapted threshold (here below the scene's 2.1 m)
     monkeypatch.setattr(m, "shipped_card", as_card({"default_from_gsd_m": 5.0, "adapted_default_from_gsd_m": 2.0}))
-    s = estimate_height_maps(views, str(tmp_path / "adapted"), MatcherSettings("auto", adapt_iterations=1),
-                             max_memory_gb=1.0)
-    assert (s["method"], s["method_automatic"], s["adaptation"]["iterations"]) == ("tcsatmvs", True, 1)
+    matcher, _, _, _ = prepared_matcher(MatcherSettings("auto", adapt_iterations=1), views, None, None, Progress())
+    assert matcher.name == "tcsatmvs"
 
 
 def test_gccc_matchers_photometric_filter_follows_its_threshold():
