@@ -1,6 +1,7 @@
 """Orientation: tie points and the block adjustment recover pointing errors planted in the RPCs."""
 import dataclasses
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -23,6 +24,17 @@ AFFINE = {"a0": -0.8, "a1": 0.15, "a2": -0.1, "b0": 0.5, "b1": 0.1, "b2": 0.15}
 
 def _write(path, src, rpc):
     ds = gdal.Translate(str(path), src)
+    ds.SetMetadata(rpc.to_gdal_metadata(), "RPC")
+    ds = None
+    return str(path)
+
+
+def _crop(src, path, window=(96, 96, 320, 320)):
+    """The window (col0, row0, width, height) of the image ``src`` with its RPC cropped alike."""
+    from tcsatmvs.engine.rpc import RPCModel
+
+    rpc = RPCModel.from_file(str(src)).crop(*window)
+    ds = gdal.Translate(str(path), str(src), srcWin=list(window))
     ds.SetMetadata(rpc.to_gdal_metadata(), "RPC")
     ds = None
     return str(path)
@@ -143,6 +155,11 @@ def test_the_default_orientation_mends_the_dsm_of_biased_views(planted, mixed512
     from tcsatmvs.engine.pipeline import MatcherSettings, reconstruct_dsm
 
     biased, truth, meta = planted
+    # the central 320 x 320 pixels of every view (RPCs cropped exactly): the planted errors
+    # unchanged, 40 % of the matching
+    biased = [_crop(p, tmp_path / f"crop_{Path(p).name}") for p in biased]
+    truth = [dataclasses.replace(t, path=_crop(t.path, tmp_path / f"crop_true_{Path(t.path).name}"))
+             for t in truth]
     gccc = MatcherSettings("gccc")
     region = dict(region=str(mixed512 / "coverage.tif"), region_min=3, coregister=True,
                   reference_resampling="max")
