@@ -404,16 +404,11 @@ def test_reconstruct_dsm_network_method_and_bad_weights(processing, tmp_path):
     assert (gdal.Open(res["OUTPUT"]).ReadAsArray() > -9999).mean() > 0.5
 
 
-def test_train_model_algorithm(processing, tmp_path):
-    from tcsatmvs.engine.datasets import export_whu_tlc
-    from tcsatmvs.engine.synthetic import make_scene
-
-    make_scene(str(tmp_path / "s"), seed=48, size=(768, 384), terrain="hills")
-    for split in ("train", "test"):
-        export_whu_tlc(str(tmp_path / "s"), str(tmp_path / "whu"), split=split)
-    views = [str(tmp_path / "s" / f"view_{i}.tif") for i in range(3)]
-    lo, hi = json.loads((tmp_path / "s" / "scene.json").read_text())["height_range_m"]
-    params = {"DATA": str(tmp_path / "whu"), "EPOCHS": 1, "ITERATIONS": 1, "CROP_ROWS": 64, "CROP_COLS": 128,
+def test_train_model_algorithm(processing, whu, tmp_path):
+    scene = whu.parent / "scene"  # the session's WHU-TLC folder and the scene it was cut from
+    views = [str(scene / f"view_{i}.tif") for i in range(3)]
+    lo, hi = json.loads((scene / "scene.json").read_text())["height_range_m"]
+    params = {"DATA": str(whu), "EPOCHS": 1, "ITERATIONS": 1, "CROP_ROWS": 64, "CROP_COLS": 128,
               "VAL_SAMPLES": 1, "DEVICE": 1, "OUTPUT_FOLDER": str(tmp_path / "run"),
               "REAL_VIEWS": views, "REAL_HEIGHT_MIN": lo, "REAL_HEIGHT_MAX": hi}
     res = processing.run("tcsatmvs:trainmodel", params)
