@@ -63,7 +63,7 @@ def figure(ortho: str, dsm: str, out: str) -> None:
     lo, hi = np.nanpercentile(img, [1, 99])
     fig, ax = plt.subplots(figsize=(7, 7 * img.shape[0] / img.shape[1]))
     ax.imshow(shade, cmap="gray", vmin=0, vmax=1)
-    ax.imshow(np.clip((img - lo) / (hi - lo), 0, 1), cmap="gray", vmin=0, vmax=1, alpha=0.85)
+    ax.imshow(np.clip((img - lo) / (hi - lo), 0, 1), cmap="gray", vmin=0, vmax=1, alpha=0.6)
     ax.set_axis_off()
     fig.tight_layout(pad=0)
     fig.savefig(out, dpi=90)
@@ -74,6 +74,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--dsm", help="the DSM (default: reconstruct the triplet's)")
     ap.add_argument("--figure", help="a PNG of the first view's true orthoimage over the DSM's hillshade")
+    ap.add_argument("--keep-dsm", help="save the reconstructed DSM there (for --dsm in a later run)")
     args = ap.parse_args()
 
     import numpy as np
@@ -92,6 +93,8 @@ def main() -> None:
             t = time.perf_counter()
             reconstruct_dsm(views, dsm, MatcherSettings(method="gccc"))
             print(f"DSM of the triplet (GCCC): {time.perf_counter() - t:.0f} s")
+            if args.keep_dsm:
+                gdal.Translate(args.keep_dsm, dsm)
         print("view | ours plain s | ours true s | gdalwarp s | plain / gdal | shift (dx, dy) cells | "
               "valid in one only | hidden")
         for k, view in enumerate(views):
