@@ -72,8 +72,10 @@ def hidden(surface: np.ndarray, rows: np.ndarray, cols: np.ndarray, z: np.ndarra
         br = np.clip((pr + 0.5) // BLOCK, 0, nb_r - 1).astype(np.int64)
         bc = np.clip((pc + 0.5) // BLOCK, 0, nb_c - 1).astype(np.int64)
         clear = ha > block_max[br, bc] + tolerance
-        s = ndimage.map_coordinates(surface0, [pr, pc], order=1, mode="nearest")
-        hit = inside & ~clear & (s > ha + tolerance)  # NaN compares False: a hole never hides
+        near = np.flatnonzero(inside & ~clear)   # only rays below a block's top sample the surface
+        s = ndimage.map_coordinates(surface0, [pr[near], pc[near]], order=1, mode="nearest")
+        hit = np.zeros(active.size, bool)
+        hit[near] = s > ha[near] + tolerance      # NaN compares False: a hole never hides
         out[active[hit]] = True
         step = np.where(clear, coarse[active], fine[active])
         rise[active] += step
