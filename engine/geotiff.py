@@ -9,11 +9,27 @@ from typing import Callable, Iterator, Optional
 import numpy as np
 
 from .atomic import atomic_output
+from .errors import EngineError
 
 _GDAL_TYPES = {
     np.dtype(np.uint8): 1, np.dtype(np.uint16): 2, np.dtype(np.int16): 3,
     np.dtype(np.int32): 5, np.dtype(np.float32): 6, np.dtype(np.float64): 7,
 }
+
+
+def open_dataset(path: str, error: type = EngineError, label: str = ""):
+    """GDAL's dataset of ``path``, or ``error`` (an :class:`..errors.EngineError` class) whose
+    message names the file (after ``label``, e.g. "DSM"): not found, or what GDAL says of it."""
+    from osgeo import gdal
+
+    gdal.UseExceptions()
+    name = f"{label} {path}" if label else str(path)
+    if not os.path.exists(path) and not str(path).startswith("/vsi"):
+        raise error(f"{name}: file not found")
+    try:
+        return gdal.Open(str(path))
+    except RuntimeError as exc:
+        raise error(f"{name}: GDAL cannot open it ({str(exc).strip()})") from None
 
 
 def write_geotiff(

@@ -24,7 +24,7 @@ ALLOWED = {
     "atomic": {"errors"},
     "requirements": {"errors"},
     "progress": set(),
-    "geotiff": {"atomic"},
+    "geotiff": {"atomic", "errors"},
     "device": {"errors"},
     "rpc": {"errors", "atomic"},
     "sensor": BASE | {"rpc"},

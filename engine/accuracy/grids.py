@@ -9,12 +9,12 @@ heights; then the geoid undulation from PROJ's grids is added.
 from __future__ import annotations
 
 import dataclasses
-import os
 from typing import Optional
 
 import numpy as np
 
 from ..errors import MetricsError
+from ..geotiff import open_dataset
 
 GEOIDS = {"egm96": "EPSG:5773", "egm2008": "EPSG:3855"}
 
@@ -50,15 +50,9 @@ class Raster:
 
 
 def open_raster(path: str) -> Raster:
-    from osgeo import gdal, osr
+    from osgeo import osr
 
-    gdal.UseExceptions()
-    if not os.path.exists(path):
-        raise MetricsError(f"{path}: file not found")
-    try:
-        ds = gdal.Open(path)
-    except RuntimeError as exc:
-        raise MetricsError(f"{path}: GDAL cannot open it ({str(exc).strip()})") from exc
+    ds = open_dataset(path, MetricsError)
     wkt = ds.GetProjection()
     if not wkt:
         raise MetricsError(f"{path}: the raster has no CRS (georeference it first)")

@@ -14,14 +14,13 @@ over the DSM's relief) and the image window it projects into; memory follows ``m
 from __future__ import annotations
 
 import math
-import os
 from typing import Optional, Union
 
 import numpy as np
 from scipy import ndimage
 
 from ..errors import PipelineError
-from ..geotiff import blocks, geotiff_writer
+from ..geotiff import blocks, geotiff_writer, open_dataset
 from ..progress import Progress
 from ..rpc import RPCModel
 from ..rpc.geodesy import ground_sampling_distance, utm_epsg
@@ -39,19 +38,6 @@ def tile_side(max_memory_gb: float, bands: int) -> int:
     ``max_memory_gb``."""
     side = math.sqrt(max_memory_gb * 1024**3 / 8 / (BYTES_PER_CELL + 16 * bands))
     return int(min(4096, max(256, side // 256 * 256)))
-
-
-def _image(path: str):
-    from osgeo import gdal
-
-    gdal.UseExceptions()
-    if not os.path.isfile(path):
-        raise PipelineError(f"INPUT: file not found: {path}")
-    try:
-        ds = gdal.Open(path)
-    except RuntimeError as exc:
-        raise PipelineError(f"{path}: GDAL cannot read it ({exc})") from None
-    return ds
 
 
 def _output_grid(rpc: RPCModel, surface: Surface, to_out, resolution: float) -> tuple[float, float, int, int]:
@@ -109,7 +95,7 @@ def orthorectify(image: str, out: str, dsm: Optional[str] = None, height: Option
     if resolution is not None and not resolution > 0:
         raise PipelineError(f"RESOLUTION must be positive, got {resolution}")
     t0 = time.perf_counter()
-    ds = _image(image)
+    ds = open_dataset(image, PipelineError, "INPUT")
     if rpc is None:
         rpc = RPCModel.from_file(image)
     width, height_px, bands = ds.RasterXSize, ds.RasterYSize, ds.RasterCount

@@ -6,13 +6,13 @@ next to one of its nodata cells get NaN: nothing is extrapolated.
 """
 from __future__ import annotations
 
-import os
 from typing import Optional
 
 import numpy as np
 from scipy import ndimage
 
 from ..errors import PipelineError
+from ..geotiff import open_dataset
 
 
 class Surface:
@@ -20,7 +20,6 @@ class Surface:
     ``height``, a constant (metres)."""
 
     def __init__(self, dsm: Optional[str] = None, height: Optional[float] = None) -> None:
-        from osgeo import gdal
         from pyproj import CRS
 
         self.path, self.constant = dsm, None if dsm else float(height if height is not None else np.nan)
@@ -29,13 +28,7 @@ class Surface:
                 raise PipelineError("a DSM or a constant height is needed")
             self.crs, self.range = None, (self.constant, self.constant)
             return
-        if not os.path.isfile(dsm):
-            raise PipelineError(f"DSM: file not found: {dsm}")
-        gdal.UseExceptions()
-        try:
-            ds = gdal.Open(dsm)
-        except RuntimeError as exc:
-            raise PipelineError(f"DSM {dsm}: GDAL cannot read it ({exc})") from None
+        ds = open_dataset(dsm, PipelineError, "DSM")
         wkt = ds.GetProjection()
         if not wkt:
             raise PipelineError(f"DSM {dsm}: it has no CRS (a DSM must say in which CRS its cells lie)")

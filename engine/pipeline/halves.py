@@ -16,7 +16,7 @@ import numpy as np
 
 from ..atomic import atomic_write_text
 from ..errors import PipelineError, RPCError
-from ..geotiff import gdal_cache_limit
+from ..geotiff import gdal_cache_limit, open_dataset
 from ..progress import Progress
 from ..rpc import RPCModel
 from ..views import View, ground_sampling_distance
@@ -119,12 +119,7 @@ def _map_view(path: str) -> View:
 
 
 def _raster_size(path: str) -> tuple[int, int]:
-    from osgeo import gdal
-
-    try:
-        ds = gdal.Open(path)
-    except RuntimeError as exc:
-        raise PipelineError(f"{path}: GDAL cannot open it ({exc})") from None
+    ds = open_dataset(path, PipelineError)
     return ds.RasterXSize, ds.RasterYSize
 
 
