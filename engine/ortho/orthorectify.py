@@ -5,7 +5,7 @@ there (the DSM, bilinear; or a constant), goes to WGS84 and through the RPC into
 (``RPCModel.project``: (0, 0) = centre of the top-left pixel), where the image is resampled
 (bilinear, cubic spline or nearest; scipy ``map_coordinates``, whose integer coordinates are
 pixel centres too). With ``true_ortho`` the cells the surface hides from the view
-(:mod:`.visibility`) are nodata: a plain warp fills them with the ghost of whatever hides them.
+(:mod:`.visibility`, one sweep a tile) are nodata: a plain warp fills them with the ghost of whatever hides them.
 Cells outside the image, over DSM nodata, or touching image nodata are nodata.
 
 Tiled: each output tile reads the DSM window around it (grown by the reach of the lines of sight
@@ -180,9 +180,12 @@ def _tile(ds, rpc: RPCModel, surface: Surface, to_out, from_out, gt, window, mar
     n_hidden = 0
     if true_ortho and surface.path is not None and ok.any():
         idx = np.flatnonzero(ok)
-        dx, dy = _directions(rpc, from_out, to_out, x, y, z, ok)
+        # the tile's line of sight at its centre: it turns by hundredths of a degree over a tile
+        zc = float(np.median(z[ok]))
+        dx, dy = sight_directions(rpc, from_out, to_out, np.array([x0 + 0.5 * (c0 + c1) * res]),
+                                  np.array([y0 - 0.5 * (r0 + r1) * res]), np.array([zc]))
         er, ec = np.divmod(idx, c1 - c0)
-        hid = hidden(ext, er + margin, ec + margin, z.ravel()[idx], dx.ravel()[idx], dy.ravel()[idx], res)
+        hid = hidden(ext, er + margin, ec + margin, z.ravel()[idx], float(dx[0]), float(dy[0]), res)
         ok.ravel()[idx[hid]] = False
         n_hidden = int(hid.sum())
     bands = ds.RasterCount
@@ -216,21 +219,3 @@ def _tile(ds, rpc: RPCModel, surface: Surface, to_out, from_out, gt, window, mar
     for b, v in enumerate(values):
         out[b].ravel()[cells] = v[good].astype(dtype)
     return out, int(cells.size), n_hidden
-
-
-def _directions(rpc, from_out, to_out, x, y, z, ok) -> tuple[np.ndarray, np.ndarray]:
-    """Lines of sight of a tile's cells: exact on a 9 x 9 lattice, bilinear between (they turn by
-    hundredths of a degree over a tile)."""
-    rows, cols = z.shape
-    lr = np.linspace(0, rows - 1, 9).round().astype(int)
-    lc = np.linspace(0, cols - 1, 9).round().astype(int)
-    zl = np.where(ok, z, np.nan)
-    zmid = float(np.nanmedian(zl)) if np.isfinite(zl).any() else rpc.height_off
-    gx, gy = x[np.ix_(lr, lc)], y[np.ix_(lr, lc)]
-    gz = np.where(np.isfinite(z[np.ix_(lr, lc)]), z[np.ix_(lr, lc)], zmid)
-    dx, dy = sight_directions(rpc, from_out, to_out, gx, gy, gz)
-    fr = np.interp(np.arange(rows), lr, np.arange(9))
-    fc = np.interp(np.arange(cols), lc, np.arange(9))
-    grid = np.meshgrid(fr, fc, indexing="ij")
-    return (ndimage.map_coordinates(dx, grid, order=1, mode="nearest"),
-            ndimage.map_coordinates(dy, grid, order=1, mode="nearest"))
