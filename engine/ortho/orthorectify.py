@@ -29,7 +29,7 @@ from .visibility import hidden, sight_directions
 
 RESAMPLINGS = ("bilinear", "cubic", "nearest")
 _ORDER = {"bilinear": 1, "cubic": 3, "nearest": 0}
-#: working bytes per output cell and band (coordinates, heights, the ray march's temporaries)
+#: working bytes per output cell (coordinates, heights, the horizon sweep's grids)
 BYTES_PER_CELL = 400
 
 
