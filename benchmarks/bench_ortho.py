@@ -95,7 +95,7 @@ def main() -> None:
             print(f"DSM of the triplet (GCCC): {time.perf_counter() - t:.0f} s")
             if args.keep_dsm:
                 gdal.Translate(args.keep_dsm, dsm)
-        print("view | ours plain s | ours true s | gdalwarp s | plain / gdal | shift (dx, dy) cells | "
+        print("view | ours plain s | ours true s | gdalwarp s | plain / gdal | true / gdal | shift (dx, dy) cells | "
               "valid in one only | hidden")
         for k, view in enumerate(views):
             plain, true, ref = (str(Path(tmp) / f"{n}_{k}.tif") for n in ("plain", "true", "gdal"))
@@ -114,8 +114,10 @@ def main() -> None:
             b = gdal.Open(ref).ReadAsArray().astype(np.float64)
             dx, dy = lk_shift(a, b, (a > 0) & (b > 0))
             one = float(((a > 0) != (b > 0)).mean())
-            print(f"{Path(view).name} | {t1 - t0:.2f} | {t2 - t1:.2f} | {t3 - t2:.2f} | {(t1 - t0) / (t3 - t2):.2f} | "
-                  f"({dx:+.4f}, {dy:+.4f}) | {100 * one:.3f} % | {100 * st['hidden_cells']:.2f} %", flush=True)
+            gd = t3 - t2
+            print(f"{Path(view).name} | {t1 - t0:.2f} | {t2 - t1:.2f} | {gd:.2f} | {(t1 - t0) / gd:.2f} | "
+                  f"{(t2 - t1) / gd:.2f} | ({dx:+.4f}, {dy:+.4f}) | {100 * one:.3f} % | "
+                  f"{100 * st['hidden_cells']:.2f} %", flush=True)
             if k == 0 and args.figure:
                 figure(true, dsm, args.figure)
 
