@@ -46,7 +46,7 @@ class OrthorectifyAlgorithm(BaseAlgorithm):
             optional=True, minValue=0.0), self.tr("Output cell size in metres; empty: the view's ground sampling "
                                                   "distance at the scene's height, to the centimetre."))
         self.add(QgsProcessingParameterCrs("CRS", self.tr("Output CRS; default the DSM's, else UTM"), optional=True),
-                 self.tr("A projected CRS (metres); empty: the DSM's CRS, or without a DSM the UTM zone of the "
+                 self.tr("A projected CRS (metres); empty: the DSM's CRS if projected, else the UTM zone of the "
                          "image centre."))
         self.add(QgsProcessingParameterEnum(
             "RESAMPLING", self.tr("Resampling"), [self.tr(r) for r in RESAMPLING_LABELS], defaultValue=0), self.tr(

@@ -1485,8 +1485,8 @@
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="138"/>
-        <source>A projected CRS (metres); empty: the DSM&apos;s CRS, or without a DSM the UTM zone of the image centre.</source>
-        <translation>Un SCR projeté (mètres) ; vide : le SCR du MNS, ou sans MNS la zone UTM du centre de l'image.</translation>
+        <source>A projected CRS (metres); empty: the DSM&apos;s CRS if projected, else the UTM zone of the image centre.</source>
+        <translation>Un SCR projeté (mètres) ; vide : le SCR du MNS s'il est projeté, sinon la zone UTM du centre de l'image.</translation>
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="139"/>

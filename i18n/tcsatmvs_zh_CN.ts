@@ -1485,8 +1485,8 @@
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="138"/>
-        <source>A projected CRS (metres); empty: the DSM&apos;s CRS, or without a DSM the UTM zone of the image centre.</source>
-        <translation>投影坐标系（米）；留空：DSM 的坐标系，没有 DSM 时为影像中心所在的 UTM 带。</translation>
+        <source>A projected CRS (metres); empty: the DSM&apos;s CRS if projected, else the UTM zone of the image centre.</source>
+        <translation>投影坐标系（米）；留空：DSM 的坐标系（若为投影坐标系），否则为影像中心所在的 UTM 带。</translation>
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="139"/>

@@ -150,6 +150,19 @@ def test_small_tiles_give_the_orthoimage_of_one_tile(scene, orthos, tmp_path):
     np.testing.assert_array_equal(a[both], b[both])
 
 
+def test_a_geographic_dsm_gives_an_orthoimage_in_the_utm_zone(scene, orthos, tmp_path):
+    out, meta = scene
+    geo = str(tmp_path / "dsm_4326.tif")
+    gdal.Warp(geo, str(out / "dsm.tif"), dstSRS="EPSG:4326", resampleAlg="bilinear")
+    p = str(tmp_path / "ortho.tif")
+    orthorectify(str(out / meta["view"][0]["file"]), p, dsm=geo, resolution=RES)
+    got, want = (gdal.Open(f) for f in (p, orthos[0]))
+    crs = got.GetSpatialRef()
+    assert crs.IsProjected() and crs.IsSame(want.GetSpatialRef())  # the scene's DSM is in its UTM zone
+    a, b = _read(p)[0], _read(orthos[0])[0]
+    assert abs(np.isfinite(a).mean() - np.isfinite(b).mean()) < 0.02
+
+
 def test_monoplotted_pixels_land_on_their_true_ground_point(scene):
     out, meta = scene
     rng = np.random.default_rng(3)
@@ -229,6 +242,11 @@ def test_bad_input_is_named(scene, tmp_path):
     write_geotiff(bare, ds.ReadAsArray(), geotransform=ds.GetGeoTransform())
     with pytest.raises(EngineError, match="bare.tif: it has no CRS"):
         orthorectify(view, str(tmp_path / "b.tif"), dsm=bare)
+    local = str(tmp_path / "local.tif")  # a DSM in a CRS no datum ties to the Earth
+    write_geotiff(local, ds.ReadAsArray(), geotransform=ds.GetGeoTransform(),
+                  wkt='LOCAL_CS["site grid",UNIT["metre",1]]')
+    with pytest.raises(EngineError, match="local.tif: its CRS 'site grid' has no datum"):
+        orthorectify(view, str(tmp_path / "f.tif"), dsm=local)
     plain = str(tmp_path / "plain.tif")  # a view without RPC
     write_geotiff(plain, np.zeros((10, 10), np.uint16))
     with pytest.raises(EngineError, match="plain.tif"):
@@ -237,7 +255,7 @@ def test_bad_input_is_named(scene, tmp_path):
         orthorectify(view, str(tmp_path / "d.tif"), crs="EPSG:999999")
     with pytest.raises(EngineError, match="projected CRS"):
         orthorectify(view, str(tmp_path / "e.tif"), crs=4326)
-    assert not list(tmp_path.glob("[a-e].tif*"))
+    assert not list(tmp_path.glob("[a-f].tif*"))
 
 
 def test_the_geolocation_of_gdals_rpc_warp_on_a_real_view(real_images, tmp_path):

@@ -80,7 +80,7 @@ def orthorectify(image: str, out: str, dsm: Optional[str] = None, height: Option
         dsm: a DSM raster (heights above the ellipsoid, metres) or None for the constant
             ``height`` (None: the RPC's HEIGHT_OFF).
         resolution: the cell (metres); None: the view's GSD at the scene's height (to the cm).
-        crs: the output CRS (EPSG code, "EPSG:…", WKT); None: the DSM's, else the UTM zone.
+        crs: the output CRS (EPSG code, "EPSG:…", WKT); None: the DSM's if projected, else the UTM zone.
         resampling: "bilinear", "cubic" (spline) or "nearest"; true_ortho: hidden cells nodata.
     Returns:
         a summary: grid, CRS, cells with a value, cells hidden, seconds.
@@ -103,8 +103,10 @@ def orthorectify(image: str, out: str, dsm: Optional[str] = None, height: Option
     mid = 0.5 * sum(surface.range)
     lon_c, lat_c = rpc.localize((width - 1) / 2, (height_px - 1) / 2, mid)
     try:
+        # default: the DSM's CRS if it is projected, else the UTM zone of the view's centre
         out_crs = CRS.from_user_input(crs) if crs not in (None, "") else (
-            surface.crs or CRS.from_epsg(utm_epsg(float(lon_c), float(lat_c))))
+            surface.crs if surface.crs is not None and surface.crs.is_projected
+            else CRS.from_epsg(utm_epsg(float(lon_c), float(lat_c))))
     except Exception as exc:  # pyproj.exceptions.CRSError
         raise PipelineError(f"CRS {crs!r} is unknown to PROJ ({exc})") from None
     if not out_crs.is_projected:

@@ -36,6 +36,9 @@ class Surface:
             self.crs = CRS.from_wkt(wkt)
         except Exception as exc:  # pyproj.exceptions.CRSError
             raise PipelineError(f"DSM {dsm}: its CRS is unknown to PROJ ({exc})") from None
+        if self.crs.geodetic_crs is None:  # a local or engineering CRS: no datum ties it to the Earth
+            raise PipelineError(f"DSM {dsm}: its CRS {self.crs.name!r} has no datum, so its cells cannot "
+                                "be placed on the Earth (assign the DSM its real CRS)")
         gt = ds.GetGeoTransform()
         if gt[2] or gt[4]:
             raise PipelineError(f"DSM {dsm}: a rotated geotransform is not supported")
