@@ -75,6 +75,30 @@ def test_tie_points_lie_where_the_true_cameras_put_them(planted):
     assert rms < 0.1, rms
 
 
+def test_tie_points_searched_block_by_block_are_those_of_the_whole_image(planted, monkeypatch):
+    """In blocks of 100 pixels (instead of one over the 512² views) the tie points are the same,
+    bit for bit, and no read takes more than a block, its halo and the search window."""
+    from tcsatmvs.engine import views as views_module
+    from tcsatmvs.engine.orientation import tiepoints
+
+    _, truth, meta = planted
+    lo, hi = meta["height_range_m"]
+    whole = find_tie_points(truth, (lo - 20, hi + 20))
+    reads, read = [], views_module.View.read
+
+    def spy(self, col0=0, row0=0, width=None, height=None):
+        out = read(self, col0, row0, width, height)
+        reads.append(out.size)
+        return out
+
+    monkeypatch.setattr(views_module.View, "read", spy)
+    monkeypatch.setattr(tiepoints, "BLOCK_PX", 100)
+    blocks = find_tie_points(truth, (lo - 20, hi + 20))
+    for name in ("track", "view", "col", "row", "height"):
+        np.testing.assert_array_equal(getattr(blocks, name), getattr(whole, name))
+    assert len(reads) > 30 and max(reads) < 0.35 * truth[0].width * truth[0].height, (len(reads), max(reads))
+
+
 def test_tie_points_alone_orient_the_views_to_each_other(planted):
     """From tie points alone the biased views become consistent again within 0.1 px: true tie
     observations triangulate with the adjusted RPCs as with the true ones (before: ≫ 0.1 px),

@@ -11,6 +11,11 @@ position is refined to sub-pixel by a parabola through the score on each axis. T
 offsets of one pair are a pointing error, near constant over the image: matches beyond 3 NMAD
 of their median are dropped as blunders (the adjustment rejects the rest).
 
+The master view is searched block by block (``BLOCK_PX`` a side, whole interest-point cells), each
+block read with a halo and the slave windows its points' curves need, so memory does not grow
+with the image; the points and matches are those of the whole image (the cells, the filters'
+support and the windows are the same).
+
 Pixel convention RPC native ((0, 0) = centre of the top-left pixel); heights metres.
 """
 from __future__ import annotations
@@ -40,6 +45,43 @@ class TiePointParams:
     exclusion_px: float = 3.0
     min_texture: float = 0.02   # corners weaker than this (structure-tensor minimum eigenvalue of
     #                              the image scaled to unit robust spread) are left out
+
+
+BLOCK_PX = 1024        # master pixels a side of a block (its arrays: about 0.1 GB)
+SAMPLE_PX = 2048       # the master's robust scale from at most this many pixels a side (decimated)
+_FILTER_HALO = 10      # pixels the corner strength depends on around a pixel (σ 0.7 and 1.5, gradient)
+
+
+@dataclasses.dataclass(frozen=True)
+class ImageWindow:
+    """Pixels [row0:row0 + rows, col0:col0 + cols] of band 1 of an image of ``size`` (width,
+    height), float32; the window is clipped to the image."""
+
+    data: np.ndarray
+    col0: int
+    row0: int
+    size: tuple[int, int]
+
+    @classmethod
+    def read(cls, view: View, c0: int, r0: int, c1: int, r1: int) -> "ImageWindow":
+        """Pixels [r0:r1, c0:c1] of ``view``, clipped to it."""
+        c0, r0, c1, r1 = max(c0, 0), max(r0, 0), min(c1, view.width), min(r1, view.height)
+        return cls(view.read(c0, r0, max(c1 - c0, 0), max(r1 - r0, 0)), c0, r0, (view.width, view.height))
+
+    def holds(self, cols: np.ndarray, rows: np.ndarray) -> bool:
+        """Whether bilinear samples at image pixels (cols, rows) read only this window's pixels, or
+        clamp at the image's own edges, as they would in the whole image."""
+        c1, r1 = self.col0 + self.data.shape[1], self.row0 + self.data.shape[0]
+        return bool((self.col0 == 0 or cols.min() >= self.col0) and (self.row0 == 0 or rows.min() >= self.row0)
+                    and (c1 == self.size[0] or cols.max() <= c1 - 1)
+                    and (r1 == self.size[1] or rows.max() <= r1 - 1))
+
+    def crop(self, c0: int, r0: int, c1: int, r1: int) -> Optional[np.ndarray]:
+        """Image pixels [r0:r1, c0:c1] (within the image), or None where the window lacks some."""
+        rows, cols = self.data.shape
+        if c0 < self.col0 or r0 < self.row0 or c1 > self.col0 + cols or r1 > self.row0 + rows:
+            return None
+        return self.data[r0 - self.row0:r1 - self.row0, c0 - self.col0:c1 - self.col0]
 
 
 @dataclasses.dataclass
@@ -75,31 +117,61 @@ class TiePoints:
         return counts
 
 
-def interest_points(img: np.ndarray, cell: int, margin: int, min_texture: float) -> tuple[np.ndarray, np.ndarray]:
-    """(cols, rows) int: the strongest corner (Shi–Tomasi: the structure tensor's smaller
-    eigenvalue) of every cell x cell block, at least ``margin`` pixels from the border."""
-    a = np.asarray(img, dtype=np.float64)
-    med = np.median(a)
-    spread = 1.4826 * np.median(np.abs(a - med)) or (a.std() or 1.0)
-    a = (a - med) / spread
+def robust_scale(view: View) -> tuple[float, float]:
+    """(median, 1.4826 MAD) of ``view``'s band 1, from a nearest-neighbour decimation to at most
+    ``SAMPLE_PX`` a side (the whole image when it is smaller): the interest points' scale."""
+    from osgeo import gdal
+
+    bw, bh = min(view.width, SAMPLE_PX), min(view.height, SAMPLE_PX)
+    ds = gdal.Open(view.path)  # held while its band is read
+    a = ds.GetRasterBand(1).ReadAsArray(0, 0, view.width, view.height, bw, bh)
+    a = a.astype(np.float32).astype(np.float64)
+    med = float(np.median(a))
+    return med, float(1.4826 * np.median(np.abs(a - med)) or (a.std() or 1.0))
+
+
+def corner_strength(img: np.ndarray, scale: tuple[float, float]) -> np.ndarray:
+    """(H, W) float64 Shi–Tomasi strength: the smaller eigenvalue of the structure tensor of the
+    image scaled to unit robust spread (``scale`` = (median, spread)). A pixel depends on
+    ``_FILTER_HALO`` pixels around it."""
+    med, spread = scale
+    a = (np.asarray(img, dtype=np.float64) - med) / spread
     gy, gx = np.gradient(ndimage.gaussian_filter(a, 0.7))
     sxx = ndimage.gaussian_filter(gx * gx, 1.5)
     syy = ndimage.gaussian_filter(gy * gy, 1.5)
     sxy = ndimage.gaussian_filter(gx * gy, 1.5)
-    lam = 0.5 * (sxx + syy) - np.sqrt(0.25 * (sxx - syy) ** 2 + sxy ** 2)
-    rows, cols = a.shape
+    return 0.5 * (sxx + syy) - np.sqrt(0.25 * (sxx - syy) ** 2 + sxy ** 2)
+
+
+def interest_points(window: ImageWindow, block: tuple[int, int, int, int], cell: int,
+                    scale: tuple[float, float], min_texture: float) -> tuple[np.ndarray, np.ndarray]:
+    """(cols, rows) int image pixels: the strongest corner of every cell x cell block of the image
+    rows [r0, r1) and columns [c0, c1) (``block``, whole cells from the image's cell grid, the
+    last one cut at the margin) whose strength reaches ``min_texture``; ``window`` holds the block
+    and ``_FILTER_HALO`` pixels around it (or the image's edge)."""
+    r0, r1, c0, c1 = block
+    lam = corner_strength(window.data, scale)
     out_c, out_r = [], []
-    for r0 in range(margin, rows - margin, cell):
-        for c0 in range(margin, cols - margin, cell):
-            block = lam[r0:min(r0 + cell, rows - margin), c0:min(c0 + cell, cols - margin)]
-            if block.size == 0:
+    for rr in range(r0, r1, cell):
+        for cc in range(c0, c1, cell):
+            sub = lam[rr - window.row0:min(rr + cell, r1) - window.row0,
+                      cc - window.col0:min(cc + cell, c1) - window.col0]
+            if sub.size == 0:
                 continue
-            k = int(np.argmax(block))
-            dr, dc = divmod(k, block.shape[1])
-            if block[dr, dc] >= min_texture:
-                out_r.append(r0 + dr)
-                out_c.append(c0 + dc)
+            k = int(np.argmax(sub))
+            dr, dc = divmod(k, sub.shape[1])
+            if sub[dr, dc] >= min_texture:
+                out_r.append(rr + dr)
+                out_c.append(cc + dc)
     return np.asarray(out_c, int), np.asarray(out_r, int)
+
+
+def master_blocks(view: View, cell: int, margin: int) -> list[tuple[int, int, int, int]]:
+    """(r0, r1, c0, c1) of the master's blocks: whole cells of the grid that starts ``margin``
+    pixels in, about ``BLOCK_PX`` a side, together the cells of the whole image."""
+    step = max(1, BLOCK_PX // cell) * cell
+    return [(r, min(r + step, view.height - margin), c, min(c + step, view.width - margin))
+            for r in range(margin, view.height - margin, step) for c in range(margin, view.width - margin, step)]
 
 
 def _ncc_map(window: np.ndarray, template: np.ndarray) -> np.ndarray:
@@ -131,10 +203,19 @@ def _curve(master: View, slave: View, c: float, r: float, heights: Sequence[floa
     return np.stack([sc, sr], axis=1)
 
 
-def match_point(master_img: np.ndarray, slave_img: np.ndarray, master: View, slave: View, c: int, r: int,
+def search_window(q: np.ndarray, params: TiePointParams) -> tuple[int, int, int, int]:
+    """(c0, r0, c1, r1) slave pixels, not clipped: the window that holds the curve ``q`` ((n, 2)
+    col, row), ± the band, + the template."""
+    pad = int(np.ceil(params.band_px)) + params.radius + 2
+    return (int(np.floor(q[:, 0].min())) - pad, int(np.floor(q[:, 1].min())) - pad,
+            int(np.ceil(q[:, 0].max())) + pad + 1, int(np.ceil(q[:, 1].max())) + pad + 1)
+
+
+def match_point(master_img: ImageWindow, slave_img: ImageWindow, master: View, slave: View, c: int, r: int,
                 heights: tuple[float, float], params: TiePointParams,
                 prior: Optional[np.ndarray] = None) -> Optional[tuple[float, float, float, float]]:
-    """(slave col, slave row, first-guess height, NCC) of master pixel (c, r), or None.
+    """(slave col, slave row, first-guess height, NCC) of master pixel (c, r), or None (also where
+    a window lacks the pixels the template or the search needs).
 
     ``prior``: (2,) expected pointing offset in the slave (pixels), added to the curve."""
     lo, hi = heights
@@ -156,18 +237,19 @@ def match_point(master_img: np.ndarray, slave_img: np.ndarray, master: View, sla
     uu, vv = np.meshgrid(u, u)  # slave offsets (col, row) of the template's pixels
     dc = inv[0, 0] * uu + inv[0, 1] * vv
     dr = inv[1, 0] * uu + inv[1, 1] * vv
-    template = ndimage.map_coordinates(master_img, [r + dr, c + dc], order=1, mode="nearest")
-    # the slave window that holds the curve, ± band, + the template
-    pad = int(np.ceil(params.band_px)) + rad + 2
-    c0 = int(np.floor(q[:, 0].min())) - pad
-    r0 = int(np.floor(q[:, 1].min())) - pad
-    c1 = int(np.ceil(q[:, 0].max())) + pad + 1
-    r1 = int(np.ceil(q[:, 1].max())) + pad + 1
-    rows, cols = slave_img.shape
+    if not master_img.holds(c + dc, r + dr):
+        return None
+    template = ndimage.map_coordinates(master_img.data, [(r - master_img.row0) + dr, (c - master_img.col0) + dc],
+                                       order=1, mode="nearest")
+    c0, r0, c1, r1 = search_window(q, params)
+    cols, rows = slave_img.size
     c0, r0, c1, r1 = max(c0, 0), max(r0, 0), min(c1, cols), min(r1, rows)
     if c1 - c0 < 2 * rad + 3 or r1 - r0 < 2 * rad + 3:
         return None
-    score = _ncc_map(slave_img[r0:r1, c0:c1].astype(np.float64), template)
+    window = slave_img.crop(c0, r0, c1, r1)
+    if window is None:
+        return None
+    score = _ncc_map(window.astype(np.float64), template)
     # distance of every template centre to the curve (a straight segment at this range), and
     # its position along it (0 at the lowest height, 1 at the highest)
     yy, xx = np.mgrid[0:score.shape[0], 0:score.shape[1]]
@@ -200,22 +282,27 @@ def match_point(master_img: np.ndarray, slave_img: np.ndarray, master: View, sla
     return float(sc_), float(sr_), float(lo + np.clip(t, 0.0, 1.0) * (hi - lo)), best
 
 
-def _pair_matches(master_img, slave_img, master: View, slave: View, pts, heights, params: TiePointParams,
-                  progress: Progress):
-    """Matches of the master points in the slave: arrays (master index, slave col, row, height,
-    cross-curve offset), blunders beyond 3 NMAD of the pair's median offset dropped."""
+def _block_matches(master_img: ImageWindow, slave_img: ImageWindow, master: View, slave: View, pts, ids,
+                   heights, params: TiePointParams, progress: Progress) -> list[tuple]:
+    """Matches of the master points ``pts`` (cols, rows; their ids ``ids``) in the slave: rows
+    (id, slave col, row, height, cross-curve offset col, row)."""
     out = []
-    for k, (c, r) in enumerate(zip(*pts)):
+    for k, c, r in zip(ids, *pts):
         if k % 32 == 0:
             progress.check()
-            progress(k / max(len(pts[0]), 1))
         m = match_point(master_img, slave_img, master, slave, int(c), int(r), heights, params)
         if m is not None:
             q = _curve(master, slave, float(c), float(r), (m[2],))[0]
             out.append((k, m[0], m[1], m[2], m[0] - q[0], m[1] - q[1]))
-    if not out:
+    return out
+
+
+def _drop_blunders(rows: list[tuple]) -> Optional[np.ndarray]:
+    """The matches of one pair (rows of :func:`_block_matches`, by id) without those beyond 3
+    NMAD of the pair's median cross-curve offset (a pointing error, near constant); None if none."""
+    if not rows:
         return None
-    a = np.array(out)
+    a = np.array(sorted(rows, key=lambda row: row[0]))
     off = a[:, 4:6]
     med = np.median(off, axis=0)
     dist = np.hypot(*(off - med).T)
@@ -224,30 +311,72 @@ def _pair_matches(master_img, slave_img, master: View, slave: View, pts, heights
     return a[keep]
 
 
+def _slave_window(master: View, slave: View, pts, heights, params: TiePointParams) -> Optional[ImageWindow]:
+    """The slave pixels the search of every point ``pts`` (cols, rows) of a master block needs
+    (the union of their search windows), read; None where no curve falls in the slave."""
+    lo, hi = heights
+    hs = np.array([lo, 0.5 * (lo + hi), hi])
+    boxes = []
+    for c, r in zip(*pts):
+        q = _curve(master, slave, int(c), int(r), hs)
+        if np.all(np.isfinite(q)):
+            boxes.append(search_window(q, params))
+    if not boxes:
+        return None
+    b = np.array(boxes)
+    c0, r0 = max(int(b[:, 0].min()), 0), max(int(b[:, 1].min()), 0)
+    c1, r1 = min(int(b[:, 2].max()), slave.width), min(int(b[:, 3].max()), slave.height)
+    return ImageWindow.read(slave, c0, r0, c1, r1) if c1 > c0 and r1 > r0 else None
+
+
 def find_tie_points(views: Sequence[View], heights: tuple[float, float],
                     params: TiePointParams = TiePointParams(), progress: Optional[Progress] = None,
                     min_per_pair: int = 8) -> TiePoints:
     """Tie points of every pair of overlapping views: each view in turn is the master of the
     pairs it forms with the views after it; a master point matched in several slaves is one
     track seen by all of them. A pair with fewer than ``min_per_pair`` matches is an error
-    naming both files (textureless, or not overlapping)."""
+    naming both files (textureless, or not overlapping). The master is read block by block
+    (``BLOCK_PX``), each slave in the window a block's search needs."""
     progress = progress or Progress()
-    images = [v.read() for v in views]
     track, view, col, row, height = [], [], [], [], []
-    pairs = [(i, j) for i in range(len(views)) for j in range(i + 1, len(views))]
+    n_pairs = len(views) * (len(views) - 1) // 2
+    margin = params.radius + 2
+    halo = _FILTER_HALO + 4 * (params.radius + 1)  # filters, and the template of a view up to 4 x finer
     done = 0
     for i in range(len(views) - 1):
-        cell = int(np.clip(np.sqrt(images[i].size / params.points), 2 * params.radius + 2, params.cell))
-        pts = interest_points(images[i], cell, params.radius + 2, params.min_texture)
+        master, slaves = views[i], range(i + 1, len(views))
+        cell = int(np.clip(np.sqrt(master.width * master.height / params.points), 2 * params.radius + 2,
+                           params.cell))
+        scale = robust_scale(master)
+        blocks = master_blocks(master, cell, margin)
+        stage = progress.sub(done / n_pairs, (done + len(slaves)) / n_pairs,
+                             f"tie points {master.path} – " + ", ".join(views[j].path for j in slaves))
+        cols, rows, raw = [], [], {j: [] for j in slaves}
+        for b, (r0, r1, c0, c1) in enumerate(blocks):
+            stage.check()
+            stage(b / len(blocks))
+            win = ImageWindow.read(master, c0 - halo, r0 - halo, c1 + halo, r1 + halo)
+            pts = interest_points(win, (r0, r1, c0, c1), cell, scale, params.min_texture)
+            ids = range(len(cols), len(cols) + len(pts[0]))
+            for j in slaves:
+                slave_win = _slave_window(master, views[j], pts, heights, params)
+                if slave_win is not None:
+                    raw[j] += _block_matches(win, slave_win, master, views[j], pts, ids, heights, params, stage)
+            cols += pts[0].tolist()
+            rows += pts[1].tolist()
+        # ids in the order of the image's cells, row by row, as one search of the whole image
+        cols, rows = np.asarray(cols, int), np.asarray(rows, int)
+        order = np.lexsort(((cols - margin) // cell, (rows - margin) // cell))
+        rank = np.empty_like(order)
+        rank[order] = np.arange(order.size)
+        pts = (cols[order], rows[order])
         matched: dict[int, list] = {}
-        for j in range(i + 1, len(views)):
-            stage = progress.sub(done / len(pairs), (done + 1) / len(pairs),
-                                 f"tie points {views[i].path} – {views[j].path}")
-            a = _pair_matches(images[i], images[j], views[i], views[j], pts, heights, params, stage)
+        for j in slaves:
+            a = _drop_blunders([(int(rank[k]), *rest) for k, *rest in raw[j]])
             done += 1
             if a is None or len(a) < min_per_pair:
                 raise PipelineError(
-                    f"{views[i].path} and {views[j].path}: {0 if a is None else len(a)} tie points found "
+                    f"{master.path} and {views[j].path}: {0 if a is None else len(a)} tie points found "
                     f"(at least {min_per_pair} are needed): the images are textureless where they overlap, "
                     "or they do not overlap within the height range")
             for k, sc, sr, h, *_ in a:
