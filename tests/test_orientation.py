@@ -65,17 +65,24 @@ def _true_observations(truth, meta, n=400, seed=0):
     return true_tie_observations([tv.rpc for tv in truth], height, meta["nodata"], n, seed)
 
 
-def test_tie_points_lie_where_the_true_cameras_put_them(planted):
-    """Matched in the unbiased views, the tie points agree with the truth to a tenth of a pixel."""
+@pytest.fixture(scope="module")
+def true_tie_points(planted):
+    """Tie points matched in the unbiased views (one search of each whole 512² master)."""
     _, truth, meta = planted
     lo, hi = meta["height_range_m"]
-    tp = find_tie_points(truth, (lo - 20, hi + 20))
+    return find_tie_points(truth, (lo - 20, hi + 20))
+
+
+def test_tie_points_lie_where_the_true_cameras_put_them(planted, true_tie_points):
+    """Matched in the unbiased views, the tie points agree with the truth to a tenth of a pixel."""
+    _, truth, _ = planted
+    tp = true_tie_points
     assert tp.tracks > 150 and (tp.pair_counts(3)[np.triu_indices(3, 1)] > 60).all()
     rms, _ = triangulate(truth, tp)
     assert rms < 0.1, rms
 
 
-def test_tie_points_searched_block_by_block_are_those_of_the_whole_image(planted, monkeypatch):
+def test_tie_points_searched_block_by_block_are_those_of_the_whole_image(planted, true_tie_points, monkeypatch):
     """In blocks of 100 pixels (instead of one over the 512² views) the tie points are the same,
     bit for bit, and no read takes more than a block, its halo and the search window."""
     from tcsatmvs.engine import views as views_module
@@ -83,7 +90,7 @@ def test_tie_points_searched_block_by_block_are_those_of_the_whole_image(planted
 
     _, truth, meta = planted
     lo, hi = meta["height_range_m"]
-    whole = find_tie_points(truth, (lo - 20, hi + 20))
+    whole = true_tie_points
     reads, read = [], views_module.View.read
 
     def spy(self, col0=0, row0=0, width=None, height=None):
