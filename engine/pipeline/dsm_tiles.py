@@ -46,6 +46,12 @@ class TiledDSM:
     extent: Optional[tuple[int, int, int, int]]
 
 
+def dsm_tile_side(block_px: int, gsd: float, resolution: float) -> int:
+    """The side (cells, at least 64) of DSM tiles that each read about ``block_px`` x ``block_px``
+    pixels of a view of ``gsd`` metres onto cells of ``resolution`` metres."""
+    return max(64, int(block_px * gsd / resolution))
+
+
 def reach_cells(aggregation: str) -> int:
     """How many cells beyond its own a point reaches: one for "gaussian", none otherwise."""
     return int(np.ceil(GAUSSIAN_RADIUS)) if aggregation == "gaussian" else 0

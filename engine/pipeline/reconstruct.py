@@ -24,7 +24,7 @@ from ..progress import Progress
 from ..rpc.geodesy import utm_epsg
 from ..views import View, ground_sampling_distance, prepare
 from .cluster import open_client, parse_scheduler
-from .dsm_tiles import height_map_on_map
+from .dsm_tiles import dsm_tile_side, height_map_on_map
 from .heightmaps import estimate_all, tile_size_for_memory
 from .matchers import Matcher, is_auto, make_matcher
 from .preflight import preflight
@@ -78,7 +78,7 @@ def write_height_maps_on_map(folder: str, views: Sequence[View], heights: Sequen
     out = []
     for i, (v, h) in enumerate(zip(views, heights)):
         gsd = ground_sampling_distance(v, v.rpc.height_off)
-        side = max(64, int(block_side(max_memory_gb) * gsd / resolution))
+        side = dsm_tile_side(block_side(max_memory_gb), gsd, resolution)
         stem = os.path.splitext(os.path.basename(v.path))[0]
         progress(i / len(views), f"height map {i + 1} of {len(views)} on the map")
         out.append(height_map_on_map(v, h, os.path.join(folder, f"{stem}_height_ortho.tif"), resolution, out_crs,

@@ -34,7 +34,7 @@ from ..progress import Progress
 from ..requirements import require
 from ..views import View, ground_sampling_distance
 from .consistency import consistent_pixels
-from .dsm_tiles import rasterize_tiles, superset_grid, write_dsm
+from .dsm_tiles import dsm_tile_side, rasterize_tiles, superset_grid, write_dsm
 from .settings import FusionSettings, median_for_gsd
 
 NODATA = -9999.0
@@ -249,8 +249,7 @@ def _fuse_rasters(maps, out_dsm, resolution, out_crs, min_confidence, work, fusi
     # consistent point reaches was measured and did worse)
     writer = LasWriter(out_points, grid, out_crs.to_wkt()) if out_points else None
     progress(0.5, "rasterizing")
-    # a DSM tile reads about side x side pixels of each view: its side in cells is side's GSDs
-    tile = max(64, int(side * gsd / resolution))
+    tile = dsm_tile_side(side, gsd, resolution)
     try:
         tiled = rasterize_tiles(views, fused_paths, ranges, grid, out_crs, fusion.aggregation, tile,
                                 os.path.join(work, "dsm_grid.tif"), writer, progress.sub(0.5, 0.9))
