@@ -203,6 +203,12 @@ def _curve(master: View, slave: View, c: float, r: float, heights: Sequence[floa
     return np.stack([sc, sr], axis=1)
 
 
+def _search_curve(master: View, slave: View, c: float, r: float, heights: tuple[float, float]) -> np.ndarray:
+    """(3, 2) slave (col, row) of the master pixel (c, r) at the lowest, middle and highest height."""
+    lo, hi = heights
+    return _curve(master, slave, c, r, np.array([lo, 0.5 * (lo + hi), hi]))
+
+
 def search_window(q: np.ndarray, params: TiePointParams) -> tuple[int, int, int, int]:
     """(c0, r0, c1, r1) slave pixels, not clipped: the window that holds the curve ``q`` ((n, 2)
     col, row), ± the band, + the template."""
@@ -213,22 +219,24 @@ def search_window(q: np.ndarray, params: TiePointParams) -> tuple[int, int, int,
 
 def match_point(master_img: ImageWindow, slave_img: ImageWindow, master: View, slave: View, c: int, r: int,
                 heights: tuple[float, float], params: TiePointParams,
-                prior: Optional[np.ndarray] = None) -> Optional[tuple[float, float, float, float]]:
+                prior: Optional[np.ndarray] = None,
+                curve: Optional[np.ndarray] = None) -> Optional[tuple[float, float, float, float]]:
     """(slave col, slave row, first-guess height, NCC) of master pixel (c, r), or None (also where
     a window lacks the pixels the template or the search needs).
 
-    ``prior``: (2,) expected pointing offset in the slave (pixels), added to the curve."""
+    ``prior``: (2,) expected pointing offset in the slave (pixels), added to the curve;
+    ``curve``: the point's :func:`_search_curve`, when already computed."""
     lo, hi = heights
     rad = params.radius
-    hs = np.array([lo, 0.5 * (lo + hi), hi])
-    q = _curve(master, slave, c, r, hs)
+    mid = 0.5 * (lo + hi)
+    q = _search_curve(master, slave, c, r, heights) if curve is None else curve
     if not np.all(np.isfinite(q)):
         return None
     if prior is not None:
         q = q + prior
     # local master→slave Jacobian at mid height: the template is the master patch in slave geometry
-    lon, lat = master.rpc.localize(np.array([c, c + 1.0, c]), np.array([r, r, r + 1.0]), np.full(3, hs[1]))
-    pc, pr = slave.rpc.project(lon, lat, np.full(3, hs[1]))
+    lon, lat = master.rpc.localize(np.array([c, c + 1.0, c]), np.array([r, r, r + 1.0]), np.full(3, mid))
+    pc, pr = slave.rpc.project(lon, lat, np.full(3, mid))
     jac = np.array([[pc[1] - pc[0], pc[2] - pc[0]], [pr[1] - pr[0], pr[2] - pr[0]]])
     if not np.all(np.isfinite(jac)) or abs(np.linalg.det(jac)) < 1e-6:
         return None
@@ -283,14 +291,14 @@ def match_point(master_img: ImageWindow, slave_img: ImageWindow, master: View, s
 
 
 def _block_matches(master_img: ImageWindow, slave_img: ImageWindow, master: View, slave: View, pts, ids,
-                   heights, params: TiePointParams, progress: Progress) -> list[tuple]:
-    """Matches of the master points ``pts`` (cols, rows; their ids ``ids``) in the slave: rows
-    (id, slave col, row, height, cross-curve offset col, row)."""
+                   curves, heights, params: TiePointParams, progress: Progress) -> list[tuple]:
+    """Matches of the master points ``pts`` (cols, rows; their ids ``ids``, their search curves
+    ``curves``) in the slave: rows (id, slave col, row, height, cross-curve offset col, row)."""
     out = []
-    for k, c, r in zip(ids, *pts):
+    for k, c, r, q in zip(ids, *pts, curves):
         if k % 32 == 0:
             progress.check()
-        m = match_point(master_img, slave_img, master, slave, int(c), int(r), heights, params)
+        m = match_point(master_img, slave_img, master, slave, int(c), int(r), heights, params, curve=q)
         if m is not None:
             q = _curve(master, slave, float(c), float(r), (m[2],))[0]
             out.append((k, m[0], m[1], m[2], m[0] - q[0], m[1] - q[1]))
@@ -311,16 +319,11 @@ def _drop_blunders(rows: list[tuple]) -> Optional[np.ndarray]:
     return a[keep]
 
 
-def _slave_window(master: View, slave: View, pts, heights, params: TiePointParams) -> Optional[ImageWindow]:
-    """The slave pixels the search of every point ``pts`` (cols, rows) of a master block needs
-    (the union of their search windows), read; None where no curve falls in the slave."""
-    lo, hi = heights
-    hs = np.array([lo, 0.5 * (lo + hi), hi])
-    boxes = []
-    for c, r in zip(*pts):
-        q = _curve(master, slave, int(c), int(r), hs)
-        if np.all(np.isfinite(q)):
-            boxes.append(search_window(q, params))
+def _slave_window(slave: View, curves: Sequence[np.ndarray], params: TiePointParams) -> Optional[ImageWindow]:
+    """The slave pixels the search along ``curves`` (those of a master block's points,
+    :func:`_search_curve`) needs (the union of their search windows), read; None where no curve
+    falls in the slave."""
+    boxes = [search_window(q, params) for q in curves if np.all(np.isfinite(q))]
     if not boxes:
         return None
     b = np.array(boxes)
@@ -359,9 +362,11 @@ def find_tie_points(views: Sequence[View], heights: tuple[float, float],
             pts = interest_points(win, (r0, r1, c0, c1), cell, scale, params.min_texture)
             ids = range(len(cols), len(cols) + len(pts[0]))
             for j in slaves:
-                slave_win = _slave_window(master, views[j], pts, heights, params)
+                curves = [_search_curve(master, views[j], int(c), int(r), heights) for c, r in zip(*pts)]
+                slave_win = _slave_window(views[j], curves, params)
                 if slave_win is not None:
-                    raw[j] += _block_matches(win, slave_win, master, views[j], pts, ids, heights, params, stage)
+                    raw[j] += _block_matches(win, slave_win, master, views[j], pts, ids, curves, heights, params,
+                                             stage)
             cols += pts[0].tolist()
             rows += pts[1].tolist()
         # ids in the order of the image's cells, row by row, as one search of the whole image
