@@ -151,14 +151,17 @@ def orthorectify(image: str, out: str, dsm: Optional[str] = None, height: Option
             "hidden_cells": hidden_cells / (rows * cols), "seconds": round(time.perf_counter() - t0, 2)}
 
 
-def _surface_grid(surface: Surface, gt, r0: int, r1: int, c0: int, c1: int) -> np.ndarray:
-    """Heights (float64, NaN = none) at the centres of output cells [r0, r1) x [c0, c1)."""
+def _surface_grid(surface: Surface, gt, r0: int, r1: int, c0: int, c1: int
+                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(heights (float64, NaN = none), x, y in the output CRS) at the centres of output cells
+    [r0, r1) x [c0, c1)."""
     x0, res, _, y0, _, _ = gt
     cc, rr = np.meshgrid(np.arange(c0, c1) + 0.5, np.arange(r0, r1) + 0.5)
     x, y = x0 + cc * res, y0 - rr * res
+    xs, ys = x, y
     if surface.path is not None and surface.from_out is not None:
-        x, y = (np.asarray(a) for a in surface.from_out.transform(x, y))
-    return surface.sample(x, y)
+        xs, ys = (np.asarray(a) for a in surface.from_out.transform(x, y))
+    return surface.sample(xs, ys), x, y
 
 
 def _tile(ds, rpc: RPCModel, surface: Surface, to_out, from_out, gt, window, margin: int, resampling: str,
@@ -167,10 +170,9 @@ def _tile(ds, rpc: RPCModel, surface: Surface, to_out, from_out, gt, window, mar
     r0, r1, c0, c1 = window
     x0, res = gt[0], gt[1]
     y0 = gt[3]
-    ext = _surface_grid(surface, gt, r0 - margin, r1 + margin, c0 - margin, c1 + margin)
-    z = ext[margin:margin + r1 - r0, margin:margin + c1 - c0]
-    cc, rr = np.meshgrid(np.arange(c0, c1) + 0.5, np.arange(r0, r1) + 0.5)
-    x, y = x0 + cc * res, y0 - rr * res
+    ext, xe, ye = _surface_grid(surface, gt, r0 - margin, r1 + margin, c0 - margin, c1 + margin)
+    core = np.s_[margin:margin + r1 - r0, margin:margin + c1 - c0]
+    z, x, y = ext[core], xe[core], ye[core]
     lon, lat = (np.asarray(a) for a in from_out.transform(x, y))
     ok = np.isfinite(z)
     col = np.full(z.shape, np.nan)

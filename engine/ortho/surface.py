@@ -43,6 +43,7 @@ class Surface:
         if gt[2] or gt[4]:
             raise PipelineError(f"DSM {dsm}: a rotated geotransform is not supported")
         self.geotransform, self.width, self.height = gt, ds.RasterXSize, ds.RasterYSize
+        self._ds = ds  # kept open: a walk or a tile samples the DSM many times
         band = ds.GetRasterBand(1)
         self.nodata = band.GetNoDataValue()
         lo, hi = band.ComputeRasterMinMax(False)  # exact: every cell is read once, block by block
@@ -79,10 +80,6 @@ class Surface:
 
     def read(self, r0: int, r1: int, c0: int, c1: int) -> np.ndarray:
         """Cells [r0, r1) x [c0, c1) as float64, nodata as NaN."""
-        from osgeo import gdal
-
-        if getattr(self, "_ds", None) is None:
-            self._ds = gdal.Open(self.path)  # kept open: a walk samples the DSM dozens of times
         a = self._ds.GetRasterBand(1).ReadAsArray(c0, r0, c1 - c0, r1 - r0).astype(np.float64)
         if self.nodata is not None and not np.isnan(self.nodata):
             a[a == self.nodata] = np.nan
