@@ -2,7 +2,13 @@
 import os
 import re
 
-from qgis.core import QgsProcessingAlgorithm, QgsProcessingException, QgsProcessingParameterDefinition
+from qgis.core import (
+    QgsProcessingAlgorithm,
+    QgsProcessingException,
+    QgsProcessingParameterDefinition,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterFile,
+)
 from qgis.PyQt.QtCore import QCoreApplication
 from qgis.PyQt.QtGui import QIcon
 
@@ -27,6 +33,9 @@ class BaseAlgorithm(QgsProcessingAlgorithm):
 
     NAME = ""
     LABEL = ""
+    #: the pixel conventions of image points (PIXEL_CONVENTION), by enum value
+    CONVENTIONS = ("Pixel centre: (0, 0) is the centre of the top-left pixel (RPC)",
+                   "Pixel corner: (0, 0) is the top-left corner of the image (GDAL)")
     GROUP = "RPC geometry"
     GROUP_ID = "rpc"
     HELP = ""
@@ -79,6 +88,28 @@ class BaseAlgorithm(QgsProcessingAlgorithm):
             parameter.setFlags(parameter.flags() | QgsProcessingParameterDefinition.FlagAdvanced)
         self.addParameter(parameter)
         return parameter
+
+    def add_rpc_file(self):
+        """The advanced ``RPC_FILE`` parameter: an RPC file read instead of the image's own
+        (:meth:`load_rpc` takes it)."""
+        return self.add(QgsProcessingParameterFile(
+            "RPC_FILE", self.tr("RPC file (overrides the image's RPC)"), optional=True), self.tr(
+            "Read the RPC from this file instead: .RPB, _RPC.TXT, WHU-TLC .rpc, Pléiades / SPOT DIMAP "
+            "RPC .XML."), advanced=True)
+
+    def add_pixel_convention(self):
+        """The advanced ``PIXEL_CONVENTION`` parameter of image points (:data:`CONVENTIONS`;
+        :meth:`pixel_shift` reads it)."""
+        return self.add(QgsProcessingParameterEnum(
+            "PIXEL_CONVENTION", self.tr("Pixel convention"), [self.tr(c) for c in self.CONVENTIONS],
+            defaultValue=0), self.tr(
+            "Centre: (0, 0) is the centre of the top-left pixel, the RPC standard's convention. Corner: "
+            "GDAL's, the centre convention + 0.5 px on both axes."), advanced=True)
+
+    def pixel_shift(self, parameters, context) -> float:
+        """Pixels to subtract from image points given in the chosen convention to have the RPC's:
+        0.5 for GDAL's corner convention, else 0."""
+        return 0.5 if self.parameterAsEnum(parameters, "PIXEL_CONVENTION", context) == 1 else 0.0
 
     @staticmethod
     def reporter(feedback, percent: float = 100.0):

@@ -10,11 +10,9 @@ from qgis.core import (
     QgsPoint,
     QgsProcessing,
     QgsProcessingException,
-    QgsProcessingParameterEnum,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterField,
-    QgsProcessingParameterFile,
     QgsProcessingParameterRasterLayer,
     QgsWkbTypes,
 )
@@ -29,7 +27,6 @@ class MonoplotAlgorithm(BaseAlgorithm):
     LABEL = "Monoplot image points"
     GROUP = "Orthoimages and measuring"
     GROUP_ID = "ortho"
-    CONVENTIONS = RpcProjectAlgorithm.CONVENTIONS
     HELP = (
         "Measures in a single image: each image point (pixel coordinates of a view, from the point "
         "geometry's x = column and y = row, or from two fields) becomes the ground point where its line "
@@ -55,15 +52,8 @@ class MonoplotAlgorithm(BaseAlgorithm):
             "ROW_FIELD", self.tr("Row field (default geometry y)"), parentLayerParameterName="INPUT",
             type=QgsProcessingParameterField.Numeric, optional=True), self.tr(
             "The field with each point's row in pixels; empty: the geometry's y."))
-        self.add(QgsProcessingParameterEnum(
-            "PIXEL_CONVENTION", self.tr("Pixel convention"), [self.tr(c) for c in self.CONVENTIONS],
-            defaultValue=0), self.tr(
-            "Centre: (0, 0) is the centre of the top-left pixel, the RPC standard's convention. Corner: "
-            "GDAL's, the centre convention + 0.5 px on both axes."), advanced=True)
-        self.add(QgsProcessingParameterFile(
-            "RPC_FILE", self.tr("RPC file (overrides the image's RPC)"), optional=True), self.tr(
-            "Read the RPC from this file instead: .RPB, _RPC.TXT, WHU-TLC .rpc, Pléiades / SPOT DIMAP "
-            "RPC .XML."), advanced=True)
+        self.add_pixel_convention()
+        self.add_rpc_file()
         self.add(QgsProcessingParameterFeatureSink("OUTPUT", self.tr("Ground points")), self.tr(
             "3-D points (x, y, height) in the DSM's CRS with the input's fields, height, col, row and status."))
 
@@ -78,7 +68,7 @@ class MonoplotAlgorithm(BaseAlgorithm):
         dsm = self.parameterAsRasterLayer(parameters, "DSM", context)
         if dsm is None:
             raise QgsProcessingException(self.tr("No raster layer given for DSM"))
-        shift = 0.5 if self.parameterAsEnum(parameters, "PIXEL_CONVENTION", context) == 1 else 0.0
+        shift = self.pixel_shift(parameters, context)
         col_field = self.parameterAsString(parameters, "COL_FIELD", context)
         row_field = self.parameterAsString(parameters, "ROW_FIELD", context)
         for name, field in (("COL_FIELD", col_field), ("ROW_FIELD", row_field)):

@@ -3,7 +3,6 @@ from qgis.core import (
     QgsProcessingParameterBoolean,
     QgsProcessingParameterCrs,
     QgsProcessingParameterEnum,
-    QgsProcessingParameterFile,
     QgsProcessingParameterNumber,
     QgsProcessingParameterRasterDestination,
     QgsProcessingParameterRasterLayer,
@@ -58,10 +57,7 @@ class OrthorectifyAlgorithm(BaseAlgorithm):
         self.add(QgsProcessingParameterNumber(
             "MAX_MEMORY_GB", self.tr("Memory for a tile (GB)"), QgsProcessingParameterNumber.Double, 2.0,
             minValue=0.01), self.tr("The output is computed tile by tile within this memory."), advanced=True)
-        self.add(QgsProcessingParameterFile(
-            "RPC_FILE", self.tr("RPC file (overrides the image's RPC)"), optional=True), self.tr(
-            "Read the RPC from this file instead: .RPB, _RPC.TXT, WHU-TLC .rpc, Pléiades / SPOT DIMAP "
-            "RPC .XML."), advanced=True)
+        self.add_rpc_file()
         self.add(QgsProcessingParameterRasterDestination("OUTPUT", self.tr("Orthoimage")), self.tr(
             "A tiled GeoTIFF with overviews, every band of the input, its data type and nodata (0 for "
             "integer images without one)."))

@@ -12,7 +12,6 @@ from qgis.core import (
     QgsProcessing,
     QgsProcessingException,
     QgsProcessingParameterFeatureSink,
-    QgsProcessingParameterFile,
     QgsProcessingParameterNumber,
     QgsProcessingParameterRasterLayer,
     QgsWkbTypes,
@@ -39,10 +38,7 @@ class RpcFootprintAlgorithm(BaseAlgorithm):
         self.add(QgsProcessingParameterRasterLayer("INPUT", self.tr("Input image with RPC")), self.tr(
             "A raster whose RPC GDAL reads (GeoTIFF RPC tag, .RPB or _RPC.TXT beside it, NITF RPC00B), "
             "or an image with a WHU-TLC .rpc of the same name beside it."))
-        self.add(QgsProcessingParameterFile(
-            "RPC_FILE", self.tr("RPC file (overrides the image's RPC)"), optional=True), self.tr(
-            "Read the RPC from this file instead: .RPB, _RPC.TXT, WHU-TLC .rpc, Pléiades / SPOT DIMAP "
-            "RPC .XML."), advanced=True)
+        self.add_rpc_file()
         self.add(QgsProcessingParameterNumber(
             "HEIGHT", self.tr("Height above the ellipsoid (m); default HEIGHT_OFF"),
             QgsProcessingParameterNumber.Double, optional=True), self.tr(

@@ -15,7 +15,6 @@ from qgis.core import (
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterField,
-    QgsProcessingParameterFile,
     QgsProcessingParameterNumber,
     QgsProcessingParameterRasterLayer,
     QgsWkbTypes,
@@ -31,8 +30,6 @@ class RpcProjectAlgorithm(BaseAlgorithm):
     NAME = "rpcproject"
     LABEL = "RPC project points"
     DIRECTIONS = ("Ground to image (adds col, row, in_image)", "Image to ground (adds lon, lat, height)")
-    CONVENTIONS = ("Pixel centre: (0, 0) is the centre of the top-left pixel (RPC)",
-                   "Pixel corner: (0, 0) is the top-left corner of the image (GDAL)")
     HELP = (
         "Projects points through an image's RPC camera model. <b>Ground to image</b>: points in any "
         "CRS, at a height from a field or a constant (metres above the WGS84 ellipsoid; default the "
@@ -50,10 +47,7 @@ class RpcProjectAlgorithm(BaseAlgorithm):
         self.add(QgsProcessingParameterRasterLayer("IMAGE", self.tr("Image with RPC")), self.tr(
             "A raster whose RPC GDAL reads (GeoTIFF RPC tag, .RPB or _RPC.TXT beside it, NITF RPC00B), "
             "or an image with a WHU-TLC .rpc of the same name beside it."))
-        self.add(QgsProcessingParameterFile(
-            "RPC_FILE", self.tr("RPC file (overrides the image's RPC)"), optional=True), self.tr(
-            "Read the RPC from this file instead: .RPB, _RPC.TXT, WHU-TLC .rpc, Pléiades / SPOT DIMAP "
-            "RPC .XML."), advanced=True)
+        self.add_rpc_file()
         self.add(QgsProcessingParameterEnum(
             "DIRECTION", self.tr("Direction"), [self.tr(d) for d in self.DIRECTIONS], defaultValue=0), self.tr(
             "Ground to image adds col, row and in_image; image to ground makes points with lon, lat and height."))
@@ -74,11 +68,7 @@ class RpcProjectAlgorithm(BaseAlgorithm):
             "ROW_FIELD", self.tr("Row field (image to ground; default geometry y)"),
             parentLayerParameterName="INPUT", type=QgsProcessingParameterField.Numeric, optional=True), self.tr(
             "Image to ground: the field with each point's row in pixels; empty: the geometry's y."))
-        self.add(QgsProcessingParameterEnum(
-            "PIXEL_CONVENTION", self.tr("Pixel convention"), [self.tr(c) for c in self.CONVENTIONS],
-            defaultValue=0), self.tr(
-            "Centre: (0, 0) is the centre of the top-left pixel, the RPC standard's convention. Corner: "
-            "GDAL's, the centre convention + 0.5 px on both axes."), advanced=True)
+        self.add_pixel_convention()
         self.add(QgsProcessingParameterFeatureSink("OUTPUT", self.tr("Projected points")), self.tr(
             "Ground to image: the input points in their CRS with the new fields; image to ground: new "
             "points in EPSG:4326."))
@@ -113,7 +103,7 @@ class RpcProjectAlgorithm(BaseAlgorithm):
         layer = self.parameterAsRasterLayer(parameters, "IMAGE", context)
         rpc = self.load_rpc(layer, self.parameterAsFile(parameters, "RPC_FILE", context), "IMAGE")
         to_image = self.parameterAsEnum(parameters, "DIRECTION", context) == 0
-        shift = 0.5 if self.parameterAsEnum(parameters, "PIXEL_CONVENTION", context) == 1 else 0.0
+        shift = self.pixel_shift(parameters, context)
         height_field = self.parameterAsString(parameters, "HEIGHT_FIELD", context)
         col_field = self.parameterAsString(parameters, "COL_FIELD", context)
         row_field = self.parameterAsString(parameters, "ROW_FIELD", context)
