@@ -56,6 +56,9 @@ def runs(scene: str, out: str) -> None:
     from tcsatmvs.engine.pipeline import (
         FusionSettings,
         MatcherSettings,
+        OrientationSettings,
+        Outputs,
+        RunSettings,
         estimate_height_maps,
         fuse_height_maps,
         reconstruct_dsm,
@@ -65,18 +68,19 @@ def runs(scene: str, out: str) -> None:
         views = [os.path.join(scene, v["file"]) for v in json.load(f)["view"]]
     gccc, net = MatcherSettings("gccc", "cpu"), MatcherSettings("tcsatmvs", "cpu")
     d = os.path.join(out, "gccc")
-    reconstruct_dsm(views, os.path.join(d, "dsm.tif"), gccc, max_memory_gb=0.05,
-                    out_points=os.path.join(d, "points.las"), out_height_maps=os.path.join(d, "maps"),
-                    out_height_maps_ortho=os.path.join(d, "on_map"))
+    reconstruct_dsm(views, os.path.join(d, "dsm.tif"), gccc, run=RunSettings(max_memory_gb=0.05),
+                    outputs=Outputs(points=os.path.join(d, "points.las"), height_maps=os.path.join(d, "maps"),
+                                    height_maps_ortho=os.path.join(d, "on_map")))
     d = os.path.join(out, "network")
-    reconstruct_dsm(views, os.path.join(d, "dsm.tif"), net, out_points=os.path.join(d, "points.las"))
+    reconstruct_dsm(views, os.path.join(d, "dsm.tif"), net, outputs=Outputs(points=os.path.join(d, "points.las")))
     d = os.path.join(out, "halves")
-    s = estimate_height_maps(views, os.path.join(d, "maps"), gccc, height_range=(None, 400.0))
-    fuse_height_maps(s["height_maps"], os.path.join(d, "dsm.tif"), s["confidences"],
-                     fusion=FusionSettings(min_views=2), resolution=6.0)
+    s = estimate_height_maps(views, os.path.join(d, "maps"), gccc, OrientationSettings(height_range=(None, 400.0)))
+    fuse_height_maps(s.height_maps, os.path.join(d, "dsm.tif"), s.confidences,
+                     fusion=FusionSettings(min_views=2, resolution=6.0))
     d = os.path.join(out, "pair")
-    reconstruct_dsm(views[:2], os.path.join(d, "dsm.tif"), gccc, FusionSettings(aggregation="max", fill_holes_cells=3),
-                    adjust="none", reference=views[0], crs="EPSG:32650")
+    reconstruct_dsm(views[:2], os.path.join(d, "dsm.tif"), gccc,
+                    FusionSettings(aggregation="max", fill_holes_cells=3, crs="EPSG:32650"),
+                    OrientationSettings(adjust="none", reference=views[0]))
 
 
 def main() -> int:

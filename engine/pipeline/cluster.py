@@ -4,7 +4,7 @@
 process per core, "local:N" with N; any other string is the address of a running scheduler
 ("tcp://host:8786"; a Slurm or PBS cluster through dask-jobqueue is one). Each worker runs
 one task at a time with the cores shared out between workers (PyTorch's threads), loads the
-matcher once (:func:`.tiles.cached_matcher`) and writes its tiles to the work folder, which must
+matcher once (:func:`.tile_tasks.cached_matcher`) and writes its tiles to the work folder, which must
 lie on storage every worker sees.
 
 Inside QGIS ``sys.executable`` is QGIS itself: the local workers are started with the
@@ -25,7 +25,8 @@ from typing import Iterator, Optional, Sequence
 from ..errors import PipelineError
 from ..progress import Progress
 from ..requirements import python_executable, require
-from .tiles import MatcherSpec, TileTask, WorkFolder, run_tile_task
+from .matchers import MatcherSpec
+from .tile_tasks import TileTask, WorkFolder, run_tile_task
 
 WORKER_SETUP = os.path.join(os.path.dirname(os.path.abspath(__file__)), "worker_setup.py")
 PLUGIN_ROOT = os.path.dirname(os.path.dirname(os.path.dirname(WORKER_SETUP)))

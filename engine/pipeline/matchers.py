@@ -1,10 +1,12 @@
-"""The pipeline's matchers behind one interface: GCCC (no weights) and the TC-SatMVS network.
+"""The matchers behind one interface, found by name in a registry, each saying what it can do.
 
 A matcher is called as ``matcher(ref_img, ref_rpc, src_imgs, src_rpcs, (h_lo, h_hi))`` on one
-tile and returns a :class:`MatchResult`. It also says which confidence the fusion's
-photometric filter keeps (``min_confidence``) and how much working memory a tile pixel costs
-(``bytes_per_tile_pixel``, to size tiles). "auto" chooses between them from the shipped
-weights' card (:mod:`..network.card`).
+tile and returns a :class:`MatchResult`. It says which confidence the fusion's photometric filter
+keeps (``min_confidence``), how much working memory a tile pixel costs (``bytes_per_tile_pixel``,
+to size tiles) and its ``capabilities``: :data:`ADAPT` (``adapt()`` fine-tunes it on the views),
+:data:`WEIGHTS` (it has weights: ``model_path`` chooses them, ``save_weights()`` writes them) and
+:data:`SIGMA` (its results carry a height σ). The pipeline asks the registry and the capabilities,
+never a matcher's name. "auto" chooses from the shipped weights' card (:mod:`..network.card`).
 
 Shapes: images (rows, cols), any numeric type; heights metres (ellipsoidal); pixel convention
 RPC native ((0, 0) = centre of the top-left pixel).
@@ -14,7 +16,7 @@ from __future__ import annotations
 import dataclasses
 import importlib.util
 import os
-from typing import Optional, Protocol, Sequence
+from typing import Callable, ClassVar, Optional, Protocol, Sequence
 
 import numpy as np
 
@@ -22,10 +24,12 @@ from ..device import resolve_device
 from ..errors import PipelineError
 from ..matching import GCCCParams, gccc_height_map
 from ..network.card import ModelCard, card_path, read_card
+from ..network.settings import NetworkSettings
 from ..network.weights import SHIPPED
 from ..rpc import RPCModel
 
-METHODS = ("gccc", "tcsatmvs")
+#: capabilities a matcher may have beyond matching a tile
+ADAPT, WEIGHTS, SIGMA = "adapt", "weights", "sigma"
 #: peak working memory of a tile pixel, bytes, GCCC and the network alike on the CPU (measured on
 #: a 384 x 768 tile, with margin): what sizes the tiles to the memory allowed
 BYTES_PER_TILE_PIXEL = 2500
@@ -39,7 +43,7 @@ class MatchResult:
         height: metres, ellipsoidal; NaN where the matcher finds none.
         confidence: GCCC's best SNCC in [−1, 1], or the network's probability mass near the
             estimate in [0, 1].
-        sigma: the network's height σ (Eq. 8, metres), None for GCCC.
+        sigma: the height σ (Eq. 8, metres) of a matcher with :data:`SIGMA`, else None.
     """
 
     height: np.ndarray
@@ -48,17 +52,69 @@ class MatchResult:
 
 
 class Matcher(Protocol):
-    """What the pipeline asks of a matcher (:class:`GCCCMatcher`, :class:`NetworkMatcher`)."""
+    """What the pipeline asks of a matcher. One with :data:`ADAPT` also has
+    ``adapt(views, heights, iterations, progress) → dict`` (keys "iterations", "seconds",
+    "loss_before", "loss_after", "canceled"); one with :data:`WEIGHTS` has
+    ``save_weights(path, meta)``."""
 
     name: str
     device: str
     min_confidence: float
     bytes_per_tile_pixel: int
+    capabilities: frozenset
 
     def __call__(self, ref_img: np.ndarray, ref_rpc: RPCModel, src_imgs: Sequence[np.ndarray],
                  src_rpcs: Sequence[RPCModel], heights: tuple[float, float]) -> MatchResult:
         """Heights of the reference window (rows, cols) from the source windows, searched over
         ``heights`` (m); RPCs cropped to the windows."""
+
+
+@dataclasses.dataclass(frozen=True)
+class MatcherSpec:
+    """What builds a matcher, here or in a worker process: the resolved method (a name in
+    :data:`METHODS`), the device ("auto": the process's GPU when it has one), the weights (None =
+    shipped), GCCC's parameters and the network's settings (None = their defaults)."""
+
+    method: str
+    device: str = "cpu"
+    model_path: Optional[str] = None
+    gccc: Optional[GCCCParams] = None
+    network: Optional[NetworkSettings] = None
+
+    def build(self) -> Matcher:
+        return build_matcher(self)
+
+
+#: name → the matcher's class (its ``name``, ``capabilities`` and ``__init__(spec)``)
+_REGISTRY: dict[str, Callable[[MatcherSpec], Matcher]] = {}
+
+
+def register_matcher(cls):
+    """Class decorator: make ``cls`` (with ``name``, ``capabilities``, ``__init__(spec)``) a method."""
+    _REGISTRY[cls.name] = cls
+    return cls
+
+
+def capabilities(method: str) -> frozenset:
+    """The capabilities of the registered ``method``."""
+    return _entry(method).capabilities
+
+
+def methods_with(capability: str) -> tuple[str, ...]:
+    """The registered methods that have ``capability``."""
+    return tuple(name for name, cls in _REGISTRY.items() if capability in cls.capabilities)
+
+
+def _entry(method: str):
+    try:
+        return _REGISTRY[method]
+    except KeyError:
+        raise PipelineError(f"method must be one of {', '.join(_REGISTRY)} or auto; got {method!r}") from None
+
+
+def build_matcher(spec: MatcherSpec) -> Matcher:
+    """The matcher of ``spec`` (its method resolved: not "auto")."""
+    return _entry(spec.method)(spec)
 
 
 def network_available(model_path: Optional[str] = None) -> bool:
@@ -72,59 +128,46 @@ def shipped_card() -> Optional[ModelCard]:
     return read_card(path) if os.path.exists(path) else None
 
 
-def default_method(gsd: Optional[float] = None, adapted: bool = False) -> str:
-    """"tcsatmvs" where the shipped network can run and its card takes it for views of ground
-    sampling distance ``gsd`` (m, the reference view's at its centre; None = unknown), for a
-    network ``adapted`` to the views first or not (:meth:`ModelCard.network_is_default`);
-    else "gccc": the better matcher is the default, whichever it is."""
-    if not network_available():
-        return "gccc"
-    card = shipped_card()
-    return "tcsatmvs" if card is not None and card.network_is_default(gsd, adapted) else "gccc"
-
-
+@register_matcher
 class GCCCMatcher:
-    name = "gccc"
-    #: SNCC below which a pixel has no height: GCCC's own threshold (the instance's params')
-    min_confidence = GCCCParams.min_score
+    """Multi-image object-space correlation (SAT-PP, :mod:`..matching.gccc`): no weights."""
+
+    name: ClassVar[str] = "gccc"
+    capabilities: ClassVar[frozenset] = frozenset()
     bytes_per_tile_pixel = BYTES_PER_TILE_PIXEL
 
-    def __init__(self, params: Optional[GCCCParams] = None, device: str = "cpu") -> None:
-        self.params = params or GCCCParams()
-        self.min_confidence = self.params.min_score  # the photometric filter follows the given threshold
-        self.device = resolve_device(device)
+    def __init__(self, spec: MatcherSpec = MatcherSpec("gccc")) -> None:
+        self.params = spec.gccc or GCCCParams()
+        #: SNCC below which a pixel has no height: GCCC's own threshold, followed by the photometric filter
+        self.min_confidence = self.params.min_score
+        self.device = resolve_device(spec.device)
 
     def __call__(self, ref_img, ref_rpc, src_imgs, src_rpcs, heights) -> MatchResult:
         h, c = gccc_height_map(ref_img, ref_rpc, src_imgs, src_rpcs, heights, self.params, self.device)
         return MatchResult(h, c)
 
 
+@register_matcher
 class NetworkMatcher:
-    name = "tcsatmvs"
-    #: probability mass near the estimate below which a pixel has no height (chosen on synthetic
-    #: scenes of seeds no training or test uses; docs/network.md)
-    min_confidence = 0.3
-    bytes_per_tile_pixel = BYTES_PER_TILE_PIXEL
-    #: planes sampling the stage-2 range at inference (trained with the paper's 8; None = the
-    #: weights' configuration); chosen on the selection scene, seed 1910 (docs/network.md)
-    stage2_planes: Optional[int] = 16
-    #: stage-2 height from the planes within this many of the most probable one (None = Eq. 7,
-    #: as trained; TCSatMVS.forward): off, it did not lower the selection scene's MAE
-    local_expectation: Optional[int] = None
-    #: search the heights a reduced-resolution GCCC finds in the tile instead of a much wider
-    #: given range (height_probe.py: the network is trained on its scenes' ranges)
-    probe_range: bool = True
+    """The TC-SatMVS network (:mod:`..network`), with its inference settings
+    (:class:`..network.settings.NetworkSettings`)."""
 
-    def __init__(self, model_path: Optional[str] = None, device: str = "auto") -> None:
+    name: ClassVar[str] = "tcsatmvs"
+    capabilities: ClassVar[frozenset] = frozenset({ADAPT, WEIGHTS, SIGMA})
+    bytes_per_tile_pixel = BYTES_PER_TILE_PIXEL
+
+    def __init__(self, spec: MatcherSpec = MatcherSpec("tcsatmvs")) -> None:
         from ..network.weights import load_model
 
-        self.device = resolve_device(device)
-        self.model, self.meta = load_model(model_path, self.device)
+        self.settings = spec.network or NetworkSettings()
+        self.min_confidence = self.settings.min_confidence
+        self.device = resolve_device(spec.device)
+        self.model, self.meta = load_model(spec.model_path, self.device)
 
     def _narrow(self, ref_img, ref_rpc, src_imgs, src_rpcs, heights):
         from .height_probe import probe_height_range
 
-        if not self.probe_range:
+        if not self.settings.probe_range:
             return heights
         return probe_height_range(ref_img, ref_rpc, src_imgs, src_rpcs, heights, self.device)
 
@@ -138,14 +181,37 @@ class NetworkMatcher:
                            narrow=lambda imgs, rpcs, h: self._narrow(imgs[0], rpcs[0], imgs[1:], rpcs[1:], h),
                            progress=progress)
 
+    def save_weights(self, path: str, meta: Optional[dict] = None) -> None:
+        """Write the network's weights (as adapted) to ``path`` (.pt) with ``meta``."""
+        from ..network.weights import save_model
+
+        save_model(self.model, path, meta)
+
     def __call__(self, ref_img, ref_rpc, src_imgs, src_rpcs, heights) -> MatchResult:
         from ..network.inference import network_height_map
 
+        s = self.settings
         heights = self._narrow(ref_img, ref_rpc, src_imgs, src_rpcs, heights)
-        h, c, s = network_height_map(self.model, ref_img, ref_rpc, src_imgs, src_rpcs, heights, self.device,
-                                     self.min_confidence, self.stage2_planes, self.local_expectation,
-                                     with_sigma=True)
-        return MatchResult(h, c, s)
+        h, c, sigma = network_height_map(self.model, ref_img, ref_rpc, src_imgs, src_rpcs, heights, self.device,
+                                         self.min_confidence, s.stage2_planes, s.local_expectation, with_sigma=True)
+        return MatchResult(h, c, sigma)
+
+
+#: the registered methods, in the order they were registered
+METHODS = tuple(_REGISTRY)
+#: the photometric threshold of height maps whose matcher is not known: the classical matcher's
+DEFAULT_MIN_CONFIDENCE = GCCCParams.min_score
+
+
+def default_method(gsd: Optional[float] = None, adapted: bool = False) -> str:
+    """The network where it can run and its card takes it for views of ground sampling distance
+    ``gsd`` (m, the reference view's at its centre; None = unknown), for a network ``adapted`` to
+    the views first or not (:meth:`ModelCard.network_is_default`); else GCCC: the better matcher
+    is the default, whichever it is."""
+    if not network_available():
+        return GCCCMatcher.name
+    card = shipped_card()
+    return NetworkMatcher.name if card is not None and card.network_is_default(gsd, adapted) else GCCCMatcher.name
 
 
 def is_auto(method: Optional[str]) -> bool:
@@ -153,15 +219,18 @@ def is_auto(method: Optional[str]) -> bool:
     return method in (None, "", "auto")
 
 
-def make_matcher(method: str = "auto", device: str = "cpu", model_path: Optional[str] = None,
-                 params: Optional[GCCCParams] = None, gsd: Optional[float] = None,
-                 adapted: bool = False) -> Matcher:
-    """The matcher for ``method`` ("gccc", "tcsatmvs" or "auto": :func:`default_method` at the
-    views' ``gsd``, metres, for a network ``adapted`` to the views or not)."""
+def resolve_method(method: Optional[str], gsd: Optional[float] = None, adapted: bool = False) -> str:
+    """``method`` itself (checked against the registry), or for "auto" :func:`default_method` at
+    the views' ``gsd`` (m) for a matcher ``adapted`` to the views or not."""
     if is_auto(method):
-        method = default_method(gsd, adapted)
-    if method == "gccc":
-        return GCCCMatcher(params, device)
-    if method == "tcsatmvs":
-        return NetworkMatcher(model_path, device)
-    raise PipelineError(f"method must be one of {', '.join(METHODS)} or auto; got {method!r}")
+        return default_method(gsd, adapted)
+    _entry(method)
+    return method
+
+
+def make_matcher(method: str = "auto", device: str = "cpu", model_path: Optional[str] = None,
+                 params: Optional[GCCCParams] = None, gsd: Optional[float] = None, adapted: bool = False,
+                 network: Optional[NetworkSettings] = None) -> Matcher:
+    """The matcher for ``method`` (a name in :data:`METHODS`, or "auto": :func:`default_method` at
+    the views' ``gsd``, metres, for a matcher ``adapted`` to the views or not)."""
+    return build_matcher(MatcherSpec(resolve_method(method, gsd, adapted), device, model_path, params, network))

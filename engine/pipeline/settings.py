@@ -1,7 +1,11 @@
-"""The pipeline's settings as typed objects: which matcher, and how height maps are fused.
+"""The pipeline's settings as typed, frozen objects: one per concern, each default once.
 
-Each default lives here once; :func:`.reconstruct.reconstruct_dsm`, the two halves and the
-algorithms take these objects. Why each default is what it is: ``docs/pipeline.md``.
+:class:`MatcherSettings` (which matcher, on what), :class:`OrientationSettings` (which view leads,
+what heights are searched, how the RPCs are oriented), :class:`..fusion.settings.FusionSettings`
+(how height maps become a DSM), :class:`RunSettings` (memory, scheduler, work folder) and
+:class:`Outputs` (the optional products). The entry points of :mod:`.run` and the algorithms take
+these objects; the algorithms' help texts are built from their defaults. Why each default is what
+it is: ``docs/pipeline.md``.
 """
 from __future__ import annotations
 
@@ -10,27 +14,16 @@ import numbers
 from typing import Optional
 
 from ..errors import PipelineError
-from ..fusion import AGGREGATIONS
+from ..fusion.settings import FusionSettings, whole_number
 from ..matching import GCCCParams
+from ..network.settings import NetworkSettings
+from ..orientation.adjustment import DATUMS, MODELS
 
-#: ground extent (m) of the height maps' median before the consistency filter: 1 (none) at
-#: ZY-3's 2.1 m, 5 x 5 at Pléiades' 0.5 m (docs/pipeline.md)
-MEDIAN_GROUND_M = 2.5
+__all__ = ["MatcherSettings", "NetworkSettings", "OrientationSettings", "FusionSettings", "RunSettings",
+           "Outputs", "ADJUSTMENTS"]
 
-
-def median_for_gsd(gsd: float) -> int:
-    """The height maps' median size: an odd number of pixels spanning about MEDIAN_GROUND_M on
-    the ground (1 = none at ZY-3's 2.1 m; 5 at Pléiades' 0.5 m)."""
-    from ..rpc.geodesy import odd_pixels_spanning
-
-    return odd_pixels_spanning(MEDIAN_GROUND_M, gsd)
-
-
-def _whole(value, name: str, minimum: int) -> int:
-    """``value`` as an int when it is a whole number ≥ ``minimum`` (numpy integers too)."""
-    if isinstance(value, bool) or not isinstance(value, numbers.Integral) or value < minimum:
-        raise PipelineError(f"{name} must be a whole number ≥ {minimum}, got {value!r}")
-    return int(value)
+#: what ``OrientationSettings.adjust`` takes: no orientation, or the block adjustment's correction model
+ADJUSTMENTS = ("none", *MODELS)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -38,13 +31,16 @@ class MatcherSettings:
     """Which matcher makes the height maps, and on what.
 
     Attributes:
-        method: "gccc" (classical, no weights), "tcsatmvs" (the network) or "auto" (the shipped
-            weights' card decides from the reference view's GSD: :func:`.matchers.default_method`).
+        method: a registered matcher (:data:`.matchers.METHODS`: "gccc", classical, no weights;
+            "tcsatmvs", the network) or "auto" (the shipped weights' card decides from the
+            reference view's GSD: :func:`.matchers.default_method`).
         device: "auto" (CUDA when torch sees a GPU), "cpu", "cuda" or "cuda:N".
         model_path: the network's weights (.pt); None = the shipped ones.
         gccc: GCCC's parameters; None = :class:`..matching.GCCCParams` defaults.
-        adapt_iterations: fine-tune the network on the views, self-supervised, for this many
-            iterations before matching (0 = none; the network only).
+        network: the network's inference settings; None = :class:`..network.settings.NetworkSettings`
+            defaults.
+        adapt_iterations: fine-tune an adaptable matcher (the network) on the views,
+            self-supervised, for this many iterations before matching (0 = none).
     """
 
     method: str = "auto"
@@ -52,57 +48,85 @@ class MatcherSettings:
     model_path: Optional[str] = None
     gccc: Optional[GCCCParams] = None
     adapt_iterations: int = 0
+    network: Optional[NetworkSettings] = None
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "adapt_iterations", _whole(self.adapt_iterations, "adapt_iterations", 0))
+        object.__setattr__(self, "adapt_iterations", whole_number(self.adapt_iterations, "adapt_iterations", 0))
 
 
 @dataclasses.dataclass(frozen=True)
-class FusionSettings:
-    """How per-view height maps become one DSM (paper section 2.5, MVSNet's fusion).
+class OrientationSettings:
+    """Which view leads, which heights are searched, and how the views are oriented to each other.
 
     Attributes:
-        aggregation: "gaussian" (the points within a cell of the cell's centre, weighted by their
-            distance to it: the surface at the centre, unbiased on slopes), "max" (as the paper),
-            "median" or "mean" of the points in a cell (docs/pipeline.md, "Cell values").
-        min_views: how many other views a pixel must agree with.
-        median_size: a NaN-aware k x k median of the height maps before the consistency filter
-            (odd; 1 = none; None = spanning :data:`MEDIAN_GROUND_M` at the reference's GSD).
-        fill_holes_cells: interpolate nodata cells up to this many cells from valid ones
-            (0 = none: a DSM is not interpolated unless asked).
-        min_confidence: the photometric filter's threshold; None = the matcher's.
-        max_reprojection_px: round trip through the other view within this many pixels …
-        max_height_diff_m: … and its height within this many metres: the pixel agrees with it.
-        rescue_max_sigma_gsd: with the network's σ maps, a pixel no other view agrees with is
-            kept at its own height when its σ is at most this many GSDs (0 = never) …
-        rescue_sigma_factor: … and no other view's height h_j lies beyond
-            max(max_height_diff_m, rescue_sigma_factor · σ_j) of it (both chosen on the
-            selection scene, seed 1910; docs/pipeline.md).
+        adjust: "shift" (tie points and a block adjustment of the RPCs in image space, a shift per
+            view, as s2p and CARS do), "affine" (an affine correction per view) or "none" (the RPCs
+            as delivered).
+        datum: what holds the oriented block: "reference" (the reference view fixed) or "mean"
+            (every view corrected, the corrections smallest in total: with independent pointing
+            errors of like size, 1/√n as far off from the ground on average as one view held fixed).
+        reference: the path of the view whose geometry leads (None = the most nadir); every view
+            serves as reference in turn for the height maps.
+        height_range: (min, max) metres above the ellipsoid, either may be None (then the RPCs'
+            intersection); None = both from the RPCs.
     """
 
-    aggregation: str = "gaussian"
-    min_views: int = 1
-    median_size: Optional[int] = None
-    fill_holes_cells: int = 0
-    min_confidence: Optional[float] = None
-    max_reprojection_px: float = 1.0
-    max_height_diff_m: float = 2.0
-    rescue_max_sigma_gsd: float = 4.0
-    rescue_sigma_factor: float = 1.5
+    adjust: str = "shift"
+    datum: str = "reference"
+    reference: Optional[str] = None
+    height_range: Optional[tuple[Optional[float], Optional[float]]] = None
 
     def __post_init__(self) -> None:
-        if self.aggregation not in AGGREGATIONS:
-            raise PipelineError(f"aggregation must be one of {', '.join(AGGREGATIONS)}; got {self.aggregation!r}")
-        object.__setattr__(self, "min_views", _whole(self.min_views, "min_views", 1))
-        object.__setattr__(self, "fill_holes_cells", _whole(self.fill_holes_cells, "fill_holes_cells", 0))
-        if self.median_size is not None:
-            size = _whole(self.median_size, "median_size", 1)
-            if size % 2 == 0:
-                raise PipelineError(f"median_size must be odd, got {size}")
-            object.__setattr__(self, "median_size", size)
-        for name in ("max_reprojection_px", "max_height_diff_m"):
-            if not getattr(self, name) > 0:
-                raise PipelineError(f"{name} must be positive, got {getattr(self, name)!r}")
-        if not self.rescue_max_sigma_gsd >= 0 or not self.rescue_sigma_factor >= 0:
-            raise PipelineError(f"rescue_max_sigma_gsd and rescue_sigma_factor must be ≥ 0, got "
-                                f"{self.rescue_max_sigma_gsd!r}, {self.rescue_sigma_factor!r}")
+        if self.adjust not in ADJUSTMENTS:
+            raise PipelineError(f"adjust must be one of {', '.join(ADJUSTMENTS)}; got {self.adjust!r}")
+        if self.datum not in DATUMS:
+            raise PipelineError(f"the datum must be one of {', '.join(DATUMS)}; got {self.datum!r}")
+
+
+@dataclasses.dataclass(frozen=True)
+class RunSettings:
+    """Where and within what a run works.
+
+    Attributes:
+        max_memory_gb: the bound on working memory (GiB): it sizes the matching tiles, the fusion's
+            blocks and GDAL's block cache (an eighth of it).
+        scheduler: where the tiles are matched: None in-process; "local" or "local:N" a
+            ``dask.distributed`` LocalCluster of a worker process per core or of N; else the address
+            of a running scheduler ("tcp://host:8786") (:mod:`.cluster`).
+        work_folder: where finished tiles are kept (on storage every worker sees); a run killed
+            midway and started again with the same folder reuses them. None = a folder beside the
+            output, removed once the run succeeds.
+    """
+
+    max_memory_gb: float = 4.0
+    scheduler: Optional[str] = None
+    work_folder: Optional[str] = None
+
+    def __post_init__(self) -> None:
+        if not (isinstance(self.max_memory_gb, numbers.Real) and self.max_memory_gb > 0):
+            raise PipelineError(f"max_memory_gb must be positive, got {self.max_memory_gb}")
+
+    @property
+    def cache_bytes(self) -> int:
+        """GDAL's block cache while the run works: an eighth of :attr:`max_memory_gb`."""
+        return int(self.max_memory_gb * 1024**3 / 8)
+
+
+@dataclasses.dataclass(frozen=True)
+class Outputs:
+    """The optional products of a run (None = not written); each is written atomically at the end.
+
+    Attributes:
+        points: a LAS file of the fused points.
+        height_maps: a folder for each view's height, confidence, σ (the network's) and fused rasters
+            (image geometry, the view's RPC attached).
+        height_maps_ortho: a folder for each view's height map on the DSM's grid
+            (``<stem>_height_ortho.tif``: its pixels at their own heights).
+        adapted_model: with ``MatcherSettings.adapt_iterations`` > 0, the adapted weights (.pt), to
+            match more of the same scene with them (``model_path``).
+    """
+
+    points: Optional[str] = None
+    height_maps: Optional[str] = None
+    height_maps_ortho: Optional[str] = None
+    adapted_model: Optional[str] = None

@@ -23,11 +23,10 @@ from typing import Optional, Sequence
 
 import numpy as np
 
-from ..matching import GCCCParams
 from ..rpc import RPCModel
 from ..rpc.windows import Tile, border_reach, make_tiles
 from ..views import View
-from .matchers import Matcher, MatchResult, make_matcher
+from .matchers import WEIGHTS, Matcher, MatcherSpec, MatchResult, capabilities
 
 KEY_VERSION = 1
 #: source pixels read beyond what a tile's border rays reach (the matchers' windows)
@@ -63,21 +62,6 @@ class ViewRef:
 
     def view(self) -> View:
         return View(self.path, self.rpc, self.width, self.height)
-
-
-@dataclasses.dataclass(frozen=True)
-class MatcherSpec:
-    """What a worker needs to build the matcher: the resolved method ("gccc" or "tcsatmvs"),
-    the device ("auto": the worker's GPU when it has one), the weights (None = shipped) and
-    GCCC's parameters."""
-
-    method: str
-    device: str = "cpu"
-    model_path: Optional[str] = None
-    gccc: Optional[GCCCParams] = None
-
-    def build(self) -> Matcher:
-        return make_matcher(self.method, self.device, self.model_path, self.gccc)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -283,13 +267,14 @@ def plugin_version() -> str:
 
 def run_key(views: Sequence[View], heights, spec: MatcherSpec, tile_hw, extra: Optional[dict] = None) -> str:
     """A hash of everything that decides the tiles: the views (path, size, file stamp, RPC as
-    oriented), the height range, the matcher (method, weights file stamp, GCCC's parameters),
+    oriented), the height range, the matcher (method, weights file stamp, its parameters),
     the tile size, the plugin's version and ``extra`` (the adaptation's settings)."""
     from ..network.weights import SHIPPED
 
     spec_d = {"method": spec.method, "device": spec.device,
-              "weights": _file_stamp(spec.model_path or SHIPPED) if spec.method == "tcsatmvs" else None,
-              "gccc": None if spec.gccc is None else dataclasses.asdict(spec.gccc)}
+              "weights": _file_stamp(spec.model_path or SHIPPED) if WEIGHTS in capabilities(spec.method) else None,
+              "gccc": None if spec.gccc is None else dataclasses.asdict(spec.gccc),
+              "network": None if spec.network is None else dataclasses.asdict(spec.network)}
     doc = {"v": KEY_VERSION, "version": plugin_version(), "extra": extra, "heights": [float(h) for h in heights],
            "tile": list(tile_hw), "matcher": spec_d,
            "views": [[_file_stamp(v.path), v.width, v.height, sorted(v.rpc.to_gdal_metadata().items())]

@@ -4,7 +4,7 @@ Every view serves as reference in turn, the others as sources. The reference ima
 into tiles (default 384 x 768, 5 % overlap, as the paper does for ZY-3 scenes); each tile reads
 only the source windows its rays can reach (the tile's border projected at the lowest and
 highest height) and uses the RPCs cropped to those windows. Overlaps are trimmed so that the
-tile cores cover the image exactly once. Each (view, tile) is a task (:mod:`.tiles`): run here
+tile cores cover the image exactly once. Each (view, tile) is a task (:mod:`.tile_tasks`): run here
 one after the other, or as ``dask.distributed`` tasks (:mod:`.cluster`); with a work folder the
 finished tiles are kept on disk and a resumed run reuses them.
 
@@ -18,8 +18,8 @@ from typing import Optional, Sequence
 from ..errors import PipelineError
 from ..progress import Progress
 from ..views import View
-from .matchers import BYTES_PER_TILE_PIXEL, Matcher, MatchResult
-from .tiles import MatcherSpec, WorkFolder, assemble, match_tile, source_window, tile_tasks
+from .matchers import BYTES_PER_TILE_PIXEL, Matcher, MatcherSpec, MatchResult
+from .tile_tasks import WorkFolder, assemble, match_tile, source_window, tile_tasks
 
 TILE_HW = (384, 768)
 
@@ -61,9 +61,9 @@ def estimate_all(views: Sequence[View], heights: tuple[float, float], matcher: M
         client: a ``distributed.Client``: the tiles not yet in ``work`` run as its tasks, with
             the matcher ``spec`` builds on each worker (``work`` is then required: the workers
             write the tiles there). None: in-process.
-        tasks: only these tasks (:func:`.tiles.tile_tasks`); the result then has an entry per
+        tasks: only these tasks (:func:`.tile_tasks.tile_tasks`); the result then has an entry per
             view with tasks, in view order.
-        assemble_maps: False: leave the tiles in ``work`` (:func:`.tiles.tiles_to_rasters` makes
+        assemble_maps: False: leave the tiles in ``work`` (:func:`.tile_tasks.tiles_to_rasters` makes
             rasters of them) and return None, holding no whole map in memory.
     """
     if len(views) < 2:

@@ -7,7 +7,7 @@ matching tiles, or a user's edited ones. Each stage reads them block by block:
    window, so that every pixel sees the neighbours it sees in the whole map;
 2. the consistency filter (:func:`.consistency.consistent_pixels`) of each block, reading of
    every other view only the window its pixels reproject into;
-3. the rasterization, tile by tile of the DSM (:mod:`.dsm_tiles`), reading of each fused map
+3. the rasterization, tile by tile of the DSM (:mod:`.dsm_raster`), reading of each fused map
    only the window a tile covers, and the LAS writer.
 
 The blocks' side follows the memory allowed (:func:`block_side`). The result equals that of the
@@ -26,15 +26,15 @@ from typing import Iterator, Optional, Sequence
 import numpy as np
 from scipy import ndimage
 
-from ..fusion import DSMGrid
-from ..fusion.las import LasWriter
-from ..fusion.median import nan_median_filter
 from ..geotiff import blocks, gdal_cache_limit, geotiff_writer, read_window
 from ..progress import Progress
 from ..requirements import require
 from ..views import View, ground_sampling_distance
 from .consistency import consistent_pixels
-from .dsm_tiles import dsm_tile_side, rasterize_tiles, superset_grid, write_dsm
+from .dsm_raster import dsm_tile_side, height_map_on_map, rasterize_tiles, superset_grid, write_dsm
+from .las import LasWriter
+from .median import nan_median_filter
+from .rasterize import DSMGrid
 from .settings import FusionSettings, median_for_gsd
 
 NODATA = -9999.0
@@ -54,7 +54,7 @@ class MapRasters:
 
 
 @dataclasses.dataclass
-class StreamedFusion:
+class FusedDSM:
     """What :func:`fuse_rasters` made: per view the fused raster, the share of its pixels
     consistent and the share only the rescue kept; the points; the DSM's grid and the share of its
     cells holding a height; the median applied; the rescue's settings (None when it did not run)."""
@@ -193,7 +193,7 @@ def _run_blocks(jobs: Sequence[BlockJob], client, work: str, progress: Progress)
 def fuse_rasters(maps: Sequence[MapRasters], out_dsm: str, resolution: float, out_crs, min_confidence: float,
                  work: str, fusion: FusionSettings = FusionSettings(), out_points: Optional[str] = None,
                  max_memory_gb: float = 4.0, progress: Optional[Progress] = None,
-                 side: Optional[int] = None, client=None) -> StreamedFusion:
+                 side: Optional[int] = None, client=None) -> FusedDSM:
     """Median, consistency filter, points in ``out_crs``, rasterization, block by block (of
     ``side`` pixels; None = :func:`block_side` of ``max_memory_gb``); writes the DSM (and the
     LAS) atomically, and the intermediate rasters into the folder ``work`` (on storage every
@@ -206,7 +206,7 @@ def fuse_rasters(maps: Sequence[MapRasters], out_dsm: str, resolution: float, ou
 
 
 def _fuse_rasters(maps, out_dsm, resolution, out_crs, min_confidence, work, fusion, out_points, max_memory_gb,
-                  progress: Progress, side, client) -> StreamedFusion:
+                  progress: Progress, side, client) -> FusedDSM:
     from pyproj import Transformer
 
     views = [m.view for m in maps]
@@ -263,7 +263,7 @@ def _fuse_rasters(maps, out_dsm, resolution, out_crs, min_confidence, work, fusi
         if writer is not None:
             writer.abort()
         raise
-    return StreamedFusion(fused_paths, consistent, rescued, tiled.points, grid, valid, median, rescue)
+    return FusedDSM(fused_paths, consistent, rescued, tiled.points, grid, valid, median, rescue)
 
 
 def copy_raster(src: str, dst: str, rpc: dict, side: int = 2048, progress: Optional[Progress] = None) -> str:
@@ -280,3 +280,39 @@ def copy_raster(src: str, dst: str, rpc: dict, side: int = 2048, progress: Optio
                 progress.check()
             write(read_window(src, r0, r1, c0, c1), r0, c0)
     return dst
+
+
+def write_height_maps(folder: str, views: Sequence[View], rasters: Sequence[dict],
+                      progress: Optional[Progress] = None) -> dict[str, list[str]]:
+    """Per-view rasters ``<stem>_<kind>.tif`` in image geometry with the view's RPC attached and
+    nodata −9999, each written atomically, from the work rasters ``rasters[i]`` ({kind: path,
+    NaN = none}). Returns {kind: paths}."""
+    os.makedirs(folder, exist_ok=True)
+    written: dict[str, list[str]] = {}
+    for v, kinds in zip(views, rasters):
+        md = v.rpc.to_gdal_metadata()
+        stem = os.path.splitext(os.path.basename(v.path))[0]
+        for kind, src in kinds.items():
+            dst = copy_raster(src, os.path.join(folder, f"{stem}_{kind}.tif"), md, progress=progress)
+            written.setdefault(kind, []).append(dst)
+    return written
+
+
+def write_height_maps_on_map(folder: str, views: Sequence[View], heights: Sequence[str], resolution: float,
+                             out_crs, max_memory_gb: float, work: str,
+                             progress: Optional[Progress] = None) -> list[str]:
+    """Each view's height raster on the map, ``<stem>_height_ortho.tif`` in ``folder``: Gaussian
+    cells of ``resolution`` metres in ``out_crs``, nodata −9999 (:func:`.dsm_raster.height_map_on_map`),
+    atomically; returns the paths."""
+    progress = progress or Progress()
+    os.makedirs(folder, exist_ok=True)
+    os.makedirs(work, exist_ok=True)
+    out = []
+    for i, (v, h) in enumerate(zip(views, heights)):
+        gsd = ground_sampling_distance(v, v.rpc.height_off)
+        side = dsm_tile_side(block_side(max_memory_gb), gsd, resolution)
+        stem = os.path.splitext(os.path.basename(v.path))[0]
+        progress(i / len(views), f"height map {i + 1} of {len(views)} on the map")
+        out.append(height_map_on_map(v, h, os.path.join(folder, f"{stem}_height_ortho.tif"), resolution, out_crs,
+                                     NODATA, side, work, progress.sub(i / len(views), (i + 1) / len(views))))
+    return out

@@ -22,12 +22,13 @@ from typing import Optional, Sequence
 import numpy as np
 
 from ..errors import PipelineError
-from ..fusion import DSMGrid, Rasterizer, fill_holes, iter_points
-from ..fusion.rasterize import GAUSSIAN_RADIUS
 from ..geotiff import blocks, geotiff_writer, read_window
 from ..progress import Progress
 from ..rpc import RPCModel
+from ..rpc.geodesy import utm_epsg
 from ..views import View
+from .points import iter_points
+from .rasterize import GAUSSIAN_RADIUS, DSMGrid, Rasterizer, fill_holes
 
 #: points sampled along each edge of a tile when projecting it into a view
 EDGE_POINTS = 9
@@ -226,3 +227,17 @@ def _raster_range(path: str) -> tuple[Optional[float], Optional[float]]:
     except RuntimeError:  # every cell nodata
         return None, None
     return (float(lo), float(hi)) if np.isfinite(lo) and np.isfinite(hi) else (None, None)
+
+
+def output_crs(crs: Optional[str], ref: View, heights: tuple[float, float]):
+    """The pyproj CRS of the DSM: ``crs`` ("EPSG:32650", WKT, ...), or the UTM zone of the
+    reference view's centre at mid height."""
+    from pyproj import CRS
+
+    if crs is None:
+        lon, lat = ref.rpc.localize((ref.width - 1) / 2, (ref.height - 1) / 2, 0.5 * (heights[0] + heights[1]))
+        return CRS.from_epsg(utm_epsg(float(lon), float(lat)))
+    try:
+        return CRS.from_user_input(crs)
+    except Exception as exc:  # pyproj raises CRSError, and TypeError on a non-string
+        raise PipelineError(f"unknown CRS {crs!r}") from exc

@@ -1,0 +1,43 @@
+"""The network's inference settings as one frozen object, beside GCCC's :class:`..matching.GCCCParams`.
+
+Read without torch. Why each default is what it is: ``docs/network.md`` (the selection scene,
+seed 1910, which no training or test uses).
+"""
+from __future__ import annotations
+
+import dataclasses
+import numbers
+from typing import Optional
+
+from ..errors import PipelineError
+
+
+@dataclasses.dataclass(frozen=True)
+class NetworkSettings:
+    """How the TC-SatMVS network matches a tile.
+
+    Attributes:
+        min_confidence: probability mass near the estimate (in [0, 1]) below which a pixel has no
+            height: the fusion's photometric threshold for the network's maps.
+        stage2_planes: planes sampling the stage-2 range at inference (the network is trained with
+            the paper's 8; None = the weights' configuration).
+        local_expectation: the stage-2 height from the planes within this many of the most
+            probable one (None = Eq. 7, the expectation over all planes, as trained).
+        probe_range: search the heights a reduced-resolution GCCC finds in the tile
+            (:mod:`..pipeline.height_probe`) instead of a much wider given range: the network is
+            trained on its scenes' ranges.
+    """
+
+    min_confidence: float = 0.3
+    stage2_planes: Optional[int] = 16
+    local_expectation: Optional[int] = None
+    probe_range: bool = True
+
+    def __post_init__(self) -> None:
+        if not (isinstance(self.min_confidence, numbers.Real) and 0.0 <= self.min_confidence <= 1.0):
+            raise PipelineError(f"min_confidence must lie in [0, 1], got {self.min_confidence!r}")
+        for name, lowest in (("stage2_planes", 2), ("local_expectation", 0)):
+            value = getattr(self, name)
+            if value is not None and (isinstance(value, bool) or not isinstance(value, numbers.Integral)
+                                      or value < lowest):
+                raise PipelineError(f"{name} must be None or a whole number ≥ {lowest}, got {value!r}")

@@ -1,0 +1,101 @@
+"""The account of a run: one :class:`RunSummary` that every stage adds its part to.
+
+:func:`.stages.orient` records the views, the reference, the height range and the orientation;
+:func:`.stages.estimate` the matcher, its adaptation and the height maps; :func:`.stages.fuse`
+the consistency per view, the points and the DSM. An entry point returns the summary and writes
+it as JSON (:meth:`RunSummary.to_json`): beside the DSM (``<dsm>.json``) or, for height maps alone,
+as ``heightmaps.json`` in their folder, which *Fuse height maps* reads back. A field that does not
+apply to a run (a σ the matcher does not give, an orientation that did not run) is None and is
+left out of the JSON.
+"""
+from __future__ import annotations
+
+import dataclasses
+import json
+from typing import Any, Optional
+
+
+@dataclasses.dataclass
+class ViewRecord:
+    """One view in a run: its path, viewing zenith at the scene centre (degrees), size (width,
+    height, pixels), and the shares (0–1) of its pixels with a height, kept by the consistency
+    filter, and kept by the uncertainty rescue alone."""
+
+    path: str
+    zenith_deg: Optional[float] = None
+    size: Optional[list[int]] = None
+    height_map_valid: Optional[float] = None
+    consistent: Optional[float] = None
+    rescued: Optional[float] = None
+
+
+@dataclasses.dataclass
+class RunSummary:
+    """What a run did and made (paths, metres, seconds), field by field; None = does not apply.
+
+    The orientation (:func:`.stages.orient`): ``views``, ``reference``, ``height_range_m``,
+    ``orientation`` (tie points, residuals, corrections). The matching (:func:`.stages.estimate`):
+    ``method``, ``method_automatic``, ``reference_gsd_m``, ``device``, ``min_confidence``,
+    ``adaptation``, ``tile_size`` (rows, cols), ``scheduler``, ``height_maps``, ``confidences``,
+    ``sigmas``, ``height_maps_ortho``. The fusion (:func:`.stages.fuse`): ``points``, ``crs``,
+    ``resolution_m``, ``aggregation``, ``median_size``, ``uncertainty_rescue``, ``dsm``,
+    ``dsm_size`` (cols, rows), ``dsm_valid_cells`` (share 0–1). ``timings_s``: seconds per stage.
+    """
+
+    views: list[ViewRecord] = dataclasses.field(default_factory=list)
+    reference: Optional[str] = None
+    method: Optional[str] = None
+    method_automatic: Optional[bool] = None
+    reference_gsd_m: Optional[float] = None
+    device: Optional[str] = None
+    min_confidence: Optional[float] = None
+    height_range_m: Optional[list[float]] = None
+    adaptation: Optional[dict] = None
+    orientation: Optional[dict] = None
+    tile_size: Optional[list[int]] = None
+    scheduler: Optional[str] = None
+    height_maps: Optional[list[str]] = None
+    confidences: Optional[list[str]] = None
+    sigmas: Optional[list[str]] = None
+    height_maps_ortho: Optional[list[str]] = None
+    points: Optional[int] = None
+    crs: Optional[str] = None
+    resolution_m: Optional[float] = None
+    aggregation: Optional[str] = None
+    median_size: Optional[int] = None
+    uncertainty_rescue: Optional[dict] = None
+    dsm: Optional[str] = None
+    dsm_size: Optional[list[int]] = None
+    dsm_valid_cells: Optional[float] = None
+    timings_s: dict[str, float] = dataclasses.field(default_factory=dict)
+
+    def record_views(self, views) -> None:
+        """One :class:`ViewRecord` per view (:class:`..views.View`, in run order), reference first."""
+        self.views = [ViewRecord(v.path, round(v.zenith, 4), [v.width, v.height]) for v in views]
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON-ready content: every field that applies (not None), views likewise."""
+        def drop_none(d: dict) -> dict:
+            return {k: v for k, v in d.items() if v is not None}
+
+        out = drop_none({f.name: getattr(self, f.name) for f in dataclasses.fields(self)})
+        out["views"] = [drop_none(dataclasses.asdict(v)) for v in self.views]
+        return out
+
+    def to_json(self) -> str:
+        """:meth:`to_dict` as indented JSON."""
+        return json.dumps(self.to_dict(), indent=2)
+
+    @classmethod
+    def from_dict(cls, doc: dict) -> "RunSummary":
+        """The summary a :meth:`to_dict` made (unknown keys ignored; views given as bare paths,
+        as older ``heightmaps.json`` files list them, are accepted)."""
+        names = {f.name for f in dataclasses.fields(cls)}
+        kw = {k: v for k, v in doc.items() if k in names and k != "views"}
+        views = []
+        for v in doc.get("views") or []:
+            if isinstance(v, str):
+                views.append(ViewRecord(v))
+            elif isinstance(v, dict) and isinstance(v.get("path"), str):
+                views.append(ViewRecord(**{k: x for k, x in v.items() if k in ViewRecord.__dataclass_fields__}))
+        return cls(views=views, **kw)
