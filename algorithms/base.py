@@ -58,8 +58,14 @@ class BaseAlgorithm(QgsProcessingAlgorithm):
     def groupId(self):  # noqa: N802
         return self.GROUP_ID
 
+    def help_values(self) -> tuple:
+        """The values of the ``{}`` placeholders in ``HELP``, taken from the engine's defaults so
+        that the help cannot drift from them; none by default."""
+        return ()
+
     def shortHelpString(self):  # noqa: N802
-        return self.tr(self.HELP)
+        values = self.help_values()
+        return self.tr(self.HELP).format(*values) if values else self.tr(self.HELP)
 
     def helpUrl(self):  # noqa: N802
         return DOCS_URL + anchor(self.LABEL)
@@ -120,6 +126,14 @@ class BaseAlgorithm(QgsProcessingAlgorithm):
             if message:
                 feedback.setProgressText(message)
         return progress
+
+    @classmethod
+    def engine_progress(cls, feedback, percent: float = 100.0):
+        """The engine's :class:`..engine.progress.Progress` onto ``feedback``: its reports (see
+        :meth:`reporter`) and its cancellation."""
+        from ..engine.progress import Progress
+
+        return Progress(cls.reporter(feedback, percent), feedback.isCanceled)
 
     @staticmethod
     def run_engine(call, feedback=None, canceled=None):

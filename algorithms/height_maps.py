@@ -8,6 +8,9 @@ from qgis.core import (
     QgsProcessingParameterNumber,
 )
 
+from ..engine.fusion.rasterize import AGGREGATIONS
+from ..engine.fusion.settings import FusionSettings
+from ..engine.pipeline.matchers import DEFAULT_MIN_CONFIDENCE
 from .base import BaseAlgorithm, require_torch
 from .styles import DsmStyle, style_on_load
 from .view_parameters import (
@@ -24,14 +27,13 @@ from .view_parameters import (
     check_view_parameters,
     layer_paths,
     optional_number,
-    read_adjust_parameter,
+    read_grid_parameters,
     read_height_maps_on_map_output,
+    read_inputs_parameter,
     read_matcher_parameters,
-    read_scaleout_parameters,
-    read_view_parameters,
+    read_orientation_settings,
+    read_run_settings,
 )
-
-AGGREGATIONS = ("max", "median", "mean", "gaussian")
 
 
 class EstimateHeightMapsAlgorithm(BaseAlgorithm):
@@ -66,26 +68,21 @@ class EstimateHeightMapsAlgorithm(BaseAlgorithm):
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
         require_torch(self.tr)
-        from ..engine.pipeline import estimate_height_maps
+        from ..engine.pipeline import Outputs, estimate_height_maps
 
-        paths, reference, heights = read_view_parameters(self, parameters, context)
+        paths = read_inputs_parameter(self, parameters, context)
         matcher, adapted = read_matcher_parameters(self, parameters, context)
         folder = self.parameterAsString(parameters, "OUTPUT_FOLDER", context)
-        adjust, datum = read_adjust_parameter(self, parameters, context)
-        scheduler, work = read_scaleout_parameters(self, parameters, context)
         on_map = read_height_maps_on_map_output(self, parameters, context)
         s = self.run_engine(lambda: estimate_height_maps(
-            paths, folder, matcher, adjust, reference=reference, height_range=heights, out_adapted_model=adapted,
-            out_height_maps_ortho=on_map,
-            adjust_datum=datum, scheduler=scheduler, work_folder=work,
-            max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context),
-            progress=self.reporter(feedback),
-            is_canceled=feedback.isCanceled), feedback, self.tr("Canceled: no height map was written"))
+            paths, folder, matcher, read_orientation_settings(self, parameters, context),
+            read_run_settings(self, parameters, context), Outputs(height_maps_ortho=on_map, adapted_model=adapted),
+            self.engine_progress(feedback)), feedback, self.tr("Canceled: no height map was written"))
         if s is None:
             return {}
-        result = {"OUTPUT_FOLDER": folder, "HEIGHT_MAPS": s["height_maps"], "CONFIDENCES": s["confidences"],
-                  "SIGMAS": s["sigmas"] or []}
-        if adapted and s.get("adaptation"):
+        result = {"OUTPUT_FOLDER": folder, "HEIGHT_MAPS": s.height_maps, "CONFIDENCES": s.confidences,
+                  "SIGMAS": s.sigmas or []}
+        if adapted and s.adaptation:
             result["OUTPUT_ADAPTED_MODEL"] = adapted
         if on_map:
             result["OUTPUT_HEIGHT_MAPS_ORTHO"] = on_map
@@ -124,20 +121,23 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
         add_output_grid_parameters(self)
         add_memory_parameter(self)
         self.add(QgsProcessingParameterEnum(
-            "AGGREGATION", self.tr("Aggregation"), [self.tr(a) for a in AGGREGATIONS], defaultValue=3), self.tr(
+            "AGGREGATION", self.tr("Aggregation"), [self.tr(a) for a in AGGREGATIONS],
+            defaultValue=AGGREGATIONS.index(FusionSettings().aggregation)), self.tr(
             "How the points make a cell's height: gaussian (default: the points within a cell of its centre, "
             "weighted by distance, so the surface at the centre, unbiased on slopes), the maximum in the cell "
             "(as the paper; it lies above the surface on slopes), the median or the mean."))
+        defaults = FusionSettings()
         self.add(QgsProcessingParameterNumber(
             "MIN_VIEWS", self.tr("Consistent with at least (other views)"), QgsProcessingParameterNumber.Integer,
-            1, minValue=1), self.tr(
-            "How many other views a pixel's height must agree with (round trip within 1 px, heights within "
-            "2 m)."), advanced=True)
+            defaults.min_views, minValue=1), self.tr(
+            "How many other views a pixel's height must agree with (round trip within {} px, heights within "
+            "{} m).").format(f"{defaults.max_reprojection_px:g}", f"{defaults.max_height_diff_m:g}"),
+            advanced=True)
         self.add(QgsProcessingParameterNumber(
             "MIN_CONFIDENCE", self.tr("Minimum confidence (optional; default the matcher's)"),
             QgsProcessingParameterNumber.Double, optional=True), self.tr(
             "Pixels of lower confidence are dropped; default the matcher's threshold from heightmaps.json, "
-            "else GCCC's 0.35."), advanced=True)
+            "else GCCC's {}.").format(f"{DEFAULT_MIN_CONFIDENCE:g}"), advanced=True)
         add_dsm_outputs(self)
 
     def check_parameters(self, parameters, context):
@@ -148,25 +148,22 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
         return check_grid_parameters(self, parameters, context)
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
-        from ..engine.pipeline import FusionSettings, fuse_height_maps
+        from ..engine.pipeline import Outputs, fuse_height_maps
 
         maps = layer_paths(self, parameters, "HEIGHT_MAPS", context)
         confs = layer_paths(self, parameters, "CONFIDENCES", context) if parameters.get("CONFIDENCES") else None
         sigmas = layer_paths(self, parameters, "SIGMAS", context) if parameters.get("SIGMAS") else None
-        crs = self.parameterAsCrs(parameters, "CRS", context)
         out = self.parameterAsOutputLayer(parameters, "OUTPUT", context)
         points = self.parameterAsFileOutput(parameters, "OUTPUT_POINTS", context) \
             if parameters.get("OUTPUT_POINTS") else None
-        res = optional_number(self, parameters, "RESOLUTION", context)
         fusion = FusionSettings(
             aggregation=AGGREGATIONS[self.parameterAsEnum(parameters, "AGGREGATION", context)],
             min_views=self.parameterAsInt(parameters, "MIN_VIEWS", context),
-            min_confidence=optional_number(self, parameters, "MIN_CONFIDENCE", context))
+            min_confidence=optional_number(self, parameters, "MIN_CONFIDENCE", context),
+            **read_grid_parameters(self, parameters, context))
         summary = self.run_engine(lambda: fuse_height_maps(
-            maps, out, confs, sigmas, fusion, resolution=res, crs=crs.authid() if crs.isValid() else None,
-            out_points=points, max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context),
-            progress=self.reporter(feedback), is_canceled=feedback.isCanceled),
-            feedback, self.tr("Canceled: no DSM was written"))
+            maps, out, confs, sigmas, fusion, read_run_settings(self, parameters, context), Outputs(points=points),
+            self.engine_progress(feedback)), feedback, self.tr("Canceled: no DSM was written"))
         if summary is None:
             return {}
         style_on_load(context, out, DsmStyle)

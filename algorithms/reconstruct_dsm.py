@@ -1,6 +1,7 @@
 """tcsatmvs:reconstructdsm — views with RPCs to a DSM (a matcher per view, consistency, rasterization)."""
 from qgis.core import QgsProcessingParameterFolderDestination, QgsProcessingParameterNumber
 
+from ..engine.fusion.settings import RESOLUTION_GSD, FusionSettings
 from .base import BaseAlgorithm, require_torch
 from .styles import DsmStyle, style_on_load
 from .view_parameters import (
@@ -14,12 +15,12 @@ from .view_parameters import (
     add_view_parameters,
     check_grid_parameters,
     check_view_parameters,
-    optional_number,
-    read_adjust_parameter,
+    read_grid_parameters,
     read_height_maps_on_map_output,
+    read_inputs_parameter,
     read_matcher_parameters,
-    read_scaleout_parameters,
-    read_view_parameters,
+    read_orientation_settings,
+    read_run_settings,
 )
 
 
@@ -35,10 +36,13 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
         "network of Zhao et al. 2024) or <b>GCCC</b> (multi-image correlation after SAT-PP, no "
         "weights); by default the one the benchmarks found better for the views' ground sampling "
         "distance. Heights consistent between views become points in the output CRS (default the "
-        "scene's UTM zone), rasterized at 2.5 times the GSD, each cell a Gaussian-weighted mean of "
+        "scene's UTM zone), rasterized at {} times the GSD, each cell a Gaussian-weighted mean of "
         "the points near its centre. Optional: a LAS point cloud and each view's height maps. Needs "
         "PyTorch."
     )
+
+    def help_values(self):
+        return (f"{RESOLUTION_GSD:g}",)
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
         add_view_parameters(self)
@@ -47,7 +51,7 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
         add_memory_parameter(self)
         self.add(QgsProcessingParameterNumber(
             "FILL_HOLES", self.tr("Fill holes up to (cells; 0 = no interpolation)"),
-            QgsProcessingParameterNumber.Integer, 0, minValue=0), self.tr(
+            QgsProcessingParameterNumber.Integer, FusionSettings().fill_holes_cells, minValue=0), self.tr(
             "Interpolate nodata cells up to this many cells from valid ones; 0 leaves them empty."))
         add_adaptation_parameters(self)
         add_scaleout_parameters(self)
@@ -64,37 +68,27 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
         require_torch(self.tr)
-        from ..engine.pipeline import FusionSettings, reconstruct_dsm
+        from ..engine.pipeline import Outputs, reconstruct_dsm
 
-        paths, reference, heights = read_view_parameters(self, parameters, context)
+        paths = read_inputs_parameter(self, parameters, context)
         matcher, adapted = read_matcher_parameters(self, parameters, context)
-
-        crs = self.parameterAsCrs(parameters, "CRS", context)
         out = self.parameterAsOutputLayer(parameters, "OUTPUT", context)
         points = self.parameterAsFileOutput(parameters, "OUTPUT_POINTS", context) \
             if parameters.get("OUTPUT_POINTS") else None
         maps = self.parameterAsString(parameters, "OUTPUT_HEIGHT_MAPS", context) \
             if parameters.get("OUTPUT_HEIGHT_MAPS") else None
-
         on_map = read_height_maps_on_map_output(self, parameters, context)
-        progress = self.reporter(feedback)
-
-        fusion = FusionSettings(fill_holes_cells=self.parameterAsInt(parameters, "FILL_HOLES", context))
-        adjust, datum = read_adjust_parameter(self, parameters, context)
-        scheduler, work = read_scaleout_parameters(self, parameters, context)
+        outputs = Outputs(points=points, height_maps=maps, height_maps_ortho=on_map, adapted_model=adapted)
+        fusion = FusionSettings(fill_holes_cells=self.parameterAsInt(parameters, "FILL_HOLES", context),
+                                **read_grid_parameters(self, parameters, context))
         summary = self.run_engine(lambda: reconstruct_dsm(
-            paths, out, matcher, fusion, adjust, reference=reference, adjust_datum=datum, height_range=heights,
-            resolution=optional_number(self, parameters, "RESOLUTION", context),
-            crs=crs.authid() if crs.isValid() else None,
-            max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context),
-            out_points=points, out_height_maps=maps, out_height_maps_ortho=on_map, out_adapted_model=adapted,
-            scheduler=scheduler,
-            work_folder=work, progress=progress,
-            is_canceled=feedback.isCanceled), feedback, self.tr("Canceled: no DSM was written"))
+            paths, out, matcher, fusion, read_orientation_settings(self, parameters, context),
+            read_run_settings(self, parameters, context), outputs, self.engine_progress(feedback)),
+            feedback, self.tr("Canceled: no DSM was written"))
         if summary is None:
             return {}
         feedback.pushInfo(self.tr("{} points, {:.1f}% of the DSM cells valid, {} at {:.2f} m").format(
-            summary["points"], 100 * summary["dsm_valid_cells"], summary["crs"], summary["resolution_m"]))
+            summary.points, 100 * summary.dsm_valid_cells, summary.crs, summary.resolution_m))
         style_on_load(context, out, DsmStyle)
         result = {"OUTPUT": out}
         if points:
@@ -103,6 +97,6 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
             result["OUTPUT_HEIGHT_MAPS"] = maps
         if on_map:
             result["OUTPUT_HEIGHT_MAPS_ORTHO"] = on_map
-        if adapted and summary.get("adaptation"):
+        if adapted and summary.adaptation:
             result["OUTPUT_ADAPTED_MODEL"] = adapted
         return result

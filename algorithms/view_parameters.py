@@ -16,20 +16,25 @@ from qgis.core import (
     QgsProcessingParameterString,
 )
 
+from ..engine.fusion.settings import RESOLUTION_GSD
+from ..engine.orientation.adjustment import DATUMS as ENGINE_DATUMS
 from ..engine.pipeline.matchers import METHODS as MATCHERS
+from ..engine.pipeline.matchers import shipped_card
+from ..engine.pipeline.settings import ADJUSTMENTS as ENGINE_ADJUSTMENTS
+from ..engine.pipeline.settings import MatcherSettings, OrientationSettings, RunSettings
+from ..engine.pipeline.tiled_matching import TILE_HW
 
 #: enum order is stable: 0 = GCCC, 1 = TC-SatMVS, 2 = automatic (the engine's names below)
 METHODS = ("GCCC (classical, no weights)", "TC-SatMVS (network)",
            "Automatic (the better matcher for the views' ground sampling distance)")
 ENGINE_METHODS = (*MATCHERS, "auto")
 DEVICES = ("auto", "cpu", "cuda")
-#: enum order is stable: 0 = none, 1 = shift (the default), 2 = affine
+#: the labels of the engine's ADJUSTMENTS ("none", "shift", "affine"), in its order
 ADJUSTMENTS = ("None (the RPCs as delivered)", "Shift (tie points, 2 parameters a view)",
                "Affine (tie points, 6 parameters a view)")
-ENGINE_ADJUSTMENTS = ("none", "shift", "affine")
-#: what holds the oriented block without control points (engine.orientation.adjustment.DATUMS)
+#: the labels of the engine's DATUMS ("reference", "mean"): what holds the oriented block without
+#: control points
 DATUMS = ("The reference view, held fixed", "The views' mean pointing (corrections smallest in total)")
-ENGINE_DATUMS = ("reference", "mean")
 DATUM_HELP = (
     "Tie points fix the views relative to each other, not to the ground. Reference: the reference "
     "view keeps its delivered RPC and the block sits where it points. Mean: every view is corrected, "
@@ -57,6 +62,19 @@ def read_inputs_parameter(alg, parameters, context) -> list[str]:
     return paths
 
 
+def method_help(alg) -> str:
+    """METHOD's help, with the GSDs from which the shipped weights' card takes the network."""
+    card = shipped_card()
+    if card is not None and not card.recommended_default and card.default_from_gsd_m is not None \
+            and card.adapted_default_from_gsd_m is not None:
+        return alg.tr(
+            "Automatic: TC-SatMVS where the shipped weights' card takes it for the reference view's ground "
+            "sampling distance (from {} m, or {} m when the network is adapted to the views), else GCCC.").format(
+            f"{card.default_from_gsd_m:g}", f"{card.adapted_default_from_gsd_m:g}")
+    return alg.tr("Automatic: the matcher the shipped weights' card takes for the reference view's ground "
+                  "sampling distance.")
+
+
 def add_view_parameters(alg) -> None:
     """INPUTS, REFERENCE, METHOD, MODEL, DEVICE, HEIGHT_MIN, HEIGHT_MAX."""
     add_inputs_parameter(alg)
@@ -65,9 +83,8 @@ def add_view_parameters(alg) -> None:
         "The view whose geometry leads; default the most nadir one. Every view serves as reference in "
         "turn for the height maps."))
     alg.add(QgsProcessingParameterEnum(
-        "METHOD", alg.tr("Matcher"), [alg.tr(m) for m in METHODS], defaultValue=2), alg.tr(
-        "Automatic: TC-SatMVS where the shipped weights' card takes it for the reference view's ground "
-        "sampling distance (from 1 m, or 0.45 m when the network is adapted to the views), else GCCC."))
+        "METHOD", alg.tr("Matcher"), [alg.tr(m) for m in METHODS],
+        defaultValue=ENGINE_METHODS.index(MatcherSettings().method)), method_help(alg))
     alg.add(QgsProcessingParameterFile(
         "MODEL", alg.tr("Network weights (optional; default the shipped model)"),
         QgsProcessingParameterFile.File, extension="pt", optional=True), alg.tr(
@@ -89,19 +106,25 @@ def add_view_parameters(alg) -> None:
 def add_adjust_parameter(alg) -> None:
     """ADJUST: orient the views to each other before matching."""
     alg.add(QgsProcessingParameterEnum(
-        "ADJUST", alg.tr("Orient the views first"), [alg.tr(a) for a in ADJUSTMENTS], defaultValue=1), alg.tr(
+        "ADJUST", alg.tr("Orient the views first"), [alg.tr(a) for a in ADJUSTMENTS],
+        defaultValue=ENGINE_ADJUSTMENTS.index(OrientationSettings().adjust)), alg.tr(
         "Tie points between the views and a block adjustment of their RPCs before matching, as s2p and "
         "CARS do: delivered RPCs point a few tenths of a pixel to pixels apart, which costs correlation "
         "and puts each view's heights at another level."))
     alg.add(QgsProcessingParameterEnum(
-        "ADJUST_DATUM", alg.tr("Orientation datum"), [alg.tr(d) for d in DATUMS], defaultValue=0),
+        "ADJUST_DATUM", alg.tr("Orientation datum"), [alg.tr(d) for d in DATUMS],
+        defaultValue=ENGINE_DATUMS.index(OrientationSettings().datum)),
         alg.tr(DATUM_HELP), advanced=True)
 
 
-def read_adjust_parameter(alg, parameters, context) -> tuple[str, str]:
-    """The engine's ``adjust`` and ``adjust_datum`` from ADJUST and ADJUST_DATUM."""
-    return (ENGINE_ADJUSTMENTS[alg.parameterAsEnum(parameters, "ADJUST", context)],
-            ENGINE_DATUMS[alg.parameterAsEnum(parameters, "ADJUST_DATUM", context)])
+def read_orientation_settings(alg, parameters, context) -> OrientationSettings:
+    """The engine's :class:`OrientationSettings` from ADJUST, ADJUST_DATUM, REFERENCE, HEIGHT_MIN
+    and HEIGHT_MAX."""
+    ref = alg.parameterAsRasterLayer(parameters, "REFERENCE", context)
+    heights = tuple(optional_number(alg, parameters, n, context) for n in ("HEIGHT_MIN", "HEIGHT_MAX"))
+    return OrientationSettings(adjust=ENGINE_ADJUSTMENTS[alg.parameterAsEnum(parameters, "ADJUST", context)],
+                               datum=ENGINE_DATUMS[alg.parameterAsEnum(parameters, "ADJUST_DATUM", context)],
+                               reference=ref.source().split("|")[0] if ref else None, height_range=heights)
 
 
 def add_adaptation_parameters(alg) -> None:
@@ -120,11 +143,12 @@ def add_adaptation_parameters(alg) -> None:
 
 
 def add_memory_parameter(alg) -> None:
+    """MAX_MEMORY_GB (advanced): the run's memory bound (RunSettings.max_memory_gb)."""
     alg.add(QgsProcessingParameterNumber(
-        "MAX_MEMORY_GB", alg.tr("Maximum memory (GB)"), QgsProcessingParameterNumber.Double, 4.0,
-        minValue=0.25), alg.tr(
-        "Bounds the matching tiles (384 x 768 pixels, halved until their matching fits in half of this) "
-        "and the blocks the fusion reads the height maps in."), advanced=True)
+        "MAX_MEMORY_GB", alg.tr("Maximum memory (GB)"), QgsProcessingParameterNumber.Double,
+        RunSettings().max_memory_gb, minValue=0.25), alg.tr(
+        "Bounds the matching tiles ({} x {} pixels, halved until their matching fits in half of this) "
+        "and the blocks the fusion reads the height maps in.").format(*TILE_HW), advanced=True)
 
 
 SCHEDULER_HELP = (
@@ -148,18 +172,21 @@ def add_scaleout_parameters(alg) -> None:
         createByDefault=False), alg.tr(WORK_FOLDER_HELP), advanced=True)
 
 
-def read_scaleout_parameters(alg, parameters, context) -> tuple:
-    """(scheduler or None, work folder or None) from SCHEDULER and WORK_FOLDER."""
-    scheduler = alg.parameterAsString(parameters, "SCHEDULER", context).strip() or None
+def read_run_settings(alg, parameters, context) -> RunSettings:
+    """The engine's :class:`RunSettings` from MAX_MEMORY_GB, and SCHEDULER and WORK_FOLDER where
+    the algorithm has them."""
+    scheduler = alg.parameterAsString(parameters, "SCHEDULER", context).strip() or None \
+        if "SCHEDULER" in parameters else None
     work = alg.parameterAsString(parameters, "WORK_FOLDER", context) if parameters.get("WORK_FOLDER") else None
-    return scheduler, work or None
+    return RunSettings(alg.parameterAsDouble(parameters, "MAX_MEMORY_GB", context), scheduler, work or None)
 
 
 def add_output_grid_parameters(alg) -> None:
     """RESOLUTION and CRS of the DSM."""
     alg.add(QgsProcessingParameterNumber(
         "RESOLUTION", alg.tr("DSM resolution (m)"), QgsProcessingParameterNumber.Double, optional=True), alg.tr(
-        "The DSM's cell in metres; default 2.5 times the reference view's ground sampling distance."))
+        "The DSM's cell in metres; default {} times the reference view's ground sampling distance.").format(
+        f"{RESOLUTION_GSD:g}"))
     alg.add(QgsProcessingParameterCrs("CRS", alg.tr("Output CRS (optional)"), optional=True), alg.tr(
         "The DSM's CRS; default the UTM zone of the scene centre."))
 
@@ -240,12 +267,11 @@ def optional_number(alg, parameters, name, context):
     return None if v in (None, "") else alg.parameterAsDouble(parameters, name, context)
 
 
-def read_view_parameters(alg, parameters, context):
-    """(view paths, reference path or None, (height min, height max) with None for unset)."""
-    paths = read_inputs_parameter(alg, parameters, context)
-    ref = alg.parameterAsRasterLayer(parameters, "REFERENCE", context)
-    heights = tuple(optional_number(alg, parameters, n, context) for n in ("HEIGHT_MIN", "HEIGHT_MAX"))
-    return paths, (ref.source().split("|")[0] if ref else None), heights
+def read_grid_parameters(alg, parameters, context) -> dict:
+    """The FusionSettings fields of RESOLUTION and CRS: {"resolution": m or None, "crs": authid or None}."""
+    crs = alg.parameterAsCrs(parameters, "CRS", context)
+    return {"resolution": optional_number(alg, parameters, "RESOLUTION", context),
+            "crs": (crs.authid() or crs.toWkt()) if crs.isValid() else None}
 
 
 def read_matcher_parameters(alg, parameters, context):

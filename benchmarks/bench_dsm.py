@@ -86,13 +86,20 @@ def main() -> None:
     ap.add_argument("--heights", help="height range MIN,MAX (m) given to the pipeline (default the RPCs', "
                     "which for a synthetic scene is its own, tight range; a real RPC's spans a kilometre and more)")
     ap.add_argument("--no-probe", action="store_true", help="network: search the given range as it is, "
-                    "without the reduced-resolution GCCC probe of the tile's heights (NetworkMatcher.probe_range)")
+                    "without the reduced-resolution GCCC probe of the tile's heights (NetworkSettings.probe_range)")
     args = ap.parse_args()
     from demo import rasterize_ground_truth
 
     from tcsatmvs.engine.accuracy import evaluate_dsm
-    from tcsatmvs.engine.pipeline import FusionSettings, MatcherSettings, reconstruct_dsm
-    from tcsatmvs.engine.pipeline.matchers import NetworkMatcher
+    from tcsatmvs.engine.pipeline import (
+        FusionSettings,
+        MatcherSettings,
+        NetworkSettings,
+        OrientationSettings,
+        Outputs,
+        RunSettings,
+        reconstruct_dsm,
+    )
     from tcsatmvs.engine.synthetic import make_scene
 
     with tempfile.TemporaryDirectory() as tmp:
@@ -106,8 +113,6 @@ def main() -> None:
                 return
         meta = json.loads((scene / "scene.json").read_text())
         views = [str(scene / v["file"]) for v in meta["view"]]
-        if args.no_probe:
-            NetworkMatcher.probe_range = False
         heights = None
         if args.heights:
             try:
@@ -130,11 +135,11 @@ def main() -> None:
             t = time.perf_counter()
             matcher = MatcherSettings(method.split("+")[0], model_path=args.model,
                                       gccc=gccc_params(args),
-                                      adapt_iterations=args.adapt if method.endswith("+adapt") else 0)
+                                      adapt_iterations=args.adapt if method.endswith("+adapt") else 0,
+                                      network=NetworkSettings(probe_range=False) if args.no_probe else None)
             s = reconstruct_dsm(views, f"{tmp}/dsm_{method}.tif", matcher, fusion,
-                                args.adjust,
-                                height_range=heights, max_memory_gb=args.max_memory_gb,
-                                out_height_maps=f"{tmp}/maps_{method}")
+                                OrientationSettings(args.adjust, height_range=heights), RunSettings(args.max_memory_gb),
+                                Outputs(height_maps=f"{tmp}/maps_{method}")).to_dict()
             wall = time.perf_counter() - t
             peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024 / 1024
             runs.append((method, f"{tmp}/dsm_{method}.tif", wall, peak, base, s))

@@ -26,18 +26,23 @@ from _package import import_package  # noqa: E402
 import_package()
 
 RUN = textwrap.dedent("""
-    import importlib.util, json, resource, sys, time
-    root, maps, out = sys.argv[1], json.loads(sys.argv[2]), sys.argv[3]
+    import json, resource, runpy, sys, time
+    root, maps, out, checkout = sys.argv[1], json.loads(sys.argv[2]), sys.argv[3], sys.argv[6]
     gb, median = float(sys.argv[4]), int(sys.argv[5])
-    spec = importlib.util.spec_from_file_location("tcsatmvs", root + "/__init__.py", submodule_search_locations=[root])
-    mod = importlib.util.module_from_spec(spec); sys.modules["tcsatmvs"] = mod; spec.loader.exec_module(mod)
+    runpy.run_path(checkout)["register"](root)  # this checkout's helper registers the run's (a peer's) root
     from tcsatmvs.engine.pipeline import FusionSettings, fuse_height_maps
     import inspect
-    kw = {"max_memory_gb": gb} if "max_memory_gb" in inspect.signature(fuse_height_maps).parameters else {}
+    params = inspect.signature(fuse_height_maps).parameters
+    if "run" in params:  # settings objects
+        from tcsatmvs.engine.pipeline import RunSettings
+        kw = {"run": RunSettings(gb)}
+    else:  # an older revision: keyword arguments
+        kw = {"max_memory_gb": gb} if "max_memory_gb" in params else {}
     base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
     t = time.perf_counter()
     s = fuse_height_maps(maps, out, fusion=FusionSettings(median_size=median), **kw)
-    print(json.dumps({"seconds": time.perf_counter() - t, "points": s["points"],
+    points = s.points if hasattr(s, "points") else s["points"]
+    print(json.dumps({"seconds": time.perf_counter() - t, "points": points,
                       "peak_gib": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024**2,
                       "before_gib": base / 1024**2}))
 """)
@@ -93,7 +98,7 @@ def main() -> None:
         for label, root in runs:
             dsm = str(Path(tmp) / f"dsm_{len(results)}.tif")
             proc = subprocess.run([sys.executable, "-c", RUN, root, json.dumps(maps), dsm, str(args.max_memory_gb),
-                                   str(args.median)], capture_output=True, text=True)
+                                   str(args.median), str(ROOT / "checkout.py")], capture_output=True, text=True)
             if proc.returncode != 0:
                 print(f"{label}: failed\n{proc.stderr[-2000:]}")
                 continue

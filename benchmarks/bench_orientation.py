@@ -32,7 +32,12 @@ from pyproj import CRS, Transformer  # noqa: E402
 
 from tcsatmvs.engine.accuracy.metrics import height_metrics  # noqa: E402
 from tcsatmvs.engine.fusion import DSMGrid, Rasterizer, iter_points  # noqa: E402
-from tcsatmvs.engine.pipeline import reconstruct_dsm  # noqa: E402
+from tcsatmvs.engine.pipeline import (  # noqa: E402
+    FusionSettings,
+    OrientationSettings,
+    Outputs,
+    reconstruct_dsm,
+)
 from tcsatmvs.engine.rpc import RPCModel  # noqa: E402
 
 gdal.UseExceptions()
@@ -79,8 +84,10 @@ def main() -> None:
         for adjust in args.adjust.split(","):
             maps = os.path.join(tmp, f"maps_{adjust}")
             t = time.perf_counter()
-            s = reconstruct_dsm(views, os.path.join(tmp, f"dsm_{adjust}.tif"), adjust=adjust, height_range=(lo, hi),
-                                resolution=args.resolution, out_height_maps=maps)
+            s = reconstruct_dsm(views, os.path.join(tmp, f"dsm_{adjust}.tif"),
+                                fusion=FusionSettings(resolution=args.resolution),
+                                orientation=OrientationSettings(adjust, height_range=(lo, hi)),
+                                outputs=Outputs(height_maps=maps)).to_dict()
             wall = time.perf_counter() - t
             cover = s["dsm_valid_cells"]
             cons = "/".join(f"{100 * v['consistent']:.0f}" for v in s["views"])

@@ -103,9 +103,11 @@ def run_cars(views: list[str], out_dir: str, resolution: float, epsg: int, heigh
 def run_ours(views: list[str], out: str, resolution: float, method: str = "auto", adjust: str = "shift",
              heights=None, datum: str = "reference") -> tuple[float, float]:
     code = ("import sys; sys.path.insert(0, %r); from _package import import_package; import_package(); "
-            "from tcsatmvs.engine.pipeline import MatcherSettings, reconstruct_dsm; "
-            "reconstruct_dsm(%r, %r, MatcherSettings(%r), adjust=%r, adjust_datum=%r, height_range=%r, "
-            "resolution=%r)") % (str(ROOT / "scripts"), views, out, method, adjust, datum, heights, resolution)
+            "from tcsatmvs.engine.pipeline import FusionSettings, MatcherSettings, OrientationSettings, "
+            "reconstruct_dsm; "
+            "reconstruct_dsm(%r, %r, MatcherSettings(%r), FusionSettings(resolution=%r), "
+            "OrientationSettings(%r, %r, height_range=%r))") % (
+                str(ROOT / "scripts"), views, out, method, resolution, adjust, datum, heights)
     wall, peak, _ = timed([str(ROOT / ".venv" / "bin" / "python"), "-c", code])
     return wall, peak
 

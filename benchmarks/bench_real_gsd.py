@@ -30,8 +30,13 @@ from osgeo import gdal  # noqa: E402
 
 from tcsatmvs.engine.accuracy.grids import open_raster, read_on_grid  # noqa: E402
 from tcsatmvs.engine.accuracy.metrics import height_metrics  # noqa: E402
-from tcsatmvs.engine.pipeline import MatcherSettings, reconstruct_dsm  # noqa: E402
-from tcsatmvs.engine.pipeline.matchers import NetworkMatcher  # noqa: E402
+from tcsatmvs.engine.pipeline import (  # noqa: E402
+    FusionSettings,
+    MatcherSettings,
+    NetworkSettings,
+    OrientationSettings,
+    reconstruct_dsm,
+)
 from tcsatmvs.engine.rpc.model import RPCModel  # noqa: E402
 
 gdal.UseExceptions()
@@ -74,20 +79,17 @@ def main() -> None:
                     "to the views first, --adapt iterations); default the first two; the agreement needs both")
     ap.add_argument("--adapt", type=int, default=300, help="adaptation iterations of tcsatmvs+adapt (default 300)")
     ap.add_argument("--stage2-planes", type=int, help="network: stage-2 planes at inference "
-                    "(default the pipeline's, NetworkMatcher.stage2_planes)")
+                    "(default the pipeline's, NetworkSettings.stage2_planes)")
     ap.add_argument("--min-confidence", type=float, help="network: confidence below which a pixel has "
-                    "no height (default the pipeline's, NetworkMatcher.min_confidence)")
+                    "no height (default the pipeline's, NetworkSettings.min_confidence)")
     ap.add_argument("--no-probe", action="store_true", help="network: search the given range as it is, "
-                    "without the reduced-resolution GCCC probe of the tile's heights (NetworkMatcher.probe_range)")
+                    "without the reduced-resolution GCCC probe of the tile's heights (NetworkSettings.probe_range)")
     args = ap.parse_args()
-    if args.no_probe:
-        NetworkMatcher.probe_range = False
     views = sorted(str(p) for p in Path(args.data).glob("img_*.tif"))
     if len(views) < 2:
         sys.exit(f"bench_real_gsd: {args.data}: at least two images img_*.tif expected, found {len(views)}")
-    for key in ("stage2_planes", "min_confidence"):
-        if getattr(args, key) is not None:
-            setattr(NetworkMatcher, key, getattr(args, key))
+    network = NetworkSettings(**{k: getattr(args, k) for k in ("stage2_planes", "min_confidence")
+                                 if getattr(args, k) is not None}, probe_range=not args.no_probe)
     try:
         scales = [float(s) for s in args.scales.split(",")]
         lo, hi = (float(v) for v in args.heights.split(","))
@@ -99,9 +101,9 @@ def main() -> None:
     if any(not 0 < s <= 1 for s in scales):
         sys.exit(f"bench_real_gsd: --scales must lie in (0, 1], got {args.scales}")
     print(f"{len(views)} views from {args.data}, {args.gsd:g} m, heights {lo:g}-{hi:g} m; network: "
-          f"stage-2 planes {NetworkMatcher.stage2_planes}, "
-          f"height probe {'on' if NetworkMatcher.probe_range else 'off'}, "
-          f"min confidence {NetworkMatcher.min_confidence:g}", flush=True)
+          f"stage-2 planes {network.stage2_planes}, "
+          f"height probe {'on' if network.probe_range else 'off'}, "
+          f"min confidence {network.min_confidence:g}", flush=True)
     with tempfile.TemporaryDirectory() as tmp:
         for f in scales:
             folder = os.path.join(tmp, f"scale_{f:g}")
@@ -113,8 +115,10 @@ def main() -> None:
                 out = os.path.join(folder, f"{method}.tif")
                 t = time.perf_counter()
                 matcher = MatcherSettings(method.split("+")[0], model_path=args.model if method != "gccc" else None,
-                                          adapt_iterations=args.adapt if method.endswith("+adapt") else 0)
-                s = reconstruct_dsm(vs, out, matcher, height_range=(lo, hi), resolution=2 * gsd)
+                                          adapt_iterations=args.adapt if method.endswith("+adapt") else 0,
+                                          network=network)
+                s = reconstruct_dsm(vs, out, matcher, FusionSettings(resolution=2 * gsd),
+                                    OrientationSettings(height_range=(lo, hi))).to_dict()
                 dt = time.perf_counter() - t
                 r = open_raster(out)
                 cover = float(np.mean(np.isfinite(read_on_grid(r, r.grid))))

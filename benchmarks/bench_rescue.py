@@ -42,7 +42,7 @@ def main() -> None:
         sys.exit("bench_rescue: --max-sigma-gsd and --factors take comma-separated numbers")
 
     from tcsatmvs.engine.accuracy import evaluate_dsm
-    from tcsatmvs.engine.pipeline import FusionSettings, MatcherSettings, fuse_height_maps, reconstruct_dsm
+    from tcsatmvs.engine.pipeline import FusionSettings, MatcherSettings, Outputs, fuse_height_maps, reconstruct_dsm
     from tcsatmvs.engine.synthetic import make_scene
 
     with tempfile.TemporaryDirectory() as tmp:
@@ -53,18 +53,19 @@ def main() -> None:
         meta = json.loads((scene / "scene.json").read_text())
         views = [str(scene / v["file"]) for v in meta["view"]]
         maps = Path(tmp) / "maps"
-        s = reconstruct_dsm(views, f"{tmp}/pipeline.tif", MatcherSettings("tcsatmvs"), out_height_maps=str(maps))
-        stems = [Path(p["path"]).stem for p in s["views"]]  # the pipeline's order, reference first
+        s = reconstruct_dsm(views, f"{tmp}/pipeline.tif", MatcherSettings("tcsatmvs"),
+                            outputs=Outputs(height_maps=str(maps)))
+        stems = [Path(v.path).stem for v in s.views]  # the pipeline's order, reference first
         kinds = {k: [str(maps / f"{st}_{k}.tif") for st in stems] for k in ("height", "confidence", "sigma")}
         region = dict(region=str(scene / "coverage.tif"), region_min=len(views))
 
         def score(limit: float, factor: float) -> dict:
             out = f"{tmp}/dsm_{limit:g}_{factor:g}.tif"
             # max cells against the max-aggregated truth: the protocol the shipped settings were chosen by
-            fusion = FusionSettings(aggregation="max", min_confidence=s["min_confidence"],
-                                    rescue_max_sigma_gsd=limit, rescue_sigma_factor=factor)
-            fuse_height_maps(kinds["height"], out, kinds["confidence"], kinds["sigma"], fusion,
-                             resolution=s["resolution_m"], crs=s["crs"])
+            fusion = FusionSettings(aggregation="max", min_confidence=s.min_confidence,
+                                    rescue_max_sigma_gsd=limit, rescue_sigma_factor=factor,
+                                    resolution=s.resolution_m, crs=s.crs)
+            fuse_height_maps(kinds["height"], out, kinds["confidence"], kinds["sigma"], fusion)
             return evaluate_dsm(out, str(scene / "dsm.tif"), coregister=False, reference_resampling="max",
                                 **region).summary
 

@@ -42,7 +42,7 @@ def main() -> None:
     import torch
     from osgeo import gdal
 
-    from tcsatmvs.engine.pipeline import MatcherSettings, reconstruct_dsm
+    from tcsatmvs.engine.pipeline import MatcherSettings, RunSettings, reconstruct_dsm
     from tcsatmvs.engine.synthetic import make_scene
 
     with tempfile.TemporaryDirectory() as tmp:
@@ -54,12 +54,12 @@ def main() -> None:
         threads = args.threads or max(1, (os.cpu_count() or 1) // args.workers)
         torch.set_num_threads(threads)
         t0 = time.perf_counter()
-        here = reconstruct_dsm(views, f"{tmp}/here.tif", settings, max_memory_gb=args.max_memory_gb)
+        here = reconstruct_dsm(views, f"{tmp}/here.tif", settings, run=RunSettings(args.max_memory_gb)).to_dict()
         t_here = time.perf_counter() - t0
         scheduler = args.scheduler or f"local:{args.workers}"
         t0 = time.perf_counter()
-        there = reconstruct_dsm(views, f"{tmp}/there.tif", settings, max_memory_gb=args.max_memory_gb,
-                                scheduler=scheduler)
+        there = reconstruct_dsm(views, f"{tmp}/there.tif", settings,
+                                run=RunSettings(args.max_memory_gb, scheduler)).to_dict()
         t_there = time.perf_counter() - t0
         a = gdal.Open(f"{tmp}/here.tif").ReadAsArray()
         b = gdal.Open(f"{tmp}/there.tif").ReadAsArray()

@@ -48,17 +48,17 @@ def main() -> None:
     ap.add_argument("--tile", default="384x768", help="ROWSxCOLS of the reference tile")
     ap.add_argument("--threads", type=int, help="torch CPU threads (default torch's)")
     ap.add_argument("--stage2-planes", type=int, help="stage-2 planes at inference (default the "
-                    "pipeline's, NetworkMatcher.stage2_planes)")
+                    "pipeline's, NetworkSettings.stage2_planes)")
     ap.add_argument("--local-expectation", default="pipeline", help="stage-2 height from the planes "
                     "within this many of the most probable one; 'none' = Eq. (7) over all (default the "
-                    "pipeline's, NetworkMatcher.local_expectation)")
+                    "pipeline's, NetworkSettings.local_expectation)")
     args = ap.parse_args()
     import torch
 
     from tcsatmvs.engine.accuracy.metrics import heightmap_metrics
     from tcsatmvs.engine.network import load_model
     from tcsatmvs.engine.network.inference import network_height_map
-    from tcsatmvs.engine.pipeline.matchers import NetworkMatcher
+    from tcsatmvs.engine.network.settings import NetworkSettings
     from tcsatmvs.engine.synthetic import make_scene
     from tcsatmvs.engine.views import height_range, load_views
 
@@ -75,9 +75,9 @@ def main() -> None:
     imgs = [v.read() for v in views]
     lo, hi = height_range(views)
     rows, cols = (int(v) for v in args.tile.lower().split("x"))
-    planes = args.stage2_planes or NetworkMatcher.stage2_planes
+    planes = args.stage2_planes or NetworkSettings.stage2_planes
     if args.local_expectation in ("pipeline", "none"):
-        local = NetworkMatcher.local_expectation if args.local_expectation == "pipeline" else None
+        local = NetworkSettings.local_expectation if args.local_expectation == "pipeline" else None
     elif args.local_expectation.isdigit():
         local = int(args.local_expectation)
     else:

@@ -845,8 +845,8 @@
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="96"/>
-        <source>How many other views a pixel&apos;s height must agree with (round trip within 1 px, heights within 2 m).</source>
-        <translation>Avec combien d'autres vues la hauteur d'un pixel doit concorder (aller-retour à moins de 1 px, hauteurs à moins de 2 m).</translation>
+        <source>How many other views a pixel&apos;s height must agree with (round trip within {} px, heights within {} m).</source>
+        <translation>Avec combien d'autres vues la hauteur d'un pixel doit concorder (aller-retour à moins de {} px, hauteurs à moins de {} m).</translation>
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="155"/>
@@ -1060,8 +1060,8 @@
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="280"/>
-        <source>Automatic: TC-SatMVS where the shipped weights&apos; card takes it for the reference view&apos;s ground sampling distance (from 1 m, or 0.45 m when the network is adapted to the views), else GCCC.</source>
-        <translation>Automatique : TC-SatMVS là où la fiche des poids livrés le retient pour la résolution au sol de la vue de référence (à partir de 1 m, ou de 0,45 m quand le réseau est adapté aux vues), sinon GCCC.</translation>
+        <source>Automatic: TC-SatMVS where the shipped weights&apos; card takes it for the reference view&apos;s ground sampling distance (from {} m, or {} m when the network is adapted to the views), else GCCC.</source>
+        <translation>Automatique : TC-SatMVS là où la fiche des poids livrés le retient pour la résolution au sol de la vue de référence (à partir de {} m, ou de {} m quand le réseau est adapté aux vues), sinon GCCC.</translation>
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="281"/>
@@ -1090,8 +1090,8 @@
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="288"/>
-        <source>The DSM&apos;s cell in metres; default 2.5 times the reference view&apos;s ground sampling distance.</source>
-        <translation>La cellule du MNS en mètres ; par défaut 2,5 fois la résolution au sol de la vue de référence.</translation>
+        <source>The DSM&apos;s cell in metres; default {} times the reference view&apos;s ground sampling distance.</source>
+        <translation>La cellule du MNS en mètres ; par défaut {} fois la résolution au sol de la vue de référence.</translation>
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="289"/>
@@ -1235,8 +1235,8 @@
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="97"/>
-        <source>Pixels of lower confidence are dropped; default the matcher&apos;s threshold from heightmaps.json, else GCCC&apos;s 0.35.</source>
-        <translation>Les pixels de confiance plus faible sont écartés ; par défaut le seuil de l'apparieur lu dans heightmaps.json, sinon celui de GCCC, 0,35.</translation>
+        <source>Pixels of lower confidence are dropped; default the matcher&apos;s threshold from heightmaps.json, else GCCC&apos;s {}.</source>
+        <translation>Les pixels de confiance plus faible sont écartés ; par défaut le seuil de l'apparieur lu dans heightmaps.json, sinon celui de GCCC, {}.</translation>
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="6"/>
@@ -1250,8 +1250,8 @@
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="154"/>
-        <source>Turns two or more satellite images with RPC camera models into a DSM. The views are first oriented to each other (tie points, RPC bias compensation); then every view serves as reference in turn and gets a height map, tile by tile, from a matcher: &lt;b&gt;TC-SatMVS&lt;/b&gt; (the network of Zhao et al. 2024) or &lt;b&gt;GCCC&lt;/b&gt; (multi-image correlation after SAT-PP, no weights); by default the one the benchmarks found better for the views&apos; ground sampling distance. Heights consistent between views become points in the output CRS (default the scene&apos;s UTM zone), rasterized at 2.5 times the GSD, each cell a Gaussian-weighted mean of the points near its centre. Optional: a LAS point cloud and each view&apos;s height maps. Needs PyTorch.</source>
-        <translation>Transforme deux images satellite ou plus, avec leurs modèles de caméra RPC, en un MNS. Les vues sont d'abord orientées les unes par rapport aux autres (points de liaison, compensation des biais des RPC) ; puis chaque vue sert tour à tour de référence et reçoit une carte de hauteurs, tuile par tuile, d'un apparieur : &lt;b&gt;TC-SatMVS&lt;/b&gt; (le réseau de Zhao et al. 2024) ou &lt;b&gt;GCCC&lt;/b&gt; (corrélation multi-images d'après SAT-PP, sans poids) ; par défaut celui que les bancs d'essai ont trouvé meilleur pour la résolution au sol des vues. Les hauteurs cohérentes entre vues deviennent des points dans le SCR de sortie (par défaut la zone UTM de la scène), rastérisés à 2,5 fois la résolution au sol, chaque cellule étant une moyenne pondérée par une gaussienne des points proches de son centre. En option : un nuage de points LAS et les cartes de hauteurs de chaque vue. Nécessite PyTorch.</translation>
+        <source>Turns two or more satellite images with RPC camera models into a DSM. The views are first oriented to each other (tie points, RPC bias compensation); then every view serves as reference in turn and gets a height map, tile by tile, from a matcher: &lt;b&gt;TC-SatMVS&lt;/b&gt; (the network of Zhao et al. 2024) or &lt;b&gt;GCCC&lt;/b&gt; (multi-image correlation after SAT-PP, no weights); by default the one the benchmarks found better for the views&apos; ground sampling distance. Heights consistent between views become points in the output CRS (default the scene&apos;s UTM zone), rasterized at {} times the GSD, each cell a Gaussian-weighted mean of the points near its centre. Optional: a LAS point cloud and each view&apos;s height maps. Needs PyTorch.</source>
+        <translation>Transforme deux images satellite ou plus, avec leurs modèles de caméra RPC, en un MNS. Les vues sont d'abord orientées les unes par rapport aux autres (points de liaison, compensation des biais des RPC) ; puis chaque vue sert tour à tour de référence et reçoit une carte de hauteurs, tuile par tuile, d'un apparieur : &lt;b&gt;TC-SatMVS&lt;/b&gt; (le réseau de Zhao et al. 2024) ou &lt;b&gt;GCCC&lt;/b&gt; (corrélation multi-images d'après SAT-PP, sans poids) ; par défaut celui que les bancs d'essai ont trouvé meilleur pour la résolution au sol des vues. Les hauteurs cohérentes entre vues deviennent des points dans le SCR de sortie (par défaut la zone UTM de la scène), rastérisés à {} fois la résolution au sol, chaque cellule étant une moyenne pondérée par une gaussienne des points proches de son centre. En option : un nuage de points LAS et les cartes de hauteurs de chaque vue. Nécessite PyTorch.</translation>
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="273"/>
@@ -1365,8 +1365,8 @@
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="287"/>
-        <source>Bounds the matching tiles (384 x 768 pixels, halved until their matching fits in half of this) and the blocks the fusion reads the height maps in.</source>
-        <translation>Borne les tuiles de l'appariement (384 x 768 pixels, divisées par deux jusqu'à ce que leur appariement tienne dans la moitié de cette valeur) et les blocs par lesquels la fusion lit les cartes de hauteurs.</translation>
+        <source>Bounds the matching tiles ({} x {} pixels, halved until their matching fits in half of this) and the blocks the fusion reads the height maps in.</source>
+        <translation>Borne les tuiles de l'appariement ({} x {} pixels, divisées par deux jusqu'à ce que leur appariement tienne dans la moitié de cette valeur) et les blocs par lesquels la fusion lit les cartes de hauteurs.</translation>
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="109"/>
@@ -1562,6 +1562,10 @@
         <location filename="../build/i18n/strings.py" line="310"/>
         <source>Height maps on the map folder</source>
         <translation>Dossier des cartes des hauteurs sur la carte</translation>
+    </message>
+    <message>
+        <source>Automatic: the matcher the shipped weights&apos; card takes for the reference view&apos;s ground sampling distance.</source>
+        <translation>Automatique : l'apparieur que la fiche des poids livrés retient pour la résolution au sol de la vue de référence.</translation>
     </message>
 </context>
 </TS>

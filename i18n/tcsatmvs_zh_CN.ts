@@ -845,8 +845,8 @@
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="96"/>
-        <source>How many other views a pixel&apos;s height must agree with (round trip within 1 px, heights within 2 m).</source>
-        <translation>像素高度须与多少个其他视角一致（往返投影误差小于 1 像素，高度差小于 2 m）。</translation>
+        <source>How many other views a pixel&apos;s height must agree with (round trip within {} px, heights within {} m).</source>
+        <translation>像素高度须与多少个其他视角一致（往返投影误差小于 {} 像素，高度差小于 {} m）。</translation>
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="155"/>
@@ -1060,8 +1060,8 @@
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="280"/>
-        <source>Automatic: TC-SatMVS where the shipped weights&apos; card takes it for the reference view&apos;s ground sampling distance (from 1 m, or 0.45 m when the network is adapted to the views), else GCCC.</source>
-        <translation>自动：随插件提供的权重的说明卡针对参考影像的地面采样距离选择 TC-SatMVS 时使用它（1 m 起；网络先适应这些影像时 0.45 m 起），否则使用 GCCC。</translation>
+        <source>Automatic: TC-SatMVS where the shipped weights&apos; card takes it for the reference view&apos;s ground sampling distance (from {} m, or {} m when the network is adapted to the views), else GCCC.</source>
+        <translation>自动：随插件提供的权重的说明卡针对参考影像的地面采样距离选择 TC-SatMVS 时使用它（{} m 起；网络先适应这些影像时 {} m 起），否则使用 GCCC。</translation>
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="281"/>
@@ -1090,8 +1090,8 @@
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="288"/>
-        <source>The DSM&apos;s cell in metres; default 2.5 times the reference view&apos;s ground sampling distance.</source>
-        <translation>DSM 的格网尺寸（米）；默认为参考影像地面采样距离的 2.5 倍。</translation>
+        <source>The DSM&apos;s cell in metres; default {} times the reference view&apos;s ground sampling distance.</source>
+        <translation>DSM 的格网尺寸（米）；默认为参考影像地面采样距离的 {} 倍。</translation>
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="289"/>
@@ -1235,8 +1235,8 @@
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="97"/>
-        <source>Pixels of lower confidence are dropped; default the matcher&apos;s threshold from heightmaps.json, else GCCC&apos;s 0.35.</source>
-        <translation>置信度较低的像素被剔除；默认使用 heightmaps.json 中记录的匹配方法阈值，否则使用 GCCC 的 0.35。</translation>
+        <source>Pixels of lower confidence are dropped; default the matcher&apos;s threshold from heightmaps.json, else GCCC&apos;s {}.</source>
+        <translation>置信度较低的像素被剔除；默认使用 heightmaps.json 中记录的匹配方法阈值，否则使用 GCCC 的 {}。</translation>
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="6"/>
@@ -1250,8 +1250,8 @@
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="154"/>
-        <source>Turns two or more satellite images with RPC camera models into a DSM. The views are first oriented to each other (tie points, RPC bias compensation); then every view serves as reference in turn and gets a height map, tile by tile, from a matcher: &lt;b&gt;TC-SatMVS&lt;/b&gt; (the network of Zhao et al. 2024) or &lt;b&gt;GCCC&lt;/b&gt; (multi-image correlation after SAT-PP, no weights); by default the one the benchmarks found better for the views&apos; ground sampling distance. Heights consistent between views become points in the output CRS (default the scene&apos;s UTM zone), rasterized at 2.5 times the GSD, each cell a Gaussian-weighted mean of the points near its centre. Optional: a LAS point cloud and each view&apos;s height maps. Needs PyTorch.</source>
-        <translation>将两幅或更多带 RPC 相机模型的卫星影像生成 DSM。先对各视角进行相对定向（连接点，RPC 系统误差补偿），然后每个视角轮流作为参考影像，由匹配方法逐块得到高度图：&lt;b&gt;TC-SatMVS&lt;/b&gt;（Zhao 等 2024 的网络）或 &lt;b&gt;GCCC&lt;/b&gt;（参照 SAT-PP 的多影像相关，无需权重）；默认使用基准测试中对这些影像的地面采样距离表现更好的方法。视角间一致的高度转为输出坐标系（默认为场景所在的 UTM 带）中的点，以 2.5 倍地面采样距离的格网栅格化，每格取其中心附近点的高斯加权平均。可选：LAS 点云和各视角的高度图。需要 PyTorch。</translation>
+        <source>Turns two or more satellite images with RPC camera models into a DSM. The views are first oriented to each other (tie points, RPC bias compensation); then every view serves as reference in turn and gets a height map, tile by tile, from a matcher: &lt;b&gt;TC-SatMVS&lt;/b&gt; (the network of Zhao et al. 2024) or &lt;b&gt;GCCC&lt;/b&gt; (multi-image correlation after SAT-PP, no weights); by default the one the benchmarks found better for the views&apos; ground sampling distance. Heights consistent between views become points in the output CRS (default the scene&apos;s UTM zone), rasterized at {} times the GSD, each cell a Gaussian-weighted mean of the points near its centre. Optional: a LAS point cloud and each view&apos;s height maps. Needs PyTorch.</source>
+        <translation>将两幅或更多带 RPC 相机模型的卫星影像生成 DSM。先对各视角进行相对定向（连接点，RPC 系统误差补偿），然后每个视角轮流作为参考影像，由匹配方法逐块得到高度图：&lt;b&gt;TC-SatMVS&lt;/b&gt;（Zhao 等 2024 的网络）或 &lt;b&gt;GCCC&lt;/b&gt;（参照 SAT-PP 的多影像相关，无需权重）；默认使用基准测试中对这些影像的地面采样距离表现更好的方法。视角间一致的高度转为输出坐标系（默认为场景所在的 UTM 带）中的点，以 {} 倍地面采样距离的格网栅格化，每格取其中心附近点的高斯加权平均。可选：LAS 点云和各视角的高度图。需要 PyTorch。</translation>
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="273"/>
@@ -1365,8 +1365,8 @@
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="287"/>
-        <source>Bounds the matching tiles (384 x 768 pixels, halved until their matching fits in half of this) and the blocks the fusion reads the height maps in.</source>
-        <translation>限制匹配分块大小（384 x 768 像素，逐次减半，直到其匹配所需内存不超过此值的一半）以及融合时读取高度图的块大小。</translation>
+        <source>Bounds the matching tiles ({} x {} pixels, halved until their matching fits in half of this) and the blocks the fusion reads the height maps in.</source>
+        <translation>限制匹配分块大小（{} x {} 像素，逐次减半，直到其匹配所需内存不超过此值的一半）以及融合时读取高度图的块大小。</translation>
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="109"/>
@@ -1562,6 +1562,10 @@
         <location filename="../build/i18n/strings.py" line="310"/>
         <source>Height maps on the map folder</source>
         <translation>地图上的高程图文件夹</translation>
+    </message>
+    <message>
+        <source>Automatic: the matcher the shipped weights&apos; card takes for the reference view&apos;s ground sampling distance.</source>
+        <translation>自动：使用随插件提供的权重的说明卡针对参考影像的地面采样距离所选择的匹配方法。</translation>
     </message>
 </context>
 </TS>

@@ -1,18 +1,17 @@
-"""Import this checkout as the package ``tcsatmvs`` (the repository root is the plugin)."""
-import importlib.util
-import sys
+"""Import this checkout as the package ``tcsatmvs`` (the repository root is the plugin): the
+scripts' and benchmarks' door to the one helper, ``checkout.py``."""
+import runpy
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
+_CHECKOUT = runpy.run_path(str(ROOT / "checkout.py"))
 
 
 def import_package():
     """Register the checkout under the name ``tcsatmvs`` wherever it lies; return the module."""
-    if "tcsatmvs" in sys.modules:
-        return sys.modules["tcsatmvs"]
-    spec = importlib.util.spec_from_file_location(
-        "tcsatmvs", ROOT / "__init__.py", submodule_search_locations=[str(ROOT)])
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["tcsatmvs"] = module
-    spec.loader.exec_module(module)
-    return module
+    return _CHECKOUT["register"]()
+
+
+def preamble(root=ROOT) -> str:
+    """Python source that registers ``root`` (a plugin folder) as ``tcsatmvs`` in a fresh interpreter."""
+    return _CHECKOUT["preamble"](str(root))

@@ -19,14 +19,10 @@ import os
 import sys
 import tempfile
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-import importlib.util  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from _package import import_package  # noqa: E402
 
-_spec = importlib.util.spec_from_file_location("tcsatmvs", os.path.join(ROOT, "__init__.py"),
-                                               submodule_search_locations=[ROOT])
-_mod = importlib.util.module_from_spec(_spec)
-sys.modules["tcsatmvs"] = _mod
-_spec.loader.exec_module(_mod)
+import_package()
 
 
 def _digest(path: str) -> str:

@@ -1,6 +1,7 @@
 """Build ``dist/tcsatmvs-<version>.zip`` as the QGIS plugin repository wants it.
 
-One top folder ``tcsatmvs/`` with ``metadata.txt``, ``__init__.py``, ``plugin.py``, ``LICENSE``,
+One top folder ``tcsatmvs/`` with ``metadata.txt``, ``__init__.py``, ``plugin.py``, ``checkout.py`` (what
+a dask worker registers the plugin with), ``LICENSE``,
 ``icon.png``, ``README.md``, ``requirements.txt``, the code (``algorithms/``, ``engine/``), the
 weights (``models/``), the compiled translations (``i18n/*.qm``) and the files the README links
 to or shows (``docs/*.md`` and its pictures), so that the README reads whole inside the plugin;
@@ -18,7 +19,8 @@ import zipfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-TOP_FILES = ("metadata.txt", "__init__.py", "plugin.py", "LICENSE", "icon.png", "README.md", "requirements.txt")
+TOP_FILES = ("metadata.txt", "__init__.py", "plugin.py", "checkout.py", "LICENSE", "icon.png", "README.md",
+             "requirements.txt")
 CODE_DIRS = ("algorithms", "engine", "models", "i18n")
 #: what may travel inside the code folders
 SUFFIXES = {"algorithms": {".py"}, "engine": {".py"}, "models": {".pt", ".md", ".json"}, "i18n": {".qm", ".md"}}

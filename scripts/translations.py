@@ -32,12 +32,19 @@ def _literal(node) -> str | None:
     return None
 
 
+#: engine modules whose option tuples the algorithms show as they are (the engine's own names)
+ENGINE_OPTION_MODULES = ("engine/fusion/rasterize.py",)
+
+
 def source_strings() -> list[str]:
     """Every user-visible string of ``algorithms/`` (and the plugin), in first-seen order."""
     found: dict[str, None] = {}
-    for path in sorted((ROOT / "algorithms").glob("*.py")):
+    for path in sorted((ROOT / "algorithms").glob("*.py")) + [ROOT / m for m in ENGINE_OPTION_MODULES]:
+        engine = path.parent.name != "algorithms"
         tree = ast.parse(path.read_text(encoding="utf-8"))
         for node in ast.walk(tree):
+            if engine and not isinstance(node, ast.Assign):
+                continue
             if isinstance(node, ast.Call):
                 f = node.func
                 name = f.attr if isinstance(f, ast.Attribute) else getattr(f, "id", None)
@@ -47,6 +54,8 @@ def source_strings() -> list[str]:
                     found[s] = None
             elif isinstance(node, ast.Assign) and len(node.targets) == 1 and isinstance(node.targets[0], ast.Name):
                 target = node.targets[0].id
+                if engine and target not in OPTION_TUPLES:
+                    continue
                 if (target in ("LABEL", "GROUP", "HELP") or target.endswith("_HELP")) and (s := _literal(node.value)):
                     found[s] = None
                 elif target in OPTION_TUPLES and isinstance(node.value, ast.Tuple):

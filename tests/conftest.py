@@ -1,25 +1,13 @@
-"""Test set-up: import the checkout as the package ``tcsatmvs`` wherever it lies."""
-import importlib.util
+"""Test set-up: import the checkout as the package ``tcsatmvs`` wherever it lies (checkout.py)."""
 import os
+import runpy
 import sys
 from pathlib import Path
 
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
-
-
-def _register_package() -> None:
-    if "tcsatmvs" in sys.modules:
-        return
-    spec = importlib.util.spec_from_file_location(
-        "tcsatmvs", ROOT / "__init__.py", submodule_search_locations=[str(ROOT)])
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["tcsatmvs"] = module
-    spec.loader.exec_module(module)
-
-
-_register_package()
+runpy.run_path(str(ROOT / "checkout.py"))["register"]()
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 SHARED_DATA = Path(os.environ.get("TCSATMVS_SHARED_DATA", ROOT.parent / "shared" / "data"))

@@ -86,12 +86,7 @@ def triangulate(views, tp):
 def package_preamble() -> str:
     """Python source that imports this checkout as the package ``tcsatmvs`` (as conftest.py does),
     for a script run in a subprocess."""
+    import runpy
     from pathlib import Path
 
-    root = Path(__file__).resolve().parent.parent
-    return (
-        "import importlib.util, sys\n"
-        f"_spec = importlib.util.spec_from_file_location('tcsatmvs', {str(root / '__init__.py')!r}, "
-        f"submodule_search_locations=[{str(root)!r}])\n"
-        "_mod = importlib.util.module_from_spec(_spec); sys.modules['tcsatmvs'] = _mod\n"
-        "_spec.loader.exec_module(_mod)\n")
+    return runpy.run_path(str(Path(__file__).resolve().parent.parent / "checkout.py"))["preamble"]()

@@ -8,7 +8,8 @@ import torch
 from tcsatmvs.engine.errors import PipelineError, TrainingError
 from tcsatmvs.engine.network import load_model
 from tcsatmvs.engine.network.adapt import adapt_model
-from tcsatmvs.engine.pipeline import MatcherSettings, estimate_height_maps, reconstruct_dsm
+from tcsatmvs.engine.pipeline import MatcherSettings, Outputs, estimate_height_maps, reconstruct_dsm
+from tcsatmvs.engine.progress import Progress
 from tcsatmvs.engine.synthetic import make_scene
 from tcsatmvs.engine.views import load_views
 
@@ -80,31 +81,30 @@ def test_pipeline_adapts_the_network_and_saves_it(scene, tmp_path):
     out = tmp_path / "adapted.pt"
     lines = []
     s = estimate_height_maps(paths, str(tmp_path / "maps"), MatcherSettings("tcsatmvs", "cpu", adapt_iterations=2),
-                             out_adapted_model=str(out),
-                             progress=lambda f, m: lines.append(m))
-    assert s["adaptation"]["iterations"] == 2 and s["adaptation"]["model"] == str(out)
+                             outputs=Outputs(adapted_model=str(out)), progress=lambda f, m: lines.append(m))
+    assert s.adaptation["iterations"] == 2 and s.adaptation["model"] == str(out)
     assert any(m.startswith("adapted to the views: 2 iterations") for m in lines)
     model, meta = load_model(str(out))
-    assert meta["adapted_to"] == s["views"] and meta["iterations"] == 2
+    assert meta["adapted_to"] == [v.path for v in s.views] and meta["iterations"] == 2
     assert _differ(_weights(model), _weights(load_model()[0]))
     assert json.loads((tmp_path / "maps" / "heightmaps.json").read_text())["adaptation"]["iterations"] == 2
     # GCCC has nothing to adapt: it says so and goes on
     lines.clear()
     s = estimate_height_maps(paths, str(tmp_path / "g"), MatcherSettings("gccc", adapt_iterations=5),
                              progress=lambda f, m: lines.append(m))
-    assert s["adaptation"] is None and any("adaptation (5 iterations) skipped" in m for m in lines)
+    assert s.adaptation is None and any("adaptation (5 iterations) skipped" in m for m in lines)
 
 
 def test_pipeline_adaptation_errors_and_cancellation(scene, tmp_path):
     _, _, paths = scene
     with pytest.raises(PipelineError, match="without adaptation iterations"):
         reconstruct_dsm(paths, str(tmp_path / "d.tif"), MatcherSettings("tcsatmvs"),
-                        out_adapted_model=str(tmp_path / "a.pt"))
+                        outputs=Outputs(adapted_model=str(tmp_path / "a.pt")))
     with pytest.raises(PipelineError, match="adapt_iterations must be a whole number"):
         reconstruct_dsm(paths, str(tmp_path / "d.tif"), MatcherSettings("tcsatmvs", adapt_iterations=-1))
     calls = []
     with pytest.raises(InterruptedError):
         reconstruct_dsm(paths, str(tmp_path / "d.tif"), MatcherSettings("tcsatmvs", "cpu", adapt_iterations=50),
-                        out_adapted_model=str(tmp_path / "a.pt"),
-                        is_canceled=lambda: calls.append(1) or len(calls) > 3)
+                        outputs=Outputs(adapted_model=str(tmp_path / "a.pt")),
+                        progress=Progress(is_canceled=lambda: calls.append(1) or len(calls) > 3))
     assert list(tmp_path.iterdir()) == []

@@ -31,12 +31,50 @@ def test_provider_lists_algorithms(qgis_app):
 
     provider = QgsApplication.processingRegistry().providerById("tcsatmvs")
     assert provider is not None and provider.name() == "TC-SatMVS"
-    ids = {a.id() for a in provider.algorithms()}
-    assert {"tcsatmvs:rpcfootprint", "tcsatmvs:rpcproject", "tcsatmvs:syntheticscene",
-            "tcsatmvs:dsmaccuracy", "tcsatmvs:reconstructdsm", "tcsatmvs:estimateheightmaps",
-            "tcsatmvs:fuseheightmaps", "tcsatmvs:trainmodel"} <= ids
+    ids = sorted(a.id() for a in provider.algorithms())
+    assert ids == sorted(f"tcsatmvs:{name}" for name in (
+        "rpcfootprint", "rpcproject", "adjustrpc", "syntheticscene", "dsmaccuracy", "reconstructdsm",
+        "estimateheightmaps", "fuseheightmaps", "trainmodel", "orthorectify", "monoplot"))
     for alg in provider.algorithms():
         assert alg.shortHelpString() and alg.helpUrl().startswith("https://")
+
+
+def test_help_and_defaults_are_the_engines(qgis_app):
+    """Each default a parameter shows, and each value its help states, is the engine's (settings,
+    tile size, the weights' card): changing one there changes it here, and a copy that drifted
+    fails."""
+    from qgis.core import QgsApplication
+
+    from tcsatmvs.engine.fusion.rasterize import AGGREGATIONS
+    from tcsatmvs.engine.fusion.settings import RESOLUTION_GSD, FusionSettings
+    from tcsatmvs.engine.matching import GCCCParams
+    from tcsatmvs.engine.pipeline.matchers import METHODS, shipped_card
+    from tcsatmvs.engine.pipeline.settings import ADJUSTMENTS, MatcherSettings, OrientationSettings, RunSettings
+    from tcsatmvs.engine.pipeline.tiled_matching import TILE_HW
+
+    registry = QgsApplication.processingRegistry()
+    fusion, run = FusionSettings(), RunSettings()
+    for name in ("reconstructdsm", "estimateheightmaps", "fuseheightmaps"):
+        alg = registry.algorithmById(f"tcsatmvs:{name}")
+        memory = alg.parameterDefinition("MAX_MEMORY_GB")
+        assert memory.defaultValue() == run.max_memory_gb == 4.0
+        assert f"{TILE_HW[0]} x {TILE_HW[1]} pixels" in memory.help() and TILE_HW == (384, 768)
+    rec = registry.algorithmById("tcsatmvs:reconstructdsm")
+    assert RESOLUTION_GSD == 2.5 and "rasterized at 2.5 times the GSD" in rec.shortHelpString()
+    assert "default 2.5 times" in rec.parameterDefinition("RESOLUTION").help()
+    assert rec.parameterDefinition("FILL_HOLES").defaultValue() == fusion.fill_holes_cells == 0
+    assert (*METHODS, "auto")[rec.parameterDefinition("METHOD").defaultValue()] == MatcherSettings().method
+    assert ADJUSTMENTS[rec.parameterDefinition("ADJUST").defaultValue()] == OrientationSettings().adjust == "shift"
+    card = shipped_card()
+    if card is not None and card.adapted_default_from_gsd_m is not None:
+        assert (f"from {card.default_from_gsd_m:g} m, or {card.adapted_default_from_gsd_m:g} m"
+                in rec.parameterDefinition("METHOD").help())
+    fuse = registry.algorithmById("tcsatmvs:fuseheightmaps")
+    assert AGGREGATIONS[fuse.parameterDefinition("AGGREGATION").defaultValue()] == fusion.aggregation
+    assert fuse.parameterDefinition("MIN_VIEWS").defaultValue() == fusion.min_views
+    assert "within 1 px, heights within 2 m" in fuse.parameterDefinition("MIN_VIEWS").help()
+    assert (fusion.max_reprojection_px, fusion.max_height_diff_m) == (1.0, 2.0)
+    assert "else GCCC's 0.35" in fuse.parameterDefinition("MIN_CONFIDENCE").help() and GCCCParams.min_score == 0.35
 
 
 def test_footprint(processing, image, tmp_path):

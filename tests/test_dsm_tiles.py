@@ -7,8 +7,8 @@ import pytest
 from pyproj import CRS, Transformer
 
 from tcsatmvs.engine.fusion import DSMGrid, Rasterizer, fill_holes, iter_points, rasterize
+from tcsatmvs.engine.fusion.dsm_raster import rasterize_tiles, tile_window, write_dsm
 from tcsatmvs.engine.geotiff import read_window
-from tcsatmvs.engine.pipeline.dsm_tiles import rasterize_tiles, tile_window, write_dsm
 from tcsatmvs.engine.rpc import RPCModel
 from tcsatmvs.engine.synthetic import make_scene
 from tcsatmvs.engine.views import load_views

@@ -12,7 +12,15 @@ import pytest
 from osgeo import gdal
 
 from tcsatmvs.engine.errors import EngineError, PipelineError, RPCError
-from tcsatmvs.engine.pipeline import FusionSettings, MatcherSettings, prepare, reconstruct_dsm
+from tcsatmvs.engine.pipeline import (
+    FusionSettings,
+    MatcherSettings,
+    OrientationSettings,
+    Outputs,
+    prepare,
+    reconstruct_dsm,
+)
+from tcsatmvs.engine.progress import Progress
 from tcsatmvs.engine.requirements import MissingPackageError, install_command
 from tcsatmvs.engine.rpc import RPCModel
 from tcsatmvs.engine.synthetic import make_scene
@@ -105,16 +113,17 @@ def test_bad_numbers_and_unwritable_outputs_are_named_before_any_work(scene, tmp
         seen.append(message)
 
     with pytest.raises(PipelineError, match=r"resolution must be a positive number of metres, got -1"):
-        reconstruct_dsm(views, str(tmp_path / "dsm.tif"), GCCC, resolution=-1.0, progress=progress)
+        reconstruct_dsm(views, str(tmp_path / "dsm.tif"), GCCC, FusionSettings(resolution=-1.0), progress=progress)
     blocker = tmp_path / "a_file"
     blocker.write_text("not a folder")
     with pytest.raises(EngineError, match=r"the DSM .*a_file/dsm.tif cannot be written: .*a_file is a file"):
         reconstruct_dsm(views, str(blocker / "dsm.tif"), GCCC, progress=progress)
     with pytest.raises(EngineError, match=r"the height maps folder .*a_file/maps cannot be written"):
-        reconstruct_dsm(views, str(tmp_path / "dsm.tif"), GCCC, out_height_maps=str(blocker / "maps"),
+        reconstruct_dsm(views, str(tmp_path / "dsm.tif"), GCCC, outputs=Outputs(height_maps=str(blocker / "maps")),
                         progress=progress)
     with pytest.raises(PipelineError, match=r"the minimum height \(900 m\) must be below the maximum"):
-        reconstruct_dsm(views, str(tmp_path / "dsm.tif"), GCCC, height_range=(900.0, 100.0), progress=progress)
+        reconstruct_dsm(views, str(tmp_path / "dsm.tif"), GCCC,
+                        orientation=OrientationSettings(height_range=(900.0, 100.0)), progress=progress)
     assert seen == [] and _outputs(tmp_path) == ["a_file"]
     if os.geteuid() != 0:  # root writes everywhere
         locked = tmp_path / "locked"
@@ -133,7 +142,7 @@ def test_a_missing_package_is_named_with_its_install_command(scene, tmp_path, mo
     real = importlib.util.find_spec
     monkeypatch.setattr(importlib.util, "find_spec", lambda name, *a: None if name == "laspy" else real(name, *a))
     with pytest.raises(MissingPackageError, match=r"laspy is needed for the point cloud .*p.las.* -m pip install"):
-        reconstruct_dsm(scene[1], str(tmp_path / "dsm.tif"), GCCC, out_points=str(tmp_path / "p.las"))
+        reconstruct_dsm(scene[1], str(tmp_path / "dsm.tif"), GCCC, outputs=Outputs(points=str(tmp_path / "p.las")))
     assert _outputs(tmp_path) == []
     # Debian 12's Python is EXTERNALLY-MANAGED (PEP 668): a plain pip install is refused there
     assert install_command("torch", managed=True).endswith(" -m pip install --user --break-system-packages torch")
@@ -171,8 +180,9 @@ def test_canceling_the_matching_writes_nothing(scene, tmp_path, stage):
     progress, canceled = _cancel_at(stage)
     out = tmp_path / "out"
     with pytest.raises(InterruptedError):
-        reconstruct_dsm(scene[1], str(out / "dsm.tif"), GCCC, out_points=str(out / "p.las"),
-                        out_height_maps=str(out / "maps"), progress=progress, is_canceled=canceled)
+        reconstruct_dsm(scene[1], str(out / "dsm.tif"), GCCC,
+                        outputs=Outputs(points=str(out / "p.las"), height_maps=str(out / "maps")),
+                        progress=Progress(progress, canceled))
     assert canceled() and _outputs(out) in ([], ["maps"]) and _outputs(out / "maps") == []
 
 
@@ -182,9 +192,9 @@ def test_canceling_the_fusion_writes_nothing(maps, tmp_path, stage):
 
     progress, canceled = _cancel_at(stage)
     with pytest.raises(InterruptedError):
-        fuse_height_maps(maps["height_maps"], str(tmp_path / "dsm.tif"), maps["confidences"],
-                         fusion=FusionSettings(median_size=3), out_points=str(tmp_path / "p.las"),
-                         progress=progress, is_canceled=canceled)
+        fuse_height_maps(maps.height_maps, str(tmp_path / "dsm.tif"), maps.confidences,
+                         fusion=FusionSettings(median_size=3), outputs=Outputs(points=str(tmp_path / "p.las")),
+                         progress=Progress(progress, canceled))
     assert canceled() and _outputs(tmp_path) == []
 
 
@@ -193,7 +203,7 @@ def test_canceling_the_accuracy_report_writes_nothing(maps, scene, tmp_path):
     from tcsatmvs.engine.pipeline import fuse_height_maps
 
     dsm = str(tmp_path / "dsm.tif")
-    fuse_height_maps(maps["height_maps"], dsm, maps["confidences"])
+    fuse_height_maps(maps.height_maps, dsm, maps.confidences)
     truth = str(scene[0] / "dsm.tif")
     for stage in ("resampling", "metrics", "co-registration"):
         progress, canceled = _cancel_at(stage)
@@ -210,13 +220,13 @@ def test_canceling_the_accuracy_report_writes_nothing(maps, scene, tmp_path):
 # ---------------------------------------------------------------- SIGKILL
 KILLED_RUN = textwrap.dedent("""
     import sys
-    from tcsatmvs.engine.pipeline import MatcherSettings, reconstruct_dsm
+    from tcsatmvs.engine.pipeline import MatcherSettings, Outputs, reconstruct_dsm
 
     def progress(fraction, message):
         print(message, flush=True)
 
     reconstruct_dsm(sys.argv[1:-1], sys.argv[-1], MatcherSettings(method="gccc", device="cpu"),
-                    out_points=sys.argv[-1][:-4] + ".las", progress=progress)
+                    outputs=Outputs(points=sys.argv[-1][:-4] + ".las"), progress=progress)
 """)
 
 

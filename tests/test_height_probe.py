@@ -63,17 +63,18 @@ def test_the_network_is_accurate_over_a_wide_range_only_with_the_probe(scene):
     height-map MAE about doubles (1.27 → 2.45 m when this test was written), with it it is as
     good as over the scene's own range (1.14 m)."""
     from tcsatmvs.engine.errors import EngineError
-    from tcsatmvs.engine.pipeline.heightmaps import estimate_height_map
-    from tcsatmvs.engine.pipeline.matchers import NetworkMatcher
+    from tcsatmvs.engine.network.settings import NetworkSettings
+    from tcsatmvs.engine.pipeline.matchers import MatcherSpec, NetworkMatcher
+    from tcsatmvs.engine.pipeline.tiled_matching import estimate_height_map
 
     views, k, truth, (lo, hi) = scene
     try:
-        m = NetworkMatcher(device="cpu")
+        NetworkMatcher(MatcherSpec("tcsatmvs", "cpu"))
     except EngineError as exc:  # no torch, no weights
         pytest.skip(str(exc))
 
     def mae(heights, probe):
-        m.probe_range = probe
+        m = NetworkMatcher(MatcherSpec("tcsatmvs", "cpu", network=NetworkSettings(probe_range=probe)))
         h = estimate_height_map(views[k], [v for i, v in enumerate(views) if i != k], heights, m)[0].height
         e = np.abs(h - truth)[np.isfinite(truth)]
         assert np.mean(np.isfinite(e)) > 0.95

@@ -151,11 +151,10 @@ def test_the_engine_never_imports_qgis():
 
 def _loaded_after(statement: str) -> set:
     """The top-level modules and engine parts loaded by ``statement`` in a fresh interpreter."""
+    from helpers import package_preamble
+
     code = (
-        "import importlib.util, sys\n"
-        f"spec = importlib.util.spec_from_file_location('tcsatmvs', {str(ROOT / '__init__.py')!r}, "
-        f"submodule_search_locations=[{str(ROOT)!r}])\n"
-        "m = importlib.util.module_from_spec(spec); sys.modules['tcsatmvs'] = m; spec.loader.exec_module(m)\n"
+        "import sys\n" + package_preamble() +
         f"{statement}\n"
         "print(' '.join(sorted({n.split('.')[2] if n.startswith('tcsatmvs.engine.') else n.split('.')[0] "
         "for n in sys.modules})))\n"

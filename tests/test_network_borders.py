@@ -8,8 +8,8 @@ from osgeo import gdal
 
 torch = pytest.importorskip("torch")
 
-from tcsatmvs.engine.pipeline.heightmaps import estimate_height_map  # noqa: E402
-from tcsatmvs.engine.pipeline.matchers import NetworkMatcher, network_available  # noqa: E402
+from tcsatmvs.engine.pipeline.matchers import MatcherSpec, NetworkMatcher, network_available  # noqa: E402
+from tcsatmvs.engine.pipeline.tiled_matching import estimate_height_map  # noqa: E402
 from tcsatmvs.engine.views import height_range, load_views  # noqa: E402
 
 
@@ -20,7 +20,7 @@ def test_off_nadir_border_heights_are_as_good_as_the_interior(mixed512):
     k = max(range(len(views)), key=lambda i: abs(meta["view"][i]["pitch_deg"]))  # off nadir
     assert abs(meta["view"][k]["pitch_deg"]) > 10
     h = estimate_height_map(views[k], [v for i, v in enumerate(views) if i != k],
-                            height_range(views), NetworkMatcher(device="cpu"))[0].height
+                            height_range(views), NetworkMatcher(MatcherSpec("tcsatmvs", "cpu")))[0].height
     truth = gdal.Open(str(mixed512 / meta["view"][k]["height_map"])).ReadAsArray().astype(np.float64)
     err = np.abs(h - np.where(truth == meta["nodata"], np.nan, truth))
     interior = np.nanmean(err[32:-32, 32:-32])

@@ -183,7 +183,7 @@ def test_the_default_orientation_mends_the_dsm_of_biased_views(planted, mixed512
     views' errors along the epipolar curves are a common height) — is removed by Nuth & Kääb;
     without the orientation it is worse; the summary records what was applied."""
     from tcsatmvs.engine.accuracy import evaluate_dsm
-    from tcsatmvs.engine.pipeline import MatcherSettings, reconstruct_dsm
+    from tcsatmvs.engine.pipeline import MatcherSettings, OrientationSettings, reconstruct_dsm
 
     biased, truth, meta = planted
     # the central 320 x 320 pixels of every view (RPCs cropped exactly): the planted errors
@@ -195,8 +195,8 @@ def test_the_default_orientation_mends_the_dsm_of_biased_views(planted, mixed512
     region = dict(region=str(mixed512 / "coverage.tif"), region_min=3, coregister=True,
                   reference_resampling="max")
 
-    def mae(views, name, **kw):
-        s = reconstruct_dsm(views, str(tmp_path / f"{name}.tif"), gccc, **kw)
+    def mae(views, name, adjust="shift"):
+        s = reconstruct_dsm(views, str(tmp_path / f"{name}.tif"), gccc, orientation=OrientationSettings(adjust))
         ev = evaluate_dsm(str(tmp_path / f"{name}.tif"), str(mixed512 / "dsm.tif"), **region).summary
         return ev["coregistered"]["mae"], s
 
@@ -204,10 +204,10 @@ def test_the_default_orientation_mends_the_dsm_of_biased_views(planted, mixed512
     adjusted, summary = mae(biased, "adjusted")
     raw, _ = mae(biased, "raw", adjust="none")
     assert adjusted <= 1.05 * unbiased < raw, (unbiased, adjusted, raw)
-    o = summary["orientation"]
+    o = summary.orientation
     assert o["model"] == "shift" and o["reference"] == biased[0] and len(o["views"]) == 3
     with pytest.raises(PipelineError, match="adjust must be one of none, shift, affine"):
-        reconstruct_dsm(biased, str(tmp_path / "x.tif"), gccc, adjust="projective")
+        reconstruct_dsm(biased, str(tmp_path / "x.tif"), gccc, orientation=OrientationSettings("projective"))
 
 
 def _remaining_error_px(views, truth, a, lon, lat, h):

@@ -8,10 +8,11 @@ import pytest
 from osgeo import gdal
 
 from tcsatmvs.engine.errors import PipelineError, RPCError
+from tcsatmvs.engine.fusion.consistency import consistent_heights
 from tcsatmvs.engine.network.card import ModelCard
-from tcsatmvs.engine.pipeline import FusionSettings, MatcherSettings, prepare, reconstruct_dsm
-from tcsatmvs.engine.pipeline.consistency import consistent_heights
-from tcsatmvs.engine.pipeline.heightmaps import TILE_HW, tile_size_for_memory
+from tcsatmvs.engine.pipeline import FusionSettings, MatcherSettings, Outputs, prepare, reconstruct_dsm
+from tcsatmvs.engine.pipeline.tiled_matching import TILE_HW, tile_size_for_memory
+from tcsatmvs.engine.progress import Progress
 from tcsatmvs.engine.rpc.warp import QuadraticWarp
 from tcsatmvs.engine.rpc.windows import cores, make_tiles
 from tcsatmvs.engine.synthetic import make_scene
@@ -132,20 +133,19 @@ def test_end_to_end_small_scene(scene, tmp_path):
     from tcsatmvs.engine.accuracy import evaluate_dsm
 
     dsm = str(tmp_path / "dsm.tif")
-    s = reconstruct_dsm(views, dsm, out_points=str(tmp_path / "p.las"),
-                        out_height_maps=str(tmp_path / "maps"))
-    assert s["reference"] == views[meta["nadir_view"]] and s["points"] > 10000
-    assert all(0.0 <= v["rescued"] < 0.1 for v in s["views"])  # pixels only the σ rescue kept
+    s = reconstruct_dsm(views, dsm, outputs=Outputs(points=str(tmp_path / "p.las"), height_maps=str(tmp_path / "maps")))
+    assert s.reference == views[meta["nadir_view"]] and s.points > 10000
+    assert all(0.0 <= v.rescued < 0.1 for v in s.views)  # pixels only the σ rescue kept
     ds = gdal.Open(dsm)
     assert ds.GetRasterBand(1).GetNoDataValue() == -9999.0 and "UTM" in ds.GetProjection()
     assert ds.GetGeoTransform()[1] == pytest.approx(2.5 * 2.1, rel=0.05)
     assert ds.GetRasterBand(1).GetOverviewCount() >= 0
     summary = json.loads((tmp_path / "dsm.json").read_text())
-    assert summary["points"] == s["points"]
+    assert summary["points"] == s.points and summary == s.to_dict()
     import laspy
 
     las = laspy.read(str(tmp_path / "p.las"))
-    assert len(las.points) == s["points"]
+    assert len(las.points) == s.points
     assert sorted(p.name for p in (tmp_path / "maps").iterdir())[:1] == ["view_0_confidence.tif"]
     ev = evaluate_dsm(dsm, str(out / "dsm.tif"), coregister=False)
     # close to the truth where it reconstructs (the world is larger than the views' coverage)
@@ -156,7 +156,7 @@ def test_end_to_end_small_scene(scene, tmp_path):
 def test_cancel_writes_nothing(scene, tmp_path):
     out, meta, views = scene
     with pytest.raises(InterruptedError):
-        reconstruct_dsm(views, str(tmp_path / "dsm.tif"), is_canceled=lambda: True)
+        reconstruct_dsm(views, str(tmp_path / "dsm.tif"), progress=Progress(is_canceled=lambda: True))
     assert list(tmp_path.iterdir()) == []
 
 
@@ -189,28 +189,34 @@ def test_the_two_halves_equal_the_whole(scene, tmp_path):
     from tcsatmvs.engine.pipeline import estimate_height_maps, fuse_height_maps
 
     out, meta, views = scene
-    s = estimate_height_maps(views, str(tmp_path / "maps"), out_height_maps_ortho=str(tmp_path / "maps_on_map"))
-    assert len(s["height_maps"]) == 3 and s["reference"] == views[meta["nadir_view"]]
-    assert s["method"] == "tcsatmvs" and len(s["sigmas"]) == 3  # the network's σ (Eq. 8) beside
-    fused = fuse_height_maps(s["height_maps"], str(tmp_path / "dsm.tif"), s["confidences"])
-    whole = reconstruct_dsm(views, str(tmp_path / "whole.tif"), out_height_maps_ortho=str(tmp_path / "on_map"))
-    assert fused["uncertainty_rescue"] == whole["uncertainty_rescue"] == {
-        "max_own_sigma_m": pytest.approx(4 * whole["reference_gsd_m"], abs=1e-3), "sigma_factor": 1.5}
+    s = estimate_height_maps(views, str(tmp_path / "maps"),
+                             outputs=Outputs(height_maps_ortho=str(tmp_path / "maps_on_map")))
+    assert len(s.height_maps) == 3 and s.reference == views[meta["nadir_view"]]
+    assert s.method == "tcsatmvs" and len(s.sigmas) == 3  # the network's σ (Eq. 8) beside
+    fused = fuse_height_maps(s.height_maps, str(tmp_path / "dsm.tif"), s.confidences)
+    whole = reconstruct_dsm(views, str(tmp_path / "whole.tif"),
+                            outputs=Outputs(height_maps_ortho=str(tmp_path / "on_map")))
+    assert fused.uncertainty_rescue == whole.uncertainty_rescue == {
+        "max_own_sigma_m": pytest.approx(4 * whole.reference_gsd_m, abs=1e-3), "sigma_factor": 1.5}
+    # the fusion's part of the summary is the same stage's, whichever entry point ran it
+    assert [v.consistent for v in fused.views] == [v.consistent for v in whole.views]
+    assert (fused.min_confidence, fused.median_size, fused.dsm_size) == (
+        whole.min_confidence, whole.median_size, whole.dsm_size)
     a = gdal.Open(str(tmp_path / "dsm.tif")).ReadAsArray()
     b = gdal.Open(str(tmp_path / "whole.tif")).ReadAsArray()
-    assert fused["points"] == whole["points"]
+    assert fused.points == whole.points
     np.testing.assert_array_equal(a, b)
     # each view's height map on the map (OUTPUT_HEIGHT_MAPS_ORTHO) lies on the DSM it was fused into
-    assert [os.path.basename(p) for p in s["height_maps_ortho"]] == [
-        os.path.basename(p).replace("_height.tif", "_height_ortho.tif") for p in s["height_maps"]]
+    assert [os.path.basename(p) for p in s.height_maps_ortho] == [
+        os.path.basename(p).replace("_height.tif", "_height_ortho.tif") for p in s.height_maps]
     on_map = sorted((tmp_path / "on_map").glob("*_height_ortho.tif"))
     assert len(on_map) == 3
-    for p in on_map + [Path(p) for p in s["height_maps_ortho"]]:  # the same grid: 2.5 GSDs, UTM
+    for p in on_map + [Path(p) for p in s.height_maps_ortho]:  # the same grid: 2.5 GSDs, UTM
         assert _on_dsm_grid_difference(str(p), str(tmp_path / "whole.tif")) < 0.5
     with pytest.raises(PipelineError, match="a height map must carry its view's RPC"):
         plain = str(tmp_path / "plain.tif")
         gdal.GetDriverByName("GTiff").Create(plain, 20, 20, 1, gdal.GDT_Float32)
-        fuse_height_maps([plain, s["height_maps"][0]], str(tmp_path / "x.tif"))
+        fuse_height_maps([plain, s.height_maps[0]], str(tmp_path / "x.tif"))
 
 
 def test_auto_method_follows_the_cards_gsd_rule(scene, tmp_path, monkeypatch):
@@ -243,37 +249,38 @@ def test_auto_method_follows_the_cards_gsd_rule(scene, tmp_path, monkeypatch):
 
     from types import SimpleNamespace
 
-    from tcsatmvs.engine.pipeline.reconstruct import matcher_message
+    from tcsatmvs.engine.pipeline.stages import matcher_message
 
-    gccc, net = SimpleNamespace(name="gccc"), SimpleNamespace(name="tcsatmvs")
-    assert "not used" in matcher_message(gccc, "auto", 0.5, "mine.pt")
-    assert "not used" not in matcher_message(net, "auto", 2.1, "mine.pt")
-    assert matcher_message(gccc, "gccc", 0.5, None) == "matcher gccc"
+    gccc = SimpleNamespace(name="gccc", capabilities=frozenset())
+    net = SimpleNamespace(name="tcsatmvs", capabilities=frozenset({"weights"}))
+    auto = MatcherSettings("auto", model_path="mine.pt")
+    assert matcher_message(gccc, auto, 0.5) == ("matcher gccc (automatic at 0.50 m GSD); the weights mine.pt are "
+                                                "not used: choose the method tcsatmvs to use them")
+    assert matcher_message(net, auto, 2.1) == "matcher tcsatmvs (automatic at 2.10 m GSD)"
+    assert matcher_message(gccc, MatcherSettings("gccc"), 0.5) == "matcher gccc"
 
     out, meta, views = scene  # 2.1 m GSD
     if not m.network_available():
         pytest.skip("torch or the shipped weights are missing")
     # "auto" is resolved once the reference view's GSD is known, before any matching (the run that
     # follows, and its summary's method_automatic: test_algorithms' default-matcher test)
-    from tcsatmvs.engine.pipeline.reconstruct import prepared_matcher
-    from tcsatmvs.engine.progress import Progress
+    from tcsatmvs.engine.pipeline.settings import OrientationSettings, RunSettings
+    from tcsatmvs.engine.pipeline.stages import RunContext, choose_matcher, orient
 
-    matcher, _, _, gsd = prepared_matcher(MatcherSettings("auto"), views, None, None, Progress())
-    assert matcher.name == "tcsatmvs" and gsd == pytest.approx(2.1, abs=0.1)
+    oriented = orient(views, OrientationSettings(adjust="none"), RunContext(RunSettings(), str(tmp_path)), Progress())
+    gsd = oriented.gsd
+    assert choose_matcher(MatcherSettings("auto"), gsd).name == "tcsatmvs" and gsd == pytest.approx(2.1, abs=0.1)
     monkeypatch.setattr(m, "shipped_card", as_card({"default_from_gsd_m": 5.0}))
-    matcher, _, _, _ = prepared_matcher(MatcherSettings("auto"), views, None, None, Progress())
-    assert matcher.name == "gccc"
-    matcher, _, _, _ = prepared_matcher(MatcherSettings("tcsatmvs"), views, None, None, Progress())
-    assert matcher.name == "tcsatmvs"   # an explicit method whatever the card says
+    assert choose_matcher(MatcherSettings("auto"), gsd).name == "gccc"
+    assert choose_matcher(MatcherSettings("tcsatmvs"), gsd).name == "tcsatmvs"  # explicit, whatever the card says
     # 'auto' with adaptation asked for: the card's adapted threshold (here below the scene's 2.1 m)
     monkeypatch.setattr(m, "shipped_card", as_card({"default_from_gsd_m": 5.0, "adapted_default_from_gsd_m": 2.0}))
-    matcher, _, _, _ = prepared_matcher(MatcherSettings("auto", adapt_iterations=1), views, None, None, Progress())
-    assert matcher.name == "tcsatmvs"
+    assert choose_matcher(MatcherSettings("auto", adapt_iterations=1), gsd).name == "tcsatmvs"
 
 
 def test_gccc_matchers_photometric_filter_follows_its_threshold():
     from tcsatmvs.engine.matching import GCCCParams
-    from tcsatmvs.engine.pipeline.matchers import GCCCMatcher
+    from tcsatmvs.engine.pipeline.matchers import GCCCMatcher, MatcherSpec
 
-    assert GCCCMatcher().min_confidence == GCCCParams().min_score
-    assert GCCCMatcher(GCCCParams(min_score=0.2)).min_confidence == 0.2
+    assert GCCCMatcher().min_confidence == GCCCParams().min_score == 0.35
+    assert GCCCMatcher(MatcherSpec("gccc", gccc=GCCCParams(min_score=0.2))).min_confidence == 0.2

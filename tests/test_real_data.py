@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 from osgeo import gdal
 
-from tcsatmvs.engine.pipeline import reconstruct_dsm
+from tcsatmvs.engine.pipeline import FusionSettings, OrientationSettings, reconstruct_dsm
 from tcsatmvs.engine.rpc import RPCModel
 
 gdal.UseExceptions()
@@ -35,10 +35,11 @@ def test_views_agree_on_the_real_triplet(real_images, tmp_path):
     if len(triplet) != 3:
         pytest.skip("the Pléiades triplet is not in ../shared/data")
     views = crop_views(sorted(triplet), tmp_path)
-    s = reconstruct_dsm(views, str(tmp_path / "dsm.tif"), resolution=1.0, height_range=(50.0, 330.0))
-    assert s["reference"].endswith("crop_1.tif")  # img_02 is the most nadir view
+    s = reconstruct_dsm(views, str(tmp_path / "dsm.tif"), fusion=FusionSettings(resolution=1.0),
+                        orientation=OrientationSettings(height_range=(50.0, 330.0)))
+    assert s.reference.endswith("crop_1.tif")  # img_02 is the most nadir view
     # after fusion, most pixels of the reference pass the cross-view consistency check
-    assert s["views"][0]["consistent"] > 0.6
+    assert s.views[0].consistent > 0.6
     dsm = gdal.Open(str(tmp_path / "dsm.tif")).ReadAsArray()
     valid = dsm > -9999
     assert valid.mean() > 0.5

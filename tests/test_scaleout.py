@@ -8,8 +8,9 @@ import pytest
 from osgeo import gdal
 
 from tcsatmvs.engine.errors import PipelineError
-from tcsatmvs.engine.pipeline import MatcherSettings, reconstruct_dsm
+from tcsatmvs.engine.pipeline import MatcherSettings, OrientationSettings, RunSettings, reconstruct_dsm
 from tcsatmvs.engine.pipeline.cluster import parse_scheduler
+from tcsatmvs.engine.progress import Progress
 from tcsatmvs.engine.synthetic import make_scene
 
 #: 96 x 192 tiles: three a view, nine tasks for the three views of 192 x 192
@@ -38,18 +39,18 @@ def test_a_local_cluster_of_two_workers_gives_the_in_process_result(views, tmp_p
     threads = torch.get_num_threads()
     torch.set_num_threads(max(1, (os.cpu_count() or 1) // 2))
     try:
-        here = reconstruct_dsm(views, str(tmp_path / "here.tif"), net, max_memory_gb=SMALL_TILES_GB)
+        here = reconstruct_dsm(views, str(tmp_path / "here.tif"), net, run=RunSettings(SMALL_TILES_GB))
     finally:
         torch.set_num_threads(threads)
     messages = []
-    there = reconstruct_dsm(views, str(tmp_path / "there.tif"), net, max_memory_gb=SMALL_TILES_GB,
-                            scheduler="local:2", progress=lambda f, m: messages.append(m))
-    assert here["tile_size"] == [96, 192] and there["scheduler"] == "local:2"
+    there = reconstruct_dsm(views, str(tmp_path / "there.tif"), net, run=RunSettings(SMALL_TILES_GB, "local:2"),
+                            progress=lambda f, m: messages.append(m))
+    assert here.tile_size == [96, 192] and there.scheduler == "local:2"
     assert any("matching on the dask cluster" in m and "(2 workers)" in m for m in messages)
     assert any("9 of 9 tiles matched on the cluster" in m for m in messages)
     assert any("3 of 3 fusion blocks on the cluster" in m for m in messages)  # one block a view
     a, b = _dsm(tmp_path / "here.tif"), _dsm(tmp_path / "there.tif")
-    assert here["points"] == there["points"]
+    assert here.points == there.points
     np.testing.assert_array_equal(a == -9999, b == -9999)  # the same cells
     np.testing.assert_array_equal(a, b)  # the same sums in the same order: the same bytes
     assert not (tmp_path / ".there.tif.work").exists()       # the work folder goes once the run succeeds
@@ -57,7 +58,7 @@ def test_a_local_cluster_of_two_workers_gives_the_in_process_result(views, tmp_p
 
 def test_a_canceled_run_resumes_from_its_finished_tiles(views, tmp_path):
     gccc = MatcherSettings(method="gccc", device="cpu")
-    whole = reconstruct_dsm(views, str(tmp_path / "whole.tif"), gccc, max_memory_gb=SMALL_TILES_GB)
+    whole = reconstruct_dsm(views, str(tmp_path / "whole.tif"), gccc, run=RunSettings(SMALL_TILES_GB))
     work = tmp_path / "work"
     state = {"n": 0}
 
@@ -65,20 +66,21 @@ def test_a_canceled_run_resumes_from_its_finished_tiles(views, tmp_path):
         state["n"] += "tile" in (message or "")
 
     with pytest.raises(InterruptedError):
-        reconstruct_dsm(views, str(tmp_path / "dsm.tif"), gccc, max_memory_gb=SMALL_TILES_GB,
-                        work_folder=str(work), progress=count_tiles, is_canceled=lambda: state["n"] >= 4)
+        reconstruct_dsm(views, str(tmp_path / "dsm.tif"), gccc, run=RunSettings(SMALL_TILES_GB, work_folder=str(work)),
+                        progress=Progress(count_tiles, lambda: state["n"] >= 4))
     finished = sorted(os.listdir(work / "tiles"))
     assert len(finished) == 4 and not (tmp_path / "dsm.tif").exists()
     messages = []
-    resumed = reconstruct_dsm(views, str(tmp_path / "dsm.tif"), gccc, max_memory_gb=SMALL_TILES_GB,
-                              work_folder=str(work), progress=lambda f, m: messages.append(m))
+    resumed = reconstruct_dsm(views, str(tmp_path / "dsm.tif"), gccc,
+                              run=RunSettings(SMALL_TILES_GB, work_folder=str(work)),
+                              progress=lambda f, m: messages.append(m))
     assert any(m.startswith("4 of 9 tiles reused") for m in messages)
     assert sum("tile" in m and "height map" in m for m in messages) == 5  # only the others matched
-    assert resumed["points"] == whole["points"]
+    assert resumed.points == whole.points
     np.testing.assert_array_equal(_dsm(tmp_path / "dsm.tif"), _dsm(tmp_path / "whole.tif"))
     assert len(os.listdir(work / "tiles")) == 9  # a given work folder is the user's: kept
     # another height range (or matcher, weights, RPC...) decides other tiles: none is reused
-    from tcsatmvs.engine.pipeline.tiles import MatcherSpec, WorkFolder, run_key
+    from tcsatmvs.engine.pipeline.tile_tasks import MatcherSpec, WorkFolder, run_key
     from tcsatmvs.engine.views import load_views
 
     loaded = load_views(views)
@@ -97,14 +99,14 @@ def test_bad_schedulers_are_named(views, tmp_path, monkeypatch):
     assert parse_scheduler("local") == ("local", None) and parse_scheduler("local:3") == ("local", 3)
     for bad in ("local:0", "local:x", "cluster"):
         with pytest.raises(PipelineError, match="scheduler"):
-            reconstruct_dsm(views, str(tmp_path / "dsm.tif"), scheduler=bad)
+            reconstruct_dsm(views, str(tmp_path / "dsm.tif"), run=RunSettings(scheduler=bad))
     pytest.importorskip("distributed")
     import tcsatmvs.engine.pipeline.cluster as cluster
 
     monkeypatch.setattr(cluster, "CONNECT_TIMEOUT_S", 2)
     with pytest.raises(PipelineError, match=r"cannot reach the dask scheduler at tcp://127.0.0.1:9"):
         reconstruct_dsm(views, str(tmp_path / "dsm.tif"), MatcherSettings(method="gccc", device="cpu"),
-                        adjust="none", scheduler="tcp://127.0.0.1:9")
+                        orientation=OrientationSettings(adjust="none"), run=RunSettings(scheduler="tcp://127.0.0.1:9"))
     assert not (tmp_path / "dsm.tif").exists()
 
 
@@ -112,32 +114,31 @@ def test_fusion_block_by_block_equals_fusion_of_whole_maps(views, tmp_path):
     """Median, consistency and points through 64-pixel blocks of rasters: the in-memory result."""
     from pyproj import CRS
 
+    from tcsatmvs.engine.fusion.consistency import consistent_heights
+    from tcsatmvs.engine.fusion.fuse_maps import fuse_rasters
     from tcsatmvs.engine.fusion.median import nan_median_filter
+    from tcsatmvs.engine.fusion.settings import FusionSettings
     from tcsatmvs.engine.geotiff import read_window
     from tcsatmvs.engine.pipeline import estimate_height_maps
-    from tcsatmvs.engine.pipeline.consistency import consistent_heights
-    from tcsatmvs.engine.pipeline.halves import _map_rasters
-    from tcsatmvs.engine.pipeline.settings import FusionSettings
-    from tcsatmvs.engine.pipeline.streamed import fuse_rasters
-    from tcsatmvs.engine.progress import Progress
+    from tcsatmvs.engine.pipeline.saved_maps import read_height_maps
 
     s = estimate_height_maps(views, str(tmp_path / "maps"), MatcherSettings(method="tcsatmvs", device="cpu"))
-    maps = _map_rasters(s["height_maps"], s["confidences"], s["sigmas"], Progress())
+    maps = read_height_maps(s.height_maps, s.confidences, s.sigmas).maps
     fusion = FusionSettings(median_size=3)
     crs = CRS.from_epsg(32650)
-    small = fuse_rasters(maps, str(tmp_path / "small.tif"), 5.0, crs, s["min_confidence"], str(tmp_path / "w1"),
+    small = fuse_rasters(maps, str(tmp_path / "small.tif"), 5.0, crs, s.min_confidence, str(tmp_path / "w1"),
                          fusion, side=64)
-    large = fuse_rasters(maps, str(tmp_path / "large.tif"), 5.0, crs, s["min_confidence"], str(tmp_path / "w2"),
+    large = fuse_rasters(maps, str(tmp_path / "large.tif"), 5.0, crs, s.min_confidence, str(tmp_path / "w2"),
                          fusion, side=4096)
     assert small.uncertainty_rescue is not None and small.points == large.points > 1000
     np.testing.assert_array_equal(_dsm(tmp_path / "small.tif"), _dsm(tmp_path / "large.tif"))
-    whole = [read_window(p, 0, 10**6) for p in s["height_maps"]]
-    conf = [read_window(p, 0, 10**6) for p in s["confidences"]]
-    sig = [read_window(p, 0, 10**6) for p in s["sigmas"]]
+    whole = [read_window(p, 0, 10**6) for p in s.height_maps]
+    conf = [read_window(p, 0, 10**6) for p in s.confidences]
+    sig = [read_window(p, 0, 10**6) for p in s.sigmas]
     from tcsatmvs.engine.views import ground_sampling_distance
 
     gsd = ground_sampling_distance(maps[0].view, maps[0].view.rpc.height_off)
     fused, _ = consistent_heights([m.view for m in maps], [nan_median_filter(h, 3) for h in whole], conf,
-                                  s["min_confidence"], fusion, sigmas=sig, gsd=gsd)
+                                  s.min_confidence, fusion, sigmas=sig, gsd=gsd)
     for path, f in zip(small.fused, fused):
         np.testing.assert_array_equal(read_window(path, 0, 10**6), f)
