@@ -93,8 +93,9 @@ class DsmAccuracyAlgorithm(BaseAlgorithm):
             self.addOutput(QgsProcessingOutputNumber(f"SHIFT_{key}", self.tr("Shift {} (m)").format(key.lower())))
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
-        from ..engine.accuracy import evaluate_dsm, write_report
+        from ..engine.accuracy import EvaluationSettings, evaluate_dsm, write_report
         from ..engine.pipeline.preflight import preflight
+        from ..engine.progress import Progress
 
         def source(name):
             layer = self.parameterAsRasterLayer(parameters, name, context)
@@ -113,15 +114,15 @@ class DsmAccuracyAlgorithm(BaseAlgorithm):
         self.run_engine(lambda: preflight([("HTML report", html_path), ("JSON figures", json_path),
                                            ("difference raster", diff_path)], torch=False))
 
-        ev = self.run_engine(lambda: evaluate_dsm(
-            dsm, ref, classes=source("CLASSES"),
-            coregister=self.parameterAsBool(parameters, "COREGISTER", context),
+        settings = EvaluationSettings(
+            classes=source("CLASSES"), coregister=self.parameterAsBool(parameters, "COREGISTER", context),
             grid=("dsm", "reference")[self.parameterAsEnum(parameters, "EVALUATION_GRID", context)],
             dsm_vertical=VERTICAL[self.parameterAsEnum(parameters, "DSM_VERTICAL", context)],
             reference_vertical=VERTICAL[self.parameterAsEnum(parameters, "REFERENCE_VERTICAL", context)],
             reference_resampling=RESAMPLING[self.parameterAsEnum(parameters, "REFERENCE_RESAMPLING", context)],
-            region=source("REGION"), region_min=self.parameterAsDouble(parameters, "REGION_MIN", context),
-            progress=progress, is_canceled=feedback.isCanceled), feedback, self.tr("Canceled: no report was written"))
+            region=source("REGION"), region_min=self.parameterAsDouble(parameters, "REGION_MIN", context))
+        ev = self.run_engine(lambda: evaluate_dsm(dsm, ref, settings, Progress(progress, feedback.isCanceled)),
+                             feedback, self.tr("Canceled: no report was written"))
         if ev is None:
             return {}
         if self.run_engine(lambda: write_report(ev, html_path, json_path, diff_path, feedback.isCanceled) or True,

@@ -89,10 +89,10 @@ class MonoplotAlgorithm(BaseAlgorithm):
         from osgeo import gdal
 
         image = gdal.OpenEx(layer.source().split("|")[0], gdal.OF_RASTER)
-        size = (image.RasterXSize, image.RasterYSize) if image is not None else (None, None)
+        size = (image.RasterXSize, image.RasterYSize) if image is not None else None
         res = self.run_engine(lambda: monoplot(
-            rpc, dsm.source().split("|")[0], cols - shift, rows - shift, *size, progress=self.reporter(feedback),
-            is_canceled=feedback.isCanceled), feedback, self.tr("Canceled: no points were written"))
+            rpc, dsm.source().split("|")[0], cols - shift, rows - shift, size, self.engine_progress(feedback)),
+            feedback, self.tr("Canceled: no points were written"))
         if res is None:
             return {}
         fields = QgsFields(source.fields())
@@ -102,20 +102,20 @@ class MonoplotAlgorithm(BaseAlgorithm):
             while fields.indexOf(unique) >= 0:
                 unique, k = f"{name}_{k}", k + 1
             fields.append(QgsField(unique, kind))
-        crs = QgsCoordinateReferenceSystem.fromWkt(res["crs"].to_wkt())
+        crs = QgsCoordinateReferenceSystem.fromWkt(res.crs.to_wkt())
         sink, dest = self.parameterAsSink(parameters, "OUTPUT", context, fields, QgsWkbTypes.PointZ, crs)
         if sink is None:
             raise QgsProcessingException(self.invalidSinkError(parameters, "OUTPUT"))
         for i, f in enumerate(features):
             out = QgsFeature(fields)
-            hit = res["status"][i] == 0
+            hit = res.status[i] == 0
             if hit:
-                out.setGeometry(QgsGeometry(QgsPoint(float(res["x"][i]), float(res["y"][i]), float(res["height"][i]))))
+                out.setGeometry(QgsGeometry(QgsPoint(float(res.x[i]), float(res.y[i]), float(res.height[i]))))
             out.setAttributes(f.attributes() + [
-                float(res["height"][i]) if hit else None,
+                float(res.height[i]) if hit else None,
                 float(cols[i]) if np.isfinite(cols[i]) else None, float(rows[i]) if np.isfinite(rows[i]) else None,
-                STATUS[int(res["status"][i])]])
+                STATUS[int(res.status[i])]])
             sink.addFeature(out, QgsFeatureSink.FastInsert)
-        counts = np.bincount(res["status"], minlength=len(STATUS))
+        counts = np.bincount(res.status, minlength=len(STATUS))
         feedback.pushInfo(", ".join(f"{int(n)} {STATUS[k]}" for k, n in enumerate(counts) if n))
         return {"OUTPUT": dest}

@@ -64,7 +64,7 @@ class OrthorectifyAlgorithm(BaseAlgorithm):
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
         from ..engine.ortho import RESAMPLINGS as KINDS
-        from ..engine.ortho import orthorectify
+        from ..engine.ortho import OrthoSettings, orthorectify
 
         layer = self.parameterAsRasterLayer(parameters, "INPUT", context)
         rpc = self.load_rpc(layer, self.parameterAsFile(parameters, "RPC_FILE", context))
@@ -72,18 +72,17 @@ class OrthorectifyAlgorithm(BaseAlgorithm):
         crs = self.parameterAsCrs(parameters, "CRS", context)
         out = self.parameterAsOutputLayer(parameters, "OUTPUT", context)
         summary = self.run_engine(lambda: orthorectify(
-            layer.source().split("|")[0], out, dsm=dsm.source().split("|")[0] if dsm else None,
-            height=optional_number(self, parameters, "HEIGHT", context),
-            resolution=optional_number(self, parameters, "RESOLUTION", context),
-            crs=crs.toWkt() if crs.isValid() else None,
-            resampling=KINDS[self.parameterAsEnum(parameters, "RESAMPLING", context)],
-            true_ortho=self.parameterAsBool(parameters, "TRUE_ORTHO", context),
-            max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context), rpc=rpc,
-            progress=self.reporter(feedback), is_canceled=feedback.isCanceled), feedback,
-            self.tr("Canceled: no orthoimage was written"))
+            layer.source().split("|")[0], out, dsm.source().split("|")[0] if dsm else None, OrthoSettings(
+                height=optional_number(self, parameters, "HEIGHT", context),
+                resolution=optional_number(self, parameters, "RESOLUTION", context),
+                crs=crs.toWkt() if crs.isValid() else None,
+                resampling=KINDS[self.parameterAsEnum(parameters, "RESAMPLING", context)],
+                true_ortho=self.parameterAsBool(parameters, "TRUE_ORTHO", context),
+                max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context)),
+            rpc, self.engine_progress(feedback)), feedback, self.tr("Canceled: no orthoimage was written"))
         if summary is None:
             return {}
         feedback.pushInfo(self.tr("{} x {} cells at {:.2f} m in {}: {:.1f}% with a value, {:.1f}% hidden").format(
-            *summary["size"], summary["resolution_m"], summary["crs"], 100 * summary["valid_cells"],
-            100 * summary["hidden_cells"]))
+            *summary.size, summary.resolution_m, summary.crs, 100 * summary.valid_cells,
+            100 * summary.hidden_cells))
         return {"OUTPUT": out}

@@ -20,7 +20,7 @@ sys.path.insert(0, str(ROOT / "scripts"))
 from _package import import_package  # noqa: E402
 
 import_package()
-from tcsatmvs.engine.accuracy import evaluate_dsm, write_report  # noqa: E402
+from tcsatmvs.engine.accuracy import EvaluationSettings, evaluate_dsm, write_report  # noqa: E402
 from tcsatmvs.engine.geotiff import write_geotiff  # noqa: E402
 
 
@@ -45,7 +45,7 @@ def main() -> None:
         del ref, dsm
         base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
         t = time.perf_counter()
-        ev = evaluate_dsm(f"{tmp}/dsm.tif", f"{tmp}/ref.tif", coregister=True)
+        ev = evaluate_dsm(f"{tmp}/dsm.tif", f"{tmp}/ref.tif", EvaluationSettings(coregister=True))
         t_eval = time.perf_counter() - t
         write_report(ev, f"{tmp}/r.html", f"{tmp}/r.json")
         wall = time.perf_counter() - t

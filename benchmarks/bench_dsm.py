@@ -90,7 +90,7 @@ def main() -> None:
     args = ap.parse_args()
     from demo import rasterize_ground_truth
 
-    from tcsatmvs.engine.accuracy import evaluate_dsm
+    from tcsatmvs.engine.accuracy import EvaluationSettings, evaluate_dsm
     from tcsatmvs.engine.pipeline import (
         FusionSettings,
         MatcherSettings,
@@ -153,8 +153,8 @@ def main() -> None:
         matching = "max" if fusion.aggregation == "max" else "bilinear"
         for resampling in (matching, {"max": "bilinear", "bilinear": "max"}[matching]):
             for name, path in [(r[0], r[1]) for r in runs] + [("true height maps", str(floor))]:
-                m = evaluate_dsm(path, str(scene / "dsm.tif"), coregister=True,
-                                 reference_resampling=resampling, **region).summary
+                m = evaluate_dsm(path, str(scene / "dsm.tif"), EvaluationSettings(
+                    coregister=True, reference_resampling=resampling, **region)).summary
                 rows.append((f"{name}, reference by {resampling}", m))
     for method, _, wall, peak, base, s in runs:
         print(f"{args.size} x {args.size} tri-view '{args.terrain}' seed {args.seed} at {meta['gsd_m']} m GSD, "

@@ -80,7 +80,7 @@ def main() -> None:
     import numpy as np
     from osgeo import gdal
 
-    from tcsatmvs.engine.ortho import orthorectify
+    from tcsatmvs.engine.ortho import OrthoSettings, orthorectify
     from tcsatmvs.engine.pipeline import MatcherSettings, reconstruct_dsm
 
     views = sorted(str(p) for p in DATA.glob("img_*.tif"))
@@ -100,9 +100,9 @@ def main() -> None:
         for k, view in enumerate(views):
             plain, true, ref = (str(Path(tmp) / f"{n}_{k}.tif") for n in ("plain", "true", "gdal"))
             t0 = time.perf_counter()
-            s = orthorectify(view, plain, dsm=dsm, true_ortho=False)
+            s = orthorectify(view, plain, dsm, OrthoSettings(true_ortho=False)).to_dict()
             t1 = time.perf_counter()
-            st = orthorectify(view, true, dsm=dsm, true_ortho=True)
+            st = orthorectify(view, true, dsm, OrthoSettings(true_ortho=True)).to_dict()
             t2 = time.perf_counter()
             gt, (w, h), res = s["geotransform"], s["size"], s["resolution_m"]
             subprocess.run(["gdalwarp", "-q", "-rpc", "-to", f"RPC_DEM={dsm}", "-t_srs", s["crs"], "-te", str(gt[0]),

@@ -123,9 +123,9 @@ def on_grid_of(dsm: str, peer: str) -> tuple[np.ndarray, np.ndarray]:
 def against_peer(ours: str, peer: str) -> dict:
     """Our DSM against the peer's: median, NMAD and the share within 1 m of the difference (raw
     and after Nuth & Kääb), the shift, and the share of the peer's valid cells we cover."""
-    from tcsatmvs.engine.accuracy import evaluate_dsm
+    from tcsatmvs.engine.accuracy import EvaluationSettings, evaluate_dsm
 
-    s = evaluate_dsm(ours, peer, coregister=True).summary
+    s = evaluate_dsm(ours, peer, EvaluationSettings(coregister=True)).summary
     mine, theirs = on_grid_of(ours, peer)
     cover = float(np.isfinite(mine[np.isfinite(theirs)]).mean())
     d = mine - theirs
@@ -211,10 +211,10 @@ def score(dsm: str, truth: str, coverage: str, n_views: int) -> dict:
     from _package import import_package
 
     import_package()
-    from tcsatmvs.engine.accuracy import evaluate_dsm
+    from tcsatmvs.engine.accuracy import EvaluationSettings, evaluate_dsm
 
-    return evaluate_dsm(dsm, truth, coregister=False, reference_resampling="bilinear", region=coverage,
-                        region_min=n_views).summary
+    return evaluate_dsm(dsm, truth, EvaluationSettings(coregister=False, reference_resampling="bilinear",
+                                                       region=coverage, region_min=n_views)).summary
 
 
 def main() -> None:

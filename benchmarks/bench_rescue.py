@@ -41,7 +41,7 @@ def main() -> None:
     except ValueError:
         sys.exit("bench_rescue: --max-sigma-gsd and --factors take comma-separated numbers")
 
-    from tcsatmvs.engine.accuracy import evaluate_dsm
+    from tcsatmvs.engine.accuracy import EvaluationSettings, evaluate_dsm
     from tcsatmvs.engine.pipeline import FusionSettings, MatcherSettings, Outputs, fuse_height_maps, reconstruct_dsm
     from tcsatmvs.engine.synthetic import make_scene
 
@@ -66,8 +66,8 @@ def main() -> None:
                                     rescue_max_sigma_gsd=limit, rescue_sigma_factor=factor,
                                     resolution=s.resolution_m, crs=s.crs)
             fuse_height_maps(kinds["height"], out, kinds["confidence"], kinds["sigma"], fusion)
-            return evaluate_dsm(out, str(scene / "dsm.tif"), coregister=False, reference_resampling="max",
-                                **region).summary
+            return evaluate_dsm(out, str(scene / "dsm.tif"), EvaluationSettings(
+                coregister=False, reference_resampling="max", **region)).summary
 
         base = score(0.0, 0.0)
         rows = [(limit, factor, score(limit, factor)) for limit in limits for factor in factors]

@@ -10,6 +10,22 @@ ROOT = Path(__file__).resolve().parent.parent
 runpy.run_path(str(ROOT / "checkout.py"))["register"]()
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
+#: modules whose every test runs QGIS (qgis_process.bin, Desktop under Xvfb, the packaged plugin)
+QGIS_MODULES = {"test_qgis_process", "test_desktop", "test_package"}
+
+
+def pytest_collection_modifyitems(config, items):
+    """Mark each test by what it uses (pyproject.toml's markers): ``qgis`` where it runs QGIS,
+    ``real_data`` where it reads ../shared/data; ``slow`` is set on the tests themselves."""
+    for item in items:
+        fixtures = set(getattr(item, "fixturenames", ()))
+        module = item.module.__name__.rsplit(".", 1)[-1] if item.module else ""
+        if fixtures & {"qgis_app", "processing"} or module in QGIS_MODULES:
+            item.add_marker(pytest.mark.qgis)
+        if "real_images" in fixtures or module == "test_real_data" or "SHARED_DATA" in vars(item.module):
+            item.add_marker(pytest.mark.real_data)
+
+
 SHARED_DATA = Path(os.environ.get("TCSATMVS_SHARED_DATA", ROOT.parent / "shared" / "data"))
 REAL_IMAGES = sorted(SHARED_DATA.glob("pleiades_*/img_*.tif")) if SHARED_DATA.is_dir() else []
 

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from osgeo import gdal
 
-from tcsatmvs.engine.accuracy import evaluate_dsm, height_metrics, heightmap_metrics, write_report
+from tcsatmvs.engine.accuracy import EvaluationSettings, evaluate_dsm, height_metrics, heightmap_metrics, write_report
 from tcsatmvs.engine.errors import MetricsError
 from tcsatmvs.engine.geotiff import write_geotiff
 
@@ -49,7 +49,7 @@ def test_metrics_of_planted_noise_and_holes(reference):
     holes = rng.random(x.shape) < 0.1
     z[holes] = np.nan
     dsm = write(folder / "noisy.tif", z, 2.0)
-    ev = evaluate_dsm(dsm, ref, coregister=False)
+    ev = evaluate_dsm(dsm, ref, EvaluationSettings(coregister=False))
     s = ev.summary
     n = x.size
     assert s["reference_cells"] == n and s["valid_cells"] == np.count_nonzero(~holes)
@@ -79,7 +79,7 @@ def test_nuth_kaab_recovers_a_known_shift(reference):
     x, y = grid_xy(2.0, (500, 500))
     z = surface(x - tx, y - ty) + tz + np.random.default_rng(1).normal(0, 0.3, x.shape)
     dsm = write(folder / "shifted.tif", z, 2.0)
-    ev = evaluate_dsm(dsm, ref, coregister=True)
+    ev = evaluate_dsm(dsm, ref, EvaluationSettings(coregister=True))
     sh = ev.summary["shift"]
     assert sh["converged"]
     assert sh["dx"] == pytest.approx(-tx, abs=0.2)   # within 0.1 cell
@@ -106,10 +106,10 @@ def test_other_cell_size_and_crs(reference, tmp_path):
     dsm = str(tmp_path / "geo.tif")
     write_geotiff(dsm, surface(e, n).astype(np.float32), geotransform=(lon0, cell, 0, lat0, 0, -cell),
                   epsg=4326, nodata=-9999.0)
-    ev = evaluate_dsm(dsm, ref, coregister=False)  # the reference resampled onto the DSM's grid
+    ev = evaluate_dsm(dsm, ref, EvaluationSettings(coregister=False))  # the reference resampled onto the DSM's grid
     assert ev.summary["valid_cells"] > 0.9 * rows * cols
     assert abs(ev.summary["bias"]) < 0.05 and ev.summary["rmse"] < 0.1
-    ev2 = evaluate_dsm(dsm, ref, coregister=False, grid="reference")
+    ev2 = evaluate_dsm(dsm, ref, EvaluationSettings(coregister=False, grid="reference"))
     assert ev2.summary["provenance"]["evaluation_cell_m"] == [2.0, 2.0]
     assert ev2.summary["rmse"] < 0.1
     # completeness on the reference grid: the DSM covers only part of the reference
@@ -125,7 +125,7 @@ def test_per_class_and_slope_blocks(reference, tmp_path):
     dsm = write(tmp_path / "cls_dsm.tif", z, 2.0)
     cls = str(tmp_path / "classes.tif")
     write_geotiff(cls, classes, geotransform=(X0, 2.0, 0, Y0, 0, -2.0), epsg=EPSG, nodata=0)
-    ev = evaluate_dsm(dsm, ref, classes=cls, class_names={1: "open", 2: "trees"}, coregister=False)
+    ev = evaluate_dsm(dsm, ref, EvaluationSettings(classes=cls, class_names={1: "open", 2: "trees"}, coregister=False))
     c = ev.summary["classes"]
     assert set(c) == {"open", "trees"}
     assert c["open"]["rmse"] == pytest.approx(0.5, rel=0.03)
@@ -204,7 +204,7 @@ def test_geoid_heights(reference, tmp_path):
     x, y = grid_xy(2.0, (500, 500))
     dsm = write(tmp_path / "same.tif", surface(x, y), 2.0)
     try:
-        ev = evaluate_dsm(dsm, ref, coregister=False, reference_vertical="egm96")
+        ev = evaluate_dsm(dsm, ref, EvaluationSettings(coregister=False, reference_vertical="egm96"))
     except MetricsError as exc:
         assert "EGM96 geoid grid is not available" in str(exc)
         pytest.skip("EGM96 grid not installed")
@@ -222,6 +222,6 @@ def test_region_restricts_the_evaluation(reference, tmp_path):
     region = str(tmp_path / "region.tif")
     write_geotiff(region, np.where(x < X0 + 500, 3, 1).astype(np.uint8),
                   geotransform=(X0, 2.0, 0, Y0, 0, -2.0), epsg=EPSG, nodata=255)
-    ev = evaluate_dsm(dsm, ref, coregister=False, region=region, region_min=3)
+    ev = evaluate_dsm(dsm, ref, EvaluationSettings(coregister=False, region=region, region_min=3))
     assert ev.summary["rmse"] < 1e-4 and ev.summary["reference_cells"] == 250 * 500
-    assert evaluate_dsm(dsm, ref, coregister=False).summary["rmse"] > 3
+    assert evaluate_dsm(dsm, ref, EvaluationSettings(coregister=False)).summary["rmse"] > 3

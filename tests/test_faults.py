@@ -208,7 +208,7 @@ def test_canceling_the_accuracy_report_writes_nothing(maps, scene, tmp_path):
     for stage in ("resampling", "metrics", "co-registration"):
         progress, canceled = _cancel_at(stage)
         with pytest.raises(InterruptedError):
-            evaluate_dsm(dsm, truth, progress=progress, is_canceled=canceled)
+            evaluate_dsm(dsm, truth, progress=Progress(progress, canceled))
     ev = evaluate_dsm(dsm, truth)
     report = tmp_path / "report"
     report.mkdir()

@@ -1,8 +1,9 @@
 """The engine's layers, read from its imports: each part imports only those below it.
 
-base (errors, atomic, geotiff, device, progress, requirements) → rpc → sensor, views, fusion, accuracy →
-synthetic → datasets → matching (GCCC), network, orientation → pipeline; ortho (orthoimages, mono-plotting)
-sits on rpc. A new import that breaks the order,
+base (errors, atomic, geotiff, device, progress, requirements) → rpc → sensor, views, accuracy → fusion
+(every fusion stage) → synthetic → datasets → matching (GCCC), network, orientation → pipeline (the
+stages and their orchestration); ortho (orthoimages, mono-plotting) sits on rpc; the front door
+(``engine/__init__.py``) above them all. A new import that breaks the order,
 an import cycle between modules, or an engine module importing qgis fails here with the file
 and line of the arrow.
 """
@@ -19,7 +20,8 @@ ENGINE = ROOT / "engine"
 BASE = {"errors", "atomic", "geotiff", "device", "progress", "requirements"}
 #: what each part of the engine may import, besides itself
 ALLOWED = {
-    "__init__": {"errors"},
+    #: the front door (``tcsatmvs.engine``): above every part, each loaded on first use
+    "__init__": {"errors", "rpc", "pipeline", "accuracy", "ortho", "orientation", "progress"},
     "errors": set(),
     "atomic": {"errors"},
     "requirements": {"errors"},
@@ -29,7 +31,7 @@ ALLOWED = {
     "rpc": {"errors", "atomic"},
     "sensor": BASE | {"rpc"},
     "views": BASE | {"rpc"},
-    "fusion": BASE | {"rpc"},
+    "fusion": BASE | {"rpc", "views"},
     "accuracy": BASE,
     "synthetic": BASE | {"rpc", "sensor"},
     "datasets": BASE | {"rpc", "synthetic"},

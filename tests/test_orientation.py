@@ -182,7 +182,7 @@ def test_the_default_orientation_mends_the_dsm_of_biased_views(planted, mixed512
     the unbiased views' MAE, once its height datum — which tie points alone cannot observe (the
     views' errors along the epipolar curves are a common height) — is removed by Nuth & Kääb;
     without the orientation it is worse; the summary records what was applied."""
-    from tcsatmvs.engine.accuracy import evaluate_dsm
+    from tcsatmvs.engine.accuracy import EvaluationSettings, evaluate_dsm
     from tcsatmvs.engine.pipeline import MatcherSettings, OrientationSettings, reconstruct_dsm
 
     biased, truth, meta = planted
@@ -197,7 +197,8 @@ def test_the_default_orientation_mends_the_dsm_of_biased_views(planted, mixed512
 
     def mae(views, name, adjust="shift"):
         s = reconstruct_dsm(views, str(tmp_path / f"{name}.tif"), gccc, orientation=OrientationSettings(adjust))
-        ev = evaluate_dsm(str(tmp_path / f"{name}.tif"), str(mixed512 / "dsm.tif"), **region).summary
+        ev = evaluate_dsm(str(tmp_path / f"{name}.tif"), str(mixed512 / "dsm.tif"),
+                          EvaluationSettings(**region)).summary
         return ev["coregistered"]["mae"], s
 
     unbiased, _ = mae([v.path for v in truth], "unbiased", adjust="none")

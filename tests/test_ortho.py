@@ -11,7 +11,8 @@ from scipy import ndimage
 
 from tcsatmvs.engine.errors import EngineError
 from tcsatmvs.engine.geotiff import write_geotiff
-from tcsatmvs.engine.ortho import STATUS, Surface, monoplot, orthorectify
+from tcsatmvs.engine.ortho import STATUS, OrthoSettings, Surface, monoplot, orthorectify
+from tcsatmvs.engine.progress import Progress
 from tcsatmvs.engine.rpc import RPCModel
 from tcsatmvs.engine.synthetic import make_scene
 
@@ -33,7 +34,7 @@ def orthos(scene, tmp_path_factory):
     paths = []
     for i, v in enumerate(meta["view"]):
         p = str(folder / f"ortho_{i}.tif")
-        orthorectify(str(out / v["file"]), p, dsm=str(out / "dsm.tif"), resolution=RES)
+        orthorectify(str(out / v["file"]), p, str(out / "dsm.tif"), OrthoSettings(resolution=RES))
         paths.append(p)
     return paths
 
@@ -130,19 +131,19 @@ def test_a_plain_warp_leaves_ghosts_where_a_true_ortho_leaves_nodata(scene, orth
     out, meta = scene
     i = next(i for i in range(len(orthos)) if _truth(scene, i, orthos[i])[2].sum() > 100)
     plain = str(tmp_path / "plain.tif")
-    s = orthorectify(str(out / meta["view"][i]["file"]), plain, dsm=str(out / "dsm.tif"), resolution=RES,
-                     true_ortho=False)
+    s = orthorectify(str(out / meta["view"][i]["file"]), plain, str(out / "dsm.tif"),
+                     OrthoSettings(resolution=RES, true_ortho=False))
     a, _, hidden = _truth(scene, i, plain)
-    assert s["hidden_cells"] == 0 and np.isfinite(a[hidden]).mean() >= 0.95
+    assert s.hidden_cells == 0 and np.isfinite(a[hidden]).mean() >= 0.95
 
 
 def test_small_tiles_give_the_orthoimage_of_one_tile(scene, orthos, tmp_path):
     out, meta = scene
     tiled = str(tmp_path / "tiled.tif")
-    orthorectify(str(out / meta["view"][0]["file"]), tiled, dsm=str(out / "dsm.tif"), resolution=RES / 2,
-                 max_memory_gb=0.01)  # 256-cell tiles over 500 x 500 cells
+    orthorectify(str(out / meta["view"][0]["file"]), tiled, str(out / "dsm.tif"),
+                 OrthoSettings(resolution=RES / 2, max_memory_gb=0.01))  # 256-cell tiles over 500 x 500 cells
     whole = str(tmp_path / "whole.tif")
-    orthorectify(str(out / meta["view"][0]["file"]), whole, dsm=str(out / "dsm.tif"), resolution=RES / 2)
+    orthorectify(str(out / meta["view"][0]["file"]), whole, str(out / "dsm.tif"), OrthoSettings(resolution=RES / 2))
     a, b = _read(tiled)[0], _read(whole)[0]
     assert a.shape[0] > 256 and a.shape[1] > 256
     assert (np.isnan(a) == np.isnan(b)).mean() >= 0.999    # the lines of sight differ by µrad between tilings
@@ -155,7 +156,7 @@ def test_a_geographic_dsm_gives_an_orthoimage_in_the_utm_zone(scene, orthos, tmp
     geo = str(tmp_path / "dsm_4326.tif")
     gdal.Warp(geo, str(out / "dsm.tif"), dstSRS="EPSG:4326", resampleAlg="bilinear")
     p = str(tmp_path / "ortho.tif")
-    orthorectify(str(out / meta["view"][0]["file"]), p, dsm=geo, resolution=RES)
+    orthorectify(str(out / meta["view"][0]["file"]), p, geo, OrthoSettings(resolution=RES))
     got, want = (gdal.Open(f) for f in (p, orthos[0]))
     crs = got.GetSpatialRef()
     assert crs.IsProjected() and crs.IsSame(want.GetSpatialRef())  # the scene's DSM is in its UTM zone
@@ -176,11 +177,11 @@ def test_monoplotted_pixels_land_on_their_true_ground_point(scene):
         res = monoplot(rpc, str(out / "dsm.tif"), cols, rows)
         h = seen[rows.astype(int), cols.astype(int)]
         lon, lat = rpc.localize(cols, rows, h)
-        x, y = Transformer.from_crs("EPSG:4326", res["crs"], always_xy=True).transform(lon, lat)
-        err = np.sqrt((res["x"] - x) ** 2 + (res["y"] - y) ** 2 + (res["height"] - h) ** 2)
+        x, y = Transformer.from_crs("EPSG:4326", res.crs, always_xy=True).transform(lon, lat)
+        err = np.sqrt((res.x - x) ** 2 + (res.y - y) ** 2 + (res.height - h) ** 2)
         smooth = (ndimage.maximum_filter(seen, 5) - ndimage.minimum_filter(seen, 5))[rows.astype(int),
                                                                                     cols.astype(int)] < 0.5
-        assert (res["status"] == 0).all()
+        assert (res.status == 0).all()
         assert err[smooth].max() <= 0.3                     # away from walls and roof edges: all of them
         assert (err <= 0.3).mean() >= 0.95                  # with the edges, where a DSM cell straddles two surfaces
 
@@ -198,11 +199,11 @@ def test_monoplot_says_which_points_miss(scene, tmp_path):
     holed[r - 30:r + 30, c - 30:c + 30] = -9999.0             # a hole of nodata under it
     write_geotiff(str(tmp_path / "holed.tif"), holed, geotransform=gt, wkt=wkt, nodata=-9999.0)
     write_geotiff(str(tmp_path / "corner.tif"), a[:10, :10], geotransform=gt, wkt=wkt, nodata=-9999.0)
-    res = monoplot(rpc, str(tmp_path / "holed.tif"), np.r_[128.0, -5.0], np.r_[128.0, 10.0], 256, 256)
-    corner = monoplot(rpc, str(tmp_path / "corner.tif"), np.r_[128.0], np.r_[128.0], 256, 256)
-    res["status"] = np.r_[res["status"][:1], corner["status"], res["status"][1:]]
-    assert [STATUS[s] for s in res["status"]] == ["no intersection", "outside the DSM", "outside the image"]
-    assert np.isnan(res["height"]).all()
+    res = monoplot(rpc, str(tmp_path / "holed.tif"), np.r_[128.0, -5.0], np.r_[128.0, 10.0], (256, 256))
+    corner = monoplot(rpc, str(tmp_path / "corner.tif"), np.r_[128.0], np.r_[128.0], (256, 256))
+    status = np.r_[res.status[:1], corner.status, res.status[1:]]
+    assert [STATUS[s] for s in status] == ["no intersection", "outside the DSM", "outside the image"]
+    assert np.isnan(res.height).all() and np.isnan(corner.height).all()
 
 
 def test_every_band_its_type_and_its_nodata_are_kept(scene, tmp_path):
@@ -218,14 +219,14 @@ def test_every_band_its_type_and_its_nodata_are_kept(scene, tmp_path):
         ds.GetRasterBand(b + 1).SetNoDataValue(65535)
     ds.SetMetadata(src.GetMetadata("RPC"), "RPC")
     ds = None
-    s = orthorectify(multi, str(tmp_path / "rgb_ortho.tif"), height=float(meta["height_range_m"][0]), crs=32650,
-                     resampling="nearest")
+    s = orthorectify(multi, str(tmp_path / "rgb_ortho.tif"),
+                     settings=OrthoSettings(height=float(meta["height_range_m"][0]), crs=32650, resampling="nearest"))
     o = gdal.Open(str(tmp_path / "rgb_ortho.tif"))
     assert o.RasterCount == 3 and o.GetRasterBand(1).DataType == gdal.GDT_UInt16
-    assert o.GetRasterBand(3).GetNoDataValue() == 65535 and s["bands"] == 3
+    assert o.GetRasterBand(3).GetNoDataValue() == 65535 and s.bands == 3
     a = o.ReadAsArray()
     assert (a == 65535).any() and set(np.unique(a[0][a[0] != 65535])) <= set(np.unique(img))  # nearest: source values
-    assert s["surface"].startswith("constant") and s["hidden_cells"] == 0
+    assert s.surface.startswith("constant") and s.hidden_cells == 0
 
 
 def test_bad_input_is_named(scene, tmp_path):
@@ -252,9 +253,9 @@ def test_bad_input_is_named(scene, tmp_path):
     with pytest.raises(EngineError, match="plain.tif"):
         orthorectify(plain, str(tmp_path / "c.tif"))
     with pytest.raises(EngineError, match="CRS 'EPSG:999999' is unknown"):
-        orthorectify(view, str(tmp_path / "d.tif"), crs="EPSG:999999")
+        orthorectify(view, str(tmp_path / "d.tif"), settings=OrthoSettings(crs="EPSG:999999"))
     with pytest.raises(EngineError, match="projected CRS"):
-        orthorectify(view, str(tmp_path / "e.tif"), crs=4326)
+        orthorectify(view, str(tmp_path / "e.tif"), settings=OrthoSettings(crs=4326))
     assert not list(tmp_path.glob("[a-f].tif*"))
 
 
@@ -276,14 +277,14 @@ def test_the_geolocation_of_gdals_rpc_warp_on_a_real_view(real_images, tmp_path)
     relief = rpc.height_off + 40 * np.sin(gx / 150) + 30 * np.cos(gy / 110) + 0.05 * gx  # smooth: nothing hidden
     dsm = str(tmp_path / "dsm.tif")
     write_geotiff(dsm, relief.astype(np.float32), geotransform=(x0, 2.0, 0, y1, 0, -2.0), epsg=epsg, nodata=-9999.0)
-    s = orthorectify(img, str(tmp_path / "ours.tif"), dsm=dsm, resolution=0.5)
-    gt, (w, h) = s["geotransform"], s["size"]
+    s = orthorectify(img, str(tmp_path / "ours.tif"), dsm, OrthoSettings(resolution=0.5))
+    gt, (w, h) = s.geotransform, s.size
     subprocess.run(["gdalwarp", "-q", "-rpc", "-to", f"RPC_DEM={dsm}", "-t_srs", f"EPSG:{epsg}", "-te", str(gt[0]),
                     str(gt[3] - h * 0.5), str(gt[0] + w * 0.5), str(gt[3]), "-ts", str(w), str(h), "-r", "bilinear",
                     "-dstnodata", "0", img, str(tmp_path / "gdal.tif")], check=True)
     a = gdal.Open(str(tmp_path / "ours.tif")).ReadAsArray().astype(np.float64)
     b = gdal.Open(str(tmp_path / "gdal.tif")).ReadAsArray().astype(np.float64)
-    assert s["hidden_cells"] == 0 and ((a > 0) == (b > 0)).mean() >= 0.999
+    assert s.hidden_cells == 0 and ((a > 0) == (b > 0)).mean() >= 0.999
     ok = (a > 0) & (b > 0)
     ok = ndimage.binary_erosion(ok, iterations=3)
     gy_, gx_ = np.gradient(a)
@@ -301,6 +302,6 @@ def test_a_canceled_orthorectification_leaves_nothing(scene, tmp_path):
         return len(calls) > 1  # after the first tile's check
 
     with pytest.raises(InterruptedError):
-        orthorectify(str(out / meta["view"][0]["file"]), str(tmp_path / "o.tif"), dsm=str(out / "dsm.tif"),
-                     resolution=RES / 4, max_memory_gb=0.01, is_canceled=canceled)
+        orthorectify(str(out / meta["view"][0]["file"]), str(tmp_path / "o.tif"), str(out / "dsm.tif"),
+                     OrthoSettings(resolution=RES / 4, max_memory_gb=0.01), progress=Progress(is_canceled=canceled))
     assert len(calls) > 1 and not list(tmp_path.iterdir())

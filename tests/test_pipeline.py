@@ -130,7 +130,7 @@ def test_uncertainty_aware_consistency_keeps_an_uncontradicted_view(scene):
 
 def test_end_to_end_small_scene(scene, tmp_path):
     out, meta, views = scene
-    from tcsatmvs.engine.accuracy import evaluate_dsm
+    from tcsatmvs.engine.accuracy import EvaluationSettings, evaluate_dsm
 
     dsm = str(tmp_path / "dsm.tif")
     s = reconstruct_dsm(views, dsm, outputs=Outputs(points=str(tmp_path / "p.las"), height_maps=str(tmp_path / "maps")))
@@ -147,7 +147,7 @@ def test_end_to_end_small_scene(scene, tmp_path):
     las = laspy.read(str(tmp_path / "p.las"))
     assert len(las.points) == s.points
     assert sorted(p.name for p in (tmp_path / "maps").iterdir())[:1] == ["view_0_confidence.tif"]
-    ev = evaluate_dsm(dsm, str(out / "dsm.tif"), coregister=False)
+    ev = evaluate_dsm(dsm, str(out / "dsm.tif"), EvaluationSettings(coregister=False))
     # close to the truth where it reconstructs (the world is larger than the views' coverage)
     assert ev.summary["median"] == pytest.approx(0.0, abs=2.0) and ev.summary["nmad"] < 2.0
     assert ev.summary["within_7_5m"] > 0.85

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import datetime
-from typing import Callable, Optional
+from typing import Optional
 
 import numpy as np
 
@@ -38,39 +38,47 @@ class Evaluation:
     wkt: str
 
 
-def evaluate_dsm(
-    dsm: str,
-    reference: str,
-    classes: Optional[str] = None,
-    class_names: Optional[dict] = None,
-    coregister: bool = True,
-    grid: str = "dsm",
-    dsm_vertical: str = "ellipsoid",
-    reference_vertical: str = "ellipsoid",
-    region: Optional[str] = None,
-    region_min: float = 1.0,
-    reference_resampling: str = "bilinear",
-    progress: Optional[Callable[[float, str], None]] = None,
-    is_canceled: Optional[Callable[[], bool]] = None,
-) -> Evaluation:
-    """Compare ``dsm`` with ``reference`` (paths of single-band rasters, heights in metres).
+@dataclasses.dataclass(frozen=True)
+class EvaluationSettings:
+    """How a DSM is compared with a reference.
 
-    Args:
+    Attributes:
         classes: optional class raster (integers > 0; resampled by nearest neighbour).
         class_names: {value: name} for the class blocks.
         coregister: estimate and apply the Nuth & Kääb shift (raw figures are kept too).
         grid: "dsm" (resample the reference onto the DSM's grid) or "reference".
         dsm_vertical, reference_vertical: "ellipsoid", "egm96" or "egm2008".
-        reference_resampling: "bilinear" (default), "average", "max" or "med" (median): how the
-            reference is resampled onto the DSM's grid ("max" matches a DSM rasterized with the
-            maximum per cell, as the paper's).
         region: optional raster restricting the evaluation to cells whose value is at least
             ``region_min`` (an area of interest, or a synthetic scene's ``coverage.tif`` with
             ``region_min`` = the number of views: the area every view sees).
-        progress: ``progress(fraction, message)``; is_canceled: ``is_canceled() → bool``, asked
-            between the stages (a cancellation raises InterruptedError).
+        reference_resampling: "bilinear" (default), "average", "max" or "med" (median): how the
+            reference is resampled onto the DSM's grid ("max" matches a DSM rasterized with the
+            maximum per cell, as the paper's).
     """
-    report = Progress.of(progress, is_canceled)
+
+    classes: Optional[str] = None
+    class_names: Optional[dict] = None
+    coregister: bool = True
+    grid: str = "dsm"
+    dsm_vertical: str = "ellipsoid"
+    reference_vertical: str = "ellipsoid"
+    region: Optional[str] = None
+    region_min: float = 1.0
+    reference_resampling: str = "bilinear"
+
+
+def evaluate_dsm(dsm: str, reference: str, settings: EvaluationSettings = EvaluationSettings(),
+                 progress=None) -> Evaluation:
+    """Compare ``dsm`` with ``reference`` (paths of single-band rasters, heights in metres) as
+    ``settings`` says (:class:`EvaluationSettings`).
+
+    ``progress``: a :class:`..progress.Progress` or a ``progress(fraction, message)`` callback; the
+    cancellation is asked between the stages (it raises InterruptedError).
+    """
+    classes, class_names, coregister, grid = settings.classes, settings.class_names, settings.coregister, settings.grid
+    dsm_vertical, reference_vertical = settings.dsm_vertical, settings.reference_vertical
+    region, region_min, reference_resampling = settings.region, settings.region_min, settings.reference_resampling
+    report = Progress.of(progress)
     for name, v in (("dsm_vertical", dsm_vertical), ("reference_vertical", reference_vertical)):
         if v not in VERTICAL:
             raise MetricsError(f"{name} must be one of {', '.join(VERTICAL)}; got {v!r}")

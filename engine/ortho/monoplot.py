@@ -9,6 +9,7 @@ a point on a roof lands on the roof, one on a slope where the slope is.
 """
 from __future__ import annotations
 
+import dataclasses
 from typing import Optional
 
 import numpy as np
@@ -26,27 +27,42 @@ BISECTIONS = 24
 CHUNK = 512
 
 
-def monoplot(rpc: RPCModel, dsm: str, cols: np.ndarray, rows: np.ndarray, width: Optional[int] = None,
-             height: Optional[int] = None, progress=None, is_canceled=None) -> dict:
+@dataclasses.dataclass
+class GroundPoints:
+    """Ground points of image points, each (N,): ``lon``, ``lat`` (degrees), ``x``, ``y`` (in the
+    DSM's ``crs``), ``height`` (metres above the ellipsoid), NaN where ``status`` (codes of
+    :data:`STATUS`) is not 0."""
+
+    lon: np.ndarray
+    lat: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    height: np.ndarray
+    status: np.ndarray
+    crs: object
+
+
+def monoplot(rpc: RPCModel, dsm: str, cols: np.ndarray, rows: np.ndarray,
+             image_size: Optional[tuple[int, int]] = None, progress=None) -> GroundPoints:
     """Ground points of image points on the DSM.
 
     Args:
         rpc: the view's RPC; dsm: a DSM raster (heights above the ellipsoid, metres, any CRS).
-        cols, rows: (N,) image points, RPC convention; width, height: the image's size (pixels;
-            None: the RPC's image size, else unchecked).
+        cols, rows: (N,) image points, RPC convention.
+        image_size: (width, height) of the image (pixels); None: the RPC's image size, else unchecked.
+        progress: a :class:`..progress.Progress` or a ``progress(fraction, message)`` callback.
     Returns:
-        {"lon", "lat" (degrees), "x", "y" (the DSM's CRS), "height" (metres), "status" (codes of
-        :data:`STATUS`)}: (N,) arrays, NaN where the status is not 0; "crs": the DSM's CRS.
+        the :class:`GroundPoints`.
     """
     from pyproj import Transformer
 
-    progress = Progress.of(progress, is_canceled)
+    progress = Progress.of(progress)
     surface = Surface(dsm)
     to_dsm = Transformer.from_crs("EPSG:4326", surface.crs, always_xy=True)
     cols, rows = np.asarray(cols, np.float64).ravel(), np.asarray(rows, np.float64).ravel()
     if cols.shape != rows.shape:
         raise PipelineError(f"{cols.size} columns for {rows.size} rows")
-    size = (width, height) if width else getattr(rpc, "image_size", None)
+    size = tuple(image_size) if image_size else getattr(rpc, "image_size", None)
     n = cols.size
     out = {k: np.full(n, np.nan) for k in ("lon", "lat", "x", "y", "height")}
     status = np.full(n, 3, np.int64)
@@ -70,7 +86,7 @@ def monoplot(rpc: RPCModel, dsm: str, cols: np.ndarray, rows: np.ndarray, width:
             out["lon"][hit], out["lat"][hit] = lon, lat
             out["x"][hit], out["y"][hit], out["height"][hit] = x, y, h[st == 0]
     progress(1.0)
-    return {**out, "status": status, "crs": surface.crs}
+    return GroundPoints(**out, status=status, crs=surface.crs)
 
 
 def _walk(rpc, surface: Surface, to_dsm, cols, rows, lo: float, hi: float, res: float):

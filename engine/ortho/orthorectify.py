@@ -13,6 +13,7 @@ over the DSM's relief) and the image window it projects into; memory follows ``m
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 from typing import Optional, Union
 
@@ -28,6 +29,59 @@ from .surface import Surface
 from .visibility import hidden, sight_directions
 
 RESAMPLINGS = ("bilinear", "cubic", "nearest")
+
+
+@dataclasses.dataclass(frozen=True)
+class OrthoSettings:
+    """How an orthoimage is made.
+
+    Attributes:
+        height: the constant surface height (m above the ellipsoid) without a DSM; None: the RPC's
+            HEIGHT_OFF.
+        resolution: the cell (metres); None: the view's GSD at the scene's height (to the cm).
+        crs: the output CRS (EPSG code, "EPSG:…", WKT); None: the DSM's if projected, else the UTM zone.
+        resampling: "bilinear", "cubic" (spline) or "nearest".
+        true_ortho: the cells the surface hides from the view are nodata.
+        max_memory_gb: the bound on a tile's working memory (GiB).
+    """
+
+    height: Optional[float] = None
+    resolution: Optional[float] = None
+    crs: Union[str, int, None] = None
+    resampling: str = "bilinear"
+    true_ortho: bool = True
+    max_memory_gb: float = 2.0
+
+    def __post_init__(self) -> None:
+        if self.resampling not in RESAMPLINGS:
+            raise PipelineError(f"resampling must be one of {', '.join(RESAMPLINGS)}; got {self.resampling!r}")
+        if self.resolution is not None and not self.resolution > 0:
+            raise PipelineError(f"RESOLUTION must be positive, got {self.resolution}")
+        if not self.max_memory_gb > 0:
+            raise PipelineError(f"max_memory_gb must be positive, got {self.max_memory_gb}")
+
+
+@dataclasses.dataclass
+class Orthoimage:
+    """What :func:`orthorectify` wrote: the file, its grid (size (cols, rows), GDAL geotransform,
+    CRS, cell in metres), bands, the surface used, the settings, the shares (0–1) of cells with a
+    value and of cells hidden, and the seconds it took."""
+
+    orthoimage: str
+    size: list[int]
+    bands: int
+    geotransform: list[float]
+    crs: str
+    resolution_m: float
+    surface: str
+    resampling: str
+    true_ortho: bool
+    valid_cells: float
+    hidden_cells: float
+    seconds: float
+
+    def to_dict(self) -> dict:
+        return dataclasses.asdict(self)
 _ORDER = {"bilinear": 1, "cubic": 3, "nearest": 0}
 #: working bytes per output cell (coordinates, heights, the horizon sweep's grids)
 BYTES_PER_CELL = 400
@@ -69,31 +123,26 @@ def _output_grid(rpc: RPCModel, surface: Surface, to_out, resolution: float) -> 
     return x0, y0, int(math.ceil((xmax - x0) / resolution)), int(math.ceil((y0 - ymin) / resolution))
 
 
-def orthorectify(image: str, out: str, dsm: Optional[str] = None, height: Optional[float] = None,
-                 resolution: Optional[float] = None, crs: Union[str, int, None] = None,
-                 resampling: str = "bilinear", true_ortho: bool = True, max_memory_gb: float = 2.0,
-                 rpc: Optional[RPCModel] = None, progress=None, is_canceled=None) -> dict:
+def orthorectify(image: str, out: str, dsm: Optional[str] = None, settings: OrthoSettings = OrthoSettings(),
+                 rpc: Optional[RPCModel] = None, progress=None) -> Orthoimage:
     """Write the orthoimage of ``image`` (every band, its data type and nodata) to ``out``.
 
     Args:
         image: a raster with an RPC (or ``rpc``, which overrides it).
         dsm: a DSM raster (heights above the ellipsoid, metres) or None for the constant
-            ``height`` (None: the RPC's HEIGHT_OFF).
-        resolution: the cell (metres); None: the view's GSD at the scene's height (to the cm).
-        crs: the output CRS (EPSG code, "EPSG:…", WKT); None: the DSM's if projected, else the UTM zone.
-        resampling: "bilinear", "cubic" (spline) or "nearest"; true_ortho: hidden cells nodata.
+            ``settings.height``.
+        settings: cell, CRS, resampling, true orthoimage, memory (:class:`OrthoSettings`).
+        progress: a :class:`..progress.Progress` or a ``progress(fraction, message)`` callback.
     Returns:
-        a summary: grid, CRS, cells with a value, cells hidden, seconds.
+        the :class:`Orthoimage` written: grid, CRS, cells with a value, cells hidden, seconds.
     """
     import time
 
     from pyproj import CRS, Transformer
 
-    progress = Progress.of(progress, is_canceled)
-    if resampling not in RESAMPLINGS:
-        raise PipelineError(f"resampling must be one of {', '.join(RESAMPLINGS)}; got {resampling!r}")
-    if resolution is not None and not resolution > 0:
-        raise PipelineError(f"RESOLUTION must be positive, got {resolution}")
+    progress = Progress.of(progress)
+    height, resolution, crs = settings.height, settings.resolution, settings.crs
+    resampling, true_ortho, max_memory_gb = settings.resampling, settings.true_ortho, settings.max_memory_gb
     t0 = time.perf_counter()
     ds = open_dataset(image, PipelineError, "INPUT")
     if rpc is None:
@@ -145,10 +194,9 @@ def orthorectify(image: str, out: str, dsm: Optional[str] = None, height: Option
         progress.check()
         progress(0.99, "overviews")
     progress(1.0, "done")
-    return {"orthoimage": out, "size": [cols, rows], "bands": bands, "geotransform": list(gt),
-            "crs": out_crs.to_string(), "resolution_m": res, "surface": dsm or f"constant {surface.constant} m",
-            "resampling": resampling, "true_ortho": bool(true_ortho), "valid_cells": valid / (rows * cols),
-            "hidden_cells": hidden_cells / (rows * cols), "seconds": round(time.perf_counter() - t0, 2)}
+    return Orthoimage(out, [cols, rows], bands, list(gt), out_crs.to_string(), res,
+                      dsm or f"constant {surface.constant} m", resampling, bool(true_ortho), valid / (rows * cols),
+                      hidden_cells / (rows * cols), round(time.perf_counter() - t0, 2))
 
 
 def _surface_grid(surface: Surface, gt, r0: int, r1: int, c0: int, c1: int
