@@ -7,7 +7,8 @@ from qgis.PyQt.QtGui import QIcon
 
 from .adjust_rpc import AdjustRpcAlgorithm
 from .dsm_accuracy import DsmAccuracyAlgorithm
-from .height_maps import EstimateHeightMapsAlgorithm, FuseHeightMapsAlgorithm
+from .estimate_height_maps import EstimateHeightMapsAlgorithm
+from .fuse_height_maps import FuseHeightMapsAlgorithm
 from .monoplot import MonoplotAlgorithm
 from .orthorectify import OrthorectifyAlgorithm
 from .reconstruct_dsm import ReconstructDsmAlgorithm

@@ -30,6 +30,7 @@ def _differ(a, b) -> bool:
     return any(not torch.equal(a[k], b[k]) for k in a)
 
 
+@pytest.mark.slow
 def test_adaptation_changes_the_weights_the_same_way_twice(scene):
     _, meta, paths = scene
     views = load_views(paths)
@@ -45,6 +46,7 @@ def test_adaptation_changes_the_weights_the_same_way_twice(scene):
     assert all(torch.allclose(runs[0][k], runs[1][k], atol=1e-6) for k in shipped)
 
 
+@pytest.mark.slow
 def test_adaptation_lowers_the_photometric_loss(scene):
     """On the fixed check windows, after 10 steps at a higher rate than the default (to be quick:
     0.2365 → 0.2272; seeded, so the same every run)."""
@@ -76,6 +78,7 @@ def test_adaptation_stops_when_canceled_and_refuses_bad_input(scene):
         adapt_model(model, tiny, (0, 100), 1)
 
 
+@pytest.mark.slow
 def test_pipeline_adapts_the_network_and_saves_it(scene, tmp_path):
     _, _, paths = scene
     out = tmp_path / "adapted.pt"

@@ -58,6 +58,7 @@ def test_featureless_images_keep_the_given_range(tile):
     assert probe_height_range(flat, rpc, [np.full_like(s, 100.0) for s in srcs], rpcs, given) == given
 
 
+@pytest.mark.slow
 def test_the_network_is_accurate_over_a_wide_range_only_with_the_probe(scene):
     """±500 m around the scene's range (a real RPC's is wider still): without the probe the
     height-map MAE about doubles (1.27 → 2.45 m when this test was written), with it it is as
@@ -86,6 +87,7 @@ def test_the_network_is_accurate_over_a_wide_range_only_with_the_probe(scene):
     assert with_probe < own + 0.3, (with_probe, own)
 
 
+@pytest.mark.slow
 def test_gccc_adds_coarse_planes_over_a_wide_range(tile):
     """64 coarsest-level planes over ±4,000 m are ~13 px of parallax apart and alias (1 % of the
     pixels within 2.5 m when written); with max_step_px (the default: 512 planes here) GCCC stays

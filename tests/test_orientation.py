@@ -177,6 +177,7 @@ def test_bad_input_is_named(planted, tmp_path):
         orient_views(load_views(flat), (lo, hi))
 
 
+@pytest.mark.slow
 def test_the_default_orientation_mends_the_dsm_of_biased_views(planted, mixed512, tmp_path):
     """The DSM from the biased views with the pipeline's default (adjust="shift") is within 5 % of
     the unbiased views' MAE, once its height datum — which tie points alone cannot observe (the

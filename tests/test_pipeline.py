@@ -185,6 +185,7 @@ def _on_dsm_grid_difference(raster, dsm) -> float:
     return float(np.median(np.abs(on - zb)[both]))
 
 
+@pytest.mark.slow
 def test_the_two_halves_equal_the_whole(scene, tmp_path):
     from tcsatmvs.engine.pipeline import estimate_height_maps, fuse_height_maps
 

@@ -73,6 +73,7 @@ def test_bad_input_fails_cleanly(profile, tmp_path):
     assert not out.exists()
 
 
+@pytest.mark.slow
 def test_reconstructdsm_with_repeated_inputs(profile, tmp_path):
     """qgis_process.bin run tcsatmvs:reconstructdsm -- INPUTS=a INPUTS=b INPUTS=c OUTPUT=dsm.tif"""
     from osgeo import gdal
@@ -108,6 +109,7 @@ def test_a_missing_input_file_is_named(profile, tmp_path):
     assert "Traceback" not in text and not dsm.exists()
 
 
+@pytest.mark.slow
 def test_reconstructdsm_on_a_local_dask_cluster(profile, tmp_path):
     """Inside QGIS sys.executable is QGIS itself: the local cluster must start real Python workers."""
     pytest.importorskip("distributed")

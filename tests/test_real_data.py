@@ -30,6 +30,7 @@ def crop_views(paths, out, size=448, margin=96):
     return crops
 
 
+@pytest.mark.slow
 def test_views_agree_on_the_real_triplet(real_images, tmp_path):
     triplet = [p for p in real_images if p.parent.name == "pleiades_triplet"]
     if len(triplet) != 3:

@@ -29,6 +29,7 @@ def _dsm(path):
     return gdal.Open(str(path)).ReadAsArray()
 
 
+@pytest.mark.slow
 def test_a_local_cluster_of_two_workers_gives_the_in_process_result(views, tmp_path):
     pytest.importorskip("distributed")
     import torch
@@ -56,6 +57,7 @@ def test_a_local_cluster_of_two_workers_gives_the_in_process_result(views, tmp_p
     assert not (tmp_path / ".there.tif.work").exists()       # the work folder goes once the run succeeds
 
 
+@pytest.mark.slow
 def test_a_canceled_run_resumes_from_its_finished_tiles(views, tmp_path):
     gccc = MatcherSettings(method="gccc", device="cpu")
     whole = reconstruct_dsm(views, str(tmp_path / "whole.tif"), gccc, run=RunSettings(SMALL_TILES_GB))

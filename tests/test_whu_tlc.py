@@ -138,6 +138,7 @@ def test_full_scene_round_trip(scene, tmp_path):
     assert via_image.image_size == (800, 420)
 
 
+@pytest.mark.slow
 def test_make_training_set_one_call(tmp_path):
     from tcsatmvs.engine.datasets.training_set import make_training_set
 

@@ -41,9 +41,8 @@ class GCCCParams:
     fine_planes: int = 15      # hypotheses per pixel at the finer levels
     window: Optional[int] = None  # correlation window (pixels, odd); None: from the GSD (window_for_gsd)
     band: float = 2.0          # finer search half-width, in pixels of parallax at the coarser level
-    #: SNCC below this: no height. With SGM's regularized heights and the consistency filter after
-    #: them, 0.35 keeps ground 0.5 dropped (the real pair: 92.8 → 96.3 % of CARS's cells, NMAD
-    #: 0.273 → 0.277 m; synthetic seed 101: MAE 1.25 → 1.24 m, completeness 99.4 → 99.7 %)
+    #: SNCC below this: no height. SGM's regularized heights and the consistency filter after them
+    #: let a lower threshold keep ground a stricter one drops (docs/pipeline-design.md, "Decisions")
     min_score: float = 0.35
     #: Newton steps on the continuous SNCC(h) after the finest level (0 = none): the best plane and
     #: a parabola through its neighbours lock onto the plane grid; these steps, on bicubic samples

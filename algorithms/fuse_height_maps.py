@@ -1,9 +1,7 @@
-"""tcsatmvs:estimateheightmaps and tcsatmvs:fuseheightmaps — the pipeline's two halves."""
+"""tcsatmvs:fuseheightmaps — the fuse stage of the pipeline: height maps (edited or not) to a DSM."""
 from qgis.core import (
     QgsProcessing,
-    QgsProcessingOutputMultipleLayers,
     QgsProcessingParameterEnum,
-    QgsProcessingParameterFolderDestination,
     QgsProcessingParameterMultipleLayers,
     QgsProcessingParameterNumber,
 )
@@ -11,82 +9,19 @@ from qgis.core import (
 from ..engine.fusion.rasterize import AGGREGATIONS
 from ..engine.fusion.settings import FusionSettings
 from ..engine.pipeline.matchers import DEFAULT_MIN_CONFIDENCE
-from .base import BaseAlgorithm, require_torch
+from .base import BaseAlgorithm
 from .styles import DsmStyle, style_on_load
 from .view_parameters import (
-    add_adaptation_parameters,
-    add_adjust_parameter,
     add_dsm_outputs,
-    add_height_maps_on_map_output,
     add_memory_parameter,
     add_output_grid_parameters,
-    add_scaleout_parameters,
-    add_view_parameters,
     check_files_parameter,
     check_grid_parameters,
-    check_view_parameters,
     layer_paths,
     optional_number,
     read_grid_parameters,
-    read_height_maps_on_map_output,
-    read_inputs_parameter,
-    read_matcher_parameters,
-    read_orientation_settings,
     read_run_settings,
 )
-
-
-class EstimateHeightMapsAlgorithm(BaseAlgorithm):
-    NAME = "estimateheightmaps"
-    LABEL = "Estimate height maps"
-    GROUP = "DSM"
-    GROUP_ID = "dsm"
-    HELP = (
-        "The first half of 'Reconstruct DSM from views': every view serves as reference in turn and "
-        "gets a height map (metres above the ellipsoid, image geometry, the view's RPC attached) and a "
-        "confidence raster, and with TC-SatMVS a σ raster (the spread of its height estimate, metres). "
-        "Inspect or edit them, then run 'Fuse height maps'; the folder's heightmaps.json records the "
-        "matcher and its confidence threshold, which 'Fuse height maps' reads. Parameters as in "
-        "'Reconstruct DSM from views'. Needs PyTorch."
-    )
-
-    def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
-        add_view_parameters(self)
-        add_adjust_parameter(self)
-        add_memory_parameter(self)
-        add_adaptation_parameters(self)
-        add_scaleout_parameters(self)
-        self.add(QgsProcessingParameterFolderDestination("OUTPUT_FOLDER", self.tr("Height maps folder")), self.tr(
-            "A folder for each view's height, confidence and σ rasters and heightmaps.json."))
-        add_height_maps_on_map_output(self)
-        self.addOutput(QgsProcessingOutputMultipleLayers("HEIGHT_MAPS", self.tr("Height maps")))
-        self.addOutput(QgsProcessingOutputMultipleLayers("CONFIDENCES", self.tr("Confidences")))
-        self.addOutput(QgsProcessingOutputMultipleLayers("SIGMAS", self.tr("Height σ (TC-SatMVS)")))
-
-    def check_parameters(self, parameters, context):
-        return check_view_parameters(self, parameters, context)
-
-    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
-        require_torch(self.tr)
-        from ..engine.pipeline import Outputs, estimate_height_maps
-
-        paths = read_inputs_parameter(self, parameters, context)
-        matcher, adapted = read_matcher_parameters(self, parameters, context)
-        folder = self.parameterAsString(parameters, "OUTPUT_FOLDER", context)
-        on_map = read_height_maps_on_map_output(self, parameters, context)
-        s = self.run_engine(lambda: estimate_height_maps(
-            paths, folder, matcher, read_orientation_settings(self, parameters, context),
-            read_run_settings(self, parameters, context), Outputs(height_maps_ortho=on_map, adapted_model=adapted),
-            self.engine_progress(feedback)), feedback, self.tr("Canceled: no height map was written"))
-        if s is None:
-            return {}
-        result = {"OUTPUT_FOLDER": folder, "HEIGHT_MAPS": s.height_maps, "CONFIDENCES": s.confidences,
-                  "SIGMAS": s.sigmas or []}
-        if adapted and s.adaptation:
-            result["OUTPUT_ADAPTED_MODEL"] = adapted
-        if on_map:
-            result["OUTPUT_HEIGHT_MAPS_ORTHO"] = on_map
-        return result
 
 
 class FuseHeightMapsAlgorithm(BaseAlgorithm):
