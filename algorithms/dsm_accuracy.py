@@ -10,14 +10,16 @@ from qgis.core import (
     QgsProcessingParameterRasterLayer,
 )
 
+from ..engine.accuracy.evaluate import RESAMPLING, VERTICAL, EvaluationSettings
 from .base import BaseAlgorithm
 from .styles import DifferenceStyle, style_on_load
 
+#: the labels of the evaluation grids ("dsm", "reference"), of the engine's VERTICAL and RESAMPLING, in their order
 GRIDS = ("DSM grid (resample the reference)", "Reference grid (resample the DSM)")
-VERTICAL = ("ellipsoid", "egm96", "egm2008")
+ENGINE_GRIDS = ("dsm", "reference")
 VERTICAL_LABELS = ("Ellipsoidal heights", "EGM96 geoid heights", "EGM2008 geoid heights")
-RESAMPLING = ("bilinear", "average", "max", "med")
 RESAMPLING_LABELS = ("Bilinear", "Average", "Maximum (matches a max-aggregated DSM)", "Median")
+DEFAULTS = EvaluationSettings()
 FIGURES = ("mae", "rmse", "within_2_5m", "within_7_5m", "completeness", "bias", "nmad", "le90")
 FIGURE_LABELS = ("MAE (m)", "RMSE (m)", "Share within 2.5 m (0-1)", "Share within 7.5 m (0-1)",
                  "Completeness (0-1)", "Bias (m)", "NMAD (m)", "LE90 (m)")
@@ -52,29 +54,32 @@ class DsmAccuracyAlgorithm(BaseAlgorithm):
             "Evaluate only where this raster is at least the region minimum: an area of interest, or a "
             "synthetic scene's coverage.tif (3 = seen by all three views)."))
         self.add(QgsProcessingParameterNumber(
-            "REGION_MIN", self.tr("Region minimum value"), QgsProcessingParameterNumber.Double, 1.0), self.tr(
+            "REGION_MIN", self.tr("Region minimum value"), QgsProcessingParameterNumber.Double,
+            DEFAULTS.region_min), self.tr(
             "Cells of the region raster below this value are left out."), advanced=True)
         self.add(QgsProcessingParameterBoolean(
-            "COREGISTER", self.tr("Co-register (Nuth & Kääb)"), defaultValue=True), self.tr(
+            "COREGISTER", self.tr("Co-register (Nuth & Kääb)"), defaultValue=DEFAULTS.coregister), self.tr(
             "Shift the DSM onto the reference (Nuth & Kääb 2011) before the co-registered figures; the raw "
             "figures are always reported."))
         self.add(QgsProcessingParameterEnum(
-            "EVALUATION_GRID", self.tr("Evaluation grid"), [self.tr(g) for g in GRIDS], defaultValue=0), self.tr(
+            "EVALUATION_GRID", self.tr("Evaluation grid"), [self.tr(g) for g in GRIDS],
+            defaultValue=ENGINE_GRIDS.index(DEFAULTS.grid)), self.tr(
             "Resample the reference onto the DSM's grid (the default) or the DSM onto the reference's."),
             advanced=True)
         self.add(QgsProcessingParameterEnum(
             "REFERENCE_RESAMPLING", self.tr("Reference resampling onto the DSM grid"),
-            [self.tr(r) for r in RESAMPLING_LABELS], defaultValue=0), self.tr(
+            [self.tr(r) for r in RESAMPLING_LABELS], defaultValue=RESAMPLING.index(DEFAULTS.reference_resampling)),
+            self.tr(
             "Bilinear for a reference of a similar cell size; average, maximum or median for a much finer "
             "one (maximum matches a DSM rasterized with the maximum per cell)."), advanced=True)
         vertical_help = self.tr(
             "Ellipsoidal heights, or geoid heights (EGM96, EGM2008) converted with PROJ's geoid grid.")
         self.add(QgsProcessingParameterEnum(
-            "DSM_VERTICAL", self.tr("DSM heights"), [self.tr(v) for v in VERTICAL_LABELS], defaultValue=0),
-            vertical_help, advanced=True)
+            "DSM_VERTICAL", self.tr("DSM heights"), [self.tr(v) for v in VERTICAL_LABELS],
+            defaultValue=VERTICAL.index(DEFAULTS.dsm_vertical)), vertical_help, advanced=True)
         self.add(QgsProcessingParameterEnum(
             "REFERENCE_VERTICAL", self.tr("Reference heights"), [self.tr(v) for v in VERTICAL_LABELS],
-            defaultValue=0), vertical_help, advanced=True)
+            defaultValue=VERTICAL.index(DEFAULTS.reference_vertical)), vertical_help, advanced=True)
         self.add(QgsProcessingParameterFileDestination(
             "OUTPUT_HTML", self.tr("HTML report"), self.tr("HTML files (*.html)")), self.tr(
             "A self-contained page: the figures raw and co-registered, per class and slope, a difference "
@@ -93,7 +98,7 @@ class DsmAccuracyAlgorithm(BaseAlgorithm):
             self.addOutput(QgsProcessingOutputNumber(f"SHIFT_{key}", self.tr("Shift {} (m)").format(key.lower())))
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
-        from ..engine.accuracy import EvaluationSettings, evaluate_dsm, write_report
+        from ..engine.accuracy import evaluate_dsm, write_report
         from ..engine.pipeline.preflight import preflight
         from ..engine.progress import Progress
 
@@ -116,7 +121,7 @@ class DsmAccuracyAlgorithm(BaseAlgorithm):
 
         settings = EvaluationSettings(
             classes=source("CLASSES"), coregister=self.parameterAsBool(parameters, "COREGISTER", context),
-            grid=("dsm", "reference")[self.parameterAsEnum(parameters, "EVALUATION_GRID", context)],
+            grid=ENGINE_GRIDS[self.parameterAsEnum(parameters, "EVALUATION_GRID", context)],
             dsm_vertical=VERTICAL[self.parameterAsEnum(parameters, "DSM_VERTICAL", context)],
             reference_vertical=VERTICAL[self.parameterAsEnum(parameters, "REFERENCE_VERTICAL", context)],
             reference_resampling=RESAMPLING[self.parameterAsEnum(parameters, "REFERENCE_RESAMPLING", context)],

@@ -8,6 +8,7 @@ from qgis.core import (
     QgsProcessingParameterRasterLayer,
 )
 
+from ..engine.ortho.orthorectify import RESAMPLINGS, OrthoSettings
 from .base import BaseAlgorithm
 from .view_parameters import optional_number
 
@@ -48,14 +49,17 @@ class OrthorectifyAlgorithm(BaseAlgorithm):
                  self.tr("A projected CRS (metres); empty: the DSM's CRS if projected, else the UTM zone of the "
                          "image centre."))
         self.add(QgsProcessingParameterEnum(
-            "RESAMPLING", self.tr("Resampling"), [self.tr(r) for r in RESAMPLING_LABELS], defaultValue=0), self.tr(
+            "RESAMPLING", self.tr("Resampling"), [self.tr(r) for r in RESAMPLING_LABELS],
+            defaultValue=RESAMPLINGS.index(OrthoSettings().resampling)), self.tr(
             "Bilinear (default), cubic spline, or nearest neighbour (keeps the image's values, for classes)."))
         self.add(QgsProcessingParameterBoolean(
-            "TRUE_ORTHO", self.tr("True orthoimage: hidden cells nodata"), defaultValue=True), self.tr(
+            "TRUE_ORTHO", self.tr("True orthoimage: hidden cells nodata"),
+            defaultValue=OrthoSettings().true_ortho), self.tr(
             "With a DSM: cells the surface hides from the view (a visibility test along the line of sight) "
             "become nodata instead of a ghost image. Off: a plain RPC warp."))
         self.add(QgsProcessingParameterNumber(
-            "MAX_MEMORY_GB", self.tr("Memory for a tile (GB)"), QgsProcessingParameterNumber.Double, 2.0,
+            "MAX_MEMORY_GB", self.tr("Memory for a tile (GB)"), QgsProcessingParameterNumber.Double,
+            OrthoSettings().max_memory_gb,
             minValue=0.01), self.tr("The output is computed tile by tile within this memory."), advanced=True)
         self.add_rpc_file()
         self.add(QgsProcessingParameterRasterDestination("OUTPUT", self.tr("Orthoimage")), self.tr(
@@ -63,8 +67,7 @@ class OrthorectifyAlgorithm(BaseAlgorithm):
             "integer images without one)."))
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
-        from ..engine.ortho import RESAMPLINGS as KINDS
-        from ..engine.ortho import OrthoSettings, orthorectify
+        from ..engine.ortho import orthorectify
 
         layer = self.parameterAsRasterLayer(parameters, "INPUT", context)
         rpc = self.load_rpc(layer, self.parameterAsFile(parameters, "RPC_FILE", context))
@@ -76,7 +79,7 @@ class OrthorectifyAlgorithm(BaseAlgorithm):
                 height=optional_number(self, parameters, "HEIGHT", context),
                 resolution=optional_number(self, parameters, "RESOLUTION", context),
                 crs=crs.toWkt() if crs.isValid() else None,
-                resampling=KINDS[self.parameterAsEnum(parameters, "RESAMPLING", context)],
+                resampling=RESAMPLINGS[self.parameterAsEnum(parameters, "RESAMPLING", context)],
                 true_ortho=self.parameterAsBool(parameters, "TRUE_ORTHO", context),
                 max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context)),
             rpc, self.engine_progress(feedback)), feedback, self.tr("Canceled: no orthoimage was written"))

@@ -75,6 +75,15 @@ def test_help_and_defaults_are_the_engines(qgis_app):
     assert "within 1 px, heights within 2 m" in fuse.parameterDefinition("MIN_VIEWS").help()
     assert (fusion.max_reprojection_px, fusion.max_height_diff_m) == (1.0, 2.0)
     assert "else GCCC's 0.35" in fuse.parameterDefinition("MIN_CONFIDENCE").help() and GCCCParams.min_score == 0.35
+    from tcsatmvs.engine.accuracy.evaluate import RESAMPLING, EvaluationSettings
+    from tcsatmvs.engine.ortho.orthorectify import RESAMPLINGS, OrthoSettings
+
+    ortho, ev = registry.algorithmById("tcsatmvs:orthorectify"), registry.algorithmById("tcsatmvs:dsmaccuracy")
+    assert ortho.parameterDefinition("MAX_MEMORY_GB").defaultValue() == OrthoSettings().max_memory_gb == 2.0
+    assert RESAMPLINGS[ortho.parameterDefinition("RESAMPLING").defaultValue()] == OrthoSettings().resampling
+    assert ortho.parameterDefinition("TRUE_ORTHO").defaultValue() is OrthoSettings().true_ortho is True
+    assert ev.parameterDefinition("COREGISTER").defaultValue() is EvaluationSettings().coregister is True
+    assert RESAMPLING[ev.parameterDefinition("REFERENCE_RESAMPLING").defaultValue()] == "bilinear"
 
 
 def test_footprint(processing, image, tmp_path):
