@@ -77,7 +77,7 @@ def main() -> None:
         return line.format(mae=m["mae"], rmse=m["rmse"], w=100 * m["within_2_5m"], c=100 * m["completeness"])
 
     print(f"'{args.terrain}' seed {args.seed}, {args.size}² at {meta['gsd_m']} m GSD, network height maps "
-          f"{s['timings_s']['height_maps']:.0f} s")
+          f"{s.timings_s['height_maps']:.0f} s")
     print(f"  no rescue:                          {fmt(base)}")
     for limit, factor, m in rows:
         print(f"  own σ ≤ {limit:g} GSD, others within {factor:g} σ: {fmt(m)} "
