@@ -102,12 +102,15 @@ def run_cars(views: list[str], out_dir: str, resolution: float, epsg: int, heigh
 
 def run_ours(views: list[str], out: str, resolution: float, method: str = "auto", adjust: str = "shift",
              heights=None, datum: str = "reference") -> tuple[float, float]:
+    """Our pipeline in a fresh process; ``method`` a matcher, or "tcsatmvs+gccc" (the network
+    refining GCCC's heights, ``NetworkSettings(proposal="gccc")``)."""
+    base, _, proposal = method.partition("+")
     code = ("import sys; sys.path.insert(0, %r); from _package import import_package; import_package(); "
-            "from tcsatmvs.engine.pipeline import FusionSettings, MatcherSettings, OrientationSettings, "
-            "reconstruct_dsm; "
-            "reconstruct_dsm(%r, %r, MatcherSettings(%r), FusionSettings(resolution=%r), "
-            "OrientationSettings(%r, %r, height_range=%r))") % (
-                str(ROOT / "scripts"), views, out, method, resolution, adjust, datum, heights)
+            "from tcsatmvs.engine.pipeline import FusionSettings, MatcherSettings, NetworkSettings, "
+            "OrientationSettings, reconstruct_dsm; "
+            "reconstruct_dsm(%r, %r, MatcherSettings(%r, network=NetworkSettings(proposal=%r)), "
+            "FusionSettings(resolution=%r), OrientationSettings(%r, %r, height_range=%r))") % (
+                str(ROOT / "scripts"), views, out, base, proposal or None, resolution, adjust, datum, heights)
     wall, peak, _ = timed([str(ROOT / ".venv" / "bin" / "python"), "-c", code])
     return wall, peak
 
@@ -223,7 +226,8 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=101)
     ap.add_argument("--skip-synthetic", action="store_true")
     ap.add_argument("--skip-real", action="store_true")
-    ap.add_argument("--methods", default="gccc,tcsatmvs", help="our matchers on the real views (comma-separated)")
+    ap.add_argument("--methods", default="gccc,tcsatmvs", help="our matchers on the real views (comma-separated; "
+                    "tcsatmvs+gccc: the network refining GCCC's heights)")
     ap.add_argument("--adjust", default="shift", help="our orientation: none, shift (default) or affine; "
                     "comma-separated to compare them on the real views in one run")
     ap.add_argument("--datum", default="reference",

@@ -13,6 +13,7 @@ on the GSD.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import os
 import sys
 import tempfile
@@ -76,7 +77,8 @@ def main() -> None:
     ap.add_argument("--model", default=None, help="network weights (default: the shipped ones)")
     ap.add_argument("--methods", default="gccc,tcsatmvs",
                     help="matchers, comma-separated: gccc, tcsatmvs, tcsatmvs+adapt (the network adapted "
-                    "to the views first, --adapt iterations); default the first two; the agreement needs both")
+                    "to the views first, --adapt iterations), tcsatmvs+gccc (the network refining GCCC's heights); "
+                    "default the first two; the agreement needs both")
     ap.add_argument("--adapt", type=int, default=300, help="adaptation iterations of tcsatmvs+adapt (default 300)")
     ap.add_argument("--stage2-planes", type=int, help="network: stage-2 planes at inference "
                     "(default the pipeline's, NetworkSettings.stage2_planes)")
@@ -96,8 +98,9 @@ def main() -> None:
     except ValueError:
         sys.exit(f"bench_real_gsd: --scales {args.scales!r} / --heights {args.heights!r}: numbers expected")
     methods = [m for m in args.methods.split(",") if m]
-    if not methods or any(m not in ("gccc", "tcsatmvs", "tcsatmvs+adapt") for m in methods):
-        sys.exit(f"bench_real_gsd: --methods {args.methods!r}: gccc, tcsatmvs and/or tcsatmvs+adapt expected")
+    if not methods or any(m not in ("gccc", "tcsatmvs", "tcsatmvs+adapt", "tcsatmvs+gccc") for m in methods):
+        sys.exit(f"bench_real_gsd: --methods {args.methods!r}: gccc, tcsatmvs, tcsatmvs+adapt and/or tcsatmvs+gccc "
+                 "expected")
     if any(not 0 < s <= 1 for s in scales):
         sys.exit(f"bench_real_gsd: --scales must lie in (0, 1], got {args.scales}")
     print(f"{len(views)} views from {args.data}, {args.gsd:g} m, heights {lo:g}-{hi:g} m; network: "
@@ -116,7 +119,8 @@ def main() -> None:
                 t = time.perf_counter()
                 matcher = MatcherSettings(method.split("+")[0], model_path=args.model if method != "gccc" else None,
                                           adapt_iterations=args.adapt if method.endswith("+adapt") else 0,
-                                          network=network)
+                                          network=dataclasses.replace(
+                                              network, proposal="gccc" if method.endswith("+gccc") else None))
                 s = reconstruct_dsm(vs, out, matcher, FusionSettings(resolution=2 * gsd),
                                     OrientationSettings(height_range=(lo, hi))).to_dict()
                 dt = time.perf_counter() - t

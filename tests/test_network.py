@@ -217,6 +217,27 @@ def test_forward_backward_on_a_crop(whu):
     assert torch.isfinite(local["height"]).all() and not torch.equal(local["height"], out["height"].detach())
 
 
+def test_a_proposal_centres_stage_2_on_it(whu):
+    """Where a proposal is given stage 2 searches Eq. 9's floor around it, so its heights lie within
+    that floor of the proposal; an all-NaN proposal is no proposal."""
+    torch.manual_seed(0)
+    item = WHUTLCDataset(str(whu), "train")[0]
+    views, rpcs, hr, _, _ = prepare_sample(item, (64, 128), random.Random(3), "cpu")
+    m = TCSatMVS().eval()
+    lo, hi = hr
+    floor = 0.5 * (8 - 1) * (hi - lo) / (32 - 1) * 1 / 4  # (planes[1] − 1) / 2 stage-1 intervals / 4
+    c = lo + 0.7 * (hi - lo)
+    with torch.no_grad():
+        plain = m(views, rpcs, hr)
+        none = m(views, rpcs, hr, proposal=torch.full((64, 128), float("nan")))
+        given = m(views, rpcs, hr, proposal=torch.full((64, 128), c))
+    assert torch.equal(none["height"], plain["height"])
+    assert float((given["height"] - c).abs().max()) <= floor + 1e-3
+    assert float((plain["height"] - c).abs().max()) > floor  # without it, stage 1 decides
+    with pytest.raises(ValueError, match="proposal"):
+        m(views, rpcs, hr, proposal=torch.zeros(10, 10))
+
+
 def test_weights_round_trip_and_clear_errors(tmp_path):
     m = TCSatMVS()
     p = tmp_path / "w.pt"

@@ -17,12 +17,13 @@ def network_height_map(model, ref_img: np.ndarray, ref_rpc: RPCModel, src_imgs: 
                        device: str = "cpu", min_confidence: float = 0.0,
                        stage2_planes: Optional[int] = None,
                        local_expectation: Optional[int] = None,
-                       with_sigma: bool = False) -> tuple[np.ndarray, ...]:
+                       with_sigma: bool = False, proposal: Optional[np.ndarray] = None) -> tuple[np.ndarray, ...]:
     """(height, confidence) (rows, cols) float32 of the reference, and with ``with_sigma`` its
     σ (Eq. 8, metres) as a third; height NaN where the
     confidence (probability mass near the estimate, in [0, 1]) is below ``min_confidence``;
     ``stage2_planes``, ``local_expectation``: see :meth:`TCSatMVS.forward` (None = the model's
-    configuration, Eq. 7)."""
+    configuration, Eq. 7); ``proposal`` (rows, cols) metres, NaN = none: stage 2 refines these
+    heights where given (:meth:`TCSatMVS.forward`)."""
     import torch
 
     from .shapes import check_shape
@@ -37,8 +38,9 @@ def network_height_map(model, ref_img: np.ndarray, ref_rpc: RPCModel, src_imgs: 
         return ((t - t.mean()) / (t.std() + 1e-8))[None, None]
 
     with torch.inference_mode():
+        prior = None if proposal is None else torch.as_tensor(np.asarray(proposal, np.float32), device=dev)
         out = model([tensor(ref_img)] + [tensor(s) for s in src_imgs], [ref_rpc, *src_rpcs], height_range,
-                    stage2_planes=stage2_planes, local_expectation=local_expectation)
+                    stage2_planes=stage2_planes, local_expectation=local_expectation, proposal=prior)
     h = out["height"].float().cpu().numpy()
     c = out["confidence"].float().cpu().numpy()
     lo, hi = height_range

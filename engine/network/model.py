@@ -129,7 +129,7 @@ class TCSatMVS(nn.Module):
 
     def forward(self, images: Sequence[torch.Tensor], rpcs: Sequence[RPCModel],
                 height_range: tuple[float, float], stage2_planes: Optional[int] = None,
-                local_expectation: Optional[int] = None) -> dict:
+                local_expectation: Optional[int] = None, proposal: Optional[torch.Tensor] = None) -> dict:
         """Height map of ``images[0]`` (the reference) from all views.
 
         ``stage2_planes`` samples the stage-2 range (Eq. 9, its width and floor unchanged) with
@@ -139,6 +139,11 @@ class TCSatMVS(nn.Module):
         height is the expectation over that many planes (of its sampling) either side of the most
         probable one (:func:`regress`); None = Eq. (7), as trained. Stage 1 always uses Eq. (7),
         whose σ sets the stage-2 range.
+
+        ``proposal`` (H, W), metres, NaN = none (not in the paper; issue 35's "the classical matcher
+        proposes, the network refines"): where finite, stage 2 searches the narrowest range it is
+        trained on (Eq. 9's floor) around this height instead of around stage 1's; elsewhere
+        stage 1's range (Eq. 9) as usual.
 
         Returns a dict: ``height`` (H, W) final heights, ``sigma`` and ``confidence`` (H, W),
         ``stage1`` {height, sigma, confidence} on the 1/4 grid.
@@ -167,6 +172,11 @@ class TCSatMVS(nn.Module):
         floor = 0.5 * (self.planes[1] - 1) * step1 * self.ratio[1] / self.ratio[0]
         hu, half = stage2_range(h1.detach(), sig1.detach(), self.lam, floor, 0.5 * (hi - lo),
                                 self.range_window, s1, full_hw)
+        if proposal is not None:
+            check_shape(proposal, "H W", "proposal", {"H": full_hw[0], "W": full_hw[1]})
+            given = torch.isfinite(proposal)
+            hu = torch.where(given, proposal.to(hu.dtype), hu)
+            half = torch.where(given, torch.full_like(half, floor), half)
         n2 = self.planes[1] if stage2_planes is None else int(stage2_planes)
         if n2 < 2:
             raise ValueError(f"stage2_planes must be at least 2, got {n2}")

@@ -11,6 +11,9 @@ from typing import Optional
 
 from ..errors import PipelineError
 
+#: where stage 2's centres may come from besides stage 1
+PROPOSALS = (None, "gccc")
+
 
 @dataclasses.dataclass(frozen=True)
 class NetworkSettings:
@@ -26,16 +29,22 @@ class NetworkSettings:
         probe_range: search the heights a reduced-resolution GCCC finds in the tile
             (:mod:`..pipeline.height_probe`) instead of a much wider given range: the network is
             trained on its scenes' ranges.
+        proposal: None (the paper's two stages) or "gccc": the classical matcher's heights of the
+            tile are stage 2's centres where it finds one (the network refines them within the
+            narrowest range it is trained on), stage 1's elsewhere.
     """
 
     min_confidence: float = 0.3
     stage2_planes: Optional[int] = 16
     local_expectation: Optional[int] = None
     probe_range: bool = True
+    proposal: Optional[str] = None
 
     def __post_init__(self) -> None:
         if not (isinstance(self.min_confidence, numbers.Real) and 0.0 <= self.min_confidence <= 1.0):
             raise PipelineError(f"min_confidence must lie in [0, 1], got {self.min_confidence!r}")
+        if self.proposal not in PROPOSALS:
+            raise PipelineError(f"proposal must be one of {', '.join(map(str, PROPOSALS))}; got {self.proposal!r}")
         for name, lowest in (("stage2_planes", 2), ("local_expectation", 0)):
             value = getattr(self, name)
             if value is not None and (isinstance(value, bool) or not isinstance(value, numbers.Integral)

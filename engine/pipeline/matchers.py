@@ -191,9 +191,13 @@ class NetworkMatcher:
         from ..network.inference import network_height_map
 
         s = self.settings
+        proposal = None
+        if s.proposal == "gccc":  # the classical matcher proposes over the given range, the network refines
+            proposal, _ = gccc_height_map(ref_img, ref_rpc, src_imgs, src_rpcs, heights, GCCCParams(), self.device)
         heights = self._narrow(ref_img, ref_rpc, src_imgs, src_rpcs, heights)
         h, c, sigma = network_height_map(self.model, ref_img, ref_rpc, src_imgs, src_rpcs, heights, self.device,
-                                         self.min_confidence, s.stage2_planes, s.local_expectation, with_sigma=True)
+                                         self.min_confidence, s.stage2_planes, s.local_expectation, with_sigma=True,
+                                         proposal=proposal)
         return MatchResult(h, c, sigma)
 
 
