@@ -184,7 +184,9 @@ def real_scene(name: str, views: list[str], heights, methods: list[str], adjusts
                     out = os.path.join(tmp, f"ours_{method}_{adjust}_{datum}.tif")
                     t, m = run_ours(views, out, resolution, method, adjust, heights, datum)
                     tag = adjust if datum == "reference" else f"{adjust}/{datum}"
-                    runs.append((tag, out, t, m, json.loads(Path(out).with_suffix(".json").read_text())))
+                    summary = json.loads(Path(out).with_suffix(".json").read_text())
+                    summary["method"] = method  # as asked: tcsatmvs+gccc is the network's run too
+                    runs.append((tag, out, t, m, summary))
         epsg = int(runs[0][4]["crs"].split(":")[1])
         mid = float(np.mean(heights)) if heights else float(np.mean(runs[0][4]["height_range_m"]))
         inputs = {"delivered": views}
@@ -199,7 +201,8 @@ def real_scene(name: str, views: list[str], heights, methods: list[str], adjusts
             for adjust, ours, t, m, summary in runs:
                 a = against_peer(ours, cars_dsm)
                 sh = a["shift"]
-                print(f"  {summary['method']:8s} adjust={adjust:11s} {t:6.1f}s {m:4.2f} GiB ({t / t_cars:.2f} × CARS): "
+                print(f"  {summary['method']:13s} adjust={adjust:11s} {t:6.1f}s {m:4.2f} GiB "
+                      f"({t / t_cars:.2f} × CARS): "
                       f"median {a['median']:+.2f} m, NMAD {a['nmad']:.2f} m (co-registered {a['co_nmad']:.2f} m), "
                       f"within 1 m {100 * a['within_1m']:.1f} % ({100 * a['within_1m_about_median']:.1f} % about "
                       f"the median), covers {100 * a['covers_peer']:.1f} % of CARS's cells, Nuth & Kääb shift "
