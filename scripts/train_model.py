@@ -41,6 +41,8 @@ def main() -> None:
                     help="height range (m, ellipsoidal) of the matching --real scene")
     ap.add_argument("--selfsup-weight", type=float, default=5.0,
                     help="weight of the photometric loss of the real scenes (default 5)")
+    ap.add_argument("--proposal", choices=("gccc",), help="train stage 2 alone to refine these proposals "
+                    "(gccc: GCCC's heights of each sample; the features and stage 1 frozen)")
     ap.add_argument("--gru-width", default="8,8", metavar="S1,S2",
                     help="the regularizers' GRU width at their finest scale, stage 1 and 2 (default 8,8, the "
                     "shipped model's 369,614 parameters; 12,12 gives 603,310, nearest the paper's 624,546)")
@@ -68,7 +70,13 @@ def main() -> None:
                       iterations=args.iterations, crop_hw=crop, val_samples=args.val_samples,
                       seed=args.seed, device=args.device, augment=not args.no_augment,
                       resume=not args.fresh, init_weights=args.init, real_scenes=tuple(scenes),
-                      selfsup_weight=args.selfsup_weight, reg_base=gru)
+                      selfsup_weight=args.selfsup_weight, reg_base=gru, proposal=args.proposal)
+    proposer = None
+    if args.proposal:
+        from tcsatmvs.engine.device import resolve_device
+        from tcsatmvs.engine.pipeline.proposals import gccc_proposer
+
+        proposer = gccc_proposer(device=resolve_device(args.device))
     from tcsatmvs.engine.network import TCSatMVS
 
     print("parameters: " + ", ".join(f"{k} {v:,}" for k, v in TCSatMVS(planes=cfg.planes, reg_base=cfg.reg_base)
@@ -81,7 +89,7 @@ def main() -> None:
         if time.perf_counter() - last[0] > 20:
             last[0] = time.perf_counter()
             print(f"[{100 * f:5.1f}% {time.perf_counter() - t:6.0f} s] {msg}", flush=True)
-    s = train(cfg, progress)
+    s = train(cfg, progress, proposer=proposer)
     for row in s["log"]:
         print(json.dumps(row))
     print(f"{s['epochs_done']} epochs, {s['iterations_per_second']:.2f} it/s on {s['device']} this run, "

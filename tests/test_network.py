@@ -287,6 +287,41 @@ def test_training_logs_checkpoints_resumes_and_cancels(whu, tmp_path):
         train(TrainConfig(str(tmp_path / "empty"), str(tmp_path / "o")))
 
 
+def test_stage2_alone_trains_on_proposals(whu, tmp_path):
+    """With a proposer only stage 2's regularizer changes (the features and stage 1, batch norms
+    included, stay as they started); its proposals reach the forward pass; a proposer and
+    ``TrainConfig.proposal`` go together."""
+    from tcsatmvs.engine.errors import TrainingError
+    from tcsatmvs.engine.pipeline.proposals import gccc_proposer
+
+    start = tmp_path / "start.pt"
+    torch.manual_seed(6)
+    save_model(TCSatMVS(), str(start))
+    calls = []
+    gccc = gccc_proposer()
+
+    def proposer(views, rpcs, hr):
+        calls.append(tuple(views[0].shape[-2:]))
+        return gccc(views, rpcs, hr)
+
+    cfg = TrainConfig(str(whu), str(tmp_path / "p"), epochs=1, iterations=2, crop_hw=(64, 128), val_samples=1,
+                      init_weights=str(start), proposal="gccc")
+    s = train(cfg, proposer=proposer)
+    assert s["epochs_done"] == 1 and calls[:2] == [(64, 128), (64, 128)] and len(calls) == 3  # 2 steps, 1 validation
+    a, _ = load_model(str(start))
+    b, meta = load_model(str(tmp_path / "p" / "last.pt"))
+    assert meta["config"]["proposal"] == "gccc"
+    sa, sb = a.state_dict(), b.state_dict()
+    for name in sa:
+        same = torch.equal(sa[name], sb[name])
+        assert same if name.startswith(("features.", "reg1.")) else True, name
+    assert any(not torch.equal(sa[n], sb[n]) for n in sa if n.startswith("reg2."))
+    with pytest.raises(TrainingError, match="needs a proposer"):
+        train(cfg)
+    with pytest.raises(TrainingError, match="without TrainConfig.proposal"):
+        train(TrainConfig(str(whu), str(tmp_path / "q"), epochs=1, iterations=1), proposer=proposer)
+
+
 def test_training_can_start_from_weights(whu, tmp_path):
     from tcsatmvs.engine.errors import TrainingError
 

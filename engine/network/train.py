@@ -20,7 +20,7 @@ import math
 import os
 import random
 import time
-from typing import Callable, Optional
+from typing import Callable, Optional, Sequence
 
 import numpy as np
 
@@ -32,10 +32,17 @@ from ..errors import EngineError, ModelError, TrainingError
 from ..progress import Progress
 from ..rpc.windows import reach_window
 from .augment import Photometric
-from .loss import tcsatmvs_loss
+from .loss import STAGE_WEIGHTS, tcsatmvs_loss
 from .model import TCSatMVS
 from .selfsup import mean_sample_loss, parse_scenes, sample_loss
 from .weights import load_model, save_model
+
+#: proposer(views, rpcs, (lo, hi)) → (H, W) heights (metres, NaN = none) of the reference of one
+#: sample: views as :func:`prepare_sample` gives them ((1, 1, H_v, W_v) tensors, reference first),
+#: their RPCs cropped to them
+Proposer = Callable[[Sequence, Sequence, tuple], np.ndarray]
+#: Eq. (11)'s stage weights when stage 2 alone trains on proposals
+STAGE2_ONLY = (0.0, 2.0)
 
 
 @dataclasses.dataclass
@@ -63,6 +70,11 @@ class TrainConfig:
     real_scenes: tuple = ()
     selfsup_weight: float = 5.0         # weight of the photometric loss beside Eq. (11)
     smooth_weight: float = 0.02         # edge-aware smoothness inside the photometric loss
+    #: the proposals stage 2 learns to refine (issue 35's "the classical matcher proposes, the
+    #: network refines"): None = the paper's two stages; a name ("gccc") = the proposer that
+    #: :func:`train` is given; then only stage 2's regularizer trains (the features and stage 1
+    #: frozen, in eval mode) and only stage 2's loss counts
+    proposal: Optional[str] = None
 
     @property
     def real_window(self) -> tuple:
@@ -118,9 +130,27 @@ def prepare_sample(item: dict, crop_hw: Optional[tuple], rng: random.Random, dev
     return views, rpcs, (lo, hi), height, mask
 
 
-def validate(model: TCSatMVS, dataset, n: Optional[int], device: str) -> dict:
+def proposal_of(proposer: Optional[Proposer], views, rpcs, hr, device: str):
+    """The (H, W) float32 tensor of ``proposer``'s heights for a sample, or None without one."""
+    import torch
+
+    if proposer is None:
+        return None
+    return torch.as_tensor(np.asarray(proposer(views, rpcs, hr), np.float32), device=device)
+
+
+def frozen_for_proposals(model: TCSatMVS) -> list:
+    """Freeze the features and stage 1 (no gradients; eval mode, so their batch norms keep their
+    statistics) and return the parameters left to train: stage 2's regularizer's."""
+    for part in (model.features, model.reg1):
+        part.requires_grad_(False)
+        part.eval()
+    return [p for p in model.parameters() if p.requires_grad]
+
+
+def validate(model: TCSatMVS, dataset, n: Optional[int], device: str, proposer: Optional[Proposer] = None) -> dict:
     """Mean height-map metrics (stage 2, full resolution) over ``n`` samples spread evenly
-    through the split (all when ``n`` is None)."""
+    through the split (all when ``n`` is None), with ``proposer``'s proposals when given."""
     import torch
 
     model.eval()
@@ -129,10 +159,12 @@ def validate(model: TCSatMVS, dataset, n: Optional[int], device: str) -> dict:
         count = len(dataset) if n is None else min(n, len(dataset))
         for i in sorted({int(round(v)) for v in np.linspace(0, len(dataset) - 1, count)}):
             views, rpcs, hr, height, mask = prepare_sample(dataset[i], None, random.Random(0), device)
-            out = model(views, rpcs, hr)
+            out = model(views, rpcs, hr, proposal=proposal_of(proposer, views, rpcs, hr, device))
             truth = height["full"].cpu().numpy()
             rows.append(heightmap_metrics(out["height"].cpu().numpy(), truth, mask["full"].cpu().numpy()))
     model.train()
+    if proposer is not None:
+        frozen_for_proposals(model)
     keys = ("mae", "rmse", "within_2_5m", "within_7_5m")
     return {k: float(np.mean([r[k] for r in rows])) for k in keys} if rows else {}
 
@@ -266,10 +298,12 @@ def _save_epoch(cfg: TrainConfig, model, opt, sched, state: _State, row: dict, d
 
 
 def _run_epoch(cfg: TrainConfig, model, opt, train_set, real, state: _State, epoch: int, n_iter: int,
-               device: str, progress: Progress) -> tuple[list, list, bool]:
+               device: str, progress: Progress, proposer: Optional[Proposer] = None) -> tuple[list, list, bool]:
     """One epoch's optimiser steps: (labelled losses, real-view losses, canceled). ``progress``
     covers the epoch; a cancellation stops between steps."""
     model.train()
+    if proposer is not None:
+        frozen_for_proposals(model)
     if cfg.augment:  # per-epoch seed: a resumed run draws what an uninterrupted one would
         train_set.augment = Photometric(cfg.seed + 1000 * (epoch + 1))
     order = list(range(len(train_set)))
@@ -280,8 +314,8 @@ def _run_epoch(cfg: TrainConfig, model, opt, train_set, real, state: _State, epo
         if progress.canceled():
             return losses, real_losses, True
         views, rpcs, hr, height, mask = prepare_sample(train_set[idx], cfg.crop_hw, state.rng, device)
-        out = model(views, rpcs, hr)
-        loss, _ = tcsatmvs_loss(out, height, mask)
+        out = model(views, rpcs, hr, proposal=proposal_of(proposer, views, rpcs, hr, device))
+        loss, _ = tcsatmvs_loss(out, height, mask, STAGE2_ONLY if proposer is not None else STAGE_WEIGHTS)
         opt.zero_grad()
         loss.backward()
         if real:  # gradients of the two samples add up; one graph in memory at a time
@@ -297,24 +331,30 @@ def _run_epoch(cfg: TrainConfig, model, opt, train_set, real, state: _State, epo
 
 
 def train(cfg: TrainConfig, progress: "Optional[Progress | Callable[[float, str], None]]" = None,
-          is_canceled: Optional[Callable[[], bool]] = None) -> dict:
+          is_canceled: Optional[Callable[[], bool]] = None, proposer: Optional[Proposer] = None) -> dict:
     """Train (or resume) and return a summary (epochs done, best validation, files, timings).
 
     Cancellation stops between iterations; the checkpoint of the last finished epoch is kept.
+    ``proposer`` (:data:`Proposer`, needed exactly when ``cfg.proposal`` names one): stage 2
+    alone trains, refining its proposals.
     """
     import torch
 
+    if (cfg.proposal is None) != (proposer is None):
+        raise TrainingError(f"proposal {cfg.proposal!r} needs a proposer, and a proposer a proposal name"
+                            if cfg.proposal else "a proposer was given without TrainConfig.proposal")
     progress = Progress.of(progress, is_canceled)
     device = pick_device(cfg.device)
     train_set, val_set, real = _datasets(cfg)
     os.makedirs(cfg.out_dir, exist_ok=True)
     seed_everything(cfg.seed)
     model = TCSatMVS(planes=cfg.planes, reg_base=cfg.reg_base).to(device)
-    opt = torch.optim.RMSprop(model.parameters(), lr=cfg.lr)
-    sched = torch.optim.lr_scheduler.MultiStepLR(opt, milestones=list(cfg.milestones), gamma=cfg.lr_gamma)
-    ckpt_path = os.path.join(cfg.out_dir, "checkpoint.pt")
     if cfg.init_weights:
         _initial_weights(model, cfg.init_weights, device)
+    params = frozen_for_proposals(model) if proposer is not None else list(model.parameters())
+    opt = torch.optim.RMSprop(params, lr=cfg.lr)
+    sched = torch.optim.lr_scheduler.MultiStepLR(opt, milestones=list(cfg.milestones), gamma=cfg.lr_gamma)
+    ckpt_path = os.path.join(cfg.out_dir, "checkpoint.pt")
     # sample order and crop windows; real scenes and their windows
     state = _State([], 0, math.inf, random.Random(cfg.seed), random.Random(cfg.seed + 7))
     if cfg.resume and os.path.exists(ckpt_path):
@@ -328,7 +368,7 @@ def train(cfg: TrainConfig, progress: "Optional[Progress | Callable[[float, str]
         t_ep = time.perf_counter()
         stage = progress.sub(done / total, (done + n_iter) / total)
         losses, real_losses, canceled = _run_epoch(cfg, model, opt, train_set, real, state, epoch, n_iter,
-                                                   device, stage)
+                                                   device, stage, proposer)
         done += len(losses)
         if canceled:
             break
@@ -341,7 +381,8 @@ def train(cfg: TrainConfig, progress: "Optional[Progress | Callable[[float, str]
             row["val_photometric"] = validate_real(model, real, cfg.real_window, device,
                                                    smooth_weight=cfg.smooth_weight)
         if val_set is not None:
-            row.update({f"val_{k}": v for k, v in validate(model, val_set, cfg.val_samples, device).items()})
+            row.update({f"val_{k}": v for k, v in validate(model, val_set, cfg.val_samples, device,
+                                                            proposer).items()})
         _save_epoch(cfg, model, opt, sched, state, row, device)
     wall = time.perf_counter() - t_start
     return {"epochs_done": len(state.log), "canceled": canceled, "best_score": state.best, "log": state.log,

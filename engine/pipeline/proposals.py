@@ -1,0 +1,28 @@
+"""Proposals for the network's stage 2: the classical matcher's heights, for training and inference.
+
+Issue 35's "the classical matcher proposes, the network refines": GCCC's heights (SGM-aggregated
+SNCC, :mod:`..matching.gccc`) become stage 2's centres (:meth:`..network.model.TCSatMVS.forward`,
+``proposal``). The network cannot import the matcher (the layers), so training is given a
+:data:`..network.train.Proposer` made here.
+"""
+from __future__ import annotations
+
+from typing import Optional
+
+import numpy as np
+
+from ..matching import GCCCParams, gccc_height_map
+
+
+def gccc_proposer(params: Optional[GCCCParams] = None, device: str = "cpu"):
+    """A :data:`..network.train.Proposer`: GCCC's (H, W) heights (metres, NaN where its SNCC is below
+    its threshold) of a training sample's reference, from its views as tensors (standardised: SNCC
+    does not see the gain and offset) and their RPCs, over the sample's height range."""
+    params = params or GCCCParams()
+
+    def propose(views, rpcs, heights) -> np.ndarray:
+        imgs = [v[0, 0].detach().cpu().numpy().astype(np.float32) for v in views]
+        h, _ = gccc_height_map(imgs[0], rpcs[0], imgs[1:], rpcs[1:], tuple(heights), params, device)
+        return h
+
+    return propose
