@@ -101,16 +101,18 @@ def run_cars(views: list[str], out_dir: str, resolution: float, epsg: int, heigh
 
 
 def run_ours(views: list[str], out: str, resolution: float, method: str = "auto", adjust: str = "shift",
-             heights=None, datum: str = "reference") -> tuple[float, float]:
+             heights=None, datum: str = "reference", model=None) -> tuple[float, float]:
     """Our pipeline in a fresh process; ``method`` a matcher, or "tcsatmvs+gccc" (the network
-    refining GCCC's heights, ``NetworkSettings(proposal="gccc")``)."""
+    refining GCCC's heights, ``NetworkSettings(proposal="gccc")``); ``model`` the network's weights
+    (None: the shipped ones)."""
     base, _, proposal = method.partition("+")
     code = ("import sys; sys.path.insert(0, %r); from _package import import_package; import_package(); "
             "from tcsatmvs.engine.pipeline import FusionSettings, MatcherSettings, NetworkSettings, "
             "OrientationSettings, reconstruct_dsm; "
-            "reconstruct_dsm(%r, %r, MatcherSettings(%r, network=NetworkSettings(proposal=%r)), "
+            "reconstruct_dsm(%r, %r, MatcherSettings(%r, model_path=%r, network=NetworkSettings(proposal=%r)), "
             "FusionSettings(resolution=%r), OrientationSettings(%r, %r, height_range=%r))") % (
-                str(ROOT / "scripts"), views, out, base, proposal or None, resolution, adjust, datum, heights)
+                str(ROOT / "scripts"), views, out, base, model if base != "gccc" else None, proposal or None,
+                resolution, adjust, datum, heights)
     wall, peak, _ = timed([str(ROOT / ".venv" / "bin" / "python"), "-c", code])
     return wall, peak
 
@@ -175,14 +177,15 @@ def cars_pairs(views: list[str], tmp: str, tag: str, resolution: float, epsg: in
 
 
 def real_scene(name: str, views: list[str], heights, methods: list[str], adjusts: list[str],
-               resolution: float, peers: list[str], pairs: bool, datums: list[str] = ("reference",)) -> None:
+               resolution: float, peers: list[str], pairs: bool, datums: list[str] = ("reference",),
+               model=None) -> None:
     with tempfile.TemporaryDirectory() as tmp:
         runs = []
         for adjust in adjusts:
             for datum in (datums if adjust != "none" else ["reference"]):
                 for method in methods:
                     out = os.path.join(tmp, f"ours_{method}_{adjust}_{datum}.tif")
-                    t, m = run_ours(views, out, resolution, method, adjust, heights, datum)
+                    t, m = run_ours(views, out, resolution, method, adjust, heights, datum, model)
                     tag = adjust if datum == "reference" else f"{adjust}/{datum}"
                     summary = json.loads(Path(out).with_suffix(".json").read_text())
                     summary["method"] = method  # as asked: tcsatmvs+gccc is the network's run too
@@ -239,6 +242,8 @@ def main() -> None:
     ap.add_argument("--peer", default="delivered,oriented",
                     help="CARS's input on the real views: the RPCs as delivered, the views oriented by our "
                     "Adjust RPCs (shift), or both (comma-separated; default both)")
+    ap.add_argument("--model", help="the network's weights on the real views (default: the shipped ones)")
+    ap.add_argument("--scenes", default="triplet,pair", help="the real scenes: triplet, pair or both (default)")
     ap.add_argument("--peer-pairs", action="store_true",
                     help="also CARS on each pair of the reference with another view, delivered and oriented, "
                     "and the height difference between those pairs' DSMs (four more CARS runs on the triplet)")
@@ -274,13 +279,15 @@ def main() -> None:
     data = ROOT.parent / "shared" / "data"
     triplet = sorted((data / "pleiades_triplet").glob("img_*.tif"))
     methods = args.methods.split(",")
-    if len(triplet) == 3:  # img_02 is the reference
+    scenes = args.scenes.split(",")
+    if len(triplet) == 3 and "triplet" in scenes:  # img_02 is the reference
         real_scene("Pléiades triplet", [str(triplet[1]), str(triplet[0]), str(triplet[2])], None, methods,
-                   args.adjust.split(","), 0.5, args.peer.split(","), args.peer_pairs, args.datum.split(","))
+                   args.adjust.split(","), 0.5, args.peer.split(","), args.peer_pairs, args.datum.split(","),
+                   args.model)
     pair = sorted((data / "pleiades_pair").glob("img_*.tif"))
-    if len(pair) == 2:
+    if len(pair) == 2 and "pair" in scenes:
         real_scene("Pléiades pair", [str(p) for p in pair], (2200.0, 2450.0), methods, args.adjust.split(","), 0.5,
-                   args.peer.split(","), args.peer_pairs, args.datum.split(","))
+                   args.peer.split(","), args.peer_pairs, args.datum.split(","), args.model)
 
 
 if __name__ == "__main__":
