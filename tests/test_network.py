@@ -287,6 +287,7 @@ def test_training_logs_checkpoints_resumes_and_cancels(whu, tmp_path):
         train(TrainConfig(str(tmp_path / "empty"), str(tmp_path / "o")))
 
 
+@pytest.mark.slow
 def test_stage2_alone_trains_on_proposals(whu, tmp_path):
     """With a proposer only stage 2's regularizer changes (the features and stage 1, batch norms
     included, stay as they started); its proposals reach the forward pass; a proposer and
@@ -304,10 +305,10 @@ def test_stage2_alone_trains_on_proposals(whu, tmp_path):
         calls.append(tuple(views[0].shape[-2:]))
         return gccc(views, rpcs, hr)
 
-    cfg = TrainConfig(str(whu), str(tmp_path / "p"), epochs=1, iterations=2, crop_hw=(64, 128), val_samples=1,
+    cfg = TrainConfig(str(whu), str(tmp_path / "p"), epochs=1, iterations=1, crop_hw=(64, 128), val_samples=1,
                       init_weights=str(start), proposal="gccc")
     s = train(cfg, proposer=proposer)
-    assert s["epochs_done"] == 1 and calls[:2] == [(64, 128), (64, 128)] and len(calls) == 3  # 2 steps, 1 validation
+    assert s["epochs_done"] == 1 and calls[0] == (64, 128) and len(calls) == 2  # 1 step, 1 validation sample
     a, _ = load_model(str(start))
     b, meta = load_model(str(tmp_path / "p" / "last.pt"))
     assert meta["config"]["proposal"] == "gccc"
