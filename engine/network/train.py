@@ -139,6 +139,13 @@ def proposal_of(proposer: Optional[Proposer], views, rpcs, hr, device: str):
     return torch.as_tensor(np.asarray(proposer(views, rpcs, hr), np.float32), device=device)
 
 
+def training_mode(model: TCSatMVS, proposer: Optional[Proposer]) -> None:
+    """``model.train()``, with the features and stage 1 kept frozen when stage 2 alone trains."""
+    model.train()
+    if proposer is not None:
+        frozen_for_proposals(model)
+
+
 def frozen_for_proposals(model: TCSatMVS) -> list:
     """Freeze the features and stage 1 (no gradients; eval mode, so their batch norms keep their
     statistics) and return the parameters left to train: stage 2's regularizer's."""
@@ -162,9 +169,7 @@ def validate(model: TCSatMVS, dataset, n: Optional[int], device: str, proposer: 
             out = model(views, rpcs, hr, proposal=proposal_of(proposer, views, rpcs, hr, device))
             truth = height["full"].cpu().numpy()
             rows.append(heightmap_metrics(out["height"].cpu().numpy(), truth, mask["full"].cpu().numpy()))
-    model.train()
-    if proposer is not None:
-        frozen_for_proposals(model)
+    training_mode(model, proposer)
     keys = ("mae", "rmse", "within_2_5m", "within_7_5m")
     return {k: float(np.mean([r[k] for r in rows])) for k in keys} if rows else {}
 
@@ -301,9 +306,7 @@ def _run_epoch(cfg: TrainConfig, model, opt, train_set, real, state: _State, epo
                device: str, progress: Progress, proposer: Optional[Proposer] = None) -> tuple[list, list, bool]:
     """One epoch's optimiser steps: (labelled losses, real-view losses, canceled). ``progress``
     covers the epoch; a cancellation stops between steps."""
-    model.train()
-    if proposer is not None:
-        frozen_for_proposals(model)
+    training_mode(model, proposer)
     if cfg.augment:  # per-epoch seed: a resumed run draws what an uninterrupted one would
         train_set.augment = Photometric(cfg.seed + 1000 * (epoch + 1))
     order = list(range(len(train_set)))

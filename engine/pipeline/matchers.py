@@ -27,6 +27,7 @@ from ..network.card import ModelCard, card_path, read_card
 from ..network.settings import NetworkSettings
 from ..network.weights import SHIPPED
 from ..rpc import RPCModel
+from .proposals import gccc_proposal
 
 #: capabilities a matcher may have beyond matching a tile
 ADAPT, WEIGHTS, SIGMA = "adapt", "weights", "sigma"
@@ -193,7 +194,7 @@ class NetworkMatcher:
         s = self.settings
         proposal = None
         if s.proposal == "gccc":  # the classical matcher proposes over the given range, the network refines
-            proposal, _ = gccc_height_map(ref_img, ref_rpc, src_imgs, src_rpcs, heights, GCCCParams(), self.device)
+            proposal = gccc_proposal(ref_img, ref_rpc, src_imgs, src_rpcs, heights, self.device)
         heights = self._narrow(ref_img, ref_rpc, src_imgs, src_rpcs, heights)
         h, c, sigma = network_height_map(self.model, ref_img, ref_rpc, src_imgs, src_rpcs, heights, self.device,
                                          self.min_confidence, s.stage2_planes, s.local_expectation, with_sigma=True,

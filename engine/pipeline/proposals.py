@@ -14,15 +14,20 @@ import numpy as np
 from ..matching import GCCCParams, gccc_height_map
 
 
+def gccc_proposal(ref_img: np.ndarray, ref_rpc, src_imgs, src_rpcs, heights: tuple[float, float],
+                  device: str = "cpu", params: Optional[GCCCParams] = None) -> np.ndarray:
+    """GCCC's (rows, cols) heights of the reference window (metres, NaN where its SNCC is below its
+    threshold) over ``heights``: the proposal of one tile or training sample. RPC convention."""
+    h, _ = gccc_height_map(ref_img, ref_rpc, src_imgs, src_rpcs, tuple(heights), params or GCCCParams(), device)
+    return h
+
+
 def gccc_proposer(params: Optional[GCCCParams] = None, device: str = "cpu"):
     """A :data:`..network.train.Proposer`: GCCC's (H, W) heights (metres, NaN where its SNCC is below
     its threshold) of a training sample's reference, from its views as tensors (standardised: SNCC
     does not see the gain and offset) and their RPCs, over the sample's height range."""
-    params = params or GCCCParams()
-
     def propose(views, rpcs, heights) -> np.ndarray:
         imgs = [v[0, 0].detach().cpu().numpy().astype(np.float32) for v in views]
-        h, _ = gccc_height_map(imgs[0], rpcs[0], imgs[1:], rpcs[1:], tuple(heights), params, device)
-        return h
+        return gccc_proposal(imgs[0], rpcs[0], imgs[1:], rpcs[1:], heights, device, params)
 
     return propose

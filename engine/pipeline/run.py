@@ -24,11 +24,10 @@ from ..fusion.fuse_maps import write_height_maps
 from ..geotiff import gdal_cache_limit
 from ..progress import Progress, ReportFn
 from .cluster import open_client, parse_scheduler
-from .matchers import is_auto
 from .preflight import preflight
 from .saved_maps import SUMMARY_NAME, read_height_maps
 from .settings import FusionSettings, MatcherSettings, OrientationSettings, Outputs, RunSettings
-from .stages import RunContext, choose_matcher, estimate, fuse, maps_on_map, matcher_message, orient, save_adapted
+from .stages import RunContext, estimate, fuse, maps_on_map, orient_and_choose, save_adapted
 from .summary import RunSummary, ViewRecord
 from .tile_tasks import WorkFolder
 
@@ -45,10 +44,14 @@ def default_work_folder(output: str) -> str:
 @contextlib.contextmanager
 def _running(run: RunSettings, work_path: str):
     """The :class:`.stages.RunContext` of a run: its dask client up (a cluster that cannot be
-    reached fails here, before any work) and GDAL's block cache within the memory bound."""
+    reached fails here, before any work) and GDAL's block cache within the memory bound. Once the
+    run succeeds its work folder is removed, unless the user gave it (``run.work_folder``); a
+    failed or canceled run keeps it, to resume from."""
     parse_scheduler(run.scheduler)
     with open_client(run.scheduler) as client, gdal_cache_limit(run.cache_bytes):
         yield RunContext(run, work_path, client)
+    if not run.work_folder:
+        WorkFolder(work_path).remove()
 
 
 def reconstruct_dsm(views: Sequence[str], out_dsm: str, matcher: MatcherSettings = MatcherSettings(),
@@ -78,10 +81,7 @@ def reconstruct_dsm(views: Sequence[str], out_dsm: str, matcher: MatcherSettings
                ("height maps on the map folder", outputs.height_maps_ortho)])
     work_path = run.work_folder or default_work_folder(out_dsm)
     with _running(run, work_path) as ctx:
-        m = None if is_auto(matcher.method) else choose_matcher(matcher)  # bad weights fail fast
-        oriented = orient(views, orientation, ctx, progress.sub(0.0, 0.05))
-        m = m or choose_matcher(matcher, oriented.gsd)
-        progress(0.0, matcher_message(m, matcher, oriented.gsd))
+        oriented, m = orient_and_choose(views, orientation, matcher, ctx, progress.sub(0.0, 0.05))
         maps = estimate(oriented, m, matcher, ctx, progress.sub(0.05, 0.8),
                         out_adapted_model=outputs.adapted_model)
         fused = fuse(maps, out_dsm, fusion, ctx, progress.sub(0.8, 0.97), outputs.points)
@@ -93,8 +93,6 @@ def reconstruct_dsm(views: Sequence[str], out_dsm: str, matcher: MatcherSettings
             maps_on_map(maps, outputs.height_maps_ortho, fusion, ctx, progress.sub(0.97, 0.99))
         save_adapted(m, ctx.summary.adaptation, oriented)
         atomic_write_text(os.path.splitext(out_dsm)[0] + ".json", ctx.summary.to_json())
-    if not run.work_folder:
-        WorkFolder(work_path).remove()
     progress(1.0, "done")
     return ctx.summary
 
@@ -114,18 +112,13 @@ def estimate_height_maps(views: Sequence[str], out_folder: str, matcher: Matcher
                ("height maps on the map folder", outputs.height_maps_ortho)])
     work_path = run.work_folder or os.path.join(out_folder, ".work")
     with _running(run, work_path) as ctx:
-        m = None if is_auto(matcher.method) else choose_matcher(matcher)
-        oriented = orient(views, orientation, ctx, progress.sub(0.0, 0.05))
-        m = m or choose_matcher(matcher, oriented.gsd)
-        progress(0.0, matcher_message(m, matcher, oriented.gsd))
+        oriented, m = orient_and_choose(views, orientation, matcher, ctx, progress.sub(0.0, 0.05))
         maps = estimate(oriented, m, matcher, ctx, progress.sub(0.05, 1.0), maps_folder=out_folder,
                         out_adapted_model=outputs.adapted_model)
         if outputs.height_maps_ortho:
             maps_on_map(maps, outputs.height_maps_ortho, FusionSettings(), ctx, progress)
         save_adapted(m, ctx.summary.adaptation, oriented)
         atomic_write_text(os.path.join(out_folder, SUMMARY_NAME), ctx.summary.to_json())
-    if not run.work_folder:
-        WorkFolder(work_path).remove()
     return ctx.summary
 
 
@@ -153,9 +146,10 @@ def fuse_height_maps(height_maps: Sequence[str], out_dsm: str, confidences: Opti
             ctx.summary.views = [ViewRecord(m.height, size=[m.view.width, m.view.height]) for m in maps.maps]
             fuse(maps, out_dsm, fusion, ctx, progress, outputs.points)
             atomic_write_text(os.path.splitext(out_dsm)[0] + ".json", ctx.summary.to_json())
-    finally:
+    except BaseException:  # a fusion has no tiles to resume from: its intermediates go whatever happens
         if not run.work_folder:
             shutil.rmtree(work_path, ignore_errors=True)
+        raise
     progress(1.0, "done")
     return ctx.summary
 

@@ -31,7 +31,7 @@ from ..fusion.settings import FusionSettings
 from ..orientation import orient_views
 from ..progress import Progress
 from ..views import View, ground_sampling_distance, prepare
-from .matchers import ADAPT, WEIGHTS, Matcher, MatcherSpec, is_auto, make_matcher, methods_with, resolve_method
+from .matchers import ADAPT, WEIGHTS, Matcher, MatcherSpec, is_auto, make_matcher, methods_with
 from .settings import MatcherSettings, OrientationSettings, RunSettings
 from .summary import RunSummary
 from .tile_tasks import WorkFolder, run_key, tile_tasks, tiles_to_rasters
@@ -105,6 +105,18 @@ def orient(views: Sequence[str], settings: OrientationSettings, ctx: RunContext,
     s.record_views(ordered)
     s.timings_s["orientation"] = time.perf_counter() - t1
     return OrientedViews(list(ordered), heights, gsd)
+
+
+def orient_and_choose(views: Sequence[str], orientation: OrientationSettings, settings: MatcherSettings,
+                      ctx: RunContext, progress: Progress) -> tuple[OrientedViews, Matcher]:
+    """:func:`orient` and the matcher of ``settings``: an explicit method is built before the views
+    are read (bad weights fail fast), "auto" once the reference's GSD is known; ``progress`` (the
+    orientation's share) gets the line naming it."""
+    matcher = None if is_auto(settings.method) else choose_matcher(settings)
+    oriented = orient(views, orientation, ctx, progress)
+    matcher = matcher or choose_matcher(settings, oriented.gsd)
+    progress(0.0, matcher_message(matcher, settings, oriented.gsd))
+    return oriented, matcher
 
 
 def matcher_message(matcher: Matcher, settings: MatcherSettings, gsd: float) -> str:
@@ -219,10 +231,9 @@ def fuse(maps: HeightMaps, out_dsm: str, fusion: FusionSettings, ctx: RunContext
     block within the memory bound, the consistency blocks on the context's dask cluster where
     there is one. Adds the fusion to the summary. ``progress``: this stage's share of the run's."""
     t0 = time.perf_counter()
-    s, ref = ctx.summary, maps.maps[0].view
+    s = ctx.summary
     min_confidence = maps.min_confidence if fusion.min_confidence is None else fusion.min_confidence
-    out_crs = output_crs(fusion.crs, ref, maps.heights)
-    res = fusion.cell(maps.gsd)
+    out_crs, res = dsm_grid(maps, fusion)
     fused = fuse_rasters(maps.maps, out_dsm, res, out_crs, min_confidence, os.path.join(ctx.work_path, "fusion"),
                          fusion, out_points, ctx.settings.max_memory_gb, progress, client=ctx.client)
     for record, kept, saved in zip(s.views, fused.consistent, fused.rescued):
@@ -230,7 +241,7 @@ def fuse(maps: HeightMaps, out_dsm: str, fusion: FusionSettings, ctx: RunContext
     s.min_confidence, s.points, s.crs, s.resolution_m = min_confidence, fused.points, out_crs.to_string(), res
     s.aggregation, s.median_size, s.uncertainty_rescue = fusion.aggregation, fused.median, fused.uncertainty_rescue
     s.dsm, s.dsm_size, s.dsm_valid_cells = out_dsm, [fused.grid.cols, fused.grid.rows], fused.valid_cells
-    s.timings_s["fusion"] = s.timings_s.get("fusion", 0.0) + time.perf_counter() - t0
+    _add_fusion_time(s, t0)
     return fused
 
 
@@ -239,13 +250,23 @@ def maps_on_map(maps: HeightMaps, folder: str, fusion: FusionSettings, ctx: RunC
     """Each view's height map on the DSM's grid (cells of ``fusion.resolution`` in ``fusion.crs``,
     defaults as :func:`fuse`), ``<stem>_height_ortho.tif`` in ``folder``; adds them to the summary."""
     t0 = time.perf_counter()
-    out_crs = output_crs(fusion.crs, maps.maps[0].view, maps.heights)
+    out_crs, res = dsm_grid(maps, fusion)
     ctx.summary.height_maps_ortho = write_height_maps_on_map(
-        folder, maps.views, [m.height for m in maps.maps], fusion.cell(maps.gsd), out_crs,
+        folder, maps.views, [m.height for m in maps.maps], res, out_crs,
         ctx.settings.max_memory_gb, os.path.join(ctx.work_path, "on_map"), progress)
-    ctx.summary.timings_s["fusion"] = ctx.summary.timings_s.get("fusion", 0.0) + time.perf_counter() - t0
+    _add_fusion_time(ctx.summary, t0)
     return ctx.summary.height_maps_ortho
 
 
-__all__ = ["RunContext", "OrientedViews", "HeightMaps", "orient", "choose_matcher", "estimate", "fuse",
-           "maps_on_map", "save_adapted", "resolve_method"]
+def dsm_grid(maps: HeightMaps, fusion: FusionSettings):
+    """(pyproj CRS, cell in metres) of the DSM of ``maps``: ``fusion.crs`` or the UTM zone of the
+    reference's centre, ``fusion.resolution`` or :data:`..fusion.settings.RESOLUTION_GSD` GSDs."""
+    return output_crs(fusion.crs, maps.maps[0].view, maps.heights), fusion.cell(maps.gsd)
+
+
+def _add_fusion_time(summary: RunSummary, t0: float) -> None:
+    summary.timings_s["fusion"] = summary.timings_s.get("fusion", 0.0) + time.perf_counter() - t0
+
+
+__all__ = ["RunContext", "OrientedViews", "HeightMaps", "orient", "choose_matcher", "orient_and_choose", "estimate",
+           "fuse", "maps_on_map", "dsm_grid", "save_adapted"]
