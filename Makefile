@@ -16,7 +16,7 @@ export XDG_RUNTIME_DIR ?= /tmp/runtime-$(shell id -un)
 
 BANDIT_VENV := .bandit-venv
 
-.PHONY: help setup debian-packages install lint test demo bench bench-peer package translations clean
+.PHONY: help setup debian-packages install lint test demo bench bench-peer bench-gsd package translations clean
 
 help:
 	@echo "make demo   set up, then run the RPC tools through qgis_process on a generated image"
@@ -100,5 +100,20 @@ clean:
 	.cars-venv/bin/pip install -q --disable-pip-version-check cars==1.3.0
 	@touch $@
 
+# The second peer (s2p, CMLA) in its own venv; its matchers compile against Debian's headers.
+# pyproj is held below 3.7: s2p 1.0b25 still calls pyproj.transform.
+S2P_DEB := libtiff-dev libpng-dev libjpeg-dev libfftw3-dev libgdal-dev libgeotiff-dev
+.s2p-venv/.installed:
+	@$(MAKE) --no-print-directory debian-packages EXTRA_DEB="$(S2P_DEB)"
+	@test -x .s2p-venv/bin/python || /usr/bin/python3 -m venv .s2p-venv
+	.s2p-venv/bin/pip install -q --disable-pip-version-check numpy scipy rasterio utm "pyproj<3.7" \
+	  beautifulsoup4 lxml plyfile "plyflatten>=0.2.0" ransac "rpcm>=1.4.6" "srtm4>=1.1.2" requests
+	.s2p-venv/bin/pip install -q --disable-pip-version-check --no-deps --no-build-isolation s2p==1.0b25
+	@touch $@
+
 bench-peer: setup .cars-venv/.installed
 	$(PY) benchmarks/bench_peer.py
+
+# Our matchers' own noise at 0.5, 1 and 2 m (three-cornered hat with CARS and s2p)
+bench-gsd: setup .cars-venv/.installed .s2p-venv/.installed
+	$(PY) benchmarks/bench_real_gsd.py

@@ -24,8 +24,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import re
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
@@ -33,71 +31,8 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
-CARS = ROOT / ".cars-venv" / "bin" / "cars"
-
-
-def timed(cmd: list[str], env=None) -> tuple[float, float, str]:
-    """Run ``cmd`` under /usr/bin/time -v: (wall seconds, peak RSS GiB, output tail)."""
-    proc = subprocess.run(["/usr/bin/time", "-v"] + cmd, capture_output=True, text=True, env=env)
-    err = proc.stderr
-    wall = re.search(r"Elapsed \(wall clock\) time.*: (?:(\d+):)?(\d+):([\d.]+)", err)
-    rss = re.search(r"Maximum resident set size \(kbytes\): (\d+)", err)
-    seconds = float("nan")
-    if wall:
-        h, m, s = wall.groups()
-        seconds = (int(h) if h else 0) * 3600 + int(m) * 60 + float(s)
-    peak = int(rss.group(1)) / 1024**2 if rss else float("nan")
-    if proc.returncode != 0:
-        raise RuntimeError(f"{cmd[0]} failed ({proc.returncode}):\n{proc.stdout[-2000:]}\n{err[-3000:]}")
-    return seconds, peak, proc.stdout[-500:]
-
-
-def flat_dem(path: str, views: list[str], height: float) -> None:
-    """A flat EPSG:4326 DEM covering the views at ``height`` (metres) for CARS' initial elevation."""
-    from osgeo import gdal, osr
-
-    sys.path.insert(0, str(ROOT / "scripts"))
-    from _package import import_package
-
-    import_package()
-    from tcsatmvs.engine.rpc import RPCModel
-
-    rings = [RPCModel.from_file(v).footprint(height) for v in views]
-    lon = np.concatenate([r[:, 0] for r in rings])
-    lat = np.concatenate([r[:, 1] for r in rings])
-    pad = 0.02
-    x0, x1, y0, y1 = lon.min() - pad, lon.max() + pad, lat.min() - pad, lat.max() + pad
-    n = 64
-    ds = gdal.GetDriverByName("GTiff").Create(path, n, n, 1, gdal.GDT_Float32)
-    ds.SetGeoTransform((x0, (x1 - x0) / n, 0, y1, 0, -(y1 - y0) / n))
-    srs = osr.SpatialReference()
-    srs.ImportFromEPSG(4326)
-    ds.SetProjection(srs.ExportToWkt())
-    ds.GetRasterBand(1).Fill(height)
-    ds = None
-
-
-def run_cars(views: list[str], out_dir: str, resolution: float, epsg: int, height: float) -> tuple[float, float, str]:
-    dem = os.path.join(out_dir, "flat_dem.tif")
-    flat_dem(dem, views, height)
-    names = [f"v{i}" for i in range(len(views))]
-    config = {
-        "input": {
-            "sensors": {n: {"image": v} for n, v in zip(names, views)},
-            "pairing": [[names[0], n] for n in names[1:]],
-            "initial_elevation": {"dem": dem},
-        },
-        "orchestrator": {"mode": "multiprocessing", "nb_workers": 2},
-        "output": {"directory": os.path.join(out_dir, "cars"), "resolution": resolution, "epsg": epsg,
-                   "geoid": False},
-    }
-    cfg = os.path.join(out_dir, "cars.json")
-    Path(cfg).write_text(json.dumps(config, indent=2))
-    wall, peak, _ = timed([str(CARS), cfg])
-    found = sorted(Path(out_dir, "cars").rglob("dsm.tif"))
-    if not found:
-        raise RuntimeError(f"CARS wrote no dsm.tif under {out_dir}/cars")
-    return wall, peak, str(found[0])
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from peers import difference, on_grid_of, oriented_views, run_cars, timed  # noqa: E402
 
 
 def run_ours(views: list[str], out: str, resolution: float, method: str = "auto", adjust: str = "shift",
@@ -117,14 +52,6 @@ def run_ours(views: list[str], out: str, resolution: float, method: str = "auto"
     return wall, peak
 
 
-def on_grid_of(dsm: str, peer: str) -> tuple[np.ndarray, np.ndarray]:
-    """(``dsm`` read onto ``peer``'s grid by nearest cell, ``peer``) as arrays, NaN = nodata."""
-    from tcsatmvs.engine.accuracy.grids import open_raster, read_on_grid
-
-    p = open_raster(peer)
-    return read_on_grid(open_raster(dsm), p.grid, "near"), read_on_grid(p, p.grid)
-
-
 def against_peer(ours: str, peer: str) -> dict:
     """Our DSM against the peer's: median, NMAD and the share within 1 m of the difference (raw
     and after Nuth & Kääb), the shift, and the share of the peer's valid cells we cover."""
@@ -140,23 +67,6 @@ def against_peer(ours: str, peer: str) -> dict:
     return {"median": s["median"], "nmad": s["nmad"], "cells": s["valid_cells"], "shift": s["shift"],
             "co_nmad": s["coregistered"]["nmad"], "within_1m": within, "within_1m_about_median": within_co,
             "covers_peer": cover}
-
-
-def oriented_views(views: list[str], folder: str) -> list[str]:
-    """The views oriented by our Adjust RPCs (shift, the first view held fixed): the VRTs, in order."""
-    from tcsatmvs.engine.orientation.files import adjust_rpc_files
-
-    summary = adjust_rpc_files(views, folder, reference=views[0])
-    return [os.path.join(folder, v["vrt"]) for v in summary["views"]]
-
-
-def difference(a: str, b: str) -> tuple[float, float, int]:
-    """(median, NMAD, cells) of DSM ``a`` − DSM ``b`` where both are valid, on ``b``'s grid."""
-    mine, theirs = on_grid_of(a, b)
-    d = mine - theirs
-    d = d[np.isfinite(d)]
-    med = float(np.median(d))
-    return med, float(1.4826 * np.median(np.abs(d - med))), int(d.size)
 
 
 def cars_pairs(views: list[str], tmp: str, tag: str, resolution: float, epsg: int, mid: float) -> None:

@@ -1,19 +1,25 @@
-"""Real imagery at several ground sampling distances: GCCC against the network, no reference DSM.
+"""Real imagery at several ground sampling distances: our matchers against CARS and s2p.
 
-Run: ``.venv/bin/python benchmarks/bench_real_gsd.py`` (the Pléiades triplet of
-``../shared/data/pleiades_triplet``, 0.5 m; about 2 min on a 2-core CPU).  Each view is
-resampled by each ``--scales`` factor (GDAL "average"; its RPC scaled with
-:meth:`RPCModel.scale`, so that pixel corners scale by the factor), then both matchers
-reconstruct a DSM at twice the resampled GSD.  Without a reference, the figures are the share of
-each view's pixels that pass the cross-view consistency check, the DSM's coverage of its grid,
-and the agreement of the two DSMs where both have a height.  The shipped weights were trained on
-synthetic views at 2.1, 1.0 and 0.5 m: this shows how far their behaviour on real images depends
-on the GSD.
+Run: ``make bench-gsd`` (``.venv/bin/python benchmarks/bench_real_gsd.py`` once ``.cars-venv``
+and ``.s2p-venv`` exist; the Pléiades triplet of ``../shared/data/pleiades_triplet``, 0.5 m,
+at 0.5, 1 and 2 m; about 25 min on a 2-core CPU). Each view is block-averaged by each
+``--scales`` factor (GDAL "average" over 1/f × 1/f pixels; its RPC scaled with
+:meth:`RPCModel.scale`, so that pixel (0, 0) stays the centre of the top-left pixel), then each
+matcher reconstructs a DSM with cells of ``--cell`` × the GSD, and so do the peers (``--peers``,
+:mod:`peers`) on the same views oriented by our Adjust RPCs (shift, the reference fixed): the
+matchers' differences, not the orientation's.
+
+Without a reference DSM, each DSM's own noise comes from the three-cornered hat over it and the
+two peers (σ²_a = (N²_ab + N²_ac − N²_bc) / 2, N the pairwise NMAD), all NMADs over the cells
+where every DSM of that GSD has a height, on CARS's grid. Also printed: the share of each view's
+pixels that pass our cross-view consistency check, our DSM's coverage of the cells the peers
+share, and the times. ``--json`` keeps every figure.
 """
 from __future__ import annotations
 
 import argparse
 import dataclasses
+import json
 import os
 import sys
 import tempfile
@@ -30,7 +36,6 @@ import_package()
 from osgeo import gdal  # noqa: E402
 
 from tcsatmvs.engine.accuracy.grids import open_raster, read_on_grid  # noqa: E402
-from tcsatmvs.engine.accuracy.metrics import height_metrics  # noqa: E402
 from tcsatmvs.engine.pipeline import (  # noqa: E402
     FusionSettings,
     MatcherSettings,
@@ -39,6 +44,9 @@ from tcsatmvs.engine.pipeline import (  # noqa: E402
     reconstruct_dsm,
 )
 from tcsatmvs.engine.rpc.model import RPCModel  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from peers import nmad, on_one_grid, oriented_views, peer_ready, run_peer, three_cornered_hat  # noqa: E402
 
 gdal.UseExceptions()
 
@@ -58,27 +66,42 @@ def resample_views(views: list[str], f: float, folder: str) -> list[str]:
     return out
 
 
-def agreement(a_path: str, b_path: str) -> str:
-    """Median, NMAD and share within 2.5 m of a − b where both DSMs have a height (b onto a's grid, nearest)."""
-    a = open_raster(a_path)
-    m = height_metrics(read_on_grid(a, a.grid), read_on_grid(open_raster(b_path), a.grid, "near"))
-    if not m["valid_cells"]:
-        return "no common cell"
-    return f"median {m['median']:+.2f} m, NMAD {m['nmad']:.2f} m, {100 * m['within_2_5m']:.1f} % within 2.5 m"
+def noise_table(ours: dict[str, str], peers: dict[str, str], grid_of: str) -> dict:
+    """Pairwise NMADs and three-cornered-hat noise of each of ``ours`` (method → DSM) with the two
+    ``peers`` (name → DSM), over the cells where every DSM has a height, on ``grid_of``'s grid;
+    with the share of the peers' common cells each of ours covers."""
+    grids = on_one_grid({**ours, **peers}, grid_of)
+    ok = np.logical_and.reduce([np.isfinite(v) for v in grids.values()])
+    both = np.logical_and.reduce([np.isfinite(grids[k]) for k in peers])
+    (pa, a), (pb, b) = list(peers.items())
+    n_peers = nmad(grids[pa], grids[pb], ok)
+    out = {"cells": int(ok.sum()), f"nmad_{pa}_{pb}": n_peers, "methods": {}}
+    for m in ours:
+        na, nb = nmad(grids[m], grids[pa], ok), nmad(grids[m], grids[pb], ok)
+        out["methods"][m] = {f"nmad_{pa}": na, f"nmad_{pb}": nb, "sigma": three_cornered_hat(na, nb, n_peers),
+                             f"sigma_{pa}": three_cornered_hat(na, n_peers, nb),
+                             f"sigma_{pb}": three_cornered_hat(nb, n_peers, na),
+                             "covers_peers": float(np.isfinite(grids[m][both]).mean()) if both.any() else float("nan")}
+    return out
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--data", default=str(ROOT.parent / "shared" / "data" / "pleiades_triplet"),
                     help="folder with img_01.tif, img_02.tif[, img_03.tif …] (RPCs inside; at least two)")
+    ap.add_argument("--reference", default="img_02.tif", help="the reference view's file name (default img_02.tif, "
+                    "the triplet's near-nadir view; another name or a missing one: the first)")
     ap.add_argument("--gsd", type=float, default=0.5, help="GSD of the given images, metres")
-    ap.add_argument("--scales", default="1,0.5,0.25", help="resampling factors, comma-separated")
+    ap.add_argument("--scales", default="1,0.5,0.25", help="block-averaging factors, comma-separated "
+                    "(0.5: 2 × 2 pixels averaged)")
+    ap.add_argument("--cell", type=float, default=1.0, help="DSM cell size in GSDs, ours and the peers' (default 1)")
     ap.add_argument("--heights", default="50,330", help="height range MIN,MAX in metres")
     ap.add_argument("--model", default=None, help="network weights (default: the shipped ones)")
     ap.add_argument("--methods", default="gccc,tcsatmvs",
                     help="matchers, comma-separated: gccc, tcsatmvs, tcsatmvs+adapt (the network adapted "
-                    "to the views first, --adapt iterations), tcsatmvs+gccc (the network refining GCCC's heights); "
-                    "default the first two; the agreement needs both")
+                    "to the views first, --adapt iterations), tcsatmvs+gccc (the network refining GCCC's heights)")
+    ap.add_argument("--peers", default="cars,s2p", help="the two peers of the three-cornered hat on the oriented "
+                    "views (default cars,s2p; 'none': our figures alone)")
     ap.add_argument("--adapt", type=int, default=300, help="adaptation iterations of tcsatmvs+adapt (default 300)")
     ap.add_argument("--stage2-planes", type=int, help="network: stage-2 planes at inference "
                     "(default the pipeline's, NetworkSettings.stage2_planes)")
@@ -86,10 +109,12 @@ def main() -> None:
                     "no height (default the pipeline's, NetworkSettings.min_confidence)")
     ap.add_argument("--no-probe", action="store_true", help="network: search the given range as it is, "
                     "without the reduced-resolution GCCC probe of the tile's heights (NetworkSettings.probe_range)")
+    ap.add_argument("--json", help="write every figure to this JSON file")
     args = ap.parse_args()
     views = sorted(str(p) for p in Path(args.data).glob("img_*.tif"))
     if len(views) < 2:
         sys.exit(f"bench_real_gsd: {args.data}: at least two images img_*.tif expected, found {len(views)}")
+    views.sort(key=lambda v: Path(v).name != args.reference)  # the reference first, the others in order
     network = NetworkSettings(**{k: getattr(args, k) for k in ("stage2_planes", "min_confidence")
                                  if getattr(args, k) is not None}, probe_range=not args.no_probe)
     try:
@@ -103,16 +128,27 @@ def main() -> None:
                  "expected")
     if any(not 0 < s <= 1 for s in scales):
         sys.exit(f"bench_real_gsd: --scales must lie in (0, 1], got {args.scales}")
-    print(f"{len(views)} views from {args.data}, {args.gsd:g} m, heights {lo:g}-{hi:g} m; network: "
-          f"stage-2 planes {network.stage2_planes}, "
-          f"height probe {'on' if network.probe_range else 'off'}, "
-          f"min confidence {network.min_confidence:g}", flush=True)
+    peers = [] if args.peers == "none" else [p for p in args.peers.split(",") if p]
+    if peers and (sorted(peers) != ["cars", "s2p"]):
+        sys.exit(f"bench_real_gsd: --peers {args.peers!r}: cars,s2p or none expected")
+    missing = [p for p in peers if not peer_ready(p)]
+    if missing:
+        sys.exit(f"bench_real_gsd: peer(s) {', '.join(missing)} not installed: run "
+                 "make .cars-venv/.installed .s2p-venv/.installed (or --peers none)")
+    print(f"{len(views)} views from {args.data} (reference {Path(views[0]).name}), {args.gsd:g} m, heights "
+          f"{lo:g}-{hi:g} m, cells {args.cell:g} GSD; network: stage-2 planes {network.stage2_planes}, "
+          f"height probe {'on' if network.probe_range else 'off'}, min confidence {network.min_confidence:g}; "
+          f"peers {', '.join(peers) or 'none'}", flush=True)
+    report = {"data": args.data, "views": [Path(v).name for v in views], "model": args.model, "cell_gsd": args.cell,
+              "heights": [lo, hi], "scales": []}
     with tempfile.TemporaryDirectory() as tmp:
         for f in scales:
             folder = os.path.join(tmp, f"scale_{f:g}")
             os.makedirs(folder)
             vs = views if f == 1 else resample_views(views, f, folder)
             gsd = args.gsd / f
+            cell = args.cell * gsd
+            row = {"scale": f, "gsd_m": gsd, "cell_m": cell, "methods": {}, "peers": {}}
             dsms = {}
             for method in methods:
                 out = os.path.join(folder, f"{method}.tif")
@@ -121,19 +157,39 @@ def main() -> None:
                                           adapt_iterations=args.adapt if method.endswith("+adapt") else 0,
                                           network=dataclasses.replace(
                                               network, proposal="gccc" if method.endswith("+gccc") else None))
-                s = reconstruct_dsm(vs, out, matcher, FusionSettings(resolution=2 * gsd),
+                s = reconstruct_dsm(vs, out, matcher, FusionSettings(resolution=cell),
                                     OrientationSettings(height_range=(lo, hi))).to_dict()
                 dt = time.perf_counter() - t
                 r = open_raster(out)
                 cover = float(np.mean(np.isfinite(read_on_grid(r, r.grid))))
                 cons = "/".join(f"{100 * v['consistent']:.0f}" for v in s["views"])
-                valid = "/".join(f"{100 * v['height_map_valid']:.0f}" for v in s["views"])
-                print(f"  GSD {gsd:g} m (scale {f:g}), DSM {2 * gsd:g} m, {method:14s}: with a height {valid} %, "
-                      f"consistent {cons} %, "
+                print(f"  GSD {gsd:g} m (scale {f:g}), cells {cell:g} m, {method:14s}: consistent {cons} %, "
                       f"DSM coverage {100 * cover:.1f} %, {dt:.1f} s", flush=True)
+                row["methods"][method] = {"seconds": dt, "coverage": cover,
+                                          "consistent": [v["consistent"] for v in s["views"]]}
                 dsms[method] = out
-            if "gccc" in dsms and "tcsatmvs" in dsms:
-                print(f"  GSD {gsd:g} m: network − GCCC {agreement(dsms['tcsatmvs'], dsms['gccc'])}", flush=True)
+                epsg = int(s["crs"].split(":")[1])
+            if peers:
+                oriented = oriented_views(vs, os.path.join(folder, "oriented"))
+                found = {}
+                for p in peers:
+                    t_p, m_p, found[p] = run_peer(p, oriented, os.path.join(folder, p), cell, epsg, (lo, hi))
+                    row["peers"][p] = {"seconds": t_p, "peak_gib": m_p}
+                    print(f"  GSD {gsd:g} m: {p} on the oriented views {t_p:.1f} s, {m_p:.2f} GiB", flush=True)
+                hat = noise_table(dsms, found, found["cars"])
+                row["hat"] = hat
+                print(f"  GSD {gsd:g} m, over the {hat['cells']} cells every DSM covers: NMAD cars − s2p "
+                      f"{hat['nmad_cars_s2p']:.3f} m", flush=True)
+                for m, h in hat["methods"].items():
+                    ref = hat["methods"].get("gccc", h)["sigma"]
+                    print(f"    {m:14s} NMAD − cars {h['nmad_cars']:.3f} m, − s2p {h['nmad_s2p']:.3f} m → own noise "
+                          f"{h['sigma']:.3f} m ({h['sigma'] / ref:.2f} × GCCC's; cars {h['sigma_cars']:.3f}, "
+                          f"s2p {h['sigma_s2p']:.3f} m); covers {100 * h['covers_peers']:.1f} % of the peers' "
+                          f"common cells; {row['methods'][m]['seconds'] / row['peers']['cars']['seconds']:.2f} × "
+                          "CARS's time", flush=True)
+            report["scales"].append(row)
+    if args.json:
+        Path(args.json).write_text(json.dumps(report, indent=2))
 
 
 if __name__ == "__main__":

@@ -109,3 +109,44 @@ def test_training_with_a_real_scene(scene, whu, tmp_path):
         train(TrainConfig(str(root), str(tmp_path / "r2"), epochs=1, real_scenes=((tuple(_views(d)), (5, 1)),)))
     with pytest.raises(TrainingError, match="selfsup_weight"):
         train(TrainConfig(str(root), str(tmp_path / "r3"), epochs=1, real_scenes=real, selfsup_weight=0))
+
+
+def test_selfsup_loss_without_stage_1_term(scene):
+    """A zero stage weight drops that stage's photometric term (stage 2 trained alone)."""
+    from tcsatmvs.engine.network import TCSatMVS
+
+    d, meta, _ = scene
+    v, r, hr = UnlabelledScene(_views(d), tuple(meta["height_range_m"])).sample((64, 128), random.Random(1), "cpu")
+    torch.manual_seed(0)
+    m = TCSatMVS()
+    _, parts = selfsup_loss(m(v, r, hr), v, r, hr, weights=(0.0, 2.0))
+    assert set(parts) == {"photo2", "smooth"}
+
+
+@pytest.mark.slow
+def test_stage2_alone_trains_on_a_real_scene_with_proposals(scene, whu, tmp_path):
+    """With a proposer the real scene's windows get proposals too (training and the fixed
+    validation windows), and stage 1 stays as it started."""
+    from tcsatmvs.engine.network import TCSatMVS
+    from tcsatmvs.engine.network.weights import load_model, save_model
+    from tcsatmvs.engine.pipeline.proposals import gccc_proposer
+
+    d, meta, _ = scene
+    start = tmp_path / "start.pt"
+    torch.manual_seed(7)
+    save_model(TCSatMVS(), str(start))
+    shapes, gccc = [], gccc_proposer()
+
+    def proposer(views, rpcs, hr):
+        shapes.append(tuple(views[0].shape[-2:]))
+        return gccc(views, rpcs, hr)
+
+    real = ((tuple(_views(d)), tuple(meta["height_range_m"])),)
+    cfg = TrainConfig(str(whu), str(tmp_path / "run"), epochs=1, iterations=1, crop_hw=(64, 128),
+                      val_samples=1, real_scenes=real, init_weights=str(start), proposal="gccc")
+    log = train(cfg, proposer=proposer)["log"]
+    assert np.isfinite(log[0]["train_selfsup"]) and np.isfinite(log[0]["val_photometric"])
+    # 1 labelled step + 1 real step + 1 labelled validation sample + 4 fixed real windows
+    assert len(shapes) == 7 and shapes.count(tuple(cfg.real_window)) >= 6
+    a, b = load_model(str(start))[0].state_dict(), load_model(str(tmp_path / "run" / "last.pt"))[0].state_dict()
+    assert all(torch.equal(a[n], b[n]) for n in a if n.startswith(("features.", "reg1.")))

@@ -94,17 +94,21 @@ def smoothness(height, ref, scale: float):
 
 
 def selfsup_loss(out: dict, views, rpcs, height_range, smooth_weight: float = 0.02,
-                 stage1_planes: int = 32):
+                 stage1_planes: int = 32, weights: tuple = STAGE_WEIGHTS):
     """(loss, parts) for one unlabelled sample: Σ stage weight × mean photometric error (of the
     pixels some source sees) + ``smooth_weight`` × smoothness of the stage-2 height, whose
-    scale is the stage-1 plane interval / 4 (the paper's stage-2 interval, ratio {4, 1})."""
+    scale is the stage-1 plane interval / 4 (the paper's stage-2 interval, ratio {4, 1}).
+    ``weights`` (stage 1, stage 2): a zero weight skips that stage's term (stage 2 trained alone
+    on proposals)."""
     import torch
 
     hw = tuple(views[0].shape[-2:])
     lo, hi = height_range
     h1 = upsample_strided(out["stage1"]["height"][None, None], 4, hw)[0, 0]
     parts, total = {}, 0.0
-    for name, h, w in (("photo1", h1, STAGE_WEIGHTS[0]), ("photo2", out["height"], STAGE_WEIGHTS[1])):
+    for name, h, w in (("photo1", h1, weights[0]), ("photo2", out["height"], weights[1])):
+        if not w:
+            continue
         e = photometric_error(views, rpcs, h, height_range)
         ok = torch.isfinite(e)
         term = e[ok].mean() if bool(ok.any()) else h.sum() * 0.0
@@ -116,23 +120,28 @@ def selfsup_loss(out: dict, views, rpcs, height_range, smooth_weight: float = 0.
     return total + smooth_weight * sm, parts
 
 
-def sample_loss(model, sample, smooth_weight: float = 0.02):
+def sample_loss(model, sample, smooth_weight: float = 0.02, proposal=None, weights: tuple = STAGE_WEIGHTS):
     """:func:`selfsup_loss` of ``model``'s output for one sample (views, rpcs, height_range)
-    (as :meth:`UnlabelledScene.sample` gives it) → (loss, parts)."""
+    (as :meth:`UnlabelledScene.sample` gives it) → (loss, parts). ``proposal``: (H, W) heights
+    (metres, NaN = none) stage 2 refines (:meth:`..model.TCSatMVS.forward`)."""
     v, r, h = sample
-    return selfsup_loss(model(v, r, h), v, r, h, smooth_weight, model.planes[0])
+    return selfsup_loss(model(v, r, h, proposal=proposal), v, r, h, smooth_weight, model.planes[0], weights)
 
 
-def mean_sample_loss(model, samples, smooth_weight: float = 0.02) -> float:
-    """Mean loss of ``samples`` in eval mode without gradients (the model's mode is restored)."""
+def mean_sample_loss(model, samples, smooth_weight: float = 0.02, proposals=None,
+                     weights: tuple = STAGE_WEIGHTS) -> float:
+    """Mean loss of ``samples`` in eval mode without gradients (the model's mode is restored);
+    ``proposals``: one (H, W) tensor (or None) per sample, as :func:`sample_loss` takes."""
     import numpy as np
     import torch
 
     was_training = model.training
     model.eval()
+    proposals = proposals if proposals is not None else [None] * len(samples)
     try:
         with torch.no_grad():
-            return float(np.mean([float(sample_loss(model, s, smooth_weight)[0]) for s in samples]))
+            return float(np.mean([float(sample_loss(model, s, smooth_weight, p, weights)[0])
+                                  for s, p in zip(samples, proposals)]))
     finally:
         model.train(was_training)
 

@@ -175,12 +175,16 @@ def validate(model: TCSatMVS, dataset, n: Optional[int], device: str, proposer: 
 
 
 def validate_real(model: TCSatMVS, scenes, crop_hw: tuple, device: str, n: int = 4,
-                  smooth_weight: float = 0.02) -> float:
+                  smooth_weight: float = 0.02, proposer: Optional[Proposer] = None) -> float:
     """Mean photometric loss (selfsup.py) of ``n`` fixed windows of each real scene (the same
-    windows every epoch: a seeded generator of its own)."""
+    windows every epoch: a seeded generator of its own); with ``proposer``, stage 2's alone,
+    refining its proposals."""
     rng = random.Random(12345)
     samples = [scene.sample(crop_hw, rng, device) for scene in scenes for _ in range(n)]
-    return mean_sample_loss(model, samples, smooth_weight)
+    if proposer is None:
+        return mean_sample_loss(model, samples, smooth_weight)
+    proposals = [proposal_of(proposer, v, r, h, device) for v, r, h in samples]
+    return mean_sample_loss(model, samples, smooth_weight, proposals, STAGE2_ONLY)
 
 
 def plot_curves(log: list[dict], path: str) -> None:
@@ -323,7 +327,9 @@ def _run_epoch(cfg: TrainConfig, model, opt, train_set, real, state: _State, epo
         loss.backward()
         if real:  # gradients of the two samples add up; one graph in memory at a time
             scene = state.real_rng.choice(real)
-            ss, _ = sample_loss(model, scene.sample(cfg.real_window, state.real_rng, device), cfg.smooth_weight)
+            v, r, h = sample = scene.sample(cfg.real_window, state.real_rng, device)
+            ss, _ = sample_loss(model, sample, cfg.smooth_weight, proposal_of(proposer, v, r, h, device),
+                                STAGE2_ONLY if proposer is not None else STAGE_WEIGHTS)
             (cfg.selfsup_weight * ss).backward()
             real_losses.append(float(ss.detach()))
         opt.step()
@@ -382,7 +388,7 @@ def train(cfg: TrainConfig, progress: "Optional[Progress | Callable[[float, str]
         if real:
             row["train_selfsup"] = float(np.mean(real_losses))
             row["val_photometric"] = validate_real(model, real, cfg.real_window, device,
-                                                   smooth_weight=cfg.smooth_weight)
+                                                   smooth_weight=cfg.smooth_weight, proposer=proposer)
         if val_set is not None:
             row.update({f"val_{k}": v for k, v in validate(model, val_set, cfg.val_samples, device,
                                                             proposer).items()})
