@@ -22,7 +22,7 @@ help:
 	@echo "make demo   set up, then run the RPC tools through qgis_process on a generated image"
 	@echo "make test   set up, then lint (ruff) and run the whole test suite"
 	@echo "make package   dist/tcsatmvs-<version>.zip for the QGIS plugin repository (Bandit-scanned)"
-	@echo "make setup | install | bench | bench-peer | translations | clean"
+	@echo "make setup | install | bench | bench-peer | bench-gsd | translations | clean"
 
 # Installs only what is missing, so it is cheap to run again (idempotent).
 debian-packages:

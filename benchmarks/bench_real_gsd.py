@@ -99,7 +99,8 @@ def main() -> None:
     ap.add_argument("--model", default=None, help="network weights (default: the shipped ones)")
     ap.add_argument("--methods", default="gccc,tcsatmvs",
                     help="matchers, comma-separated: gccc, tcsatmvs, tcsatmvs+adapt (the network adapted "
-                    "to the views first, --adapt iterations), tcsatmvs+gccc (the network refining GCCC's heights)")
+                    "to the views first, --adapt iterations), tcsatmvs+gccc (the network refining GCCC's heights); "
+                    "a network's METHOD@WEIGHTS runs those weights instead of --model's")
     ap.add_argument("--peers", default="cars,s2p", help="the two peers of the three-cornered hat on the oriented "
                     "views (default cars,s2p; 'none': our figures alone)")
     ap.add_argument("--adapt", type=int, default=300, help="adaptation iterations of tcsatmvs+adapt (default 300)")
@@ -123,7 +124,9 @@ def main() -> None:
     except ValueError:
         sys.exit(f"bench_real_gsd: --scales {args.scales!r} / --heights {args.heights!r}: numbers expected")
     methods = [m for m in args.methods.split(",") if m]
-    if not methods or any(m not in ("gccc", "tcsatmvs", "tcsatmvs+adapt", "tcsatmvs+gccc") for m in methods):
+    weights = {m: m.partition("@")[2] or args.model for m in methods}
+    if not methods or any(m.partition("@")[0] not in ("gccc", "tcsatmvs", "tcsatmvs+adapt", "tcsatmvs+gccc")
+                          or (m.startswith("gccc@")) for m in methods):
         sys.exit(f"bench_real_gsd: --methods {args.methods!r}: gccc, tcsatmvs, tcsatmvs+adapt and/or tcsatmvs+gccc "
                  "expected")
     if any(not 0 < s <= 1 for s in scales):
@@ -139,7 +142,7 @@ def main() -> None:
           f"{lo:g}-{hi:g} m, cells {args.cell:g} GSD; network: stage-2 planes {network.stage2_planes}, "
           f"height probe {'on' if network.probe_range else 'off'}, min confidence {network.min_confidence:g}; "
           f"peers {', '.join(peers) or 'none'}", flush=True)
-    report = {"data": args.data, "views": [Path(v).name for v in views], "model": args.model, "cell_gsd": args.cell,
+    report = {"data": args.data, "views": [Path(v).name for v in views], "weights": weights, "cell_gsd": args.cell,
               "heights": [lo, hi], "scales": []}
     with tempfile.TemporaryDirectory() as tmp:
         for f in scales:
@@ -151,19 +154,20 @@ def main() -> None:
             row = {"scale": f, "gsd_m": gsd, "cell_m": cell, "methods": {}, "peers": {}}
             dsms = {}
             for method in methods:
-                out = os.path.join(folder, f"{method}.tif")
+                out = os.path.join(folder, f"dsm_{len(dsms)}.tif")
                 t = time.perf_counter()
-                matcher = MatcherSettings(method.split("+")[0], model_path=args.model if method != "gccc" else None,
-                                          adapt_iterations=args.adapt if method.endswith("+adapt") else 0,
+                base = method.partition("@")[0]
+                matcher = MatcherSettings(base.split("+")[0], model_path=weights[method] if base != "gccc" else None,
+                                          adapt_iterations=args.adapt if base.endswith("+adapt") else 0,
                                           network=dataclasses.replace(
-                                              network, proposal="gccc" if method.endswith("+gccc") else None))
+                                              network, proposal="gccc" if base.endswith("+gccc") else None))
                 s = reconstruct_dsm(vs, out, matcher, FusionSettings(resolution=cell),
                                     OrientationSettings(height_range=(lo, hi))).to_dict()
                 dt = time.perf_counter() - t
                 r = open_raster(out)
                 cover = float(np.mean(np.isfinite(read_on_grid(r, r.grid))))
                 cons = "/".join(f"{100 * v['consistent']:.0f}" for v in s["views"])
-                print(f"  GSD {gsd:g} m (scale {f:g}), cells {cell:g} m, {method:14s}: consistent {cons} %, "
+                print(f"  GSD {gsd:g} m (scale {f:g}), cells {cell:g} m, {method}: consistent {cons} %, "
                       f"DSM coverage {100 * cover:.1f} %, {dt:.1f} s", flush=True)
                 row["methods"][method] = {"seconds": dt, "coverage": cover,
                                           "consistent": [v["consistent"] for v in s["views"]]}
@@ -182,7 +186,7 @@ def main() -> None:
                       f"{hat['nmad_cars_s2p']:.3f} m", flush=True)
                 for m, h in hat["methods"].items():
                     ref = hat["methods"].get("gccc", h)["sigma"]
-                    print(f"    {m:14s} NMAD − cars {h['nmad_cars']:.3f} m, − s2p {h['nmad_s2p']:.3f} m → own noise "
+                    print(f"    {m}: NMAD − cars {h['nmad_cars']:.3f} m, − s2p {h['nmad_s2p']:.3f} m → own noise "
                           f"{h['sigma']:.3f} m ({h['sigma'] / ref:.2f} × GCCC's; cars {h['sigma_cars']:.3f}, "
                           f"s2p {h['sigma_s2p']:.3f} m); covers {100 * h['covers_peers']:.1f} % of the peers' "
                           f"common cells; {row['methods'][m]['seconds'] / row['peers']['cars']['seconds']:.2f} × "

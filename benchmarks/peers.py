@@ -102,14 +102,14 @@ def run_cars(views: list[str], out_dir: str, resolution: float, epsg: int, heigh
 def run_s2p(views: list[str], out_dir: str, resolution: float, epsg: int,
             heights: tuple[float, float]) -> tuple[float, float, str]:
     """s2p on ``views`` (the first the reference, paired with every other; its pairs' heights
-    fused by its ``average_if_close``), the whole images, its default matcher (MGM) and
-    SIFT pointing correction, ``resolution`` m cells in EPSG ``epsg``, 2 processes, the
-    altitude range ``heights`` (m, ellipsoidal) given as ours: (wall s, peak GiB, dsm.tif)."""
+    fused by its ``average_if_close``), the whole images, its defaults otherwise (MGM, SIFT
+    pointing correction, its disparity range from SIFT matches widened by the RPCs' altitudes:
+    ``heights`` is not used), ``resolution`` m cells in EPSG ``epsg``, 2 processes:
+    (wall s, peak GiB, dsm.tif)."""
     out = os.path.join(out_dir, "s2p")
     config = {"out_dir": out, "temporary_dir": os.path.join(out_dir, "s2p_tmp"),
               "images": [{"img": v} for v in views], "full_img": True, "dsm_resolution": resolution,
-              "out_crs": f"epsg:{epsg}", "max_processes": 2, "alt_min": float(heights[0]),
-              "alt_max": float(heights[1])}
+              "out_crs": f"epsg:{epsg}", "max_processes": 2}
     cfg = os.path.join(out_dir, "s2p.json")
     Path(cfg).write_text(json.dumps(config, indent=2))
     env = dict(os.environ, OMP_NUM_THREADS="1")
