@@ -11,7 +11,11 @@ matchers' differences, not the orientation's.
 
 Without a reference DSM, each DSM's own noise comes from the three-cornered hat over it and the
 two peers (σ²_a = (N²_ab + N²_ac − N²_bc) / 2, N the pairwise NMAD), all NMADs over the cells
-where every DSM of that GSD has a height, on CARS's grid. Also printed: the share of each view's
+where every DSM of that GSD has a height, on CARS's grid. Block-averaged views blunt the peers as
+much as ours, and their errors grow together (at 2 m CARS and s2p lie 5.6 m NMAD apart, more than
+either from ours, and the hat has no solution), so each coarser GSD is also scored against the
+peers on the views as delivered (scale 1, run whether asked or not; a finer and independent
+pair). Also printed: the share of each view's
 pixels that pass our cross-view consistency check, our DSM's coverage of the cells the peers
 share, and the times. ``--json`` keeps every figure.
 """
@@ -43,6 +47,7 @@ from tcsatmvs.engine.pipeline import (  # noqa: E402
     OrientationSettings,
     reconstruct_dsm,
 )
+from tcsatmvs.engine.rpc.geodesy import utm_epsg  # noqa: E402
 from tcsatmvs.engine.rpc.model import RPCModel  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -111,6 +116,8 @@ def main() -> None:
     ap.add_argument("--no-probe", action="store_true", help="network: search the given range as it is, "
                     "without the reduced-resolution GCCC probe of the tile's heights (NetworkSettings.probe_range)")
     ap.add_argument("--json", help="write every figure to this JSON file")
+    ap.add_argument("--peer-cache", help="folder keeping the peers' DSMs (and times) of each scale: a later run "
+                    "with the same data, scales and cells reuses them instead of running the peers again")
     args = ap.parse_args()
     views = sorted(str(p) for p in Path(args.data).glob("img_*.tif"))
     if len(views) < 2:
@@ -132,6 +139,11 @@ def main() -> None:
     if any(not 0 < s <= 1 for s in scales):
         sys.exit(f"bench_real_gsd: --scales must lie in (0, 1], got {args.scales}")
     peers = [] if args.peers == "none" else [p for p in args.peers.split(",") if p]
+    asked = set(scales)
+    if peers:  # the peers on the views as delivered come first: every coarser GSD is scored against them too
+        scales = sorted(asked | {1.0}, reverse=True)
+    centre = RPCModel.from_file(views[0])
+    epsg = utm_epsg(centre.long_off, centre.lat_off)
     if peers and (sorted(peers) != ["cars", "s2p"]):
         sys.exit(f"bench_real_gsd: --peers {args.peers!r}: cars,s2p or none expected")
     missing = [p for p in peers if not peer_ready(p)]
@@ -144,6 +156,7 @@ def main() -> None:
           f"peers {', '.join(peers) or 'none'}", flush=True)
     report = {"data": args.data, "views": [Path(v).name for v in views], "weights": weights, "cell_gsd": args.cell,
               "heights": [lo, hi], "scales": []}
+    full = {}
     with tempfile.TemporaryDirectory() as tmp:
         for f in scales:
             folder = os.path.join(tmp, f"scale_{f:g}")
@@ -153,7 +166,7 @@ def main() -> None:
             cell = args.cell * gsd
             row = {"scale": f, "gsd_m": gsd, "cell_m": cell, "methods": {}, "peers": {}}
             dsms = {}
-            for method in methods:
+            for method in (methods if f in asked else []):
                 out = os.path.join(folder, f"dsm_{len(dsms)}.tif")
                 t = time.perf_counter()
                 base = method.partition("@")[0]
@@ -172,25 +185,41 @@ def main() -> None:
                 row["methods"][method] = {"seconds": dt, "coverage": cover,
                                           "consistent": [v["consistent"] for v in s["views"]]}
                 dsms[method] = out
-                epsg = int(s["crs"].split(":")[1])
+                epsg = int(s["crs"].split(":")[1])  # the peers write in our DSM's CRS
             if peers:
                 oriented = oriented_views(vs, os.path.join(folder, "oriented"))
                 found = {}
                 for p in peers:
+                    cached = Path(args.peer_cache, f"scale_{f:g}_cell_{args.cell:g}", p) if args.peer_cache else None
+                    if cached is not None and (cached / "dsm.tif").exists():
+                        found[p] = str(cached / "dsm.tif")
+                        row["peers"][p] = json.loads((cached / "run.json").read_text())
+                        print(f"  GSD {gsd:g} m: {p}'s DSM from {cached} (its run took "
+                              f"{row['peers'][p]['seconds']:.1f} s)", flush=True)
+                        continue
                     t_p, m_p, found[p] = run_peer(p, oriented, os.path.join(folder, p), cell, epsg, (lo, hi))
                     row["peers"][p] = {"seconds": t_p, "peak_gib": m_p}
                     print(f"  GSD {gsd:g} m: {p} on the oriented views {t_p:.1f} s, {m_p:.2f} GiB", flush=True)
-                hat = noise_table(dsms, found, found["cars"])
-                row["hat"] = hat
-                print(f"  GSD {gsd:g} m, over the {hat['cells']} cells every DSM covers: NMAD cars − s2p "
-                      f"{hat['nmad_cars_s2p']:.3f} m", flush=True)
-                for m, h in hat["methods"].items():
-                    ref = hat["methods"].get("gccc", h)["sigma"]
-                    print(f"    {m}: NMAD − cars {h['nmad_cars']:.3f} m, − s2p {h['nmad_s2p']:.3f} m → own noise "
-                          f"{h['sigma']:.3f} m ({h['sigma'] / ref:.2f} × GCCC's; cars {h['sigma_cars']:.3f}, "
-                          f"s2p {h['sigma_s2p']:.3f} m); covers {100 * h['covers_peers']:.1f} % of the peers' "
-                          f"common cells; {row['methods'][m]['seconds'] / row['peers']['cars']['seconds']:.2f} × "
-                          "CARS's time", flush=True)
+                    if cached is not None:
+                        cached.mkdir(parents=True, exist_ok=True)
+                        gdal.Translate(str(cached / "dsm.tif"), found[p])
+                        (cached / "run.json").write_text(json.dumps(row["peers"][p]))
+                if f == 1:
+                    full = found
+                tables = [("hat", f"the peers at {gsd:g} m", found)] if dsms else []
+                if f != 1:
+                    tables.append(("hat_full", f"the peers at {args.gsd:g} m (the views as delivered)", full))
+                for key, label, pd in tables:
+                    hat = row[key] = noise_table(dsms, pd, pd["cars"])
+                    print(f"  GSD {gsd:g} m against {label}, over the {hat['cells']} cells every DSM covers: "
+                          f"NMAD cars − s2p {hat['nmad_cars_s2p']:.3f} m", flush=True)
+                    for m, h in hat["methods"].items():
+                        ref = hat["methods"].get("gccc", h)["sigma"]
+                        print(f"    {m}: NMAD − cars {h['nmad_cars']:.3f} m, − s2p {h['nmad_s2p']:.3f} m → own noise "
+                              f"{h['sigma']:.3f} m ({h['sigma'] / ref:.2f} × GCCC's; cars {h['sigma_cars']:.3f}, "
+                              f"s2p {h['sigma_s2p']:.3f} m); covers {100 * h['covers_peers']:.1f} % of the peers' "
+                              f"common cells; {row['methods'][m]['seconds'] / row['peers']['cars']['seconds']:.2f}"
+                              " × CARS's time", flush=True)
             report["scales"].append(row)
     if args.json:
         Path(args.json).write_text(json.dumps(report, indent=2))
