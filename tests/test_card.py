@@ -12,7 +12,7 @@ def test_the_shipped_card_reads_and_names_its_weights():
     card = read_card(card_path(SHIPPED))
     assert card.weights == "tcsatmvs_synthetic.pt"
     assert card.recommended_default is False
-    assert card.default_from_gsd_m == 1.0 and card.adapted_default_from_gsd_m == 0.45
+    assert card.default_from_gsd_m == 2.0 and card.adapted_default_from_gsd_m == 0.45
 
 
 def test_the_rules():

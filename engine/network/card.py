@@ -3,7 +3,7 @@
 A card is the JSON file beside the weights (``NAME.json`` for ``NAME.pt``)::
 
     {"format": "tcsatmvs-card", "version": 1, "weights": "NAME.pt",
-     "default": {"recommended": false, "from_gsd_m": 1.0, "adapted_from_gsd_m": 0.45}, ...}
+     "default": {"recommended": false, "from_gsd_m": 2.0, "adapted_from_gsd_m": 0.45}, ...}
 
 The rules say where the pipeline's automatic matcher takes the network: everywhere when
 ``recommended``, else for views whose ground sampling distance is at least ``from_gsd_m``
