@@ -24,14 +24,11 @@ from _package import import_package  # noqa: E402
 
 import_package()
 from tcsatmvs.engine.accuracy import EvaluationSettings, evaluate_dsm  # noqa: E402
-from tcsatmvs.engine.pipeline import (  # noqa: E402
-    FusionSettings,
-    MatcherSettings,
-    NetworkSettings,
-    OrientationSettings,
-    reconstruct_dsm,
-)
+from tcsatmvs.engine.pipeline import FusionSettings, OrientationSettings, reconstruct_dsm  # noqa: E402
 from tcsatmvs.engine.synthetic import make_scene  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from matcher_specs import matcher_settings, parse_methods  # noqa: E402
 
 METHODS = ("gccc", "tcsatmvs", "tcsatmvs+gccc")
 
@@ -59,10 +56,7 @@ def main() -> None:
     ap.add_argument("--json", help="write every figure to this JSON file")
     args = ap.parse_args()
     scenes = [parse_scene(s) for s in args.scenes.split(",") if s]
-    methods = [m for m in args.methods.split(",") if m]
-    bad = [m for m in methods if m.partition("@")[0] not in METHODS or m.startswith("gccc@")]
-    if bad or not methods:
-        sys.exit(f"bench_matchers_synthetic: --methods {args.methods!r}: {', '.join(METHODS)} expected")
+    methods = parse_methods(args.methods, "bench_matchers_synthetic", METHODS)
     report = []
     with tempfile.TemporaryDirectory() as tmp:
         for seed, gsd, realism in scenes:
@@ -77,12 +71,10 @@ def main() -> None:
                   f"{heights[1]:.0f} m", flush=True)
             rows = {}
             for method in methods:
-                base, _, weights = method.partition("@")
                 out = os.path.join(tmp, f"dsm_{seed}_{len(rows)}.tif")
-                matcher = MatcherSettings(base.split("+")[0], model_path=weights or None,
-                                          network=NetworkSettings(proposal="gccc" if base.endswith("+gccc") else None))
                 t = time.perf_counter()
-                reconstruct_dsm(views, out, matcher, FusionSettings(), OrientationSettings(height_range=heights))
+                reconstruct_dsm(views, out, matcher_settings(method), FusionSettings(),
+                                OrientationSettings(height_range=heights))
                 dt = time.perf_counter() - t
                 s = evaluate_dsm(out, str(folder / "dsm.tif"), EvaluationSettings(
                     coregister=False, reference_resampling="bilinear", region=str(folder / "coverage.tif"),

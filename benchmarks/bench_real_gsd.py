@@ -22,7 +22,6 @@ share, and the times. ``--json`` keeps every figure.
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import json
 import os
 import sys
@@ -40,17 +39,12 @@ import_package()
 from osgeo import gdal  # noqa: E402
 
 from tcsatmvs.engine.accuracy.grids import open_raster, read_on_grid  # noqa: E402
-from tcsatmvs.engine.pipeline import (  # noqa: E402
-    FusionSettings,
-    MatcherSettings,
-    NetworkSettings,
-    OrientationSettings,
-    reconstruct_dsm,
-)
+from tcsatmvs.engine.pipeline import FusionSettings, NetworkSettings, OrientationSettings, reconstruct_dsm  # noqa: E402
 from tcsatmvs.engine.rpc.geodesy import utm_epsg  # noqa: E402
 from tcsatmvs.engine.rpc.model import RPCModel  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from matcher_specs import matcher_settings, parse_methods, weights_of  # noqa: E402
 from peers import nmad, on_one_grid, oriented_views, peer_ready, run_peer, three_cornered_hat  # noqa: E402
 
 gdal.UseExceptions()
@@ -78,7 +72,7 @@ def noise_table(ours: dict[str, str], peers: dict[str, str], grid_of: str) -> di
     grids = on_one_grid({**ours, **peers}, grid_of)
     ok = np.logical_and.reduce([np.isfinite(v) for v in grids.values()])
     both = np.logical_and.reduce([np.isfinite(grids[k]) for k in peers])
-    (pa, a), (pb, b) = list(peers.items())
+    pa, pb = peers
     n_peers = nmad(grids[pa], grids[pb], ok)
     out = {"cells": int(ok.sum()), f"nmad_{pa}_{pb}": n_peers, "methods": {}}
     for m in ours:
@@ -88,6 +82,21 @@ def noise_table(ours: dict[str, str], peers: dict[str, str], grid_of: str) -> di
                              f"sigma_{pb}": three_cornered_hat(nb, n_peers, na),
                              "covers_peers": float(np.isfinite(grids[m][both]).mean()) if both.any() else float("nan")}
     return out
+
+
+def peer_dsm(peer: str, views: list[str], folder: str, cell: float, epsg: int, heights: tuple[float, float],
+             cache: "Path | None") -> tuple[str, dict]:
+    """(DSM path, {seconds, peak_gib}) of ``peer`` on ``views``: from ``cache`` (a folder) when it
+    holds them, else run in ``folder`` and, with a ``cache``, kept there."""
+    if cache is not None and (cache / "dsm.tif").exists():
+        return str(cache / "dsm.tif"), json.loads((cache / "run.json").read_text())
+    t, peak, dsm = run_peer(peer, views, folder, cell, epsg, heights)
+    run = {"seconds": t, "peak_gib": peak}
+    if cache is not None:
+        cache.mkdir(parents=True, exist_ok=True)
+        gdal.Translate(str(cache / "dsm.tif"), dsm)
+        (cache / "run.json").write_text(json.dumps(run))
+    return dsm, run
 
 
 def main() -> None:
@@ -130,12 +139,7 @@ def main() -> None:
         lo, hi = (float(v) for v in args.heights.split(","))
     except ValueError:
         sys.exit(f"bench_real_gsd: --scales {args.scales!r} / --heights {args.heights!r}: numbers expected")
-    methods = [m for m in args.methods.split(",") if m]
-    weights = {m: m.partition("@")[2] or args.model for m in methods}
-    if not methods or any(m.partition("@")[0] not in ("gccc", "tcsatmvs", "tcsatmvs+adapt", "tcsatmvs+gccc")
-                          or (m.startswith("gccc@")) for m in methods):
-        sys.exit(f"bench_real_gsd: --methods {args.methods!r}: gccc, tcsatmvs, tcsatmvs+adapt and/or tcsatmvs+gccc "
-                 "expected")
+    methods = parse_methods(args.methods, "bench_real_gsd")
     if any(not 0 < s <= 1 for s in scales):
         sys.exit(f"bench_real_gsd: --scales must lie in (0, 1], got {args.scales}")
     peers = [] if args.peers == "none" else [p for p in args.peers.split(",") if p]
@@ -154,7 +158,8 @@ def main() -> None:
           f"{lo:g}-{hi:g} m, cells {args.cell:g} GSD; network: stage-2 planes {network.stage2_planes}, "
           f"height probe {'on' if network.probe_range else 'off'}, min confidence {network.min_confidence:g}; "
           f"peers {', '.join(peers) or 'none'}", flush=True)
-    report = {"data": args.data, "views": [Path(v).name for v in views], "weights": weights, "cell_gsd": args.cell,
+    report = {"data": args.data, "views": [Path(v).name for v in views], "cell_gsd": args.cell,
+              "weights": {m: weights_of(m, args.model) for m in methods},
               "heights": [lo, hi], "scales": []}
     full = {}
     with tempfile.TemporaryDirectory() as tmp:
@@ -169,11 +174,7 @@ def main() -> None:
             for method in (methods if f in asked else []):
                 out = os.path.join(folder, f"dsm_{len(dsms)}.tif")
                 t = time.perf_counter()
-                base = method.partition("@")[0]
-                matcher = MatcherSettings(base.split("+")[0], model_path=weights[method] if base != "gccc" else None,
-                                          adapt_iterations=args.adapt if base.endswith("+adapt") else 0,
-                                          network=dataclasses.replace(
-                                              network, proposal="gccc" if base.endswith("+gccc") else None))
+                matcher = matcher_settings(method, args.model, network, args.adapt)
                 s = reconstruct_dsm(vs, out, matcher, FusionSettings(resolution=cell),
                                     OrientationSettings(height_range=(lo, hi))).to_dict()
                 dt = time.perf_counter() - t
@@ -190,20 +191,13 @@ def main() -> None:
                 oriented = oriented_views(vs, os.path.join(folder, "oriented"))
                 found = {}
                 for p in peers:
-                    cached = Path(args.peer_cache, f"scale_{f:g}_cell_{args.cell:g}", p) if args.peer_cache else None
-                    if cached is not None and (cached / "dsm.tif").exists():
-                        found[p] = str(cached / "dsm.tif")
-                        row["peers"][p] = json.loads((cached / "run.json").read_text())
-                        print(f"  GSD {gsd:g} m: {p}'s DSM from {cached} (its run took "
-                              f"{row['peers'][p]['seconds']:.1f} s)", flush=True)
-                        continue
-                    t_p, m_p, found[p] = run_peer(p, oriented, os.path.join(folder, p), cell, epsg, (lo, hi))
-                    row["peers"][p] = {"seconds": t_p, "peak_gib": m_p}
-                    print(f"  GSD {gsd:g} m: {p} on the oriented views {t_p:.1f} s, {m_p:.2f} GiB", flush=True)
-                    if cached is not None:
-                        cached.mkdir(parents=True, exist_ok=True)
-                        gdal.Translate(str(cached / "dsm.tif"), found[p])
-                        (cached / "run.json").write_text(json.dumps(row["peers"][p]))
+                    cache = Path(args.peer_cache, f"scale_{f:g}_cell_{args.cell:g}", p) if args.peer_cache else None
+                    reused = cache is not None and (cache / "dsm.tif").exists()
+                    found[p], run = peer_dsm(p, oriented, os.path.join(folder, p), cell, epsg, (lo, hi), cache)
+                    row["peers"][p] = run
+                    print(f"  GSD {gsd:g} m: {p}'s DSM from {cache} (its run took {run['seconds']:.1f} s)" if reused
+                          else f"  GSD {gsd:g} m: {p} on the oriented views {run['seconds']:.1f} s, "
+                          f"{run['peak_gib']:.2f} GiB", flush=True)
                 if f == 1:
                     full = found
                 tables = [("hat", f"the peers at {gsd:g} m", found)] if dsms else []

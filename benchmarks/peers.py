@@ -13,6 +13,7 @@ views into each one's own noise.
 """
 from __future__ import annotations
 
+import functools
 import json
 import math
 import os
@@ -28,7 +29,9 @@ CARS = ROOT / ".cars-venv" / "bin" / "cars"
 S2P = ROOT / ".s2p-venv" / "bin" / "s2p"
 
 
+@functools.cache
 def _engine() -> None:
+    """Import the checkout as ``tcsatmvs`` (once: the helpers below call it on every use)."""
     sys.path.insert(0, str(ROOT / "scripts"))
     from _package import import_package
 
@@ -99,13 +102,11 @@ def run_cars(views: list[str], out_dir: str, resolution: float, epsg: int, heigh
     return wall, peak, str(found[0])
 
 
-def run_s2p(views: list[str], out_dir: str, resolution: float, epsg: int,
-            heights: tuple[float, float]) -> tuple[float, float, str]:
+def run_s2p(views: list[str], out_dir: str, resolution: float, epsg: int) -> tuple[float, float, str]:
     """s2p on ``views`` (the first the reference, paired with every other; its pairs' heights
     fused by its ``average_if_close``), the whole images, its defaults otherwise (MGM, SIFT
-    pointing correction, its disparity range from SIFT matches widened by the RPCs' altitudes:
-    ``heights`` is not used), ``resolution`` m cells in EPSG ``epsg``, 2 processes:
-    (wall s, peak GiB, dsm.tif)."""
+    pointing correction, its disparity range from SIFT matches widened by the RPCs' altitudes),
+    ``resolution`` m cells in EPSG ``epsg``, 2 processes: (wall s, peak GiB, dsm.tif)."""
     out = os.path.join(out_dir, "s2p")
     config = {"out_dir": out, "temporary_dir": os.path.join(out_dir, "s2p_tmp"),
               "images": [{"img": v} for v in views], "full_img": True, "dsm_resolution": resolution,
@@ -122,12 +123,13 @@ def run_s2p(views: list[str], out_dir: str, resolution: float, epsg: int,
 
 def run_peer(name: str, views: list[str], out_dir: str, resolution: float, epsg: int,
              heights: tuple[float, float]) -> tuple[float, float, str]:
-    """``run_cars`` (flat initial elevation at the range's middle) or ``run_s2p`` by name."""
+    """``run_cars`` (flat initial elevation at the middle of ``heights``, metres) or ``run_s2p``
+    (its own range) by name."""
     os.makedirs(out_dir, exist_ok=True)
     if name == "cars":
         return run_cars(views, out_dir, resolution, epsg, 0.5 * (heights[0] + heights[1]))
     if name == "s2p":
-        return run_s2p(views, out_dir, resolution, epsg, heights)
+        return run_s2p(views, out_dir, resolution, epsg)
     raise ValueError(f"unknown peer {name!r}: cars or s2p")
 
 
@@ -153,17 +155,13 @@ def on_grid_of(dsm: str, peer: str) -> tuple[np.ndarray, np.ndarray]:
     return read_on_grid(open_raster(dsm), p.grid, "near"), read_on_grid(p, p.grid)
 
 
-def difference(a: str, b: str, within: "np.ndarray | None" = None) -> tuple[float, float, int]:
-    """(median, NMAD, cells) of DSM ``a`` − DSM ``b`` where both are valid (and ``within``, a
-    boolean array on ``b``'s grid, holds), on ``b``'s grid; NMAD = 1.4826 × median |d − median|."""
+def difference(a: str, b: str) -> tuple[float, float, int]:
+    """(median, NMAD, cells) of DSM ``a`` − DSM ``b`` where both are valid, on ``b``'s grid."""
     mine, theirs = on_grid_of(a, b)
-    d = mine - theirs
-    ok = np.isfinite(d) if within is None else np.isfinite(d) & within
-    d = d[ok]
-    if not d.size:
+    ok = np.isfinite(mine - theirs)
+    if not ok.any():
         return math.nan, math.nan, 0
-    med = float(np.median(d))
-    return med, float(1.4826 * np.median(np.abs(d - med))), int(d.size)
+    return float(np.median((mine - theirs)[ok])), nmad(mine, theirs, ok), int(ok.sum())
 
 
 def on_one_grid(dsms: dict[str, str], grid_of: str) -> dict[str, np.ndarray]:

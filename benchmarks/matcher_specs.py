@@ -1,0 +1,43 @@
+"""The benchmarks' names for our matchers: METHOD[@WEIGHTS] → :class:`MatcherSettings`.
+
+``gccc``, ``tcsatmvs``, ``tcsatmvs+adapt`` (the network adapted to the views first) and
+``tcsatmvs+gccc`` (the network refining GCCC's heights, ``NetworkSettings(proposal="gccc")``);
+a network's ``METHOD@WEIGHTS`` runs that weights file. Import after ``import_package()``.
+"""
+from __future__ import annotations
+
+import dataclasses
+import sys
+from typing import Optional
+
+from tcsatmvs.engine.pipeline import MatcherSettings, NetworkSettings
+
+METHODS = ("gccc", "tcsatmvs", "tcsatmvs+adapt", "tcsatmvs+gccc")
+
+
+def parse_methods(text: str, prog: str, allowed: tuple = METHODS) -> list[str]:
+    """The comma-separated methods of ``text``; exits naming ``prog`` and the allowed ones when
+    one is unknown, GCCC is given weights, or none is given."""
+    methods = [m for m in text.split(",") if m]
+    if not methods or any(m.partition("@")[0] not in allowed or m.startswith("gccc@") for m in methods):
+        sys.exit(f"{prog}: --methods {text!r}: {', '.join(allowed)} expected (a network's METHOD@WEIGHTS too)")
+    return methods
+
+
+def weights_of(method: str, model: Optional[str] = None) -> Optional[str]:
+    """The weights file ``method`` runs: its @WEIGHTS, else ``model`` (None: the shipped ones);
+    None for GCCC."""
+    base, _, weights = method.partition("@")
+    return None if base == "gccc" else (weights or model)
+
+
+def matcher_settings(method: str, model: Optional[str] = None, network: Optional[NetworkSettings] = None,
+                     adapt: int = 0) -> MatcherSettings:
+    """The settings of ``method`` (``model``: the weights without @WEIGHTS; ``network``: the
+    network's inference settings, its proposal set by the method; ``adapt``: iterations of
+    ``tcsatmvs+adapt``)."""
+    base = method.partition("@")[0]
+    network = dataclasses.replace(network or NetworkSettings(),
+                                  proposal="gccc" if base.endswith("+gccc") else None)
+    return MatcherSettings(base.split("+")[0], model_path=weights_of(method, model),
+                           adapt_iterations=adapt if base.endswith("+adapt") else 0, network=network)
