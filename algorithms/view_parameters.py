@@ -24,10 +24,12 @@ from ..engine.pipeline.settings import ADJUSTMENTS as ENGINE_ADJUSTMENTS
 from ..engine.pipeline.settings import MatcherSettings, OrientationSettings, RunSettings
 from ..engine.pipeline.tiled_matching import TILE_HW
 
-#: enum order is stable: 0 = GCCC, 1 = TC-SatMVS, 2 = automatic (the engine's names below)
+#: enum order is stable: 0 = GCCC, 1 = TC-SatMVS, 2 = automatic, 3 = the network refining GCCC
+#: (the engine's names below)
 METHODS = ("GCCC (classical, no weights)", "TC-SatMVS (network)",
-           "Automatic (the better matcher for the views' ground sampling distance)")
-ENGINE_METHODS = (*MATCHERS, "auto")
+           "Automatic (the better matcher for the views' ground sampling distance)",
+           "TC-SatMVS refining GCCC (the network searches around GCCC's heights; both averaged)")
+ENGINE_METHODS = ("gccc", "tcsatmvs", "auto", "tcsatmvs+gccc")
 DEVICES = ("auto", "cpu", "cuda")
 #: the labels of the engine's ADJUSTMENTS ("none", "shift", "affine"), in its order
 ADJUSTMENTS = ("None (the RPCs as delivered)", "Shift (tie points, 2 parameters a view)",
@@ -63,16 +65,26 @@ def read_inputs_parameter(alg, parameters, context) -> list[str]:
 
 
 def method_help(alg) -> str:
-    """METHOD's help, with the GSDs from which the shipped weights' card takes the network."""
+    """METHOD's help, with the GSDs from which the shipped weights' card takes each network."""
     card = shipped_card()
-    if card is not None and not card.recommended_default and card.default_from_gsd_m is not None \
-            and card.adapted_default_from_gsd_m is not None:
-        return alg.tr(
-            "Automatic: TC-SatMVS where the shipped weights' card takes it for the reference view's ground "
-            "sampling distance (from {} m, or {} m when the network is adapted to the views), else GCCC.").format(
-            f"{card.default_from_gsd_m:g}", f"{card.adapted_default_from_gsd_m:g}")
-    return alg.tr("Automatic: the matcher the shipped weights' card takes for the reference view's ground "
-                  "sampling distance.")
+    if card is None or card.recommended_default:
+        return alg.tr("Automatic: the matcher the shipped weights' card takes for the reference view's ground "
+                      "sampling distance.")
+    rules = []
+    if card.refine_from_gsd_m is not None:
+        rules.append(alg.tr("TC-SatMVS refining GCCC from {} m GSD").format(f"{card.refine_from_gsd_m:g}"))
+    if card.default_from_gsd_m is not None and card.refine_from_gsd_m is None:
+        rules.append(alg.tr("TC-SatMVS from {} m").format(f"{card.default_from_gsd_m:g}"))
+    if card.adapted_default_from_gsd_m is not None:
+        rules.append(alg.tr("TC-SatMVS adapted to the views from {} m when adaptation iterations are given").format(
+            f"{card.adapted_default_from_gsd_m:g}"))
+    text = alg.tr("Automatic, by the shipped weights' card for the reference view's ground sampling distance: "
+                  "{}; else GCCC.").format("; ".join(rules) or alg.tr("no rule"))
+    if card.refine_from_gsd_m is not None:
+        text += alg.tr(" Refining: GCCC's height of each pixel is the centre of the network's fine search, and "
+                       "the output height {:g} × GCCC's + {:g} × the network's.").format(
+            card.refine_proposal_weight, 1 - card.refine_proposal_weight)
+    return text
 
 
 def add_view_parameters(alg) -> None:

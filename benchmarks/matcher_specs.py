@@ -1,7 +1,8 @@
 """The benchmarks' names for our matchers: METHOD[@WEIGHTS] → :class:`MatcherSettings`.
 
 ``gccc``, ``tcsatmvs``, ``tcsatmvs+adapt`` (the network adapted to the views first) and
-``tcsatmvs+gccc`` (the network refining GCCC's heights, ``NetworkSettings(proposal="gccc")``);
+``tcsatmvs+gccc`` (the network refining GCCC's heights, ``NetworkSettings(proposal="gccc")``),
+``tcsatmvs+gccc+blend`` (idem, the mean of GCCC's and the network's heights, ``proposal_weight=0.5``);
 a network's ``METHOD@WEIGHTS`` runs that weights file. Import after ``import_package()``.
 """
 from __future__ import annotations
@@ -12,7 +13,7 @@ from typing import Optional
 
 from tcsatmvs.engine.pipeline import MatcherSettings, NetworkSettings
 
-METHODS = ("gccc", "tcsatmvs", "tcsatmvs+adapt", "tcsatmvs+gccc")
+METHODS = ("gccc", "tcsatmvs", "tcsatmvs+adapt", "tcsatmvs+gccc", "tcsatmvs+gccc+blend")
 
 
 def parse_methods(text: str, prog: str, allowed: tuple = METHODS) -> list[str]:
@@ -37,7 +38,8 @@ def matcher_settings(method: str, model: Optional[str] = None, network: Optional
     network's inference settings, its proposal set by the method; ``adapt``: iterations of
     ``tcsatmvs+adapt``)."""
     base = method.partition("@")[0]
-    network = dataclasses.replace(network or NetworkSettings(),
-                                  proposal="gccc" if base.endswith("+gccc") else None)
-    return MatcherSettings(base.split("+")[0], model_path=weights_of(method, model),
+    parts = base.split("+")
+    network = dataclasses.replace(network or NetworkSettings(), proposal="gccc" if "gccc" in parts[1:] else None,
+                                  proposal_weight=0.5 if "blend" in parts[1:] else 0.0)
+    return MatcherSettings(parts[0], model_path=weights_of(method, model),
                            adapt_iterations=adapt if base.endswith("+adapt") else 0, network=network)

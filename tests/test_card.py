@@ -23,6 +23,19 @@ def test_the_rules():
     assert not ModelCard("w.pt").network_is_default(5.0)
     # no adapted threshold: the plain one applies to an adapted network too
     assert not ModelCard("w.pt", default_from_gsd_m=1.0).network_is_default(0.5, adapted=True)
+    refine = ModelCard("w.pt", refine_from_gsd_m=0.0)
+    assert [refine.refinement_is_default(g) for g in (0.3, 2.0, None)] == [True, True, False]
+    assert not refine.refinement_is_default(0.5, adapted=True)  # adaptation fine-tunes the two stages
+    assert not ModelCard("w.pt", refine_from_gsd_m=1.0).refinement_is_default(0.5)
+    assert not ModelCard("w.pt").refinement_is_default(0.5)
+
+
+def test_the_refine_rule_reads(tmp_path):
+    path = tmp_path / "w.json"
+    path.write_text(json.dumps({"format": "tcsatmvs-card", "version": 1, "weights": "w.pt", "default": {
+        "refine": {"from_gsd_m": 0, "proposal_weight": 0.5, "weights": "w_refine.pt"}}}))
+    assert read_card(str(path)) == ModelCard("w.pt", refine_from_gsd_m=0.0, refine_proposal_weight=0.5,
+                                             refine_weights="w_refine.pt")
 
 
 @pytest.mark.parametrize("content, message", [
@@ -34,6 +47,14 @@ def test_the_rules():
     ('{"format": "tcsatmvs-card", "version": 1, "default": {"from_gsd_m": -1}}', "default.from_gsd_m"),
     ('{"format": "tcsatmvs-card", "version": 1, "default": {"adapted_from_gsd_m": true}}',
      "default.adapted_from_gsd_m"),
+    ('{"format": "tcsatmvs-card", "version": 1, "default": {"refine": 1}}', "default.refine must be an object"),
+    ('{"format": "tcsatmvs-card", "version": 1, "default": {"refine": {}}}', "default.refine.from_gsd_m is missing"),
+    ('{"format": "tcsatmvs-card", "version": 1, "default": {"refine": {"from_gsd_m": -1}}}',
+     "default.refine.from_gsd_m must be a number of metres ≥ 0"),
+    ('{"format": "tcsatmvs-card", "version": 1, "default": {"refine": {"from_gsd_m": 0, "proposal_weight": 2}}}',
+     r"default.refine.proposal_weight must lie in \[0, 1\]"),
+    ('{"format": "tcsatmvs-card", "version": 1, "default": {"refine": {"from_gsd_m": 0, "weights": "../x.pt"}}}',
+     "default.refine.weights must be a .pt file name beside the card"),
 ])
 def test_a_malformed_card_is_named(tmp_path, content, message):
     path = tmp_path / "w.json"

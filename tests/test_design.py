@@ -122,6 +122,10 @@ def test_network_settings_are_frozen_and_checked():
         engine.NetworkSettings(stage2_planes=1)
     with pytest.raises(PipelineError, match="min_confidence"):
         engine.NetworkSettings(min_confidence=1.5)
+    with pytest.raises(PipelineError, match="proposal_weight must lie"):
+        engine.NetworkSettings(proposal="gccc", proposal_weight=1.5)
+    with pytest.raises(PipelineError, match="needs a proposal"):
+        engine.NetworkSettings(proposal_weight=0.5)
     from tcsatmvs.engine.pipeline.matchers import ADAPT, SIGMA, WEIGHTS, capabilities, methods_with
 
     assert capabilities("tcsatmvs") == {ADAPT, WEIGHTS, SIGMA} and capabilities("gccc") == frozenset()

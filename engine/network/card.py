@@ -7,7 +7,12 @@ A card is the JSON file beside the weights (``NAME.json`` for ``NAME.pt``)::
 
 The rules say where the pipeline's automatic matcher takes the network: everywhere when
 ``recommended``, else for views whose ground sampling distance is at least ``from_gsd_m``
-metres, or ``adapted_from_gsd_m`` when the network is adapted to the views first. The card's
+metres, or ``adapted_from_gsd_m`` when the network is adapted to the views first. An optional
+``"refine": {"from_gsd_m": 0.0, "proposal_weight": 0.5, "weights": "NAME_refine.pt"}`` says
+from which GSD the automatic matcher (not adapted) takes the network refining GCCC's heights
+instead (the ``tcsatmvs+gccc`` matcher: stage 2 searching around GCCC's proposals, the output
+``proposal_weight`` · GCCC's height + (1 − ``proposal_weight``) · the network's), with which
+weights (a file beside the card; absent: the card's own). The card's
 other keys (training time, validation figures) are information; the prose that explains the
 rules lives in ``models/README.md``. Reading a card needs no torch.
 """
@@ -32,6 +37,16 @@ class ModelCard:
     recommended_default: bool = False
     default_from_gsd_m: Optional[float] = None
     adapted_default_from_gsd_m: Optional[float] = None
+    refine_from_gsd_m: Optional[float] = None
+    refine_proposal_weight: float = 0.0
+    refine_weights: Optional[str] = None
+
+    def refinement_is_default(self, gsd: Optional[float], adapted: bool = False) -> bool:
+        """True when the automatic matcher should take the network refining GCCC's heights for
+        views of ground sampling distance ``gsd`` (m; None = unknown: never) not adapted first
+        (adaptation fine-tunes the paper's two stages, not the refinement)."""
+        return (not adapted and gsd is not None and self.refine_from_gsd_m is not None
+                and gsd >= self.refine_from_gsd_m)
 
     def network_is_default(self, gsd: Optional[float], adapted: bool = False) -> bool:
         """True when the automatic matcher should take the network for views of ground sampling
@@ -44,13 +59,34 @@ class ModelCard:
         return gsd is not None and threshold is not None and gsd >= threshold
 
 
-def _gsd(rules: dict, key: str, path: str) -> Optional[float]:
+def _gsd(rules: dict, key: str, path: str, prefix: str = "default", lowest_ok: bool = False) -> Optional[float]:
     value = rules.get(key)
     if value is None:
         return None
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not value > 0:
-        raise ModelError(f"{path}: default.{key} must be a positive number of metres, got {value!r}")
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not (value >= 0 if lowest_ok else value > 0):
+        kind = "a number of metres ≥ 0" if lowest_ok else "a positive number of metres"
+        raise ModelError(f"{path}: {prefix}.{key} must be {kind}, got {value!r}")
     return float(value)
+
+
+def _refine(rules: dict, path: str) -> dict:
+    """The ModelCard fields of ``default.refine`` (none when it is absent)."""
+    refine = rules.get("refine")
+    if refine is None:
+        return {}
+    if not isinstance(refine, dict):
+        raise ModelError(f"{path}: default.refine must be an object")
+    start = _gsd(refine, "from_gsd_m", path, "default.refine", lowest_ok=True)
+    if start is None:
+        raise ModelError(f"{path}: default.refine.from_gsd_m is missing")
+    weight = refine.get("proposal_weight", 0.0)
+    if isinstance(weight, bool) or not isinstance(weight, (int, float)) or not 0.0 <= weight <= 1.0:
+        raise ModelError(f"{path}: default.refine.proposal_weight must lie in [0, 1], got {weight!r}")
+    weights = refine.get("weights")
+    if weights is not None and (not isinstance(weights, str) or not weights.endswith(".pt")
+                                or os.path.basename(weights) != weights):
+        raise ModelError(f"{path}: default.refine.weights must be a .pt file name beside the card, got {weights!r}")
+    return {"refine_from_gsd_m": start, "refine_proposal_weight": float(weight), "refine_weights": weights}
 
 
 def read_card(path: str) -> ModelCard:
@@ -74,7 +110,7 @@ def read_card(path: str) -> ModelCard:
         raise ModelError(f"{path}: default.recommended must be true or false, got {recommended!r}")
     return ModelCard(weights=str(data.get("weights", "")), recommended_default=recommended,
                      default_from_gsd_m=_gsd(rules, "from_gsd_m", path),
-                     adapted_default_from_gsd_m=_gsd(rules, "adapted_from_gsd_m", path))
+                     adapted_default_from_gsd_m=_gsd(rules, "adapted_from_gsd_m", path), **_refine(rules, path))
 
 
 def card_path(weights_path: str) -> str:

@@ -32,6 +32,10 @@ class NetworkSettings:
         proposal: None (the paper's two stages) or "gccc": the classical matcher's heights of the
             tile are stage 2's centres where it finds one (the network refines them within the
             narrowest range it is trained on), stage 1's elsewhere.
+        proposal_weight: in [0, 1], the proposal's share of the height where the network refines
+            one: h = w · h_proposal + (1 − w) · h_network (0 = the network's alone). The two
+            estimates' errors are partly independent (GCCC's follow its correlation window, the
+            network's its learned features), so their mean is less noisy than either.
     """
 
     min_confidence: float = 0.3
@@ -39,10 +43,15 @@ class NetworkSettings:
     local_expectation: Optional[int] = None
     probe_range: bool = True
     proposal: Optional[str] = None
+    proposal_weight: float = 0.0
 
     def __post_init__(self) -> None:
         if not (isinstance(self.min_confidence, numbers.Real) and 0.0 <= self.min_confidence <= 1.0):
             raise PipelineError(f"min_confidence must lie in [0, 1], got {self.min_confidence!r}")
+        if not (isinstance(self.proposal_weight, numbers.Real) and 0.0 <= self.proposal_weight <= 1.0):
+            raise PipelineError(f"proposal_weight must lie in [0, 1], got {self.proposal_weight!r}")
+        if self.proposal_weight and self.proposal is None:
+            raise PipelineError("proposal_weight needs a proposal (proposal='gccc')")
         if self.proposal not in PROPOSALS:
             raise PipelineError(f"proposal must be one of {', '.join(map(str, PROPOSALS))}; got {self.proposal!r}")
         for name, lowest in (("stage2_planes", 2), ("local_expectation", 0)):

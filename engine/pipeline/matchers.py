@@ -199,7 +199,42 @@ class NetworkMatcher:
         h, c, sigma = network_height_map(self.model, ref_img, ref_rpc, src_imgs, src_rpcs, heights, self.device,
                                          self.min_confidence, s.stage2_planes, s.local_expectation, with_sigma=True,
                                          proposal=proposal)
+        if proposal is not None and s.proposal_weight:  # both estimates where both exist
+            both = np.isfinite(h) & np.isfinite(proposal)
+            h = np.where(both, s.proposal_weight * proposal + (1 - s.proposal_weight) * h, h).astype(np.float32)
         return MatchResult(h, c, sigma)
+
+
+def refine_weights(card: Optional[ModelCard] = None) -> str:
+    """The weights the network refining GCCC runs by default: the shipped card's
+    ``default.refine.weights`` beside it, else the shipped weights."""
+    card = card if card is not None else shipped_card()
+    if card is not None and card.refine_weights:
+        return os.path.join(os.path.dirname(SHIPPED), card.refine_weights)
+    return SHIPPED
+
+
+@register_matcher
+class RefiningMatcher(NetworkMatcher):
+    """The network refining the classical matcher's heights (issue 35's "the classical matcher
+    proposes, the network refines"): GCCC's height of each pixel is stage 2's centre, searched
+    within the narrowest range stage 2 is trained on, and the output height is
+    ``proposal_weight`` · GCCC's + (1 − ``proposal_weight``) · the network's
+    (:class:`..network.settings.NetworkSettings`). Defaults from the shipped card's
+    ``default.refine``: its weights (stage 2 trained on GCCC's proposals) and its weight. Not
+    adaptable: adaptation fine-tunes the paper's two stages."""
+
+    name: ClassVar[str] = "tcsatmvs+gccc"
+    capabilities: ClassVar[frozenset] = frozenset({WEIGHTS, SIGMA})
+
+    def __init__(self, spec: MatcherSpec = MatcherSpec("tcsatmvs+gccc")) -> None:
+        card = shipped_card()
+        given = spec.network or NetworkSettings()
+        weight = given.proposal_weight if given.proposal == "gccc" else \
+            (card.refine_proposal_weight if card is not None else 0.0)
+        super().__init__(dataclasses.replace(spec, model_path=spec.model_path or refine_weights(card),
+                                             network=dataclasses.replace(given, proposal="gccc",
+                                                                         proposal_weight=weight)))
 
 
 #: the registered methods, in the order they were registered
@@ -209,14 +244,19 @@ DEFAULT_MIN_CONFIDENCE = GCCCParams.min_score
 
 
 def default_method(gsd: Optional[float] = None, adapted: bool = False) -> str:
-    """The network where it can run and its card takes it for views of ground sampling distance
-    ``gsd`` (m, the reference view's at its centre; None = unknown), for a network ``adapted`` to
-    the views first or not (:meth:`ModelCard.network_is_default`); else GCCC: the better matcher
-    is the default, whichever it is."""
+    """The network refining GCCC where it can run and the shipped card takes it for views of
+    ground sampling distance ``gsd`` (m, the reference view's at its centre; None = unknown)
+    (:meth:`ModelCard.refinement_is_default`: never for a matcher ``adapted`` to the views first),
+    else the network where the card takes it (:meth:`ModelCard.network_is_default`), else GCCC:
+    the better matcher is the default, whichever it is."""
     if not network_available():
         return GCCCMatcher.name
     card = shipped_card()
-    return NetworkMatcher.name if card is not None and card.network_is_default(gsd, adapted) else GCCCMatcher.name
+    if card is None:
+        return GCCCMatcher.name
+    if card.refinement_is_default(gsd, adapted) and network_available(refine_weights(card)):
+        return RefiningMatcher.name
+    return NetworkMatcher.name if card.network_is_default(gsd, adapted) else GCCCMatcher.name
 
 
 def is_auto(method: Optional[str]) -> bool:

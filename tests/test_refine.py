@@ -1,0 +1,53 @@
+"""The network refining GCCC's proposals, and the mean of the two estimates (engine/pipeline/matchers.py)."""
+import json
+
+import numpy as np
+import pytest
+from osgeo import gdal
+
+from tcsatmvs.engine.views import load_views
+
+
+@pytest.fixture(scope="module")
+def window(mixed512):
+    """A 128 x 192 window of the 512 x 512 'mixed' scene's nadir view: (image, RPC, sources, RPCs,
+    scene range), the RPCs cropped to the windows (the sources' windows as wide as the views)."""
+    meta = json.loads((mixed512 / "scene.json").read_text())
+    views = load_views([str(mixed512 / v["file"]) for v in meta["view"]])
+    k = meta["nadir_view"]
+    ref, srcs = views[k], [v for i, v in enumerate(views) if i != k]
+    c0, r0, cols, rows = 140, 160, 192, 128
+    return (ref.read(c0, r0, cols, rows), ref.rpc.crop(c0, r0), [s.read(0, 0, s.width, s.height) for s in srcs],
+            [s.rpc for s in srcs], tuple(meta["height_range_m"]))
+
+
+def test_the_blend_is_the_mean_of_gccc_and_the_network(window):
+    """proposal_weight w: w · GCCC's height + (1 − w) · the network's where both have one, the
+    network's alone elsewhere; w = 0 is the refinement itself, and the σ and confidence stay the
+    network's."""
+    from tcsatmvs.engine.errors import EngineError
+    from tcsatmvs.engine.network.settings import NetworkSettings
+    from tcsatmvs.engine.pipeline.matchers import MatcherSpec, NetworkMatcher
+    from tcsatmvs.engine.pipeline.proposals import gccc_proposal
+
+    ref, rpc, srcs, rpcs, heights = window
+
+    def run(w):
+        try:
+            m = NetworkMatcher(MatcherSpec("tcsatmvs", "cpu", network=NetworkSettings(
+                proposal="gccc", proposal_weight=w, probe_range=False)))
+        except EngineError as exc:  # no torch, no weights
+            pytest.skip(str(exc))
+        return m(ref, rpc, srcs, rpcs, heights)
+
+    alone, blend = run(0.0), run(0.5)
+    g = gccc_proposal(ref, rpc, srcs, rpcs, heights)
+    both = np.isfinite(alone.height) & np.isfinite(g)
+    assert both.mean() > 0.5 and np.isfinite(alone.height).mean() > both.mean() - 1e-9
+    np.testing.assert_allclose(blend.height[both], 0.5 * (alone.height[both] + g[both]), atol=1e-4)
+    only_net = np.isfinite(alone.height) & ~np.isfinite(g)
+    np.testing.assert_array_equal(blend.height[only_net], alone.height[only_net])
+    np.testing.assert_array_equal(np.isfinite(blend.height), np.isfinite(alone.height))
+    np.testing.assert_array_equal(blend.sigma, alone.sigma)
+    np.testing.assert_array_equal(blend.confidence, alone.confidence)
+    assert np.abs(alone.height - g)[both].max() > 0.01  # the two estimates differ: the mean is not either
