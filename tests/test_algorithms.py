@@ -48,6 +48,7 @@ def test_help_and_defaults_are_the_engines(qgis_app):
     from tcsatmvs.engine.fusion.rasterize import AGGREGATIONS
     from tcsatmvs.engine.fusion.settings import RESOLUTION_GSD, FusionSettings
     from tcsatmvs.engine.matching import GCCCParams
+    from tcsatmvs.algorithms.view_parameters import ENGINE_METHODS
     from tcsatmvs.engine.pipeline.matchers import METHODS, shipped_card
     from tcsatmvs.engine.pipeline.settings import ADJUSTMENTS, MatcherSettings, OrientationSettings, RunSettings
     from tcsatmvs.engine.pipeline.tiled_matching import TILE_HW
@@ -63,12 +64,15 @@ def test_help_and_defaults_are_the_engines(qgis_app):
     assert RESOLUTION_GSD == 2.5 and "rasterized at 2.5 times the GSD" in rec.shortHelpString()
     assert "default 2.5 times" in rec.parameterDefinition("RESOLUTION").help()
     assert rec.parameterDefinition("FILL_HOLES").defaultValue() == fusion.fill_holes_cells == 0
-    assert (*METHODS, "auto")[rec.parameterDefinition("METHOD").defaultValue()] == MatcherSettings().method
+    assert ENGINE_METHODS[rec.parameterDefinition("METHOD").defaultValue()] == MatcherSettings().method
+    assert set(ENGINE_METHODS) == {*METHODS, "auto"}  # every matcher has a label
     assert ADJUSTMENTS[rec.parameterDefinition("ADJUST").defaultValue()] == OrientationSettings().adjust == "shift"
     card = shipped_card()
-    if card is not None and card.adapted_default_from_gsd_m is not None:
-        assert (f"from {card.default_from_gsd_m:g} m, or {card.adapted_default_from_gsd_m:g} m"
-                in rec.parameterDefinition("METHOD").help())
+    if card is not None and card.refine_from_gsd_m is not None:
+        text = rec.parameterDefinition("METHOD").help()
+        assert f"TC-SatMVS refining GCCC from {card.refine_from_gsd_m:g} m GSD" in text
+        assert f"adapted to the views from {card.adapted_default_from_gsd_m:g} m" in text
+        assert f"{card.refine_proposal_weight:g} × GCCC's" in text
     fuse = registry.algorithmById("tcsatmvs:fuseheightmaps")
     assert AGGREGATIONS[fuse.parameterDefinition("AGGREGATION").defaultValue()] == fusion.aggregation
     assert fuse.parameterDefinition("MIN_VIEWS").defaultValue() == fusion.min_views
@@ -361,7 +365,8 @@ def test_reconstruct_dsm_algorithm(processing, tmp_path):
 
 
 def test_reconstruct_dsm_default_matcher_is_automatic(processing, tmp_path):
-    """METHOD defaults to 2 (automatic): at 2.1 m GSD the network, when torch and the weights are there."""
+    """METHOD defaults to 2 (automatic): at 2.1 m GSD the network refining GCCC (the shipped card's
+    refine rule), when torch and the weights are there; option 3 names that matcher."""
     import json
 
     from qgis.core import QgsApplication
@@ -371,14 +376,14 @@ def test_reconstruct_dsm_default_matcher_is_automatic(processing, tmp_path):
 
     alg = QgsApplication.processingRegistry().algorithmById("tcsatmvs:reconstructdsm")
     method = alg.parameterDefinition("METHOD")
-    assert len(method.options()) == 3 and method.defaultValue() == 2
+    assert len(method.options()) == 4 and method.defaultValue() == 2 and "refining GCCC" in method.options()[3]
     make_scene(str(tmp_path / "s"), seed=45, size=(160, 160), terrain="mixed")
     views = [str(tmp_path / "s" / f"view_{i}.tif") for i in range(3)]
     processing.run("tcsatmvs:reconstructdsm", {"INPUTS": views, "RESOLUTION": 6.0, "DEVICE": 1,
                                                "OUTPUT": str(tmp_path / "dsm.tif")})
     summary = json.loads((tmp_path / "dsm.json").read_text())
     assert summary["method_automatic"] and summary["reference_gsd_m"] == pytest.approx(2.1, abs=0.05)
-    assert summary["method"] == ("tcsatmvs" if network_available() else "gccc")
+    assert summary["method"] == ("tcsatmvs+gccc" if network_available() else "gccc")
 
 
 def test_reconstruct_dsm_needs_two_views(processing, tmp_path):

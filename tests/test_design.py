@@ -59,7 +59,7 @@ def _matcher_branches(path: Path, methods) -> list[str]:
             hit = any(isinstance(o, ast.Constant) and o.value in methods for o in operands) or any(
                 isinstance(o, ast.Attribute) and o.attr == "name" for o in operands)
         elif isinstance(node, (ast.Name, ast.alias)):
-            hit = (node.id if isinstance(node, ast.Name) else node.name) in ("GCCCMatcher", "NetworkMatcher")
+            hit = (node.id if isinstance(node, ast.Name) else node.name) in ("GCCCMatcher", "NetworkMatcher", "RefiningMatcher")
         if hit:
             out.append(f"{node.lineno}: {ast.get_source_segment(src, node) or ''}")
     return out
@@ -71,7 +71,7 @@ def test_the_pipeline_never_names_a_matcher():
     the network's range); the dask worker's preload compares the package's name, ``tcsatmvs``."""
     from tcsatmvs.engine.pipeline.matchers import METHODS
 
-    assert set(METHODS) == {"gccc", "tcsatmvs"}
+    assert set(METHODS) == {"gccc", "tcsatmvs", "tcsatmvs+gccc"}
     found = {}
     for path in sorted((ROOT / "engine" / "pipeline").glob("*.py")):
         if path.name in ("matchers.py", "height_probe.py", "worker_setup.py"):

@@ -222,7 +222,8 @@ def test_the_two_halves_equal_the_whole(scene, tmp_path):
 
 def test_auto_method_follows_the_cards_gsd_rule(scene, tmp_path, monkeypatch):
     """'auto' picks the network at or above the card's default_from_gsd_m, GCCC below it or
-    without a network; recommended_default true picks the network at every GSD."""
+    without a network; recommended_default true picks the network at every GSD; the refine rule
+    picks the network refining GCCC from its GSD (not for an adapted network)."""
     import tcsatmvs.engine.pipeline.matchers as m
 
     card = {"recommended_default": False, "default_from_gsd_m": 1.0}
@@ -243,6 +244,13 @@ def test_auto_method_follows_the_cards_gsd_rule(scene, tmp_path, monkeypatch):
     assert m.default_method(0.3) == m.default_method(None) == "tcsatmvs"
     card.clear()
     assert m.default_method(2.1) == "gccc"
+    # the refine rule comes first where it applies; adaptation fine-tunes the two stages, not it
+    card.update(refine_from_gsd_m=0.0, refine_weights="r.pt", adapted_default_from_gsd_m=0.45)
+    assert [m.default_method(g) for g in (0.3, 2.1, None)] == ["tcsatmvs+gccc", "tcsatmvs+gccc", "gccc"]
+    assert m.default_method(0.5, adapted=True) == "tcsatmvs"
+    monkeypatch.setattr(m, "network_available", lambda model_path=None: model_path is None)
+    assert m.default_method(0.5) == "gccc"  # the refine weights missing
+    card.clear()
     monkeypatch.setattr(m, "network_available", lambda model_path=None: False)
     card.update(recommended_default=True, default_from_gsd_m=1.0)
     assert m.default_method(2.1) == "gccc"
@@ -256,7 +264,7 @@ def test_auto_method_follows_the_cards_gsd_rule(scene, tmp_path, monkeypatch):
     net = SimpleNamespace(name="tcsatmvs", capabilities=frozenset({"weights"}))
     auto = MatcherSettings("auto", model_path="mine.pt")
     assert matcher_message(gccc, auto, 0.5) == ("matcher gccc (automatic at 0.50 m GSD); the weights mine.pt are "
-                                                "not used: choose the method tcsatmvs to use them")
+                                                "not used: choose the method tcsatmvs or tcsatmvs+gccc to use them")
     assert matcher_message(net, auto, 2.1) == "matcher tcsatmvs (automatic at 2.10 m GSD)"
     assert matcher_message(gccc, MatcherSettings("gccc"), 0.5) == "matcher gccc"
 
@@ -270,7 +278,7 @@ def test_auto_method_follows_the_cards_gsd_rule(scene, tmp_path, monkeypatch):
 
     oriented = orient(views, OrientationSettings(adjust="none"), RunContext(RunSettings(), str(tmp_path)), Progress())
     gsd = oriented.gsd
-    assert choose_matcher(MatcherSettings("auto"), gsd).name == "tcsatmvs" and gsd == pytest.approx(2.1, abs=0.1)
+    assert choose_matcher(MatcherSettings("auto"), gsd).name == "tcsatmvs+gccc" and gsd == pytest.approx(2.1, abs=0.1)
     monkeypatch.setattr(m, "shipped_card", as_card({"default_from_gsd_m": 5.0}))
     assert choose_matcher(MatcherSettings("auto"), gsd).name == "gccc"
     assert choose_matcher(MatcherSettings("tcsatmvs"), gsd).name == "tcsatmvs"  # explicit, whatever the card says

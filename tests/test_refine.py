@@ -51,3 +51,29 @@ def test_the_blend_is_the_mean_of_gccc_and_the_network(window):
     np.testing.assert_array_equal(blend.sigma, alone.sigma)
     np.testing.assert_array_equal(blend.confidence, alone.confidence)
     assert np.abs(alone.height - g)[both].max() > 0.01  # the two estimates differ: the mean is not either
+
+
+def test_the_refining_matcher_takes_the_cards_weights_and_weight():
+    """Without settings it runs the card's refine weights with GCCC's proposals and the card's
+    weight; a given weight stays; it cannot adapt (adaptation trains the two stages without
+    proposals)."""
+    import os
+
+    from tcsatmvs.engine.errors import EngineError
+    from tcsatmvs.engine.network.settings import NetworkSettings
+    from tcsatmvs.engine.pipeline.matchers import (ADAPT, MatcherSpec, RefiningMatcher, default_weights,
+                                                   refine_weights, shipped_card)
+
+    card = shipped_card()
+    assert default_weights("tcsatmvs+gccc") == refine_weights(card)
+    assert os.path.basename(refine_weights(card)) == card.refine_weights == "tcsatmvs_refine.pt"
+    assert ADAPT not in RefiningMatcher.capabilities
+    try:
+        m = RefiningMatcher()
+    except EngineError as exc:  # no torch
+        pytest.skip(str(exc))
+    assert (m.settings.proposal, m.settings.proposal_weight) == ("gccc", card.refine_proposal_weight)
+    given = RefiningMatcher(MatcherSpec("tcsatmvs+gccc", network=NetworkSettings(proposal="gccc", proposal_weight=0.2)))
+    assert given.settings.proposal_weight == 0.2
+    plain = RefiningMatcher(MatcherSpec("tcsatmvs+gccc", network=NetworkSettings(stage2_planes=8)))
+    assert (plain.settings.stage2_planes, plain.settings.proposal_weight) == (8, card.refine_proposal_weight)

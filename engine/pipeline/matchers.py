@@ -237,6 +237,11 @@ class RefiningMatcher(NetworkMatcher):
                                                                          proposal_weight=weight)))
 
 
+def default_weights(method: str) -> str:
+    """The weights file a method with :data:`WEIGHTS` runs when none is given."""
+    return refine_weights() if method == RefiningMatcher.name else SHIPPED
+
+
 #: the registered methods, in the order they were registered
 METHODS = tuple(_REGISTRY)
 #: the photometric threshold of height maps whose matcher is not known: the classical matcher's

@@ -269,12 +269,11 @@ def run_key(views: Sequence[View], heights, spec: MatcherSpec, tile_hw, extra: O
     """A hash of everything that decides the tiles: the views (path, size, file stamp, RPC as
     oriented), the height range, the matcher (method, weights file stamp, its parameters),
     the tile size, the plugin's version and ``extra`` (the adaptation's settings)."""
-    from ..network.weights import SHIPPED
-    from .matchers import RefiningMatcher, refine_weights
+    from .matchers import default_weights
 
-    default = refine_weights() if spec.method == RefiningMatcher.name else SHIPPED
     spec_d = {"method": spec.method, "device": spec.device,
-              "weights": _file_stamp(spec.model_path or default) if WEIGHTS in capabilities(spec.method) else None,
+              "weights": _file_stamp(spec.model_path or default_weights(spec.method))
+              if WEIGHTS in capabilities(spec.method) else None,
               "gccc": None if spec.gccc is None else dataclasses.asdict(spec.gccc),
               "network": None if spec.network is None else dataclasses.asdict(spec.network)}
     doc = {"v": KEY_VERSION, "version": plugin_version(), "extra": extra, "heights": [float(h) for h in heights],
