@@ -18,7 +18,6 @@ from qgis.core import (
 
 from ..engine.fusion.settings import RESOLUTION_GSD
 from ..engine.orientation.adjustment import DATUMS as ENGINE_DATUMS
-from ..engine.pipeline.matchers import METHODS as MATCHERS
 from ..engine.pipeline.matchers import shipped_card
 from ..engine.pipeline.settings import ADJUSTMENTS as ENGINE_ADJUSTMENTS
 from ..engine.pipeline.settings import MatcherSettings, OrientationSettings, RunSettings

@@ -45,10 +45,10 @@ def test_help_and_defaults_are_the_engines(qgis_app):
     fails."""
     from qgis.core import QgsApplication
 
+    from tcsatmvs.algorithms.view_parameters import ENGINE_METHODS
     from tcsatmvs.engine.fusion.rasterize import AGGREGATIONS
     from tcsatmvs.engine.fusion.settings import RESOLUTION_GSD, FusionSettings
     from tcsatmvs.engine.matching import GCCCParams
-    from tcsatmvs.algorithms.view_parameters import ENGINE_METHODS
     from tcsatmvs.engine.pipeline.matchers import METHODS, shipped_card
     from tcsatmvs.engine.pipeline.settings import ADJUSTMENTS, MatcherSettings, OrientationSettings, RunSettings
     from tcsatmvs.engine.pipeline.tiled_matching import TILE_HW

@@ -59,7 +59,8 @@ def _matcher_branches(path: Path, methods) -> list[str]:
             hit = any(isinstance(o, ast.Constant) and o.value in methods for o in operands) or any(
                 isinstance(o, ast.Attribute) and o.attr == "name" for o in operands)
         elif isinstance(node, (ast.Name, ast.alias)):
-            hit = (node.id if isinstance(node, ast.Name) else node.name) in ("GCCCMatcher", "NetworkMatcher", "RefiningMatcher")
+            hit = (node.id if isinstance(node, ast.Name) else node.name) in (
+                "GCCCMatcher", "NetworkMatcher", "RefiningMatcher")
         if hit:
             out.append(f"{node.lineno}: {ast.get_source_segment(src, node) or ''}")
     return out

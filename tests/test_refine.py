@@ -3,7 +3,6 @@ import json
 
 import numpy as np
 import pytest
-from osgeo import gdal
 
 from tcsatmvs.engine.views import load_views
 
@@ -61,8 +60,14 @@ def test_the_refining_matcher_takes_the_cards_weights_and_weight():
 
     from tcsatmvs.engine.errors import EngineError
     from tcsatmvs.engine.network.settings import NetworkSettings
-    from tcsatmvs.engine.pipeline.matchers import (ADAPT, MatcherSpec, RefiningMatcher, default_weights,
-                                                   refine_weights, shipped_card)
+    from tcsatmvs.engine.pipeline.matchers import (
+        ADAPT,
+        MatcherSpec,
+        RefiningMatcher,
+        default_weights,
+        refine_weights,
+        shipped_card,
+    )
 
     card = shipped_card()
     assert default_weights("tcsatmvs+gccc") == refine_weights(card)
