@@ -35,8 +35,8 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
         "reference in turn and gets a height map, tile by tile, from a matcher: <b>TC-SatMVS</b> (the "
         "network of Zhao et al. 2024), <b>GCCC</b> (multi-image correlation after SAT-PP, no "
         "weights) or, by default, both: GCCC proposes each pixel's height, the network refines it, "
-        "and the mean of the two is the most precise on real views. Heights consistent between views become points in the output CRS (default the "
-        "scene's UTM zone), rasterized at {} times the GSD, each cell a Gaussian-weighted mean of "
+        "and the mean of the two is the most precise on real views. Heights consistent between views "
+        "become points in the output CRS (default the scene's UTM zone), rasterized at {} times the GSD, each cell a Gaussian-weighted mean of "
         "the points near its centre. Optional: a LAS point cloud and each view's height maps. Needs "
         "PyTorch."
     )

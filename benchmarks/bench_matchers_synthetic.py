@@ -30,7 +30,7 @@ from tcsatmvs.engine.synthetic import make_scene  # noqa: E402
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from matcher_specs import matcher_settings, parse_methods  # noqa: E402
 
-METHODS = ("gccc", "tcsatmvs", "tcsatmvs+gccc", "tcsatmvs+gccc+blend")
+METHODS = ("auto", "gccc", "tcsatmvs", "tcsatmvs+gccc", "tcsatmvs+gccc+blend")
 
 
 def parse_scene(text: str) -> tuple[int, float, str]:

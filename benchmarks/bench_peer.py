@@ -37,17 +37,21 @@ from peers import difference, on_grid_of, oriented_views, run_cars, timed  # noq
 
 def run_ours(views: list[str], out: str, resolution: float, method: str = "auto", adjust: str = "shift",
              heights=None, datum: str = "reference", model=None) -> tuple[float, float]:
-    """Our pipeline in a fresh process; ``method`` a matcher, or "tcsatmvs+gccc" (the network
-    refining GCCC's heights, ``NetworkSettings(proposal="gccc")``); ``model`` the network's weights
-    (None: the shipped ones)."""
-    base, _, proposal = method.partition("+")
+    """Our pipeline in a fresh process; ``method`` "auto", "gccc", "tcsatmvs", "tcsatmvs+gccc" (the
+    network refining GCCC's heights, the refined heights alone) or "tcsatmvs+gccc+blend" (the mean
+    of both, as the shipped card runs that matcher); ``model`` the network's weights (None: each
+    matcher's default ones)."""
+    parts = method.split("+")
+    refine = "gccc" in parts[1:]
+    network = "NetworkSettings(proposal=%r, proposal_weight=%r)" % (
+        "gccc" if refine else None, 0.5 if "blend" in parts else 0.0)
     code = ("import sys; sys.path.insert(0, %r); from _package import import_package; import_package(); "
             "from tcsatmvs.engine.pipeline import FusionSettings, MatcherSettings, NetworkSettings, "
             "OrientationSettings, reconstruct_dsm; "
-            "reconstruct_dsm(%r, %r, MatcherSettings(%r, model_path=%r, network=NetworkSettings(proposal=%r)), "
+            "reconstruct_dsm(%r, %r, MatcherSettings(%r, model_path=%r, network=%s), "
             "FusionSettings(resolution=%r), OrientationSettings(%r, %r, height_range=%r))") % (
-                str(ROOT / "scripts"), views, out, base, model if base != "gccc" else None, proposal or None,
-                resolution, adjust, datum, heights)
+                str(ROOT / "scripts"), views, out, "tcsatmvs+gccc" if refine else parts[0],
+                model if parts[0] != "gccc" else None, network, resolution, adjust, datum, heights)
     wall, peak, _ = timed([str(ROOT / ".venv" / "bin" / "python"), "-c", code])
     return wall, peak
 
@@ -142,8 +146,9 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=101)
     ap.add_argument("--skip-synthetic", action="store_true")
     ap.add_argument("--skip-real", action="store_true")
-    ap.add_argument("--methods", default="gccc,tcsatmvs", help="our matchers on the real views (comma-separated; "
-                    "tcsatmvs+gccc: the network refining GCCC's heights)")
+    ap.add_argument("--methods", default="gccc,tcsatmvs+gccc+blend", help="our matchers on the real views "
+                    "(comma-separated: auto, gccc, tcsatmvs, tcsatmvs+gccc (the network refining GCCC's heights, "
+                    "its heights alone), tcsatmvs+gccc+blend (the mean of both: the default matcher))")
     ap.add_argument("--adjust", default="shift", help="our orientation: none, shift (default) or affine; "
                     "comma-separated to compare them on the real views in one run")
     ap.add_argument("--datum", default="reference",

@@ -1,9 +1,11 @@
 """The benchmarks' names for our matchers: METHOD[@WEIGHTS] → :class:`MatcherSettings`.
 
-``gccc``, ``tcsatmvs``, ``tcsatmvs+adapt`` (the network adapted to the views first) and
-``tcsatmvs+gccc`` (the network refining GCCC's heights, ``NetworkSettings(proposal="gccc")``),
-``tcsatmvs+gccc+blend`` (idem, the mean of GCCC's and the network's heights, ``proposal_weight=0.5``);
-a network's ``METHOD@WEIGHTS`` runs that weights file. Import after ``import_package()``.
+``auto`` (the pipeline's default), ``gccc``, ``tcsatmvs``, ``tcsatmvs+adapt`` (the network
+adapted to the views first), ``tcsatmvs+gccc`` (the matcher of that name, the network refining GCCC's heights, with the
+refined heights alone: ``proposal_weight=0``) and ``tcsatmvs+gccc+blend`` (the mean of GCCC's
+and the network's heights, ``proposal_weight=0.5``: the matcher as the shipped card runs it);
+a network's ``METHOD@WEIGHTS`` runs that weights file (without it, each matcher's default
+weights: ``models/tcsatmvs_refine.pt`` for the refining ones). Import after ``import_package()``.
 """
 from __future__ import annotations
 
@@ -13,7 +15,7 @@ from typing import Optional
 
 from tcsatmvs.engine.pipeline import MatcherSettings, NetworkSettings
 
-METHODS = ("gccc", "tcsatmvs", "tcsatmvs+adapt", "tcsatmvs+gccc", "tcsatmvs+gccc+blend")
+METHODS = ("auto", "gccc", "tcsatmvs", "tcsatmvs+adapt", "tcsatmvs+gccc", "tcsatmvs+gccc+blend")
 
 
 def parse_methods(text: str, prog: str, allowed: tuple = METHODS) -> list[str]:
@@ -39,7 +41,8 @@ def matcher_settings(method: str, model: Optional[str] = None, network: Optional
     ``tcsatmvs+adapt``)."""
     base = method.partition("@")[0]
     parts = base.split("+")
-    network = dataclasses.replace(network or NetworkSettings(), proposal="gccc" if "gccc" in parts[1:] else None,
+    refine = "gccc" in parts[1:]
+    network = dataclasses.replace(network or NetworkSettings(), proposal="gccc" if refine else None,
                                   proposal_weight=0.5 if "blend" in parts[1:] else 0.0)
-    return MatcherSettings(parts[0], model_path=weights_of(method, model),
+    return MatcherSettings("tcsatmvs+gccc" if refine else parts[0], model_path=weights_of(method, model),
                            adapt_iterations=adapt if base.endswith("+adapt") else 0, network=network)
