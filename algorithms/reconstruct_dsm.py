@@ -36,8 +36,8 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
         "network of Zhao et al. 2024), <b>GCCC</b> (multi-image correlation after SAT-PP, no "
         "weights) or, by default, both: GCCC proposes each pixel's height, the network refines it, "
         "and the mean of the two is the most precise on real views. Heights consistent between views "
-        "become points in the output CRS (default the scene's UTM zone), rasterized at {} times the GSD, each cell a Gaussian-weighted mean of "
-        "the points near its centre. Optional: a LAS point cloud and each view's height maps. Needs "
+        "become points in the output CRS (default the scene's UTM zone), rasterized at {} times the "
+        "GSD, each cell a Gaussian-weighted mean of the points near its centre. Optional: a LAS point cloud and each view's height maps. Needs "
         "PyTorch."
     )
 
