@@ -37,8 +37,8 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
         "weights) or, by default, both: GCCC proposes each pixel's height, the network refines it, "
         "and the mean of the two is the most precise on real views. Heights consistent between views "
         "become points in the output CRS (default the scene's UTM zone), rasterized at {} times the "
-        "GSD, each cell a Gaussian-weighted mean of the points near its centre. Optional: a LAS point cloud and each view's height maps. Needs "
-        "PyTorch."
+        "GSD, each cell a Gaussian-weighted mean of the points near its centre. Optional: a LAS point "
+        "cloud and each view's height maps. Needs PyTorch."
     )
 
     def help_values(self):
