@@ -9,8 +9,8 @@
    ../shared/data where present), printing the viewing angles.
 3. `tcsatmvs:rpcproject` ground -> image -> ground on the nadir view, printing
    the round-trip error.
-4. `tcsatmvs:reconstructdsm` with the default matcher (automatic: the network at this 2.1 m
-   GSD when torch and the shipped weights are there, else GCCC), views given by repeating INPUTS.
+4. `tcsatmvs:reconstructdsm` with the default matcher (automatic: the network refining GCCC
+   when torch and the shipped weights are there, else GCCC), views given by repeating INPUTS.
 5. `tcsatmvs:dsmaccuracy` of that DSM against the ground truth (MAE, RMSE, completeness),
    and of a DSM rasterized from the true height maps (what a perfect matcher would reach).
 """
@@ -105,7 +105,8 @@ def main() -> None:
     dsm = out / "dsm.tif"
     qgis_run(args.qgis_process, "tcsatmvs:reconstructdsm", INPUTS=views, OUTPUT=dsm)
     summary = json.loads(dsm.with_suffix(".json").read_text())
-    matcher = {"gccc": "GCCC", "tcsatmvs": "TC-SatMVS"}[summary["method"]]
+    matcher = {"gccc": "GCCC", "tcsatmvs": "TC-SatMVS", "tcsatmvs+gccc": "TC-SatMVS refining GCCC"}.get(
+        summary["method"], summary["method"])
     print(f"  matcher {matcher} (chosen at the reference's {summary['reference_gsd_m']:.2f} m GSD)")
     print(f"  {dsm} ({summary['points']} points, {summary['resolution_m']:.2f} m cells, "
           f"{sum(summary['timings_s'].values()):.0f} s)")
