@@ -127,3 +127,20 @@ def test_reconstructdsm_on_a_local_dask_cluster(profile, tmp_path):
     assert Path(result["results"]["OUTPUT"]) == dsm and (gdal.Open(str(dsm)).ReadAsArray() > -9999).mean() > 0.3
     assert json.loads((tmp_path / "dsm.json").read_text())["scheduler"] == "local:2"
     assert not (tmp_path / ".dsm.tif.work").exists()
+
+
+def test_a_dimap_product_through_its_dim_file(profile, real_images, tmp_path):
+    """A real view laid out as a 2 x 1 tiled DIMAP product and given as its DIM_*.XML, as the
+    README says: the footprint is the GeoTIFF's (its pixels and RPC through the product)."""
+    from helpers import write_dimap_product
+
+    tif = str(real_images[0])
+    dim = write_dimap_product(str(tmp_path / "PROD"), tif)
+    rings = []
+    for name, view in (("tif", tif), ("dim", dim)):
+        out = tmp_path / f"{name}.geojson"
+        run([QGIS_PROCESS, "--json", "run", "tcsatmvs:rpcfootprint", "--", f"INPUT={view}", "HEIGHT=2300",
+             f"OUTPUT={out}"], profile)
+        (feature,) = json.loads(out.read_text())["features"]
+        rings.append(np.array(feature["geometry"]["coordinates"][0]))
+    np.testing.assert_allclose(rings[1], rings[0], atol=1e-9)

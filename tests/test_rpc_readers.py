@@ -4,7 +4,7 @@ import shutil
 
 import numpy as np
 import pytest
-from helpers import gdal_project, image_grid, synthetic_rpc, write_image
+from helpers import dimap_xml, gdal_project, image_grid, synthetic_rpc, write_image
 from osgeo import gdal
 
 from tcsatmvs.engine.errors import RPCError
@@ -134,32 +134,6 @@ def test_ikonos_text(tmp_path, rpc):
     path = tmp_path / "po_123_pan_rpc.txt"
     path.write_text("\n".join(lines) + "\n")
     same_projection(rpc, RPCModel.from_file(str(path)), atol=1e-8)
-
-
-def dimap_xml(rpc):
-    """A DIMAP v2 RPC file (1-based pixels) for ``rpc``, with its inverse."""
-    m = rpc.with_inverse(True)
-    def block(prefix, coefs):
-        return "".join(f"<{prefix}_{i + 1}>{float(v)!r}</{prefix}_{i + 1}>" for i, v in enumerate(coefs))
-    inv = m.inverse.coefs
-    direct = (block("SAMP_NUM_COEFF", inv[0]) + block("SAMP_DEN_COEFF", inv[1])
-              + block("LINE_NUM_COEFF", inv[2]) + block("LINE_DEN_COEFF", inv[3]))
-    inverse = (block("SAMP_NUM_COEFF", m.samp_num) + block("SAMP_DEN_COEFF", m.samp_den)
-               + block("LINE_NUM_COEFF", m.line_num) + block("LINE_DEN_COEFF", m.line_den))
-    v = (f"<LONG_SCALE>{m.long_scale!r}</LONG_SCALE><LONG_OFF>{m.long_off!r}</LONG_OFF>"
-         f"<LAT_SCALE>{m.lat_scale!r}</LAT_SCALE><LAT_OFF>{m.lat_off!r}</LAT_OFF>"
-         f"<HEIGHT_SCALE>{m.height_scale!r}</HEIGHT_SCALE><HEIGHT_OFF>{m.height_off!r}</HEIGHT_OFF>"
-         f"<SAMP_SCALE>{m.samp_scale!r}</SAMP_SCALE><SAMP_OFF>{m.samp_off + 1!r}</SAMP_OFF>"
-         f"<LINE_SCALE>{m.line_scale!r}</LINE_SCALE><LINE_OFF>{m.line_off + 1!r}</LINE_OFF>")
-    return (
-        '<?xml version="1.0" encoding="UTF-8"?><Dimap_Document><Metadata_Identification>'
-        "<METADATA_PROFILE>PHR_SENSOR</METADATA_PROFILE></Metadata_Identification>"
-        "<Rational_Function_Model><Global_RFM>"
-        f"<Direct_Model>{direct}</Direct_Model><Inverse_Model>{inverse}</Inverse_Model>"
-        "<RFM_Validity><Direct_Model_Validity_Domain><FIRST_ROW>1</FIRST_ROW><FIRST_COL>1</FIRST_COL>"
-        "<LAST_ROW>1000</LAST_ROW><LAST_COL>1200</LAST_COL></Direct_Model_Validity_Domain>"
-        f"{v}</RFM_Validity></Global_RFM></Rational_Function_Model></Dimap_Document>"
-    )
 
 
 def test_dimap_xml_one_based_convention(tmp_path, rpc):

@@ -10,7 +10,9 @@ Formats:
   ``.rpc`` (90 forward values, or 170 with the inverse ``LAT_*``/``LONG_*``
   polynomials; keyed or bare values in the SatMVS order);
 * Pléiades / SPOT 6-7 DIMAP v2 ``RPC_*.XML`` (1-based pixels: 1 is subtracted
-  from LINE_OFF and SAMP_OFF to get the RPC convention).
+  from LINE_OFF and SAMP_OFF to get the RPC convention), and the product document
+  ``DIM_*.XML`` (:mod:`.products`): the RPC file it names, its size the product's;
+* a DigitalGlobe / Maxar ``.TIL`` product: through GDAL (its ``.RPB``), its tiles checked first.
 
 WHU-TLC inverse polynomials take (L = line, P = sample), DIMAP's (L = sample,
 P = line): the WHU-TLC coefficients are permuted (:data:`SWAP_LP`) on reading
@@ -30,6 +32,7 @@ import numpy as np
 from ..errors import RPCError
 from .keys import COEF_KEYS, ERROR_KEYS, FLOAT_KEYS, IMAGE_SIZE, INVERSE_COEFF, INVERSE_KEYS, SOURCE, WHU_KEYS
 from .polynomial import SWAP_LP
+from .products import dimap_product, is_dimap_product, til_tiles
 
 Record = dict
 
@@ -51,8 +54,13 @@ def read_record(path: str) -> Record:
         if lower.endswith(".rpb") or re.search(r"\blineOffset\s*=", text):
             return parse_rpb(text, path)
         if lower.endswith(".xml"):
+            root = parse_xml(text, path)
+            if is_dimap_product(root):  # DIM_*.XML: the product document, not an RPC file
+                return read_dimap_product(root, path)
             return parse_dimap(text, path)
         return parse_key_value(text, path)
+    if lower.endswith(".til"):  # DigitalGlobe / Maxar: GDAL mosaics the tiles, the RPC from the .RPB
+        til_tiles(path)
     return read_gdal(path)
 
 
@@ -271,4 +279,18 @@ def parse_dimap(text: str, source: str) -> Record:
                                           _coefficients(dd, f"{lon_key}_DEN_COEFF", source),
                                           _coefficients(dd, f"{lat_key}_NUM_COEFF", source),
                                           _coefficients(dd, f"{lat_key}_DEN_COEFF", source)])
+    return record
+
+
+def read_dimap_product(root: ElementTree.Element, source: str) -> Record:
+    """The RPC of a DIMAP v2 product document (``DIM_*.XML``): the RPC file it names, with the
+    product's raster size; RPCError naming a missing RPC or tile file (:func:`.products.dimap_product`)."""
+    product = dimap_product(root, source)
+    try:
+        with open(product.rpc_path, "r", encoding="utf-8", errors="replace") as f:
+            text = f.read()
+    except OSError as exc:
+        raise RPCError(f"{product.rpc_path}: cannot be read ({exc.strerror})") from exc
+    record = parse_dimap(text, product.rpc_path)
+    record[IMAGE_SIZE] = product.size
     return record
