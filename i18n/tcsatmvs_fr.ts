@@ -1559,11 +1559,6 @@
         <translation>Automatique : l'apparieur que la fiche des poids livrés retient pour la résolution au sol de la vue de référence.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="152"/>
-        <source>Turns two or more satellite images with RPC camera models into a DSM. The views are first oriented to each other (tie points, RPC bias compensation); then every view serves as reference in turn and gets a height map, tile by tile, from a matcher: &lt;b&gt;TC-SatMVS&lt;/b&gt; (the network of Zhao et al. 2024), &lt;b&gt;GCCC&lt;/b&gt; (multi-image correlation after SAT-PP, no weights) or, by default, both: GCCC proposes each pixel&apos;s height, the network refines it, and the mean of the two is the most precise on real views. Heights consistent between views become points in the output CRS (default the scene&apos;s UTM zone), rasterized at {} times the GSD, each cell a Gaussian-weighted mean of the points near its centre. Optional: a LAS point cloud and each view&apos;s height maps. Needs PyTorch.</source>
-        <translation>Transforme deux images satellite ou plus, avec leurs modèles de caméra RPC, en un MNS. Les vues sont d'abord orientées les unes par rapport aux autres (points de liaison, compensation des biais des RPC) ; puis chaque vue sert tour à tour de référence et reçoit une carte de hauteurs, tuile par tuile, d'un apparieur : &lt;b&gt;TC-SatMVS&lt;/b&gt; (le réseau de Zhao et al. 2024), &lt;b&gt;GCCC&lt;/b&gt; (corrélation multi-images d'après SAT-PP, sans poids) ou, par défaut, les deux : GCCC propose la hauteur de chaque pixel, le réseau l'affine, et la moyenne des deux est la plus précise sur des vues réelles. Les hauteurs cohérentes entre vues deviennent des points dans le SCR de sortie (par défaut la zone UTM de la scène), rastérisés à {} fois la résolution au sol, chaque cellule étant une moyenne pondérée par une gaussienne des points proches de son centre. En option : un nuage de points LAS et les cartes de hauteurs de chaque vue. Nécessite PyTorch.</translation>
-    </message>
-    <message>
         <location filename="../build/i18n/strings.py" line="263"/>
         <source>TC-SatMVS refining GCCC (the network searches around GCCC&apos;s heights; both averaged)</source>
         <translation>TC-SatMVS affinant GCCC (le réseau cherche autour des hauteurs de GCCC ; moyenne des deux)</translation>
@@ -1597,6 +1592,11 @@
         <location filename="../build/i18n/strings.py" line="314"/>
         <source>TC-SatMVS adapted to the views from {} m when adaptation iterations are given</source>
         <translation>TC-SatMVS adapté aux vues à partir de {} m quand des itérations d'adaptation sont données</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="152"/>
+        <source>Turns two or more satellite images with RPC camera models into a DSM. The views are first oriented to each other (tie points, RPC bias compensation); then every view serves as reference in turn and gets a height map, tile by tile, from a matcher: &lt;b&gt;TC-SatMVS&lt;/b&gt; (the network of Zhao et al. 2024), &lt;b&gt;GCCC&lt;/b&gt; (multi-image correlation after SAT-PP, no weights) or, by default, GCCC refined by the network, the most precise on real views. Heights consistent between views become points in the output CRS (default the scene&apos;s UTM zone), rasterized at {} times the GSD, each cell a Gaussian-weighted mean of the points near its centre. Optional: a LAS point cloud and each view&apos;s height maps. Needs PyTorch.</source>
+        <translation>Transforme deux images satellite ou plus, avec leurs modèles de caméra RPC, en un MNS. Les vues sont d'abord orientées les unes par rapport aux autres (points de liaison, compensation des biais des RPC) ; puis chaque vue sert tour à tour de référence et reçoit une carte de hauteurs, tuile par tuile, d'un apparieur : &lt;b&gt;TC-SatMVS&lt;/b&gt; (le réseau de Zhao et al. 2024), &lt;b&gt;GCCC&lt;/b&gt; (corrélation multi-images d'après SAT-PP, sans poids) ou, par défaut, GCCC affiné par le réseau, le plus précis sur des vues réelles. Les hauteurs cohérentes entre vues deviennent des points dans le SCR de sortie (par défaut la zone UTM de la scène), rastérisés à {} fois la résolution au sol, chaque cellule étant une moyenne pondérée par une gaussienne des points proches de son centre. En option : un nuage de points LAS et les cartes de hauteurs de chaque vue. Nécessite PyTorch.</translation>
     </message>
 </context>
 </TS>

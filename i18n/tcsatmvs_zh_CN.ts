@@ -1559,11 +1559,6 @@
         <translation>自动：使用随插件提供的权重的说明卡针对参考影像的地面采样距离所选择的匹配方法。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="152"/>
-        <source>Turns two or more satellite images with RPC camera models into a DSM. The views are first oriented to each other (tie points, RPC bias compensation); then every view serves as reference in turn and gets a height map, tile by tile, from a matcher: &lt;b&gt;TC-SatMVS&lt;/b&gt; (the network of Zhao et al. 2024), &lt;b&gt;GCCC&lt;/b&gt; (multi-image correlation after SAT-PP, no weights) or, by default, both: GCCC proposes each pixel&apos;s height, the network refines it, and the mean of the two is the most precise on real views. Heights consistent between views become points in the output CRS (default the scene&apos;s UTM zone), rasterized at {} times the GSD, each cell a Gaussian-weighted mean of the points near its centre. Optional: a LAS point cloud and each view&apos;s height maps. Needs PyTorch.</source>
-        <translation>将两幅或更多带 RPC 相机模型的卫星影像生成 DSM。先对各视角进行相对定向（连接点，RPC 系统误差补偿），然后每个视角轮流作为参考影像，由匹配方法逐块得到高度图：&lt;b&gt;TC-SatMVS&lt;/b&gt;（Zhao 等 2024 的网络）、&lt;b&gt;GCCC&lt;/b&gt;（参照 SAT-PP 的多影像相关，无需权重），或默认两者并用：GCCC 提出每个像素的高度，网络对其精化，两者的平均在真实影像上最精确。视角间一致的高度转为输出坐标系（默认为场景所在的 UTM 带）中的点，以 {} 倍地面采样距离的格网栅格化，每格取其中心附近点的高斯加权平均。可选：LAS 点云和各视角的高度图。需要 PyTorch。</translation>
-    </message>
-    <message>
         <location filename="../build/i18n/strings.py" line="263"/>
         <source>TC-SatMVS refining GCCC (the network searches around GCCC&apos;s heights; both averaged)</source>
         <translation>TC-SatMVS 精化 GCCC（网络在 GCCC 的高度附近搜索；两者取平均）</translation>
@@ -1597,6 +1592,11 @@
         <location filename="../build/i18n/strings.py" line="314"/>
         <source>TC-SatMVS adapted to the views from {} m when adaptation iterations are given</source>
         <translation>给出适应迭代次数时，{} m 起使用适应这些影像后的 TC-SatMVS</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="152"/>
+        <source>Turns two or more satellite images with RPC camera models into a DSM. The views are first oriented to each other (tie points, RPC bias compensation); then every view serves as reference in turn and gets a height map, tile by tile, from a matcher: &lt;b&gt;TC-SatMVS&lt;/b&gt; (the network of Zhao et al. 2024), &lt;b&gt;GCCC&lt;/b&gt; (multi-image correlation after SAT-PP, no weights) or, by default, GCCC refined by the network, the most precise on real views. Heights consistent between views become points in the output CRS (default the scene&apos;s UTM zone), rasterized at {} times the GSD, each cell a Gaussian-weighted mean of the points near its centre. Optional: a LAS point cloud and each view&apos;s height maps. Needs PyTorch.</source>
+        <translation>将两幅或更多带 RPC 相机模型的卫星影像生成 DSM。先对各视角进行相对定向（连接点，RPC 系统误差补偿），然后每个视角轮流作为参考影像，由匹配方法逐块得到高度图：&lt;b&gt;TC-SatMVS&lt;/b&gt;（Zhao 等 2024 的网络）、&lt;b&gt;GCCC&lt;/b&gt;（参照 SAT-PP 的多影像相关，无需权重），或默认使用经网络精化的 GCCC，它在真实影像上最精确。视角间一致的高度转为输出坐标系（默认为场景所在的 UTM 带）中的点，以 {} 倍地面采样距离的格网栅格化，每格取其中心附近点的高斯加权平均。可选：LAS 点云和各视角的高度图。需要 PyTorch。</translation>
     </message>
 </context>
 </TS>
