@@ -120,10 +120,12 @@ class BaseAlgorithm(QgsProcessingAlgorithm):
     @staticmethod
     def reporter(feedback, percent: float = 100.0):
         """The engine's ``progress(fraction, message)`` callback onto ``feedback`` (fraction
-        0–1 shown as 0–``percent`` %)."""
+        0–1 shown as 0–``percent`` %; a message starting "warning: " pushed as a warning)."""
         def progress(fraction, message):
             feedback.setProgress(percent * fraction)
-            if message:
+            if message and message.startswith("warning: "):
+                feedback.pushWarning(message[len("warning: "):])
+            elif message:
                 feedback.setProgressText(message)
         return progress
 

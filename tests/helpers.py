@@ -120,11 +120,12 @@ def dimap_xml(rpc, size=(1200, 1000)):
 
 
 
-def write_dimap_product(folder, geotiff, tile_rows=None, product_id="PHR1A_P_201304171036554_SEN_TEST"):
+def write_dimap_product(folder, geotiff, tile_rows=None, product_id="PHR1A_P_201304171036554_SEN_TEST",
+                        acquired=("2013-04-17", "10:36:55.4")):
     """A DIMAP v2 product in ``folder`` laid out as Airbus delivers one, from a GeoTIFF with an
     RPC: ``DIM_<id>.XML``, ``RPC_<id>.XML`` (1-based pixels) and the image cut into tiles of
     ``tile_rows`` rows (default half the image: R1C1 and R2C1), GeoTIFFs without RPC. Returns
-    the DIM file's path."""
+    the DIM file's path; ``acquired`` (date, time) is the strip source's IMAGING_DATE / _TIME."""
     import os
 
     os.makedirs(folder, exist_ok=True)
@@ -149,6 +150,9 @@ def write_dimap_product(folder, geotiff, tile_rows=None, product_id="PHR1A_P_201
         '<?xml version="1.0" encoding="UTF-8"?><Dimap_Document>'
         '<Metadata_Identification><METADATA_FORMAT version="2.0">DIMAP</METADATA_FORMAT>'
         "<METADATA_PROFILE>PHR_SENSOR</METADATA_PROFILE></Metadata_Identification>"
+        "<Dataset_Sources><Source_Identification><SOURCE_ID>DS_TEST</SOURCE_ID><Strip_Source>"
+        f"<MISSION>PLEIADES</MISSION><IMAGING_DATE>{acquired[0]}</IMAGING_DATE>"
+        f"<IMAGING_TIME>{acquired[1]}</IMAGING_TIME></Strip_Source></Source_Identification></Dataset_Sources>"
         f"<Raster_Data><Data_Access><DATA_FILE_FORMAT>image/tiff</DATA_FILE_FORMAT><Data_Files>{''.join(files)}"
         f"</Data_Files></Data_Access><Raster_Dimensions><NROWS>{rows}</NROWS><NCOLS>{cols}</NCOLS>"
         f"<NBANDS>{bands}</NBANDS><Tile_Set><NTILES>{len(files)}</NTILES><Regular_Tiling>"
@@ -165,10 +169,12 @@ def write_dimap_product(folder, geotiff, tile_rows=None, product_id="PHR1A_P_201
     return path
 
 
-def write_til_product(folder, geotiff, tile_rows=None, name="13JUN29065103-P1BS-TEST"):
+def write_til_product(folder, geotiff, tile_rows=None, name="13JUN29065103-P1BS-TEST",
+                      acquired="2013-06-29T06:51:03.000000Z"):
     """A DigitalGlobe / Maxar product in ``folder`` laid out as delivered, from a GeoTIFF with an
     RPC: ``<name>.TIL`` listing tiles of ``tile_rows`` rows (default half the image, GeoTIFFs
-    without RPC), ``<name>.IMD`` and ``<name>.RPB``. Returns the .TIL file's path."""
+    without RPC), ``<name>.IMD`` (``acquired`` its firstLineTime) and ``<name>.RPB``. Returns the
+    .TIL file's path."""
     import os
 
     os.makedirs(folder, exist_ok=True)
@@ -191,7 +197,7 @@ def write_til_product(folder, geotiff, tile_rows=None, name="13JUN29065103-P1BS-
         f.write(f'bandId = "P";\nnumTiles = {len(groups)};\n' + "".join(groups) + "END;\n")
     with open(os.path.join(folder, f"{name}.IMD"), "w", encoding="utf-8") as f:
         f.write(f'version = "28.4";\nbandId = "P";\nnumRows = {rows};\nnumColumns = {cols};\n'
-                "bitsPerPixel = 16;\nBEGIN_GROUP = IMAGE_1\n\tfirstLineTime = 2013-06-29T06:51:03.000000Z;\n"
+                f"bitsPerPixel = 16;\nBEGIN_GROUP = IMAGE_1\n\tfirstLineTime = {acquired};\n"
                 "END_GROUP = IMAGE_1\nEND;\n")
     tmp = os.path.join(folder, "rpb_source.tif")  # GDAL writes the RPC as an .RPB sidecar
     gdal.Translate(tmp, ds, srcWin=[0, 0, 1, 1], creationOptions=["RPB=YES", "PROFILE=BASELINE"])

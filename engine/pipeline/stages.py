@@ -24,6 +24,7 @@ import os
 import time
 from typing import Optional, Sequence
 
+from ..acquisition import MAX_SPAN, acquisition_time, time_span
 from ..errors import PipelineError
 from ..fusion.dsm_raster import output_crs
 from ..fusion.fuse_maps import NODATA, FusedDSM, MapRasters, fuse_rasters, write_height_maps_on_map
@@ -98,13 +99,32 @@ def orient(views: Sequence[str], settings: OrientationSettings, ctx: RunContext,
     s = ctx.summary
     s.reference, s.height_range_m, s.reference_gsd_m = ordered[0].path, list(heights), round(gsd, 4)
     s.timings_s["setup"] = time.perf_counter() - t0
+    acquired = [acquisition_time(v.path) for v in ordered]
     t1 = time.perf_counter()
     if settings.adjust != "none":
         o = orient_views(ordered, heights, settings.adjust, 0, progress=progress, datum=settings.datum)
         ordered, s.orientation = o.views, o.summary()
     s.record_views(ordered)
+    record_times(s, acquired, progress)
     s.timings_s["orientation"] = time.perf_counter() - t1
     return OrientedViews(list(ordered), heights, gsd)
+
+
+def record_times(s, acquired, progress: Progress) -> None:
+    """Each view's acquisition time (and its source) into the summary ``s``, a progress line
+    naming them, and a warning when they span more than :data:`..acquisition.MAX_SPAN`."""
+    for record, (when, source) in zip(s.views, acquired):
+        if when is not None:
+            record.acquired = when.isoformat().replace("+00:00", "Z")
+            record.acquired_from = source
+    known = [(r.path, r.acquired) for r in s.views if r.acquired]
+    if known:
+        progress(0.0, "acquired: " + "; ".join(f"{os.path.basename(p)} {t}" for p, t in known))
+    span = time_span([when for when, _ in acquired])
+    if span is not None and span > MAX_SPAN:
+        progress(0.0, f"warning: the views were acquired {span.total_seconds() / 86400:.1f} days apart: the ground "
+                      "may have changed between them (vegetation, construction, water, snow), which the matching "
+                      "cannot tell from relief")
 
 
 def orient_and_choose(views: Sequence[str], orientation: OrientationSettings, settings: MatcherSettings,

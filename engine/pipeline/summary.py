@@ -18,8 +18,9 @@ from typing import Any, Optional
 @dataclasses.dataclass
 class ViewRecord:
     """One view in a run: its path, viewing zenith at the scene centre (degrees), size (width,
-    height, pixels), and the shares (0–1) of its pixels with a height, kept by the consistency
-    filter, and kept by the uncertainty rescue alone."""
+    height, pixels), the shares (0–1) of its pixels with a height, kept by the consistency
+    filter, and kept by the uncertainty rescue alone, and its acquisition time (ISO 8601, UTC)
+    with the metadata item it came from (:mod:`..acquisition`)."""
 
     path: str
     zenith_deg: Optional[float] = None
@@ -27,6 +28,8 @@ class ViewRecord:
     height_map_valid: Optional[float] = None
     consistent: Optional[float] = None
     rescued: Optional[float] = None
+    acquired: Optional[str] = None
+    acquired_from: Optional[str] = None
 
 
 @dataclasses.dataclass
