@@ -13,7 +13,14 @@ from qgis.core import (
 )
 
 from .base import BaseAlgorithm
-from .view_parameters import DATUM_HELP, DATUMS, ENGINE_DATUMS, add_inputs_parameter, read_inputs_parameter
+from .view_parameters import (
+    DATUM_HELP,
+    DATUMS,
+    ENGINE_DATUMS,
+    add_band_parameter,
+    add_inputs_parameter,
+    read_inputs_parameter,
+)
 
 MODELS = ("Shift (2 parameters a view)", "Affine (6 parameters a view)")
 ENGINE_MODELS = ("shift", "affine")
@@ -40,6 +47,7 @@ class AdjustRpcAlgorithm(BaseAlgorithm):
         self.add(QgsProcessingParameterRasterLayer(
             "REFERENCE", self.tr("Reference view (optional)"), optional=True), self.tr(
             "The view held fixed when there are no control points; default the most nadir one."))
+        add_band_parameter(self)
         self.add(QgsProcessingParameterEnum(
             "MODEL", self.tr("Correction model"), [self.tr(m) for m in MODELS], defaultValue=0), self.tr(
             "Shift: a translation per view (SAT-PP's M_RPC1), enough for most same-pass views. Affine: "
@@ -98,7 +106,8 @@ class AdjustRpcAlgorithm(BaseAlgorithm):
             paths, folder, ENGINE_MODELS[self.parameterAsEnum(parameters, "MODEL", context)],
             ref.source().split("|")[0] if ref else None, gcps, progress=self.reporter(feedback),
             datum=ENGINE_DATUMS[self.parameterAsEnum(parameters, "DATUM", context)],
-            is_canceled=feedback.isCanceled), feedback, self.tr("Canceled: nothing was written"))
+            is_canceled=feedback.isCanceled, band=self.parameterAsInt(parameters, "BAND", context)),
+            feedback, self.tr("Canceled: nothing was written"))
         if report is None:
             return {}
         for v in report["views"]:

@@ -86,13 +86,23 @@ def method_help(alg) -> str:
     return text
 
 
+def add_band_parameter(alg) -> None:
+    """BAND: the band of the views that is matched (the engine's OrientationSettings.band)."""
+    alg.add(QgsProcessingParameterNumber(
+        "BAND", alg.tr("Band to match (0 = the mean of all bands)"), QgsProcessingParameterNumber.Integer,
+        OrientationSettings().band, minValue=0), alg.tr(
+        "The band of every view that tie points and heights are matched on, from 1; 0 matches the mean "
+        "of a view's bands (a multispectral image). A view without that band is named before any work."))
+
+
 def add_view_parameters(alg) -> None:
-    """INPUTS, REFERENCE, METHOD, MODEL, DEVICE, HEIGHT_MIN, HEIGHT_MAX."""
+    """INPUTS, REFERENCE, BAND, METHOD, MODEL, DEVICE, HEIGHT_MIN, HEIGHT_MAX."""
     add_inputs_parameter(alg)
     alg.add(QgsProcessingParameterRasterLayer(
         "REFERENCE", alg.tr("Reference view (optional)"), optional=True), alg.tr(
         "The view whose geometry leads; default the most nadir one. Every view serves as reference in "
         "turn for the height maps."))
+    add_band_parameter(alg)
     alg.add(QgsProcessingParameterEnum(
         "METHOD", alg.tr("Matcher"), [alg.tr(m) for m in METHODS],
         defaultValue=ENGINE_METHODS.index(MatcherSettings().method)), method_help(alg))
@@ -129,13 +139,14 @@ def add_adjust_parameter(alg) -> None:
 
 
 def read_orientation_settings(alg, parameters, context) -> OrientationSettings:
-    """The engine's :class:`OrientationSettings` from ADJUST, ADJUST_DATUM, REFERENCE, HEIGHT_MIN
-    and HEIGHT_MAX."""
+    """The engine's :class:`OrientationSettings` from ADJUST, ADJUST_DATUM, REFERENCE, HEIGHT_MIN,
+    HEIGHT_MAX and BAND."""
     ref = alg.parameterAsRasterLayer(parameters, "REFERENCE", context)
     heights = tuple(optional_number(alg, parameters, n, context) for n in ("HEIGHT_MIN", "HEIGHT_MAX"))
     return OrientationSettings(adjust=ENGINE_ADJUSTMENTS[alg.parameterAsEnum(parameters, "ADJUST", context)],
                                datum=ENGINE_DATUMS[alg.parameterAsEnum(parameters, "ADJUST_DATUM", context)],
-                               reference=ref.source().split("|")[0] if ref else None, height_range=heights)
+                               reference=ref.source().split("|")[0] if ref else None, height_range=heights,
+                               band=alg.parameterAsInt(parameters, "BAND", context))
 
 
 def add_adaptation_parameters(alg) -> None:

@@ -18,23 +18,28 @@ MIN_CONVERGENCE_DEG = 1.0
 
 @dataclasses.dataclass
 class View:
-    """One image: its path, RPC, size (width, height) and viewing zenith at the scene centre."""
+    """One image: its path, RPC, size (width, height), viewing zenith at the scene centre and the
+    band that is matched (1-based; 0 = the mean of all bands)."""
 
     path: str
     rpc: RPCModel
     width: int
     height: int
     zenith: float = 0.0
+    band: int = 1
 
     def read(self, col0: int = 0, row0: int = 0, width: Optional[int] = None,
              height: Optional[int] = None) -> np.ndarray:
-        """A window of band 1 as float32 (clipped to the image)."""
+        """A window (rows, cols) of the matched band as float32 (clipped to the image)."""
         from osgeo import gdal
 
         ds = gdal.Open(self.path)
         w = self.width - col0 if width is None else width
         h = self.height - row0 if height is None else height
-        return ds.GetRasterBand(1).ReadAsArray(col0, row0, w, h).astype(np.float32)
+        if self.band == 0:  # a multispectral view matched on its mean
+            return np.mean([ds.GetRasterBand(b).ReadAsArray(col0, row0, w, h).astype(np.float32)
+                            for b in range(1, ds.RasterCount + 1)], axis=0, dtype=np.float32)
+        return ds.GetRasterBand(self.band).ReadAsArray(col0, row0, w, h).astype(np.float32)
 
 
 def ground_sampling_distance(view: View, h: float) -> float:
@@ -42,11 +47,20 @@ def ground_sampling_distance(view: View, h: float) -> float:
     return rpc_gsd(view.rpc, (view.width - 1) / 2, (view.height - 1) / 2, h)
 
 
-def load_views(paths: Sequence[str]) -> list[View]:
-    """Open every view and its RPC (an RPCError names a file without one)."""
+def check_band(band) -> int:
+    """``band`` as a whole number ≥ 0 (1-based; 0 = the mean of all bands), else PipelineError."""
+    if isinstance(band, bool) or not isinstance(band, (int, np.integer)) or band < 0:
+        raise PipelineError(f"band must be a whole number ≥ 1 (or 0: the mean of all bands), got {band!r}")
+    return int(band)
+
+
+def load_views(paths: Sequence[str], band: int = 1) -> list[View]:
+    """Open every view and its RPC (an RPCError names a file without one), each to be matched
+    on ``band`` (1-based; 0 = the mean of its bands): PipelineError naming a view without it."""
     from osgeo import gdal
 
     gdal.UseExceptions()
+    band = check_band(band)
     if len(paths) < 2:
         raise PipelineError(f"at least two views are needed, got {len(paths)}")
     seen: dict[str, str] = {}
@@ -59,7 +73,10 @@ def load_views(paths: Sequence[str]) -> list[View]:
     for p in paths:
         rpc = RPCModel.from_file(str(p))
         ds = gdal.Open(str(p))
-        view = View(str(p), rpc, ds.RasterXSize, ds.RasterYSize)
+        if band > ds.RasterCount:
+            raise PipelineError(f"{p}: band {band} asked for, but it has {ds.RasterCount} band(s) "
+                                f"(1–{ds.RasterCount}, or 0 for their mean)")
+        view = View(str(p), rpc, ds.RasterXSize, ds.RasterYSize, band=band)
         for other in views:
             if (other.width, other.height) == (view.width, view.height) and \
                     other.rpc.to_gdal_metadata() == rpc.to_gdal_metadata():
@@ -121,12 +138,14 @@ def height_range(views: Sequence[View], given: Optional[tuple[float, float]] = N
 
 
 def prepare(paths: Sequence[str], reference: Optional[str] = None,
-            heights: Optional[tuple[float, float]] = None) -> tuple[list[View], tuple[float, float]]:
-    """Views ordered reference first (the most nadir by default) and the height range.
+            heights: Optional[tuple[float, float]] = None,
+            band: int = 1) -> tuple[list[View], tuple[float, float]]:
+    """Views ordered reference first (the most nadir by default) and the height range, each
+    view matched on ``band`` (:func:`load_views`).
 
     Raises :class:`PipelineError` when views do not overlap on the ground.
     """
-    views = load_views(paths)
+    views = load_views(paths, band)
     lo, hi = height_range(views, heights)
     mid = 0.5 * (lo + hi)
     common = footprint_polygon(views[0], mid)

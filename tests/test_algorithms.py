@@ -624,9 +624,13 @@ def test_dsm_parameters_out_of_range_are_named_before_running(processing, tmp_pa
     views = [str(tmp_path / "s" / f"view_{i}.tif") for i in range(3)]
     base = {"INPUTS": views, "OUTPUT": str(tmp_path / "dsm.tif")}
     for extra, message in (({"HEIGHT_MIN": 500, "HEIGHT_MAX": 100}, r"HEIGHT_MIN \(500.0 m\) must be below HEIGHT_MAX"),
-                           ({"RESOLUTION": -2}, r"RESOLUTION must be a positive number of metres, got -2")):
+                           ({"RESOLUTION": -2}, r"RESOLUTION must be a positive number of metres, got -2"),
+                           ({"BAND": 2}, r"view_\d\.tif: band 2 asked for, but it has 1 band\(s\)")):
         with pytest.raises(QgsProcessingException, match=message):
             processing.run("tcsatmvs:reconstructdsm", {**base, **extra})
+    with pytest.raises(QgsProcessingException, match=r"band 3 asked for"):
+        processing.run("tcsatmvs:adjustrpc", {"INPUTS": views, "BAND": 3, "OUTPUT_FOLDER": str(tmp_path / "adj")})
+    assert not (tmp_path / "adj").exists() or not list((tmp_path / "adj").iterdir())
     with pytest.raises(QgsProcessingException, match=r"HEIGHT_MAPS: file not found: .*nowhere.tif"):
         processing.run("tcsatmvs:fuseheightmaps", {"HEIGHT_MAPS": [views[0], str(tmp_path / "nowhere.tif")],
                                                    "OUTPUT": str(tmp_path / "f.tif")})

@@ -48,7 +48,8 @@ def _control_points(records: Sequence[dict], views, names: Sequence[str]) -> lis
 def adjust_rpc_files(paths: Sequence[str], out_folder: str, model: str = "shift", reference: Optional[str] = None,
                      gcps: Sequence[dict] = (), height_range_m: Optional[tuple] = None,
                      progress: Optional[Callable[[float, str], None]] = None,
-                     is_canceled: Optional[Callable[[], bool]] = None, datum: str = "reference") -> dict:
+                     is_canceled: Optional[Callable[[], bool]] = None, datum: str = "reference",
+                     band: int = 1) -> dict:
     """Orient the views ``paths`` and write ``<name>.vrt`` per view and ``adjustment.json`` into
     ``out_folder`` (new or empty); returns the report.
 
@@ -59,6 +60,7 @@ def adjust_rpc_files(paths: Sequence[str], out_folder: str, model: str = "shift"
             ``image`` (the view's file name without folder), ``col``, ``row`` (pixels, RPC
             convention) and optionally ``name``; with them the orientation is absolute.
         height_range_m: (min, max) metres for the tie points' search; default the RPCs'.
+        band: the band the tie points are matched on (1-based; 0 = each view's mean).
         datum: without control points, "reference" (held fixed) or "mean" (every view corrected,
             the corrections smallest in total).
     """
@@ -72,7 +74,7 @@ def adjust_rpc_files(paths: Sequence[str], out_folder: str, model: str = "shift"
     out_folder = os.path.abspath(out_folder)
     if os.path.isdir(out_folder) and os.listdir(out_folder):
         raise PipelineError(f"{out_folder}: the output folder exists and is not empty")
-    ordered, heights = prepare(list(paths), reference, height_range_m)
+    ordered, heights = prepare(list(paths), reference, height_range_m, band)
     by_path = {v.path: v for v in ordered}
     views = [by_path[str(p)] for p in paths]                      # the order given
     ref = [str(p) for p in paths].index(ordered[0].path)

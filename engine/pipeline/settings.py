@@ -18,6 +18,7 @@ from ..fusion.settings import FusionSettings, whole_number
 from ..matching import GCCCParams
 from ..network.settings import NetworkSettings
 from ..orientation.adjustment import DATUMS, MODELS
+from ..views import check_band
 
 __all__ = ["MatcherSettings", "NetworkSettings", "OrientationSettings", "FusionSettings", "RunSettings",
            "Outputs", "ADJUSTMENTS"]
@@ -69,18 +70,22 @@ class OrientationSettings:
             serves as reference in turn for the height maps.
         height_range: (min, max) metres above the ellipsoid, either may be None (then the RPCs'
             intersection); None = both from the RPCs.
+        band: the band of every view that is matched (tie points and heights), 1-based; 0 = the
+            mean of a view's bands.
     """
 
     adjust: str = "shift"
     datum: str = "reference"
     reference: Optional[str] = None
     height_range: Optional[tuple[Optional[float], Optional[float]]] = None
+    band: int = 1
 
     def __post_init__(self) -> None:
         if self.adjust not in ADJUSTMENTS:
             raise PipelineError(f"adjust must be one of {', '.join(ADJUSTMENTS)}; got {self.adjust!r}")
         if self.datum not in DATUMS:
             raise PipelineError(f"the datum must be one of {', '.join(DATUMS)}; got {self.datum!r}")
+        check_band(self.band)
 
 
 @dataclasses.dataclass(frozen=True)

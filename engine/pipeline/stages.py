@@ -94,10 +94,12 @@ def orient(views: Sequence[str], settings: OrientationSettings, ctx: RunContext,
     block adjustment, :func:`..orientation.orient_views`). Adds the views, reference, range and
     orientation to the summary. ``progress``: this stage's share of the run's."""
     t0 = time.perf_counter()
-    ordered, heights = prepare(views, settings.reference, settings.height_range)
+    ordered, heights = prepare(views, settings.reference, settings.height_range, settings.band)
     gsd = ground_sampling_distance(ordered[0], ordered[0].rpc.height_off)
     s = ctx.summary
     s.reference, s.height_range_m, s.reference_gsd_m = ordered[0].path, list(heights), round(gsd, 4)
+    s.band = settings.band
+    progress(0.0, f"matching band {settings.band}" if settings.band else "matching the mean of each view's bands")
     s.timings_s["setup"] = time.perf_counter() - t0
     acquired = [acquisition_time(v.path) for v in ordered]
     t1 = time.perf_counter()

@@ -37,7 +37,8 @@ class RunSummary:
     """What a run did and made (paths, metres, seconds), field by field; None = does not apply.
 
     The orientation (:func:`.stages.orient`): ``views``, ``reference``, ``height_range_m``,
-    ``orientation`` (tie points, residuals, corrections). The matching (:func:`.stages.estimate`):
+    ``band`` (the band matched, 0 = each view's mean), ``orientation`` (tie points, residuals,
+    corrections). The matching (:func:`.stages.estimate`):
     ``method``, ``method_automatic``, ``reference_gsd_m``, ``device``, ``min_confidence``,
     ``adaptation``, ``tile_size`` (rows, cols), ``scheduler``, ``height_maps``, ``confidences``,
     ``sigmas``, ``height_maps_ortho``. The fusion (:func:`.stages.fuse`): ``points``, ``crs``,
@@ -50,6 +51,7 @@ class RunSummary:
     method: Optional[str] = None
     method_automatic: Optional[bool] = None
     reference_gsd_m: Optional[float] = None
+    band: Optional[int] = None
     device: Optional[str] = None
     min_confidence: Optional[float] = None
     height_range_m: Optional[list[float]] = None

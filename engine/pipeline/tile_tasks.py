@@ -49,19 +49,20 @@ def source_window(ref: View, src: View, tile, heights: tuple[float, float],
 @dataclasses.dataclass(frozen=True)
 class ViewRef:
     """A view as a task carries it: path, RPC (the model itself, pickled with its inverse, so a
-    worker localizes exactly as this process does), size (pixels)."""
+    worker localizes exactly as this process does), size (pixels), the band matched."""
 
     path: str
     rpc: RPCModel
     width: int
     height: int
+    band: int = 1
 
     @classmethod
     def of(cls, view: View) -> "ViewRef":
-        return cls(view.path, view.rpc, view.width, view.height)
+        return cls(view.path, view.rpc, view.width, view.height, view.band)
 
     def view(self) -> View:
-        return View(self.path, self.rpc, self.width, self.height)
+        return View(self.path, self.rpc, self.width, self.height, band=self.band)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -267,7 +268,7 @@ def plugin_version() -> str:
 
 def run_key(views: Sequence[View], heights, spec: MatcherSpec, tile_hw, extra: Optional[dict] = None) -> str:
     """A hash of everything that decides the tiles: the views (path, size, file stamp, RPC as
-    oriented), the height range, the matcher (method, weights file stamp, its parameters),
+    oriented, band), the height range, the matcher (method, weights file stamp, its parameters),
     the tile size, the plugin's version and ``extra`` (the adaptation's settings)."""
     from .matchers import default_weights
 
@@ -278,6 +279,6 @@ def run_key(views: Sequence[View], heights, spec: MatcherSpec, tile_hw, extra: O
               "network": None if spec.network is None else dataclasses.asdict(spec.network)}
     doc = {"v": KEY_VERSION, "version": plugin_version(), "extra": extra, "heights": [float(h) for h in heights],
            "tile": list(tile_hw), "matcher": spec_d,
-           "views": [[_file_stamp(v.path), v.width, v.height, sorted(v.rpc.to_gdal_metadata().items())]
+           "views": [[_file_stamp(v.path), v.width, v.height, sorted(v.rpc.to_gdal_metadata().items()), v.band]
                      for v in views]}
     return hashlib.sha256(json.dumps(doc, sort_keys=True, default=str).encode()).hexdigest()
