@@ -18,8 +18,9 @@ MIN_CONVERGENCE_DEG = 1.0
 
 @dataclasses.dataclass
 class View:
-    """One image: its path, RPC, size (width, height), viewing zenith at the scene centre and the
-    band that is matched (1-based; 0 = the mean of all bands)."""
+    """One image: its path, RPC, size (width, height), viewing zenith at the scene centre, the
+    band that is matched (1-based; 0 = the mean of all bands) and its mask (a raster in the
+    view's geometry, non-zero = do not use; None = none)."""
 
     path: str
     rpc: RPCModel
@@ -27,6 +28,26 @@ class View:
     height: int
     zenith: float = 0.0
     band: int = 1
+    mask: Optional[str] = None
+
+    def read_valid(self, col0: int = 0, row0: int = 0, width: Optional[int] = None,
+                   height: Optional[int] = None) -> np.ndarray:
+        """A window (rows, cols) bool: True where the matched band(s) have data (GDAL's mask of
+        each band: its nodata value, an alpha band or a mask band) and the view's mask is zero."""
+        from osgeo import gdal
+
+        ds = gdal.Open(self.path)
+        w = self.width - col0 if width is None else width
+        h = self.height - row0 if height is None else height
+        ok = np.ones((h, w), dtype=bool)
+        for b in (range(1, ds.RasterCount + 1) if self.band == 0 else [self.band]):
+            band = ds.GetRasterBand(b)
+            if not band.GetMaskFlags() & gdal.GMF_ALL_VALID:
+                ok &= band.GetMaskBand().ReadAsArray(col0, row0, w, h) != 0
+        if self.mask is not None:
+            mask_ds = gdal.Open(self.mask)  # held: a band outlives no dataset
+            ok &= mask_ds.GetRasterBand(1).ReadAsArray(col0, row0, w, h) == 0
+        return ok
 
     def read(self, col0: int = 0, row0: int = 0, width: Optional[int] = None,
              height: Optional[int] = None) -> np.ndarray:
@@ -54,13 +75,33 @@ def check_band(band) -> int:
     return int(band)
 
 
-def load_views(paths: Sequence[str], band: int = 1) -> list[View]:
+def check_mask(mask: str, view: str, size: tuple[int, int]) -> str:
+    """``mask`` (a raster of ``size`` (cols, rows), the view's) as given; PipelineError naming the
+    mask and the view when it cannot be read or has another size."""
+    from osgeo import gdal
+
+    try:
+        ds = gdal.Open(str(mask))
+    except RuntimeError as exc:
+        raise PipelineError(f"{mask}: the mask of {view} cannot be read ({str(exc).strip()})") from exc
+    if ds is None:
+        raise PipelineError(f"{mask}: the mask of {view} cannot be read")
+    if (ds.RasterXSize, ds.RasterYSize) != tuple(size):
+        raise PipelineError(f"{mask}: the mask of {view} is {ds.RasterXSize} × {ds.RasterYSize} pixels, the view "
+                            f"{size[0]} × {size[1]}: a mask is a raster in its view's geometry")
+    return str(mask)
+
+
+def load_views(paths: Sequence[str], band: int = 1, masks: Optional[Sequence[Optional[str]]] = None) -> list[View]:
     """Open every view and its RPC (an RPCError names a file without one), each to be matched
-    on ``band`` (1-based; 0 = the mean of its bands): PipelineError naming a view without it."""
+    on ``band`` (1-based; 0 = the mean of its bands): PipelineError naming a view without it;
+    ``masks``: one per view in ``paths``' order (None = none), each checked (:func:`check_mask`)."""
     from osgeo import gdal
 
     gdal.UseExceptions()
     band = check_band(band)
+    if masks is not None and len(masks) != len(paths):
+        raise PipelineError(f"{len(masks)} mask(s) for {len(paths)} views: give one per view, in the views' order")
     if len(paths) < 2:
         raise PipelineError(f"at least two views are needed, got {len(paths)}")
     seen: dict[str, str] = {}
@@ -70,13 +111,16 @@ def load_views(paths: Sequence[str], band: int = 1) -> list[View]:
             raise PipelineError(f"{p} is given twice (as {seen[real]} and {p}): each view once")
         seen[real] = str(p)
     views = []
-    for p in paths:
+    for k, p in enumerate(paths):
         rpc = RPCModel.from_file(str(p))
         ds = gdal.Open(str(p))
         if band > ds.RasterCount:
             raise PipelineError(f"{p}: band {band} asked for, but it has {ds.RasterCount} band(s) "
                                 f"(1–{ds.RasterCount}, or 0 for their mean)")
-        view = View(str(p), rpc, ds.RasterXSize, ds.RasterYSize, band=band)
+        mask = masks[k] if masks is not None else None
+        if mask:
+            mask = check_mask(mask, str(p), (ds.RasterXSize, ds.RasterYSize))
+        view = View(str(p), rpc, ds.RasterXSize, ds.RasterYSize, band=band, mask=mask or None)
         for other in views:
             if (other.width, other.height) == (view.width, view.height) and \
                     other.rpc.to_gdal_metadata() == rpc.to_gdal_metadata():
@@ -138,14 +182,14 @@ def height_range(views: Sequence[View], given: Optional[tuple[float, float]] = N
 
 
 def prepare(paths: Sequence[str], reference: Optional[str] = None,
-            heights: Optional[tuple[float, float]] = None,
-            band: int = 1) -> tuple[list[View], tuple[float, float]]:
+            heights: Optional[tuple[float, float]] = None, band: int = 1,
+            masks: Optional[Sequence[Optional[str]]] = None) -> tuple[list[View], tuple[float, float]]:
     """Views ordered reference first (the most nadir by default) and the height range, each
-    view matched on ``band`` (:func:`load_views`).
+    view matched on ``band`` with its mask of ``masks`` (in ``paths``' order; :func:`load_views`).
 
     Raises :class:`PipelineError` when views do not overlap on the ground.
     """
-    views = load_views(paths, band)
+    views = load_views(paths, band, masks)
     lo, hi = height_range(views, heights)
     mid = 0.5 * (lo + hi)
     common = footprint_polygon(views[0], mid)

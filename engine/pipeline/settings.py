@@ -72,6 +72,10 @@ class OrientationSettings:
             intersection); None = both from the RPCs.
         band: the band of every view that is matched (tie points and heights), 1-based; 0 = the
             mean of a view's bands.
+        masks: one raster per view, in the views' order, in the view's geometry (non-zero = do
+            not use: clouds, water, a product's black border), or None for a view without; None
+            = none. A view's nodata (GDAL's mask: nodata value, alpha, mask band) is never used
+            either. Masked reference pixels get no height.
     """
 
     adjust: str = "shift"
@@ -79,6 +83,7 @@ class OrientationSettings:
     reference: Optional[str] = None
     height_range: Optional[tuple[Optional[float], Optional[float]]] = None
     band: int = 1
+    masks: Optional[tuple[Optional[str], ...]] = None
 
     def __post_init__(self) -> None:
         if self.adjust not in ADJUSTMENTS:
@@ -86,6 +91,8 @@ class OrientationSettings:
         if self.datum not in DATUMS:
             raise PipelineError(f"the datum must be one of {', '.join(DATUMS)}; got {self.datum!r}")
         check_band(self.band)
+        if self.masks is not None:
+            object.__setattr__(self, "masks", tuple(None if m in (None, "") else str(m) for m in self.masks))
 
 
 @dataclasses.dataclass(frozen=True)

@@ -94,7 +94,8 @@ def orient(views: Sequence[str], settings: OrientationSettings, ctx: RunContext,
     block adjustment, :func:`..orientation.orient_views`). Adds the views, reference, range and
     orientation to the summary. ``progress``: this stage's share of the run's."""
     t0 = time.perf_counter()
-    ordered, heights = prepare(views, settings.reference, settings.height_range, settings.band)
+    ordered, heights = prepare(views, settings.reference, settings.height_range, settings.band,
+                               list(settings.masks) if settings.masks is not None else None)
     gsd = ground_sampling_distance(ordered[0], ordered[0].rpc.height_off)
     s = ctx.summary
     s.reference, s.height_range_m, s.reference_gsd_m = ordered[0].path, list(heights), round(gsd, 4)

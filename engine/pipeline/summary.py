@@ -20,7 +20,7 @@ class ViewRecord:
     """One view in a run: its path, viewing zenith at the scene centre (degrees), size (width,
     height, pixels), the shares (0–1) of its pixels with a height, kept by the consistency
     filter, and kept by the uncertainty rescue alone, and its acquisition time (ISO 8601, UTC)
-    with the metadata item it came from (:mod:`..acquisition`)."""
+    with the metadata item it came from (:mod:`..acquisition`), and its mask (a raster path)."""
 
     path: str
     zenith_deg: Optional[float] = None
@@ -30,6 +30,7 @@ class ViewRecord:
     rescued: Optional[float] = None
     acquired: Optional[str] = None
     acquired_from: Optional[str] = None
+    mask: Optional[str] = None
 
 
 @dataclasses.dataclass
@@ -76,7 +77,7 @@ class RunSummary:
 
     def record_views(self, views) -> None:
         """One :class:`ViewRecord` per view (:class:`..views.View`, in run order), reference first."""
-        self.views = [ViewRecord(v.path, round(v.zenith, 4), [v.width, v.height]) for v in views]
+        self.views = [ViewRecord(v.path, round(v.zenith, 4), [v.width, v.height], mask=v.mask) for v in views]
 
     def to_dict(self) -> dict[str, Any]:
         """The JSON-ready content: every field that applies (not None), views likewise."""

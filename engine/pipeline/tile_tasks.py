@@ -49,20 +49,21 @@ def source_window(ref: View, src: View, tile, heights: tuple[float, float],
 @dataclasses.dataclass(frozen=True)
 class ViewRef:
     """A view as a task carries it: path, RPC (the model itself, pickled with its inverse, so a
-    worker localizes exactly as this process does), size (pixels), the band matched."""
+    worker localizes exactly as this process does), size (pixels), the band matched, its mask."""
 
     path: str
     rpc: RPCModel
     width: int
     height: int
     band: int = 1
+    mask: Optional[str] = None
 
     @classmethod
     def of(cls, view: View) -> "ViewRef":
-        return cls(view.path, view.rpc, view.width, view.height, view.band)
+        return cls(view.path, view.rpc, view.width, view.height, view.band, view.mask)
 
     def view(self) -> View:
-        return View(self.path, self.rpc, self.width, self.height, band=self.band)
+        return View(self.path, self.rpc, self.width, self.height, band=self.band, mask=self.mask)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -106,7 +107,9 @@ def match_tile(task: TileTask, matcher: Matcher) -> Optional[dict]:
                   imgs, rpcs, task.heights)
     (a, b), (c, d) = tile.core_rows, tile.core_cols
     sl = (slice(a - tile.r0, b - tile.r0), slice(c - tile.c0, d - tile.c0))
-    return {"height": out.height[sl], "confidence": out.confidence[sl],
+    valid = ref.read_valid(tile.c0, tile.r0, tile.w, tile.h)[sl]  # nodata and masked pixels get no height
+    height = out.height[sl] if valid.all() else np.where(valid, out.height[sl], np.nan).astype(np.float32)
+    return {"height": height, "confidence": out.confidence[sl],
             "sigma": None if out.sigma is None else out.sigma[sl]}
 
 
@@ -268,7 +271,7 @@ def plugin_version() -> str:
 
 def run_key(views: Sequence[View], heights, spec: MatcherSpec, tile_hw, extra: Optional[dict] = None) -> str:
     """A hash of everything that decides the tiles: the views (path, size, file stamp, RPC as
-    oriented, band), the height range, the matcher (method, weights file stamp, its parameters),
+    oriented, band, mask file stamp), the height range, the matcher (method, weights file stamp, its parameters),
     the tile size, the plugin's version and ``extra`` (the adaptation's settings)."""
     from .matchers import default_weights
 
@@ -279,6 +282,6 @@ def run_key(views: Sequence[View], heights, spec: MatcherSpec, tile_hw, extra: O
               "network": None if spec.network is None else dataclasses.asdict(spec.network)}
     doc = {"v": KEY_VERSION, "version": plugin_version(), "extra": extra, "heights": [float(h) for h in heights],
            "tile": list(tile_hw), "matcher": spec_d,
-           "views": [[_file_stamp(v.path), v.width, v.height, sorted(v.rpc.to_gdal_metadata().items()), v.band]
-                     for v in views]}
+           "views": [[_file_stamp(v.path), v.width, v.height, sorted(v.rpc.to_gdal_metadata().items()), v.band,
+                      _file_stamp(v.mask) if v.mask else None] for v in views]}
     return hashlib.sha256(json.dumps(doc, sort_keys=True, default=str).encode()).hexdigest()

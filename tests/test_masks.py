@@ -1,0 +1,81 @@
+"""Masks and nodata: a view's masked or nodata pixels get no height; every other height is unchanged."""
+import json
+
+import numpy as np
+import pytest
+from osgeo import gdal
+
+from tcsatmvs.engine.errors import PipelineError
+from tcsatmvs.engine.pipeline import MatcherSettings, OrientationSettings, estimate_height_maps
+
+
+@pytest.fixture(scope="module")
+def scene(tmp_path_factory):
+    """(views nadir first, the folder) of a small synthetic tri-view scene."""
+    from tcsatmvs.engine.synthetic import make_scene
+
+    out = tmp_path_factory.mktemp("masks")
+    meta = make_scene(str(out / "s"), seed=47, size=(128, 128), terrain="hills")
+    views = [str(out / "s" / v["file"]) for v in meta["view"]]
+    k = meta["nadir_view"]
+    return [views[k]] + [v for i, v in enumerate(views) if i != k], out
+
+
+def _heights(folder, view):
+    from pathlib import Path
+
+    a = gdal.Open(str(Path(folder) / (Path(view).stem + "_height.tif"))).ReadAsArray().astype(np.float64)
+    return np.where(a == -9999, np.nan, a)
+
+
+def _run(views, folder, **orientation):
+    estimate_height_maps(views, str(folder), MatcherSettings("gccc", device="cpu"),
+                         OrientationSettings(adjust="none", **orientation))
+    return json.loads((folder / "heightmaps.json").read_text())
+
+
+def test_a_planted_cloud_gives_no_heights_and_the_rest_is_unchanged(scene):
+    views, out = scene
+    ref = gdal.Open(views[0])
+    cloud = np.zeros((ref.RasterYSize, ref.RasterXSize), np.uint8)
+    cloud[40:80, 40:90] = 1
+    mask = out / "cloud.tif"
+    ds = gdal.GetDriverByName("GTiff").Create(str(mask), cloud.shape[1], cloud.shape[0], 1, gdal.GDT_Byte)
+    ds.GetRasterBand(1).WriteArray(cloud)
+    ds = None
+    plain = _run(views, out / "plain")
+    masked = _run(views, out / "masked", masks=[str(mask), None, None])
+    assert [v.get("mask") for v in masked["views"]] == [str(mask), None, None]
+    a, b = _heights(out / "plain", views[0]), _heights(out / "masked", views[0])
+    assert np.isfinite(a[cloud == 1]).mean() > 0.9 and not np.isfinite(b[cloud == 1]).any()
+    np.testing.assert_array_equal(b[cloud == 0], a[cloud == 0])
+    for v in views[1:]:  # the other views' heights are their own, as before
+        np.testing.assert_array_equal(_heights(out / "masked", v), _heights(out / "plain", v))
+    assert plain["views"][0].get("mask") is None
+
+
+def test_nodata_pixels_get_no_height(scene):
+    views, out = scene
+    src = gdal.Open(views[0])
+    copy = str(out / "nodata_view.tif")
+    ds = gdal.GetDriverByName("GTiff").CreateCopy(copy, src)
+    band = ds.GetRasterBand(1)
+    pixels = band.ReadAsArray()
+    pixels[:, :30] = 0  # a black border, declared nodata
+    band.WriteArray(pixels)
+    band.SetNoDataValue(0)
+    ds = None
+    _run([copy] + views[1:], out / "nodata")
+    h = _heights(out / "nodata", copy)
+    assert not np.isfinite(h[:, :30]).any() and np.isfinite(h[:, 45:]).mean() > 0.9
+
+
+def test_a_mask_of_another_size_or_count_is_named(scene):
+    views, out = scene
+    small = out / "small.tif"
+    gdal.GetDriverByName("GTiff").Create(str(small), 10, 10, 1, gdal.GDT_Byte)
+    with pytest.raises(PipelineError, match=r"small\.tif: the mask of .*view_\d\.tif is 10 × 10 pixels, the view 128"):
+        _run(views, out / "bad1", masks=[None, str(small), None])
+    with pytest.raises(PipelineError, match=r"1 mask\(s\) for 3 views"):
+        _run(views, out / "bad2", masks=[str(small)])
+    assert not (out / "bad1" / "heightmaps.json").exists()
