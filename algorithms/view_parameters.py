@@ -95,14 +95,31 @@ def add_band_parameter(alg) -> None:
         "of a view's bands (a multispectral image). A view without that band is named before any work."))
 
 
+def add_masks_parameter(alg) -> None:
+    """MASKS: one raster per view, in the views' order (the engine's OrientationSettings.masks)."""
+    alg.add(QgsProcessingParameterMultipleLayers(
+        "MASKS", alg.tr("Masks, one per view in the views' order (optional)"), QgsProcessing.TypeRaster,
+        optional=True), alg.tr(
+        "Rasters in each view's geometry, non-zero where the view must not be used (clouds, water, a "
+        "product's black border): those pixels get no height. A view's nodata is never used either."),
+        advanced=True)
+
+
+def read_masks_parameter(alg, parameters, context):
+    """The mask paths of MASKS, or None when none is given."""
+    paths = layer_paths(alg, parameters, "MASKS", context) if parameters.get("MASKS") else []
+    return tuple(paths) or None
+
+
 def add_view_parameters(alg) -> None:
-    """INPUTS, REFERENCE, BAND, METHOD, MODEL, DEVICE, HEIGHT_MIN, HEIGHT_MAX."""
+    """INPUTS, REFERENCE, BAND, MASKS, METHOD, MODEL, DEVICE, HEIGHT_MIN, HEIGHT_MAX."""
     add_inputs_parameter(alg)
     alg.add(QgsProcessingParameterRasterLayer(
         "REFERENCE", alg.tr("Reference view (optional)"), optional=True), alg.tr(
         "The view whose geometry leads; default the most nadir one. Every view serves as reference in "
         "turn for the height maps."))
     add_band_parameter(alg)
+    add_masks_parameter(alg)
     alg.add(QgsProcessingParameterEnum(
         "METHOD", alg.tr("Matcher"), [alg.tr(m) for m in METHODS],
         defaultValue=ENGINE_METHODS.index(MatcherSettings().method)), method_help(alg))
@@ -140,13 +157,14 @@ def add_adjust_parameter(alg) -> None:
 
 def read_orientation_settings(alg, parameters, context) -> OrientationSettings:
     """The engine's :class:`OrientationSettings` from ADJUST, ADJUST_DATUM, REFERENCE, HEIGHT_MIN,
-    HEIGHT_MAX and BAND."""
+    HEIGHT_MAX, BAND and MASKS."""
     ref = alg.parameterAsRasterLayer(parameters, "REFERENCE", context)
     heights = tuple(optional_number(alg, parameters, n, context) for n in ("HEIGHT_MIN", "HEIGHT_MAX"))
     return OrientationSettings(adjust=ENGINE_ADJUSTMENTS[alg.parameterAsEnum(parameters, "ADJUST", context)],
                                datum=ENGINE_DATUMS[alg.parameterAsEnum(parameters, "ADJUST_DATUM", context)],
                                reference=ref.source().split("|")[0] if ref else None, height_range=heights,
-                               band=alg.parameterAsInt(parameters, "BAND", context))
+                               band=alg.parameterAsInt(parameters, "BAND", context),
+                               masks=read_masks_parameter(alg, parameters, context))
 
 
 def add_adaptation_parameters(alg) -> None:

@@ -164,17 +164,17 @@
         <translation>MAE {:.3f} m, RMSE {:.3f} m, complétude {:.1f} %</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="320"/>
+        <location filename="../build/i18n/strings.py" line="322"/>
         <source>max</source>
         <translation>maximum</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="321"/>
+        <location filename="../build/i18n/strings.py" line="323"/>
         <source>median</source>
         <translation>médiane</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="322"/>
+        <location filename="../build/i18n/strings.py" line="324"/>
         <source>mean</source>
         <translation>moyenne</translation>
     </message>
@@ -219,12 +219,12 @@
         <translation>Confiances (même ordre, facultatif)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="305"/>
+        <location filename="../build/i18n/strings.py" line="307"/>
         <source>DSM resolution (m)</source>
         <translation>Résolution du MNS (m)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="306"/>
+        <location filename="../build/i18n/strings.py" line="308"/>
         <source>Output CRS (optional)</source>
         <translation>SCR de sortie (facultatif)</translation>
     </message>
@@ -244,12 +244,12 @@
         <translation>Confiance minimale (facultatif ; par défaut celle de l'apparieur)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="307"/>
+        <location filename="../build/i18n/strings.py" line="309"/>
         <source>Point cloud (LAS)</source>
         <translation>Nuage de points (LAS)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="308"/>
+        <location filename="../build/i18n/strings.py" line="310"/>
         <source>LAS files (*.las)</source>
         <translation>Fichiers LAS (*.las)</translation>
     </message>
@@ -599,7 +599,7 @@
         <translation>cuda</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="289"/>
+        <location filename="../build/i18n/strings.py" line="290"/>
         <source>Views (rasters with RPCs)</source>
         <translation>Vues (rasters avec RPC)</translation>
     </message>
@@ -609,32 +609,32 @@
         <translation>Vue de référence (facultatif)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="293"/>
+        <location filename="../build/i18n/strings.py" line="295"/>
         <source>Matcher</source>
         <translation>Apparieur</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="294"/>
+        <location filename="../build/i18n/strings.py" line="296"/>
         <source>Network weights (optional; default the shipped model)</source>
         <translation>Poids du réseau (facultatif ; par défaut le modèle livré)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="295"/>
+        <location filename="../build/i18n/strings.py" line="297"/>
         <source>Minimum height (m)</source>
         <translation>Hauteur minimale (m)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="296"/>
+        <location filename="../build/i18n/strings.py" line="298"/>
         <source>Maximum height (m)</source>
         <translation>Hauteur maximale (m)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="302"/>
+        <location filename="../build/i18n/strings.py" line="304"/>
         <source>Maximum memory (GB)</source>
         <translation>Mémoire maximale (Go)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="313"/>
+        <location filename="../build/i18n/strings.py" line="315"/>
         <source>At least two views are needed, got {}</source>
         <translation>Il faut au moins deux vues, {} fournie(s)</translation>
     </message>
@@ -729,17 +729,17 @@
         <translation>Automatique (le meilleur apparieur pour le GSD des vues)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="299"/>
+        <location filename="../build/i18n/strings.py" line="301"/>
         <source>Adapt the network to these views first (iterations; 0 = no)</source>
         <translation>Adapter d'abord le réseau à ces vues (itérations ; 0 = non)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="300"/>
+        <location filename="../build/i18n/strings.py" line="302"/>
         <source>Adapted network weights</source>
         <translation>Poids du réseau adapté</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="301"/>
+        <location filename="../build/i18n/strings.py" line="303"/>
         <source>Network weights (*.pt)</source>
         <translation>Poids du réseau (*.pt)</translation>
     </message>
@@ -1054,52 +1054,52 @@
         <translation>Deux images ou plus du même terrain, chacune avec une RPC (en ligne de commande, répéter INPUTS=).</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="278"/>
+        <location filename="../build/i18n/strings.py" line="279"/>
         <source>The view whose geometry leads; default the most nadir one. Every view serves as reference in turn for the height maps.</source>
         <translation>La vue dont la géométrie sert de guide ; par défaut la plus proche du nadir. Chaque vue sert tour à tour de référence pour les cartes de hauteurs.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="279"/>
+        <location filename="../build/i18n/strings.py" line="280"/>
         <source>A .pt file from &apos;Train TC-SatMVS network&apos; or an adapted model; default the shipped weights.</source>
         <translation>Un fichier .pt issu d'« Entraîner le réseau TC-SatMVS » ou un modèle adapté ; par défaut les poids livrés.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="280"/>
+        <location filename="../build/i18n/strings.py" line="281"/>
         <source>The lowest surface height to search, metres above the ellipsoid; default from the RPCs (HEIGHT_OFF − HEIGHT_SCALE, the highest over the views). A tight range is faster and safer.</source>
         <translation>La hauteur de surface la plus basse à chercher, en mètres au-dessus de l'ellipsoïde ; par défaut d'après les RPC (HEIGHT_OFF − HEIGHT_SCALE, la plus haute sur les vues). Une plage serrée est plus rapide et plus sûre.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="281"/>
+        <location filename="../build/i18n/strings.py" line="282"/>
         <source>The highest surface height to search, metres above the ellipsoid; default from the RPCs (HEIGHT_OFF + HEIGHT_SCALE, the lowest over the views).</source>
         <translation>La hauteur de surface la plus haute à chercher, en mètres au-dessus de l'ellipsoïde ; par défaut d'après les RPC (HEIGHT_OFF + HEIGHT_SCALE, la plus basse sur les vues).</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="283"/>
+        <location filename="../build/i18n/strings.py" line="284"/>
         <source>Fine-tune TC-SatMVS on random windows of these views before matching, self-supervised (no reference heights): 100 iterations take about 3 minutes on a 2-core CPU. 0: no adaptation.</source>
         <translation>Affiner TC-SatMVS sur des fenêtres aléatoires de ces vues avant l'appariement, en auto-supervision (sans hauteurs de référence) : 100 itérations prennent environ 3 minutes sur un CPU à 2 cœurs. 0 : pas d'adaptation.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="284"/>
+        <location filename="../build/i18n/strings.py" line="285"/>
         <source>Save the adapted weights, to give as network weights for more of the same scene.</source>
         <translation>Enregistrer les poids adaptés, à donner comme poids du réseau pour d'autres parties de la même scène.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="312"/>
+        <location filename="../build/i18n/strings.py" line="314"/>
         <source>The DSM&apos;s cell in metres; default {} times the reference view&apos;s ground sampling distance.</source>
         <translation>La cellule du MNS en mètres ; par défaut {} fois la résolution au sol de la vue de référence.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="285"/>
+        <location filename="../build/i18n/strings.py" line="286"/>
         <source>The DSM&apos;s CRS; default the UTM zone of the scene centre.</source>
         <translation>Le SCR du MNS ; par défaut la zone UTM du centre de la scène.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="286"/>
+        <location filename="../build/i18n/strings.py" line="287"/>
         <source>The DSM GeoTIFF (float32, nodata −9999, overviews); a JSON summary is written beside it.</source>
         <translation>Le GeoTIFF du MNS (float32, nodata −9999, aperçus) ; un résumé JSON est écrit à côté.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="287"/>
+        <location filename="../build/i18n/strings.py" line="288"/>
         <source>The fused points as a LAS 1.4 file in the output CRS.</source>
         <translation>Les points fusionnés en fichier LAS 1.4 dans le SCR de sortie.</translation>
     </message>
@@ -1209,17 +1209,17 @@
         <translation>Affine (points de liaison, 6 paramètres par vue)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="282"/>
+        <location filename="../build/i18n/strings.py" line="283"/>
         <source>Tie points between the views and a block adjustment of their RPCs before matching, as s2p and CARS do: delivered RPCs point a few tenths of a pixel to pixels apart, which costs correlation and puts each view&apos;s heights at another level.</source>
         <translation>Des points de liaison entre les vues et une compensation en bloc de leurs RPC avant l'appariement, comme le font s2p et CARS : les RPC livrées visent à quelques dixièmes de pixel, voire à des pixels, les unes des autres, ce qui coûte en corrélation et place les hauteurs de chaque vue à un autre niveau.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="297"/>
+        <location filename="../build/i18n/strings.py" line="299"/>
         <source>Orient the views first</source>
         <translation>Orienter d'abord les vues</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="323"/>
+        <location filename="../build/i18n/strings.py" line="325"/>
         <source>gaussian</source>
         <translation>gaussienne</translation>
     </message>
@@ -1259,7 +1259,7 @@
         <translation>Les points de liaison fixent les vues les unes par rapport aux autres, pas par rapport au sol. Référence : la vue de référence garde sa RPC livrée et le bloc se place là où elle pointe. Moyenne : chaque vue est corrigée, les corrections aussi petites que possible au total, et le bloc se place là où le pointage moyen des vues le met : avec des erreurs de pointage indépendantes de même ampleur, 1/√n fois moins loin en moyenne.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="298"/>
+        <location filename="../build/i18n/strings.py" line="300"/>
         <source>Orientation datum</source>
         <translation>Référentiel de l'orientation</translation>
     </message>
@@ -1319,17 +1319,17 @@
         <translation>La seconde moitié de « Reconstruire un MNS à partir des vues » : des cartes de hauteurs en géométrie image, chacune avec la RPC de sa vue (telles qu'« Estimer les cartes de hauteurs » les écrit, modifiées ou non), sont vérifiées pour leur cohérence entre vues, converties en points et rastérisées en un MNS (par défaut chaque cellule la moyenne pondérée par une gaussienne des points proches de son centre). Les pixels sous la confiance minimale sont écartés ; avec les rasters σ de TC-SatMVS, un pixel qu'aucune autre carte ne confirme est conservé là où le réseau en est sûr et où aucune autre carte ne le contredit. Pour des cartes non modifiées, le MNS est celui de « Reconstruire un MNS à partir des vues ».</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="317"/>
+        <location filename="../build/i18n/strings.py" line="319"/>
         <source>{}: file not found: {}</source>
         <translation>{} : fichier introuvable : {}</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="318"/>
+        <location filename="../build/i18n/strings.py" line="320"/>
         <source>RESOLUTION must be a positive number of metres, got {}</source>
         <translation>RESOLUTION doit être un nombre positif de mètres, reçu {}</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="319"/>
+        <location filename="../build/i18n/strings.py" line="321"/>
         <source>HEIGHT_MIN ({} m) must be below HEIGHT_MAX ({} m)</source>
         <translation>HEIGHT_MIN ({} m) doit être inférieur à HEIGHT_MAX ({} m)</translation>
     </message>
@@ -1344,17 +1344,17 @@
         <translation>Où les tuiles terminées sont conservées, sur un stockage que voit chaque processus de travail. Une exécution arrêtée en cours de route (annulée, tuée, un plantage) puis relancée avec le même dossier, ou la même sortie sans dossier, les réutilise. Par défaut : un dossier caché à côté de la sortie, supprimé une fois l'exécution réussie.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="303"/>
+        <location filename="../build/i18n/strings.py" line="305"/>
         <source>Dask scheduler (empty = in this process)</source>
         <translation>Ordonnanceur dask (vide = dans ce processus)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="304"/>
+        <location filename="../build/i18n/strings.py" line="306"/>
         <source>Work folder (finished tiles, for resumed runs)</source>
         <translation>Dossier de travail (tuiles terminées, pour reprendre une exécution)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="311"/>
+        <location filename="../build/i18n/strings.py" line="313"/>
         <source>Bounds the matching tiles ({} x {} pixels, halved until their matching fits in half of this) and the blocks the fusion reads the height maps in.</source>
         <translation>Borne les tuiles de l'appariement ({} x {} pixels, divisées par deux jusqu'à ce que leur appariement tienne dans la moitié de cette valeur) et les blocs par lesquels la fusion lit les cartes de hauteurs.</translation>
     </message>
@@ -1544,12 +1544,12 @@
         <translation>{} x {} cellules de {:.2f} m en {} : {:.1f} % avec une valeur, {:.1f} % cachées</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="288"/>
+        <location filename="../build/i18n/strings.py" line="289"/>
         <source>A folder for each view&apos;s height map on the DSM&apos;s grid (one _height_ortho.tif a view): its pixels placed at their own heights, so that each view&apos;s heights can be compared with the DSM on the map.</source>
         <translation>Un dossier pour la carte des hauteurs de chaque vue sur la grille du MNS (un _height_ortho.tif par vue) : ses pixels placés à leur propre hauteur, pour comparer sur la carte les hauteurs de chaque vue au MNS.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="309"/>
+        <location filename="../build/i18n/strings.py" line="311"/>
         <source>Height maps on the map folder</source>
         <translation>Dossier des cartes des hauteurs sur la carte</translation>
     </message>
@@ -1564,32 +1564,32 @@
         <translation>TC-SatMVS affinant GCCC (le réseau cherche autour des hauteurs de GCCC ; moyenne des deux)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="290"/>
+        <location filename="../build/i18n/strings.py" line="291"/>
         <source>Automatic, by the shipped weights&apos; card for the reference view&apos;s ground sampling distance: {}; else GCCC.</source>
         <translation>Automatique, selon la fiche des poids livrés pour la résolution au sol de la vue de référence : {} ; sinon GCCC.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="291"/>
+        <location filename="../build/i18n/strings.py" line="292"/>
         <source>no rule</source>
         <translation>aucune règle</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="310"/>
+        <location filename="../build/i18n/strings.py" line="312"/>
         <source> Refining: GCCC's height of each pixel is the centre of the network's fine search, and the output height {:g} × GCCC's + {:g} × the network's.</source>
         <translation> Affinage : la hauteur de GCCC de chaque pixel est le centre de la recherche fine du réseau, et la hauteur produite vaut {:g} × celle de GCCC + {:g} × celle du réseau.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="314"/>
+        <location filename="../build/i18n/strings.py" line="316"/>
         <source>TC-SatMVS refining GCCC from {} m GSD</source>
         <translation>TC-SatMVS affinant GCCC à partir de {} m de résolution au sol</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="315"/>
+        <location filename="../build/i18n/strings.py" line="317"/>
         <source>TC-SatMVS from {} m</source>
         <translation>TC-SatMVS à partir de {} m</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="316"/>
+        <location filename="../build/i18n/strings.py" line="318"/>
         <source>TC-SatMVS adapted to the views from {} m when adaptation iterations are given</source>
         <translation>TC-SatMVS adapté aux vues à partir de {} m quand des itérations d'adaptation sont données</translation>
     </message>
@@ -1604,9 +1604,19 @@
         <translation>La bande de chaque vue sur laquelle les points de liaison et les hauteurs sont appariés, à partir de 1 ; 0 apparie la moyenne des bandes d'une vue (une image multispectrale). Une vue sans cette bande est signalée avant tout calcul.</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="292"/>
+        <location filename="../build/i18n/strings.py" line="293"/>
         <source>Band to match (0 = the mean of all bands)</source>
         <translation>Bande à apparier (0 = la moyenne de toutes les bandes)</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="278"/>
+        <source>Rasters in each view&apos;s geometry, non-zero where the view must not be used (clouds, water, a product&apos;s black border): those pixels get no height. A view&apos;s nodata is never used either.</source>
+        <translation>Rasters dans la géométrie de chaque vue, non nuls là où la vue ne doit pas servir (nuages, eau, bord noir d'un produit) : ces pixels n'ont pas de hauteur. Le nodata d'une vue ne sert jamais non plus.</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="294"/>
+        <source>Masks, one per view in the views&apos; order (optional)</source>
+        <translation>Masques, un par vue dans l'ordre des vues (facultatif)</translation>
     </message>
 </context>
 </TS>

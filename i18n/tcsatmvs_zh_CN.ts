@@ -164,17 +164,17 @@
         <translation>MAE {:.3f} m，RMSE {:.3f} m，完整度 {:.1f}%</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="320"/>
+        <location filename="../build/i18n/strings.py" line="322"/>
         <source>max</source>
         <translation>最大值</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="321"/>
+        <location filename="../build/i18n/strings.py" line="323"/>
         <source>median</source>
         <translation>中值</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="322"/>
+        <location filename="../build/i18n/strings.py" line="324"/>
         <source>mean</source>
         <translation>均值</translation>
     </message>
@@ -219,12 +219,12 @@
         <translation>置信度（顺序相同，可选）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="305"/>
+        <location filename="../build/i18n/strings.py" line="307"/>
         <source>DSM resolution (m)</source>
         <translation>DSM 分辨率（米）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="306"/>
+        <location filename="../build/i18n/strings.py" line="308"/>
         <source>Output CRS (optional)</source>
         <translation>输出坐标参考系（可选）</translation>
     </message>
@@ -244,12 +244,12 @@
         <translation>最小置信度（可选；默认取匹配方法的阈值）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="307"/>
+        <location filename="../build/i18n/strings.py" line="309"/>
         <source>Point cloud (LAS)</source>
         <translation>点云（LAS）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="308"/>
+        <location filename="../build/i18n/strings.py" line="310"/>
         <source>LAS files (*.las)</source>
         <translation>LAS 文件 (*.las)</translation>
     </message>
@@ -599,7 +599,7 @@
         <translation>cuda</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="289"/>
+        <location filename="../build/i18n/strings.py" line="290"/>
         <source>Views (rasters with RPCs)</source>
         <translation>视图（带 RPC 的栅格）</translation>
     </message>
@@ -609,32 +609,32 @@
         <translation>参考视图（可选）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="293"/>
+        <location filename="../build/i18n/strings.py" line="295"/>
         <source>Matcher</source>
         <translation>匹配方法</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="294"/>
+        <location filename="../build/i18n/strings.py" line="296"/>
         <source>Network weights (optional; default the shipped model)</source>
         <translation>网络权重（可选；默认使用随插件提供的模型）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="295"/>
+        <location filename="../build/i18n/strings.py" line="297"/>
         <source>Minimum height (m)</source>
         <translation>最小高度（米）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="296"/>
+        <location filename="../build/i18n/strings.py" line="298"/>
         <source>Maximum height (m)</source>
         <translation>最大高度（米）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="302"/>
+        <location filename="../build/i18n/strings.py" line="304"/>
         <source>Maximum memory (GB)</source>
         <translation>最大内存（GB）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="313"/>
+        <location filename="../build/i18n/strings.py" line="315"/>
         <source>At least two views are needed, got {}</source>
         <translation>至少需要两个视图，实际为 {} 个</translation>
     </message>
@@ -729,17 +729,17 @@
         <translation>自动（按视图地面采样距离选择更好的匹配方法）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="299"/>
+        <location filename="../build/i18n/strings.py" line="301"/>
         <source>Adapt the network to these views first (iterations; 0 = no)</source>
         <translation>先使网络适应这些视图（迭代次数；0 = 否）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="300"/>
+        <location filename="../build/i18n/strings.py" line="302"/>
         <source>Adapted network weights</source>
         <translation>适应后的网络权重</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="301"/>
+        <location filename="../build/i18n/strings.py" line="303"/>
         <source>Network weights (*.pt)</source>
         <translation>网络权重 (*.pt)</translation>
     </message>
@@ -1054,52 +1054,52 @@
         <translation>同一地面的两幅或更多影像，每幅带 RPC（命令行中重复 INPUTS=）。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="278"/>
+        <location filename="../build/i18n/strings.py" line="279"/>
         <source>The view whose geometry leads; default the most nadir one. Every view serves as reference in turn for the height maps.</source>
         <translation>以其几何为准的视角；默认为最接近下视的视角。计算高度图时每个视角都轮流作为参考。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="279"/>
+        <location filename="../build/i18n/strings.py" line="280"/>
         <source>A .pt file from &apos;Train TC-SatMVS network&apos; or an adapted model; default the shipped weights.</source>
         <translation>由“训练 TC-SatMVS 网络”得到的 .pt 文件或适应后的模型；默认使用随插件提供的权重。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="280"/>
+        <location filename="../build/i18n/strings.py" line="281"/>
         <source>The lowest surface height to search, metres above the ellipsoid; default from the RPCs (HEIGHT_OFF − HEIGHT_SCALE, the highest over the views). A tight range is faster and safer.</source>
         <translation>要搜索的最低表面高度，椭球高，单位米；默认取自 RPC（HEIGHT_OFF − HEIGHT_SCALE，各视角中的最大值）。范围越紧越快越稳妥。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="281"/>
+        <location filename="../build/i18n/strings.py" line="282"/>
         <source>The highest surface height to search, metres above the ellipsoid; default from the RPCs (HEIGHT_OFF + HEIGHT_SCALE, the lowest over the views).</source>
         <translation>要搜索的最高表面高度，椭球高，单位米；默认取自 RPC（HEIGHT_OFF + HEIGHT_SCALE，各视角中的最小值）。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="283"/>
+        <location filename="../build/i18n/strings.py" line="284"/>
         <source>Fine-tune TC-SatMVS on random windows of these views before matching, self-supervised (no reference heights): 100 iterations take about 3 minutes on a 2-core CPU. 0: no adaptation.</source>
         <translation>匹配前在这些影像的随机窗口上以自监督方式微调 TC-SatMVS（无需参考高度）：100 次迭代在双核 CPU 上约需 3 分钟。0：不适应。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="284"/>
+        <location filename="../build/i18n/strings.py" line="285"/>
         <source>Save the adapted weights, to give as network weights for more of the same scene.</source>
         <translation>保存适应后的权重，可作为同一场景其他部分的网络权重使用。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="312"/>
+        <location filename="../build/i18n/strings.py" line="314"/>
         <source>The DSM&apos;s cell in metres; default {} times the reference view&apos;s ground sampling distance.</source>
         <translation>DSM 的格网尺寸（米）；默认为参考影像地面采样距离的 {} 倍。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="285"/>
+        <location filename="../build/i18n/strings.py" line="286"/>
         <source>The DSM&apos;s CRS; default the UTM zone of the scene centre.</source>
         <translation>DSM 的坐标系；默认为场景中心所在的 UTM 带。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="286"/>
+        <location filename="../build/i18n/strings.py" line="287"/>
         <source>The DSM GeoTIFF (float32, nodata −9999, overviews); a JSON summary is written beside it.</source>
         <translation>DSM GeoTIFF（float32，nodata −9999，含金字塔）；旁边同时写出 JSON 摘要。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="287"/>
+        <location filename="../build/i18n/strings.py" line="288"/>
         <source>The fused points as a LAS 1.4 file in the output CRS.</source>
         <translation>融合后的点，输出坐标系下的 LAS 1.4 文件。</translation>
     </message>
@@ -1209,17 +1209,17 @@
         <translation>仿射（连接点，每个视角 6 个参数）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="282"/>
+        <location filename="../build/i18n/strings.py" line="283"/>
         <source>Tie points between the views and a block adjustment of their RPCs before matching, as s2p and CARS do: delivered RPCs point a few tenths of a pixel to pixels apart, which costs correlation and puts each view&apos;s heights at another level.</source>
         <translation>匹配前在视角之间量测连接点并对其 RPC 进行区域网平差，s2p 和 CARS 也是这样做的：提供的 RPC 之间相差零点几个像素到数个像素，这会降低相关性，并使各视角的高程处于不同水平。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="297"/>
+        <location filename="../build/i18n/strings.py" line="299"/>
         <source>Orient the views first</source>
         <translation>先对视角定向</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="323"/>
+        <location filename="../build/i18n/strings.py" line="325"/>
         <source>gaussian</source>
         <translation>高斯加权</translation>
     </message>
@@ -1259,7 +1259,7 @@
         <translation>连接点只确定各视角之间的相对关系，而不确定其与地面的关系。参考：参考视角保留其原始 RPC，区域网位于其指向的位置。平均：改正所有视角，使改正量总和尽量小，区域网位于各视角平均指向的位置：若各视角的指向误差相互独立且大小相近，平均偏差为前者的 1/√n。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="298"/>
+        <location filename="../build/i18n/strings.py" line="300"/>
         <source>Orientation datum</source>
         <translation>定向基准</translation>
     </message>
@@ -1319,17 +1319,17 @@
         <translation>“由多视影像重建 DSM”的后半部分：影像几何下的高度图（各附其视角的 RPC，即“估计高度图”写出的结果，编辑与否均可）经视角间一致性检验后转为点，再栅格化为 DSM（默认每个格网取其中心附近点的高斯加权平均）。低于最小置信度的像素被舍弃；有 TC-SatMVS 的 σ 栅格时，没有其他高度图与之一致的像素，若网络对其有把握且无其他高度图与之矛盾，则予以保留。对未编辑的高度图，所得 DSM 与“由多视影像重建 DSM”的相同。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="317"/>
+        <location filename="../build/i18n/strings.py" line="319"/>
         <source>{}: file not found: {}</source>
         <translation>{}：找不到文件：{}</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="318"/>
+        <location filename="../build/i18n/strings.py" line="320"/>
         <source>RESOLUTION must be a positive number of metres, got {}</source>
         <translation>RESOLUTION 必须为正的米数，实际为 {}</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="319"/>
+        <location filename="../build/i18n/strings.py" line="321"/>
         <source>HEIGHT_MIN ({} m) must be below HEIGHT_MAX ({} m)</source>
         <translation>HEIGHT_MIN（{} 米）必须小于 HEIGHT_MAX（{} 米）</translation>
     </message>
@@ -1344,17 +1344,17 @@
         <translation>已完成瓦片的保存位置，须位于每个工作进程都能访问的存储上。中途停止的运行（取消、被终止或崩溃）以同一文件夹（或不指定文件夹时以同一输出）重新运行时，会复用这些瓦片。默认：输出旁的一个隐藏文件夹，运行成功后删除。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="303"/>
+        <location filename="../build/i18n/strings.py" line="305"/>
         <source>Dask scheduler (empty = in this process)</source>
         <translation>Dask 调度器（留空 = 在本进程中）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="304"/>
+        <location filename="../build/i18n/strings.py" line="306"/>
         <source>Work folder (finished tiles, for resumed runs)</source>
         <translation>工作文件夹（已完成的瓦片，用于续跑）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="311"/>
+        <location filename="../build/i18n/strings.py" line="313"/>
         <source>Bounds the matching tiles ({} x {} pixels, halved until their matching fits in half of this) and the blocks the fusion reads the height maps in.</source>
         <translation>限制匹配分块大小（{} x {} 像素，逐次减半，直到其匹配所需内存不超过此值的一半）以及融合时读取高度图的块大小。</translation>
     </message>
@@ -1544,12 +1544,12 @@
         <translation>{} x {} 个 {:.2f} 米单元，坐标系 {}：{:.1f}% 有值，{:.1f}% 被遮挡</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="288"/>
+        <location filename="../build/i18n/strings.py" line="289"/>
         <source>A folder for each view&apos;s height map on the DSM&apos;s grid (one _height_ortho.tif a view): its pixels placed at their own heights, so that each view&apos;s heights can be compared with the DSM on the map.</source>
         <translation>用于存放每个视图在 DSM 格网上的高程图的文件夹（每个视图一个 _height_ortho.tif）：其像素按各自高程放置，以便在地图上将各视图的高程与 DSM 比较。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="309"/>
+        <location filename="../build/i18n/strings.py" line="311"/>
         <source>Height maps on the map folder</source>
         <translation>地图上的高程图文件夹</translation>
     </message>
@@ -1564,32 +1564,32 @@
         <translation>TC-SatMVS 精化 GCCC（网络在 GCCC 的高度附近搜索；两者取平均）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="290"/>
+        <location filename="../build/i18n/strings.py" line="291"/>
         <source>Automatic, by the shipped weights&apos; card for the reference view&apos;s ground sampling distance: {}; else GCCC.</source>
         <translation>自动：按随插件提供的权重说明卡针对参考影像的地面采样距离选择：{}；否则使用 GCCC。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="291"/>
+        <location filename="../build/i18n/strings.py" line="292"/>
         <source>no rule</source>
         <translation>无规则</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="310"/>
+        <location filename="../build/i18n/strings.py" line="312"/>
         <source> Refining: GCCC's height of each pixel is the centre of the network's fine search, and the output height {:g} × GCCC's + {:g} × the network's.</source>
         <translation> 精化：每个像素的 GCCC 高度作为网络精细搜索的中心，输出高度为 {:g} × GCCC 的高度 + {:g} × 网络的高度。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="314"/>
+        <location filename="../build/i18n/strings.py" line="316"/>
         <source>TC-SatMVS refining GCCC from {} m GSD</source>
         <translation>地面采样距离 {} m 起使用 TC-SatMVS 精化 GCCC</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="315"/>
+        <location filename="../build/i18n/strings.py" line="317"/>
         <source>TC-SatMVS from {} m</source>
         <translation>{} m 起使用 TC-SatMVS</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="316"/>
+        <location filename="../build/i18n/strings.py" line="318"/>
         <source>TC-SatMVS adapted to the views from {} m when adaptation iterations are given</source>
         <translation>给出适应迭代次数时，{} m 起使用适应这些影像后的 TC-SatMVS</translation>
     </message>
@@ -1604,9 +1604,19 @@
         <translation>各视角用于匹配连接点和高度的波段，从 1 开始；0 表示匹配该视角所有波段的平均（多光谱影像）。缺少该波段的视角会在开始计算前被指出。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="292"/>
+        <location filename="../build/i18n/strings.py" line="293"/>
         <source>Band to match (0 = the mean of all bands)</source>
         <translation>用于匹配的波段（0 = 所有波段的平均）</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="278"/>
+        <source>Rasters in each view&apos;s geometry, non-zero where the view must not be used (clouds, water, a product&apos;s black border): those pixels get no height. A view&apos;s nodata is never used either.</source>
+        <translation>与各视角几何一致的栅格，非零处表示该视角不可使用（云、水体、产品的黑边）：这些像素不产生高度。视角的无数据值像素同样从不使用。</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="294"/>
+        <source>Masks, one per view in the views&apos; order (optional)</source>
+        <translation>掩膜，每个视角一个，按视角顺序（可选）</translation>
     </message>
 </context>
 </TS>

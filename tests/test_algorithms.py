@@ -625,7 +625,8 @@ def test_dsm_parameters_out_of_range_are_named_before_running(processing, tmp_pa
     base = {"INPUTS": views, "OUTPUT": str(tmp_path / "dsm.tif")}
     for extra, message in (({"HEIGHT_MIN": 500, "HEIGHT_MAX": 100}, r"HEIGHT_MIN \(500.0 m\) must be below HEIGHT_MAX"),
                            ({"RESOLUTION": -2}, r"RESOLUTION must be a positive number of metres, got -2"),
-                           ({"BAND": 2}, r"view_\d\.tif: band 2 asked for, but it has 1 band\(s\)")):
+                           ({"BAND": 2}, r"view_\d\.tif: band 2 asked for, but it has 1 band\(s\)"),
+                           ({"MASKS": [views[0]]}, r"1 mask\(s\) for 3 views")):
         with pytest.raises(QgsProcessingException, match=message):
             processing.run("tcsatmvs:reconstructdsm", {**base, **extra})
     with pytest.raises(QgsProcessingException, match=r"band 3 asked for"):
