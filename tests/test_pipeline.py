@@ -193,7 +193,7 @@ def test_the_two_halves_equal_the_whole(scene, tmp_path):
     s = estimate_height_maps(views, str(tmp_path / "maps"),
                              outputs=Outputs(height_maps_ortho=str(tmp_path / "maps_on_map")))
     assert len(s.height_maps) == 3 and s.reference == views[meta["nadir_view"]]
-    assert s.method == "tcsatmvs" and len(s.sigmas) == 3  # the network's σ (Eq. 8) beside
+    assert s.method == "tcsatmvs+gccc" and len(s.sigmas) == 3  # the network's σ (Eq. 8) beside
     fused = fuse_height_maps(s.height_maps, str(tmp_path / "dsm.tif"), s.confidences)
     whole = reconstruct_dsm(views, str(tmp_path / "whole.tif"),
                             outputs=Outputs(height_maps_ortho=str(tmp_path / "on_map")))
