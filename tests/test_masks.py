@@ -79,3 +79,39 @@ def test_a_mask_of_another_size_or_count_is_named(scene):
     with pytest.raises(PipelineError, match=r"1 mask\(s\) for 3 views"):
         _run(views, out / "bad2", masks=[str(small)])
     assert not (out / "bad1" / "heightmaps.json").exists()
+
+
+def test_tie_points_avoid_masked_pixels(real_images, tmp_path):
+    """The real pair, its first view's left half masked and its second's bottom quarter nodata: no
+    tie point observation lands there, in either view; the rest still orient the pair."""
+    import dataclasses
+
+    from tcsatmvs.engine.orientation.tiepoints import find_tie_points
+    from tcsatmvs.engine.views import load_views
+
+    a, b = (str(p) for p in real_images[:2])
+    views = load_views([a, b])
+    w, h = views[0].width, views[0].height
+    mask = np.zeros((h, w), np.uint8)
+    mask[:, : w // 2] = 1
+    path = tmp_path / "left.tif"
+    ds = gdal.GetDriverByName("GTiff").Create(str(path), w, h, 1, gdal.GDT_Byte)
+    ds.GetRasterBand(1).WriteArray(mask)
+    ds = None
+    copy = str(tmp_path / "b_nodata.tif")
+    ds = gdal.GetDriverByName("GTiff").CreateCopy(copy, gdal.Open(b))
+    band = ds.GetRasterBand(1)
+    pixels = band.ReadAsArray()
+    cut = 3 * views[1].height // 4
+    pixels[cut:] = 0
+    band.WriteArray(pixels)
+    band.SetNoDataValue(0)
+    ds = None
+    plain = find_tie_points(views, (2200.0, 2450.0))
+    v0 = dataclasses.replace(views[0], mask=str(path))
+    v1 = load_views([copy, a])[0]
+    tp = find_tie_points([v0, v1], (2200.0, 2450.0))
+    first, second = tp.view == 0, tp.view == 1
+    assert first.sum() >= 8 and np.all(tp.col[first] >= w // 2)
+    assert np.all(tp.row[second] < cut + 0.5)
+    assert np.any(plain.col[plain.view == 0] < w // 2) and np.any(plain.row[plain.view == 1] >= cut)  # not the scene

@@ -305,6 +305,23 @@ def _block_matches(master_img: ImageWindow, slave_img: ImageWindow, master: View
     return out
 
 
+def _on_valid(rows: list[tuple], slave: View, window: ImageWindow) -> list[tuple]:
+    """The matches ``rows`` (id, slave col, row, …) that land on the slave's valid pixels
+    (:meth:`..views.View.read_valid`: not nodata, not masked) within ``window``."""
+    if not rows:
+        return rows
+    h, w = window.data.shape
+    valid = slave.read_valid(window.col0, window.row0, w, h)
+    if valid.all():
+        return rows
+    out = []
+    for row in rows:
+        c, r = int(round(row[1])) - window.col0, int(round(row[2])) - window.row0
+        if 0 <= r < h and 0 <= c < w and valid[r, c]:
+            out.append(row)
+    return out
+
+
 def _drop_blunders(rows: list[tuple]) -> Optional[np.ndarray]:
     """The matches of one pair (rows of :func:`_block_matches`, by id) without those beyond 3
     NMAD of the pair's median cross-curve offset (a pointing error, near constant); None if none."""
@@ -360,13 +377,18 @@ def find_tie_points(views: Sequence[View], heights: tuple[float, float],
             stage(b / len(blocks))
             win = ImageWindow.read(master, c0 - halo, r0 - halo, c1 + halo, r1 + halo)
             pts = interest_points(win, (r0, r1, c0, c1), cell, scale, params.min_texture)
+            valid = master.read_valid(c0, r0, c1 - c0, r1 - r0)  # no tie point on nodata or masked pixels
+            if not valid.all():
+                keep = valid[pts[1] - r0, pts[0] - c0]
+                pts = (pts[0][keep], pts[1][keep])
             ids = range(len(cols), len(cols) + len(pts[0]))
             for j in slaves:
                 curves = [_search_curve(master, views[j], int(c), int(r), heights) for c, r in zip(*pts)]
                 slave_win = _slave_window(views[j], curves, params)
                 if slave_win is not None:
-                    raw[j] += _block_matches(win, slave_win, master, views[j], pts, ids, curves, heights, params,
-                                             stage)
+                    found = _block_matches(win, slave_win, master, views[j], pts, ids, curves, heights, params,
+                                           stage)
+                    raw[j] += _on_valid(found, views[j], slave_win)
             cols += pts[0].tolist()
             rows += pts[1].tolist()
         # ids in the order of the image's cells, row by row, as one search of the whole image
