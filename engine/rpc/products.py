@@ -84,7 +84,12 @@ def dimap_product(root: ElementTree.Element, source: str) -> DimapProduct:
         path = f.find("DATA_FILE_PATH")
         if path is None or not path.get("href"):
             continue
-        tiles[(int(f.get("tile_R", "1")), int(f.get("tile_C", "1")))] = os.path.join(folder, path.get("href"))
+        try:
+            index = (int(f.get("tile_R", "1")), int(f.get("tile_C", "1")))
+        except ValueError:
+            raise RPCError(f"{source}: Data_File of {path.get('href')} has tile_R / tile_C that are not whole "
+                           f"numbers ({f.get('tile_R')!r}, {f.get('tile_C')!r})") from None
+        tiles[index] = os.path.join(folder, path.get("href"))
     if not tiles:
         raise RPCError(f"{source}: names no image file (Raster_Data/Data_Access/Data_Files/Data_File)")
     for (r, c), path in sorted(tiles.items()):
