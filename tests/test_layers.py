@@ -2,7 +2,8 @@
 
 base (errors, atomic, geotiff, device, progress, requirements) → rpc → sensor, views, accuracy → fusion
 (every fusion stage) → synthetic → datasets → matching (GCCC), network, orientation → pipeline (the
-stages and their orchestration); ortho (orthoimages, mono-plotting) sits on rpc; the front door
+stages and their orchestration); ortho (orthoimages, mono-plotting) sits on rpc, acquisition (the
+views' times) on base; the front door
 (``engine/__init__.py``) above them all. A new import that breaks the order,
 an import cycle between modules, or an engine module importing qgis fails here with the file
 and line of the arrow.
@@ -31,6 +32,7 @@ ALLOWED = {
     "rpc": {"errors", "atomic"},
     "sensor": BASE | {"rpc"},
     "views": BASE | {"rpc"},
+    "acquisition": BASE,
     "fusion": BASE | {"rpc", "views"},
     "accuracy": BASE,
     "synthetic": BASE | {"rpc", "sensor"},
@@ -39,7 +41,7 @@ ALLOWED = {
     "network": BASE | {"rpc", "views", "datasets", "accuracy"},
     "orientation": BASE | {"rpc", "views"},
     "ortho": BASE | {"rpc"},
-    "pipeline": BASE | {"rpc", "views", "fusion", "accuracy", "matching", "network", "orientation"},
+    "pipeline": BASE | {"rpc", "views", "acquisition", "fusion", "accuracy", "matching", "network", "orientation"},
 }
 
 
