@@ -190,12 +190,13 @@ def test_the_two_halves_equal_the_whole(scene, tmp_path):
     from tcsatmvs.engine.pipeline import estimate_height_maps, fuse_height_maps
 
     out, meta, views = scene
-    s = estimate_height_maps(views, str(tmp_path / "maps"),
+    net = MatcherSettings("tcsatmvs")  # the network alone: its σ without GCCC's full-resolution run
+    s = estimate_height_maps(views, str(tmp_path / "maps"), net,
                              outputs=Outputs(height_maps_ortho=str(tmp_path / "maps_on_map")))
     assert len(s.height_maps) == 3 and s.reference == views[meta["nadir_view"]]
-    assert s.method == "tcsatmvs+gccc" and len(s.sigmas) == 3  # the network's σ (Eq. 8) beside
+    assert s.method == "tcsatmvs" and len(s.sigmas) == 3  # the network's σ (Eq. 8) beside
     fused = fuse_height_maps(s.height_maps, str(tmp_path / "dsm.tif"), s.confidences)
-    whole = reconstruct_dsm(views, str(tmp_path / "whole.tif"),
+    whole = reconstruct_dsm(views, str(tmp_path / "whole.tif"), net,
                             outputs=Outputs(height_maps_ortho=str(tmp_path / "on_map")))
     assert fused.uncertainty_rescue == whole.uncertainty_rescue == {
         "max_own_sigma_m": pytest.approx(4 * whole.reference_gsd_m, abs=1e-3), "sigma_factor": 1.5}

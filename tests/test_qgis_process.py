@@ -131,16 +131,18 @@ def test_reconstructdsm_on_a_local_dask_cluster(profile, tmp_path):
 
 def test_a_dimap_product_through_its_dim_file(profile, real_images, tmp_path):
     """A real view laid out as a 2 x 1 tiled DIMAP product and given as its DIM_*.XML, as the
-    README says: the footprint is the GeoTIFF's (its pixels and RPC through the product)."""
+    README says: QGIS opens it and the footprint is the GeoTIFF's RPC's (pixels and RPC through
+    the product)."""
     from helpers import write_dimap_product
+
+    from tcsatmvs.engine.rpc import RPCModel
 
     tif = str(real_images[0])
     dim = write_dimap_product(str(tmp_path / "PROD"), tif)
-    rings = []
-    for name, view in (("tif", tif), ("dim", dim)):
-        out = tmp_path / f"{name}.geojson"
-        run([QGIS_PROCESS, "--json", "run", "tcsatmvs:rpcfootprint", "--", f"INPUT={view}", "HEIGHT=2300",
-             f"OUTPUT={out}"], profile)
-        (feature,) = json.loads(out.read_text())["features"]
-        rings.append(np.array(feature["geometry"]["coordinates"][0]))
-    np.testing.assert_allclose(rings[1], rings[0], atol=1e-9)
+    out = tmp_path / "dim.geojson"
+    run([QGIS_PROCESS, "--json", "run", "tcsatmvs:rpcfootprint", "--", f"INPUT={dim}", "HEIGHT=2300",
+         f"OUTPUT={out}"], profile)
+    (feature,) = json.loads(out.read_text())["features"]
+    ring = np.array(feature["geometry"]["coordinates"][0])
+    np.testing.assert_allclose(ring, RPCModel.from_file(tif).footprint(2300.0), atol=1e-9)
+    assert feature["properties"]["file"] == os.path.basename(dim)
