@@ -125,6 +125,8 @@ def main() -> None:
     ap.add_argument("--no-probe", action="store_true", help="network: search the given range as it is, "
                     "without the reduced-resolution GCCC probe of the tile's heights (NetworkSettings.probe_range)")
     ap.add_argument("--json", help="write every figure to this JSON file")
+    ap.add_argument("--keep", help="folder keeping our DSMs (scale_<f>/<method>.tif, '@' and '/' in a method's "
+                    "name as '_') for later analysis")
     ap.add_argument("--peer-cache", help="folder keeping the peers' DSMs (and times) of each scale: a later run "
                     "with the same data, scales and cells reuses them instead of running the peers again")
     args = ap.parse_args()
@@ -183,6 +185,10 @@ def main() -> None:
                 cons = "/".join(f"{100 * v['consistent']:.0f}" for v in s["views"])
                 print(f"  GSD {gsd:g} m (scale {f:g}), cells {cell:g} m, {method}: consistent {cons} %, "
                       f"DSM coverage {100 * cover:.1f} %, {dt:.1f} s", flush=True)
+                if args.keep:
+                    kept = Path(args.keep, f"scale_{f:g}")
+                    kept.mkdir(parents=True, exist_ok=True)
+                    gdal.Translate(str(kept / (method.replace("@", "_").replace("/", "_") + ".tif")), out)
                 row["methods"][method] = {"seconds": dt, "coverage": cover,
                                           "consistent": [v["consistent"] for v in s["views"]]}
                 dsms[method] = out
