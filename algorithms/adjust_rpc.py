@@ -18,7 +18,9 @@ from .view_parameters import (
     DATUMS,
     ENGINE_DATUMS,
     add_band_parameter,
+    add_extent_parameter,
     add_inputs_parameter,
+    read_extent_parameter,
     read_inputs_parameter,
 )
 
@@ -44,6 +46,8 @@ class AdjustRpcAlgorithm(BaseAlgorithm):
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
         add_inputs_parameter(self)
+        add_extent_parameter(self, self.tr("The tie points are sought there; the corrections go into each whole "
+                                           "view's RPC. "))
         self.add(QgsProcessingParameterRasterLayer(
             "REFERENCE", self.tr("Reference view (optional)"), optional=True), self.tr(
             "The view held fixed when there are no control points; default the most nadir one."))
@@ -106,7 +110,8 @@ class AdjustRpcAlgorithm(BaseAlgorithm):
             paths, folder, ENGINE_MODELS[self.parameterAsEnum(parameters, "MODEL", context)],
             ref.source().split("|")[0] if ref else None, gcps, progress=self.reporter(feedback),
             datum=ENGINE_DATUMS[self.parameterAsEnum(parameters, "DATUM", context)],
-            is_canceled=feedback.isCanceled, band=self.parameterAsInt(parameters, "BAND", context)),
+            is_canceled=feedback.isCanceled, band=self.parameterAsInt(parameters, "BAND", context),
+            extent=read_extent_parameter(self, parameters, context, feedback)),
             feedback, self.tr("Canceled: nothing was written"))
         if report is None:
             return {}

@@ -36,7 +36,7 @@ class EstimateHeightMapsAlgorithm(BaseAlgorithm):
     )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
-        add_view_parameters(self)
+        add_view_parameters(self, self.tr("Each height map is its view's window, with the RPC cropped to it. "))
         add_adjust_parameter(self)
         add_memory_parameter(self)
         add_adaptation_parameters(self)

@@ -10,7 +10,7 @@ from qgis.core import (
 
 from ..engine.ortho.orthorectify import RESAMPLINGS, OrthoSettings
 from .base import BaseAlgorithm
-from .view_parameters import optional_number
+from .view_parameters import add_extent_parameter, optional_number, read_extent_parameter
 
 RESAMPLING_LABELS = ("Bilinear", "Cubic (spline)", "Nearest neighbour")
 
@@ -37,6 +37,8 @@ class OrthorectifyAlgorithm(BaseAlgorithm):
         self.add(QgsProcessingParameterRasterLayer("DSM", self.tr("DSM"), optional=True), self.tr(
             "Heights above the WGS84 ellipsoid (metres) in a projected or geographic CRS, e.g. the output of "
             "Reconstruct DSM. Empty: the constant height below."))
+        add_extent_parameter(self, text=self.tr("The orthoimage covers this extent, within the image's footprint "
+                                                "(and the DSM). "))
         self.add(QgsProcessingParameterNumber(
             "HEIGHT", self.tr("Constant height without a DSM (m); default HEIGHT_OFF"),
             QgsProcessingParameterNumber.Double, optional=True), self.tr(
@@ -81,7 +83,8 @@ class OrthorectifyAlgorithm(BaseAlgorithm):
                 crs=crs.toWkt() if crs.isValid() else None,
                 resampling=RESAMPLINGS[self.parameterAsEnum(parameters, "RESAMPLING", context)],
                 true_ortho=self.parameterAsBool(parameters, "TRUE_ORTHO", context),
-                max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context)),
+                max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context),
+                extent=read_extent_parameter(self, parameters, context, feedback)),
             rpc, self.engine_progress(feedback)), feedback, self.tr("Canceled: no orthoimage was written"))
         if summary is None:
             return {}

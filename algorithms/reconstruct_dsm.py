@@ -45,7 +45,7 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
         return (f"{RESOLUTION_GSD:g}",)
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
-        add_view_parameters(self)
+        add_view_parameters(self, self.tr("The DSM covers the extent. "))
         add_adjust_parameter(self)
         add_output_grid_parameters(self)
         add_memory_parameter(self)

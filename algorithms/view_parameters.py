@@ -6,6 +6,7 @@ from qgis.core import (
     QgsProcessingException,
     QgsProcessingParameterCrs,
     QgsProcessingParameterEnum,
+    QgsProcessingParameterExtent,
     QgsProcessingParameterFile,
     QgsProcessingParameterFileDestination,
     QgsProcessingParameterFolderDestination,
@@ -16,6 +17,7 @@ from qgis.core import (
     QgsProcessingParameterString,
 )
 
+from ..engine.extent import Extent
 from ..engine.fusion.settings import RESOLUTION_GSD
 from ..engine.orientation.adjustment import DATUMS as ENGINE_DATUMS
 from ..engine.pipeline.matchers import shipped_card
@@ -111,9 +113,40 @@ def read_masks_parameter(alg, parameters, context):
     return tuple(paths) or None
 
 
-def add_view_parameters(alg) -> None:
-    """INPUTS, REFERENCE, BAND, MASKS, METHOD, MODEL, DEVICE, HEIGHT_MIN, HEIGHT_MAX."""
+def add_extent_parameter(alg, what: str = "", text: str = "") -> None:
+    """EXTENT: the area of interest (the engine's :class:`..engine.extent.Extent`); ``what``: what
+    it gives this algorithm, ``text``: the help in place of the views' reading one."""
+    alg.add(QgsProcessingParameterExtent(
+        "EXTENT", alg.tr("Area of interest (optional)"), optional=True), (text or alg.tr(
+        "Only the part of each view that this extent reaches through its RPC over the height range is read "
+        "and matched (as s2p's and CARS's roi), so a small area of a full scene costs about what the same "
+        "area cut out beforehand costs. An extent that misses a view is named before any work. ")) + what + alg.tr(
+        "Any CRS; on the command line xmin,xmax,ymin,ymax [EPSG:code] (without a CRS: degrees of longitude "
+        "and latitude)."))
+
+
+def read_extent_parameter(alg, parameters, context, feedback=None):
+    """The engine's Extent of EXTENT (its CRS, else EPSG:4326), or None when none is given."""
+    if not parameters.get("EXTENT"):
+        return None
+    rect = alg.parameterAsExtent(parameters, "EXTENT", context)
+    crs = alg.parameterAsExtentCrs(parameters, "EXTENT", context)
+    if rect is None or rect.isNull() or rect.isEmpty():
+        raise QgsProcessingException(alg.tr("EXTENT: the area of interest is empty"))
+    if crs.isValid():
+        name = crs.authid() or crs.toWkt()
+    else:
+        name = "EPSG:4326"
+        if feedback is not None:
+            feedback.pushInfo(alg.tr("EXTENT has no CRS: read as degrees of longitude and latitude (EPSG:4326)"))
+    return Extent(rect.xMinimum(), rect.yMinimum(), rect.xMaximum(), rect.yMaximum(), name)
+
+
+def add_view_parameters(alg, extent_help: str = "") -> None:
+    """INPUTS, EXTENT (``extent_help``: what it gives this algorithm), REFERENCE, BAND, MASKS,
+    METHOD, MODEL, DEVICE, HEIGHT_MIN, HEIGHT_MAX."""
     add_inputs_parameter(alg)
+    add_extent_parameter(alg, extent_help)
     alg.add(QgsProcessingParameterRasterLayer(
         "REFERENCE", alg.tr("Reference view (optional)"), optional=True), alg.tr(
         "The view whose geometry leads; default the most nadir one. Every view serves as reference in "
@@ -157,14 +190,15 @@ def add_adjust_parameter(alg) -> None:
 
 def read_orientation_settings(alg, parameters, context) -> OrientationSettings:
     """The engine's :class:`OrientationSettings` from ADJUST, ADJUST_DATUM, REFERENCE, HEIGHT_MIN,
-    HEIGHT_MAX, BAND and MASKS."""
+    HEIGHT_MAX, BAND, MASKS and EXTENT."""
     ref = alg.parameterAsRasterLayer(parameters, "REFERENCE", context)
     heights = tuple(optional_number(alg, parameters, n, context) for n in ("HEIGHT_MIN", "HEIGHT_MAX"))
     return OrientationSettings(adjust=ENGINE_ADJUSTMENTS[alg.parameterAsEnum(parameters, "ADJUST", context)],
                                datum=ENGINE_DATUMS[alg.parameterAsEnum(parameters, "ADJUST_DATUM", context)],
                                reference=ref.source().split("|")[0] if ref else None, height_range=heights,
                                band=alg.parameterAsInt(parameters, "BAND", context),
-                               masks=read_masks_parameter(alg, parameters, context))
+                               masks=read_masks_parameter(alg, parameters, context),
+                               extent=read_extent_parameter(alg, parameters, context))
 
 
 def add_adaptation_parameters(alg) -> None:

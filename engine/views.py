@@ -19,8 +19,10 @@ MIN_CONVERGENCE_DEG = 1.0
 @dataclasses.dataclass
 class View:
     """One image: its path, RPC, size (width, height), viewing zenith at the scene centre, the
-    band that is matched (1-based; 0 = the mean of all bands) and its mask (a raster in the
-    view's geometry, non-zero = do not use; None = none)."""
+    band that is matched (1-based; 0 = the mean of all bands), its mask (a raster in the
+    file's geometry, non-zero = do not use; None = none) and the window of the file it is:
+    its pixel (0, 0) is the file's (``col0``, ``row0``), ``rpc`` and the size are the window's
+    (:meth:`window`; the whole file by default)."""
 
     path: str
     rpc: RPCModel
@@ -29,6 +31,14 @@ class View:
     zenith: float = 0.0
     band: int = 1
     mask: Optional[str] = None
+    col0: int = 0
+    row0: int = 0
+
+    def window(self, col0: int, row0: int, width: int, height: int) -> "View":
+        """The part of this view whose pixel (0, 0) is this one's (``col0``, ``row0``), ``width``
+        × ``height`` pixels, with the RPC cropped to it (exact: only the offsets move)."""
+        return dataclasses.replace(self, rpc=self.rpc.crop(col0, row0, width, height), width=int(width),
+                                   height=int(height), col0=self.col0 + int(col0), row0=self.row0 + int(row0))
 
     def read_valid(self, col0: int = 0, row0: int = 0, width: Optional[int] = None,
                    height: Optional[int] = None) -> np.ndarray:
@@ -39,6 +49,7 @@ class View:
         ds = gdal.Open(self.path)
         w = self.width - col0 if width is None else width
         h = self.height - row0 if height is None else height
+        col0, row0 = col0 + self.col0, row0 + self.row0
         ok = np.ones((h, w), dtype=bool)
         for b in (range(1, ds.RasterCount + 1) if self.band == 0 else [self.band]):
             band = ds.GetRasterBand(b)
@@ -57,6 +68,7 @@ class View:
         ds = gdal.Open(self.path)
         w = self.width - col0 if width is None else width
         h = self.height - row0 if height is None else height
+        col0, row0 = col0 + self.col0, row0 + self.row0
         if self.band == 0:  # a multispectral view matched on its mean
             return np.mean([ds.GetRasterBand(b).ReadAsArray(col0, row0, w, h).astype(np.float32)
                             for b in range(1, ds.RasterCount + 1)], axis=0, dtype=np.float32)
@@ -183,14 +195,20 @@ def height_range(views: Sequence[View], given: Optional[tuple[float, float]] = N
 
 def prepare(paths: Sequence[str], reference: Optional[str] = None,
             heights: Optional[tuple[float, float]] = None, band: int = 1,
-            masks: Optional[Sequence[Optional[str]]] = None) -> tuple[list[View], tuple[float, float]]:
+            masks: Optional[Sequence[Optional[str]]] = None, extent=None) -> tuple[list[View], tuple[float, float]]:
     """Views ordered reference first (the most nadir by default) and the height range, each
-    view matched on ``band`` with its mask of ``masks`` (in ``paths``' order; :func:`load_views`).
+    view matched on ``band`` with its mask of ``masks`` (in ``paths``' order; :func:`load_views`);
+    with ``extent`` (:class:`.extent.Extent`) each view cut to the window the extent reaches over
+    the height range (:func:`.extent.windowed`).
 
-    Raises :class:`PipelineError` when views do not overlap on the ground.
+    Raises :class:`PipelineError` when views do not overlap on the ground, or the extent misses one.
     """
     views = load_views(paths, band, masks)
     lo, hi = height_range(views, heights)
+    if extent is not None:
+        from .extent import windowed
+
+        views = windowed(views, extent, (lo, hi))
     mid = 0.5 * (lo + hi)
     common = footprint_polygon(views[0], mid)
     for v in views:

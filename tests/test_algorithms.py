@@ -360,8 +360,19 @@ def test_reconstruct_dsm_algorithm(processing, tmp_path):
     from osgeo import gdal
 
     ds = gdal.Open(res["OUTPUT"])
-    assert ds.GetGeoTransform()[1] == pytest.approx(6.0)
+    gt = ds.GetGeoTransform()
+    assert gt[1] == pytest.approx(6.0)
     assert (tmp_path / "maps" / "view_1_fused.tif").exists()
+    # EXTENT as qgis_process takes it (xmin,xmax,ymin,ymax [CRS]): the DSM covers that extent
+    epsg = json.loads((tmp_path / "dsm.json").read_text())["crs"]
+    xmin, ymax = gt[0] + 60, gt[3] - 60
+    extent = f"{xmin},{xmin + 120},{ymax - 90},{ymax} [{epsg}]"
+    res = processing.run("tcsatmvs:reconstructdsm", {
+        "INPUTS": views, "METHOD": 0, "RESOLUTION": 6.0, "EXTENT": extent, "OUTPUT": str(tmp_path / "part.tif")})
+    part = gdal.Open(res["OUTPUT"])
+    assert (part.RasterXSize, part.RasterYSize) == (20, 15)
+    assert part.GetGeoTransform()[0] == pytest.approx(xmin) and part.GetGeoTransform()[3] == pytest.approx(ymax)
+    assert json.loads((tmp_path / "part.json").read_text())["extent"]["crs"] == epsg
 
 
 def test_reconstruct_dsm_default_matcher_is_automatic(processing, tmp_path):
@@ -626,7 +637,8 @@ def test_dsm_parameters_out_of_range_are_named_before_running(processing, tmp_pa
     for extra, message in (({"HEIGHT_MIN": 500, "HEIGHT_MAX": 100}, r"HEIGHT_MIN \(500.0 m\) must be below HEIGHT_MAX"),
                            ({"RESOLUTION": -2}, r"RESOLUTION must be a positive number of metres, got -2"),
                            ({"BAND": 2}, r"view_\d\.tif: band 2 asked for, but it has 1 band\(s\)"),
-                           ({"MASKS": [views[0]]}, r"1 mask\(s\) for 3 views")):
+                           ({"MASKS": [views[0]]}, r"1 mask\(s\) for 3 views"),
+                           ({"EXTENT": "2,2.01,40,40.01 [EPSG:4326]"}, r"lies outside every view: \d+\.\d\d km")):
         with pytest.raises(QgsProcessingException, match=message):
             processing.run("tcsatmvs:reconstructdsm", {**base, **extra})
     with pytest.raises(QgsProcessingException, match=r"band 3 asked for"):

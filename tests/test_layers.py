@@ -1,6 +1,7 @@
 """The engine's layers, read from its imports: each part imports only those below it.
 
-base (errors, atomic, geotiff, device, progress, requirements) → rpc → sensor, views, accuracy → fusion
+base (errors, atomic, geotiff, device, progress, requirements) → rpc → extent (an area of interest)
+→ sensor, views, accuracy → fusion
 (every fusion stage) → synthetic → datasets → matching (GCCC), network, orientation → pipeline (the
 stages and their orchestration); ortho (orthoimages, mono-plotting) sits on rpc, acquisition (the
 views' times) on base; the front door
@@ -31,7 +32,8 @@ ALLOWED = {
     "device": {"errors"},
     "rpc": {"errors", "atomic"},
     "sensor": BASE | {"rpc"},
-    "views": BASE | {"rpc"},
+    "extent": BASE | {"rpc"},
+    "views": BASE | {"rpc", "extent"},
     "acquisition": BASE,
     "fusion": BASE | {"rpc", "views"},
     "accuracy": BASE,
@@ -40,8 +42,8 @@ ALLOWED = {
     "matching": BASE | {"rpc"},
     "network": BASE | {"rpc", "views", "datasets", "accuracy"},
     "orientation": BASE | {"rpc", "views"},
-    "ortho": BASE | {"rpc"},
-    "pipeline": BASE | {"rpc", "views", "acquisition", "fusion", "accuracy", "matching", "network", "orientation"},
+    "ortho": BASE | {"rpc", "extent"},
+    "pipeline": BASE | {"rpc", "extent", "views", "acquisition", "fusion", "accuracy", "matching", "network", "orientation"},
 }
 
 

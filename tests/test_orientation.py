@@ -256,3 +256,29 @@ def test_the_mean_datum_leaves_less_of_random_pointing_errors(planted):
     assert mean < 0.8 * ref, (mean, ref)
     with pytest.raises(PipelineError, match="datum must be one of reference, mean"):
         adjust(views, tp, "shift", 0, datum="median")
+
+
+def test_an_extent_orients_in_its_windows_and_corrects_the_whole_views(planted, tmp_path):
+    """Adjust RPCs with an area of interest: tie points only in the windows it reaches, and the
+    VRTs carry each whole view's corrected RPC (the window's offset moved back, exactly), with
+    the corrections the whole views give, to a tenth of a pixel."""
+    from tcsatmvs.engine.extent import Extent
+    from tcsatmvs.engine.orientation.files import adjust_rpc_files
+    from tcsatmvs.engine.rpc import RPCModel
+
+    biased, truth, meta = planted
+    lo, hi = meta["height_range_m"]
+    mid = 0.5 * (lo + hi)
+    (lon0, lon1), (lat0, lat1) = (np.sort(a) for a in truth[0].rpc.localize(
+        np.array([176.0, 336.0]), np.array([336.0, 176.0]), np.full(2, mid)))
+    extent = Extent(float(lon0), float(lat0), float(lon1), float(lat1))
+    rng = (lo - 20, hi + 20)
+    part = adjust_rpc_files(biased, str(tmp_path / "part"), "shift", height_range_m=rng, extent=extent)
+    whole = adjust_rpc_files(biased, str(tmp_path / "whole"), "shift", height_range_m=rng)
+    for p, w, src in zip(part["views"], whole["views"], biased):
+        assert 30 < p["tie_points"] < w["tie_points"]
+        for k in ("a0", "b0"):
+            assert abs(p["parameters"][k] - w["parameters"][k]) < 0.1, (p, w)
+        vrt, original = RPCModel.from_file(str(tmp_path / "part" / p["vrt"])), RPCModel.from_file(src)
+        assert vrt.samp_off - original.samp_off == pytest.approx(p["parameters"]["a0"], abs=1e-9)
+        assert vrt.line_off - original.line_off == pytest.approx(p["parameters"]["b0"], abs=1e-9)

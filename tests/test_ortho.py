@@ -151,6 +151,36 @@ def test_small_tiles_give_the_orthoimage_of_one_tile(scene, orthos, tmp_path):
     np.testing.assert_array_equal(a[both], b[both])
 
 
+def test_an_extent_gives_that_part_of_the_orthoimage(scene, orthos, tmp_path):
+    """EXTENT (here in degrees, the orthoimage in UTM): the grid covers the extent's bounds and its
+    cells are the whole orthoimage's; one outside the footprint is named with its distance."""
+    from tcsatmvs.engine.extent import Extent
+
+    out, meta = scene
+    whole = gdal.Open(orthos[0])
+    x0, _, _, y1, _, _ = whole.GetGeoTransform()
+    wkt = whole.GetProjection()
+    to_geo = Transformer.from_crs(wkt, "EPSG:4326", always_xy=True)
+    lon, lat = to_geo.transform([x0 + 100, x0 + 300], [y1 - 300, y1 - 100])
+    e = Extent(lon[0], lat[0], lon[1], lat[1])
+    part = str(tmp_path / "part.tif")
+    orthorectify(str(out / meta["view"][0]["file"]), part, str(out / "dsm.tif"), OrthoSettings(resolution=RES, extent=e))
+    ds = gdal.Open(part)
+    gt = ds.GetGeoTransform()
+    bx0, by0, bx1, by1 = e.bounds_in(wkt)
+    assert gt[0] <= bx0 < gt[0] + RES and gt[3] >= by1 > gt[3] - RES
+    assert gt[0] + ds.RasterXSize * RES >= bx1 - 1e-6 and gt[3] - ds.RasterYSize * RES <= by0 + 1e-6
+    c, r = round((gt[0] - x0) / RES), round((y1 - gt[3]) / RES)
+    a, b = _read(part)[0], _read(orthos[0])[0][r:r + ds.RasterYSize, c:c + ds.RasterXSize]
+    both = np.isfinite(a) & np.isfinite(b)
+    assert both.mean() > 0.9 and np.abs(a[both] - b[both]).max() < 1e-3
+    far = Extent(lon[0] + 0.1, lat[0], lon[1] + 0.1, lat[1])
+    with pytest.raises(EngineError, match=r"lies outside the image's footprint within the DSM \(\d+ m from it\)"):
+        orthorectify(str(out / meta["view"][0]["file"]), str(tmp_path / "far.tif"), str(out / "dsm.tif"),
+                     OrthoSettings(resolution=RES, extent=far))
+    assert not (tmp_path / "far.tif").exists()
+
+
 def test_a_geographic_dsm_gives_an_orthoimage_in_the_utm_zone(scene, orthos, tmp_path):
     out, meta = scene
     geo = str(tmp_path / "dsm_4326.tif")

@@ -115,6 +115,17 @@ def superset_grid(views: Sequence[View], ranges: Sequence[Optional[tuple[float, 
                             np.array([y.min() - pad, y.max() + pad]), resolution)
 
 
+def bounds_grid(bounds: tuple[float, float, float, float], resolution: float) -> DSMGrid:
+    """The grid of cells of ``resolution`` (aligned on its multiples) that covers ``bounds``
+    (xmin, ymin, xmax, ymax in the DSM's CRS): an area of interest's DSM."""
+    xmin, ymin, xmax, ymax = bounds
+    x0 = np.floor(xmin / resolution) * resolution
+    y0 = np.ceil(ymax / resolution) * resolution
+    cols = max(1, int(np.ceil((xmax - x0) / resolution - 1e-9)))
+    rows = max(1, int(np.ceil((y0 - ymin) / resolution - 1e-9)))
+    return DSMGrid(float(x0), float(y0), float(resolution), rows, cols)
+
+
 def rasterize_tiles(views: Sequence[View], fused: Sequence[str], ranges: Sequence[Optional[tuple[float, float]]],
                     grid: DSMGrid, out_crs, aggregation: str, side: int, path: str, las=None,
                     progress: Optional[Progress] = None) -> TiledDSM:
@@ -167,15 +178,15 @@ def rasterize_tiles(views: Sequence[View], fused: Sequence[str], ranges: Sequenc
 
 
 def write_dsm(tiled: TiledDSM, out_dsm: str, wkt: str, nodata: float, side: int, fill_cells: int = 0,
-              progress: Optional[Progress] = None) -> tuple[DSMGrid, float]:
+              progress: Optional[Progress] = None, crop: bool = True) -> tuple[DSMGrid, float]:
     """The DSM at ``out_dsm`` (atomically, with overviews): the work raster's window of cells with
-    values, holes filled up to ``fill_cells`` cells (0 = none) tile by tile; returns (its grid,
-    the share of its cells holding a value)."""
+    values (``crop``; else the whole grid), holes filled up to ``fill_cells`` cells (0 = none)
+    tile by tile; returns (its grid, the share of its cells holding a value)."""
     progress = progress or Progress()
     if tiled.extent is None:
         raise PipelineError("no pixel passed the consistency filter: nothing to rasterize "
                             "(check the views' overlap and the height range)")
-    e0, e1, f0, f1 = tiled.extent
+    e0, e1, f0, f1 = tiled.extent if crop else (0, tiled.grid.rows, 0, tiled.grid.cols)
     grid = sub_grid(tiled.grid, e0, e1, f0, f1)
     valid, m = 0, int(fill_cells)
     tiles = list(blocks(grid.rows, grid.cols, side))

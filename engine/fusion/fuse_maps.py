@@ -31,7 +31,7 @@ from ..progress import Progress
 from ..requirements import require
 from ..views import View, ground_sampling_distance
 from .consistency import consistent_pixels
-from .dsm_raster import dsm_tile_side, height_map_on_map, rasterize_tiles, superset_grid, write_dsm
+from .dsm_raster import bounds_grid, dsm_tile_side, height_map_on_map, rasterize_tiles, superset_grid, write_dsm
 from .las import LasWriter
 from .median import nan_median_filter
 from .rasterize import DSMGrid
@@ -193,20 +193,22 @@ def _run_blocks(jobs: Sequence[BlockJob], client, work: str, progress: Progress)
 def fuse_rasters(maps: Sequence[MapRasters], out_dsm: str, resolution: float, out_crs, min_confidence: float,
                  work: str, fusion: FusionSettings = FusionSettings(), out_points: Optional[str] = None,
                  max_memory_gb: float = 4.0, progress: Optional[Progress] = None,
-                 side: Optional[int] = None, client=None) -> FusedDSM:
+                 side: Optional[int] = None, client=None, bounds: Optional[tuple] = None) -> FusedDSM:
     """Median, consistency filter, points in ``out_crs``, rasterization, block by block (of
     ``side`` pixels; None = :func:`block_side` of ``max_memory_gb``); writes the DSM (and the
     LAS) atomically, and the intermediate rasters into the folder ``work`` (on storage every
     worker sees where ``client``, a ``distributed.Client``, runs the consistency blocks as its
     tasks). The uncertainty rescue runs when every view has a σ raster (the network's). GDAL's
-    block cache is held to an eighth of ``max_memory_gb`` meanwhile."""
+    block cache is held to an eighth of ``max_memory_gb`` meanwhile. ``bounds``: (xmin, ymin,
+    xmax, ymax) in ``out_crs`` that the DSM covers exactly (an area of interest; nodata where no
+    point falls); None: the cells the points reach."""
     with gdal_cache_limit(int(max_memory_gb * 1024**3 / 8)):
         return _fuse_rasters(maps, out_dsm, resolution, out_crs, min_confidence, work, fusion, out_points,
-                             max_memory_gb, progress or Progress(), side, client)
+                             max_memory_gb, progress or Progress(), side, client, bounds)
 
 
 def _fuse_rasters(maps, out_dsm, resolution, out_crs, min_confidence, work, fusion, out_points, max_memory_gb,
-                  progress: Progress, side, client) -> FusedDSM:
+                  progress: Progress, side, client, bounds) -> FusedDSM:
     from pyproj import Transformer
 
     views = [m.view for m in maps]
@@ -245,6 +247,8 @@ def _fuse_rasters(maps, out_dsm, resolution, out_crs, min_confidence, work, fusi
     ranges = [(a, b) if k else None for k, a, b in zip(kept, lo, hi)]
     to_out = Transformer.from_crs("EPSG:4326", out_crs, always_xy=True)
     grid = superset_grid(views, ranges, to_out, resolution)
+    if bounds is not None:
+        grid = bounds_grid(bounds, resolution)
     # rescued points are rasterized with the others (docs/pipeline.md: filling only the cells no
     # consistent point reaches was measured and did worse)
     writer = LasWriter(out_points, grid, out_crs.to_wkt()) if out_points else None
@@ -255,7 +259,7 @@ def _fuse_rasters(maps, out_dsm, resolution, out_crs, min_confidence, work, fusi
                                 os.path.join(work, "dsm_grid.tif"), writer, progress.sub(0.5, 0.9))
         progress(0.9, "writing the DSM")
         grid, valid = write_dsm(tiled, out_dsm, out_crs.to_wkt(), NODATA, tile, fusion.fill_holes_cells,
-                                progress.sub(0.9, 0.97))
+                                progress.sub(0.9, 0.97), crop=bounds is None)
         progress.check()
         if writer is not None:
             writer.close()

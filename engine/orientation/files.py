@@ -26,7 +26,8 @@ GCP_KEYS = ("lon", "lat", "height", "image", "col", "row")
 
 def _control_points(records: Sequence[dict], views, names: Sequence[str]) -> list[GroundControlPoint]:
     """GroundControlPoints of ``records`` (:data:`GCP_KEYS`, ``name`` optional); the image named
-    by file name without folder, as among ``names``; each point inside its image."""
+    by file name without folder, as among ``names``; each point inside its image (or the window
+    of it that an extent cut: the point then moves into the window's pixels)."""
     out = []
     for k, g in enumerate(records):
         label = g.get("name") or f"GCP {k + 1}"
@@ -37,10 +38,12 @@ def _control_points(records: Sequence[dict], views, names: Sequence[str]) -> lis
             raise PipelineError(f"{label}: the image {g['image']!r} is none of the views ({', '.join(names)})")
         v = names.index(g["image"])
         view = views[v]
-        col, row = float(g["col"]), float(g["row"])
+        col, row = float(g["col"]) - view.col0, float(g["row"]) - view.row0
         if not (-0.5 <= col <= view.width - 0.5 and -0.5 <= row <= view.height - 0.5):
-            raise PipelineError(f"{label}: ({col:g}, {row:g}) lies outside {g['image']} "
-                                f"({view.width} x {view.height} px, RPC pixel convention)")
+            where = (f"the window the extent reaches ({view.width} x {view.height} px at ({view.col0}, "
+                     f"{view.row0}))" if view.col0 or view.row0 else f"{view.width} x {view.height} px")
+            raise PipelineError(f"{label}: ({float(g['col']):g}, {float(g['row']):g}) lies outside {g['image']} "
+                                f"({where}, RPC pixel convention)")
         out.append(GroundControlPoint(float(g["lon"]), float(g["lat"]), float(g["height"]), v, col, row, label))
     return out
 
@@ -49,7 +52,7 @@ def adjust_rpc_files(paths: Sequence[str], out_folder: str, model: str = "shift"
                      gcps: Sequence[dict] = (), height_range_m: Optional[tuple] = None,
                      progress: Optional[Callable[[float, str], None]] = None,
                      is_canceled: Optional[Callable[[], bool]] = None, datum: str = "reference",
-                     band: int = 1) -> dict:
+                     band: int = 1, extent=None) -> dict:
     """Orient the views ``paths`` and write ``<name>.vrt`` per view and ``adjustment.json`` into
     ``out_folder`` (new or empty); returns the report.
 
@@ -61,6 +64,9 @@ def adjust_rpc_files(paths: Sequence[str], out_folder: str, model: str = "shift"
             convention) and optionally ``name``; with them the orientation is absolute.
         height_range_m: (min, max) metres for the tie points' search; default the RPCs'.
         band: the band the tie points are matched on (1-based; 0 = each view's mean).
+        extent: an area of interest (:class:`..extent.Extent`): the tie points are sought only in
+            the window of each view it reaches; the corrections, estimated there, are written
+            into each whole view's RPC.
         datum: without control points, "reference" (held fixed) or "mean" (every view corrected,
             the corrections smallest in total).
     """
@@ -74,7 +80,7 @@ def adjust_rpc_files(paths: Sequence[str], out_folder: str, model: str = "shift"
     out_folder = os.path.abspath(out_folder)
     if os.path.isdir(out_folder) and os.listdir(out_folder):
         raise PipelineError(f"{out_folder}: the output folder exists and is not empty")
-    ordered, heights = prepare(list(paths), reference, height_range_m, band)
+    ordered, heights = prepare(list(paths), reference, height_range_m, band, extent=extent)
     by_path = {v.path: v for v in ordered}
     views = [by_path[str(p)] for p in paths]                      # the order given
     ref = [str(p) for p in paths].index(ordered[0].path)
@@ -90,10 +96,23 @@ def adjust_rpc_files(paths: Sequence[str], out_folder: str, model: str = "shift"
     with atomic_folder(out_folder, ".tmp-adjust-") as tmp:  # an empty folder there may go
         progress(0.95, "writing the adjusted views")
         for v, stem, entry in zip(o.views, stems, report["views"]):
-            write_vrt(v.path, v.rpc, os.path.join(tmp, f"{stem}.vrt"))
+            write_vrt(v.path, whole_view_rpc(v), os.path.join(tmp, f"{stem}.vrt"))
             entry["vrt"] = f"{stem}.vrt"
         with open(os.path.join(tmp, "adjustment.json"), "w", encoding="utf-8") as f:
             json.dump(report, f, indent=2)
         progress.check()
     progress(1.0, "done")
     return report
+
+
+def whole_view_rpc(view):
+    """The RPC of ``view``'s whole file: a window's RPC (:meth:`..views.View.window`) moved back
+    by its offset (exact: only the image offsets move)."""
+    if not (view.col0 or view.row0):
+        return view.rpc
+    from osgeo import gdal
+
+    ds = gdal.Open(view.path)
+    out = view.rpc.crop(-view.col0, -view.row0, ds.RasterXSize, ds.RasterYSize)
+    out.source = view.rpc.source
+    return out

@@ -118,13 +118,14 @@ class TiePoints:
 
 
 def robust_scale(view: View) -> tuple[float, float]:
-    """(median, 1.4826 MAD) of ``view``'s band 1, from a nearest-neighbour decimation to at most
+    """(median, 1.4826 MAD) of ``view``'s matched band (band 1 for a mean of bands) in its
+    window, from a nearest-neighbour decimation to at most
     ``SAMPLE_PX`` a side (the whole image when it is smaller): the interest points' scale."""
     from osgeo import gdal
 
     bw, bh = min(view.width, SAMPLE_PX), min(view.height, SAMPLE_PX)
     ds = gdal.Open(view.path)  # held while its band is read
-    a = ds.GetRasterBand(1).ReadAsArray(0, 0, view.width, view.height, bw, bh)
+    a = ds.GetRasterBand(max(1, view.band)).ReadAsArray(view.col0, view.row0, view.width, view.height, bw, bh)
     a = a.astype(np.float32).astype(np.float64)
     med = float(np.median(a))
     return med, float(1.4826 * np.median(np.abs(a - med)) or (a.std() or 1.0))

@@ -21,6 +21,7 @@ import numpy as np
 from scipy import ndimage
 
 from ..errors import PipelineError
+from ..extent import Extent
 from ..geotiff import blocks, geotiff_writer, open_dataset
 from ..progress import Progress
 from ..rpc import RPCModel
@@ -43,6 +44,8 @@ class OrthoSettings:
         resampling: "bilinear", "cubic" (spline) or "nearest".
         true_ortho: the cells the surface hides from the view are nodata.
         max_memory_gb: the bound on a tile's working memory (GiB).
+        extent: the area of interest (:class:`..extent.Extent`, any CRS): the output grid covers
+            it (within the image's footprint and the DSM); None = the whole footprint.
     """
 
     height: Optional[float] = None
@@ -51,6 +54,7 @@ class OrthoSettings:
     resampling: str = "bilinear"
     true_ortho: bool = True
     max_memory_gb: float = 2.0
+    extent: Optional[Extent] = None
 
     def __post_init__(self) -> None:
         if self.resampling not in RESAMPLINGS:
@@ -94,9 +98,10 @@ def tile_side(max_memory_gb: float, bands: int) -> int:
     return int(min(4096, max(256, side // 256 * 256)))
 
 
-def _output_grid(rpc: RPCModel, surface: Surface, to_out, resolution: float) -> tuple[float, float, int, int]:
+def _output_grid(rpc: RPCModel, surface: Surface, to_out, resolution: float,
+                 extent: Optional[Extent] = None) -> tuple[float, float, int, int]:
     """(x0, y0, cols, rows) of the grid (aligned on multiples of ``resolution``) covering the
-    image's footprint at the surface's lowest and highest height, within the DSM."""
+    image's footprint at the surface's lowest and highest height, within the DSM and ``extent``."""
     xs, ys = [], []
     for z in sorted(set(surface.range)):
         ring = rpc.footprint(z, points_per_edge=32)
@@ -118,6 +123,13 @@ def _output_grid(rpc: RPCModel, surface: Surface, to_out, resolution: float) -> 
         if not (xmin < xmax and ymin < ymax):
             raise PipelineError(f"DSM {surface.path} does not cover the view: the image's footprint and the "
                                 f"DSM's extent do not overlap")
+    if extent is not None:
+        ex0, ey0, ex1, ey1 = extent.bounds_in(to_out.target_crs)
+        if not (max(xmin, ex0) < min(xmax, ex1) and max(ymin, ey0) < min(ymax, ey1)):
+            gap = math.hypot(max(0.0, ex0 - xmax, xmin - ex1), max(0.0, ey0 - ymax, ymin - ey1))
+            raise PipelineError(f"the extent {extent.describe()} lies outside the image's footprint"
+                                f"{' within the DSM' if surface.path else ''} ({gap:.0f} m from it)")
+        xmin, xmax, ymin, ymax = max(xmin, ex0), min(xmax, ex1), max(ymin, ey0), min(ymax, ey1)
     x0 = math.floor(xmin / resolution) * resolution
     y0 = math.ceil(ymax / resolution) * resolution
     return x0, y0, int(math.ceil((xmax - x0) / resolution)), int(math.ceil((y0 - ymin) / resolution))
@@ -168,7 +180,7 @@ def orthorectify(image: str, out: str, dsm: Optional[str] = None, settings: Orth
                                                                                       always_xy=True)
     res = float(resolution) if resolution else round(
         ground_sampling_distance(rpc, (width - 1) / 2, (height_px - 1) / 2, mid), 2)
-    x0, y0, cols, rows = _output_grid(rpc, surface, to_out, res)
+    x0, y0, cols, rows = _output_grid(rpc, surface, to_out, res, settings.extent)
     band1 = ds.GetRasterBand(1)
     dtype = band1.ReadAsArray(0, 0, 1, 1).dtype
     src_nodata = band1.GetNoDataValue()

@@ -8,9 +8,17 @@ by tile, in-process or on dask). The fusion's stages live in :mod:`..fusion`.
 from ..views import View, prepare
 from .matchers import METHODS, MatchResult, default_method, make_matcher
 from .run import estimate_height_maps, fuse_height_maps, reconstruct_dsm
-from .settings import FusionSettings, MatcherSettings, NetworkSettings, OrientationSettings, Outputs, RunSettings
+from .settings import (
+                       Extent,
+                       FusionSettings,
+                       MatcherSettings,
+                       NetworkSettings,
+                       OrientationSettings,
+                       Outputs,
+                       RunSettings,
+)
 from .summary import RunSummary, ViewRecord
 
 __all__ = ["reconstruct_dsm", "estimate_height_maps", "fuse_height_maps", "MatcherSettings", "FusionSettings",
            "NetworkSettings", "OrientationSettings", "RunSettings", "Outputs", "RunSummary", "ViewRecord",
-           "MatchResult", "METHODS", "default_method", "make_matcher", "View", "prepare"]
+           "MatchResult", "METHODS", "default_method", "make_matcher", "View", "prepare", "Extent"]

@@ -14,6 +14,7 @@ import numbers
 from typing import Optional
 
 from ..errors import PipelineError
+from ..extent import Extent
 from ..fusion.settings import FusionSettings, whole_number
 from ..matching import GCCCParams
 from ..network.settings import NetworkSettings
@@ -21,7 +22,7 @@ from ..orientation.adjustment import DATUMS, MODELS
 from ..views import check_band
 
 __all__ = ["MatcherSettings", "NetworkSettings", "OrientationSettings", "FusionSettings", "RunSettings",
-           "Outputs", "ADJUSTMENTS"]
+           "Outputs", "ADJUSTMENTS", "Extent"]
 
 #: what ``OrientationSettings.adjust`` takes: no orientation, or the block adjustment's correction model
 ADJUSTMENTS = ("none", *MODELS)
@@ -76,6 +77,9 @@ class OrientationSettings:
             not use: clouds, water, a product's black border), or None for a view without; None
             = none. A view's nodata (GDAL's mask: nodata value, alpha, mask band) is never used
             either. Masked reference pixels get no height.
+        extent: the area of interest (:class:`..extent.Extent`): each view is read, oriented and
+            matched only in the window the extent reaches over the height range, and the DSM
+            covers the extent; None = the views' whole overlap.
     """
 
     adjust: str = "shift"
@@ -84,8 +88,11 @@ class OrientationSettings:
     height_range: Optional[tuple[Optional[float], Optional[float]]] = None
     band: int = 1
     masks: Optional[tuple[Optional[str], ...]] = None
+    extent: Optional[Extent] = None
 
     def __post_init__(self) -> None:
+        if self.extent is not None and not isinstance(self.extent, Extent):
+            raise PipelineError(f"extent must be an Extent (xmin, ymin, xmax, ymax, crs), got {self.extent!r}")
         if self.adjust not in ADJUSTMENTS:
             raise PipelineError(f"adjust must be one of {', '.join(ADJUSTMENTS)}; got {self.adjust!r}")
         if self.datum not in DATUMS:

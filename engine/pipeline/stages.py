@@ -26,6 +26,7 @@ from typing import Optional, Sequence
 
 from ..acquisition import MAX_SPAN, acquisition_time, time_span
 from ..errors import PipelineError
+from ..extent import Extent
 from ..fusion.dsm_raster import output_crs
 from ..fusion.fuse_maps import NODATA, FusedDSM, MapRasters, fuse_rasters, write_height_maps_on_map
 from ..fusion.settings import FusionSettings
@@ -57,23 +58,25 @@ class RunContext:
 class OrientedViews:
     """The views of a run, reference first, with their RPCs as oriented; the height range searched
     (m); the reference's GSD (m, at its RPC's height offset, as delivered: the unit of the DSM's
-    default cell)."""
+    default cell); the area of interest the views were cut to (None = their whole overlap)."""
 
     views: list[View]
     heights: tuple[float, float]
     gsd: float
+    extent: Optional[Extent] = None
 
 
 @dataclasses.dataclass
 class HeightMaps:
     """Every view's height map on disk (:class:`..fusion.fuse_maps.MapRasters`, in view order,
     reference first), the photometric threshold of their matcher, the range they were searched
-    over (m) and the reference's GSD (m) as in :class:`OrientedViews`."""
+    over (m), the reference's GSD (m) and the extent as in :class:`OrientedViews`."""
 
     maps: list[MapRasters]
     min_confidence: float
     heights: tuple[float, float]
     gsd: float
+    extent: Optional[Extent] = None
 
     @property
     def views(self) -> list[View]:
@@ -95,11 +98,15 @@ def orient(views: Sequence[str], settings: OrientationSettings, ctx: RunContext,
     orientation to the summary. ``progress``: this stage's share of the run's."""
     t0 = time.perf_counter()
     ordered, heights = prepare(views, settings.reference, settings.height_range, settings.band,
-                               list(settings.masks) if settings.masks is not None else None)
+                               list(settings.masks) if settings.masks is not None else None, settings.extent)
     gsd = ground_sampling_distance(ordered[0], ordered[0].rpc.height_off)
     s = ctx.summary
     s.reference, s.height_range_m, s.reference_gsd_m = ordered[0].path, list(heights), round(gsd, 4)
     s.band = settings.band
+    if settings.extent is not None:
+        s.extent = settings.extent.to_dict()
+        progress(0.0, "extent " + settings.extent.describe() + ": windows " + "; ".join(
+            f"{os.path.basename(v.path)} {v.width} × {v.height} px at ({v.col0}, {v.row0})" for v in ordered))
     progress(0.0, f"matching band {settings.band}" if settings.band else "matching the mean of each view's bands")
     s.timings_s["setup"] = time.perf_counter() - t0
     acquired = [acquisition_time(v.path) for v in ordered]
@@ -107,10 +114,10 @@ def orient(views: Sequence[str], settings: OrientationSettings, ctx: RunContext,
     if settings.adjust != "none":
         o = orient_views(ordered, heights, settings.adjust, 0, progress=progress, datum=settings.datum)
         ordered, s.orientation = o.views, o.summary()
-    s.record_views(ordered)
+    s.record_views(ordered, windows=settings.extent is not None)
     record_times(s, acquired, progress)
     s.timings_s["orientation"] = time.perf_counter() - t1
-    return OrientedViews(list(ordered), heights, gsd)
+    return OrientedViews(list(ordered), heights, gsd, settings.extent)
 
 
 def record_times(s, acquired, progress: Progress) -> None:
@@ -242,7 +249,7 @@ def estimate(oriented: OrientedViews, matcher: Matcher, settings: MatcherSetting
         record.height_map_valid = share
     s.timings_s["height_maps"] = time.perf_counter() - t1
     maps = [MapRasters(v, r["height"], r["confidence"], r.get("sigma")) for v, r in zip(views, rasters)]
-    return HeightMaps(maps, matcher.min_confidence, heights, oriented.gsd)
+    return HeightMaps(maps, matcher.min_confidence, heights, oriented.gsd, oriented.extent)
 
 
 def fuse(maps: HeightMaps, out_dsm: str, fusion: FusionSettings, ctx: RunContext, progress: Progress,
@@ -257,8 +264,9 @@ def fuse(maps: HeightMaps, out_dsm: str, fusion: FusionSettings, ctx: RunContext
     s = ctx.summary
     min_confidence = maps.min_confidence if fusion.min_confidence is None else fusion.min_confidence
     out_crs, res = dsm_grid(maps, fusion)
+    bounds = maps.extent.bounds_in(out_crs) if maps.extent is not None else None
     fused = fuse_rasters(maps.maps, out_dsm, res, out_crs, min_confidence, os.path.join(ctx.work_path, "fusion"),
-                         fusion, out_points, ctx.settings.max_memory_gb, progress, client=ctx.client)
+                         fusion, out_points, ctx.settings.max_memory_gb, progress, client=ctx.client, bounds=bounds)
     for record, kept, saved in zip(s.views, fused.consistent, fused.rescued):
         record.consistent, record.rescued = kept, saved
     s.min_confidence, s.points, s.crs, s.resolution_m = min_confidence, fused.points, out_crs.to_string(), res

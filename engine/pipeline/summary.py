@@ -20,7 +20,8 @@ class ViewRecord:
     """One view in a run: its path, viewing zenith at the scene centre (degrees), size (width,
     height, pixels), the shares (0–1) of its pixels with a height, kept by the consistency
     filter, and kept by the uncertainty rescue alone, and its acquisition time (ISO 8601, UTC)
-    with the metadata item it came from (:mod:`..acquisition`), and its mask (a raster path)."""
+    with the metadata item it came from (:mod:`..acquisition`), its mask (a raster path) and,
+    where an extent cut it, the window of the file that ran (col0, row0, width, height, pixels)."""
 
     path: str
     zenith_deg: Optional[float] = None
@@ -31,6 +32,7 @@ class ViewRecord:
     acquired: Optional[str] = None
     acquired_from: Optional[str] = None
     mask: Optional[str] = None
+    window: Optional[list[int]] = None
 
 
 @dataclasses.dataclass
@@ -38,7 +40,8 @@ class RunSummary:
     """What a run did and made (paths, metres, seconds), field by field; None = does not apply.
 
     The orientation (:func:`.stages.orient`): ``views``, ``reference``, ``height_range_m``,
-    ``band`` (the band matched, 0 = each view's mean), ``orientation`` (tie points, residuals,
+    ``band`` (the band matched, 0 = each view's mean), ``extent`` (the area of interest),
+    ``orientation`` (tie points, residuals,
     corrections). The matching (:func:`.stages.estimate`):
     ``method``, ``method_automatic``, ``reference_gsd_m``, ``device``, ``min_confidence``,
     ``adaptation``, ``tile_size`` (rows, cols), ``scheduler``, ``height_maps``, ``confidences``,
@@ -53,6 +56,7 @@ class RunSummary:
     method_automatic: Optional[bool] = None
     reference_gsd_m: Optional[float] = None
     band: Optional[int] = None
+    extent: Optional[dict] = None
     device: Optional[str] = None
     min_confidence: Optional[float] = None
     height_range_m: Optional[list[float]] = None
@@ -75,9 +79,11 @@ class RunSummary:
     dsm_valid_cells: Optional[float] = None
     timings_s: dict[str, float] = dataclasses.field(default_factory=dict)
 
-    def record_views(self, views) -> None:
-        """One :class:`ViewRecord` per view (:class:`..views.View`, in run order), reference first."""
-        self.views = [ViewRecord(v.path, round(v.zenith, 4), [v.width, v.height], mask=v.mask) for v in views]
+    def record_views(self, views, windows: bool = False) -> None:
+        """One :class:`ViewRecord` per view (:class:`..views.View`, in run order), reference first;
+        ``windows``: with the window of each file that ran."""
+        self.views = [ViewRecord(v.path, round(v.zenith, 4), [v.width, v.height], mask=v.mask,
+                                 window=[v.col0, v.row0, v.width, v.height] if windows else None) for v in views]
 
     def to_dict(self) -> dict[str, Any]:
         """The JSON-ready content: every field that applies (not None), views likewise."""

@@ -57,13 +57,16 @@ class ViewRef:
     height: int
     band: int = 1
     mask: Optional[str] = None
+    col0: int = 0
+    row0: int = 0
 
     @classmethod
     def of(cls, view: View) -> "ViewRef":
-        return cls(view.path, view.rpc, view.width, view.height, view.band, view.mask)
+        return cls(view.path, view.rpc, view.width, view.height, view.band, view.mask, view.col0, view.row0)
 
     def view(self) -> View:
-        return View(self.path, self.rpc, self.width, self.height, band=self.band, mask=self.mask)
+        return View(self.path, self.rpc, self.width, self.height, band=self.band, mask=self.mask,
+                    col0=self.col0, row0=self.row0)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -271,8 +274,8 @@ def plugin_version() -> str:
 
 def run_key(views: Sequence[View], heights, spec: MatcherSpec, tile_hw, extra: Optional[dict] = None) -> str:
     """A hash of everything that decides the tiles: the views (path, size, file stamp, RPC as
-    oriented, band, mask file stamp), the height range, the matcher (method, weights file stamp, its parameters),
-    the tile size, the plugin's version and ``extra`` (the adaptation's settings)."""
+    oriented, band, mask file stamp, window), the height range, the matcher (method, weights
+    file stamp, its parameters), the tile size, the plugin's version and ``extra`` (the adaptation's settings)."""
     from .matchers import default_weights
 
     spec_d = {"method": spec.method, "device": spec.device,
@@ -283,5 +286,5 @@ def run_key(views: Sequence[View], heights, spec: MatcherSpec, tile_hw, extra: O
     doc = {"v": KEY_VERSION, "version": plugin_version(), "extra": extra, "heights": [float(h) for h in heights],
            "tile": list(tile_hw), "matcher": spec_d,
            "views": [[_file_stamp(v.path), v.width, v.height, sorted(v.rpc.to_gdal_metadata().items()), v.band,
-                      _file_stamp(v.mask) if v.mask else None] for v in views]}
+                      _file_stamp(v.mask) if v.mask else None, v.col0, v.row0] for v in views]}
     return hashlib.sha256(json.dumps(doc, sort_keys=True, default=str).encode()).hexdigest()
