@@ -56,6 +56,20 @@ def _on(grid_of: str, path: str):
     return out
 
 
+def warped_on(grid_of: str, path: str):
+    """``path`` (any grid) resampled bilinearly onto ``grid_of``'s grid: the scene's true DSM."""
+    import numpy as np
+    from osgeo import gdal
+
+    ref = gdal.Open(grid_of)
+    gt = ref.GetGeoTransform()
+    bounds = (gt[0], gt[3] + ref.RasterYSize * gt[5], gt[0] + ref.RasterXSize * gt[1], gt[3])
+    ds = gdal.Warp("", path, format="MEM", outputBounds=bounds, width=ref.RasterXSize, height=ref.RasterYSize,
+                   dstSRS=ref.GetProjection(), resampleAlg="bilinear", dstNodata=-9999)
+    a = ds.ReadAsArray().astype(np.float64)
+    return np.where(a == -9999, np.nan, a)
+
+
 def cut_out(view: str, out: str, window) -> str:
     """The window (col0, row0, width, height) of ``view`` as a GeoTIFF with its RPC cropped alike."""
     from osgeo import gdal
@@ -92,9 +106,9 @@ def main() -> None:
         make_scene(str(scene), seed=args.seed, size=(args.size, args.size), terrain=args.terrain)
         meta = json.loads((scene / "scene.json").read_text())
         views = [str(scene / v["file"]) for v in meta["view"]]
-        truth, tt = _read(str(scene / "dsm.tif"))
         from osgeo import gdal
 
+        truth, tt = _read(str(scene / "dsm.tif"))
         crs = gdal.Open(str(scene / "dsm.tif")).GetProjection()
         cx, cy = tt[0] + tt[1] * truth.shape[1] / 2, tt[3] + tt[5] * truth.shape[0] / 2
         half = args.extent_m / 2
@@ -120,7 +134,7 @@ def main() -> None:
         for name, path in (("extent", ref), ("cut-out", f"{tmp}/cutout.tif"), ("whole", f"{tmp}/whole.tif")):
             b = a if name == "extent" else _on(ref, path)
             d = b - _on(ref, f"{tmp}/whole.tif")
-            err = b - _on(ref, str(scene / "dsm.tif"))
+            err = b - warped_on(ref, str(scene / "dsm.tif"))
             rows[name] = {"seconds": round(times[name], 1), "valid": round(float(np.isfinite(b).mean()), 4),
                           "vs_whole_median_m": round(float(np.nanmedian(np.abs(d))), 3),
                           "vs_whole_p95_m": round(float(np.nanpercentile(np.abs(d), 95)), 3),
@@ -134,7 +148,8 @@ def main() -> None:
                   f"{r['vs_whole_p95_m']:>6.3f} {r['truth_mae_m']:>10.3f}")
         ratios = {"extent_over_cutout": round(times["extent"] / times["cut-out"], 3),
                   "extent_over_whole": round(times["extent"] / times["whole"], 3)}
-        print(f"extent / cut-out {ratios['extent_over_cutout']:.2f} ×; extent / whole {ratios['extent_over_whole']:.2f} ×")
+        print(f"extent / cut-out {ratios['extent_over_cutout']:.2f} ×; "
+              f"extent / whole {ratios['extent_over_whole']:.2f} ×")
         if args.json:
             Path(args.json).write_text(json.dumps({"args": vars(args), "runs": rows, "ratios": ratios,
                                                    "windows": windows}, indent=2))

@@ -193,31 +193,80 @@ def height_range(views: Sequence[View], given: Optional[tuple[float, float]] = N
     return lo, hi
 
 
-def prepare(paths: Sequence[str], reference: Optional[str] = None,
-            heights: Optional[tuple[float, float]] = None, band: int = 1,
-            masks: Optional[Sequence[Optional[str]]] = None, extent=None) -> tuple[list[View], tuple[float, float]]:
+@dataclasses.dataclass
+class PreparedViews:
+    """What :func:`prepare_run` gives: the views (reference first; windows of their files where an
+    extent cut them), the height range (m) and the initial DEM loaded over them (None: none)."""
+
+    views: list[View]
+    heights: tuple[float, float]
+    dem: object = None
+
+
+def common_footprint(views: Sequence[View], h: float):
+    """The views' common ground outline at height ``h`` (an OGR polygon, lon/lat); PipelineError
+    naming a view that does not overlap the others."""
+    common = footprint_polygon(views[0], h)
+    for v in views:
+        inter = common.Intersection(footprint_polygon(v, h))
+        if inter is None or inter.IsEmpty() or inter.GetArea() <= 0:
+            raise PipelineError(f"{v.path} does not overlap the other views on the ground")
+        common = inter
+    return common
+
+
+def dem_heights(views: Sequence[View], dem, heights: tuple[float, float], given, extent=None):
+    """(the loaded DEM, the run's height range): the DEM (:class:`.dem.InitialDEM`) read over the
+    views' footprints, checked to cover the area (``extent``'s, else the views' common footprint),
+    and its heights over that area with its margin as the range, unless ``given`` sets both ends."""
+    from .dem import area_grid, check_coverage, load_dem
+
+    lo, hi = heights
+    lons, lats = [], []
+    for v in views:
+        for z in (lo, hi):
+            ring = v.rpc.footprint(z, points_per_edge=8)
+            lons.append(ring[:, 0]), lats.append(ring[:, 1])
+    loaded = load_dem(dem, np.concatenate(lons), np.concatenate(lats))
+    if extent is not None:
+        area, what = extent.lonlat(), f"the extent {extent.describe()}"
+    else:
+        poly = common_footprint(views, 0.5 * (lo + hi))
+        env = poly.GetEnvelope()
+        area, what = area_grid(np.array(env[:2]), np.array(env[2:]), poly), "the views' common footprint"
+    check_coverage(loaded, *area, what)
+    if given is not None and given[0] is not None and given[1] is not None:
+        return loaded, (lo, hi)
+    found = loaded.range_over(*area)
+    return loaded, (found if given is None else (given[0] if given[0] is not None else found[0],
+                                                 given[1] if given[1] is not None else found[1]))
+
+
+def prepare_run(paths: Sequence[str], reference: Optional[str] = None,
+                heights: Optional[tuple[float, float]] = None, band: int = 1,
+                masks: Optional[Sequence[Optional[str]]] = None, extent=None, dem=None) -> PreparedViews:
     """Views ordered reference first (the most nadir by default) and the height range, each
     view matched on ``band`` with its mask of ``masks`` (in ``paths``' order; :func:`load_views`);
-    with ``extent`` (:class:`.extent.Extent`) each view cut to the window the extent reaches over
-    the height range (:func:`.extent.windowed`).
+    with ``dem`` (:class:`.dem.InitialDEM`) the range is the DEM's over the area with its margin
+    (:func:`dem_heights`; a bound given in ``heights`` stays); with ``extent``
+    (:class:`.extent.Extent`) each view cut to the window the extent reaches over the range
+    (:func:`.extent.windowed`).
 
-    Raises :class:`PipelineError` when views do not overlap on the ground, or the extent misses one.
+    Raises :class:`PipelineError` when views do not overlap on the ground, the extent misses one
+    or the DEM does not cover the area.
     """
     views = load_views(paths, band, masks)
     lo, hi = height_range(views, heights)
+    loaded = None
+    if dem is not None:
+        loaded, (lo, hi) = dem_heights(views, dem, (lo, hi), heights, extent)
+        lo, hi = height_range(views, (lo, hi))
     if extent is not None:
         from .extent import windowed
 
         views = windowed(views, extent, (lo, hi))
     mid = 0.5 * (lo + hi)
-    common = footprint_polygon(views[0], mid)
-    for v in views:
-        poly = footprint_polygon(v, mid)
-        inter = common.Intersection(poly)
-        if inter is None or inter.IsEmpty() or inter.GetArea() <= 0:
-            raise PipelineError(f"{v.path} does not overlap the other views on the ground")
-        common = inter
-    centre = common.Centroid()
+    centre = common_footprint(views, mid).Centroid()
     for v in views:
         zen, _ = v.rpc.incidence_angles(centre.GetX(), centre.GetY(), mid)
         v.zenith = float(zen)
@@ -230,4 +279,12 @@ def prepare(paths: Sequence[str], reference: Optional[str] = None,
     else:
         ref_view = min(views, key=lambda v: v.zenith)
     ordered = [ref_view] + [v for v in views if v is not ref_view]
-    return ordered, (lo, hi)
+    return PreparedViews(ordered, (lo, hi), loaded)
+
+
+def prepare(paths: Sequence[str], reference: Optional[str] = None,
+            heights: Optional[tuple[float, float]] = None, band: int = 1,
+            masks: Optional[Sequence[Optional[str]]] = None, extent=None) -> tuple[list[View], tuple[float, float]]:
+    """(views, height range) of :func:`prepare_run` without a DEM."""
+    p = prepare_run(paths, reference, heights, band, masks, extent)
+    return p.views, p.heights

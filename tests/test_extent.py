@@ -52,7 +52,7 @@ def test_the_dsm_covers_the_extent_and_agrees_with_the_whole_run(whole):
     views, out, whole_dsm, summary = whole
     x0, y0, x1, y1 = _bounds(whole_dsm)
     e = Extent(x0 + 0.35 * (x1 - x0), y0 + 0.4 * (y1 - y0), x0 + 0.6 * (x1 - x0), y0 + 0.65 * (y1 - y0), summary.crs)
-    part = reconstruct_dsm(views, str(out / "part.tif"), MatcherSettings("gccc", device="cpu"),
+    reconstruct_dsm(views, str(out / "part.tif"), MatcherSettings("gccc", device="cpu"),
                            orientation=OrientationSettings(adjust="none", extent=e))
     res = summary.resolution_m
     b = _bounds(str(out / "part.tif"))

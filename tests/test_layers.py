@@ -1,7 +1,7 @@
 """The engine's layers, read from its imports: each part imports only those below it.
 
 base (errors, atomic, geotiff, device, progress, requirements) → rpc → extent (an area of interest)
-→ sensor, views, accuracy → fusion
+and geoid → dem (a coarse DEM) → sensor, views, accuracy → fusion
 (every fusion stage) → synthetic → datasets → matching (GCCC), network, orientation → pipeline (the
 stages and their orchestration); ortho (orthoimages, mono-plotting) sits on rpc, acquisition (the
 views' times) on base; the front door
@@ -33,7 +33,7 @@ ALLOWED = {
     "rpc": {"errors", "atomic"},
     "sensor": BASE | {"rpc"},
     "extent": BASE | {"rpc"},
-    "views": BASE | {"rpc", "extent"},
+    "views": BASE | {"rpc", "extent", "dem"},
     "acquisition": BASE,
     "fusion": BASE | {"rpc", "views"},
     "accuracy": BASE,
@@ -43,7 +43,10 @@ ALLOWED = {
     "network": BASE | {"rpc", "views", "datasets", "accuracy"},
     "orientation": BASE | {"rpc", "views"},
     "ortho": BASE | {"rpc", "extent"},
-    "pipeline": BASE | {"rpc", "extent", "views", "acquisition", "fusion", "accuracy", "matching", "network", "orientation"},
+    "geoid": BASE,
+    "dem": BASE | {"geoid"},
+    "pipeline": BASE | {"rpc", "extent", "dem", "views", "acquisition", "fusion", "accuracy", "matching", "network",
+                        "orientation"},
 }
 
 

@@ -164,7 +164,8 @@ def test_an_extent_gives_that_part_of_the_orthoimage(scene, orthos, tmp_path):
     lon, lat = to_geo.transform([x0 + 100, x0 + 300], [y1 - 300, y1 - 100])
     e = Extent(lon[0], lat[0], lon[1], lat[1])
     part = str(tmp_path / "part.tif")
-    orthorectify(str(out / meta["view"][0]["file"]), part, str(out / "dsm.tif"), OrthoSettings(resolution=RES, extent=e))
+    orthorectify(str(out / meta["view"][0]["file"]), part, str(out / "dsm.tif"),
+                 OrthoSettings(resolution=RES, extent=e))
     ds = gdal.Open(part)
     gt = ds.GetGeoTransform()
     bx0, by0, bx1, by1 = e.bounds_in(wkt)

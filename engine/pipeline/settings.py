@@ -13,6 +13,7 @@ import dataclasses
 import numbers
 from typing import Optional
 
+from ..dem import InitialDEM
 from ..errors import PipelineError
 from ..extent import Extent
 from ..fusion.settings import FusionSettings, whole_number
@@ -22,7 +23,7 @@ from ..orientation.adjustment import DATUMS, MODELS
 from ..views import check_band
 
 __all__ = ["MatcherSettings", "NetworkSettings", "OrientationSettings", "FusionSettings", "RunSettings",
-           "Outputs", "ADJUSTMENTS", "Extent"]
+           "Outputs", "ADJUSTMENTS", "Extent", "InitialDEM"]
 
 #: what ``OrientationSettings.adjust`` takes: no orientation, or the block adjustment's correction model
 ADJUSTMENTS = ("none", *MODELS)
@@ -80,6 +81,10 @@ class OrientationSettings:
         extent: the area of interest (:class:`..extent.Extent`): each view is read, oriented and
             matched only in the window the extent reaches over the height range, and the DSM
             covers the extent; None = the views' whole overlap.
+        initial_dem: a coarse DEM for the heights searched (:class:`..dem.InitialDEM`: its path,
+            the heights it holds, the margin): the run's range is the DEM's over the area and
+            each tile searches the DEM's heights over its footprint, widened by the margin
+            (``height_range``'s bounds, where given, stay the run's); None = the range for every tile.
     """
 
     adjust: str = "shift"
@@ -89,8 +94,12 @@ class OrientationSettings:
     band: int = 1
     masks: Optional[tuple[Optional[str], ...]] = None
     extent: Optional[Extent] = None
+    initial_dem: Optional[InitialDEM] = None
 
     def __post_init__(self) -> None:
+        if self.initial_dem is not None and not isinstance(self.initial_dem, InitialDEM):
+            raise PipelineError(f"initial_dem must be an InitialDEM (path, heights, margin_m), "
+                                f"got {self.initial_dem!r}")
         if self.extent is not None and not isinstance(self.extent, Extent):
             raise PipelineError(f"extent must be an Extent (xmin, ymin, xmax, ymax, crs), got {self.extent!r}")
         if self.adjust not in ADJUSTMENTS:

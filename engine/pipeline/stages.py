@@ -24,6 +24,8 @@ import os
 import time
 from typing import Optional, Sequence
 
+import numpy as np
+
 from ..acquisition import MAX_SPAN, acquisition_time, time_span
 from ..errors import PipelineError
 from ..extent import Extent
@@ -32,7 +34,7 @@ from ..fusion.fuse_maps import NODATA, FusedDSM, MapRasters, fuse_rasters, write
 from ..fusion.settings import FusionSettings
 from ..orientation import orient_views
 from ..progress import Progress
-from ..views import View, ground_sampling_distance, prepare
+from ..views import View, ground_sampling_distance, prepare_run
 from .matchers import ADAPT, WEIGHTS, Matcher, MatcherSpec, is_auto, make_matcher, methods_with
 from .settings import MatcherSettings, OrientationSettings, RunSettings
 from .summary import RunSummary
@@ -58,12 +60,14 @@ class RunContext:
 class OrientedViews:
     """The views of a run, reference first, with their RPCs as oriented; the height range searched
     (m); the reference's GSD (m, at its RPC's height offset, as delivered: the unit of the DSM's
-    default cell); the area of interest the views were cut to (None = their whole overlap)."""
+    default cell); the area of interest the views were cut to (None = their whole overlap); the
+    initial DEM in memory (:class:`..dem.LoadedDEM`; None = none)."""
 
     views: list[View]
     heights: tuple[float, float]
     gsd: float
     extent: Optional[Extent] = None
+    dem: object = None
 
 
 @dataclasses.dataclass
@@ -97,12 +101,20 @@ def orient(views: Sequence[str], settings: OrientationSettings, ctx: RunContext,
     block adjustment, :func:`..orientation.orient_views`). Adds the views, reference, range and
     orientation to the summary. ``progress``: this stage's share of the run's."""
     t0 = time.perf_counter()
-    ordered, heights = prepare(views, settings.reference, settings.height_range, settings.band,
-                               list(settings.masks) if settings.masks is not None else None, settings.extent)
+    prepared = prepare_run(views, settings.reference, settings.height_range, settings.band,
+                           list(settings.masks) if settings.masks is not None else None, settings.extent,
+                           settings.initial_dem)
+    ordered, heights = prepared.views, prepared.heights
     gsd = ground_sampling_distance(ordered[0], ordered[0].rpc.height_off)
     s = ctx.summary
     s.reference, s.height_range_m, s.reference_gsd_m = ordered[0].path, list(heights), round(gsd, 4)
     s.band = settings.band
+    if prepared.dem is not None:
+        d = prepared.dem
+        s.initial_dem = {"path": d.path, "converted_from": d.geoid or "ellipsoid", "margin_m": d.margin_m}
+        kind = d.geoid.upper() + " geoid" if d.geoid else "ellipsoidal"
+        progress(0.0, f"initial DEM {os.path.basename(d.path)} ({kind} heights): the range "
+                      f"{heights[0]:.1f}–{heights[1]:.1f} m, each tile its own within it")
     if settings.extent is not None:
         s.extent = settings.extent.to_dict()
         progress(0.0, "extent " + settings.extent.describe() + ": windows " + "; ".join(
@@ -117,7 +129,7 @@ def orient(views: Sequence[str], settings: OrientationSettings, ctx: RunContext,
     s.record_views(ordered, windows=settings.extent is not None)
     record_times(s, acquired, progress)
     s.timings_s["orientation"] = time.perf_counter() - t1
-    return OrientedViews(list(ordered), heights, gsd, settings.extent)
+    return OrientedViews(list(ordered), heights, gsd, settings.extent, prepared.dem)
 
 
 def record_times(s, acquired, progress: Progress) -> None:
@@ -217,8 +229,13 @@ def estimate(oriented: OrientedViews, matcher: Matcher, settings: MatcherSetting
 
     t1 = time.perf_counter()
     spec = MatcherSpec(matcher.name, settings.device, settings.model_path, settings.gccc, settings.network)
+    tasks = tile_tasks(views, heights, tile_hw, oriented.dem)
     key = run_key(views, heights, spec, tile_hw,
-                  {"adapt_iterations": settings.adapt_iterations if s.adaptation else 0})
+                  {"adapt_iterations": settings.adapt_iterations if s.adaptation else 0,
+                   "tile_heights": [t.heights for t in tasks] if oriented.dem is not None else None})
+    if oriented.dem is not None:
+        spans = [t.heights[1] - t.heights[0] for t in tasks]
+        s.initial_dem["tile_range_m"] = {"mean": round(float(np.mean(spans)), 1), "max": round(float(max(spans)), 1)}
     work = WorkFolder(ctx.work_path, key)
     work.open()
     client = ctx.client
@@ -229,7 +246,6 @@ def estimate(oriented: OrientedViews, matcher: Matcher, settings: MatcherSetting
             spec = dataclasses.replace(spec, model_path=adapted)
         progress(0.0, f"matching on the dask cluster {client.scheduler.address} "
                       f"({len(client.scheduler_info().get('workers', {}))} workers)")
-    tasks = tile_tasks(views, heights, tile_hw)
     matching = progress.sub(MATCH_START if s.adaptation is None else ADAPT_SHARE, 1.0)
     estimate_all(views, heights, matcher, tile_hw, matching, work=work, client=client, spec=spec, tasks=tasks,
                  assemble_maps=False)

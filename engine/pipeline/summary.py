@@ -41,6 +41,8 @@ class RunSummary:
 
     The orientation (:func:`.stages.orient`): ``views``, ``reference``, ``height_range_m``,
     ``band`` (the band matched, 0 = each view's mean), ``extent`` (the area of interest),
+    ``initial_dem`` (its path, the geoid its heights were converted from, the margin, the tiles'
+    ranges),
     ``orientation`` (tie points, residuals,
     corrections). The matching (:func:`.stages.estimate`):
     ``method``, ``method_automatic``, ``reference_gsd_m``, ``device``, ``min_confidence``,
@@ -57,6 +59,7 @@ class RunSummary:
     reference_gsd_m: Optional[float] = None
     band: Optional[int] = None
     extent: Optional[dict] = None
+    initial_dem: Optional[dict] = None
     device: Optional[str] = None
     min_confidence: Optional[float] = None
     height_range_m: Optional[list[float]] = None

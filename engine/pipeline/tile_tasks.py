@@ -180,15 +180,39 @@ def run_tile_task(task: TileTask, spec: MatcherSpec, work_path: str) -> str:
     return WorkFolder(work_path).save(task, match_tile(task, cached_matcher(spec)))
 
 
-def tile_tasks(views: Sequence[View], heights: tuple[float, float], tile_hw) -> list[TileTask]:
-    """Every (reference view, tile) task: each view as reference in turn, the others as sources."""
+def tile_tasks(views: Sequence[View], heights: tuple[float, float], tile_hw, dem=None) -> list[TileTask]:
+    """Every (reference view, tile) task: each view as reference in turn, the others as sources;
+    each searching ``heights`` (m), or with ``dem`` (a :class:`..dem.LoadedDEM`) the DEM's heights
+    over the tile's footprint with its margin, within ``heights`` (:func:`tile_heights`)."""
     refs = [ViewRef.of(v) for v in views]
     tasks = []
+    lo, hi = float(heights[0]), float(heights[1])
     for i, v in enumerate(views):
         sources = tuple(r for j, r in enumerate(refs) if j != i)
         for k, tile in enumerate(make_tiles(v.width, v.height, tile_hw)):
-            tasks.append(TileTask(i, k, refs[i], sources, tile, (float(heights[0]), float(heights[1]))))
+            rng = (lo, hi) if dem is None else tile_heights(v, tile, dem, (lo, hi))
+            tasks.append(TileTask(i, k, refs[i], sources, tile, rng))
     return tasks
+
+
+def tile_heights(view: View, tile: Tile, dem, heights: tuple[float, float]) -> tuple[float, float]:
+    """The DEM's (lowest − margin, highest + margin) over the tile's footprint (its window, halo
+    included, localized at both ends of ``heights``: the ground any of its pixels can see),
+    clipped to ``heights``; ``heights`` itself where the DEM holds no value there."""
+    lo, hi = heights
+    cs, rs = np.meshgrid(np.linspace(tile.c0 - 0.5, tile.c0 + tile.w - 0.5, 4),
+                         np.linspace(tile.r0 - 0.5, tile.r0 + tile.h - 0.5, 4))
+    lon, lat = [], []
+    for z in (lo, hi):
+        a, b = view.rpc.localize(cs.ravel(), rs.ravel(), np.full(cs.size, z))
+        lon.append(np.asarray(a)), lat.append(np.asarray(b))
+    lon, lat = np.concatenate(lon), np.concatenate(lat)
+    ok = np.isfinite(lon) & np.isfinite(lat)
+    found = dem.range_over(lon[ok], lat[ok]) if ok.any() else None
+    if found is None:
+        return float(lo), float(hi)
+    t_lo, t_hi = max(lo, found[0]), min(hi, found[1])
+    return (float(t_lo), float(t_hi)) if t_hi > t_lo else (float(lo), float(hi))
 
 
 def assemble(view: View, tasks: Sequence[TileTask], results: Sequence[Optional[dict]]) -> MatchResult:
