@@ -19,8 +19,10 @@ from .view_parameters import (
     ENGINE_DATUMS,
     add_band_parameter,
     add_extent_parameter,
+    add_initial_dem_parameters,
     add_inputs_parameter,
     read_extent_parameter,
+    read_initial_dem,
     read_inputs_parameter,
 )
 
@@ -64,6 +66,7 @@ class AdjustRpcAlgorithm(BaseAlgorithm):
             optional=True), self.tr(
             "Points whose geometry is the ground point (any CRS), with the fields height (m, ellipsoidal), "
             "image (the view's file name), col and row (pixels, RPC convention)."))
+        add_initial_dem_parameters(self)
         self.add(QgsProcessingParameterFolderDestination("OUTPUT_FOLDER", self.tr("Output folder")), self.tr(
             "A new or empty folder for one VRT per view and adjustment.json."))
         self.addOutput(QgsProcessingOutputMultipleLayers("VIEWS", self.tr("Adjusted views")))
@@ -111,7 +114,8 @@ class AdjustRpcAlgorithm(BaseAlgorithm):
             ref.source().split("|")[0] if ref else None, gcps, progress=self.reporter(feedback),
             datum=ENGINE_DATUMS[self.parameterAsEnum(parameters, "DATUM", context)],
             is_canceled=feedback.isCanceled, band=self.parameterAsInt(parameters, "BAND", context),
-            extent=read_extent_parameter(self, parameters, context, feedback)),
+            extent=read_extent_parameter(self, parameters, context, feedback),
+            dem=read_initial_dem(self, parameters, context)),
             feedback, self.tr("Canceled: nothing was written"))
         if report is None:
             return {}

@@ -17,6 +17,7 @@ from qgis.core import (
     QgsProcessingParameterString,
 )
 
+from ..engine.dem import DEFAULT_MARGIN_M, VERTICALS, InitialDEM
 from ..engine.extent import Extent
 from ..engine.fusion.settings import RESOLUTION_GSD
 from ..engine.orientation.adjustment import DATUMS as ENGINE_DATUMS
@@ -142,9 +143,46 @@ def read_extent_parameter(alg, parameters, context, feedback=None):
     return Extent(rect.xMinimum(), rect.yMinimum(), rect.xMaximum(), rect.yMaximum(), name)
 
 
+#: the labels of the engine's VERTICALS ("auto", "egm96", "egm2008", "ellipsoid"), in its order
+DEM_HEIGHTS = ("From its vertical CRS (without one: EGM96 geoid)", "Above the EGM96 geoid",
+               "Above the EGM2008 geoid", "Above the WGS84 ellipsoid")
+
+
+def add_initial_dem_parameters(alg) -> None:
+    """INITIAL_DEM, INITIAL_DEM_HEIGHTS, INITIAL_DEM_MARGIN (the engine's InitialDEM)."""
+    alg.add(QgsProcessingParameterRasterLayer(
+        "INITIAL_DEM", alg.tr("Coarse DEM for the heights (optional)"), optional=True), alg.tr(
+        "Any DEM of the area (Copernicus GLO-30, SRTM, a national DEM), in any CRS, as CARS's initial "
+        "elevation: the run searches the DEM's heights over the area instead of the RPCs' kilometre-wide "
+        "range, and each tile the DEM's heights over its own footprint, widened by the margin. A DEM "
+        "that does not cover the area is named before any work."))
+    alg.add(QgsProcessingParameterEnum(
+        "INITIAL_DEM_HEIGHTS", alg.tr("The coarse DEM's heights"), [alg.tr(h) for h in DEM_HEIGHTS],
+        defaultValue=VERTICALS.index(InitialDEM.__dataclass_fields__["heights"].default)), alg.tr(
+        "Which heights the DEM holds; they are converted to ellipsoidal heights through PROJ's geoid "
+        "grids. GLO-30 and SRTM hold geoid heights (EGM2008, EGM96), which files rarely say."),
+        advanced=True)
+    alg.add(QgsProcessingParameterNumber(
+        "INITIAL_DEM_MARGIN", alg.tr("Margin around the coarse DEM's heights (m)"),
+        QgsProcessingParameterNumber.Double, DEFAULT_MARGIN_M, minValue=0.0), alg.tr(
+        "Metres searched below and above the DEM's heights over each footprint: the DEM's own error and "
+        "what its cells average away (towers, tall trees, what was built since). Raise it for a city of "
+        "towers."), advanced=True)
+
+
+def read_initial_dem(alg, parameters, context):
+    """The engine's InitialDEM of INITIAL_DEM (and its heights and margin), or None."""
+    layer = alg.parameterAsRasterLayer(parameters, "INITIAL_DEM", context)
+    if layer is None:
+        return None
+    return InitialDEM(layer.source().split("|")[0],
+                      VERTICALS[alg.parameterAsEnum(parameters, "INITIAL_DEM_HEIGHTS", context)],
+                      alg.parameterAsDouble(parameters, "INITIAL_DEM_MARGIN", context))
+
+
 def add_view_parameters(alg, extent_help: str = "") -> None:
     """INPUTS, EXTENT (``extent_help``: what it gives this algorithm), REFERENCE, BAND, MASKS,
-    METHOD, MODEL, DEVICE, HEIGHT_MIN, HEIGHT_MAX."""
+    METHOD, MODEL, DEVICE, HEIGHT_MIN, HEIGHT_MAX, INITIAL_DEM (and its heights and margin)."""
     add_inputs_parameter(alg)
     add_extent_parameter(alg, extent_help)
     alg.add(QgsProcessingParameterRasterLayer(
@@ -166,12 +204,13 @@ def add_view_parameters(alg, extent_help: str = "") -> None:
         "auto: a CUDA GPU when PyTorch sees one, else the CPU."), advanced=True)
     alg.add(QgsProcessingParameterNumber(
         "HEIGHT_MIN", alg.tr("Minimum height (m)"), QgsProcessingParameterNumber.Double, optional=True), alg.tr(
-        "The lowest surface height to search, metres above the ellipsoid; default from the RPCs "
+        "The lowest surface height to search, metres above the ellipsoid; default the coarse DEM's, else the RPCs' "
         "(HEIGHT_OFF − HEIGHT_SCALE, the highest over the views). A tight range is faster and safer."))
     alg.add(QgsProcessingParameterNumber(
         "HEIGHT_MAX", alg.tr("Maximum height (m)"), QgsProcessingParameterNumber.Double, optional=True), alg.tr(
-        "The highest surface height to search, metres above the ellipsoid; default from the RPCs "
+        "The highest surface height to search, metres above the ellipsoid; default the coarse DEM's, else the RPCs' "
         "(HEIGHT_OFF + HEIGHT_SCALE, the lowest over the views)."))
+    add_initial_dem_parameters(alg)
 
 
 def add_adjust_parameter(alg) -> None:
@@ -190,7 +229,7 @@ def add_adjust_parameter(alg) -> None:
 
 def read_orientation_settings(alg, parameters, context) -> OrientationSettings:
     """The engine's :class:`OrientationSettings` from ADJUST, ADJUST_DATUM, REFERENCE, HEIGHT_MIN,
-    HEIGHT_MAX, BAND, MASKS and EXTENT."""
+    HEIGHT_MAX, BAND, MASKS, EXTENT and INITIAL_DEM."""
     ref = alg.parameterAsRasterLayer(parameters, "REFERENCE", context)
     heights = tuple(optional_number(alg, parameters, n, context) for n in ("HEIGHT_MIN", "HEIGHT_MAX"))
     return OrientationSettings(adjust=ENGINE_ADJUSTMENTS[alg.parameterAsEnum(parameters, "ADJUST", context)],
@@ -198,7 +237,8 @@ def read_orientation_settings(alg, parameters, context) -> OrientationSettings:
                                reference=ref.source().split("|")[0] if ref else None, height_range=heights,
                                band=alg.parameterAsInt(parameters, "BAND", context),
                                masks=read_masks_parameter(alg, parameters, context),
-                               extent=read_extent_parameter(alg, parameters, context))
+                               extent=read_extent_parameter(alg, parameters, context),
+                               initial_dem=read_initial_dem(alg, parameters, context))
 
 
 def add_adaptation_parameters(alg) -> None:

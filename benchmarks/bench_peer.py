@@ -36,22 +36,24 @@ from peers import difference, on_grid_of, oriented_views, run_cars, timed  # noq
 
 
 def run_ours(views: list[str], out: str, resolution: float, method: str = "auto", adjust: str = "shift",
-             heights=None, datum: str = "reference", model=None) -> tuple[float, float]:
+             heights=None, datum: str = "reference", model=None, dem=None) -> tuple[float, float]:
     """Our pipeline in a fresh process; ``method`` "auto", "gccc", "tcsatmvs", "tcsatmvs+gccc" (the
     network refining GCCC's heights, the refined heights alone) or "tcsatmvs+gccc+blend" (the mean
     of both, as the shipped card runs that matcher); ``model`` the network's weights (None: each
-    matcher's default ones)."""
+    matcher's default ones); ``dem`` a coarse DEM for the heights (``InitialDEM``, its heights read
+    from the file or as EGM96, the default margin)."""
     parts = method.split("+")
     refine = "gccc" in parts[1:]
     network = "NetworkSettings(proposal=%r, proposal_weight=%r)" % (
         "gccc" if refine else None, 0.5 if "blend" in parts else 0.0)
     code = ("import sys; sys.path.insert(0, %r); from _package import import_package; import_package(); "
             "from tcsatmvs.engine.pipeline import FusionSettings, MatcherSettings, NetworkSettings, "
-            "OrientationSettings, reconstruct_dsm; "
+            "OrientationSettings, reconstruct_dsm; from tcsatmvs.engine.dem import InitialDEM; "
             "reconstruct_dsm(%r, %r, MatcherSettings(%r, model_path=%r, network=%s), "
-            "FusionSettings(resolution=%r), OrientationSettings(%r, %r, height_range=%r))") % (
+            "FusionSettings(resolution=%r), OrientationSettings(%r, %r, height_range=%r, initial_dem=%s))") % (
                 str(ROOT / "scripts"), views, out, "tcsatmvs+gccc" if refine else parts[0],
-                model if parts[0] != "gccc" else None, network, resolution, adjust, datum, heights)
+                model if parts[0] != "gccc" else None, network, resolution, adjust, datum, heights,
+                f"InitialDEM({dem!r})" if dem else None)
     wall, peak, _ = timed([str(ROOT / ".venv" / "bin" / "python"), "-c", code])
     return wall, peak
 
@@ -90,10 +92,51 @@ def cars_pairs(views: list[str], tmp: str, tag: str, resolution: float, epsg: in
                   f"{cells} cells", flush=True)
 
 
+def dem_runs(name: str, views: list[str], heights, methods: list[str], resolution: float, dem: str,
+             tmp: str, model=None) -> None:
+    """Each matcher with and without the coarse DEM ``dem`` (the default orientation): the time,
+    the heights searched (the run's range, the tiles' mean), and the two DSMs' difference."""
+    for method in methods:
+        rows = {}
+        for tag, d in (("range", None), ("dem", dem)):
+            out = os.path.join(tmp, f"demrun_{method}_{tag}.tif")
+            t, m = run_ours(views, out, resolution, method, "shift", heights, "reference", model, d)
+            rows[tag] = (out, t, m, json.loads(Path(out).with_suffix(".json").read_text()))
+        (a, ta, _, sa), (b, tb, _, sb) = rows["range"], rows["dem"]
+        med, nmad, cells = difference(b, a)
+        mine, theirs = on_grid_of(b, a)
+        ok = np.isfinite(mine) & np.isfinite(theirs)
+        lo, hi = sa["height_range_m"]
+        dlo, dhi = sb["height_range_m"]
+        tiles = sb["initial_dem"]["tile_range_m"]["mean"]
+        print(f"{name}, {method}: without a DEM {ta:.1f} s searching {lo:.0f}–{hi:.0f} m; with the DEM {tb:.1f} s "
+              f"({tb / ta:.2f} ×) searching {dlo:.0f}–{dhi:.0f} m, its tiles {tiles:.0f} m on average; "
+              f"the DSMs differ by median {med:+.3f} m, NMAD {nmad:.3f} m, "
+              f"{100 * np.mean(np.abs(mine[ok] - theirs[ok]) < 0.5):.1f} % within 0.5 m over {cells} cells; "
+              f"valid cells {sa['dsm_valid_cells']:.4f} → {sb['dsm_valid_cells']:.4f}", flush=True)
+
+
 def real_scene(name: str, views: list[str], heights, methods: list[str], adjusts: list[str],
                resolution: float, peers: list[str], pairs: bool, datums: list[str] = ("reference",),
-               model=None) -> None:
+               model=None, initial_dem=None) -> None:
     with tempfile.TemporaryDirectory() as tmp:
+        if initial_dem:
+            dem = initial_dem
+            if initial_dem == "peer":  # GLO-30's stand-in, from CARS on the delivered views
+                from peers import coarse_dem
+
+                from tcsatmvs.engine.rpc.geodesy import utm_epsg
+                from tcsatmvs.engine.views import height_range, load_views
+
+                os.makedirs(os.path.join(tmp, "cars_dem"))
+                loaded = load_views(views)
+                mid = float(np.mean(heights or height_range(loaded)))
+                lon, lat = loaded[0].rpc.localize((loaded[0].width - 1) / 2, (loaded[0].height - 1) / 2, mid)
+                _, _, cars_dsm = run_cars(views, os.path.join(tmp, "cars_dem"), resolution,
+                                          utm_epsg(float(lon), float(lat)), mid)
+                dem = coarse_dem(cars_dsm, os.path.join(tmp, "coarse_dem.tif"))
+            dem_runs(name, views, heights, methods, resolution, dem, tmp, model)
+            return
         runs = []
         for adjust in adjusts:
             for datum in (datums if adjust != "none" else ["reference"]):
@@ -159,6 +202,9 @@ def main() -> None:
                     "Adjust RPCs (shift), or both (comma-separated; default both)")
     ap.add_argument("--model", help="the network's weights on the real views (default: the shipped ones)")
     ap.add_argument("--scenes", default="triplet,pair", help="the real scenes: triplet, pair or both (default)")
+    ap.add_argument("--initial-dem", help="instead of the peer comparison: each matcher with and without this "
+                    "coarse DEM on the real views (a file, or 'peer': a 1\" EGM96 DEM averaged from CARS's DSM "
+                    "of the delivered views, GLO-30's stand-in where none can be downloaded)")
     ap.add_argument("--peer-pairs", action="store_true",
                     help="also CARS on each pair of the reference with another view, delivered and oriented, "
                     "and the height difference between those pairs' DSMs (four more CARS runs on the triplet)")
@@ -198,11 +244,12 @@ def main() -> None:
     if len(triplet) == 3 and "triplet" in scenes:  # img_02 is the reference
         real_scene("Pléiades triplet", [str(triplet[1]), str(triplet[0]), str(triplet[2])], None, methods,
                    args.adjust.split(","), 0.5, args.peer.split(","), args.peer_pairs, args.datum.split(","),
-                   args.model)
+                   args.model, args.initial_dem)
     pair = sorted((data / "pleiades_pair").glob("img_*.tif"))
     if len(pair) == 2 and "pair" in scenes:
-        real_scene("Pléiades pair", [str(p) for p in pair], (2200.0, 2450.0), methods, args.adjust.split(","), 0.5,
-                   args.peer.split(","), args.peer_pairs, args.datum.split(","), args.model)
+        real_scene("Pléiades pair", [str(p) for p in pair], None if args.initial_dem else (2200.0, 2450.0), methods,
+                   args.adjust.split(","), 0.5, args.peer.split(","), args.peer_pairs, args.datum.split(","),
+                   args.model, args.initial_dem)
 
 
 if __name__ == "__main__":

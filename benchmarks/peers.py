@@ -183,3 +183,41 @@ def three_cornered_hat(n_ab: float, n_ac: float, n_bc: float) -> float:
     σ_a = √((N²_ab + N²_ac − N²_bc) / 2) (NaN where the estimate of σ²_a is negative)."""
     v = 0.5 * (n_ab ** 2 + n_ac ** 2 - n_bc ** 2)
     return math.sqrt(v) if v >= 0 else math.nan
+
+
+def coarse_dem(dsm: str, out: str, cell_deg: float = 1.0 / 3600) -> str:
+    """A stand-in for Copernicus GLO-30 made from a peer's DSM ``dsm`` (ellipsoidal heights): the
+    mean over cells of ``cell_deg`` degrees (1″, GLO-30's grid), in EPSG:4326, as EGM96 geoid
+    heights without a vertical CRS (how GLO-30 and SRTM files come; the pipeline reads them as
+    EGM96), ten cells wider than the peer's DSM on every side and its holes filled by GDAL's
+    inverse-distance fill (GLO-30 has none). Where no DEM can be downloaded, this is the coarse
+    DEM of ``bench_peer.py --initial-dem peer``."""
+    _engine()
+    from osgeo import gdal
+    from pyproj import Transformer
+
+    from tcsatmvs.engine.geoid import undulation
+
+    src = gdal.Open(dsm)
+    g = src.GetGeoTransform()
+    xs = [g[0], g[0] + src.RasterXSize * g[1]]
+    ys = [g[3], g[3] + src.RasterYSize * g[5]]
+    lon, lat = Transformer.from_crs(src.GetProjection(), "EPSG:4326", always_xy=True).transform(
+        [xs[0], xs[1], xs[0], xs[1]], [ys[0], ys[0], ys[1], ys[1]])
+    pad = 10 * cell_deg
+    bounds = (min(lon) - pad, min(lat) - pad, max(lon) + pad, max(lat) + pad)
+    ds = gdal.Warp("", dsm, format="MEM", dstSRS="EPSG:4326", xRes=cell_deg, yRes=cell_deg, outputBounds=bounds,
+                   resampleAlg="average", dstNodata=-9999)
+    gdal.FillNodata(ds.GetRasterBand(1), None, maxSearchDist=1000, smoothingIterations=0)
+    a = ds.GetRasterBand(1).ReadAsArray().astype(np.float64)
+    gt = ds.GetGeoTransform()
+    rows, cols = a.shape
+    lon, lat = np.meshgrid(gt[0] + (np.arange(cols) + 0.5) * gt[1], gt[3] + (np.arange(rows) + 0.5) * gt[5])
+    a = np.where(a == -9999, a, a - undulation(lon, lat, "egm96"))
+    dst = gdal.GetDriverByName("GTiff").Create(out, cols, rows, 1, gdal.GDT_Float32)
+    dst.SetGeoTransform(gt)
+    dst.SetProjection(ds.GetProjection())
+    dst.GetRasterBand(1).SetNoDataValue(-9999)
+    dst.GetRasterBand(1).WriteArray(a.astype(np.float32))
+    dst = None
+    return out

@@ -15,7 +15,7 @@ from typing import Callable, Optional, Sequence
 from ..atomic import atomic_folder
 from ..errors import PipelineError
 from ..progress import Progress
-from ..views import height_range, prepare
+from ..views import height_range, prepare_run
 from .adjustment import MODELS, GroundControlPoint
 from .correction import write_vrt
 from .orient import orient_views
@@ -52,7 +52,7 @@ def adjust_rpc_files(paths: Sequence[str], out_folder: str, model: str = "shift"
                      gcps: Sequence[dict] = (), height_range_m: Optional[tuple] = None,
                      progress: Optional[Callable[[float, str], None]] = None,
                      is_canceled: Optional[Callable[[], bool]] = None, datum: str = "reference",
-                     band: int = 1, extent=None) -> dict:
+                     band: int = 1, extent=None, dem=None) -> dict:
     """Orient the views ``paths`` and write ``<name>.vrt`` per view and ``adjustment.json`` into
     ``out_folder`` (new or empty); returns the report.
 
@@ -67,6 +67,8 @@ def adjust_rpc_files(paths: Sequence[str], out_folder: str, model: str = "shift"
         extent: an area of interest (:class:`..extent.Extent`): the tie points are sought only in
             the window of each view it reaches; the corrections, estimated there, are written
             into each whole view's RPC.
+        dem: a coarse DEM (:class:`..dem.InitialDEM`): the tie points search its heights over
+            the area, with its margin, instead of the RPCs' range.
         datum: without control points, "reference" (held fixed) or "mean" (every view corrected,
             the corrections smallest in total).
     """
@@ -80,7 +82,8 @@ def adjust_rpc_files(paths: Sequence[str], out_folder: str, model: str = "shift"
     out_folder = os.path.abspath(out_folder)
     if os.path.isdir(out_folder) and os.listdir(out_folder):
         raise PipelineError(f"{out_folder}: the output folder exists and is not empty")
-    ordered, heights = prepare(list(paths), reference, height_range_m, band, extent=extent)
+    prepared = prepare_run(list(paths), reference, height_range_m, band, extent=extent, dem=dem)
+    ordered, heights = prepared.views, prepared.heights
     by_path = {v.path: v for v in ordered}
     views = [by_path[str(p)] for p in paths]                      # the order given
     ref = [str(p) for p in paths].index(ordered[0].path)
