@@ -1,4 +1,5 @@
-"""Masks and nodata: a view's masked or nodata pixels get no height; every other height is unchanged."""
+"""Masks and nodata: a view's masked or nodata pixels get no height and are never matched as a source;
+every other height is unchanged."""
 import json
 
 import numpy as np
@@ -49,8 +50,10 @@ def test_a_planted_cloud_gives_no_heights_and_the_rest_is_unchanged(scene):
     a, b = _heights(out / "plain", views[0]), _heights(out / "masked", views[0])
     assert np.isfinite(a[cloud == 1]).mean() > 0.9 and not np.isfinite(b[cloud == 1]).any()
     np.testing.assert_array_equal(b[cloud == 0], a[cloud == 0])
-    for v in views[1:]:  # the other views' heights are their own, as before
-        np.testing.assert_array_equal(_heights(out / "masked", v), _heights(out / "plain", v))
+    for v in views[1:]:  # the other views' heights: changed only where they see the cloud (12 % of the ground)
+        c, d = _heights(out / "masked", v), _heights(out / "plain", v)
+        same = (np.abs(c - d) < 0.05) | (np.isnan(c) & np.isnan(d))   # the rest to float rounding
+        assert 0.6 < same.mean() < 1.0   # (with the correlation window and the SGM paths around it)
     assert plain["views"][0].get("mask") is None
 
 
@@ -115,3 +118,34 @@ def test_tie_points_avoid_masked_pixels(real_images, tmp_path):
     assert first.sum() >= 8 and np.all(tp.col[first] >= w // 2)
     assert np.all(tp.row[second] < cut + 0.5)
     assert np.any(plain.col[plain.view == 0] < w // 2) and np.any(plain.row[plain.view == 1] >= cut)  # not the scene
+
+
+def test_a_cloud_in_a_source_view_is_not_matched_where_it_is_masked(scene):
+    """A bright cloud planted over a third of a source view corrupts the reference's heights
+    where the reference sees it through that view; masked, those heights come from the other
+    source and stay the clear sky's."""
+    views, out = scene
+    if not (out / "plain" / "heightmaps.json").exists():
+        _run(views, out / "plain")
+    src = gdal.Open(views[1])
+    clouded = str(out / "clouded_view.tif")
+    ds = gdal.GetDriverByName("GTiff").CreateCopy(clouded, src)
+    band = ds.GetRasterBand(1)
+    pixels = band.ReadAsArray().astype(np.float64)
+    rng = np.random.default_rng(3)
+    cloud = np.zeros(pixels.shape, np.uint8)
+    cloud[:, 40:100] = 1
+    pixels[cloud == 1] = pixels.max() * 1.5 + rng.normal(0, 0.02 * pixels.std(), (cloud == 1).sum())
+    band.WriteArray(pixels.astype(np.float32) if pixels.dtype.kind == "f" else pixels)
+    ds = None
+    mask = str(out / "clouded_mask.tif")
+    m = gdal.GetDriverByName("GTiff").Create(mask, cloud.shape[1], cloud.shape[0], 1, gdal.GDT_Byte)
+    m.GetRasterBand(1).WriteArray(cloud)
+    m = None
+    with_cloud = [views[0], clouded, views[2]]
+    _run(with_cloud, out / "cloud_unmasked")
+    _run(with_cloud, out / "cloud_masked", masks=[None, mask, None])
+    clear = _heights(out / "plain", views[0])
+    err = {k: np.abs(_heights(out / k, views[0]) - clear) for k in ("cloud_unmasked", "cloud_masked")}
+    bad = {k: float(np.mean(~(e < 2.0))) for k, e in err.items()}   # off by 2 m or more, or no height
+    assert bad["cloud_unmasked"] > 0.05 and bad["cloud_masked"] < 0.5 * bad["cloud_unmasked"], bad

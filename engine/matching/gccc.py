@@ -90,9 +90,11 @@ def _ncc(ref, warped, window: int):
     return cov / (vr * vw).sqrt()
 
 
-def _sweep(ref, sources, warps, heights, window: int, chunk: int = 8, mode: str = "bilinear"):
+def _sweep(ref, sources, warps, heights, window: int, chunk: int = 8, mode: str = "bilinear", valids=None):
     """SNCC of every plane: ``heights`` (K, H, W) → scores (K, H, W) (−1 where no source sees);
-    the sources sampled by ``mode`` ("bilinear" or "bicubic")."""
+    the sources sampled by ``mode`` ("bilinear" or "bicubic"); ``valids``: per source None or a
+    (rows, cols) float tensor, 1 where the source may be used (a source whose pixel there is
+    nodata or masked does not count for that hypothesis)."""
     import torch
     import torch.nn.functional as F
 
@@ -102,13 +104,17 @@ def _sweep(ref, sources, warps, heights, window: int, chunk: int = 8, mode: str 
         h = heights[k0:k0 + chunk]
         total = torch.zeros(h.shape, dtype=torch.float32, device=h.device)
         count = torch.zeros_like(total)
-        for src, warp in zip(sources, warps):
+        for s, (src, warp) in enumerate(zip(sources, warps)):
             col, row = warp.torch(h)
             rows_s, cols_s = src.shape
             inside = (col >= -0.5) & (col <= cols_s - 0.5) & (row >= -0.5) & (row <= rows_s - 0.5)
             grid = torch.stack([2 * col / max(cols_s - 1, 1) - 1, 2 * row / max(rows_s - 1, 1) - 1], -1)
             warped = F.grid_sample(src[None, None].expand(h.shape[0], 1, rows_s, cols_s), grid,
                                    mode=mode, padding_mode="border", align_corners=True)[:, 0]
+            if valids is not None and valids[s] is not None:
+                usable = F.grid_sample(valids[s][None, None].expand(h.shape[0], 1, rows_s, cols_s), grid,
+                                       mode="nearest", padding_mode="zeros", align_corners=True)[:, 0]
+                inside = inside & (usable > 0.5)
             score = _ncc(ref[None], warped, window)
             total += torch.where(inside, score, torch.zeros_like(score))
             count += inside.to(torch.float32)
@@ -156,7 +162,9 @@ def gccc_height_map(
 
     Args:
         ref_img: (rows, cols) reference image (any numeric type); ref_rpc its RPC.
-        src_imgs, src_rpcs: source images (windows) and their RPCs (cropped to the windows).
+        src_imgs, src_rpcs: source images (windows) and their RPCs (cropped to the windows); a
+            NaN source pixel (nodata, masked) is never matched: a hypothesis that reaches it
+            counts on the other sources only.
         height_range: (min, max) heights to search, metres.
     Returns:
         (height, confidence): (rows, cols) float32; height NaN where no match passes
@@ -170,11 +178,17 @@ def gccc_height_map(
     dev = torch.device(device)
 
     def tensor(a):
-        t = torch.as_tensor(np.asarray(a, dtype=np.float32), device=dev)
+        a = np.asarray(a, dtype=np.float32)
+        ok = np.isfinite(a)
+        if not ok.all():  # unusable pixels take the mean: they never count (``valids``), nor spread NaN
+            a = np.where(ok, a, np.float32(a[ok].mean()) if ok.any() else np.float32(0.0))
+        t = torch.as_tensor(a, device=dev)
         return (t - t.mean()) / (t.std() + 1e-6)
 
     ref_t = tensor(ref_img)
     src_t = [tensor(s) for s in src_imgs]
+    src_ok = [None if np.isfinite(np.asarray(s, np.float32)).all() else
+              torch.as_tensor(np.isfinite(np.asarray(s, np.float32)).astype(np.float32), device=dev) for s in src_imgs]
     window = params.window
     if window is None:
         rows, cols = np.shape(ref_img)
@@ -188,6 +202,8 @@ def gccc_height_map(
         f = 2 ** (levels - 1 - level)
         ref_l = _pool(ref_t, f)
         srcs_l = [_pool(s, f) for s in src_t]
+        valids_l = None if all(v is None for v in src_ok) else [
+            None if v is None else (_pool(v, f) > 0.999).to(torch.float32) for v in src_ok]
         rpc_r = ref_rpc.scale(1.0 / f) if f > 1 else ref_rpc
         rpcs_s = [r.scale(1.0 / f) if f > 1 else r for r in src_rpcs]
         shape = tuple(ref_l.shape)
@@ -211,7 +227,7 @@ def gccc_height_map(
             offsets = torch.linspace(-half, half, params.fine_planes, device=dev)
             heights = (centre[None] + offsets[:, None, None]).clamp(h_lo, h_hi)
         coarse_metres_per_px = metres_per_px
-        scores = _sweep(ref_l, srcs_l, warps, heights, window)
+        scores = _sweep(ref_l, srcs_l, warps, heights, window, valids=valids_l)
         if params.sgm_p1 > 0 or params.sgm_p2 > 0:
             from .sgm import sgm
 
@@ -227,13 +243,15 @@ def gccc_height_map(
             progress((level + 1) / levels)
     if params.refine_iterations > 0:
         height, conf = _refine_continuous(ref_l, srcs_l, warps, height, conf, window,
-                                          params.refine_step_px / max(px_per_m, 1e-9), params.refine_iterations)
+                                          params.refine_step_px / max(px_per_m, 1e-9), params.refine_iterations,
+                                          valids_l)
     valid = (conf > params.min_score) & interior
     out = torch.where(valid, height, torch.full_like(height, float("nan")))
     return out.cpu().numpy().astype(np.float32), conf.cpu().numpy().astype(np.float32)
 
 
-def _refine_continuous(ref, sources, warps, height, conf, window: int, step_m: float, iterations: int):
+def _refine_continuous(ref, sources, warps, height, conf, window: int, step_m: float, iterations: int,
+                       valids=None):
     """Newton steps towards the maximum of the continuous SNCC(h) at every pixel: the score on
     bicubic samples at h − δ, h, h + δ (δ = ``step_m`` metres), the step of the parabola through
     them, at most δ · 2 each time. Pixels whose score falls keep their height (→ (height, conf))."""
@@ -243,12 +261,12 @@ def _refine_continuous(ref, sources, warps, height, conf, window: int, step_m: f
     best = conf.clone()
     for _ in range(iterations):
         hs = torch.stack([h - step_m, h, h + step_m])
-        s = _sweep(ref, sources, warps, hs, window, mode="bicubic")
+        s = _sweep(ref, sources, warps, hs, window, mode="bicubic", valids=valids)
         sm, s0, sp = s[0], s[1], s[2]
         offset = _parabola_peak(sm, s0, sp, 2.0)
         h = h + offset * step_m
         best = s0
-    final = _sweep(ref, sources, warps, h[None], window, mode="bicubic")[0]
+    final = _sweep(ref, sources, warps, h[None], window, mode="bicubic", valids=valids)[0]
     better = final >= best - 1e-3
     return torch.where(better, h, height), torch.where(better, final, conf)
 

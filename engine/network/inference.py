@@ -34,7 +34,11 @@ def network_height_map(model, ref_img: np.ndarray, ref_rpc: RPCModel, src_imgs: 
     dev = torch.device(device)
 
     def tensor(a):
-        t = torch.as_tensor(np.asarray(a, dtype=np.float32), device=dev)
+        a = np.asarray(a, dtype=np.float32)
+        ok = np.isfinite(a)
+        if not ok.all():  # NaN (nodata, masked) pixels take the mean: the network has no mask input
+            a = np.where(ok, a, np.float32(a[ok].mean()) if ok.any() else np.float32(0.0))
+        t = torch.as_tensor(a, device=dev)
         return ((t - t.mean()) / (t.std() + 1e-8))[None, None]
 
     with torch.inference_mode():

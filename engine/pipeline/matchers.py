@@ -67,7 +67,8 @@ class Matcher(Protocol):
     def __call__(self, ref_img: np.ndarray, ref_rpc: RPCModel, src_imgs: Sequence[np.ndarray],
                  src_rpcs: Sequence[RPCModel], heights: tuple[float, float]) -> MatchResult:
         """Heights of the reference window (rows, cols) from the source windows, searched over
-        ``heights`` (m); RPCs cropped to the windows."""
+        ``heights`` (m); RPCs cropped to the windows; NaN source pixels (nodata, masked) are
+        never matched."""
 
 
 @dataclasses.dataclass(frozen=True)

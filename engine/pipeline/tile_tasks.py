@@ -102,7 +102,9 @@ def match_tile(task: TileTask, matcher: Matcher) -> Optional[dict]:
         if win is None:
             continue
         c0, r0, w, h = win
-        imgs.append(src.read(c0, r0, w, h))
+        img = src.read(c0, r0, w, h)
+        usable = src.read_valid(c0, r0, w, h)  # nodata and masked source pixels: NaN, never matched
+        imgs.append(img if usable.all() else np.where(usable, img, np.nan).astype(np.float32))
         rpcs.append(src.rpc.crop(c0, r0, w, h))
     if not imgs:
         return None
