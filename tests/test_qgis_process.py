@@ -75,22 +75,34 @@ def test_bad_input_fails_cleanly(profile, tmp_path):
 
 @pytest.mark.slow
 def test_reconstructdsm_with_repeated_inputs(profile, tmp_path):
-    """qgis_process.bin run tcsatmvs:reconstructdsm -- INPUTS=a INPUTS=b INPUTS=c OUTPUT=dsm.tif"""
+    """qgis_process.bin run tcsatmvs:reconstructdsm -- INPUTS=a INPUTS=b INPUTS=c OUTPUT=dsm.tif,
+    the views given as the quick start says: tiled DIMAP products through their DIM_*.XML, on an
+    EXTENT (xmin,xmax,ymin,ymax [CRS]) that the DSM then covers."""
+    from helpers import write_dimap_product
     from osgeo import gdal
 
     from tcsatmvs.engine.synthetic import make_scene
 
     scene = tmp_path / "scene"
     make_scene(str(scene), seed=43, size=(200, 200), terrain="hills")
+    dims = [write_dimap_product(str(tmp_path / f"PROD_{i}"), scene / f"view_{i}.tif",
+                                product_id=f"PHR1A_P_20130417103655{i}_SEN_TEST") for i in range(3)]
+    meta = json.loads((scene / "scene.json").read_text())
+    x0, y0, x1, y1 = meta["world_bounds"]
+    cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
+    extent = f"{cx - 90:.3f},{cx + 90:.3f},{cy - 60:.3f},{cy + 60:.3f} [{meta['crs']}]"
     dsm = tmp_path / "dsm.tif"
     text = run([QGIS_PROCESS, "--json", "run", "tcsatmvs:reconstructdsm", "--",
-                f"INPUTS={scene / 'view_0.tif'}", f"INPUTS={scene / 'view_1.tif'}",
-                f"INPUTS={scene / 'view_2.tif'}", f"OUTPUT={dsm}"], profile)
+                *(f"INPUTS={d}" for d in dims), f"EXTENT={extent}", f"OUTPUT={dsm}"], profile)
     result = parse_json(text)
     assert Path(result["results"]["OUTPUT"]) == dsm and dsm.exists()
-    assert (tmp_path / "dsm.json").exists()
-    a = gdal.Open(str(dsm)).ReadAsArray()
-    assert (a > -9999).mean() > 0.3
+    summary = json.loads((tmp_path / "dsm.json").read_text())
+    assert sorted(v["path"] for v in summary["views"]) == sorted(dims)
+    assert {v["acquired_from"] for v in summary["views"]} == {"DIMAP IMAGING_DATE IMAGING_TIME"}
+    ds = gdal.Open(str(dsm))
+    gt = ds.GetGeoTransform()
+    assert gt[0] <= cx - 90 < gt[0] + gt[1] and abs(ds.RasterXSize * gt[1] - 180) <= 2 * gt[1]
+    assert (ds.ReadAsArray() > -9999).mean() > 0.9
 
 
 def test_a_missing_input_file_is_named(profile, tmp_path):
