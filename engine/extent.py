@@ -106,12 +106,12 @@ def extent_window(view, extent: Extent, heights: tuple[float, float],
     ok = np.isfinite(c) & np.isfinite(r)
     if not ok.any():
         return None
-    c0 = max(0, int(math.floor(c[ok].min())) - margin)
-    r0 = max(0, int(math.floor(r[ok].min())) - margin)
-    c1 = min(view.width, int(math.ceil(c[ok].max())) + margin + 1)
-    r1 = min(view.height, int(math.ceil(r[ok].max())) + margin + 1)
-    if c1 - c0 < 2 * margin or r1 - r0 < 2 * margin:
-        return None  # only the margin reaches the image: the extent itself lies outside it
+    lo_c, hi_c = int(math.floor(c[ok].min())), int(math.ceil(c[ok].max()))
+    lo_r, hi_r = int(math.floor(r[ok].min())), int(math.ceil(r[ok].max()))
+    if hi_c < 0 or hi_r < 0 or lo_c > view.width - 1 or lo_r > view.height - 1:
+        return None  # only the margin would reach the image: the extent itself lies outside it
+    c0, r0 = max(0, lo_c - margin), max(0, lo_r - margin)
+    c1, r1 = min(view.width, hi_c + margin + 1), min(view.height, hi_r + margin + 1)
     return c0, r0, c1 - c0, r1 - r0
 
 
