@@ -93,9 +93,10 @@ def cars_pairs(views: list[str], tmp: str, tag: str, resolution: float, epsg: in
 
 
 def dem_runs(name: str, views: list[str], heights, methods: list[str], resolution: float, dem: str,
-             tmp: str, model=None) -> None:
+             tmp: str, model=None, peer_dsm=None) -> None:
     """Each matcher with and without the coarse DEM ``dem`` (the default orientation): the time,
-    the heights searched (the run's range, the tiles' mean), and the two DSMs' difference."""
+    the heights searched (the run's range, the tiles' mean), the two DSMs' difference, and with
+    ``peer_dsm`` each one's NMAD against it."""
     for method in methods:
         rows = {}
         for tag, d in (("range", None), ("dem", dem)):
@@ -114,6 +115,10 @@ def dem_runs(name: str, views: list[str], heights, methods: list[str], resolutio
               f"the DSMs differ by median {med:+.3f} m, NMAD {nmad:.3f} m, "
               f"{100 * np.mean(np.abs(mine[ok] - theirs[ok]) < 0.5):.1f} % within 0.5 m over {cells} cells; "
               f"valid cells {sa['dsm_valid_cells']:.4f} → {sb['dsm_valid_cells']:.4f}", flush=True)
+        if peer_dsm:
+            pa, pb = against_peer(a, peer_dsm), against_peer(b, peer_dsm)
+            print(f"  against CARS on the delivered views: NMAD {pa['nmad']:.3f} → {pb['nmad']:.3f} m, within 1 m "
+                  f"{100 * pa['within_1m']:.1f} → {100 * pb['within_1m']:.1f} %", flush=True)
 
 
 def real_scene(name: str, views: list[str], heights, methods: list[str], adjusts: list[str],
@@ -121,7 +126,7 @@ def real_scene(name: str, views: list[str], heights, methods: list[str], adjusts
                model=None, initial_dem=None) -> None:
     with tempfile.TemporaryDirectory() as tmp:
         if initial_dem:
-            dem = initial_dem
+            dem, cars_dsm = initial_dem, None
             if initial_dem == "peer":  # GLO-30's stand-in, from CARS on the delivered views
                 from peers import coarse_dem
 
@@ -135,7 +140,7 @@ def real_scene(name: str, views: list[str], heights, methods: list[str], adjusts
                 _, _, cars_dsm = run_cars(views, os.path.join(tmp, "cars_dem"), resolution,
                                           utm_epsg(float(lon), float(lat)), mid)
                 dem = coarse_dem(cars_dsm, os.path.join(tmp, "coarse_dem.tif"))
-            dem_runs(name, views, heights, methods, resolution, dem, tmp, model)
+            dem_runs(name, views, heights, methods, resolution, dem, tmp, model, cars_dsm)
             return
         runs = []
         for adjust in adjusts:
