@@ -16,28 +16,16 @@ import sys
 import tempfile
 from pathlib import Path
 
-import numpy as np
-from osgeo import gdal
-
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_real_gsd import noise_table  # noqa: E402
-from peers import on_one_grid  # noqa: E402
+from ensemble_sweep import weighted  # noqa: E402
 
 WEIGHTS = (0.0, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0)
 
 
 def blended(gccc: str, refined: str, w: float, out: str) -> str:
     """``out``: w · ``gccc`` + (1 − w) · ``refined`` (DSM paths) on ``gccc``'s grid, NaN = none."""
-    g = on_one_grid({"g": gccc, "r": refined}, gccc)
-    ref = gdal.Open(gccc)
-    ds = gdal.GetDriverByName("GTiff").Create(out, ref.RasterXSize, ref.RasterYSize, 1, gdal.GDT_Float32)
-    ds.SetGeoTransform(ref.GetGeoTransform())
-    ds.SetProjection(ref.GetProjection())
-    band = ds.GetRasterBand(1)
-    band.SetNoDataValue(float("nan"))
-    band.WriteArray((w * g["g"] + (1 - w) * g["r"]).astype(np.float32))
-    ds = None
-    return out
+    return weighted({"g": gccc, "r": refined}, {"g": w, "r": 1 - w}, out)
 
 
 def sweep(gccc: str, refined: str, peers: dict, folder: str, weights=WEIGHTS) -> dict:

@@ -197,6 +197,7 @@ def coarse_dem(dsm: str, out: str, cell_deg: float = 1.0 / 3600) -> str:
     from pyproj import Transformer
 
     from tcsatmvs.engine.geoid import undulation
+    from tcsatmvs.engine.geotiff import write_geotiff
 
     src = gdal.Open(dsm)
     g = src.GetGeoTransform()
@@ -214,10 +215,5 @@ def coarse_dem(dsm: str, out: str, cell_deg: float = 1.0 / 3600) -> str:
     rows, cols = a.shape
     lon, lat = np.meshgrid(gt[0] + (np.arange(cols) + 0.5) * gt[1], gt[3] + (np.arange(rows) + 0.5) * gt[5])
     a = np.where(a == -9999, a, a - undulation(lon, lat, "egm96"))
-    dst = gdal.GetDriverByName("GTiff").Create(out, cols, rows, 1, gdal.GDT_Float32)
-    dst.SetGeoTransform(gt)
-    dst.SetProjection(ds.GetProjection())
-    dst.GetRasterBand(1).SetNoDataValue(-9999)
-    dst.GetRasterBand(1).WriteArray(a.astype(np.float32))
-    dst = None
+    write_geotiff(out, a.astype(np.float32), gt, nodata=-9999, wkt=ds.GetProjection())
     return out

@@ -9,6 +9,7 @@ from osgeo import gdal
 from tcsatmvs.engine.dem import InitialDEM
 from tcsatmvs.engine.errors import PipelineError
 from tcsatmvs.engine.geoid import geoid_of_crs, undulation
+from tcsatmvs.engine.geotiff import write_geotiff
 from tcsatmvs.engine.pipeline import MatcherSettings, OrientationSettings, reconstruct_dsm
 
 GCCC = MatcherSettings("gccc", device="cpu")
@@ -29,12 +30,7 @@ def coarse_dem(scene_dsm: str, out: str, cell_deg: float = 3e-4, geoid: bool = T
         a = np.where(a == -9999, a, a - undulation(*np.meshgrid(lon, lat), "egm96"))
     if keep is not None:
         a[:, int(keep * cols):] = -9999
-    drv = gdal.GetDriverByName("GTiff").Create(out, cols, rows, 1, gdal.GDT_Float32)
-    drv.SetGeoTransform(gt)
-    drv.SetProjection(ds.GetProjection())
-    drv.GetRasterBand(1).SetNoDataValue(-9999)
-    drv.GetRasterBand(1).WriteArray(a.astype(np.float32))
-    drv = None
+    write_geotiff(out, a.astype(np.float32), gt, nodata=-9999, wkt=ds.GetProjection())
     return out
 
 
