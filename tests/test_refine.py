@@ -82,3 +82,43 @@ def test_the_refining_matcher_takes_the_cards_weights_and_weight():
     assert given.settings.proposal_weight == 0.2
     plain = RefiningMatcher(MatcherSpec("tcsatmvs+gccc", network=NetworkSettings(stage2_planes=8)))
     assert (plain.settings.stage2_planes, plain.settings.proposal_weight) == (8, card.refine_proposal_weight)
+
+
+def test_weighted_heights_renormalize_over_the_estimates_a_pixel_has():
+    from tcsatmvs.engine.pipeline.matchers import weighted_heights
+
+    h = np.array([1.0, 2.0, np.nan, 4.0], np.float32)
+    g = np.array([4.0, np.nan, 5.0, 1.0], np.float32)
+    n = np.array([7.0, 5.0, 6.0, np.nan], np.float32)
+    out = weighted_heights(h, 1 / 3, [(1 / 3, g), (1 / 3, n)])
+    np.testing.assert_allclose(out, [4.0, 3.5, np.nan, 2.5], rtol=1e-6)   # thirds; halves where one is missing
+    np.testing.assert_array_equal(weighted_heights(h, 1.0, []), h)
+
+
+def test_the_third_estimate_is_the_plain_networks(window):
+    """network_weight w_n: the plain network's own heights (its two stages over the same range)
+    take that share; with w = w_n = 1/3 the output is the mean of GCCC's, the refined and the
+    plain network's heights where all three exist."""
+    from tcsatmvs.engine.errors import EngineError, PipelineError
+    from tcsatmvs.engine.network.settings import NetworkSettings
+    from tcsatmvs.engine.pipeline.matchers import MatcherSpec, NetworkMatcher
+    from tcsatmvs.engine.pipeline.proposals import gccc_proposal
+
+    ref, rpc, srcs, rpcs, heights = window
+    try:
+        three = NetworkMatcher(MatcherSpec("tcsatmvs", "cpu", network=NetworkSettings(
+            proposal="gccc", proposal_weight=1 / 3, network_weight=1 / 3, probe_range=False)))
+        refined = NetworkMatcher(MatcherSpec("tcsatmvs", "cpu", network=NetworkSettings(
+            proposal="gccc", probe_range=False)))
+        plain = NetworkMatcher(MatcherSpec("tcsatmvs", "cpu", network=NetworkSettings(probe_range=False)))
+    except EngineError as exc:  # no torch, no weights
+        pytest.skip(str(exc))
+    r, p, t = refined(ref, rpc, srcs, rpcs, heights), plain(ref, rpc, srcs, rpcs, heights), \
+        three(ref, rpc, srcs, rpcs, heights)
+    g = gccc_proposal(ref, rpc, srcs, rpcs, heights)
+    all3 = np.isfinite(r.height) & np.isfinite(g) & np.isfinite(p.height)
+    assert all3.mean() > 0.5
+    np.testing.assert_allclose(t.height[all3], ((r.height + g + p.height) / 3)[all3], atol=1e-4)
+    np.testing.assert_array_equal(np.isfinite(t.height), np.isfinite(r.height))
+    with pytest.raises(PipelineError, match=r"network_weight must lie in \[0, 1 − proposal_weight\]"):
+        NetworkSettings(proposal="gccc", proposal_weight=0.7, network_weight=0.5)

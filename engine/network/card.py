@@ -11,7 +11,8 @@ metres, or ``adapted_from_gsd_m`` when the network is adapted to the views first
 ``"refine": {"from_gsd_m": 0.0, "proposal_weight": 0.5, "weights": "NAME_refine.pt"}`` says
 from which GSD the automatic matcher (not adapted) takes the network refining GCCC's heights
 instead (the ``tcsatmvs+gccc`` matcher: stage 2 searching around GCCC's proposals, the output
-``proposal_weight`` · GCCC's height + (1 − ``proposal_weight``) · the network's), with which
+``proposal_weight`` · GCCC's height + (1 − ``proposal_weight``) · the network's; with
+``network_weight``, that share of the plain network's heights too), with which
 weights (a file beside the card; absent: the card's own). The card's
 other keys (training time, validation figures) are information; the prose that explains the
 rules lives in ``models/README.md``. Reading a card needs no torch.
@@ -40,6 +41,7 @@ class ModelCard:
     refine_from_gsd_m: Optional[float] = None
     refine_proposal_weight: float = 0.0
     refine_weights: Optional[str] = None
+    refine_network_weight: float = 0.0
 
     def refinement_is_default(self, gsd: Optional[float], adapted: bool = False) -> bool:
         """True when the automatic matcher should take the network refining GCCC's heights for
@@ -82,11 +84,15 @@ def _refine(rules: dict, path: str) -> dict:
     weight = refine.get("proposal_weight", 0.0)
     if isinstance(weight, bool) or not isinstance(weight, (int, float)) or not 0.0 <= weight <= 1.0:
         raise ModelError(f"{path}: default.refine.proposal_weight must lie in [0, 1], got {weight!r}")
+    plain = refine.get("network_weight", 0.0)
+    if isinstance(plain, bool) or not isinstance(plain, (int, float)) or not 0.0 <= plain <= 1.0 - weight + 1e-9:
+        raise ModelError(f"{path}: default.refine.network_weight must lie in [0, 1 − proposal_weight], got {plain!r}")
     weights = refine.get("weights")
     if weights is not None and (not isinstance(weights, str) or not weights.endswith(".pt")
                                 or os.path.basename(weights) != weights):
         raise ModelError(f"{path}: default.refine.weights must be a .pt file name beside the card, got {weights!r}")
-    return {"refine_from_gsd_m": start, "refine_proposal_weight": float(weight), "refine_weights": weights}
+    return {"refine_from_gsd_m": start, "refine_proposal_weight": float(weight), "refine_weights": weights,
+            "refine_network_weight": float(plain)}
 
 
 def read_card(path: str) -> ModelCard:

@@ -36,6 +36,10 @@ class NetworkSettings:
             one: h = w · h_proposal + (1 − w) · h_network (0 = the network's alone). The two
             estimates' errors are partly independent (GCCC's follow its correlation window, the
             network's its learned features), so their mean is less noisy than either.
+        network_weight: with a proposal, the share of a third estimate, the plain network's (the
+            shipped two-stage weights, searching the same range without the proposal):
+            h = w · h_proposal + w_n · h_plain + (1 − w − w_n) · h_network, the weights
+            renormalized over the estimates a pixel has (the network's always; 0 = none).
     """
 
     min_confidence: float = 0.3
@@ -44,14 +48,18 @@ class NetworkSettings:
     probe_range: bool = True
     proposal: Optional[str] = None
     proposal_weight: float = 0.0
+    network_weight: float = 0.0
 
     def __post_init__(self) -> None:
         if not (isinstance(self.min_confidence, numbers.Real) and 0.0 <= self.min_confidence <= 1.0):
             raise PipelineError(f"min_confidence must lie in [0, 1], got {self.min_confidence!r}")
         if not (isinstance(self.proposal_weight, numbers.Real) and 0.0 <= self.proposal_weight <= 1.0):
             raise PipelineError(f"proposal_weight must lie in [0, 1], got {self.proposal_weight!r}")
-        if self.proposal_weight and self.proposal is None:
-            raise PipelineError("proposal_weight needs a proposal (proposal='gccc')")
+        if not (isinstance(self.network_weight, numbers.Real) and 0.0 <= self.network_weight <= 1.0
+                and self.proposal_weight + self.network_weight <= 1.0 + 1e-9):
+            raise PipelineError(f"network_weight must lie in [0, 1 − proposal_weight], got {self.network_weight!r}")
+        if (self.proposal_weight or self.network_weight) and self.proposal is None:
+            raise PipelineError("proposal_weight and network_weight need a proposal (proposal='gccc')")
         if self.proposal not in PROPOSALS:
             raise PipelineError(f"proposal must be one of {', '.join(map(str, PROPOSALS))}; got {self.proposal!r}")
         for name, lowest in (("stage2_planes", 2), ("local_expectation", 0)):

@@ -200,10 +200,36 @@ class NetworkMatcher:
         h, c, sigma = network_height_map(self.model, ref_img, ref_rpc, src_imgs, src_rpcs, heights, self.device,
                                          self.min_confidence, s.stage2_planes, s.local_expectation, with_sigma=True,
                                          proposal=proposal)
-        if proposal is not None and s.proposal_weight:  # both estimates where both exist
-            both = np.isfinite(h) & np.isfinite(proposal)
-            h = np.where(both, s.proposal_weight * proposal + (1 - s.proposal_weight) * h, h).astype(np.float32)
-        return MatchResult(h, c, sigma)
+        if proposal is None or not (s.proposal_weight or s.network_weight):
+            return MatchResult(h, c, sigma)
+        others = [(s.proposal_weight, proposal)]
+        if s.network_weight:  # the plain network's own heights over the same range
+            plain = network_height_map(self._plain_model(), ref_img, ref_rpc, src_imgs, src_rpcs, heights,
+                                       self.device, self.min_confidence, s.stage2_planes, s.local_expectation)[0]
+            others.append((s.network_weight, plain))
+        return MatchResult(weighted_heights(h, 1.0 - s.proposal_weight - s.network_weight, others), c, sigma)
+
+    def _plain_model(self):
+        """The shipped two-stage weights (loaded once): the third estimate of ``network_weight``."""
+        if getattr(self, "_plain", None) is None:
+            from ..network.weights import load_model
+
+            self._plain = load_model(SHIPPED, self.device)[0]
+        return self._plain
+
+
+def weighted_heights(h: np.ndarray, w: float, others) -> np.ndarray:
+    """w · ``h`` + Σ w_k · h_k over ``others`` ((w_k, h_k) pairs, arrays like ``h``), the weights
+    renormalized over the estimates each pixel has; NaN where ``h`` is (its pattern is the
+    output's), float32."""
+    num = w * np.nan_to_num(h, nan=0.0)
+    den = np.full(h.shape, w, np.float64)
+    for wk, hk in others:
+        ok = np.isfinite(hk)
+        num = num + np.where(ok, wk * np.nan_to_num(hk, nan=0.0), 0.0)
+        den = den + np.where(ok, wk, 0.0)
+    out = np.where(np.isfinite(h) & (den > 0), num / np.where(den > 0, den, 1.0), np.nan)
+    return out.astype(np.float32)
 
 
 def refine_weights(card: Optional[ModelCard] = None) -> str:
@@ -231,11 +257,14 @@ class RefiningMatcher(NetworkMatcher):
     def __init__(self, spec: MatcherSpec = MatcherSpec("tcsatmvs+gccc")) -> None:
         card = shipped_card()
         given = spec.network or NetworkSettings()
-        weight = given.proposal_weight if given.proposal == "gccc" else \
-            (card.refine_proposal_weight if card is not None else 0.0)
+        if given.proposal == "gccc":  # the caller's weights
+            weight, plain = given.proposal_weight, given.network_weight
+        else:  # the card's
+            weight = card.refine_proposal_weight if card is not None else 0.0
+            plain = card.refine_network_weight if card is not None else 0.0
         super().__init__(dataclasses.replace(spec, model_path=spec.model_path or refine_weights(card),
-                                             network=dataclasses.replace(given, proposal="gccc",
-                                                                         proposal_weight=weight)))
+                                             network=dataclasses.replace(given, proposal="gccc", proposal_weight=weight,
+                                                                         network_weight=plain)))
 
 
 def default_weights(method: str) -> str:
