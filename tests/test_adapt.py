@@ -66,7 +66,7 @@ def test_adaptation_stops_when_canceled_and_refuses_bad_input(scene):
         return len(calls) > 2
 
     model, _ = load_model()
-    s = adapt_model(model, views, tuple(meta["height_range_m"]), 10, is_canceled=canceled)
+    s = adapt_model(model, views, tuple(meta["height_range_m"]), 10, is_canceled=canceled, check_windows=1)
     assert s["iterations"] == 2 and s["canceled"] and not model.training
     for bad in (0, -3, 1.5, 10 ** 6):
         with pytest.raises(TrainingError, match="integer in 1.."):

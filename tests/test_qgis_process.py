@@ -84,7 +84,7 @@ def test_reconstructdsm_with_repeated_inputs(profile, tmp_path):
     from tcsatmvs.engine.synthetic import make_scene
 
     scene = tmp_path / "scene"
-    make_scene(str(scene), seed=43, size=(200, 200), terrain="hills")
+    make_scene(str(scene), seed=43, size=(160, 160), terrain="hills")
     dims = [write_dimap_product(str(tmp_path / f"PROD_{i}"), scene / f"view_{i}.tif",
                                 product_id=f"PHR1A_P_20130417103655{i}_SEN_TEST") for i in range(3)]
     meta = json.loads((scene / "scene.json").read_text())

@@ -63,7 +63,7 @@ def adapt_model(model, views: Sequence, height_range: tuple[float, float], itera
                 narrow: Optional[Callable[[list, list, tuple], tuple]] = None,
                 lr: float = LEARNING_RATE, seed: int = 0,
                 progress: "Optional[Progress | Callable[[float, str], None]]" = None,
-                is_canceled: Optional[Callable[[], bool]] = None) -> dict:
+                is_canceled: Optional[Callable[[], bool]] = None, check_windows: int = CHECK_WINDOWS) -> dict:
     """Fine-tune ``model`` (a :class:`.TCSatMVS`, in place; left in eval mode) on ``views``.
 
     Args:
@@ -74,9 +74,10 @@ def adapt_model(model, views: Sequence, height_range: tuple[float, float], itera
         seed: windows are drawn from ``random.Random(seed)``: the same call adapts the same way.
         progress, is_canceled: a :class:`..progress.Progress`, or the two callbacks; a
             cancellation stops between iterations (the summary says ``canceled``).
+        check_windows: how many fixed windows the loss before and after is reported on.
     Returns:
         {"iterations": steps done, "seconds", "loss_before", "loss_after" (mean photometric loss
-        of :data:`CHECK_WINDOWS` fixed windows), "canceled", "learning_rate"}.
+        of ``check_windows`` fixed windows), "canceled", "learning_rate"}.
     """
     import torch
 
@@ -89,7 +90,7 @@ def adapt_model(model, views: Sequence, height_range: tuple[float, float], itera
     except TrainingError as exc:
         raise TrainingError(f"cannot adapt the network to these views: {exc}") from exc
     t0 = time.perf_counter()
-    check = _windows(scene, CHECK_WINDOWS, random.Random(seed + 1), device, narrow)
+    check = _windows(scene, int(check_windows), random.Random(seed + 1), device, narrow)
     before = mean_sample_loss(model, check, SMOOTH_WEIGHT)
     rng = random.Random(seed)
     opt = torch.optim.RMSprop(model.parameters(), lr=lr)
