@@ -84,8 +84,9 @@ def method_help(alg) -> str:
                   "{}; else GCCC.").format("; ".join(rules) or alg.tr("no rule"))
     if card.refine_from_gsd_m is not None:
         text += alg.tr(" Refining: GCCC's height of each pixel is the centre of the network's fine search, and "
-                       "the output height {:g} × GCCC's + {:g} × the network's.").format(
-            card.refine_proposal_weight, 1 - card.refine_proposal_weight)
+                       "the output height {:g} × GCCC's + {:g} × the refined + {:g} × the plain network's.").format(
+            card.refine_proposal_weight, 1 - card.refine_proposal_weight - card.refine_network_weight,
+            card.refine_network_weight)
     return text
 
 

@@ -39,13 +39,13 @@ def run_ours(views: list[str], out: str, resolution: float, method: str = "auto"
              heights=None, datum: str = "reference", model=None, dem=None) -> tuple[float, float]:
     """Our pipeline in a fresh process; ``method`` "auto", "gccc", "tcsatmvs", "tcsatmvs+gccc" (the
     network refining GCCC's heights, the refined heights alone) or "tcsatmvs+gccc+blend" (the mean
-    of both, as the shipped card runs that matcher), "tcsatmvs+gccc+three" (GCCC's, the refined and
-    the plain network's heights, a third each); ``model`` the network's weights (None: each
+    of both), "tcsatmvs+gccc+three" (half GCCC's height, a quarter each the refined and the plain
+    network's: the matcher as the shipped card runs it); ``model`` the network's weights (None: each
     matcher's default ones); ``dem`` a coarse DEM for the heights (``InitialDEM``, its heights read
     from the file or as EGM96, the default margin)."""
     parts = method.split("+")
     refine = "gccc" in parts[1:]
-    w, w_n = {"blend": (0.5, 0.0), "three": (1 / 3, 1 / 3)}.get(parts[-1], (0.0, 0.0))
+    w, w_n = {"blend": (0.5, 0.0), "three": (0.5, 0.25)}.get(parts[-1], (0.0, 0.0))
     network = "NetworkSettings(proposal=%r, proposal_weight=%r, network_weight=%r)" % (
         "gccc" if refine else None, w, w_n)
     code = ("import sys; sys.path.insert(0, %r); from _package import import_package; import_package(); "

@@ -3,8 +3,9 @@
 ``auto`` (the pipeline's default), ``gccc``, ``tcsatmvs``, ``tcsatmvs+adapt`` (the network
 adapted to the views first), ``tcsatmvs+gccc`` (the matcher of that name, the network refining GCCC's heights, with the
 refined heights alone: ``proposal_weight=0``) and ``tcsatmvs+gccc+blend`` (the mean of GCCC's
-and the network's heights, ``proposal_weight=0.5``) and ``tcsatmvs+gccc+three`` (the mean of
-GCCC's, the refined and the plain network's heights, a third each: ``network_weight=1/3``);
+and the network's heights, ``proposal_weight=0.5``) and ``tcsatmvs+gccc+three`` (half GCCC's
+height, a quarter each the refined and the plain network's: ``network_weight=0.25``, the matcher
+as the shipped card runs it);
 a network's ``METHOD@WEIGHTS`` runs that weights file (without it, each matcher's default
 weights: ``models/tcsatmvs_refine.pt`` for the refining ones). Import after ``import_package()``.
 """
@@ -44,7 +45,7 @@ def matcher_settings(method: str, model: Optional[str] = None, network: Optional
     base = method.partition("@")[0]
     parts = base.split("+")
     refine = "gccc" in parts[1:]
-    weights = {"blend": (0.5, 0.0), "three": (1 / 3, 1 / 3)}.get(parts[-1], (0.0, 0.0))
+    weights = {"blend": (0.5, 0.0), "three": (0.5, 0.25)}.get(parts[-1], (0.0, 0.0))
     network = dataclasses.replace(network or NetworkSettings(), proposal="gccc" if refine else None,
                                   proposal_weight=weights[0], network_weight=weights[1])
     return MatcherSettings("tcsatmvs+gccc" if refine else parts[0], model_path=weights_of(method, model),

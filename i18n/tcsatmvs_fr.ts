@@ -1564,11 +1564,6 @@
         <translation>aucune règle</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="329"/>
-        <source> Refining: GCCC's height of each pixel is the centre of the network's fine search, and the output height {:g} × GCCC's + {:g} × the network's.</source>
-        <translation> Affinage : la hauteur de GCCC de chaque pixel est le centre de la recherche fine du réseau, et la hauteur produite vaut {:g} × celle de GCCC + {:g} × celle du réseau.</translation>
-    </message>
-    <message>
         <location filename="../build/i18n/strings.py" line="334"/>
         <source>TC-SatMVS refining GCCC from {} m GSD</source>
         <translation>TC-SatMVS affinant GCCC à partir de {} m de résolution au sol</translation>
@@ -1712,6 +1707,11 @@
         <location filename="../build/i18n/strings.py" line="337"/>
         <source>Only the part of each view that this extent reaches through its RPC over the height range is read and matched (as s2p&apos;s and CARS&apos;s roi), so a small area of a full scene costs about what the same area cut out beforehand costs. An extent that misses a view is named before any work. </source>
         <translation>Seule la partie de chaque vue que cette emprise atteint par son RPC sur la plage de hauteurs est lue et appariée (comme le roi de s2p et de CARS) : une petite zone d'une scène entière coûte à peu près ce que coûte la même zone découpée au préalable. Une emprise qui manque une vue est signalée avant tout calcul. </translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="329"/>
+        <source> Refining: GCCC's height of each pixel is the centre of the network's fine search, and the output height {:g} × GCCC's + {:g} × the refined + {:g} × the plain network's.</source>
+        <translation> Affinage : la hauteur de GCCC de chaque pixel est le centre de la recherche fine du réseau, et la hauteur produite vaut {:g} × celle de GCCC + {:g} × l'affinée + {:g} × celle du réseau seul.</translation>
     </message>
 </context>
 </TS>

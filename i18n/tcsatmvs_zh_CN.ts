@@ -1564,11 +1564,6 @@
         <translation>无规则</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="329"/>
-        <source> Refining: GCCC's height of each pixel is the centre of the network's fine search, and the output height {:g} × GCCC's + {:g} × the network's.</source>
-        <translation> 精化：每个像素的 GCCC 高度作为网络精细搜索的中心，输出高度为 {:g} × GCCC 的高度 + {:g} × 网络的高度。</translation>
-    </message>
-    <message>
         <location filename="../build/i18n/strings.py" line="334"/>
         <source>TC-SatMVS refining GCCC from {} m GSD</source>
         <translation>地面采样距离 {} m 起使用 TC-SatMVS 精化 GCCC</translation>
@@ -1712,6 +1707,11 @@
         <location filename="../build/i18n/strings.py" line="337"/>
         <source>Only the part of each view that this extent reaches through its RPC over the height range is read and matched (as s2p&apos;s and CARS&apos;s roi), so a small area of a full scene costs about what the same area cut out beforehand costs. An extent that misses a view is named before any work. </source>
         <translation>只读取并匹配每幅影像中该范围经其 RPC 在高程范围内所能到达的部分（同 s2p 和 CARS 的 roi），因此整景中一小块区域的开销与事先裁出该区域相当。不覆盖某幅影像的范围会在任何计算之前报出。</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="329"/>
+        <source> Refining: GCCC's height of each pixel is the centre of the network's fine search, and the output height {:g} × GCCC's + {:g} × the refined + {:g} × the plain network's.</source>
+        <translation> 精化：每个像素的 GCCC 高程作为网络精细搜索的中心，输出高程 = {:g} × GCCC 的 + {:g} × 精化的 + {:g} × 单独网络的。</translation>
     </message>
 </context>
 </TS>

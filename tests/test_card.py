@@ -14,8 +14,8 @@ def test_the_shipped_card_reads_and_names_its_weights():
     assert card.weights == "tcsatmvs_synthetic.pt"
     assert card.recommended_default is False
     assert card.default_from_gsd_m is None and card.adapted_default_from_gsd_m == 0.45
-    assert (card.refine_from_gsd_m, card.refine_proposal_weight, card.refine_weights) == \
-        (0.0, 0.5, "tcsatmvs_refine.pt")
+    assert (card.refine_from_gsd_m, card.refine_proposal_weight, card.refine_network_weight, card.refine_weights) == \
+        (0.0, 0.5, 0.25, "tcsatmvs_refine.pt")
     refine = read_card(card_path(os.path.join(os.path.dirname(SHIPPED), card.refine_weights)))
     assert refine.weights == "tcsatmvs_refine.pt" and refine.refine_from_gsd_m is None
 
@@ -41,6 +41,10 @@ def test_the_refine_rule_reads(tmp_path):
         "refine": {"from_gsd_m": 0, "proposal_weight": 0.5, "weights": "w_refine.pt"}}}))
     assert read_card(str(path)) == ModelCard("w.pt", refine_from_gsd_m=0.0, refine_proposal_weight=0.5,
                                              refine_weights="w_refine.pt")
+    path.write_text(json.dumps({"format": "tcsatmvs-card", "version": 1, "weights": "w.pt", "default": {
+        "refine": {"from_gsd_m": 0, "proposal_weight": 0.5, "network_weight": 0.6}}}))
+    with pytest.raises(ModelError, match=r"default\.refine\.network_weight must lie in \[0, 1 − proposal_weight\]"):
+        read_card(str(path))
 
 
 @pytest.mark.parametrize("content, message", [
