@@ -87,6 +87,9 @@ def method_help(alg) -> str:
                        "the output height {:g} × GCCC's + {:g} × the refined + {:g} × the plain network's.").format(
             card.refine_proposal_weight, 1 - card.refine_proposal_weight - card.refine_network_weight,
             card.refine_network_weight)
+        if card.refine_network_weight and card.refine_network_from_gsd_m:
+            text += alg.tr(" The plain network's share from {:g} m GSD; below, the refined heights take it.").format(
+                card.refine_network_from_gsd_m)
     return text
 
 

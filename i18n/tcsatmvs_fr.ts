@@ -164,17 +164,17 @@
         <translation>MAE {:.3f} m, RMSE {:.3f} m, complétude {:.1f} %</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="341"/>
+        <location filename="../build/i18n/strings.py" line="342"/>
         <source>max</source>
         <translation>maximum</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="342"/>
+        <location filename="../build/i18n/strings.py" line="343"/>
         <source>median</source>
         <translation>médiane</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="343"/>
+        <location filename="../build/i18n/strings.py" line="344"/>
         <source>mean</source>
         <translation>moyenne</translation>
     </message>
@@ -1209,7 +1209,7 @@
         <translation>Orienter d'abord les vues</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="344"/>
+        <location filename="../build/i18n/strings.py" line="345"/>
         <source>gaussian</source>
         <translation>gaussienne</translation>
     </message>
@@ -1309,17 +1309,17 @@
         <translation>La seconde moitié de « Reconstruire un MNS à partir des vues » : des cartes de hauteurs en géométrie image, chacune avec la RPC de sa vue (telles qu'« Estimer les cartes de hauteurs » les écrit, modifiées ou non), sont vérifiées pour leur cohérence entre vues, converties en points et rastérisées en un MNS (par défaut chaque cellule la moyenne pondérée par une gaussienne des points proches de son centre). Les pixels sous la confiance minimale sont écartés ; avec les rasters σ de TC-SatMVS, un pixel qu'aucune autre carte ne confirme est conservé là où le réseau en est sûr et où aucune autre carte ne le contredit. Pour des cartes non modifiées, le MNS est celui de « Reconstruire un MNS à partir des vues ».</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="338"/>
+        <location filename="../build/i18n/strings.py" line="339"/>
         <source>{}: file not found: {}</source>
         <translation>{} : fichier introuvable : {}</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="339"/>
+        <location filename="../build/i18n/strings.py" line="340"/>
         <source>RESOLUTION must be a positive number of metres, got {}</source>
         <translation>RESOLUTION doit être un nombre positif de mètres, reçu {}</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="340"/>
+        <location filename="../build/i18n/strings.py" line="341"/>
         <source>HEIGHT_MIN ({} m) must be below HEIGHT_MAX ({} m)</source>
         <translation>HEIGHT_MIN ({} m) doit être inférieur à HEIGHT_MAX ({} m)</translation>
     </message>
@@ -1704,7 +1704,7 @@
         <translation>EXTENT n'a pas de SCR : lu en degrés de longitude et latitude (EPSG:4326)</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="337"/>
+        <location filename="../build/i18n/strings.py" line="338"/>
         <source>Only the part of each view that this extent reaches through its RPC over the height range is read and matched (as s2p&apos;s and CARS&apos;s roi), so a small area of a full scene costs about what the same area cut out beforehand costs. An extent that misses a view is named before any work. </source>
         <translation>Seule la partie de chaque vue que cette emprise atteint par son RPC sur la plage de hauteurs est lue et appariée (comme le roi de s2p et de CARS) : une petite zone d'une scène entière coûte à peu près ce que coûte la même zone découpée au préalable. Une emprise qui manque une vue est signalée avant tout calcul. </translation>
     </message>
@@ -1712,6 +1712,11 @@
         <location filename="../build/i18n/strings.py" line="329"/>
         <source> Refining: GCCC's height of each pixel is the centre of the network's fine search, and the output height {:g} × GCCC's + {:g} × the refined + {:g} × the plain network's.</source>
         <translation> Affinage : la hauteur de GCCC de chaque pixel est le centre de la recherche fine du réseau, et la hauteur produite vaut {:g} × celle de GCCC + {:g} × l'affinée + {:g} × celle du réseau seul.</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="337"/>
+        <source> The plain network&apos;s share from {:g} m GSD; below, the refined heights take it.</source>
+        <translation> La part du réseau seul à partir de {:g} m de GSD ; en dessous, les hauteurs affinées la prennent.</translation>
     </message>
 </context>
 </TS>

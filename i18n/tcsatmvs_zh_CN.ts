@@ -164,17 +164,17 @@
         <translation>MAE {:.3f} m，RMSE {:.3f} m，完整度 {:.1f}%</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="341"/>
+        <location filename="../build/i18n/strings.py" line="342"/>
         <source>max</source>
         <translation>最大值</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="342"/>
+        <location filename="../build/i18n/strings.py" line="343"/>
         <source>median</source>
         <translation>中值</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="343"/>
+        <location filename="../build/i18n/strings.py" line="344"/>
         <source>mean</source>
         <translation>均值</translation>
     </message>
@@ -1209,7 +1209,7 @@
         <translation>先对视角定向</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="344"/>
+        <location filename="../build/i18n/strings.py" line="345"/>
         <source>gaussian</source>
         <translation>高斯加权</translation>
     </message>
@@ -1309,17 +1309,17 @@
         <translation>“由多视影像重建 DSM”的后半部分：影像几何下的高度图（各附其视角的 RPC，即“估计高度图”写出的结果，编辑与否均可）经视角间一致性检验后转为点，再栅格化为 DSM（默认每个格网取其中心附近点的高斯加权平均）。低于最小置信度的像素被舍弃；有 TC-SatMVS 的 σ 栅格时，没有其他高度图与之一致的像素，若网络对其有把握且无其他高度图与之矛盾，则予以保留。对未编辑的高度图，所得 DSM 与“由多视影像重建 DSM”的相同。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="338"/>
+        <location filename="../build/i18n/strings.py" line="339"/>
         <source>{}: file not found: {}</source>
         <translation>{}：找不到文件：{}</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="339"/>
+        <location filename="../build/i18n/strings.py" line="340"/>
         <source>RESOLUTION must be a positive number of metres, got {}</source>
         <translation>RESOLUTION 必须为正的米数，实际为 {}</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="340"/>
+        <location filename="../build/i18n/strings.py" line="341"/>
         <source>HEIGHT_MIN ({} m) must be below HEIGHT_MAX ({} m)</source>
         <translation>HEIGHT_MIN（{} 米）必须小于 HEIGHT_MAX（{} 米）</translation>
     </message>
@@ -1704,7 +1704,7 @@
         <translation>EXTENT 未给坐标系：按经纬度读取（EPSG:4326）</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="337"/>
+        <location filename="../build/i18n/strings.py" line="338"/>
         <source>Only the part of each view that this extent reaches through its RPC over the height range is read and matched (as s2p&apos;s and CARS&apos;s roi), so a small area of a full scene costs about what the same area cut out beforehand costs. An extent that misses a view is named before any work. </source>
         <translation>只读取并匹配每幅影像中该范围经其 RPC 在高程范围内所能到达的部分（同 s2p 和 CARS 的 roi），因此整景中一小块区域的开销与事先裁出该区域相当。不覆盖某幅影像的范围会在任何计算之前报出。</translation>
     </message>
@@ -1712,6 +1712,11 @@
         <location filename="../build/i18n/strings.py" line="329"/>
         <source> Refining: GCCC's height of each pixel is the centre of the network's fine search, and the output height {:g} × GCCC's + {:g} × the refined + {:g} × the plain network's.</source>
         <translation> 精化：每个像素的 GCCC 高程作为网络精细搜索的中心，输出高程 = {:g} × GCCC 的 + {:g} × 精化的 + {:g} × 单独网络的。</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="337"/>
+        <source> The plain network&apos;s share from {:g} m GSD; below, the refined heights take it.</source>
+        <translation> 单独网络的份额从 {:g} m GSD 起；低于此值时由精化高程承担。</translation>
     </message>
 </context>
 </TS>

@@ -16,6 +16,7 @@ def test_the_shipped_card_reads_and_names_its_weights():
     assert card.default_from_gsd_m is None and card.adapted_default_from_gsd_m == 0.45
     assert (card.refine_from_gsd_m, card.refine_proposal_weight, card.refine_network_weight, card.refine_weights) == \
         (0.0, 0.5, 0.25, "tcsatmvs_refine.pt")
+    assert card.refine_network_from_gsd_m == 0.75
     refine = read_card(card_path(os.path.join(os.path.dirname(SHIPPED), card.refine_weights)))
     assert refine.weights == "tcsatmvs_refine.pt" and refine.refine_from_gsd_m is None
 

@@ -120,5 +120,11 @@ def test_the_third_estimate_is_the_plain_networks(window):
     assert all3.mean() > 0.5
     np.testing.assert_allclose(t.height[all3], ((r.height + g + p.height) / 3)[all3], atol=1e-4)
     np.testing.assert_array_equal(np.isfinite(t.height), np.isfinite(r.height))
+    # below network_from_gsd_m (this 2.1 m window, 5 m asked) no third estimate: the refined takes its share
+    coarse = NetworkMatcher(MatcherSpec("tcsatmvs", "cpu", network=NetworkSettings(
+        proposal="gccc", proposal_weight=1 / 3, network_weight=1 / 3, network_from_gsd_m=5.0, probe_range=False)))
+    two = coarse(ref, rpc, srcs, rpcs, heights)
+    both = np.isfinite(r.height) & np.isfinite(g)
+    np.testing.assert_allclose(two.height[both], ((2 * r.height + g) / 3)[both], atol=1e-4)
     with pytest.raises(PipelineError, match=r"network_weight must lie in \[0, 1 − proposal_weight\]"):
         NetworkSettings(proposal="gccc", proposal_weight=0.7, network_weight=0.5)

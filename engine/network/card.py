@@ -12,7 +12,8 @@ metres, or ``adapted_from_gsd_m`` when the network is adapted to the views first
 from which GSD the automatic matcher (not adapted) takes the network refining GCCC's heights
 instead (the ``tcsatmvs+gccc`` matcher: stage 2 searching around GCCC's proposals, the output
 ``proposal_weight`` · GCCC's height + (1 − ``proposal_weight``) · the network's; with
-``network_weight``, that share of the plain network's heights too), with which
+``network_weight``, that share of the plain network's heights too, from ``network_from_gsd_m``
+metres of GSD), with which
 weights (a file beside the card; absent: the card's own). The card's
 other keys (training time, validation figures) are information; the prose that explains the
 rules lives in ``models/README.md``. Reading a card needs no torch.
@@ -42,6 +43,7 @@ class ModelCard:
     refine_proposal_weight: float = 0.0
     refine_weights: Optional[str] = None
     refine_network_weight: float = 0.0
+    refine_network_from_gsd_m: Optional[float] = None
 
     def refinement_is_default(self, gsd: Optional[float], adapted: bool = False) -> bool:
         """True when the automatic matcher should take the network refining GCCC's heights for
@@ -92,7 +94,8 @@ def _refine(rules: dict, path: str) -> dict:
                                 or os.path.basename(weights) != weights):
         raise ModelError(f"{path}: default.refine.weights must be a .pt file name beside the card, got {weights!r}")
     return {"refine_from_gsd_m": start, "refine_proposal_weight": float(weight), "refine_weights": weights,
-            "refine_network_weight": float(plain)}
+            "refine_network_weight": float(plain),
+            "refine_network_from_gsd_m": _gsd(refine, "network_from_gsd_m", path, "default.refine", lowest_ok=True)}
 
 
 def read_card(path: str) -> ModelCard:

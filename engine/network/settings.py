@@ -40,6 +40,8 @@ class NetworkSettings:
             shipped two-stage weights, searching the same range without the proposal):
             h = w · h_proposal + w_n · h_plain + (1 − w − w_n) · h_network, the weights
             renormalized over the estimates a pixel has (the network's always; 0 = none).
+        network_from_gsd_m: the third estimate only for reference windows of at least this
+            ground sampling distance (m, at the window's centre); None = at every GSD.
     """
 
     min_confidence: float = 0.3
@@ -49,8 +51,13 @@ class NetworkSettings:
     proposal: Optional[str] = None
     proposal_weight: float = 0.0
     network_weight: float = 0.0
+    network_from_gsd_m: Optional[float] = None
 
     def __post_init__(self) -> None:
+        if self.network_from_gsd_m is not None and not (isinstance(self.network_from_gsd_m, numbers.Real)
+                                                        and self.network_from_gsd_m >= 0):
+            raise PipelineError(f"network_from_gsd_m must be None or a number of metres ≥ 0, "
+                                f"got {self.network_from_gsd_m!r}")
         if not (isinstance(self.min_confidence, numbers.Real) and 0.0 <= self.min_confidence <= 1.0):
             raise PipelineError(f"min_confidence must lie in [0, 1], got {self.min_confidence!r}")
         if not (isinstance(self.proposal_weight, numbers.Real) and 0.0 <= self.proposal_weight <= 1.0):

@@ -200,14 +200,17 @@ class NetworkMatcher:
         h, c, sigma = network_height_map(self.model, ref_img, ref_rpc, src_imgs, src_rpcs, heights, self.device,
                                          self.min_confidence, s.stage2_planes, s.local_expectation, with_sigma=True,
                                          proposal=proposal)
-        if proposal is None or not (s.proposal_weight or s.network_weight):
+        w_n = s.network_weight if s.network_weight and _gsd_at_least(ref_rpc, ref_img.shape, heights,
+                                                                       s.network_from_gsd_m) else 0.0
+        if proposal is None or not (s.proposal_weight or w_n):
             return MatchResult(h, c, sigma)
         others = [(s.proposal_weight, proposal)]
-        if s.network_weight:  # the plain network's own heights over the same range
+        if w_n:  # the plain network's own heights over the same range
             plain = network_height_map(self._plain_model(), ref_img, ref_rpc, src_imgs, src_rpcs, heights,
                                        self.device, self.min_confidence, s.stage2_planes, s.local_expectation)[0]
-            others.append((s.network_weight, plain))
-        return MatchResult(weighted_heights(h, 1.0 - s.proposal_weight - s.network_weight, others), c, sigma)
+            others.append((w_n, plain))
+        return MatchResult(weighted_heights(h, 1.0 - s.proposal_weight - w_n, others), c, sigma)  # below the
+        # threshold the refined heights take the plain network's share
 
     def _plain_model(self):
         """The shipped two-stage weights (loaded once): the third estimate of ``network_weight``."""
@@ -216,6 +219,17 @@ class NetworkMatcher:
 
             self._plain = load_model(SHIPPED, self.device)[0]
         return self._plain
+
+
+def _gsd_at_least(rpc, shape, heights, threshold: Optional[float]) -> bool:
+    """True when the window's ground sampling distance (m, at its centre and mid-range) is at
+    least ``threshold`` (None: always)."""
+    if threshold is None:
+        return True
+    from ..rpc.geodesy import ground_sampling_distance
+
+    rows, cols = shape
+    return ground_sampling_distance(rpc, (cols - 1) / 2, (rows - 1) / 2, 0.5 * (heights[0] + heights[1])) >= threshold
 
 
 def weighted_heights(h: np.ndarray, w: float, others) -> np.ndarray:
@@ -258,13 +272,16 @@ class RefiningMatcher(NetworkMatcher):
         card = shipped_card()
         given = spec.network or NetworkSettings()
         if given.proposal == "gccc":  # the caller's weights
-            weight, plain = given.proposal_weight, given.network_weight
-        else:  # the card's
-            weight = card.refine_proposal_weight if card is not None else 0.0
-            plain = card.refine_network_weight if card is not None else 0.0
+            weight, plain, from_gsd = given.proposal_weight, given.network_weight, given.network_from_gsd_m
+        elif card is not None:  # the card's
+            weight, plain = card.refine_proposal_weight, card.refine_network_weight
+            from_gsd = card.refine_network_from_gsd_m
+        else:
+            weight, plain, from_gsd = 0.0, 0.0, None
+        network = dataclasses.replace(given, proposal="gccc", proposal_weight=weight, network_weight=plain,
+                                      network_from_gsd_m=from_gsd)
         super().__init__(dataclasses.replace(spec, model_path=spec.model_path or refine_weights(card),
-                                             network=dataclasses.replace(given, proposal="gccc", proposal_weight=weight,
-                                                                         network_weight=plain)))
+                                             network=network))
 
 
 def default_weights(method: str) -> str:
