@@ -66,7 +66,7 @@ class NetworkSettings:
                 and self.proposal_weight + self.network_weight <= 1.0 + 1e-9):
             raise PipelineError(f"network_weight must lie in [0, 1 − proposal_weight], got {self.network_weight!r}")
         if (self.proposal_weight or self.network_weight) and self.proposal is None:
-            raise PipelineError("proposal_weight and network_weight need a proposal (proposal='gccc')")
+            raise PipelineError("proposal_weight (or network_weight) needs a proposal (proposal='gccc')")
         if self.proposal not in PROPOSALS:
             raise PipelineError(f"proposal must be one of {', '.join(map(str, PROPOSALS))}; got {self.proposal!r}")
         for name, lowest in (("stage2_planes", 2), ("local_expectation", 0)):
