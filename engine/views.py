@@ -235,11 +235,8 @@ def dem_heights(views: Sequence[View], dem, heights: tuple[float, float], given,
         env = poly.GetEnvelope()
         area, what = area_grid(np.array(env[:2]), np.array(env[2:]), poly), "the views' common footprint"
     check_coverage(loaded, *area, what)
-    if given is not None and given[0] is not None and given[1] is not None:
-        return loaded, (lo, hi)
     found = loaded.range_over(*area)
-    return loaded, (found if given is None else (given[0] if given[0] is not None else found[0],
-                                                 given[1] if given[1] is not None else found[1]))
+    return loaded, tuple(f if g is None else float(g) for g, f in zip(given or (None, None), found))
 
 
 def prepare_run(paths: Sequence[str], reference: Optional[str] = None,

@@ -246,9 +246,7 @@ def _fuse_rasters(maps, out_dsm, resolution, out_crs, min_confidence, work, fusi
     rescued = [sv / n for sv, n in zip(saved, sizes)]
     ranges = [(a, b) if k else None for k, a, b in zip(kept, lo, hi)]
     to_out = Transformer.from_crs("EPSG:4326", out_crs, always_xy=True)
-    grid = superset_grid(views, ranges, to_out, resolution)
-    if bounds is not None:
-        grid = bounds_grid(bounds, resolution)
+    grid = superset_grid(views, ranges, to_out, resolution) if bounds is None else bounds_grid(bounds, resolution)
     # rescued points are rasterized with the others (docs/pipeline.md: filling only the cells no
     # consistent point reaches was measured and did worse)
     writer = LasWriter(out_points, grid, out_crs.to_wkt()) if out_points else None

@@ -178,17 +178,19 @@ def gccc_height_map(
     dev = torch.device(device)
 
     def tensor(a):
+        """(standardized image, its usable pixels as a float tensor or None when all are)."""
         a = np.asarray(a, dtype=np.float32)
         ok = np.isfinite(a)
+        usable = None
         if not ok.all():  # unusable pixels take the mean: they never count (``valids``), nor spread NaN
             a = np.where(ok, a, np.float32(a[ok].mean()) if ok.any() else np.float32(0.0))
+            usable = torch.as_tensor(ok.astype(np.float32), device=dev)
         t = torch.as_tensor(a, device=dev)
-        return (t - t.mean()) / (t.std() + 1e-6)
+        return (t - t.mean()) / (t.std() + 1e-6), usable
 
-    ref_t = tensor(ref_img)
-    src_t = [tensor(s) for s in src_imgs]
-    src_ok = [None if np.isfinite(np.asarray(s, np.float32)).all() else
-              torch.as_tensor(np.isfinite(np.asarray(s, np.float32)).astype(np.float32), device=dev) for s in src_imgs]
+    ref_t = tensor(ref_img)[0]
+    pairs = [tensor(s) for s in src_imgs]
+    src_t, src_ok = [t for t, _ in pairs], [u for _, u in pairs]
     window = params.window
     if window is None:
         rows, cols = np.shape(ref_img)

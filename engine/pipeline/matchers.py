@@ -165,6 +165,7 @@ class NetworkMatcher:
         self.min_confidence = self.settings.min_confidence
         self.device = resolve_device(spec.device)
         self.model, self.meta = load_model(spec.model_path, self.device)
+        self._plain = None  # the plain network of ``network_weight``, loaded on first use
 
     def _narrow(self, ref_img, ref_rpc, src_imgs, src_rpcs, heights):
         from .height_probe import probe_height_range
@@ -214,7 +215,7 @@ class NetworkMatcher:
 
     def _plain_model(self):
         """The shipped two-stage weights (loaded once): the third estimate of ``network_weight``."""
-        if getattr(self, "_plain", None) is None:
+        if self._plain is None:
             from ..network.weights import load_model
 
             self._plain = load_model(SHIPPED, self.device)[0]
