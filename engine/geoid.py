@@ -49,8 +49,8 @@ def undulation(lon, lat, model: str = "egm96") -> np.ndarray:
 
 
 def geoid_of_crs(crs) -> str | None:
-    """The geoid model ("egm96", "egm2008") of a pyproj CRS's vertical part, "ellipsoid" for an
-    ellipsoidal 3-D CRS, None when the CRS says nothing about heights."""
+    """The geoid model ("egm96", "egm2008") of a pyproj CRS's vertical part, "ellipsoid" for a
+    3-D CRS with ellipsoidal heights, None when the CRS says nothing about heights."""
     if crs is None:
         return None
     parts = crs.sub_crs_list if crs.is_compound else [crs]
@@ -63,8 +63,8 @@ def geoid_of_crs(crs) -> str | None:
                 return "egm2008"
             raise PipelineError(f"the vertical CRS {part.name!r} is none this plugin converts (EGM96, EGM2008 "
                                 "geoid heights or WGS84 ellipsoidal heights): say which heights the DEM holds")
-    if len(crs.axis_info) == 3 and crs.is_geographic:
-        return "ellipsoid"
+    if len(crs.axis_info) == 3 and "ellipsoidal" in crs.axis_info[2].name.lower():
+        return "ellipsoid"  # a 3-D geographic or projected CRS: EPSG:4979, or a map CRS made 3-D
     return None
 
 

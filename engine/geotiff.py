@@ -13,7 +13,7 @@ from .errors import EngineError
 
 _GDAL_TYPES = {
     np.dtype(np.uint8): 1, np.dtype(np.uint16): 2, np.dtype(np.int16): 3,
-    np.dtype(np.int32): 5, np.dtype(np.float32): 6, np.dtype(np.float64): 7,
+    np.dtype(np.uint32): 4, np.dtype(np.int32): 5, np.dtype(np.float32): 6, np.dtype(np.float64): 7,
 }
 
 
@@ -88,13 +88,15 @@ def write_geotiff(
 def geotiff_writer(path: str, width: int, height: int, rpc: Optional[dict] = None, nodata: Optional[float] = None,
                    geotransform: Optional[tuple] = None, wkt: Optional[str] = None,
                    atomic: bool = True, overviews: bool = False, bands: int = 1,
-                   dtype=np.float32) -> Iterator[Callable[[np.ndarray, int, int], None]]:
+                   dtype=np.float32, unit: Optional[str] = None,
+                   description: Optional[str] = None) -> Iterator[Callable[[np.ndarray, int, int], None]]:
     """A float32 single-band GeoTIFF (tiled, DEFLATE) written window by window: yields
     ``write(block, row0, col0)``; NaN in a block becomes ``nodata`` where one is given (else NaN is
     the nodata value). Complete or absent at ``path`` (``atomic``; a work file may be written in
     place). Windows never written read as nodata. ``overviews``: internal overviews (average)
     built once every window is written (GDAL reads the raster for them block by block).
-    ``bands`` > 1: blocks are (bands, rows, cols); ``dtype``: any of :func:`write_geotiff`'s."""
+    ``bands`` > 1: blocks are (bands, rows, cols); ``dtype``: any of :func:`write_geotiff`'s;
+    ``unit`` ("metre") and ``description``: every band's unit type and description."""
     from osgeo import gdal
 
     gdal.UseExceptions()
@@ -114,6 +116,10 @@ def geotiff_writer(path: str, width: int, height: int, rpc: Optional[dict] = Non
             ds.SetMetadata(rpc, "RPC")
         targets = [ds.GetRasterBand(b + 1) for b in range(int(bands))]
         for band in targets:
+            if unit:
+                band.SetUnitType(unit)
+            if description:
+                band.SetDescription(description)
             # unwritten (sparse) blocks read as the nodata value: NaN for a float work raster
             if nodata is not None or dtype.kind == "f":
                 band.SetNoDataValue(float("nan") if nodata is None else float(nodata))
@@ -161,9 +167,10 @@ def blocks(rows: int, cols: int, side: int) -> Iterator[tuple[int, int, int, int
             yield r0, min(rows, r0 + side), c0, min(cols, c0 + side)
 
 
-def read_window(path: str, row0: int, row1: int, col0: int = 0, col1: Optional[int] = None) -> np.ndarray:
-    """Rows [row0, row1) and columns [col0, col1) of band 1 as float32, nodata as NaN (the window
-    clipped to the raster)."""
+def read_window(path: str, row0: int, row1: int, col0: int = 0, col1: Optional[int] = None,
+                dtype=np.float32) -> np.ndarray:
+    """Rows [row0, row1) and columns [col0, col1) of band 1 as ``dtype`` (float32 by default),
+    nodata as NaN for a float ``dtype`` (the window clipped to the raster)."""
     from osgeo import gdal
 
     gdal.UseExceptions()
@@ -171,10 +178,10 @@ def read_window(path: str, row0: int, row1: int, col0: int = 0, col1: Optional[i
     band = ds.GetRasterBand(1)
     col1 = ds.RasterXSize if col1 is None else min(int(col1), ds.RasterXSize)
     row0, col0, row1 = max(0, int(row0)), max(0, int(col0)), min(int(row1), ds.RasterYSize)
-    a = band.ReadAsArray(col0, row0, col1 - col0, row1 - row0).astype(np.float32)
+    a = band.ReadAsArray(col0, row0, col1 - col0, row1 - row0).astype(dtype)
     nodata = band.GetNoDataValue()
-    if nodata is not None and not np.isnan(nodata):
-        a[a == np.float32(nodata)] = np.nan
+    if np.dtype(dtype).kind == "f" and nodata is not None and not np.isnan(nodata):
+        a[a == np.asarray(nodata, dtype)] = np.nan
     return a
 
 

@@ -57,7 +57,7 @@ def test_the_dsm_is_the_window_with_values_its_holes_filled_as_on_the_whole(scen
     pad = 20.0  # cells without points all around: the DSM is cropped to those with
     grid = DSMGrid.covering(np.r_[x.min() - pad, x.max() + pad], np.r_[y.min() - pad, y.max() + pad], RES)
     tiled = rasterize_tiles(views, maps, ranges, grid, CRS_OUT, "max", 24, str(tmp_path / "grid.tif"))
-    dsm_grid, valid = write_dsm(tiled, str(tmp_path / "dsm.tif"), CRS_OUT.to_wkt(), -9999.0, 24, fill_cells=3)
+    dsm_grid, valid, _ = write_dsm(tiled, str(tmp_path / "dsm.tif"), CRS_OUT.to_wkt(), -9999.0, 24, fill_cells=3)
     r = Rasterizer(grid, "max")
     r.add(x, y, z)
     whole, crop = r.result(crop=True)

@@ -1,7 +1,7 @@
 """The engine's layers, read from its imports: each part imports only those below it.
 
 base (errors, atomic, geotiff, device, progress, requirements) → rpc → extent (an area of interest)
-and geoid → dem (a coarse DEM) → sensor, views, accuracy → fusion
+and geoid → vertical (the products' vertical datums) and dem (a coarse DEM) → sensor, views, accuracy → fusion
 (every fusion stage) → synthetic → datasets → matching (GCCC), network, orientation → pipeline (the
 stages and their orchestration); ortho (orthoimages, mono-plotting) sits on rpc, acquisition (the
 views' times) on base; the front door
@@ -33,20 +33,21 @@ ALLOWED = {
     "rpc": {"errors", "atomic"},
     "sensor": BASE | {"rpc"},
     "extent": BASE | {"rpc"},
-    "views": BASE | {"rpc", "extent", "dem"},
+    "views": BASE | {"rpc", "extent", "dem", "vertical"},
     "acquisition": BASE,
-    "fusion": BASE | {"rpc", "views"},
+    "fusion": BASE | {"rpc", "views", "vertical"},
     "accuracy": BASE,
     "synthetic": BASE | {"rpc", "sensor"},
     "datasets": BASE | {"rpc", "synthetic"},
     "matching": BASE | {"rpc"},
     "network": BASE | {"rpc", "views", "datasets", "accuracy"},
     "orientation": BASE | {"rpc", "views"},
-    "ortho": BASE | {"rpc", "extent"},
+    "ortho": BASE | {"rpc", "extent", "vertical"},
     "geoid": BASE,
     "dem": BASE | {"geoid"},
-    "pipeline": BASE | {"rpc", "extent", "dem", "views", "acquisition", "fusion", "accuracy", "matching", "network",
-                        "orientation"},
+    "vertical": BASE | {"geoid"},
+    "pipeline": BASE | {"rpc", "extent", "dem", "vertical", "views", "acquisition", "fusion", "accuracy", "matching",
+                        "network", "orientation"},
 }
 
 

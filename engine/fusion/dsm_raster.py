@@ -15,6 +15,7 @@ pixel); heights metres; rasters float32, NaN = none.
 """
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import os
 from typing import Optional, Sequence
@@ -28,6 +29,7 @@ from ..rpc import RPCModel
 from ..rpc.geodesy import utm_epsg
 from ..views import View
 from .points import iter_points
+from .quality import SPREAD_NODATA, CellStats, QualityWork
 from .rasterize import GAUSSIAN_RADIUS, DSMGrid, Rasterizer, fill_holes
 
 #: points sampled along each edge of a tile when projecting it into a view
@@ -128,11 +130,15 @@ def bounds_grid(bounds: tuple[float, float, float, float], resolution: float) ->
 
 def rasterize_tiles(views: Sequence[View], fused: Sequence[str], ranges: Sequence[Optional[tuple[float, float]]],
                     grid: DSMGrid, out_crs, aggregation: str, side: int, path: str, las=None,
-                    progress: Optional[Progress] = None) -> TiledDSM:
+                    progress: Optional[Progress] = None, shift=None, quality: Optional[QualityWork] = None,
+                    colours: Optional[Sequence] = None, sigmas: Optional[Sequence[str]] = None) -> TiledDSM:
     """Rasterize the fused rasters ``fused`` (one per view, image geometry; ``ranges`` their
     lowest and highest height, None when empty) onto ``grid`` in ``out_crs``, ``side`` x ``side``
     cells at a time, into the work raster ``path``; every point also goes to ``las`` (a
-    :class:`..fusion.las.LasWriter`) once."""
+    :class:`..fusion.las.LasWriter`) once, with its view's ``colours`` (a
+    :class:`..fusion.las.ViewColours` per view, or None) and its σ from ``sigmas`` (rasters, or
+    None). ``shift``: a callable N(x, y) (m) taken off every height (geoid heights: h − N);
+    ``quality``: the points, spread and views of every cell into these work rasters."""
     from pyproj import Transformer
 
     progress = progress or Progress()
@@ -142,28 +148,44 @@ def rasterize_tiles(views: Sequence[View], fused: Sequence[str], ranges: Sequenc
     rows_any, cols_any = np.zeros(grid.rows, bool), np.zeros(grid.cols, bool)
     points = 0
     tiles = list(blocks(grid.rows, grid.cols, side))
-    with geotiff_writer(path, grid.cols, grid.rows, geotransform=grid.geotransform(), wkt=out_crs.to_wkt(),
-                        atomic=False) as write:
+    with contextlib.ExitStack() as stack:
+        write = stack.enter_context(geotiff_writer(path, grid.cols, grid.rows, geotransform=grid.geotransform(),
+                                                   wkt=out_crs.to_wkt(), atomic=False))
+        if quality is not None:
+            q_writers = [stack.enter_context(geotiff_writer(p, grid.cols, grid.rows, atomic=False, dtype=t))
+                         for p, t in ((quality.points, np.uint32), (quality.spread, np.float32),
+                                      (quality.views, np.uint32))]
         for n, (r0, r1, c0, c1) in enumerate(tiles):
             progress.check()
             progress(n / len(tiles))
             core = sub_grid(grid, r0, r1, c0, c1)
             raster = Rasterizer(sub_grid(grid, r0 - m, r1 + m, c0 - m, c1 + m), aggregation)
-            for v, f, rng in zip(views, fused, ranges):
+            stats = CellStats(core.rows, core.cols) if quality is not None else None
+            for i, (v, f, rng) in enumerate(zip(views, fused, ranges)):
                 if rng is None:
                     continue
                 win = tile_window(v.rpc, raster.grid, to_geo, rng, v.width, v.height)
                 if win is None:
                     continue
                 block = read_window(f, *win)
-                for x, y, z in iter_points(block, v.rpc, to_out, row0=win[0], col0=win[2]):
+                colour = colours[i].window(*win) if las is not None and colours and colours[i] else None
+                sigma = read_window(sigmas[i], *win) if las is not None and sigmas else None
+                for x, y, z, pr, pc in iter_points(block, v.rpc, to_out, row0=win[0], col0=win[2], pixels=True):
                     progress.check()
+                    if shift is not None:
+                        z = z - shift(x, y)
                     raster.add(x, y, z)
                     r, c = _cells(core, x, y)
                     own = (r >= 0) & (r < core.rows) & (c >= 0) & (c < core.cols)
                     points += int(own.sum())
+                    if stats is not None:
+                        stats.add(r[own] * core.cols + c[own], z[own], i)
                     if las is not None and own.any():
-                        las.add(x[own], y[own], z[own])
+                        pr, pc = pr[own], pc[own]
+                        las.add(x[own], y[own], z[own], view=i,
+                                intensity=None if colour is None else colour[0][pr, pc],
+                                rgb=None if colour is None else colour[1][:, pr, pc],
+                                sigma=None if sigma is None else sigma[pr, pc])
             if raster.points == 0:
                 continue
             dsm, _ = raster.result(crop=False)
@@ -172,37 +194,62 @@ def rasterize_tiles(views: Sequence[View], fused: Sequence[str], ranges: Sequenc
             rows_any[r0:r1] |= valid.any(axis=1)
             cols_any[c0:c1] |= valid.any(axis=0)
             write(dsm, r0, c0)
+            if stats is not None:
+                for w, layer in zip(q_writers, stats.layers()):
+                    w(layer, r0, c0)
     rows, cols = np.flatnonzero(rows_any), np.flatnonzero(cols_any)
     extent = (int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1) if rows.size else None
     return TiledDSM(path, grid, points, extent)
 
 
 def write_dsm(tiled: TiledDSM, out_dsm: str, wkt: str, nodata: float, side: int, fill_cells: int = 0,
-              progress: Optional[Progress] = None, crop: bool = True) -> tuple[DSMGrid, float]:
-    """The DSM at ``out_dsm`` (atomically, with overviews): the work raster's window of cells with
-    values (``crop``; else the whole grid), holes filled up to ``fill_cells`` cells (0 = none)
-    tile by tile; returns (its grid, the share of its cells holding a value)."""
+              progress: Optional[Progress] = None, crop: bool = True, quality: Optional[QualityWork] = None,
+              quality_out: Optional[dict[str, str]] = None) -> tuple[DSMGrid, float, float]:
+    """The DSM at ``out_dsm`` (atomically, with overviews, unit metre): the work raster's window
+    of cells with values (``crop``; else the whole grid), holes filled up to ``fill_cells`` cells
+    (0 = none) tile by tile; with ``quality`` (the work rasters) and ``quality_out``
+    ({layer: path}, :func:`.quality.quality_paths`) the quality layers on the same grid, each
+    atomically. Returns (its grid, the share of its cells holding a height, the share filled)."""
     progress = progress or Progress()
     if tiled.extent is None:
         raise PipelineError("no pixel passed the consistency filter: nothing to rasterize "
                             "(check the views' overlap and the height range)")
     e0, e1, f0, f1 = tiled.extent if crop else (0, tiled.grid.rows, 0, tiled.grid.cols)
     grid = sub_grid(tiled.grid, e0, e1, f0, f1)
-    valid, m = 0, int(fill_cells)
+    valid, filled, m = 0, 0, int(fill_cells)
     tiles = list(blocks(grid.rows, grid.cols, side))
-    with geotiff_writer(out_dsm, grid.cols, grid.rows, nodata=nodata, geotransform=grid.geotransform(), wkt=wkt,
-                        overviews=True) as write:
+    geo = dict(geotransform=grid.geotransform(), wkt=wkt)
+    with contextlib.ExitStack() as stack:
+        write = stack.enter_context(geotiff_writer(out_dsm, grid.cols, grid.rows, nodata=nodata, overviews=True,
+                                                   unit="metre", description="height", **geo))
+        q_write = {}
+        if quality is not None and quality_out:
+            specs = {"points": (np.uint32, None, None), "spread": (np.float32, SPREAD_NODATA, "metre"),
+                     "views": (np.uint32, None, None), "filled": (np.uint8, None, None)}
+            for name, (dtype, nd, unit) in specs.items():
+                q_write[name] = stack.enter_context(geotiff_writer(quality_out[name], grid.cols, grid.rows, nodata=nd,
+                                                                   dtype=dtype, unit=unit, description=name, **geo))
         for n, (r0, r1, c0, c1) in enumerate(tiles):
             progress.check()
             progress(n / len(tiles))
             a0, b0 = max(0, r0 - m), max(0, c0 - m)
             block = read_window(tiled.path, e0 + a0, e0 + min(grid.rows, r1 + m), f0 + b0, f0 + min(grid.cols, c1 + m))
+            measured = np.isfinite(block[r0 - a0:r0 - a0 + (r1 - r0), c0 - b0:c0 - b0 + (c1 - c0)])
             if m:
                 block = fill_holes(block, m)
             block = block[r0 - a0:r0 - a0 + (r1 - r0), c0 - b0:c0 - b0 + (c1 - c0)]
-            valid += int(np.isfinite(block).sum())
+            has = np.isfinite(block)
+            valid += int(has.sum())
+            filled += int((has & ~measured).sum())
             write(block, r0, c0)
-    return grid, valid / (grid.rows * grid.cols)
+            if q_write:
+                win = (e0 + r0, e0 + r1, f0 + c0, f0 + c1)
+                q_write["points"](read_window(quality.points, *win, dtype=np.uint32), r0, c0)
+                q_write["spread"](read_window(quality.spread, *win), r0, c0)
+                q_write["views"](read_window(quality.views, *win, dtype=np.uint32), r0, c0)
+                q_write["filled"]((has & ~measured).astype(np.uint8), r0, c0)
+    cells = grid.rows * grid.cols
+    return grid, valid / cells, filled / cells
 
 
 def height_map_on_map(view: View, height: str, out: str, resolution: float, out_crs, nodata: float, side: int,
@@ -221,7 +268,7 @@ def height_map_on_map(view: View, height: str, out: str, resolution: float, out_
     tiled = rasterize_tiles([view], [height], [(lo, hi)], grid, out_crs, "gaussian", side,
                             os.path.join(work, "map_grid.tif"), progress=progress.sub(0.0, 0.8))
     try:
-        write_dsm(tiled, out, out_crs.to_wkt(), nodata, side, progress=progress.sub(0.8, 1.0))
+        write_dsm(tiled, out, out_crs.to_3d().to_wkt(), nodata, side, progress=progress.sub(0.8, 1.0))
     finally:
         os.unlink(tiled.path)
     return out

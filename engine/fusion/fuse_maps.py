@@ -29,11 +29,13 @@ from scipy import ndimage
 from ..geotiff import blocks, gdal_cache_limit, geotiff_writer, read_window
 from ..progress import Progress
 from ..requirements import require
+from ..vertical import UndulationGrid, product_crs
 from ..views import View, ground_sampling_distance
 from .consistency import consistent_pixels
 from .dsm_raster import bounds_grid, dsm_tile_side, height_map_on_map, rasterize_tiles, superset_grid, write_dsm
-from .las import LasWriter
+from .las import LasWriter, ViewColours
 from .median import nan_median_filter
+from .quality import QualityWork, quality_paths
 from .rasterize import DSMGrid
 from .settings import FusionSettings, median_for_gsd
 
@@ -45,19 +47,23 @@ BYTES_PER_BLOCK_PIXEL = 400
 @dataclasses.dataclass
 class MapRasters:
     """One view's maps on disk: its :class:`..views.View` (RPC, size) and raster paths; no
-    confidence raster = confidence 1 everywhere, no σ raster = no uncertainty rescue."""
+    confidence raster = confidence 1 everywhere, no σ raster = no uncertainty rescue; the image
+    (a :class:`..views.View` of the same geometry) gives the points their colours."""
 
     view: View
     height: str
     confidence: Optional[str] = None
     sigma: Optional[str] = None
+    #: the image the heights were matched in, for the points' colours (None: none known)
+    image: Optional[View] = None
 
 
 @dataclasses.dataclass
 class FusedDSM:
     """What :func:`fuse_rasters` made: per view the fused raster, the share of its pixels
-    consistent and the share only the rescue kept; the points; the DSM's grid and the share of its
-    cells holding a height; the median applied; the rescue's settings (None when it did not run)."""
+    consistent and the share only the rescue kept; the points; the DSM's grid, the share of its
+    cells holding a height and the share filled; the median applied; the rescue's settings (None
+    when it did not run); the quality layers ({layer: path}, None: not asked); the CRS written."""
 
     fused: list[str]
     consistent: list[float]
@@ -67,6 +73,9 @@ class FusedDSM:
     valid_cells: float
     median: int
     uncertainty_rescue: Optional[dict]
+    filled_cells: float = 0.0
+    quality: Optional[dict] = None
+    crs_wkt: str = ""
 
 
 def block_side(max_memory_gb: float) -> int:
@@ -193,7 +202,8 @@ def _run_blocks(jobs: Sequence[BlockJob], client, work: str, progress: Progress)
 def fuse_rasters(maps: Sequence[MapRasters], out_dsm: str, resolution: float, out_crs, min_confidence: float,
                  work: str, fusion: FusionSettings = FusionSettings(), out_points: Optional[str] = None,
                  max_memory_gb: float = 4.0, progress: Optional[Progress] = None,
-                 side: Optional[int] = None, client=None, bounds: Optional[tuple] = None) -> FusedDSM:
+                 side: Optional[int] = None, client=None, bounds: Optional[tuple] = None,
+                 out_quality: Optional[str] = None) -> FusedDSM:
     """Median, consistency filter, points in ``out_crs``, rasterization, block by block (of
     ``side`` pixels; None = :func:`block_side` of ``max_memory_gb``); writes the DSM (and the
     LAS) atomically, and the intermediate rasters into the folder ``work`` (on storage every
@@ -201,14 +211,16 @@ def fuse_rasters(maps: Sequence[MapRasters], out_dsm: str, resolution: float, ou
     tasks). The uncertainty rescue runs when every view has a σ raster (the network's). GDAL's
     block cache is held to an eighth of ``max_memory_gb`` meanwhile. ``bounds``: (xmin, ymin,
     xmax, ymax) in ``out_crs`` that the DSM covers exactly (an area of interest; nodata where no
-    point falls); None: the cells the points reach."""
+    point falls); None: the cells the points reach. Heights and the products' CRS are in
+    ``fusion.vertical_datum`` (``out_crs`` is the horizontal CRS); ``out_quality``: a folder for
+    the quality layers (:mod:`.quality`)."""
     with gdal_cache_limit(int(max_memory_gb * 1024**3 / 8)):
         return _fuse_rasters(maps, out_dsm, resolution, out_crs, min_confidence, work, fusion, out_points,
-                             max_memory_gb, progress or Progress(), side, client, bounds)
+                             max_memory_gb, progress or Progress(), side, client, bounds, out_quality)
 
 
 def _fuse_rasters(maps, out_dsm, resolution, out_crs, min_confidence, work, fusion, out_points, max_memory_gb,
-                  progress: Progress, side, client, bounds) -> FusedDSM:
+                  progress: Progress, side, client, bounds, out_quality) -> FusedDSM:
     from pyproj import Transformer
 
     views = [m.view for m in maps]
@@ -249,15 +261,31 @@ def _fuse_rasters(maps, out_dsm, resolution, out_crs, min_confidence, work, fusi
     grid = superset_grid(views, ranges, to_out, resolution) if bounds is None else bounds_grid(bounds, resolution)
     # rescued points are rasterized with the others (docs/pipeline.md: filling only the cells no
     # consistent point reaches was measured and did worse)
-    writer = LasWriter(out_points, grid, out_crs.to_wkt()) if out_points else None
+    datum = fusion.vertical_datum
+    wkt = product_crs(out_crs, datum).to_wkt()
+    shift = None
+    if datum != "ellipsoid":
+        g = grid
+        pad = 4 * resolution
+        shift = UndulationGrid((g.x0 - pad, g.y0 - g.rows * g.resolution - pad, g.x0 + g.cols * g.resolution + pad,
+                                g.y0 + pad), out_crs, datum)
+    colours = [ViewColours(m.image) if m.image is not None else None for m in maps] if out_points else None
+    point_sigmas = [m.sigma for m in maps] if out_points and all(m.sigma for m in maps) else None
+    writer = LasWriter(out_points, grid, wkt, sigma=point_sigmas is not None) if out_points else None
+    quality = QualityWork.in_folder(work) if out_quality else None
+    quality_out = quality_paths(out_quality, out_dsm) if out_quality else None
     progress(0.5, "rasterizing")
     tile = dsm_tile_side(side, gsd, resolution)
     try:
         tiled = rasterize_tiles(views, fused_paths, ranges, grid, out_crs, fusion.aggregation, tile,
-                                os.path.join(work, "dsm_grid.tif"), writer, progress.sub(0.5, 0.9))
+                                os.path.join(work, "dsm_grid.tif"), writer, progress.sub(0.5, 0.9), shift=shift,
+                                quality=quality, colours=colours, sigmas=point_sigmas)
         progress(0.9, "writing the DSM")
-        grid, valid = write_dsm(tiled, out_dsm, out_crs.to_wkt(), NODATA, tile, fusion.fill_holes_cells,
-                                progress.sub(0.9, 0.97), crop=bounds is None)
+        if out_quality:
+            os.makedirs(out_quality, exist_ok=True)
+        grid, valid, filled = write_dsm(tiled, out_dsm, wkt, NODATA, tile, fusion.fill_holes_cells,
+                                        progress.sub(0.9, 0.97), crop=bounds is None, quality=quality,
+                                        quality_out=quality_out)
         progress.check()
         if writer is not None:
             writer.close()
@@ -265,7 +293,8 @@ def _fuse_rasters(maps, out_dsm, resolution, out_crs, min_confidence, work, fusi
         if writer is not None:
             writer.abort()
         raise
-    return FusedDSM(fused_paths, consistent, rescued, tiled.points, grid, valid, median, rescue)
+    return FusedDSM(fused_paths, consistent, rescued, tiled.points, grid, valid, median, rescue, filled,
+                    quality_out, wkt)
 
 
 def copy_raster(src: str, dst: str, rpc: dict, side: int = 2048, progress: Optional[Progress] = None) -> str:

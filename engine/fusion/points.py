@@ -10,8 +10,9 @@ from ..rpc import RPCModel
 
 def iter_points(height: np.ndarray, rpc: RPCModel, transformer, valid: Optional[np.ndarray] = None,
                 chunk: int = 1 << 21, row0: int = 0,
-                col0: int = 0) -> Iterator[tuple[np.ndarray, np.ndarray, np.ndarray]]:
-    """Yield (x, y, z) chunks for the valid pixels of a height map.
+                col0: int = 0, pixels: bool = False) -> Iterator[tuple[np.ndarray, ...]]:
+    """Yield (x, y, z) chunks for the valid pixels of a height map (``pixels``: (x, y, z, row,
+    column), the rows and columns those of ``height``).
 
     Args:
         height: (rows, cols) heights in metres (NaN or ``valid`` False where invalid), RPC
@@ -26,7 +27,7 @@ def iter_points(height: np.ndarray, rpc: RPCModel, transformer, valid: Optional[
         z = height[r, c].astype(np.float64)
         lon, lat = rpc.localize((c + col0).astype(np.float64), (r + row0).astype(np.float64), z)
         x, y = transformer.transform(lon, lat)
-        yield np.asarray(x), np.asarray(y), z
+        yield (np.asarray(x), np.asarray(y), z, r, c) if pixels else (np.asarray(x), np.asarray(y), z)
 
 
 def heightmap_to_points(height: np.ndarray, rpc: RPCModel, epsg: int,

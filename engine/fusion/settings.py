@@ -58,6 +58,9 @@ class FusionSettings:
         resolution: the DSM cell (metres); None = :data:`RESOLUTION_GSD` x the reference view's
             GSD at its RPC's height offset.
         crs: the DSM's CRS ("EPSG:32650", WKT, ...); None = the UTM zone of the scene centre.
+        vertical_datum: the heights of the DSM and the point cloud (:data:`..vertical.VERTICAL_DATUMS`):
+            "ellipsoid" (WGS84 ellipsoidal heights, the RPCs'), "egm96" or "egm2008" (geoid
+            heights); the products' CRS says which (:func:`..vertical.product_crs`).
     """
 
     aggregation: str = "gaussian"
@@ -71,8 +74,12 @@ class FusionSettings:
     rescue_sigma_factor: float = 1.5
     resolution: Optional[float] = None
     crs: Optional[str] = None
+    vertical_datum: str = "ellipsoid"
 
     def __post_init__(self) -> None:
+        from ..vertical import check_vertical_datum, horizontal_part
+
+        check_vertical_datum(self.vertical_datum)
         if self.aggregation not in AGGREGATIONS:
             raise PipelineError(f"aggregation must be one of {', '.join(AGGREGATIONS)}; got {self.aggregation!r}")
         object.__setattr__(self, "min_views", whole_number(self.min_views, "min_views", 1))
@@ -94,9 +101,10 @@ class FusionSettings:
             from pyproj import CRS
 
             try:
-                CRS.from_user_input(self.crs)
+                crs = CRS.from_user_input(self.crs)
             except Exception as exc:  # pyproj raises CRSError, and TypeError on a non-string
                 raise PipelineError(f"unknown CRS {self.crs!r}") from exc
+            horizontal_part(crs, self.vertical_datum)
 
     def cell(self, gsd: float) -> float:
         """The DSM cell (m): :attr:`resolution`, or :data:`RESOLUTION_GSD` x ``gsd`` (m)."""

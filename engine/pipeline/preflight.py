@@ -15,8 +15,8 @@ def preflight(files: Sequence[tuple[str, Optional[str]]] = (), folders: Sequence
     """Check a run before it starts.
 
     Args:
-        files: (what, path) of every output file (None = not asked for); a LAS among them
-            (".las") needs laspy.
+        files: (what, path) of every output file (None = not asked for); the "point cloud"
+            among them needs laspy, a name ending in .las or .laz, and lazrs for LAZ.
         folders: (what, path) of every output folder.
         torch: the run matches or median-filters height maps (PyTorch).
         resolution: the DSM cell (m), None = the default; else it must be positive.
@@ -26,8 +26,11 @@ def preflight(files: Sequence[tuple[str, Optional[str]]] = (), folders: Sequence
     if torch:
         require("torch")
     for what, path in files:
-        if path and path.lower().endswith(".las"):
+        if path and what == "point cloud":
             require("laspy", f"the {what} ({path})")
+            from ..fusion.las import check_points_path
+
+            check_points_path(path, what)
     for what, path in files:
         if path:
             check_writable(path, what)

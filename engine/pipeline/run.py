@@ -78,13 +78,13 @@ def reconstruct_dsm(views: Sequence[str], out_dsm: str, matcher: MatcherSettings
     progress = Progress.of(progress)
     preflight([("DSM", out_dsm), ("point cloud", outputs.points), ("adapted model", outputs.adapted_model)],
               [("height maps folder", outputs.height_maps), ("work folder", run.work_folder),
-               ("height maps on the map folder", outputs.height_maps_ortho)])
+               ("height maps on the map folder", outputs.height_maps_ortho), ("quality folder", outputs.quality)])
     work_path = run.work_folder or default_work_folder(out_dsm)
     with _running(run, work_path) as ctx:
         oriented, m = orient_and_choose(views, orientation, matcher, ctx, progress.sub(0.0, 0.05))
         maps = estimate(oriented, m, matcher, ctx, progress.sub(0.05, 0.8),
                         out_adapted_model=outputs.adapted_model)
-        fused = fuse(maps, out_dsm, fusion, ctx, progress.sub(0.8, 0.97), outputs.points)
+        fused = fuse(maps, out_dsm, fusion, ctx, progress.sub(0.8, 0.97), outputs.points, outputs.quality)
         if outputs.height_maps:
             kinds = [{"height": mr.height, "confidence": mr.confidence, **({"sigma": mr.sigma} if mr.sigma else {}),
                       "fused": f} for mr, f in zip(maps.maps, fused.fused)]
@@ -133,18 +133,21 @@ def fuse_height_maps(height_maps: Sequence[str], out_dsm: str, confidences: Opti
     ``fusion.min_confidence`` defaults to the matcher's, read from the ``heightmaps.json`` that
     :func:`estimate_height_maps` wrote beside the first height map (GCCC's without one), and
     ``sigmas`` to the σ rasters it lists when it lists these very height maps. ``outputs.points``:
-    a LAS of the fused points. The rasters are read block by block within ``run.max_memory_gb``
+    a LAS or LAZ of the fused points (coloured from the views ``heightmaps.json`` names, where they
+    are found); ``outputs.quality``: the quality layers. The rasters are read block by block within
+    ``run.max_memory_gb``
     (the consistency blocks on ``run.scheduler``'s cluster where one is given); the intermediates
     are kept in ``run.work_folder`` (default a folder beside ``out_dsm``, removed at the end)."""
     progress = Progress.of(progress)
-    preflight([("DSM", out_dsm), ("point cloud", outputs.points)], [("work folder", run.work_folder)], torch=False)
+    preflight([("DSM", out_dsm), ("point cloud", outputs.points)],
+              [("work folder", run.work_folder), ("quality folder", outputs.quality)], torch=False)
     maps = read_height_maps(height_maps, confidences, sigmas, fusion.min_confidence, progress)
     work_path = run.work_folder or default_work_folder(out_dsm)
     try:
         with _running(run, work_path) as ctx:
             ctx.summary.height_maps = list(height_maps)
             ctx.summary.views = [ViewRecord(m.height, size=[m.view.width, m.view.height]) for m in maps.maps]
-            fuse(maps, out_dsm, fusion, ctx, progress, outputs.points)
+            fuse(maps, out_dsm, fusion, ctx, progress, outputs.points, outputs.quality)
             atomic_write_text(os.path.splitext(out_dsm)[0] + ".json", ctx.summary.to_json())
     except BaseException:  # a fusion has no tiles to resume from: its intermediates go whatever happens
         if not run.work_folder:

@@ -60,6 +60,27 @@ def _listed_sigmas(meta: RunSummary, height_maps: Sequence[str]) -> Optional[lis
     return listed if listed and same and all(os.path.exists(p) for p in listed) else None
 
 
+def _listed_image(meta: RunSummary, height_maps: Sequence[str], k: int, view: View) -> Optional[View]:
+    """The image the ``k``-th height map was matched in, where ``heightmaps.json`` lists these very
+    maps and the image (or its window) is there with the map's size: its colours go to the
+    points; None otherwise."""
+    same = [os.path.abspath(p) for p in meta.height_maps or []] == [os.path.abspath(p) for p in height_maps]
+    if not same or k >= len(meta.views) or not os.path.exists(meta.views[k].path):
+        return None
+    record = meta.views[k]
+    if record.size and list(record.size) != [view.width, view.height]:
+        return None
+    col0, row0 = (record.window or [0, 0])[:2]
+    try:
+        ds = open_dataset(record.path, PipelineError)
+    except PipelineError:
+        return None
+    if col0 + view.width > ds.RasterXSize or row0 + view.height > ds.RasterYSize:
+        return None
+    band = meta.band if meta.band is not None else 1
+    return View(record.path, view.rpc, view.width, view.height, band=int(band), col0=int(col0), row0=int(row0))
+
+
 def _typical_height(path: str, fallback: float) -> float:
     """The median height of a raster read at about 512 x 512 (nearest), ``fallback`` if none."""
     ds = open_dataset(path, PipelineError)
@@ -101,7 +122,8 @@ def read_height_maps(height_maps: Sequence[str], confidences: Optional[Sequence[
         for name, given in (("confidence", confidences), ("sigma", sigmas)):
             if given and _raster_size(given[k]) != (view.width, view.height):
                 raise PipelineError(f"{given[k]}: the {name} raster has another size than the height map {path}")
-        maps.append(MapRasters(view, path, confidences[k] if confidences else None, sigmas[k] if sigmas else None))
+        maps.append(MapRasters(view, path, confidences[k] if confidences else None, sigmas[k] if sigmas else None,
+                               image=_listed_image(meta, height_maps, k, view)))
     ref = maps[0].view
     mid = _typical_height(height_maps[0], ref.rpc.height_off)
     return HeightMaps(maps, min_confidence, (mid, mid), ground_sampling_distance(ref, ref.rpc.height_off))

@@ -145,7 +145,10 @@ class Outputs:
     """The optional products of a run (None = not written); each is written atomically at the end.
 
     Attributes:
-        points: a LAS file of the fused points.
+        points: a point cloud of the fused points: LAS (".las") or LAZ (".laz"), with colours,
+            view index and σ (:mod:`..fusion.las`).
+        quality: a folder for the DSM's quality layers on its grid (``<DSM stem>_points.tif``,
+            ``_spread.tif``, ``_views.tif``, ``_filled.tif``: :mod:`..fusion.quality`).
         height_maps: a folder for each view's height, confidence, σ (the network's) and fused rasters
             (image geometry, the view's RPC attached).
         height_maps_ortho: a folder for each view's height map on the DSM's grid
@@ -155,6 +158,7 @@ class Outputs:
     """
 
     points: Optional[str] = None
+    quality: Optional[str] = None
     height_maps: Optional[str] = None
     height_maps_ortho: Optional[str] = None
     adapted_model: Optional[str] = None

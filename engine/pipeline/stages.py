@@ -34,6 +34,7 @@ from ..fusion.fuse_maps import NODATA, FusedDSM, MapRasters, fuse_rasters, write
 from ..fusion.settings import FusionSettings
 from ..orientation import orient_views
 from ..progress import Progress
+from ..vertical import horizontal_part
 from ..views import View, ground_sampling_distance, prepare_run
 from .matchers import ADAPT, WEIGHTS, Matcher, MatcherSpec, is_auto, make_matcher, methods_with
 from .settings import MatcherSettings, OrientationSettings, RunSettings
@@ -264,13 +265,14 @@ def estimate(oriented: OrientedViews, matcher: Matcher, settings: MatcherSetting
     for record, share in zip(s.views, valid):
         record.height_map_valid = share
     s.timings_s["height_maps"] = time.perf_counter() - t1
-    maps = [MapRasters(v, r["height"], r["confidence"], r.get("sigma")) for v, r in zip(views, rasters)]
+    maps = [MapRasters(v, r["height"], r["confidence"], r.get("sigma"), image=v) for v, r in zip(views, rasters)]
     return HeightMaps(maps, matcher.min_confidence, heights, oriented.gsd, oriented.extent)
 
 
 def fuse(maps: HeightMaps, out_dsm: str, fusion: FusionSettings, ctx: RunContext, progress: Progress,
-         out_points: Optional[str] = None) -> FusedDSM:
-    """The DSM of the height maps into ``out_dsm`` (and their points into ``out_points``, LAS):
+         out_points: Optional[str] = None, out_quality: Optional[str] = None) -> FusedDSM:
+    """The DSM of the height maps into ``out_dsm`` (their points into ``out_points``, LAS or LAZ,
+    the quality layers into the folder ``out_quality``):
     the median, the consistency filter (the uncertainty rescue where every map has a σ), points in
     the DSM's CRS (``fusion.crs``, default the UTM zone of the scene centre) and the rasterization
     at ``fusion.resolution`` (default :data:`..fusion.settings.RESOLUTION_GSD` GSDs), block by
@@ -282,12 +284,15 @@ def fuse(maps: HeightMaps, out_dsm: str, fusion: FusionSettings, ctx: RunContext
     out_crs, res = dsm_grid(maps, fusion)
     bounds = maps.extent.bounds_in(out_crs) if maps.extent is not None else None
     fused = fuse_rasters(maps.maps, out_dsm, res, out_crs, min_confidence, os.path.join(ctx.work_path, "fusion"),
-                         fusion, out_points, ctx.settings.max_memory_gb, progress, client=ctx.client, bounds=bounds)
+                         fusion, out_points, ctx.settings.max_memory_gb, progress, client=ctx.client, bounds=bounds,
+                         out_quality=out_quality)
     for record, kept, saved in zip(s.views, fused.consistent, fused.rescued):
         record.consistent, record.rescued = kept, saved
     s.min_confidence, s.points, s.crs, s.resolution_m = min_confidence, fused.points, out_crs.to_string(), res
     s.aggregation, s.median_size, s.uncertainty_rescue = fusion.aggregation, fused.median, fused.uncertainty_rescue
     s.dsm, s.dsm_size, s.dsm_valid_cells = out_dsm, [fused.grid.cols, fused.grid.rows], fused.valid_cells
+    s.dsm_filled_cells, s.vertical_datum, s.quality = fused.filled_cells, fusion.vertical_datum, fused.quality
+    s.crs_name, s.point_cloud = _crs_name(fused.crs_wkt), out_points
     _add_fusion_time(s, t0)
     return fused
 
@@ -308,7 +313,14 @@ def maps_on_map(maps: HeightMaps, folder: str, fusion: FusionSettings, ctx: RunC
 def dsm_grid(maps: HeightMaps, fusion: FusionSettings):
     """(pyproj CRS, cell in metres) of the DSM of ``maps``: ``fusion.crs`` or the UTM zone of the
     reference's centre, ``fusion.resolution`` or :data:`..fusion.settings.RESOLUTION_GSD` GSDs."""
-    return output_crs(fusion.crs, maps.maps[0].view, maps.heights), fusion.cell(maps.gsd)
+    crs = horizontal_part(output_crs(fusion.crs, maps.maps[0].view, maps.heights), fusion.vertical_datum)
+    return crs, fusion.cell(maps.gsd)
+
+
+def _crs_name(wkt: str) -> Optional[str]:
+    from pyproj import CRS
+
+    return CRS.from_wkt(wkt).name if wkt else None
 
 
 def _add_fusion_time(summary: RunSummary, t0: float) -> None:

@@ -49,7 +49,9 @@ class RunSummary:
     ``adaptation``, ``tile_size`` (rows, cols), ``scheduler``, ``height_maps``, ``confidences``,
     ``sigmas``, ``height_maps_ortho``. The fusion (:func:`.stages.fuse`): ``points``, ``crs``,
     ``resolution_m``, ``aggregation``, ``median_size``, ``uncertainty_rescue``, ``dsm``,
-    ``dsm_size`` (cols, rows), ``dsm_valid_cells`` (share 0–1). ``timings_s``: seconds per stage.
+    ``dsm_size`` (cols, rows), ``dsm_valid_cells`` (share 0–1), ``dsm_filled_cells`` (share
+    filled by FILL_HOLES), ``vertical_datum``, ``crs_name`` (the products' CRS, vertical part
+    included), ``point_cloud``, ``quality`` ({layer: path}). ``timings_s``: seconds per stage.
     """
 
     views: list[ViewRecord] = dataclasses.field(default_factory=list)
@@ -80,6 +82,11 @@ class RunSummary:
     dsm: Optional[str] = None
     dsm_size: Optional[list[int]] = None
     dsm_valid_cells: Optional[float] = None
+    dsm_filled_cells: Optional[float] = None
+    vertical_datum: Optional[str] = None
+    crs_name: Optional[str] = None
+    point_cloud: Optional[str] = None
+    quality: Optional[dict] = None
     timings_s: dict[str, float] = dataclasses.field(default_factory=dict)
 
     def record_views(self, views, windows: bool = False) -> None:
