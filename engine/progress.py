@@ -59,3 +59,43 @@ class Progress:
         """Raise ``InterruptedError(what)`` when the user has canceled."""
         if self.canceled():
             raise InterruptedError(what)
+
+
+def time_left(seconds_done: float, done: int, total: int) -> str:
+    """ "about 12 min left" from ``done`` of ``total`` equal items taking ``seconds_done`` so far
+    ("" before the first is done)."""
+    if done <= 0 or total <= done:
+        return ""
+    left = seconds_done / done * (total - done)
+    if left < 90:
+        return f"about {max(1, round(left))} s left"
+    if left < 5400:
+        return f"about {round(left / 60)} min left"
+    return f"about {left / 3600:.1f} h left"
+
+
+class RunLog:
+    """A run's log: every new message reported through :meth:`progress` with the seconds since
+    the start and the share done, forwarded to ``progress`` (the caller's)."""
+
+    def __init__(self, progress: Progress) -> None:
+        import time
+
+        self._clock = time.perf_counter
+        self.t0 = self._clock()
+        self._outer = progress
+        self._last: Optional[str] = None
+        self.lines: list[str] = []
+
+    def report(self, fraction: float, message: str) -> None:
+        if message and message != self._last:
+            self.lines.append(f"{self._clock() - self.t0:9.1f} s {100 * fraction:5.1f} %  {message}")
+            self._last = message
+        self._outer(fraction, message)
+
+    def progress(self) -> Progress:
+        """The :class:`Progress` a run reports through (cancellation the caller's)."""
+        return Progress(self.report, self._outer.canceled)
+
+    def text(self) -> str:
+        return "\n".join(self.lines) + "\n"

@@ -30,6 +30,8 @@ class View:
     height: int
     zenith: float = 0.0
     band: int = 1
+    #: the viewing azimuth at the scene centre (degrees clockwise from north), set with the zenith
+    azimuth: float = 0.0
     mask: Optional[str] = None
     col0: int = 0
     row0: int = 0
@@ -241,18 +243,26 @@ def dem_heights(views: Sequence[View], dem, heights: tuple[float, float], given,
 
 def prepare_run(paths: Sequence[str], reference: Optional[str] = None,
                 heights: Optional[tuple[float, float]] = None, band: int = 1,
-                masks: Optional[Sequence[Optional[str]]] = None, extent=None, dem=None) -> PreparedViews:
+                masks: Optional[Sequence[Optional[str]]] = None, extent=None, dem=None,
+                heights_datum: str = "ellipsoid") -> PreparedViews:
     """Views ordered reference first (the most nadir by default) and the height range, each
     view matched on ``band`` with its mask of ``masks`` (in ``paths``' order; :func:`load_views`);
     with ``dem`` (:class:`.dem.InitialDEM`) the range is the DEM's over the area with its margin
     (:func:`dem_heights`; a bound given in ``heights`` stays); with ``extent``
     (:class:`.extent.Extent`) each view cut to the window the extent reaches over the range
-    (:func:`.extent.windowed`).
+    (:func:`.extent.windowed`). ``heights_datum``: the vertical datum of ``heights``
+    (:data:`.vertical.VERTICAL_DATUMS`); geoid heights become ellipsoidal ones valid over the
+    views' footprints (:func:`.vertical.range_to_ellipsoidal`).
 
     Raises :class:`PipelineError` when views do not overlap on the ground, the extent misses one
     or the DEM does not cover the area.
     """
     views = load_views(paths, band, masks)
+    if heights is not None and heights_datum != "ellipsoid":
+        from .vertical import range_to_ellipsoidal
+
+        rings = np.concatenate([v.rpc.footprint(v.rpc.height_off, points_per_edge=4) for v in views])
+        heights = range_to_ellipsoidal(tuple(heights), rings[:, 0], rings[:, 1], heights_datum)
     lo, hi = height_range(views, heights)
     loaded = None
     if dem is not None:
@@ -265,8 +275,8 @@ def prepare_run(paths: Sequence[str], reference: Optional[str] = None,
     mid = 0.5 * (lo + hi)
     centre = common_footprint(views, mid).Centroid()
     for v in views:
-        zen, _ = v.rpc.incidence_angles(centre.GetX(), centre.GetY(), mid)
-        v.zenith = float(zen)
+        zen, az = v.rpc.incidence_angles(centre.GetX(), centre.GetY(), mid)
+        v.zenith, v.azimuth = float(zen), float(az)
     check_stereo_base(views, centre.GetX(), centre.GetY(), mid)
     if reference is not None:
         ref = [v for v in views if v.path == str(reference)]

@@ -128,7 +128,8 @@ def test_quality_layers_count_the_points_and_mark_the_filled_cells(scene, tmp_pa
     import laspy
 
     (tmp_path / "a").mkdir(), (tmp_path / "b").mkdir()
-    plain = _fuse(scene, tmp_path / "a", out_points=str(tmp_path / "a" / "p.las"), out_quality=str(tmp_path / "a" / "q"))
+    plain = _fuse(scene, tmp_path / "a", out_points=str(tmp_path / "a" / "p.las"),
+                  out_quality=str(tmp_path / "a" / "q"))
     filled = _fuse(scene, tmp_path / "b", fill=3, out_quality=str(tmp_path / "b" / "q"))
     q = {k: _read(p) for k, p in plain.quality.items()}
     points, spread, views = q["points"][0], q["spread"][0], q["views"][0]
@@ -160,3 +161,25 @@ def test_quality_layers_count_the_points_and_mark_the_filled_cells(scene, tmp_pa
     np.testing.assert_array_equal(mask == 1, np.isfinite(b) & ~np.isfinite(a))
     assert 0 < filled.filled_cells == pytest.approx((mask == 1).mean())
     assert np.all(_read(plain.quality["filled"])[0] == 0)
+
+
+def test_a_fusion_run_writes_its_summary_report_and_log(scene, tmp_path):
+    """fuse_height_maps through the pipeline: the JSON summary and the HTML report (offline: no
+    link out, pictures embedded) where asked, the log beside the report."""
+    from tcsatmvs.engine.pipeline import Outputs, fuse_height_maps
+
+    _, maps = scene
+    out = Outputs(points=str(tmp_path / "p.laz"), quality=str(tmp_path / "q"), summary=str(tmp_path / "run.json"),
+                  report=str(tmp_path / "run.html"))
+    s = fuse_height_maps(maps, str(tmp_path / "dsm.tif"), fusion=FusionSettings(vertical_datum="egm96"), outputs=out,
+                         command="qgis_process run tcsatmvs:fuseheightmaps -- ...")
+    doc = json.loads((tmp_path / "run.json").read_text())
+    assert doc["vertical_datum"] == "egm96" and "EGM96" in doc["crs_name"] and doc["point_cloud"].endswith("p.laz")
+    assert set(doc["quality"]) == {"points", "spread", "views", "filled"} and doc["peak_memory_mb"]["process"] > 50
+    assert not (tmp_path / "dsm.json").exists()
+    page = (tmp_path / "run.html").read_text()
+    assert page.count("data:image/png;base64,") >= 3 and "http://" not in page and "https://" not in page
+    assert "qgis_process run tcsatmvs:fuseheightmaps" in page and "EGM96" in page
+    log = (tmp_path / "run.log").read_text()
+    assert "consistency filter" in log and log.strip().endswith("done")
+    assert s.dsm_filled_cells == 0.0

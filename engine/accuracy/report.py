@@ -5,9 +5,7 @@ the report can be written inside QGIS without touching its GUI backend.
 """
 from __future__ import annotations
 
-import base64
 import html
-import io
 import json
 from typing import Callable, Optional
 
@@ -16,6 +14,9 @@ import numpy as np
 from ..atomic import atomic_write_text
 from ..geotiff import write_geotiff
 from .evaluate import Evaluation
+from .figures import hillshade as _hillshade
+from .figures import png as _png
+from .figures import thin as _thin
 
 LABELS = {
     "mae": ("MAE", "m"), "rmse": ("RMSE", "m"), "within_2_5m": ("< 2.5 m", "%"),
@@ -50,29 +51,6 @@ def _fmt(key: str, value) -> str:
     if unit == "":
         return f"{int(value):,}"
     return f"{value:.3f}"
-
-
-def _png(fig) -> str:
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-
-    FigureCanvasAgg(fig)
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=100, bbox_inches="tight")
-    return "data:image/png;base64," + base64.b64encode(buf.getvalue()).decode("ascii")
-
-
-def _thin(a: np.ndarray, size: int = 900) -> np.ndarray:
-    step = max(1, int(np.ceil(max(a.shape) / size)))
-    return a[::step, ::step]
-
-
-def _hillshade(z: np.ndarray, cell: float) -> np.ndarray:
-    dz_dr, dz_dc = np.gradient(np.nan_to_num(z, nan=float(np.nanmedian(z))), cell)
-    slope = np.arctan(np.hypot(dz_dc, dz_dr))
-    aspect = np.arctan2(-dz_dc, dz_dr)
-    az, alt = np.radians(360.0 - 315.0 + 90.0), np.radians(45.0)
-    shade = np.sin(alt) * np.cos(slope) + np.cos(alt) * np.sin(slope) * np.cos(az - aspect)
-    return np.where(np.isfinite(z), np.clip(shade, 0, 1), np.nan)
 
 
 def _plots(ev: Evaluation) -> dict:

@@ -15,6 +15,7 @@ from typing import Callable, Optional, Sequence
 from ..atomic import atomic_folder
 from ..errors import PipelineError
 from ..progress import Progress
+from ..vertical import to_ellipsoidal
 from ..views import height_range, prepare_run
 from .adjustment import MODELS, GroundControlPoint
 from .correction import write_vrt
@@ -24,10 +25,12 @@ from .orient import orient_views
 GCP_KEYS = ("lon", "lat", "height", "image", "col", "row")
 
 
-def _control_points(records: Sequence[dict], views, names: Sequence[str]) -> list[GroundControlPoint]:
+def _control_points(records: Sequence[dict], views, names: Sequence[str],
+                    heights_datum: str = "ellipsoid") -> list[GroundControlPoint]:
     """GroundControlPoints of ``records`` (:data:`GCP_KEYS`, ``name`` optional); the image named
     by file name without folder, as among ``names``; each point inside its image (or the window
-    of it that an extent cut: the point then moves into the window's pixels)."""
+    of it that an extent cut: the point then moves into the window's pixels); heights in
+    ``heights_datum``, made ellipsoidal (:func:`..vertical.to_ellipsoidal`)."""
     out = []
     for k, g in enumerate(records):
         label = g.get("name") or f"GCP {k + 1}"
@@ -44,7 +47,8 @@ def _control_points(records: Sequence[dict], views, names: Sequence[str]) -> lis
                      f"{view.row0}))" if view.col0 or view.row0 else f"{view.width} x {view.height} px")
             raise PipelineError(f"{label}: ({float(g['col']):g}, {float(g['row']):g}) lies outside {g['image']} "
                                 f"({where}, RPC pixel convention)")
-        out.append(GroundControlPoint(float(g["lon"]), float(g["lat"]), float(g["height"]), v, col, row, label))
+        h = float(to_ellipsoidal(float(g["height"]), float(g["lon"]), float(g["lat"]), heights_datum))
+        out.append(GroundControlPoint(float(g["lon"]), float(g["lat"]), h, v, col, row, label))
     return out
 
 
@@ -52,17 +56,19 @@ def adjust_rpc_files(paths: Sequence[str], out_folder: str, model: str = "shift"
                      gcps: Sequence[dict] = (), height_range_m: Optional[tuple] = None,
                      progress: Optional[Callable[[float, str], None]] = None,
                      is_canceled: Optional[Callable[[], bool]] = None, datum: str = "reference",
-                     band: int = 1, extent=None, dem=None) -> dict:
+                     band: int = 1, extent=None, dem=None, heights_datum: str = "ellipsoid") -> dict:
     """Orient the views ``paths`` and write ``<name>.vrt`` per view and ``adjustment.json`` into
     ``out_folder`` (new or empty); returns the report.
 
     Args:
         model: "shift" (2 parameters a view) or "affine" (6).
         reference: the view held fixed without control points (default the most nadir).
-        gcps: control points, dicts with ``lon``, ``lat`` (degrees), ``height`` (m, ellipsoidal),
+        gcps: control points, dicts with ``lon``, ``lat`` (degrees), ``height`` (m, in ``heights_datum``),
             ``image`` (the view's file name without folder), ``col``, ``row`` (pixels, RPC
             convention) and optionally ``name``; with them the orientation is absolute.
         height_range_m: (min, max) metres for the tie points' search; default the RPCs'.
+        heights_datum: the vertical datum of the control points' heights and ``height_range_m``
+            ("ellipsoid", "egm96", "egm2008").
         band: the band the tie points are matched on (1-based; 0 = each view's mean).
         extent: an area of interest (:class:`..extent.Extent`): the tie points are sought only in
             the window of each view it reaches; the corrections, estimated there, are written
@@ -82,12 +88,13 @@ def adjust_rpc_files(paths: Sequence[str], out_folder: str, model: str = "shift"
     out_folder = os.path.abspath(out_folder)
     if os.path.isdir(out_folder) and os.listdir(out_folder):
         raise PipelineError(f"{out_folder}: the output folder exists and is not empty")
-    prepared = prepare_run(list(paths), reference, height_range_m, band, extent=extent, dem=dem)
+    prepared = prepare_run(list(paths), reference, height_range_m, band, extent=extent, dem=dem,
+                           heights_datum=heights_datum)
     ordered, heights = prepared.views, prepared.heights
     by_path = {v.path: v for v in ordered}
     views = [by_path[str(p)] for p in paths]                      # the order given
     ref = [str(p) for p in paths].index(ordered[0].path)
-    points = _control_points(gcps, views, names)
+    points = _control_points(gcps, views, names, heights_datum)
     if points:  # search the heights the control points span too
         heights = height_range(views, (min(heights[0], min(g.height for g in points) - 50.0),
                                        max(heights[1], max(g.height for g in points) + 50.0)))

@@ -26,6 +26,7 @@ from ..geotiff import blocks, geotiff_writer, open_dataset
 from ..progress import Progress
 from ..rpc import RPCModel
 from ..rpc.geodesy import ground_sampling_distance, utm_epsg
+from ..vertical import check_vertical_datum, to_ellipsoidal
 from .surface import Surface
 from .visibility import hidden, sight_directions
 
@@ -37,8 +38,11 @@ class OrthoSettings:
     """How an orthoimage is made.
 
     Attributes:
-        height: the constant surface height (m above the ellipsoid) without a DSM; None: the RPC's
-            HEIGHT_OFF.
+        height: the constant surface height (m, in ``height_datum``) without a DSM; None: the
+            RPC's HEIGHT_OFF (ellipsoidal).
+        height_datum: the vertical datum of ``height`` ("ellipsoid", "egm96", "egm2008"): a
+            geoid height is made ellipsoidal with the undulation at the view's centre (it varies
+            by well under a metre over a view).
         resolution: the cell (metres); None: the view's GSD at the scene's height (to the cm).
         crs: the output CRS (EPSG code, "EPSG:…", WKT); None: the DSM's if projected, else the UTM zone.
         resampling: "bilinear", "cubic" (spline) or "nearest".
@@ -55,8 +59,10 @@ class OrthoSettings:
     true_ortho: bool = True
     max_memory_gb: float = 2.0
     extent: Optional[Extent] = None
+    height_datum: str = "ellipsoid"
 
     def __post_init__(self) -> None:
+        check_vertical_datum(self.height_datum)
         if self.resampling not in RESAMPLINGS:
             raise PipelineError(f"resampling must be one of {', '.join(RESAMPLINGS)}; got {self.resampling!r}")
         if self.resolution is not None and not self.resolution > 0:
@@ -160,6 +166,9 @@ def orthorectify(image: str, out: str, dsm: Optional[str] = None, settings: Orth
     if rpc is None:
         rpc = RPCModel.from_file(image)
     width, height_px, bands = ds.RasterXSize, ds.RasterYSize, ds.RasterCount
+    if height is not None and not dsm and settings.height_datum != "ellipsoid":
+        lon_c, lat_c = rpc.localize((width - 1) / 2, (height_px - 1) / 2, float(height))
+        height = float(to_ellipsoidal(height, lon_c, lat_c, settings.height_datum))
     surface = Surface(dsm, rpc.height_off if height is None and not dsm else height)
     mid = 0.5 * sum(surface.range)
     lon_c, lat_c = rpc.localize((width - 1) / 2, (height_px - 1) / 2, mid)

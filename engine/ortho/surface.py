@@ -1,8 +1,10 @@
 """The surface under points on the map: a DSM raster sampled bilinearly, or one constant height.
 
-A DSM's cell (r, c) holds the height at its centre (GDAL geotransform, north up or not);
-heights are metres above the WGS84 ellipsoid, as the RPCs take them. Points outside the DSM or
-next to one of its nodata cells get NaN: nothing is extrapolated.
+A DSM's cell (r, c) holds the height at its centre (GDAL geotransform, north up or not).
+The heights given out are metres above the WGS84 ellipsoid, as the RPCs take them: a DSM whose
+CRS says it holds geoid heights (a compound CRS with EGM96 or EGM2008 heights, as this plugin
+writes with a vertical datum) has the geoid's undulation added (:mod:`..vertical`). Points
+outside the DSM or next to one of its nodata cells get NaN: nothing is extrapolated.
 """
 from __future__ import annotations
 
@@ -12,7 +14,9 @@ import numpy as np
 from scipy import ndimage
 
 from ..errors import PipelineError
+from ..geoid import geoid_of_crs
 from ..geotiff import open_dataset
+from ..vertical import UndulationGrid, horizontal_part
 
 
 class Surface:
@@ -33,9 +37,14 @@ class Surface:
         if not wkt:
             raise PipelineError(f"DSM {dsm}: it has no CRS (a DSM must say in which CRS its cells lie)")
         try:
-            self.crs = CRS.from_wkt(wkt)
+            crs = CRS.from_wkt(wkt)
         except Exception as exc:  # pyproj.exceptions.CRSError
             raise PipelineError(f"DSM {dsm}: its CRS is unknown to PROJ ({exc})") from None
+        try:
+            self.datum = geoid_of_crs(crs) or "ellipsoid"
+        except PipelineError as exc:
+            raise PipelineError(f"DSM {dsm}: {exc}") from None
+        self.crs = horizontal_part(crs, self.datum)
         if self.crs.geodetic_crs is None:  # a local or engineering CRS: no datum ties it to the Earth
             raise PipelineError(f"DSM {dsm}: its CRS {self.crs.name!r} has no datum, so its cells cannot "
                                 "be placed on the Earth (assign the DSM its real CRS)")
@@ -47,6 +56,10 @@ class Surface:
         band = ds.GetRasterBand(1)
         self.nodata = band.GetNoDataValue()
         lo, hi = band.ComputeRasterMinMax(False)  # exact: every cell is read once, block by block
+        self.undulation = None
+        if self.datum != "ellipsoid":
+            self.undulation = UndulationGrid(self.bounds(), self.crs, self.datum)
+            lo, hi = lo + float(self.undulation.n.min()), hi + float(self.undulation.n.max())
         self.range = (float(lo), float(hi))
 
     def bounds(self) -> tuple[float, float, float, float]:
@@ -76,6 +89,8 @@ class Surface:
         out[ok] = ndimage.map_coordinates(win, [np.clip(row[ok], 0, self.height - 1) - r0,
                                                 np.clip(col[ok], 0, self.width - 1) - c0],
                                           order=1, mode="nearest")
+        if self.undulation is not None:
+            out[ok] += self.undulation(x[ok], y[ok])
         return out
 
     def read(self, r0: int, r1: int, c0: int, c1: int) -> np.ndarray:

@@ -20,10 +20,11 @@ import contextlib
 import multiprocessing
 import os
 import sys
+import time
 from typing import Iterator, Optional, Sequence
 
 from ..errors import PipelineError
-from ..progress import Progress
+from ..progress import Progress, time_left
 from ..requirements import python_executable, require
 from .matchers import MatcherSpec
 from .tile_tasks import TileTask, WorkFolder, run_tile_task
@@ -95,11 +96,14 @@ def run_on_cluster(client, tasks: Sequence[TileTask], spec: MatcherSpec, work: W
     futures = [client.submit(run_tile_task, t, spec, work.path, pure=False,
                              key=f"tcsatmvs-tile-{work.key[:12]}-v{t.view_index}-t{t.tile_index}")
                for t in tasks]
+    t0 = time.perf_counter()
     try:
         for n, future in enumerate(as_completed(futures), start=1):
             future.result()  # re-raises a worker's error
             progress.check()
-            progress((done + n) / total, f"{done + n} of {total} tiles matched on the cluster")
+            left = time_left(time.perf_counter() - t0, n, len(futures))
+            progress((done + n) / total, f"{done + n} of {total} tiles matched on the cluster"
+                                         f"{', ' + left if left else ''}")
         progress.check()
     except BaseException:
         client.cancel(futures)

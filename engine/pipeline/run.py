@@ -22,9 +22,10 @@ from typing import Optional, Sequence, Union
 from ..atomic import atomic_write_text
 from ..fusion.fuse_maps import write_height_maps
 from ..geotiff import gdal_cache_limit
-from ..progress import Progress, ReportFn
+from ..progress import Progress, ReportFn, RunLog
 from .cluster import open_client, parse_scheduler
 from .preflight import preflight
+from .run_report import write_run_report
 from .saved_maps import SUMMARY_NAME, read_height_maps
 from .settings import FusionSettings, MatcherSettings, OrientationSettings, Outputs, RunSettings
 from .stages import RunContext, estimate, fuse, maps_on_map, orient_and_choose, save_adapted
@@ -54,12 +55,40 @@ def _running(run: RunSettings, work_path: str):
         WorkFolder(work_path).remove()
 
 
+def summary_path(out_dsm: str, outputs: Outputs) -> str:
+    """Where a DSM run's JSON summary goes: ``outputs.summary``, else ``<DSM stem>.json`` beside it."""
+    return outputs.summary or os.path.splitext(out_dsm)[0] + ".json"
+
+
+def report_path(out_dsm: str, outputs: Outputs) -> str:
+    """Where a DSM run's HTML report goes: ``outputs.report``, else ``<DSM stem>_report.html``."""
+    return outputs.report or os.path.splitext(out_dsm)[0] + "_report.html"
+
+
+def _finish(summary: RunSummary, out_dsm: str, outputs: Outputs, log: RunLog, command: Optional[str]) -> None:
+    """The summary (with the peak memory) and the report with its log, each atomically."""
+    summary.peak_memory_mb = peak_memory_mb()
+    atomic_write_text(summary_path(out_dsm, outputs), summary.to_json())
+    write_run_report(summary, report_path(out_dsm, outputs), command, log.text())
+
+
+def peak_memory_mb() -> dict:
+    """{"process": the largest resident memory of this process (MB), "workers": of its finished
+    child processes, where any}."""
+    import resource
+
+    own = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024  # kB on Linux
+    children = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
+    return {"process": round(own, 1), **({"workers": round(children, 1)} if children else {})}
+
+
 def reconstruct_dsm(views: Sequence[str], out_dsm: str, matcher: MatcherSettings = MatcherSettings(),
                     fusion: FusionSettings = FusionSettings(), orientation: OrientationSettings = OrientationSettings(),
                     run: RunSettings = RunSettings(), outputs: Outputs = Outputs(),
-                    progress: ProgressLike = None) -> RunSummary:
+                    progress: ProgressLike = None, command: Optional[str] = None) -> RunSummary:
     """Reconstruct a DSM from two or more views with RPCs and write it to ``out_dsm`` (GeoTIFF,
-    tiled, DEFLATE, nodata −9999, overviews), its summary beside it (``.json``).
+    tiled, DEFLATE, nodata −9999, overviews), its summary (``.json``) and its HTML report with
+    the run's log beside it (:func:`summary_path`, :func:`report_path`).
 
     Args:
         views: image paths (each with an RPC GDAL can read, or a sidecar beside it).
@@ -71,12 +100,15 @@ def reconstruct_dsm(views: Sequence[str], out_dsm: str, matcher: MatcherSettings
         run: memory bound, scheduler, work folder.
         outputs: the optional products (points, height maps, height maps on the map, adapted weights).
         progress: a :class:`..progress.Progress` or a ``progress(fraction, message)`` callback.
+        command: the command that reproduces the run (a ``qgis_process`` line), for the report.
     Returns:
         the run's :class:`.summary.RunSummary` (views, reference, height range, matcher, points,
         completeness, timings).
     """
-    progress = Progress.of(progress)
-    preflight([("DSM", out_dsm), ("point cloud", outputs.points), ("adapted model", outputs.adapted_model)],
+    log = RunLog(Progress.of(progress))
+    progress = log.progress()
+    preflight([("DSM", out_dsm), ("point cloud", outputs.points), ("adapted model", outputs.adapted_model),
+               ("summary", outputs.summary), ("report", outputs.report)],
               [("height maps folder", outputs.height_maps), ("work folder", run.work_folder),
                ("height maps on the map folder", outputs.height_maps_ortho), ("quality folder", outputs.quality)])
     work_path = run.work_folder or default_work_folder(out_dsm)
@@ -92,8 +124,8 @@ def reconstruct_dsm(views: Sequence[str], out_dsm: str, matcher: MatcherSettings
         if outputs.height_maps_ortho:
             maps_on_map(maps, outputs.height_maps_ortho, fusion, ctx, progress.sub(0.97, 0.99))
         save_adapted(m, ctx.summary.adaptation, oriented)
-        atomic_write_text(os.path.splitext(out_dsm)[0] + ".json", ctx.summary.to_json())
-    progress(1.0, "done")
+        progress(1.0, "done")
+        _finish(ctx.summary, out_dsm, outputs, log, command)
     return ctx.summary
 
 
@@ -125,7 +157,7 @@ def estimate_height_maps(views: Sequence[str], out_folder: str, matcher: Matcher
 def fuse_height_maps(height_maps: Sequence[str], out_dsm: str, confidences: Optional[Sequence[str]] = None,
                      sigmas: Optional[Sequence[str]] = None, fusion: FusionSettings = FusionSettings(),
                      run: RunSettings = RunSettings(), outputs: Outputs = Outputs(),
-                     progress: ProgressLike = None) -> RunSummary:
+                     progress: ProgressLike = None, command: Optional[str] = None) -> RunSummary:
     """A DSM from per-view height rasters (each with its RPC), as :func:`reconstruct_dsm` fuses
     its own; confidences optional (then all 1); σ rasters (m, the network's) optional: with them the
     consistency filter is the uncertainty-aware one.
@@ -138,8 +170,10 @@ def fuse_height_maps(height_maps: Sequence[str], out_dsm: str, confidences: Opti
     ``run.max_memory_gb``
     (the consistency blocks on ``run.scheduler``'s cluster where one is given); the intermediates
     are kept in ``run.work_folder`` (default a folder beside ``out_dsm``, removed at the end)."""
-    progress = Progress.of(progress)
-    preflight([("DSM", out_dsm), ("point cloud", outputs.points)],
+    log = RunLog(Progress.of(progress))
+    progress = log.progress()
+    preflight([("DSM", out_dsm), ("point cloud", outputs.points), ("summary", outputs.summary),
+               ("report", outputs.report)],
               [("work folder", run.work_folder), ("quality folder", outputs.quality)], torch=False)
     maps = read_height_maps(height_maps, confidences, sigmas, fusion.min_confidence, progress)
     work_path = run.work_folder or default_work_folder(out_dsm)
@@ -148,13 +182,14 @@ def fuse_height_maps(height_maps: Sequence[str], out_dsm: str, confidences: Opti
             ctx.summary.height_maps = list(height_maps)
             ctx.summary.views = [ViewRecord(m.height, size=[m.view.width, m.view.height]) for m in maps.maps]
             fuse(maps, out_dsm, fusion, ctx, progress, outputs.points, outputs.quality)
-            atomic_write_text(os.path.splitext(out_dsm)[0] + ".json", ctx.summary.to_json())
+            progress(1.0, "done")
+            _finish(ctx.summary, out_dsm, outputs, log, command)
     except BaseException:  # a fusion has no tiles to resume from: its intermediates go whatever happens
         if not run.work_folder:
             shutil.rmtree(work_path, ignore_errors=True)
         raise
-    progress(1.0, "done")
     return ctx.summary
 
 
-__all__ = ["reconstruct_dsm", "estimate_height_maps", "fuse_height_maps", "default_work_folder"]
+__all__ = ["reconstruct_dsm", "estimate_height_maps", "fuse_height_maps", "default_work_folder", "summary_path",
+           "report_path"]

@@ -20,6 +20,7 @@ from ..fusion.settings import FusionSettings, whole_number
 from ..matching import GCCCParams
 from ..network.settings import NetworkSettings
 from ..orientation.adjustment import DATUMS, MODELS
+from ..vertical import check_vertical_datum
 from ..views import check_band
 
 __all__ = ["MatcherSettings", "NetworkSettings", "OrientationSettings", "FusionSettings", "RunSettings",
@@ -70,8 +71,10 @@ class OrientationSettings:
             errors of like size, 1/√n as far off from the ground on average as one view held fixed).
         reference: the path of the view whose geometry leads (None = the most nadir); every view
             serves as reference in turn for the height maps.
-        height_range: (min, max) metres above the ellipsoid, either may be None (then the RPCs'
+        height_range: (min, max) metres in ``heights_datum``, either may be None (then the RPCs'
             intersection); None = both from the RPCs.
+        heights_datum: the vertical datum of ``height_range`` (and of control points' heights):
+            "ellipsoid" (WGS84), "egm96" or "egm2008" (geoid heights, converted through PROJ).
         band: the band of every view that is matched (tie points and heights), 1-based; 0 = the
             mean of a view's bands.
         masks: one raster per view, in the views' order, in the view's geometry (non-zero = do
@@ -95,8 +98,10 @@ class OrientationSettings:
     masks: Optional[tuple[Optional[str], ...]] = None
     extent: Optional[Extent] = None
     initial_dem: Optional[InitialDEM] = None
+    heights_datum: str = "ellipsoid"
 
     def __post_init__(self) -> None:
+        check_vertical_datum(self.heights_datum)
         if self.initial_dem is not None and not isinstance(self.initial_dem, InitialDEM):
             raise PipelineError(f"initial_dem must be an InitialDEM (path, heights, margin_m), "
                                 f"got {self.initial_dem!r}")
@@ -147,6 +152,9 @@ class Outputs:
     Attributes:
         points: a point cloud of the fused points: LAS (".las") or LAZ (".laz"), with colours,
             view index and σ (:mod:`..fusion.las`).
+        summary: the run's JSON summary (None = ``<DSM stem>.json`` beside the DSM).
+        report: the run's HTML report (:mod:`.run_report`; None = ``<DSM stem>_report.html``
+            beside the DSM), its log beside it (``.log``).
         quality: a folder for the DSM's quality layers on its grid (``<DSM stem>_points.tif``,
             ``_spread.tif``, ``_views.tif``, ``_filled.tif``: :mod:`..fusion.quality`).
         height_maps: a folder for each view's height, confidence, σ (the network's) and fused rasters
@@ -159,6 +167,8 @@ class Outputs:
 
     points: Optional[str] = None
     quality: Optional[str] = None
+    summary: Optional[str] = None
+    report: Optional[str] = None
     height_maps: Optional[str] = None
     height_maps_ortho: Optional[str] = None
     adapted_model: Optional[str] = None

@@ -104,7 +104,7 @@ def orient(views: Sequence[str], settings: OrientationSettings, ctx: RunContext,
     t0 = time.perf_counter()
     prepared = prepare_run(views, settings.reference, settings.height_range, settings.band,
                            list(settings.masks) if settings.masks is not None else None, settings.extent,
-                           settings.initial_dem)
+                           settings.initial_dem, settings.heights_datum)
     ordered, heights = prepared.views, prepared.heights
     gsd = ground_sampling_distance(ordered[0], ordered[0].rpc.height_off)
     s = ctx.summary
@@ -127,7 +127,7 @@ def orient(views: Sequence[str], settings: OrientationSettings, ctx: RunContext,
     if settings.adjust != "none":
         o = orient_views(ordered, heights, settings.adjust, 0, progress=progress, datum=settings.datum)
         ordered, s.orientation = o.views, o.summary()
-    s.record_views(ordered, windows=settings.extent is not None)
+    s.record_views(ordered, windows=settings.extent is not None, height=0.5 * (heights[0] + heights[1]))
     record_times(s, acquired, progress)
     s.timings_s["orientation"] = time.perf_counter() - t1
     return OrientedViews(list(ordered), heights, gsd, settings.extent, prepared.dem)
@@ -158,7 +158,8 @@ def orient_and_choose(views: Sequence[str], orientation: OrientationSettings, se
     matcher = None if is_auto(settings.method) else choose_matcher(settings)
     oriented = orient(views, orientation, ctx, progress)
     matcher = matcher or choose_matcher(settings, oriented.gsd)
-    progress(0.0, matcher_message(matcher, settings, oriented.gsd))
+    ctx.summary.method_reason = matcher_message(matcher, settings, oriented.gsd)
+    progress(0.0, ctx.summary.method_reason)
     return oriented, matcher
 
 

@@ -20,8 +20,10 @@ class ViewRecord:
     """One view in a run: its path, viewing zenith at the scene centre (degrees), size (width,
     height, pixels), the shares (0–1) of its pixels with a height, kept by the consistency
     filter, and kept by the uncertainty rescue alone, and its acquisition time (ISO 8601, UTC)
-    with the metadata item it came from (:mod:`..acquisition`), its mask (a raster path) and,
-    where an extent cut it, the window of the file that ran (col0, row0, width, height, pixels)."""
+    with the metadata item it came from (:mod:`..acquisition`), its mask (a raster path),
+    where an extent cut it, the window of the file that ran (col0, row0, width, height, pixels),
+    its viewing azimuth (degrees from north) and its outline on the ground ([lon, lat] degrees)
+    at the middle of the height range."""
 
     path: str
     zenith_deg: Optional[float] = None
@@ -33,6 +35,8 @@ class ViewRecord:
     acquired_from: Optional[str] = None
     mask: Optional[str] = None
     window: Optional[list[int]] = None
+    azimuth_deg: Optional[float] = None
+    footprint: Optional[list[list[float]]] = None
 
 
 @dataclasses.dataclass
@@ -45,19 +49,22 @@ class RunSummary:
     ranges),
     ``orientation`` (tie points, residuals,
     corrections). The matching (:func:`.stages.estimate`):
-    ``method``, ``method_automatic``, ``reference_gsd_m``, ``device``, ``min_confidence``,
+    ``method``, ``method_automatic``, ``method_reason`` (the line naming the matcher and why),
+    ``reference_gsd_m``, ``device``, ``min_confidence``,
     ``adaptation``, ``tile_size`` (rows, cols), ``scheduler``, ``height_maps``, ``confidences``,
     ``sigmas``, ``height_maps_ortho``. The fusion (:func:`.stages.fuse`): ``points``, ``crs``,
     ``resolution_m``, ``aggregation``, ``median_size``, ``uncertainty_rescue``, ``dsm``,
     ``dsm_size`` (cols, rows), ``dsm_valid_cells`` (share 0–1), ``dsm_filled_cells`` (share
     filled by FILL_HOLES), ``vertical_datum``, ``crs_name`` (the products' CRS, vertical part
-    included), ``point_cloud``, ``quality`` ({layer: path}). ``timings_s``: seconds per stage.
+    included), ``point_cloud``, ``quality`` ({layer: path}). ``timings_s``: seconds per stage;
+    ``peak_memory_mb``: the largest resident memory of the run's process (and of its workers').
     """
 
     views: list[ViewRecord] = dataclasses.field(default_factory=list)
     reference: Optional[str] = None
     method: Optional[str] = None
     method_automatic: Optional[bool] = None
+    method_reason: Optional[str] = None
     reference_gsd_m: Optional[float] = None
     band: Optional[int] = None
     extent: Optional[dict] = None
@@ -88,12 +95,19 @@ class RunSummary:
     point_cloud: Optional[str] = None
     quality: Optional[dict] = None
     timings_s: dict[str, float] = dataclasses.field(default_factory=dict)
+    peak_memory_mb: Optional[dict] = None
 
-    def record_views(self, views, windows: bool = False) -> None:
+    def record_views(self, views, windows: bool = False, height: Optional[float] = None) -> None:
         """One :class:`ViewRecord` per view (:class:`..views.View`, in run order), reference first;
-        ``windows``: with the window of each file that ran."""
+        ``windows``: with the window of each file that ran; ``height`` (m): with its outline there."""
+        def outline(v):
+            if height is None:
+                return None
+            return [[round(float(lon), 6), round(float(lat), 6)] for lon, lat in v.rpc.footprint(height, 4)]
+
         self.views = [ViewRecord(v.path, round(v.zenith, 4), [v.width, v.height], mask=v.mask,
-                                 window=[v.col0, v.row0, v.width, v.height] if windows else None) for v in views]
+                                 window=[v.col0, v.row0, v.width, v.height] if windows else None,
+                                 azimuth_deg=round(v.azimuth, 4), footprint=outline(v)) for v in views]
 
     def to_dict(self) -> dict[str, Any]:
         """The JSON-ready content: every field that applies (not None), views likewise."""

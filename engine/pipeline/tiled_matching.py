@@ -13,10 +13,11 @@ RPC native.
 """
 from __future__ import annotations
 
+import time
 from typing import Optional, Sequence
 
 from ..errors import PipelineError
-from ..progress import Progress
+from ..progress import Progress, time_left
 from ..views import View
 from .matchers import BYTES_PER_TILE_PIXEL, Matcher, MatcherSpec, MatchResult
 from .tile_tasks import WorkFolder, assemble, match_tile, source_window, tile_tasks
@@ -82,10 +83,12 @@ def estimate_all(views: Sequence[View], heights: tuple[float, float], matcher: M
             raise PipelineError("matching on a cluster needs a work folder and a matcher spec")
         run_on_cluster(client, pending, spec, work, progress, done, len(tasks))
     else:
+        t0 = time.perf_counter()
         for n, task in enumerate(pending):
             progress.check()
-            progress((done + n) / len(tasks), f"height map {task.view_index + 1}/{len(views)}, "
-                                              f"tile {task.tile_index + 1}")
+            left = time_left(time.perf_counter() - t0, n, len(pending))
+            progress((done + n) / len(tasks), f"tile {done + n + 1} of {len(tasks)} (height map {task.view_index + 1} "
+                                              f"of {len(views)}){', ' + left if left else ''}")
             arrays = match_tile(task, matcher)
             if work is not None:
                 work.save(task, arrays)
