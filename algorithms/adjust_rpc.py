@@ -21,9 +21,11 @@ from .view_parameters import (
     add_extent_parameter,
     add_initial_dem_parameters,
     add_inputs_parameter,
+    add_vertical_datum_parameter,
     read_extent_parameter,
     read_initial_dem,
     read_inputs_parameter,
+    read_vertical_datum,
 )
 
 MODELS = ("Shift (2 parameters a view)", "Affine (6 parameters a view)")
@@ -64,8 +66,9 @@ class AdjustRpcAlgorithm(BaseAlgorithm):
         self.add(QgsProcessingParameterFeatureSource(
             "GCPS", self.tr("Ground control points (optional)"), [QgsProcessing.TypeVectorPoint],
             optional=True), self.tr(
-            "Points whose geometry is the ground point (any CRS), with the fields height (m, ellipsoidal), "
-            "image (the view's file name), col and row (pixels, RPC convention)."))
+            "Points whose geometry is the ground point (any CRS), with the fields height (m, in the vertical "
+            "datum), image (the view's file name), col and row (pixels, RPC convention)."))
+        add_vertical_datum_parameter(self, self.tr("The control points' heights."))
         add_initial_dem_parameters(self)
         self.add(QgsProcessingParameterFolderDestination("OUTPUT_FOLDER", self.tr("Output folder")), self.tr(
             "A new or empty folder for one VRT per view and adjustment.json."))
@@ -115,7 +118,8 @@ class AdjustRpcAlgorithm(BaseAlgorithm):
             datum=ENGINE_DATUMS[self.parameterAsEnum(parameters, "DATUM", context)],
             is_canceled=feedback.isCanceled, band=self.parameterAsInt(parameters, "BAND", context),
             extent=read_extent_parameter(self, parameters, context, feedback),
-            dem=read_initial_dem(self, parameters, context)),
+            dem=read_initial_dem(self, parameters, context),
+            heights_datum=read_vertical_datum(self, parameters, context)),
             feedback, self.tr("Canceled: nothing was written"))
         if report is None:
             return {}

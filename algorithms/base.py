@@ -137,6 +137,49 @@ class BaseAlgorithm(QgsProcessingAlgorithm):
 
         return Progress(cls.reporter(feedback, percent), feedback.isCanceled)
 
+    def qgis_process_command(self, parameters, context) -> str:
+        """The ``qgis_process`` line that runs this algorithm with ``parameters`` again (files and
+        outputs as resolved paths, enums as numbers, a layer list as repeated KEY=)."""
+        import shlex
+
+        from qgis.core import (
+            QgsProcessingParameterCrs,
+            QgsProcessingParameterFolderDestination,
+            QgsProcessingParameterMultipleLayers,
+            QgsProcessingParameterNumber,
+            QgsProcessingParameterRasterDestination,
+            QgsProcessingParameterRasterLayer,
+        )
+
+        words = ["qgis_process", "run", f"tcsatmvs:{self.name()}", "--"]
+        for p in self.parameterDefinitions():
+            name, value = p.name(), parameters.get(p.name())
+            if value is None or value == "" or value == []:
+                continue
+            if isinstance(p, QgsProcessingParameterMultipleLayers):
+                layers = self.parameterAsLayerList(parameters, name, context)
+                values = [layer.source().split("|")[0] for layer in layers]
+            elif isinstance(p, QgsProcessingParameterRasterDestination):
+                values = [self.parameterAsOutputLayer(parameters, name, context)]
+            elif isinstance(p, QgsProcessingParameterFolderDestination):
+                values = [self.parameterAsString(parameters, name, context)]
+            elif p.isDestination():
+                values = [self.parameterAsFileOutput(parameters, name, context)]
+            elif isinstance(p, QgsProcessingParameterRasterLayer):
+                layer = self.parameterAsRasterLayer(parameters, name, context)
+                values = [layer.source().split("|")[0]] if layer else []
+            elif isinstance(p, QgsProcessingParameterEnum):
+                values = [self.parameterAsEnum(parameters, name, context)]
+            elif isinstance(p, QgsProcessingParameterNumber):
+                values = [self.parameterAsDouble(parameters, name, context)]
+            elif isinstance(p, QgsProcessingParameterCrs):
+                crs = self.parameterAsCrs(parameters, name, context)
+                values = [crs.authid() or crs.toWkt()] if crs.isValid() else []
+            else:
+                values = [self.parameterAsString(parameters, name, context)]
+            words += [f"{name}={shlex.quote(f'{v:g}' if isinstance(v, float) else str(v))}" for v in values]
+        return " ".join(words)
+
     @staticmethod
     def run_engine(call, feedback=None, canceled=None):
         """``call()``, the one engine call of an algorithm: an engine error becomes a

@@ -11,6 +11,7 @@ from .view_parameters import (
     add_height_maps_on_map_output,
     add_memory_parameter,
     add_scaleout_parameters,
+    add_vertical_datum_parameter,
     add_view_parameters,
     check_view_parameters,
     read_height_maps_on_map_output,
@@ -38,6 +39,8 @@ class EstimateHeightMapsAlgorithm(BaseAlgorithm):
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
         add_view_parameters(self, self.tr("Each height map is its view's window, with the RPC cropped to it. "))
         add_adjust_parameter(self)
+        add_vertical_datum_parameter(self, self.tr("Those of the minimum and maximum heights typed here; the "
+                                                   "height maps hold ellipsoidal heights, as their RPCs."))
         add_memory_parameter(self)
         add_adaptation_parameters(self)
         add_scaleout_parameters(self)

@@ -10,15 +10,17 @@ from ..engine.fusion.rasterize import AGGREGATIONS
 from ..engine.fusion.settings import FusionSettings
 from ..engine.pipeline.matchers import DEFAULT_MIN_CONFIDENCE
 from .base import BaseAlgorithm
-from .styles import DsmStyle, style_on_load
+from .styles import DsmStyle, load_outputs, style_on_load
 from .view_parameters import (
     add_dsm_outputs,
     add_memory_parameter,
     add_output_grid_parameters,
     check_files_parameter,
     check_grid_parameters,
+    dsm_results,
     layer_paths,
     optional_number,
+    read_dsm_outputs,
     read_grid_parameters,
     read_run_settings,
 )
@@ -89,20 +91,18 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
         confs = layer_paths(self, parameters, "CONFIDENCES", context) if parameters.get("CONFIDENCES") else None
         sigmas = layer_paths(self, parameters, "SIGMAS", context) if parameters.get("SIGMAS") else None
         out = self.parameterAsOutputLayer(parameters, "OUTPUT", context)
-        points = self.parameterAsFileOutput(parameters, "OUTPUT_POINTS", context) \
-            if parameters.get("OUTPUT_POINTS") else None
+        outputs = Outputs(**read_dsm_outputs(self, parameters, context))
         fusion = FusionSettings(
             aggregation=AGGREGATIONS[self.parameterAsEnum(parameters, "AGGREGATION", context)],
             min_views=self.parameterAsInt(parameters, "MIN_VIEWS", context),
             min_confidence=optional_number(self, parameters, "MIN_CONFIDENCE", context),
             **read_grid_parameters(self, parameters, context))
         summary = self.run_engine(lambda: fuse_height_maps(
-            maps, out, confs, sigmas, fusion, read_run_settings(self, parameters, context), Outputs(points=points),
-            self.engine_progress(feedback)), feedback, self.tr("Canceled: no DSM was written"))
+            maps, out, confs, sigmas, fusion, read_run_settings(self, parameters, context), outputs,
+            self.engine_progress(feedback), self.qgis_process_command(parameters, context)), feedback,
+            self.tr("Canceled: no DSM was written"))
         if summary is None:
             return {}
         style_on_load(context, out, DsmStyle)
-        result = {"OUTPUT": out}
-        if points:
-            result["OUTPUT_POINTS"] = points
-        return result
+        load_outputs(context, outputs)
+        return dsm_results(outputs, summary, out)

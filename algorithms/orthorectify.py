@@ -10,7 +10,13 @@ from qgis.core import (
 
 from ..engine.ortho.orthorectify import RESAMPLINGS, OrthoSettings
 from .base import BaseAlgorithm
-from .view_parameters import add_extent_parameter, optional_number, read_extent_parameter
+from .view_parameters import (
+    add_extent_parameter,
+    add_vertical_datum_parameter,
+    optional_number,
+    read_extent_parameter,
+    read_vertical_datum,
+)
 
 RESAMPLING_LABELS = ("Bilinear", "Cubic (spline)", "Nearest neighbour")
 
@@ -35,14 +41,17 @@ class OrthorectifyAlgorithm(BaseAlgorithm):
             "A raster whose RPC GDAL reads (GeoTIFF RPC tag, .RPB or _RPC.TXT beside it, NITF RPC00B); every "
             "band is orthorectified."))
         self.add(QgsProcessingParameterRasterLayer("DSM", self.tr("DSM"), optional=True), self.tr(
-            "Heights above the WGS84 ellipsoid (metres) in a projected or geographic CRS, e.g. the output of "
-            "Reconstruct DSM. Empty: the constant height below."))
+            "Heights in metres in a projected or geographic CRS, e.g. the output of Reconstruct DSM: above the "
+            "WGS84 ellipsoid, or above the EGM96 or EGM2008 geoid where its CRS says so (converted). Empty: the "
+            "constant height below."))
         add_extent_parameter(self, text=self.tr("The orthoimage covers this extent, within the image's footprint "
                                                 "(and the DSM). "))
         self.add(QgsProcessingParameterNumber(
             "HEIGHT", self.tr("Constant height without a DSM (m); default HEIGHT_OFF"),
             QgsProcessingParameterNumber.Double, optional=True), self.tr(
-            "Metres above the WGS84 ellipsoid, used only without a DSM; empty: the RPC's HEIGHT_OFF."))
+            "Metres in the vertical datum, used only without a DSM; empty: the RPC's HEIGHT_OFF."))
+        add_vertical_datum_parameter(self, self.tr("The constant height's (a geoid height is converted at the "
+                                                   "image's centre)."))
         self.add(QgsProcessingParameterNumber(
             "RESOLUTION", self.tr("Cell size (m); default the view's GSD"), QgsProcessingParameterNumber.Double,
             optional=True, minValue=0.0), self.tr("Output cell size in metres; empty: the view's ground sampling "
@@ -84,7 +93,8 @@ class OrthorectifyAlgorithm(BaseAlgorithm):
                 resampling=RESAMPLINGS[self.parameterAsEnum(parameters, "RESAMPLING", context)],
                 true_ortho=self.parameterAsBool(parameters, "TRUE_ORTHO", context),
                 max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context),
-                extent=read_extent_parameter(self, parameters, context, feedback)),
+                extent=read_extent_parameter(self, parameters, context, feedback),
+                height_datum=read_vertical_datum(self, parameters, context)),
             rpc, self.engine_progress(feedback)), feedback, self.tr("Canceled: no orthoimage was written"))
         if summary is None:
             return {}

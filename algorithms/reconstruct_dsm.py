@@ -3,7 +3,7 @@ from qgis.core import QgsProcessingParameterFolderDestination, QgsProcessingPara
 
 from ..engine.fusion.settings import RESOLUTION_GSD, FusionSettings
 from .base import BaseAlgorithm, require_torch
-from .styles import DsmStyle, style_on_load
+from .styles import DsmStyle, load_outputs, style_on_load
 from .view_parameters import (
     add_adaptation_parameters,
     add_adjust_parameter,
@@ -15,6 +15,8 @@ from .view_parameters import (
     add_view_parameters,
     check_grid_parameters,
     check_view_parameters,
+    dsm_results,
+    read_dsm_outputs,
     read_grid_parameters,
     read_height_maps_on_map_output,
     read_inputs_parameter,
@@ -37,8 +39,9 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
         "weights) or, by default, GCCC refined by the network, the most precise on real views. "
         "Heights consistent between views "
         "become points in the output CRS (default the scene's UTM zone), rasterized at {} times the "
-        "GSD, each cell a Gaussian-weighted mean of the points near its centre. Optional: a LAS point "
-        "cloud and each view's height maps. Needs PyTorch."
+        "GSD, each cell a Gaussian-weighted mean of the points near its centre, in ellipsoidal or geoid "
+        "heights. Every run writes an HTML report and a JSON summary. Optional: a LAZ/LAS point cloud, "
+        "quality layers and each view's height maps. Needs PyTorch."
     )
 
     def help_values(self):
@@ -73,26 +76,24 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
         paths = read_inputs_parameter(self, parameters, context)
         matcher, adapted = read_matcher_parameters(self, parameters, context)
         out = self.parameterAsOutputLayer(parameters, "OUTPUT", context)
-        points = self.parameterAsFileOutput(parameters, "OUTPUT_POINTS", context) \
-            if parameters.get("OUTPUT_POINTS") else None
         maps = self.parameterAsString(parameters, "OUTPUT_HEIGHT_MAPS", context) \
             if parameters.get("OUTPUT_HEIGHT_MAPS") else None
         on_map = read_height_maps_on_map_output(self, parameters, context)
-        outputs = Outputs(points=points, height_maps=maps, height_maps_ortho=on_map, adapted_model=adapted)
+        outputs = Outputs(height_maps=maps, height_maps_ortho=on_map, adapted_model=adapted,
+                          **read_dsm_outputs(self, parameters, context))
         fusion = FusionSettings(fill_holes_cells=self.parameterAsInt(parameters, "FILL_HOLES", context),
                                 **read_grid_parameters(self, parameters, context))
         summary = self.run_engine(lambda: reconstruct_dsm(
             paths, out, matcher, fusion, read_orientation_settings(self, parameters, context),
-            read_run_settings(self, parameters, context), outputs, self.engine_progress(feedback)),
-            feedback, self.tr("Canceled: no DSM was written"))
+            read_run_settings(self, parameters, context), outputs, self.engine_progress(feedback),
+            self.qgis_process_command(parameters, context)), feedback, self.tr("Canceled: no DSM was written"))
         if summary is None:
             return {}
         feedback.pushInfo(self.tr("{} points, {:.1f}% of the DSM cells valid, {} at {:.2f} m").format(
             summary.points, 100 * summary.dsm_valid_cells, summary.crs, summary.resolution_m))
         style_on_load(context, out, DsmStyle)
-        result = {"OUTPUT": out}
-        if points:
-            result["OUTPUT_POINTS"] = points
+        result = dsm_results(outputs, summary, out)
+        load_outputs(context, outputs)
         if maps:
             result["OUTPUT_HEIGHT_MAPS"] = maps
         if on_map:

@@ -124,3 +124,25 @@ def style_on_load(context, output: str, style) -> None:
     """Attach ``style`` (a class above) to ``output`` if QGIS will load it on completion."""
     if context.willLoadLayerOnCompletion(output):
         context.layerToLoadOnCompletionDetails(output).setPostProcessor(style.create())
+
+
+def load_outputs(context, outputs) -> None:
+    """Load a DSM run's quality layers and point cloud into the project on completion: the
+    rasters always, the point cloud where this QGIS reads point clouds (its PDAL provider)."""
+    import os
+
+    from qgis.core import QgsProcessingContext, QgsProcessingUtils, QgsProviderRegistry
+
+    if context.project() is None:
+        return
+    if outputs.quality and os.path.isdir(outputs.quality):
+        for name in sorted(os.listdir(outputs.quality)):
+            if name.endswith(".tif"):
+                path = os.path.join(outputs.quality, name)
+                context.addLayerToLoadOnCompletion(path, QgsProcessingContext.LayerDetails(
+                    os.path.splitext(name)[0], context.project(), "OUTPUT_QUALITY"))
+    hint = getattr(QgsProcessingUtils.LayerHint, "PointCloud", None)
+    if outputs.points and hint is not None and "pdal" in QgsProviderRegistry.instance().providerList():
+        details = QgsProcessingContext.LayerDetails(os.path.splitext(os.path.basename(outputs.points))[0],
+                                                    context.project(), "OUTPUT_POINTS", hint)
+        context.addLayerToLoadOnCompletion(outputs.points, details)

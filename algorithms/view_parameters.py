@@ -208,12 +208,12 @@ def add_view_parameters(alg, extent_help: str = "") -> None:
         "auto: a CUDA GPU when PyTorch sees one, else the CPU."), advanced=True)
     alg.add(QgsProcessingParameterNumber(
         "HEIGHT_MIN", alg.tr("Minimum height (m)"), QgsProcessingParameterNumber.Double, optional=True), alg.tr(
-        "The lowest surface height to search, metres above the ellipsoid; default the coarse DEM's, else the RPCs' "
+        "The lowest surface height to search, metres in the vertical datum; default the coarse DEM's, else the RPCs' "
         "(HEIGHT_OFF − HEIGHT_SCALE, the highest over the views). A tight range is faster and safer."))
     alg.add(QgsProcessingParameterNumber(
         "HEIGHT_MAX", alg.tr("Maximum height (m)"), QgsProcessingParameterNumber.Double, optional=True), alg.tr(
-        "The highest surface height to search, metres above the ellipsoid; default the coarse DEM's, else the RPCs' "
-        "(HEIGHT_OFF + HEIGHT_SCALE, the lowest over the views)."))
+        "The highest surface height to search, metres in the vertical datum; default the coarse DEM's, else the "
+        "RPCs' (HEIGHT_OFF + HEIGHT_SCALE, the lowest over the views)."))
     add_initial_dem_parameters(alg)
 
 
@@ -242,7 +242,8 @@ def read_orientation_settings(alg, parameters, context) -> OrientationSettings:
                                band=alg.parameterAsInt(parameters, "BAND", context),
                                masks=read_masks_parameter(alg, parameters, context),
                                extent=read_extent_parameter(alg, parameters, context),
-                               initial_dem=read_initial_dem(alg, parameters, context))
+                               initial_dem=read_initial_dem(alg, parameters, context),
+                               heights_datum=read_vertical_datum(alg, parameters, context))
 
 
 def add_adaptation_parameters(alg) -> None:
@@ -306,16 +307,86 @@ def add_output_grid_parameters(alg) -> None:
         "The DSM's cell in metres; default {} times the reference view's ground sampling distance.").format(
         f"{RESOLUTION_GSD:g}"))
     alg.add(QgsProcessingParameterCrs("CRS", alg.tr("Output CRS (optional)"), optional=True), alg.tr(
-        "The DSM's CRS; default the UTM zone of the scene centre."))
+        "The DSM's map CRS; default the UTM zone of the scene centre. Its heights: the vertical datum."))
+    add_vertical_datum_parameter(alg, alg.tr(
+        "The DSM's and the point cloud's heights, and the minimum and maximum heights typed here; the outputs' "
+        "CRS says which (compound with EGM96 or EGM2008 heights, or 3-D with ellipsoidal heights)."))
 
 
 def add_dsm_outputs(alg) -> None:
-    """OUTPUT (the DSM) and OUTPUT_POINTS (LAS)."""
+    """OUTPUT (the DSM), OUTPUT_POINTS (LAS/LAZ), OUTPUT_QUALITY (folder), OUTPUT_SUMMARY (JSON)
+    and OUTPUT_REPORT (HTML)."""
     alg.add(QgsProcessingParameterRasterDestination("OUTPUT", alg.tr("DSM")), alg.tr(
-        "The DSM GeoTIFF (float32, nodata −9999, overviews); a JSON summary is written beside it."))
+        "The DSM GeoTIFF (float32, metres, nodata −9999, overviews), its CRS saying which heights it holds."))
     alg.add(QgsProcessingParameterFileDestination(
-        "OUTPUT_POINTS", alg.tr("Point cloud (LAS)"), alg.tr("LAS files (*.las)"), optional=True,
-        createByDefault=False), alg.tr("The fused points as a LAS 1.4 file in the output CRS."))
+        "OUTPUT_POINTS", alg.tr("Point cloud (LAZ or LAS)"), alg.tr("LAZ files (*.laz);;LAS files (*.las)"),
+        optional=True, createByDefault=False), alg.tr(
+        "The fused points, LAS 1.4 or compressed LAZ by the file's name: each with its view's colour and "
+        "intensity, its view's index (point source id and the extra dimension 'view') and, with the network, "
+        "its height σ (extra dimension 'sigma', m); the CRS with its heights in the header."))
+    alg.add(QgsProcessingParameterFolderDestination(
+        "OUTPUT_QUALITY", alg.tr("Quality layers folder"), optional=True, createByDefault=False), alg.tr(
+        "A folder for four rasters on the DSM's grid: the points in each cell (_points), the spread of their "
+        "heights in metres (_spread), the views that contributed as a bit mask (_views: bit i = view i of the "
+        "summary) and the cells FILL_HOLES filled (_filled = 1)."))
+    alg.add(QgsProcessingParameterFileDestination(
+        "OUTPUT_SUMMARY", alg.tr("Run summary (JSON)"), alg.tr("JSON files (*.json)"), optional=True), alg.tr(
+        "Everything the run did and made, field by field; default beside the DSM."), advanced=True)
+    alg.add(QgsProcessingParameterFileDestination(
+        "OUTPUT_REPORT", alg.tr("Run report (HTML)"), alg.tr("HTML files (*.html)"), optional=True), alg.tr(
+        "A page that opens offline: the views' footprints, angles and base-to-height ratios, the orientation, "
+        "the matcher and why, coverage per view, the DSM and its quality layers, timings, memory and the "
+        "qgis_process command that reproduces the run; its log beside it (.log)."))
+
+
+def read_dsm_outputs(alg, parameters, context) -> dict:
+    """The Outputs fields of OUTPUT_POINTS, OUTPUT_QUALITY, OUTPUT_SUMMARY and OUTPUT_REPORT
+    (None where not asked; the summary and report default beside the DSM)."""
+    def given(name, folder=False):
+        if not parameters.get(name):
+            return None
+        value = alg.parameterAsString(parameters, name, context) if folder else \
+            alg.parameterAsFileOutput(parameters, name, context)
+        return value or None
+
+    return {"points": given("OUTPUT_POINTS"), "quality": given("OUTPUT_QUALITY", folder=True),
+            "summary": given("OUTPUT_SUMMARY"), "report": given("OUTPUT_REPORT")}
+
+
+def dsm_results(outputs, summary, out: str) -> dict:
+    """The algorithm's results for the DSM outputs that were written."""
+    from ..engine.pipeline.run import report_path, summary_path
+
+    result = {"OUTPUT": out, "OUTPUT_SUMMARY": summary_path(out, outputs), "OUTPUT_REPORT": report_path(out, outputs)}
+    if outputs.points:
+        result["OUTPUT_POINTS"] = outputs.points
+    if outputs.quality:
+        result["OUTPUT_QUALITY"] = outputs.quality
+    return result
+
+
+#: the labels of the engine's VERTICAL_DATUMS ("ellipsoid", "egm96", "egm2008"), in its order
+VERTICAL_DATUMS = ("WGS84 ellipsoidal heights (as the RPCs)", "EGM96 geoid heights",
+                   "EGM2008 geoid heights (needs PROJ's us_nga_egm08_25 grid)")
+
+
+def add_vertical_datum_parameter(alg, what: str) -> None:
+    """VERTICAL_DATUM (the engine's :data:`..engine.vertical.VERTICAL_DATUMS`); ``what``: which heights
+    it applies to in this algorithm."""
+    alg.add(QgsProcessingParameterEnum(
+        "VERTICAL_DATUM", alg.tr("Vertical datum"), [alg.tr(d) for d in VERTICAL_DATUMS], defaultValue=0), alg.tr(
+        "Which heights: above the WGS84 ellipsoid (the RPCs' own, the default) or above the EGM96 or EGM2008 "
+        "geoid (as national DEMs, GLO-30 and SRTM; in France about 50 m below the ellipsoidal), converted through "
+        "PROJ's geoid grids. ") + what)
+
+
+def read_vertical_datum(alg, parameters, context) -> str:
+    """The engine's vertical datum of VERTICAL_DATUM ("ellipsoid" where the algorithm has none)."""
+    from ..engine.vertical import VERTICAL_DATUMS as ENGINE_DATUMS
+
+    if alg.parameterDefinition("VERTICAL_DATUM") is None:
+        return "ellipsoid"
+    return ENGINE_DATUMS[alg.parameterAsEnum(parameters, "VERTICAL_DATUM", context)]
 
 
 def add_height_maps_on_map_output(alg) -> None:
@@ -386,10 +457,12 @@ def optional_number(alg, parameters, name, context):
 
 
 def read_grid_parameters(alg, parameters, context) -> dict:
-    """The FusionSettings fields of RESOLUTION and CRS: {"resolution": m or None, "crs": authid or None}."""
+    """The FusionSettings fields of RESOLUTION, CRS and VERTICAL_DATUM: {"resolution": m or None,
+    "crs": authid or None, "vertical_datum": the engine's name}."""
     crs = alg.parameterAsCrs(parameters, "CRS", context)
     return {"resolution": optional_number(alg, parameters, "RESOLUTION", context),
-            "crs": (crs.authid() or crs.toWkt()) if crs.isValid() else None}
+            "crs": (crs.authid() or crs.toWkt()) if crs.isValid() else None,
+            "vertical_datum": read_vertical_datum(alg, parameters, context)}
 
 
 def read_matcher_parameters(alg, parameters, context):

@@ -93,9 +93,21 @@ def test_reconstructdsm_with_repeated_inputs(profile, tmp_path):
     extent = f"{cx - 90:.3f},{cx + 90:.3f},{cy - 60:.3f},{cy + 60:.3f} [{meta['crs']}]"
     dsm = tmp_path / "dsm.tif"
     text = run([QGIS_PROCESS, "--json", "run", "tcsatmvs:reconstructdsm", "--",
-                *(f"INPUTS={d}" for d in dims), f"EXTENT={extent}", f"OUTPUT={dsm}"], profile)
-    result = parse_json(text)
-    assert Path(result["results"]["OUTPUT"]) == dsm and dsm.exists()
+                *(f"INPUTS={d}" for d in dims), f"EXTENT={extent}", f"OUTPUT={dsm}", "VERTICAL_DATUM=1",
+                f"OUTPUT_POINTS={tmp_path / 'p.laz'}", f"OUTPUT_QUALITY={tmp_path / 'q'}",
+                f"OUTPUT_REPORT={tmp_path / 'run.html'}"], profile)
+    result = parse_json(text)["results"]
+    assert Path(result["OUTPUT"]) == dsm and dsm.exists()
+    assert Path(result["OUTPUT_SUMMARY"]) == tmp_path / "dsm.json"
+    assert Path(result["OUTPUT_REPORT"]) == tmp_path / "run.html"
+    assert sorted(os.listdir(tmp_path / "q")) == ["dsm_filled.tif", "dsm_points.tif", "dsm_spread.tif", "dsm_views.tif"]
+    page = (tmp_path / "run.html").read_text()
+    assert "qgis_process run tcsatmvs:reconstructdsm --" in page and "VERTICAL_DATUM=1" in page
+    assert "tile 1 of" in (tmp_path / "run.log").read_text()
+    import laspy
+
+    assert len(laspy.read(str(tmp_path / "p.laz")).points) == json.loads((tmp_path / "dsm.json").read_text())["points"]
+    assert "EGM96" in gdal.Open(str(dsm)).GetSpatialRef().GetName()
     summary = json.loads((tmp_path / "dsm.json").read_text())
     assert sorted(v["path"] for v in summary["views"]) == sorted(dims)
     assert {v["acquired_from"] for v in summary["views"]} == {"DIMAP IMAGING_DATE IMAGING_TIME"}

@@ -37,10 +37,22 @@ def _num(v, fmt: str = "{:.2f}") -> str:
     return "—" if v is None else fmt.format(v)
 
 
-def _table(head: Sequence[str], rows: Sequence[Sequence]) -> str:
-    h = "".join(f"<th>{_e(c)}</th>" for c in head)
-    body = "".join("<tr>" + "".join(f"<td>{c}</td>" for c in r) + "</tr>" for r in rows)
-    return f"<table><tr>{h}</tr>{body}</table>"
+def _table(head: Optional[Sequence[str]], rows: Sequence[Sequence]) -> str:
+    """A table of already escaped cells; ``head`` None: the first column as row headings."""
+    h = "<tr>" + "".join(f"<th>{_e(c)}</th>" for c in head) + "</tr>" if head else ""
+    cell = "<td>{}</td>" if head else "<th>{}</th>"
+    body = "".join("<tr>" + cell.format(r[0]) + "".join(f"<td>{c}</td>" for c in r[1:]) + "</tr>" for r in rows)
+    return f"<table>{h}{body}</table>"
+
+
+def _parameters(p) -> str:
+    """A view's correction: {name: value} or a list of values, numbers to 3 decimals."""
+    def f(x):
+        return f"{x:.3f}" if isinstance(x, (int, float)) else str(x)
+
+    if isinstance(p, dict):
+        return ", ".join(f"{k} {f(x)}" for k, x in p.items())
+    return ", ".join(f(x) for x in p or [])
 
 
 def line_of_sight(zenith_deg: float, azimuth_deg: float) -> np.ndarray:
@@ -89,7 +101,7 @@ def _read_small(path: str) -> tuple[Optional[np.ndarray], Optional[tuple]]:
 def _footprint_map(summary: RunSummary, dsm_gt: Optional[tuple]) -> str:
     from matplotlib.figure import Figure
 
-    fig = Figure(figsize=(5.2, 4.6))
+    fig = Figure(figsize=(7.5, 4.6), layout="constrained")
     ax = fig.add_subplot(111)
     for i, v in enumerate(summary.views):
         if v.footprint:
@@ -107,7 +119,7 @@ def _footprint_map(summary: RunSummary, dsm_gt: Optional[tuple]) -> str:
     ax.set_xlabel("longitude (°)")
     ax.set_ylabel("latitude (°)")
     ax.set_aspect(1 / max(0.05, np.cos(np.radians(np.mean(ax.get_ylim())))))
-    ax.legend(fontsize=7, loc="best")
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0))
     ax.set_title("Footprints at mid height")
     return png(fig)
 
@@ -124,7 +136,7 @@ def _dsm_pictures(summary: RunSummary) -> tuple[list[str], Optional[tuple]]:
     z, gt = _read_small(summary.dsm)
     if z is None or not np.isfinite(z).any():
         return pics, full_gt
-    fig = Figure(figsize=(9.5, 4.2))
+    fig = Figure(figsize=(10, 4.2), layout="constrained")
     ax = fig.add_subplot(121)
     ax.imshow(hillshade(z, abs(gt[1])), cmap="gray", vmin=0, vmax=1)
     im = ax.imshow(z, cmap="terrain", alpha=0.45)
@@ -138,7 +150,7 @@ def _dsm_pictures(summary: RunSummary) -> tuple[list[str], Optional[tuple]]:
     ax2.set_title("Height histogram")
     pics.append(png(fig))
     if summary.quality:
-        fig = Figure(figsize=(12, 3.4))
+        fig = Figure(figsize=(12, 3.4), layout="constrained")
         specs = [("points", "points per cell", "viridis"), ("spread", "spread of heights (m)", "magma"),
                  ("views", "views contributing", "cividis"), ("filled", "filled cells", "Reds")]
         for k, (name, title, cmap) in enumerate(specs):
@@ -182,7 +194,7 @@ def render(summary: RunSummary, command: Optional[str] = None, log: str = "",
              ("Points", f"{s.points:,}" if s.points is not None else "—"),
              ("Point cloud", _e(s.point_cloud or "—")), ("Time", f"{total:.1f} s"),
              ("Peak memory", ", ".join(f"{k} {v:.0f} MB" for k, v in (s.peak_memory_mb or {}).items()) or "—")]
-    parts.append(_table(["", ""], facts))
+    parts.append(_table(None, facts))
     parts.append("<h2>Views</h2>")
     parts.append(f"<img src='{_footprint_map(s, dsm_gt)}' alt='footprints'>")
     rows_v = []
@@ -208,7 +220,7 @@ def render(summary: RunSummary, command: Optional[str] = None, log: str = "",
                              "correction"], [
             [_e(os.path.basename(v.get("file", ""))), _e(v.get("tie_points")), _num(v.get("rms_before_px"), "{:.3f}"),
              _num(v.get("rms_after_px"), "{:.3f}"), _num(v.get("max_after_px"), "{:.3f}"),
-             _e(", ".join(f"{p:.3f}" for p in v.get("parameters") or []))] for v in o.get("views", [])]))
+             _e(_parameters(v.get("parameters")))] for v in o.get("views", [])]))
     else:
         parts.append("<p>The RPCs were used as delivered (no orientation).</p>")
     parts.append("<h2>Matching</h2>")
@@ -220,7 +232,7 @@ def render(summary: RunSummary, command: Optional[str] = None, log: str = "",
              ("Extent", _e((s.extent or {}).get("crs", "—"))), ("Tile", _e(s.tile_size or "—")),
              ("Scheduler", _e(s.scheduler or "in-process")), ("Adaptation", _e(s.adaptation or "—")),
              ("Fusion", _e(f"{s.aggregation} cells, median {s.median_size}, min. confidence {s.min_confidence}"))]
-    parts.append(_table(["", ""], match))
+    parts.append(_table(None, match))
     parts.append("<h2>DSM</h2>")
     parts.extend(f"<img src='{p}' alt='DSM'>" for p in pictures)
     parts.append("<h2>Timings</h2>" + _table(["stage", "seconds"], [
