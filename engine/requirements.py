@@ -18,7 +18,7 @@ from .errors import EngineError
 
 #: module → (the PyPI name pip installs, what the engine needs it for by default)
 PACKAGES = {
-    "torch": ("torch", "the matchers (GCCC and TC-SatMVS) and the median of fine-GSD fusion"),
+    "torch": ("torch", "the matchers (GCCC and TC-SatMVS)"),
     "laspy": ("laspy", "point clouds (LAS)"),
     "distributed": ("dask distributed", "matching on a dask cluster"),
 }

@@ -23,7 +23,7 @@ LOCALES = ("fr", "zh_CN")
 #: module-level tuples whose items are enum options passed through tr()
 OPTION_TUPLES = {"ADJUSTMENTS", "AGGREGATIONS", "CONVENTIONS", "DATUMS", "DEM_HEIGHTS", "DEVICES", "DIRECTIONS",
                  "FIGURE_LABELS", "GRIDS", "METHODS", "MODELS", "REALISMS", "RESAMPLING_LABELS", "TERRAINS",
-                 "VERTICAL_LABELS"}
+                 "VERTICAL_DATUMS", "VERTICAL_LABELS"}
 
 
 def _literal(node) -> str | None:

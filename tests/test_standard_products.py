@@ -183,3 +183,15 @@ def test_a_fusion_run_writes_its_summary_report_and_log(scene, tmp_path):
     log = (tmp_path / "run.log").read_text()
     assert "consistency filter" in log and log.strip().endswith("done")
     assert s.dsm_filled_cells == 0.0
+
+
+def test_the_fusions_median_needs_no_torch(scene, tmp_path, monkeypatch):
+    """The 5 x 5 median of fine-GSD fusion runs on numpy: with torch unimportable the fusion runs."""
+    import sys
+
+    monkeypatch.setitem(sys.modules, "torch", None)
+    views, maps = scene
+    rasters = [MapRasters(v, m) for v, m in zip(views, maps)]
+    fused = fuse_rasters(rasters, str(tmp_path / "dsm.tif"), RES, CRS_OUT, 0.0, str(tmp_path / "work"),
+                         FusionSettings(median_size=5), side=64)
+    assert fused.median == 5 and fused.valid_cells > 0.5

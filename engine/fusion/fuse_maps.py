@@ -28,7 +28,6 @@ from scipy import ndimage
 
 from ..geotiff import blocks, gdal_cache_limit, geotiff_writer, read_window
 from ..progress import Progress
-from ..requirements import require
 from ..vertical import UndulationGrid, product_crs
 from ..views import View, ground_sampling_distance
 from .consistency import consistent_pixels
@@ -101,7 +100,6 @@ def median_rasters(maps: Sequence[MapRasters], size: int, work: str, side: int,
                    progress: Progress) -> list[str]:
     """Each view's height raster through a ``size`` x ``size`` NaN-aware median, block by block
     (a margin of size // 2 around each), into ``work``; returns the paths."""
-    require("torch", f"the {size} x {size} median of the height maps (median_size 1 skips it)")
     m = size // 2
     out = []
     for i, mr in enumerate(maps):
