@@ -17,7 +17,8 @@ from .styles import DifferenceStyle, style_on_load
 #: the labels of the evaluation grids ("dsm", "reference"), of the engine's VERTICAL and RESAMPLING, in their order
 GRIDS = ("DSM grid (resample the reference)", "Reference grid (resample the DSM)")
 ENGINE_GRIDS = ("dsm", "reference")
-VERTICAL_LABELS = ("Ellipsoidal heights", "EGM96 geoid heights", "EGM2008 geoid heights")
+VERTICAL_LABELS = ("Ellipsoidal heights", "EGM96 geoid heights", "EGM2008 geoid heights",
+                   "As its CRS says (ellipsoidal without a vertical CRS)")
 RESAMPLING_LABELS = ("Bilinear", "Average", "Maximum (matches a max-aggregated DSM)", "Median")
 DEFAULTS = EvaluationSettings()
 FIGURES = ("mae", "rmse", "within_2_5m", "within_7_5m", "completeness", "bias", "nmad", "le90")
@@ -73,13 +74,19 @@ class DsmAccuracyAlgorithm(BaseAlgorithm):
             "Bilinear for a reference of a similar cell size; average, maximum or median for a much finer "
             "one (maximum matches a DSM rasterized with the maximum per cell)."), advanced=True)
         vertical_help = self.tr(
-            "Ellipsoidal heights, or geoid heights (EGM96, EGM2008) converted with PROJ's geoid grid.")
+            "Ellipsoidal heights, or geoid heights (EGM96, EGM2008) converted with PROJ's geoid grid; by default "
+            "what the raster's CRS says (a DSM of this plugin says which), ellipsoidal where it says nothing.")
         self.add(QgsProcessingParameterEnum(
             "DSM_VERTICAL", self.tr("DSM heights"), [self.tr(v) for v in VERTICAL_LABELS],
             defaultValue=VERTICAL.index(DEFAULTS.dsm_vertical)), vertical_help, advanced=True)
         self.add(QgsProcessingParameterEnum(
             "REFERENCE_VERTICAL", self.tr("Reference heights"), [self.tr(v) for v in VERTICAL_LABELS],
             defaultValue=VERTICAL.index(DEFAULTS.reference_vertical)), vertical_help, advanced=True)
+        self.add(QgsProcessingParameterNumber(
+            "MAX_MEMORY_GB", self.tr("Maximum memory (GB)"), QgsProcessingParameterNumber.Double,
+            DEFAULTS.max_memory_gb, minValue=0.01), self.tr(
+            "The DSM and the reference are compared in strips of rows within this memory, whatever their size "
+            "(a full scene's 16,000² cells included); the figures are those of the whole grids."), advanced=True)
         self.add(QgsProcessingParameterFileDestination(
             "OUTPUT_HTML", self.tr("HTML report"), self.tr("HTML files (*.html)")), self.tr(
             "A self-contained page: the figures raw and co-registered, per class and slope, a difference "
@@ -125,7 +132,8 @@ class DsmAccuracyAlgorithm(BaseAlgorithm):
             dsm_vertical=VERTICAL[self.parameterAsEnum(parameters, "DSM_VERTICAL", context)],
             reference_vertical=VERTICAL[self.parameterAsEnum(parameters, "REFERENCE_VERTICAL", context)],
             reference_resampling=RESAMPLING[self.parameterAsEnum(parameters, "REFERENCE_RESAMPLING", context)],
-            region=source("REGION"), region_min=self.parameterAsDouble(parameters, "REGION_MIN", context))
+            region=source("REGION"), region_min=self.parameterAsDouble(parameters, "REGION_MIN", context),
+            max_memory_gb=self.parameterAsDouble(parameters, "MAX_MEMORY_GB", context))
         ev = self.run_engine(lambda: evaluate_dsm(dsm, ref, settings, Progress(progress, feedback.isCanceled)),
                              feedback, self.tr("Canceled: no report was written"))
         if ev is None:

@@ -225,3 +225,56 @@ def test_region_restricts_the_evaluation(reference, tmp_path):
     ev = evaluate_dsm(dsm, ref, EvaluationSettings(coregister=False, region=region, region_min=3))
     assert ev.summary["rmse"] < 1e-4 and ev.summary["reference_cells"] == 250 * 500
     assert evaluate_dsm(dsm, ref, EvaluationSettings(coregister=False)).summary["rmse"] > 3
+
+
+def test_strips_give_the_whole_grids_figures(reference, tmp_path, monkeypatch):
+    """Read in strips of 16 rows, with the order statistics refined over several passes, the
+    figures (raw, per class, per slope bin, co-registered) are those of the same formulas on the
+    whole grids in memory, and the difference raster is the whole one."""
+    from tcsatmvs.engine.accuracy import apply_shift, nuth_kaab, order_stats
+    from tcsatmvs.engine.accuracy.coregister import gradients
+    from tcsatmvs.engine.accuracy.metrics import by_class, by_slope
+
+    monkeypatch.setattr(order_stats, "COLLECT", 500)
+    folder, ref = reference
+    x, y = grid_xy(2.0, (500, 500))
+    rng = np.random.default_rng(5)
+    z = surface(x - 1.3, y + 0.7) + 0.4 + rng.normal(0, 0.5, x.shape)   # shifted, biased, noisy
+    z[rng.random(x.shape) < 0.05] = np.nan
+    z[100:140, 200:260] += 8.0                                          # a building
+    dsm = write(tmp_path / "dsm.tif", z, 2.0)
+    cls = np.where(x < X0 + 500, 1, 2).astype(np.float32)
+    classes = write(tmp_path / "cls.tif", cls, 2.0, nodata=0)
+    settings = EvaluationSettings(classes=classes, class_names={1: "west"}, max_memory_gb=16 * 500 * 96 / 1024**3)
+    ev = evaluate_dsm(dsm, ref, settings)
+    assert ev.staged.rows_per_strip == 16
+    est = gdal.Open(dsm).ReadAsArray().astype(np.float32)
+    est[est == -9999] = np.nan
+    r = gdal.Open(ref).ReadAsArray().astype(np.float32)
+    tan_slope, aspect = gradients(r, (2.0, 2.0))
+    slope = np.degrees(np.arctan(tan_slope)).astype(np.float32)
+    c = cls.astype(np.int32)
+    shift = nuth_kaab(est, r, (2.0, 2.0), tan_slope=tan_slope, aspect=aspect)
+    moved = apply_shift(est, shift, (2.0, 2.0))
+    s = ev.summary
+    assert s["shift"] == pytest.approx(shift.as_dict(), rel=1e-9, abs=1e-9)
+
+    def same(got, want):
+        for k, v in want.items():
+            if isinstance(v, float):
+                assert got[k] == pytest.approx(v, rel=1e-6, abs=1e-7), k
+            else:
+                assert got[k] == v, k
+
+    for block, e in ((s, est), (s["coregistered"], moved)):
+        same(block, height_metrics(e, r))
+        for got, want in zip(block["slope_bins"], by_slope(e, r, slope)):
+            same(got, want)
+        want = by_class(e, r, c, {1: "west"})
+        assert set(block["classes"]) == set(want) == {"west", "2"}
+        for name in want:
+            same(block["classes"][name], want[name])
+    write_report(ev, difference_path=str(tmp_path / "diff.tif"))
+    diff = gdal.Open(str(tmp_path / "diff.tif")).ReadAsArray()
+    want = np.where(np.isfinite(moved - r), moved - r, -9999.0).astype(np.float32)
+    np.testing.assert_allclose(diff, want, atol=1e-5)

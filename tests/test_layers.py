@@ -36,7 +36,7 @@ ALLOWED = {
     "views": BASE | {"rpc", "extent", "dem", "vertical"},
     "acquisition": BASE,
     "fusion": BASE | {"rpc", "views", "vertical"},
-    "accuracy": BASE,
+    "accuracy": BASE | {"geoid", "vertical"},
     "synthetic": BASE | {"rpc", "sensor"},
     "datasets": BASE | {"rpc", "synthetic"},
     "matching": BASE | {"rpc"},

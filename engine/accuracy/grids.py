@@ -3,8 +3,8 @@
 The evaluated DSM's grid is the default; the reference's on request.  The
 other raster is resampled bilinearly (nodata cells excluded from the kernel),
 classes by nearest neighbour.  Heights come back float32 with NaN for nodata.
-Vertical datum: ellipsoidal unless a raster is flagged as EGM96 / EGM2008
-heights; then the geoid undulation from PROJ's grids is added.
+Vertical datum: what the user says, else what the raster's CRS says (ellipsoidal when it says
+nothing); geoid heights get the undulation from PROJ's grids added (:class:`GridUndulation`).
 """
 from __future__ import annotations
 
@@ -13,10 +13,10 @@ from typing import Optional
 
 import numpy as np
 
-from ..errors import MetricsError
+from ..errors import EngineError, MetricsError
+from ..geoid import geoid_of_crs
 from ..geotiff import open_dataset
-
-GEOIDS = {"egm96": "EPSG:5773", "egm2008": "EPSG:3855"}
+from ..vertical import UndulationGrid, to_2d
 
 
 @dataclasses.dataclass
@@ -67,65 +67,76 @@ def open_raster(path: str) -> Raster:
                   srs.GetName() or "unnamed CRS")
 
 
-def read_on_grid(raster: Raster, grid: Grid, resampling: str = "bilinear") -> np.ndarray:
-    """The raster's band 1 on ``grid``, float32 with NaN for nodata and outside cells."""
+def _same_grid(raster: Raster, grid: Grid) -> bool:
+    return (raster.grid.width == grid.width and raster.grid.height == grid.height and
+            np.allclose(raster.grid.geotransform, grid.geotransform) and raster.grid.wkt == grid.wkt)
+
+
+def strip_grid(grid: Grid, r0: int, r1: int) -> Grid:
+    """Rows [r0, r1) of ``grid`` as a grid."""
+    gt = grid.geotransform
+    return Grid(grid.width, r1 - r0, (gt[0] + r0 * gt[2], gt[1], gt[2], gt[3] + r0 * gt[5], gt[4], gt[5]), grid.wkt)
+
+
+def read_on_grid(raster: Raster, grid: Grid, resampling: str = "bilinear", rows: Optional[tuple] = None) -> np.ndarray:
+    """The raster's band 1 on ``grid`` (only its rows [r0, r1) where ``rows`` is given), float32
+    with NaN for nodata and outside cells. Heights are resampled as they are: GDAL's own vertical
+    transformation between two CRSs with heights is switched off (the datums are converted by
+    :func:`undulation_on_grid`, once, where the user or the CRS says so)."""
     from osgeo import gdal
 
-    same = (raster.grid.width == grid.width and raster.grid.height == grid.height and
-            np.allclose(raster.grid.geotransform, grid.geotransform) and raster.grid.wkt == grid.wkt)
-    if same:
+    r0, r1 = rows if rows is not None else (0, grid.height)
+    if _same_grid(raster, grid):
         ds = gdal.Open(raster.path)
-        a = ds.GetRasterBand(1).ReadAsArray().astype(np.float32)
+        a = ds.GetRasterBand(1).ReadAsArray(0, r0, grid.width, r1 - r0).astype(np.float32)
         if raster.nodata is not None:
             a[a == np.float32(raster.nodata)] = np.nan
         return a
-    b = grid.bounds()
-    out = gdal.Warp("", raster.path, format="MEM", outputBounds=b, width=grid.width,
-                    height=grid.height, dstSRS=grid.wkt, resampleAlg=resampling,
+    part = strip_grid(grid, r0, r1)
+    out = gdal.Warp("", raster.path, format="MEM", outputBounds=part.bounds(), width=part.width,
+                    height=part.height, dstSRS=grid.wkt, resampleAlg=resampling,
                     srcNodata=raster.nodata, dstNodata=np.nan, outputType=gdal.GDT_Float32,
-                    multithread=True)
+                    multithread=True, transformerOptions=["STRIP_VERT_CS=YES"])
     if out is None:
         raise MetricsError(f"{raster.path}: could not be resampled onto the evaluation grid")
-    a = out.GetRasterBand(1).ReadAsArray().astype(np.float32)
-    return a
+    return out.GetRasterBand(1).ReadAsArray().astype(np.float32)
 
 
-def geoid_to_ellipsoid(heights: np.ndarray, grid: Grid, model: str) -> np.ndarray:
-    """Add the geoid undulation N (``model`` = egm96 / egm2008) to geoid heights."""
-    from osgeo import osr
-    from pyproj import CRS, Transformer
-    from pyproj.exceptions import ProjError
-    from pyproj.transformer import TransformerGroup
+def vertical_of(raster: Raster) -> str:
+    """The heights a raster's CRS says it holds ("egm96", "egm2008", "ellipsoid"), ellipsoidal
+    when it says nothing."""
+    from pyproj import CRS
 
-    if model not in GEOIDS:
-        raise MetricsError(f"unknown geoid {model!r}; use one of {', '.join(GEOIDS)}")
-    rows, cols = heights.shape
-    gt = grid.geotransform
-    step = max(1, min(rows, cols) // 200)  # N varies slowly: a coarse lattice, then bilinear
-    r = np.arange(0, rows + step, step, dtype=np.float64).clip(max=rows - 1)
-    c = np.arange(0, cols + step, step, dtype=np.float64).clip(max=cols - 1)
-    cc, rr = np.meshgrid(c, r)
-    x = gt[0] + (cc + 0.5) * gt[1] + (rr + 0.5) * gt[2]
-    y = gt[3] + (cc + 0.5) * gt[4] + (rr + 0.5) * gt[5]
-    srs = osr.SpatialReference(wkt=grid.wkt)
-    horizontal = CRS.from_wkt(srs.ExportToWkt())
-    to_geo = Transformer.from_crs(horizontal, "EPSG:4326", always_xy=True)
-    lon, lat = to_geo.transform(x, y)
-    missing = MetricsError(f"the {model.upper()} geoid grid is not available to PROJ; install "
-                           "the proj-data package (or the grid) or enable PROJ_NETWORK")
-    group = TransformerGroup(f"EPSG:4326+{GEOIDS[model].split(':')[1]}", "EPSG:4979", always_xy=True)
-    if not group.transformers or not group.best_available:
-        raise missing
     try:
-        _, _, n = group.transformers[0].transform(lon, lat, np.zeros_like(lon), errcheck=True)
-    except ProjError as exc:
-        raise missing from exc
-    if not np.all(np.isfinite(n)):
-        raise missing
-    from scipy import ndimage
+        return geoid_of_crs(CRS.from_wkt(raster.grid.wkt)) or "ellipsoid"
+    except EngineError as exc:
+        raise MetricsError(f"{raster.path}: {exc}") from None
 
-    full_r = np.arange(rows, dtype=np.float64) / step
-    full_c = np.arange(cols, dtype=np.float64) / step
-    fr, fc = np.meshgrid(full_r, full_c, indexing="ij")
-    und = ndimage.map_coordinates(np.asarray(n), [fr, fc], order=1, mode="nearest")
-    return (heights + und).astype(np.float32)
+
+def horizontal_crs(grid: Grid):
+    """The horizontal part of a grid's CRS (pyproj)."""
+    from pyproj import CRS
+
+    crs = CRS.from_wkt(grid.wkt)
+    if crs.is_compound:
+        return crs.sub_crs_list[0]
+    return to_2d(crs) if len(crs.axis_info) == 3 else crs
+
+
+class GridUndulation:
+    """N (m) of a geoid at the cell centres of a grid's rows, from one :class:`..vertical.UndulationGrid`
+    over the whole grid (the same value for a cell whichever rows are asked)."""
+
+    def __init__(self, grid: Grid, model: str) -> None:
+        self.grid = grid
+        try:
+            self.n = UndulationGrid(grid.bounds(), horizontal_crs(grid), model)
+        except EngineError as exc:
+            raise MetricsError(str(exc)) from None
+
+    def rows(self, r0: int, r1: int) -> np.ndarray:
+        gt = self.grid.geotransform
+        rr, cc = np.meshgrid(np.arange(r0, r1) + 0.5, np.arange(self.grid.width) + 0.5, indexing="ij")
+        x = gt[0] + cc * gt[1] + rr * gt[2]
+        y = gt[3] + cc * gt[4] + rr * gt[5]
+        return self.n(x.ravel(), y.ravel()).reshape(rr.shape).astype(np.float32)

@@ -12,11 +12,10 @@ from typing import Callable, Optional
 import numpy as np
 
 from ..atomic import atomic_write_text
-from ..geotiff import write_geotiff
+from ..geotiff import geotiff_writer
 from .evaluate import Evaluation
 from .figures import hillshade as _hillshade
 from .figures import png as _png
-from .figures import thin as _thin
 
 LABELS = {
     "mae": ("MAE", "m"), "rmse": ("RMSE", "m"), "within_2_5m": ("< 2.5 m", "%"),
@@ -34,12 +33,17 @@ def write_json(evaluation: Evaluation, path: str) -> None:
 
 
 def write_difference(evaluation: Evaluation, path: str) -> None:
-    """DSM − reference (co-registered when available) as a float32 GeoTIFF, nodata −9999."""
-    est = evaluation.coregistered if evaluation.coregistered is not None else evaluation.estimate
-    d = est - evaluation.reference
-    d = np.where(np.isfinite(d), d, -9999.0).astype(np.float32)
-    write_geotiff(path, d, geotransform=evaluation.geotransform, wkt=evaluation.wkt, nodata=-9999.0,
-                  overviews=True)
+    """DSM − reference (co-registered when available) as a float32 GeoTIFF, nodata −9999, strip
+    by strip from the staged grids."""
+    from .evaluate import _Strips
+
+    st = evaluation.staged
+    strips = _Strips(st, evaluation.geotransform[5] < 0)
+    with geotiff_writer(path, st.grid.width, st.grid.height, nodata=-9999.0, geotransform=evaluation.geotransform,
+                        wkt=evaluation.wkt, overviews=True, unit="metre") as write:
+        for strip in strips(evaluation.shift):
+            est = strip["coregistered"] if evaluation.shift is not None else strip["estimate"]
+            write(est - strip["reference"], strip["r0"], 0)
 
 
 def _fmt(key: str, value) -> str:
@@ -57,34 +61,27 @@ def _plots(ev: Evaluation) -> dict:
     from matplotlib.colors import TwoSlopeNorm
     from matplotlib.figure import Figure
 
-    cell = abs(ev.geotransform[1])
-    est = ev.coregistered if ev.coregistered is not None else ev.estimate
-    d = est - ev.reference
-    raw = ev.estimate - ev.reference
+    pic = ev.pictures
+    cell = abs(ev.geotransform[1]) * pic.step
+    est = pic.coregistered if pic.coregistered is not None else pic.estimate
+    d = est - pic.reference
     finite = np.isfinite(d)
-    lim = float(np.quantile(np.abs(d[finite][:: max(1, int(finite.sum()) // 2_000_000)]), 0.99)) \
-        if finite.any() else 1.0
-    lim = max(lim, 0.1)
+    lim = max(float(np.quantile(np.abs(d[finite]), 0.99)) if finite.any() else 1.0, 0.1)
     plots = {}
 
     fig = Figure(figsize=(7.5, 6))
     ax = fig.add_subplot(111)
-    im = ax.imshow(_thin(d), cmap="RdBu_r", norm=TwoSlopeNorm(0.0, -lim, lim), interpolation="nearest")
-    ax.set_title("DSM − reference" + (" (co-registered)" if ev.coregistered is not None else ""))
+    im = ax.imshow(d, cmap="RdBu_r", norm=TwoSlopeNorm(0.0, -lim, lim), interpolation="nearest")
+    ax.set_title("DSM − reference" + (" (co-registered)" if pic.coregistered is not None else ""))
     ax.set_xticks([]), ax.set_yticks([])
     fig.colorbar(im, ax=ax, label="metres (red: DSM higher)", shrink=0.85)
     plots["difference"] = _png(fig)
 
     fig = Figure(figsize=(7.5, 3.6))
     ax = fig.add_subplot(111)
-    raw_ok = raw[np.isfinite(raw)]
-    hlim = max(float(np.quantile(np.abs(raw_ok[:: max(1, raw_ok.size // 2_000_000)]), 0.995)), 0.5)
-    bins = np.linspace(-hlim, hlim, 161)
-    counts, _ = np.histogram(raw_ok, bins=bins)
-    ax.stairs(counts, bins, color="0.4", label="raw")
-    if ev.coregistered is not None:
-        counts, _ = np.histogram(d[finite], bins=bins)
-        ax.stairs(counts, bins, fill=True, alpha=0.6, color="tab:blue", label="co-registered")
+    ax.stairs(pic.raw_counts, pic.bins, color="0.4", label="raw")
+    if pic.coregistered_counts is not None:
+        ax.stairs(pic.coregistered_counts, pic.bins, fill=True, alpha=0.6, color="tab:blue", label="co-registered")
     ax.axvline(0, color="k", lw=0.8)
     ax.set_xlabel("DSM − reference (m)"), ax.set_ylabel("cells")
     ax.set_yscale("log")
@@ -92,11 +89,9 @@ def _plots(ev: Evaluation) -> dict:
     plots["histogram"] = _png(fig)
 
     fig = Figure(figsize=(10, 4.6))
-    for k, (z, title) in enumerate(((est, "DSM"), (ev.reference, "Reference"))):
+    for k, (z, title) in enumerate(((est, "DSM"), (pic.reference, "Reference"))):
         ax = fig.add_subplot(1, 2, k + 1)
-        small = _thin(z)
-        ax.imshow(_hillshade(small, cell * z.shape[1] / small.shape[1]), cmap="gray", vmin=0, vmax=1,
-                  interpolation="nearest")
+        ax.imshow(_hillshade(z, cell), cmap="gray", vmin=0, vmax=1, interpolation="nearest")
         ax.set_title(f"{title} (hillshade)"), ax.set_xticks([]), ax.set_yticks([])
     plots["hillshades"] = _png(fig)
 

@@ -1,0 +1,152 @@
+"""The figures of :func:`.metrics.height_metrics`, from differences that come strip by strip.
+
+A :class:`Comparison` (all cells, a class, a slope bin) adds each strip's counts and sums; its
+medians and quantiles are exact order statistics over all its cells (:mod:`.order_stats`), so
+the figures are those of :func:`.metrics.height_metrics` on the whole grids (sums to float64
+rounding).
+"""
+from __future__ import annotations
+
+from typing import Callable, Iterator
+
+import numpy as np
+
+from .metrics import KEYS
+from .order_stats import Selection, lerp, select_all
+
+#: the share thresholds (m) of the figures
+SHARES = ("share_below_2m", "share_2_to_5m", "share_above_5m")
+
+
+class Comparison:
+    """Counts and sums of one comparison's differences d = DSM − reference (float32, m)."""
+
+    def __init__(self) -> None:
+        self.n_ref = self.n_est = self.n = 0
+        self.s_abs = self.s_d = self.s_d2 = 0.0
+        self.c_2_5 = self.c_7_5 = self.c_2 = self.c_2_5m = self.c_5 = 0
+        self.d_min, self.d_max, self.a_max = np.inf, -np.inf, 0.0
+        self.figures: dict = {}
+
+    def add(self, d: np.ndarray, n_ref: int, n_est: int) -> None:
+        self.n_ref += n_ref
+        self.n_est += n_est
+        if d.size == 0:
+            return
+        a = np.abs(d)
+        self.n += d.size
+        self.s_abs += float(a.sum(dtype=np.float64))
+        self.s_d += float(d.sum(dtype=np.float64))
+        self.s_d2 += float(np.square(d, dtype=np.float64).sum())
+        self.c_2_5 += int(np.count_nonzero(a < 2.5))
+        self.c_7_5 += int(np.count_nonzero(a < 7.5))
+        self.c_2 += int(np.count_nonzero(a < 2.0))
+        self.c_2_5m += int(np.count_nonzero((a >= 2.0) & (a <= 5.0)))
+        self.c_5 += int(np.count_nonzero(a > 5.0))
+        self.d_min, self.d_max = min(self.d_min, float(d.min())), max(self.d_max, float(d.max()))
+        self.a_max = max(self.a_max, float(a.max()))
+
+    def result(self, median: float, nmad: float, le90: float) -> dict:
+        """The figures (:data:`.metrics.KEYS` and the shares), None where there is no cell."""
+        n, n_ref = self.n, self.n_ref
+        out = {"valid_cells": n, "reference_cells": n_ref, "estimated_cells": self.n_est,
+               "completeness": (n / n_ref) if n_ref else None}  # Eq. 15
+        if n == 0:
+            for k in KEYS + SHARES:
+                out.setdefault(k, None)
+            return out
+        mean = self.s_d / n
+        out.update({
+            "mae": self.s_abs / n,                                  # Eq. 12
+            "rmse": float(np.sqrt(self.s_d2 / n)),                  # Eq. 13
+            "within_2_5m": self.c_2_5 / n,                          # Eq. 14, α = 2.5
+            "within_7_5m": self.c_7_5 / n,                          # Eq. 14, α = 7.5
+            "bias": mean,
+            "median": median,
+            "std": float(np.sqrt(max(self.s_d2 / n - mean * mean, 0.0))),
+            "nmad": nmad,
+            "le90": le90,
+            "max_abs_error": self.a_max,
+            "share_below_2m": self.c_2 / n,
+            "share_2_to_5m": self.c_2_5m / n,
+            "share_above_5m": self.c_5 / n,
+        })
+        return out
+
+
+def _median_ranks(n: int) -> tuple[int, int]:
+    return (n - 1) // 2, n // 2
+
+
+def _median(lo: float, hi: float) -> float:
+    """np.median of float32 values from its two middle order statistics (their float32 mean)."""
+    return float(np.mean(np.array([lo, hi], np.float32)))
+
+
+def finish(comparisons: dict, differences: Callable[[], Iterator[dict]]) -> dict:
+    """{key: figures} of ``comparisons`` ({key: Comparison}, every strip added);
+    ``differences()`` yields, strip by strip, {key: that strip's d (float32)} again (passes of
+    the order statistics: the medians of d, the 90 % quantile of |d|, then the medians of
+    |d − median|)."""
+    first: list[Selection] = []
+    for key, c in comparisons.items():
+        if c.n == 0:
+            continue
+        k1, k2 = _median_ranks(c.n)
+        p = 0.9 * (c.n - 1)
+        q1 = int(np.floor(p))
+        q2 = min(q1 + 1, c.n - 1)
+        c.quantile_t = p - q1
+        first += [Selection(k, c.d_min, c.d_max, c.n, key=(key, "d", k)) for k in sorted({k1, k2})]
+        first += [Selection(k, 0.0, c.a_max, c.n, key=(key, "a", k)) for k in sorted({q1, q2})]
+    by_key = {}
+
+    def blocks_for(selections, quantity):
+        def gen():
+            for strip in differences():
+                out = {}
+                for s in selections:
+                    key, kind, _ = s.key
+                    if key in strip and kind == quantity:
+                        out[s.key] = transform(key, kind, strip[key])
+                yield out
+        return gen
+
+    def transform(key, kind, d):
+        if kind == "d":
+            return d
+        if kind == "a":
+            return np.abs(d)
+        return np.abs(d - np.float32(by_key[key]["median"]))
+
+    select_all([s for s in first if s.key[1] == "d"], blocks_for(first, "d"))
+    select_all([s for s in first if s.key[1] == "a"], blocks_for(first, "a"))
+    values = {s.key: s.value for s in first}
+    second: list[Selection] = []
+    for key, c in comparisons.items():
+        if c.n == 0:
+            continue
+        k1, k2 = _median_ranks(c.n)
+        med = _median(values[(key, "d", k1)], values[(key, "d", k2)])
+        p = 0.9 * (c.n - 1)
+        q1 = int(np.floor(p))
+        q2 = min(q1 + 1, c.n - 1)
+        le90 = lerp(values[(key, "a", q1)], values[(key, "a", q2)], c.quantile_t)
+        by_key[key] = {"median": med, "le90": le90}
+        hi = max(abs(c.d_min - med), abs(c.d_max - med))
+        second += [Selection(k, 0.0, float(np.float32(hi) * np.float32(1.0001)) + 1e-6, c.n, key=(key, "e", k))
+                   for k in sorted({k1, k2})]
+    select_all(second, blocks_for(second, "e"))
+    values.update({s.key: s.value for s in second})
+    out = {}
+    for key, c in comparisons.items():
+        if c.n == 0:
+            out[key] = c.result(None, None, None)
+            continue
+        k1, k2 = _median_ranks(c.n)
+        nmad = float(1.4826 * _median(values[(key, "e", k1)], values[(key, "e", k2)]))
+        out[key] = c.result(by_key[key]["median"], nmad, by_key[key]["le90"])
+    return out
+
+
+__all__ = ["Comparison", "finish"]
