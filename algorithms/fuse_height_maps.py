@@ -99,8 +99,7 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
             **read_grid_parameters(self, parameters, context))
         summary = self.run_engine(lambda: fuse_height_maps(
             maps, out, confs, sigmas, fusion, read_run_settings(self, parameters, context), outputs,
-            self.engine_progress(feedback), self.qgis_process_command(parameters, context)), feedback,
-            self.tr("Canceled: no DSM was written"))
+            self.engine_progress(feedback)), feedback, self.tr("Canceled: no DSM was written"))
         if summary is None:
             return {}
         style_on_load(context, out, DsmStyle)

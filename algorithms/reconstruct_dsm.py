@@ -35,13 +35,11 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
         "Turns two or more satellite images with RPC camera models into a DSM. The views are first "
         "oriented to each other (tie points, RPC bias compensation); then every view serves as "
         "reference in turn and gets a height map, tile by tile, from a matcher: <b>TC-SatMVS</b> (the "
-        "network of Zhao et al. 2024), <b>GCCC</b> (multi-image correlation after SAT-PP, no "
-        "weights) or, by default, GCCC refined by the network, the most precise on real views. "
-        "Heights consistent between views "
-        "become points in the output CRS (default the scene's UTM zone), rasterized at {} times the "
-        "GSD, each cell a Gaussian-weighted mean of the points near its centre, in ellipsoidal or geoid "
-        "heights. Every run writes an HTML report and a JSON summary. Optional: a LAZ/LAS point cloud, "
-        "quality layers and each view's height maps. Needs PyTorch."
+        "network of Zhao et al. 2024), <b>GCCC</b> (multi-image correlation after SAT-PP) or, by "
+        "default, GCCC refined by the network. Heights consistent between views become points in the "
+        "output CRS (default the scene's UTM zone), rasterized at {} times the GSD, in ellipsoidal or "
+        "geoid heights. Every run writes an HTML report and a JSON summary. Optional: a LAZ/LAS point "
+        "cloud, quality layers and each view's height maps. Needs PyTorch."
     )
 
     def help_values(self):
@@ -85,8 +83,8 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
                                 **read_grid_parameters(self, parameters, context))
         summary = self.run_engine(lambda: reconstruct_dsm(
             paths, out, matcher, fusion, read_orientation_settings(self, parameters, context),
-            read_run_settings(self, parameters, context), outputs, self.engine_progress(feedback),
-            self.qgis_process_command(parameters, context)), feedback, self.tr("Canceled: no DSM was written"))
+            read_run_settings(self, parameters, context), outputs, self.engine_progress(feedback)),
+            feedback, self.tr("Canceled: no DSM was written"))
         if summary is None:
             return {}
         feedback.pushInfo(self.tr("{} points, {:.1f}% of the DSM cells valid, {} at {:.2f} m").format(

@@ -293,11 +293,12 @@ def add_scaleout_parameters(alg) -> None:
 
 def read_run_settings(alg, parameters, context) -> RunSettings:
     """The engine's :class:`RunSettings` from MAX_MEMORY_GB, and SCHEDULER and WORK_FOLDER where
-    the algorithm has them."""
+    the algorithm has them; the command is the ``qgis_process`` line of these parameters."""
     scheduler = alg.parameterAsString(parameters, "SCHEDULER", context).strip() or None \
         if "SCHEDULER" in parameters else None
     work = alg.parameterAsString(parameters, "WORK_FOLDER", context) if parameters.get("WORK_FOLDER") else None
-    return RunSettings(alg.parameterAsDouble(parameters, "MAX_MEMORY_GB", context), scheduler, work or None)
+    return RunSettings(alg.parameterAsDouble(parameters, "MAX_MEMORY_GB", context), scheduler, work or None,
+                       alg.qgis_process_command(parameters, context))
 
 
 def add_output_grid_parameters(alg) -> None:

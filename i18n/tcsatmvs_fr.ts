@@ -1689,11 +1689,6 @@
         <translation>Celui de la hauteur constante (une altitude au-dessus du géoïde est convertie au centre de l'image).</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="161"/>
-        <source>Turns two or more satellite images with RPC camera models into a DSM. The views are first oriented to each other (tie points, RPC bias compensation); then every view serves as reference in turn and gets a height map, tile by tile, from a matcher: &lt;b&gt;TC-SatMVS&lt;/b&gt; (the network of Zhao et al. 2024), &lt;b&gt;GCCC&lt;/b&gt; (multi-image correlation after SAT-PP, no weights) or, by default, GCCC refined by the network, the most precise on real views. Heights consistent between views become points in the output CRS (default the scene&apos;s UTM zone), rasterized at {} times the GSD, each cell a Gaussian-weighted mean of the points near its centre, in ellipsoidal or geoid heights. Every run writes an HTML report and a JSON summary. Optional: a LAZ/LAS point cloud, quality layers and each view&apos;s height maps. Needs PyTorch.</source>
-        <translation>Transforme deux images satellite ou plus avec des modèles de caméra RPC en MNS. Les vues sont d'abord orientées entre elles (points de liaison, compensation du biais des RPC) ; puis chaque vue sert tour à tour de référence et reçoit une carte de hauteurs, tuile par tuile, d'un apparieur : &lt;b&gt;TC-SatMVS&lt;/b&gt; (le réseau de Zhao et al. 2024), &lt;b&gt;GCCC&lt;/b&gt; (corrélation multi-images d'après SAT-PP, sans poids) ou, par défaut, GCCC affiné par le réseau, le plus précis sur des vues réelles. Les hauteurs cohérentes entre vues deviennent des points dans le SCR de sortie (par défaut la zone UTM de la scène), rastérisés à {} fois la GSD, chaque cellule étant une moyenne pondérée gaussienne des points proches de son centre, en hauteurs ellipsoïdales ou au-dessus du géoïde. Chaque calcul écrit un rapport HTML et un résumé JSON. En option : un nuage de points LAZ/LAS, des couches de qualité et les cartes de hauteurs de chaque vue. Nécessite PyTorch.</translation>
-    </message>
-    <message>
         <location filename="../build/i18n/strings.py" line="289"/>
         <source>WGS84 ellipsoidal heights (as the RPCs)</source>
         <translation>Hauteurs ellipsoïdales WGS84 (comme les RPC)</translation>
@@ -1797,6 +1792,11 @@
         <location filename="../build/i18n/strings.py" line="67"/>
         <source>The DSM and the reference are compared in strips of rows within this memory, whatever their size (a full scene's 16,000² cells included); the figures are those of the whole grids.</source>
         <translation>Le MNS et la référence sont comparés par bandes de lignes dans cette mémoire, quelle que soit leur taille (les 16 000² cellules d'une scène entière comprises) ; les indicateurs sont ceux des grilles entières.</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="161"/>
+        <source>Turns two or more satellite images with RPC camera models into a DSM. The views are first oriented to each other (tie points, RPC bias compensation); then every view serves as reference in turn and gets a height map, tile by tile, from a matcher: &lt;b&gt;TC-SatMVS&lt;/b&gt; (the network of Zhao et al. 2024), &lt;b&gt;GCCC&lt;/b&gt; (multi-image correlation after SAT-PP) or, by default, GCCC refined by the network. Heights consistent between views become points in the output CRS (default the scene&apos;s UTM zone), rasterized at {} times the GSD, in ellipsoidal or geoid heights. Every run writes an HTML report and a JSON summary. Optional: a LAZ/LAS point cloud, quality layers and each view&apos;s height maps. Needs PyTorch.</source>
+        <translation>Transforme deux images satellite ou plus avec des modèles de caméra RPC en MNS. Les vues sont d'abord orientées entre elles (points de liaison, compensation du biais des RPC) ; puis chaque vue sert tour à tour de référence et reçoit une carte de hauteurs, tuile par tuile, d'un apparieur : &lt;b&gt;TC-SatMVS&lt;/b&gt; (le réseau de Zhao et al. 2024), &lt;b&gt;GCCC&lt;/b&gt; (corrélation multi-images d'après SAT-PP) ou, par défaut, GCCC affiné par le réseau. Les hauteurs cohérentes entre vues deviennent des points dans le SCR de sortie (par défaut la zone UTM de la scène), rastérisés à {} fois la GSD, en hauteurs ellipsoïdales ou au-dessus du géoïde. Chaque calcul écrit un rapport HTML et un résumé JSON. En option : un nuage de points LAZ/LAS, des couches de qualité et les cartes de hauteurs de chaque vue. Nécessite PyTorch.</translation>
     </message>
 </context>
 </TS>

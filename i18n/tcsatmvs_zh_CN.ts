@@ -1689,11 +1689,6 @@
         <translation>常数高程所用的基准（大地水准面高在影像中心处换算）。</translation>
     </message>
     <message>
-        <location filename="../build/i18n/strings.py" line="161"/>
-        <source>Turns two or more satellite images with RPC camera models into a DSM. The views are first oriented to each other (tie points, RPC bias compensation); then every view serves as reference in turn and gets a height map, tile by tile, from a matcher: &lt;b&gt;TC-SatMVS&lt;/b&gt; (the network of Zhao et al. 2024), &lt;b&gt;GCCC&lt;/b&gt; (multi-image correlation after SAT-PP, no weights) or, by default, GCCC refined by the network, the most precise on real views. Heights consistent between views become points in the output CRS (default the scene&apos;s UTM zone), rasterized at {} times the GSD, each cell a Gaussian-weighted mean of the points near its centre, in ellipsoidal or geoid heights. Every run writes an HTML report and a JSON summary. Optional: a LAZ/LAS point cloud, quality layers and each view&apos;s height maps. Needs PyTorch.</source>
-        <translation>将两幅或多幅带 RPC 相机模型的卫星影像重建为 DSM。先对各视图相互定向（连接点、RPC 偏差补偿）；然后每个视图轮流作为参考，由匹配器逐瓦片生成高度图：&lt;b&gt;TC-SatMVS&lt;/b&gt;（Zhao 等 2024 的网络）、&lt;b&gt;GCCC&lt;/b&gt;（仿 SAT-PP 的多影像相关，无需权重），或默认的由网络细化的 GCCC（在真实影像上最精确）。各视图间一致的高程转为输出坐标系中的点（默认场景所在 UTM 带），以 {} 倍 GSD 栅格化，每个像元为其中心附近点的高斯加权平均，采用椭球高或大地水准面高。每次运行都会写出 HTML 报告和 JSON 摘要。可选：LAZ/LAS 点云、质量图层和各视图的高度图。需要 PyTorch。</translation>
-    </message>
-    <message>
         <location filename="../build/i18n/strings.py" line="289"/>
         <source>WGS84 ellipsoidal heights (as the RPCs)</source>
         <translation>WGS84 椭球高（与 RPC 一致）</translation>
@@ -1797,6 +1792,11 @@
         <location filename="../build/i18n/strings.py" line="67"/>
         <source>The DSM and the reference are compared in strips of rows within this memory, whatever their size (a full scene's 16,000² cells included); the figures are those of the whole grids.</source>
         <translation>DSM 与参考按行条带在此内存内比较，无论其大小（包括整景的 16,000² 个像元）；各项指标与整幅格网计算的相同。</translation>
+    </message>
+    <message>
+        <location filename="../build/i18n/strings.py" line="161"/>
+        <source>Turns two or more satellite images with RPC camera models into a DSM. The views are first oriented to each other (tie points, RPC bias compensation); then every view serves as reference in turn and gets a height map, tile by tile, from a matcher: &lt;b&gt;TC-SatMVS&lt;/b&gt; (the network of Zhao et al. 2024), &lt;b&gt;GCCC&lt;/b&gt; (multi-image correlation after SAT-PP) or, by default, GCCC refined by the network. Heights consistent between views become points in the output CRS (default the scene&apos;s UTM zone), rasterized at {} times the GSD, in ellipsoidal or geoid heights. Every run writes an HTML report and a JSON summary. Optional: a LAZ/LAS point cloud, quality layers and each view&apos;s height maps. Needs PyTorch.</source>
+        <translation>将两幅或多幅带 RPC 相机模型的卫星影像重建为 DSM。先对各视图相互定向（连接点、RPC 偏差补偿）；然后每个视图轮流作为参考，由匹配器逐瓦片生成高度图：&lt;b&gt;TC-SatMVS&lt;/b&gt;（Zhao 等 2024 的网络）、&lt;b&gt;GCCC&lt;/b&gt;（仿 SAT-PP 的多影像相关），或默认的由网络细化的 GCCC。各视图间一致的高程转为输出坐标系中的点（默认场景所在 UTM 带），以 {} 倍 GSD 栅格化，采用椭球高或大地水准面高。每次运行都会写出 HTML 报告和 JSON 摘要。可选：LAZ/LAS 点云、质量图层和各视图的高度图。需要 PyTorch。</translation>
     </message>
 </context>
 </TS>

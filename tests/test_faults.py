@@ -175,7 +175,7 @@ def _cancel_at(word):
     return progress, lambda: state["hit"]
 
 
-@pytest.mark.parametrize("stage", ["block adjustment", "height map 2/"])
+@pytest.mark.parametrize("stage", ["block adjustment", "(height map 2 of"])
 def test_canceling_the_matching_writes_nothing(scene, tmp_path, stage):
     progress, canceled = _cancel_at(stage)
     out = tmp_path / "out"
@@ -230,7 +230,7 @@ KILLED_RUN = textwrap.dedent("""
 """)
 
 
-@pytest.mark.parametrize("stage", ["height map 3/", "rasterizing"])
+@pytest.mark.parametrize("stage", ["(height map 3 of", "rasterizing"])
 def test_a_killed_run_leaves_no_file_at_the_output_paths(scene, tmp_path, stage):
     out = tmp_path / "out"
     out.mkdir()

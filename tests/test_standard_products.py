@@ -166,13 +166,13 @@ def test_quality_layers_count_the_points_and_mark_the_filled_cells(scene, tmp_pa
 def test_a_fusion_run_writes_its_summary_report_and_log(scene, tmp_path):
     """fuse_height_maps through the pipeline: the JSON summary and the HTML report (offline: no
     link out, pictures embedded) where asked, the log beside the report."""
-    from tcsatmvs.engine.pipeline import Outputs, fuse_height_maps
+    from tcsatmvs.engine.pipeline import Outputs, RunSettings, fuse_height_maps
 
     _, maps = scene
     out = Outputs(points=str(tmp_path / "p.laz"), quality=str(tmp_path / "q"), summary=str(tmp_path / "run.json"),
                   report=str(tmp_path / "run.html"))
     s = fuse_height_maps(maps, str(tmp_path / "dsm.tif"), fusion=FusionSettings(vertical_datum="egm96"), outputs=out,
-                         command="qgis_process run tcsatmvs:fuseheightmaps -- ...")
+                         run=RunSettings(command="qgis_process run tcsatmvs:fuseheightmaps -- ..."))
     doc = json.loads((tmp_path / "run.json").read_text())
     assert doc["vertical_datum"] == "egm96" and "EGM96" in doc["crs_name"] and doc["point_cloud"].endswith("p.laz")
     assert set(doc["quality"]) == {"points", "spread", "views", "filled"} and doc["peak_memory_mb"]["process"] > 50

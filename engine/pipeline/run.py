@@ -85,7 +85,7 @@ def peak_memory_mb() -> dict:
 def reconstruct_dsm(views: Sequence[str], out_dsm: str, matcher: MatcherSettings = MatcherSettings(),
                     fusion: FusionSettings = FusionSettings(), orientation: OrientationSettings = OrientationSettings(),
                     run: RunSettings = RunSettings(), outputs: Outputs = Outputs(),
-                    progress: ProgressLike = None, command: Optional[str] = None) -> RunSummary:
+                    progress: ProgressLike = None) -> RunSummary:
     """Reconstruct a DSM from two or more views with RPCs and write it to ``out_dsm`` (GeoTIFF,
     tiled, DEFLATE, nodata −9999, overviews), its summary (``.json``) and its HTML report with
     the run's log beside it (:func:`summary_path`, :func:`report_path`).
@@ -97,10 +97,9 @@ def reconstruct_dsm(views: Sequence[str], out_dsm: str, matcher: MatcherSettings
             for the reference view's GSD).
         fusion: consistency filter, aggregation, cell and CRS of the DSM.
         orientation: the reference, the height range and the orientation of the RPCs.
-        run: memory bound, scheduler, work folder.
+        run: memory bound, scheduler, work folder, the command recorded in the report.
         outputs: the optional products (points, height maps, height maps on the map, adapted weights).
         progress: a :class:`..progress.Progress` or a ``progress(fraction, message)`` callback.
-        command: the command that reproduces the run (a ``qgis_process`` line), for the report.
     Returns:
         the run's :class:`.summary.RunSummary` (views, reference, height range, matcher, points,
         completeness, timings).
@@ -125,7 +124,7 @@ def reconstruct_dsm(views: Sequence[str], out_dsm: str, matcher: MatcherSettings
             maps_on_map(maps, outputs.height_maps_ortho, fusion, ctx, progress.sub(0.97, 0.99))
         save_adapted(m, ctx.summary.adaptation, oriented)
         progress(1.0, "done")
-        _finish(ctx.summary, out_dsm, outputs, log, command)
+        _finish(ctx.summary, out_dsm, outputs, log, run.command)
     return ctx.summary
 
 
@@ -157,7 +156,7 @@ def estimate_height_maps(views: Sequence[str], out_folder: str, matcher: Matcher
 def fuse_height_maps(height_maps: Sequence[str], out_dsm: str, confidences: Optional[Sequence[str]] = None,
                      sigmas: Optional[Sequence[str]] = None, fusion: FusionSettings = FusionSettings(),
                      run: RunSettings = RunSettings(), outputs: Outputs = Outputs(),
-                     progress: ProgressLike = None, command: Optional[str] = None) -> RunSummary:
+                     progress: ProgressLike = None) -> RunSummary:
     """A DSM from per-view height rasters (each with its RPC), as :func:`reconstruct_dsm` fuses
     its own; confidences optional (then all 1); σ rasters (m, the network's) optional: with them the
     consistency filter is the uncertainty-aware one.
@@ -183,7 +182,7 @@ def fuse_height_maps(height_maps: Sequence[str], out_dsm: str, confidences: Opti
             ctx.summary.views = [ViewRecord(m.height, size=[m.view.width, m.view.height]) for m in maps.maps]
             fuse(maps, out_dsm, fusion, ctx, progress, outputs.points, outputs.quality)
             progress(1.0, "done")
-            _finish(ctx.summary, out_dsm, outputs, log, command)
+            _finish(ctx.summary, out_dsm, outputs, log, run.command)
     except BaseException:  # a fusion has no tiles to resume from: its intermediates go whatever happens
         if not run.work_folder:
             shutil.rmtree(work_path, ignore_errors=True)

@@ -129,11 +129,13 @@ class RunSettings:
         work_folder: where finished tiles are kept (on storage every worker sees); a run killed
             midway and started again with the same folder reuses them. None = a folder beside the
             output, removed once the run succeeds.
+        command: the command that started the run (a ``qgis_process`` line), for its report.
     """
 
     max_memory_gb: float = 4.0
     scheduler: Optional[str] = None
     work_folder: Optional[str] = None
+    command: Optional[str] = None
 
     def __post_init__(self) -> None:
         if not (isinstance(self.max_memory_gb, numbers.Real) and self.max_memory_gb > 0):
