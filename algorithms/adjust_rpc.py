@@ -6,7 +6,6 @@ from qgis.core import (
     QgsProcessingException,
     QgsProcessingOutputFile,
     QgsProcessingOutputMultipleLayers,
-    QgsProcessingParameterEnum,
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterFolderDestination,
     QgsProcessingParameterRasterLayer,
@@ -14,10 +13,11 @@ from qgis.core import (
 
 from .base import BaseAlgorithm
 from .view_parameters import (
-    DATUM_HELP,
-    DATUMS,
-    ENGINE_DATUMS,
+    ADJUST_RENAMED,
+    ENGINE_ANCHORS,
+    ENGINE_CORRECTIONS,
     add_band_parameter,
+    add_correction_parameters,
     add_extent_parameter,
     add_initial_dem_parameters,
     add_inputs_parameter,
@@ -28,8 +28,6 @@ from .view_parameters import (
     read_vertical_datum,
 )
 
-MODELS = ("Shift (2 parameters a view)", "Affine (6 parameters a view)")
-ENGINE_MODELS = ("shift", "affine")
 #: the fields a control point layer must have
 GCP_FIELDS = ("height", "image", "col", "row")
 
@@ -37,11 +35,12 @@ GCP_FIELDS = ("height", "image", "col", "row")
 class AdjustRpcAlgorithm(BaseAlgorithm):
     NAME = "adjustrpc"
     LABEL = "Adjust RPCs (tie points, bias compensation)"
+    RENAMED = ADJUST_RENAMED
     HELP = (
         "Orients two or more views with RPCs to each other: tie points are matched between every "
         "pair of views by correlation guided by the RPCs, and a block adjustment corrects each view's "
         "RPC in image space — a shift or an affine (Grodecki & Dial 2003) — with the reference view "
-        "held fixed (or, with DATUM, every view corrected as little as possible in total). With ground "
+        "held fixed (or, with ANCHOR, every view corrected as little as possible in total). With ground "
         "control points the orientation is absolute and every view is corrected. <b>Output "
         "folder</b>: one VRT per view over the untouched image, carrying the adjusted RPC (open it "
         "as the image), and adjustment.json with each view's parameters and its tie-point residuals "
@@ -53,18 +52,12 @@ class AdjustRpcAlgorithm(BaseAlgorithm):
         add_extent_parameter(self, self.tr("The tie points are sought there; the corrections go into each whole "
                                            "view's RPC. "))
         self.add(QgsProcessingParameterRasterLayer(
-            "REFERENCE", self.tr("Reference view (optional)"), optional=True), self.tr(
+            "REFERENCE_VIEW", self.tr("Reference view"), optional=True), self.tr(
             "The view held fixed when there are no control points; default the most nadir one."))
         add_band_parameter(self)
-        self.add(QgsProcessingParameterEnum(
-            "MODEL", self.tr("Correction model"), [self.tr(m) for m in MODELS], defaultValue=0), self.tr(
-            "Shift: a translation per view (SAT-PP's M_RPC1), enough for most same-pass views. Affine: "
-            "translation, scale and shear per view (M_RPC2), for drifts across a long image."))
-        self.add(QgsProcessingParameterEnum(
-            "DATUM", self.tr("Datum without control points"), [self.tr(d) for d in DATUMS], defaultValue=0),
-            self.tr(DATUM_HELP))
+        add_correction_parameters(self)
         self.add(QgsProcessingParameterFeatureSource(
-            "GCPS", self.tr("Ground control points (optional)"), [QgsProcessing.TypeVectorPoint],
+            "GCPS", self.tr("Ground control points"), [QgsProcessing.TypeVectorPoint],
             optional=True), self.tr(
             "Points whose geometry is the ground point (any CRS), with the fields height (m, in the vertical "
             "datum), image (the view's file name), col and row (pixels, RPC convention)."))
@@ -105,17 +98,17 @@ class AdjustRpcAlgorithm(BaseAlgorithm):
         feedback.pushInfo(self.tr("{} ground control points").format(len(out)))
         return out
 
-    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def process(self, parameters, context, feedback):
         from ..engine.orientation.files import adjust_rpc_files
 
         paths = read_inputs_parameter(self, parameters, context)
-        ref = self.parameterAsRasterLayer(parameters, "REFERENCE", context)
+        ref = self.parameterAsRasterLayer(parameters, "REFERENCE_VIEW", context)
         gcps = self._control_points(parameters, context, feedback)
         folder = self.parameterAsString(parameters, "OUTPUT_FOLDER", context)
         report = self.run_engine(lambda: adjust_rpc_files(
-            paths, folder, ENGINE_MODELS[self.parameterAsEnum(parameters, "MODEL", context)],
+            paths, folder, ENGINE_CORRECTIONS[self.parameterAsEnum(parameters, "CORRECTION", context)],
             ref.source().split("|")[0] if ref else None, gcps, progress=self.reporter(feedback),
-            datum=ENGINE_DATUMS[self.parameterAsEnum(parameters, "DATUM", context)],
+            anchor=ENGINE_ANCHORS[self.parameterAsEnum(parameters, "ANCHOR", context)],
             is_canceled=feedback.isCanceled, band=self.parameterAsInt(parameters, "BAND", context),
             extent=read_extent_parameter(self, parameters, context, feedback),
             dem=read_initial_dem(self, parameters, context),

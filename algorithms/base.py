@@ -73,13 +73,44 @@ class BaseAlgorithm(QgsProcessingAlgorithm):
     def icon(self):
         return QIcon(ICON)
 
+    #: {0.11 name: (its name now, None or ``convert(value) → {name: value}``)}: old parameter
+    #: names that keep working for this version, with a deprecation warning (docs/algorithms.md)
+    RENAMED: dict = {}
+
+    def upgrade_parameters(self, parameters, feedback=None) -> dict:
+        """``parameters`` with every 0.11 name of :attr:`RENAMED` given as its name now (a name
+        now given too wins), each old one named in a warning on ``feedback``."""
+        parameters = dict(parameters)
+        for old, (new, convert) in self.RENAMED.items():
+            if old not in parameters:
+                continue
+            value = parameters.pop(old)
+            if value is None or value == "":
+                continue
+            for name, v in (convert(value) if convert else {new: value}).items():
+                if parameters.get(name) in (None, ""):
+                    parameters[name] = v
+            if feedback is not None:
+                feedback.pushWarning(self.tr("{} is deprecated and goes in the next version: use {}").format(old, new))
+        return parameters
+
     def checkParameterValues(self, parameters, context):  # noqa: N802
         """:meth:`check_parameters` first, so that a bad value is named (a missing file, a range
-        the wrong way round) rather than QGIS's "Incorrect parameter value"; then QGIS's checks."""
+        the wrong way round) rather than QGIS's "Incorrect parameter value"; then QGIS's checks
+        (old parameter names read as their names now, :meth:`upgrade_parameters`)."""
+        parameters = self.upgrade_parameters(parameters)
         ok, message = self.check_parameters(parameters, context)
         if not ok:
             return ok, message
         return super().checkParameterValues(parameters, context)
+
+    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802 (QGIS API name)
+        """:meth:`process` with the parameters under their names now (:meth:`upgrade_parameters`)."""
+        return self.process(self.upgrade_parameters(parameters, feedback), context, feedback)
+
+    def process(self, parameters, context, feedback) -> dict:
+        """The algorithm's work: parameters in, one engine call, outputs out (subclasses)."""
+        raise NotImplementedError
 
     def check_parameters(self, parameters, context) -> tuple[bool, str]:
         """(ok, message naming the parameter and the value at fault); the default accepts."""

@@ -28,6 +28,8 @@ FIGURE_LABELS = ("MAE (m)", "RMSE (m)", "Share within 2.5 m (0-1)", "Share withi
 
 class DsmAccuracyAlgorithm(BaseAlgorithm):
     NAME = "dsmaccuracy"
+    #: the 0.11 name of the reference DSM (BaseAlgorithm.RENAMED)
+    RENAMED = {"REFERENCE": ("REFERENCE_DSM", None)}
     LABEL = "DSM accuracy report"
     GROUP = "Accuracy"
     GROUP_ID = "accuracy"
@@ -44,13 +46,13 @@ class DsmAccuracyAlgorithm(BaseAlgorithm):
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
         self.add(QgsProcessingParameterRasterLayer("DSM", self.tr("DSM to evaluate")), self.tr(
             "The DSM to judge, in any CRS and cell size."))
-        self.add(QgsProcessingParameterRasterLayer("REFERENCE", self.tr("Reference DSM")), self.tr(
+        self.add(QgsProcessingParameterRasterLayer("REFERENCE_DSM", self.tr("Reference DSM")), self.tr(
             "The surface taken as true, in any CRS and cell size."))
         self.add(QgsProcessingParameterRasterLayer(
-            "CLASSES", self.tr("Class raster (optional)"), optional=True), self.tr(
+            "CLASSES", self.tr("Class raster"), optional=True), self.tr(
             "Integer classes (> 0) reported separately: a land-cover raster, or a synthetic scene's classes.tif."))
         self.add(QgsProcessingParameterRasterLayer(
-            "REGION", self.tr("Region raster (optional: evaluate where value ≥ REGION_MIN)"),
+            "REGION", self.tr("Region raster (evaluate where value ≥ REGION_MIN)"),
             optional=True), self.tr(
             "Evaluate only where this raster is at least the region minimum: an area of interest, or a "
             "synthetic scene's coverage.tif (3 = seen by all three views)."))
@@ -104,7 +106,7 @@ class DsmAccuracyAlgorithm(BaseAlgorithm):
         for key in ("DX", "DY", "DZ"):
             self.addOutput(QgsProcessingOutputNumber(f"SHIFT_{key}", self.tr("Shift {} (m)").format(key.lower())))
 
-    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def process(self, parameters, context, feedback):
         from ..engine.accuracy import evaluate_dsm, write_report
         from ..engine.pipeline.preflight import preflight
         from ..engine.progress import Progress
@@ -113,7 +115,7 @@ class DsmAccuracyAlgorithm(BaseAlgorithm):
             layer = self.parameterAsRasterLayer(parameters, name, context)
             return None if layer is None else layer.source().split("|")[0]
 
-        dsm, ref = source("DSM"), source("REFERENCE")
+        dsm, ref = source("DSM"), source("REFERENCE_DSM")
         if dsm is None or ref is None:
             raise QgsProcessingException(self.tr("Both a DSM and a reference raster are needed"))
         html_path = self.parameterAsFileOutput(parameters, "OUTPUT_HTML", context)

@@ -6,6 +6,7 @@ from qgis.core import (
 
 from .base import BaseAlgorithm, require_torch
 from .view_parameters import (
+    DSM_RENAMED,
     add_adaptation_parameters,
     add_adjust_parameter,
     add_height_maps_on_map_output,
@@ -27,6 +28,7 @@ class EstimateHeightMapsAlgorithm(BaseAlgorithm):
     LABEL = "Estimate height maps"
     GROUP = "DSM"
     GROUP_ID = "dsm"
+    RENAMED = DSM_RENAMED
     HELP = (
         "The first half of 'Reconstruct DSM from views': every view serves as reference in turn and "
         "gets a height map (metres above the ellipsoid, image geometry, the view's RPC attached) and a "
@@ -54,7 +56,7 @@ class EstimateHeightMapsAlgorithm(BaseAlgorithm):
     def check_parameters(self, parameters, context):
         return check_view_parameters(self, parameters, context)
 
-    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def process(self, parameters, context, feedback):
         require_torch(self.tr)
         from ..engine.pipeline import Outputs, estimate_height_maps
 

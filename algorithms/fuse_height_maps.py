@@ -46,12 +46,12 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
             "HEIGHT_MAPS", self.tr("Height maps (with RPCs)"), QgsProcessing.TypeRaster), self.tr(
             "Each view's height raster in image geometry, carrying its view's RPC."))
         self.add(QgsProcessingParameterMultipleLayers(
-            "CONFIDENCES", self.tr("Confidences (same order, optional)"), QgsProcessing.TypeRaster,
+            "CONFIDENCES", self.tr("Confidences (same order)"), QgsProcessing.TypeRaster,
             optional=True), self.tr(
             "The matcher's confidence rasters in the order of the height maps; without them every pixel "
             "has confidence 1."))
         self.add(QgsProcessingParameterMultipleLayers(
-            "SIGMAS", self.tr("Height σ rasters (same order, optional)"), QgsProcessing.TypeRaster,
+            "SIGMAS", self.tr("Height σ rasters (same order)"), QgsProcessing.TypeRaster,
             optional=True), self.tr(
             "TC-SatMVS's σ rasters in the order of the height maps; default those heightmaps.json lists "
             "for these very maps."), advanced=True)
@@ -71,7 +71,7 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
             "{} m).").format(f"{defaults.max_reprojection_px:g}", f"{defaults.max_height_diff_m:g}"),
             advanced=True)
         self.add(QgsProcessingParameterNumber(
-            "MIN_CONFIDENCE", self.tr("Minimum confidence (optional; default the matcher's)"),
+            "MIN_CONFIDENCE", self.tr("Minimum confidence (default the matcher's)"),
             QgsProcessingParameterNumber.Double, optional=True), self.tr(
             "Pixels of lower confidence are dropped; default the matcher's threshold from heightmaps.json, "
             "else GCCC's {}.").format(f"{DEFAULT_MIN_CONFIDENCE:g}"), advanced=True)
@@ -84,7 +84,7 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
                 return ok, message
         return check_grid_parameters(self, parameters, context)
 
-    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def process(self, parameters, context, feedback):
         from ..engine.pipeline import Outputs, fuse_height_maps
 
         maps = layer_paths(self, parameters, "HEIGHT_MAPS", context)

@@ -57,7 +57,7 @@ class MonoplotAlgorithm(BaseAlgorithm):
         self.add(QgsProcessingParameterFeatureSink("OUTPUT", self.tr("Ground points")), self.tr(
             "3-D points (x, y, height) in the DSM's CRS with the input's fields, height, col, row and status."))
 
-    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def process(self, parameters, context, feedback):
         from ..engine.ortho import STATUS, monoplot
 
         source = self.parameterAsSource(parameters, "INPUT", context)

@@ -77,7 +77,7 @@ class OrthorectifyAlgorithm(BaseAlgorithm):
             "A tiled GeoTIFF with overviews, every band of the input, its data type and nodata (0 for "
             "integer images without one)."))
 
-    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def process(self, parameters, context, feedback):
         from ..engine.ortho import orthorectify
 
         layer = self.parameterAsRasterLayer(parameters, "INPUT", context)

@@ -5,6 +5,7 @@ from ..engine.fusion.settings import RESOLUTION_GSD, FusionSettings
 from .base import BaseAlgorithm, require_torch
 from .styles import DsmStyle, load_outputs, style_on_load
 from .view_parameters import (
+    DSM_RENAMED,
     add_adaptation_parameters,
     add_adjust_parameter,
     add_dsm_outputs,
@@ -31,6 +32,7 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
     LABEL = "Reconstruct DSM from views"
     GROUP = "DSM"
     GROUP_ID = "dsm"
+    RENAMED = DSM_RENAMED
     HELP = (
         "Turns two or more satellite images with RPC camera models into a DSM. The views are first "
         "oriented to each other (tie points, RPC bias compensation); then every view serves as "
@@ -67,7 +69,7 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
         ok, message = check_view_parameters(self, parameters, context)
         return (ok, message) if not ok else check_grid_parameters(self, parameters, context)
 
-    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def process(self, parameters, context, feedback):
         require_torch(self.tr)
         from ..engine.pipeline import Outputs, reconstruct_dsm
 

@@ -47,7 +47,7 @@ class RpcFootprintAlgorithm(BaseAlgorithm):
             "OUTPUT", self.tr("Footprint"), QgsProcessing.TypeVectorPolygon), self.tr(
             "One polygon in EPSG:4326 with the fields file, height, zenith and azimuth (degrees)."))
 
-    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def process(self, parameters, context, feedback):
         layer = self.parameterAsRasterLayer(parameters, "INPUT", context)
         rpc_file = self.parameterAsFile(parameters, "RPC_FILE", context)
         rpc = self.load_rpc(layer, rpc_file)

@@ -96,7 +96,7 @@ class RpcProjectAlgorithm(BaseAlgorithm):
         except (TypeError, ValueError):
             return float("nan")
 
-    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def process(self, parameters, context, feedback):
         source = self.parameterAsSource(parameters, "INPUT", context)
         if source is None:
             raise QgsProcessingException(self.invalidSourceError(parameters, "INPUT"))

@@ -71,7 +71,7 @@ class SyntheticSceneAlgorithm(BaseAlgorithm):
         self.addOutput(QgsProcessingOutputRasterLayer("DSM", self.tr("Ground-truth DSM")))
         self.addOutput(QgsProcessingOutputMultipleLayers("VIEW_LAYERS", self.tr("Views")))
 
-    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def process(self, parameters, context, feedback):
         from ..engine.synthetic import make_scene
 
         folder = self.parameterAsString(parameters, "OUTPUT_FOLDER", context)

@@ -65,11 +65,11 @@ class TrainModelAlgorithm(BaseAlgorithm):
             "DEVICE", self.tr("Device"), [self.tr(d) for d in DEVICES], defaultValue=0), self.tr(
             "auto: a CUDA GPU when PyTorch sees one, else the CPU."), advanced=True)
         self.add(QgsProcessingParameterFile(
-            "INIT_WEIGHTS", self.tr("Start from weights (optional: fine-tuning)"),
+            "INIT_WEIGHTS", self.tr("Start from weights (fine-tuning)"),
             QgsProcessingParameterFile.File, extension="pt", optional=True), self.tr(
             "Fine-tune these weights (.pt, the shipped ones or your own) instead of starting from random ones."))
         self.add(QgsProcessingParameterMultipleLayers(
-            "REAL_VIEWS", self.tr("Real views of one scene, unlabelled (optional: self-supervised)"),
+            "REAL_VIEWS", self.tr("Real views of one scene, unlabelled (self-supervised)"),
             QgsProcessing.TypeRaster, optional=True), self.tr(
             "Two or more images of one scene of your own, with RPCs and no reference DSM: every iteration "
             "adds a window of them, judged by how well the sources warped at the predicted heights match "
@@ -94,7 +94,7 @@ class TrainModelAlgorithm(BaseAlgorithm):
         self.addOutput(QgsProcessingOutputFile("WEIGHTS", self.tr("Best weights")))
         self.addOutput(QgsProcessingOutputFile("LOG", self.tr("Training log (CSV)")))
 
-    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def process(self, parameters, context, feedback):
         require_torch(self.tr)
         from ..engine.network.train import TrainConfig, train
 

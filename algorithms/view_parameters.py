@@ -4,6 +4,7 @@ import os
 from qgis.core import (
     QgsProcessing,
     QgsProcessingException,
+    QgsProcessingParameterBoolean,
     QgsProcessingParameterCrs,
     QgsProcessingParameterEnum,
     QgsProcessingParameterExtent,
@@ -20,9 +21,9 @@ from qgis.core import (
 from ..engine.dem import DEFAULT_MARGIN_M, VERTICALS, InitialDEM
 from ..engine.extent import Extent
 from ..engine.fusion.settings import RESOLUTION_GSD
-from ..engine.orientation.adjustment import DATUMS as ENGINE_DATUMS
+from ..engine.orientation.adjustment import ANCHORS as ENGINE_ANCHORS
+from ..engine.orientation.adjustment import MODELS as ENGINE_CORRECTIONS
 from ..engine.pipeline.matchers import shipped_card
-from ..engine.pipeline.settings import ADJUSTMENTS as ENGINE_ADJUSTMENTS
 from ..engine.pipeline.settings import MatcherSettings, OrientationSettings, RunSettings
 from ..engine.pipeline.tiled_matching import TILE_HW
 
@@ -33,13 +34,13 @@ METHODS = ("GCCC (classical, no weights)", "TC-SatMVS (network)",
            "TC-SatMVS refining GCCC (the network searches around GCCC's heights; both averaged)")
 ENGINE_METHODS = ("gccc", "tcsatmvs", "auto", "tcsatmvs+gccc")
 DEVICES = ("auto", "cpu", "cuda")
-#: the labels of the engine's ADJUSTMENTS ("none", "shift", "affine"), in its order
-ADJUSTMENTS = ("None (the RPCs as delivered)", "Shift (tie points, 2 parameters a view)",
-               "Affine (tie points, 6 parameters a view)")
-#: the labels of the engine's DATUMS ("reference", "mean"): what holds the oriented block without
+#: the labels of the engine's correction models ("shift", "affine"), in its order: CORRECTION in
+#: every algorithm that orients views
+CORRECTIONS = ("Shift (2 parameters a view)", "Affine (6 parameters a view: translation, scale and shear, M_RPC2)")
+#: the labels of the engine's ANCHORS ("reference", "mean"): what holds the oriented block without
 #: control points
-DATUMS = ("The reference view, held fixed", "The views' mean pointing (corrections smallest in total)")
-DATUM_HELP = (
+ANCHORS = ("The reference view, held fixed", "The views' mean pointing (corrections smallest in total)")
+ANCHOR_HELP = (
     "Tie points fix the views relative to each other, not to the ground. Reference: the reference "
     "view keeps its delivered RPC and the block sits where it points. Mean: every view is corrected, "
     "the corrections as small as possible in total, so the block sits where the views' average "
@@ -105,7 +106,7 @@ def add_band_parameter(alg) -> None:
 def add_masks_parameter(alg) -> None:
     """MASKS: one raster per view, in the views' order (the engine's OrientationSettings.masks)."""
     alg.add(QgsProcessingParameterMultipleLayers(
-        "MASKS", alg.tr("Masks, one per view in the views' order (optional)"), QgsProcessing.TypeRaster,
+        "MASKS", alg.tr("Masks, one per view in the views' order"), QgsProcessing.TypeRaster,
         optional=True), alg.tr(
         "Rasters in each view's geometry, non-zero where the view must not be used (clouds, water, a "
         "product's black border): those pixels get no height. A view's nodata is never used either."),
@@ -122,7 +123,7 @@ def add_extent_parameter(alg, what: str = "", text: str = "") -> None:
     """EXTENT: the area of interest (the engine's :class:`..engine.extent.Extent`); ``what``: what
     it gives this algorithm, ``text``: the help in place of the views' reading one."""
     alg.add(QgsProcessingParameterExtent(
-        "EXTENT", alg.tr("Area of interest (optional)"), optional=True), (text or alg.tr(
+        "EXTENT", alg.tr("Area of interest"), optional=True), (text or alg.tr(
         "Only the part of each view that this extent reaches through its RPC over the height range is read "
         "and matched (as s2p's and CARS's roi), so a small area of a full scene costs about what the same "
         "area cut out beforehand costs. An extent that misses a view is named before any work. ")) + what + alg.tr(
@@ -155,7 +156,7 @@ DEM_HEIGHTS = ("From its vertical CRS (without one: EGM96 geoid)", "Above the EG
 def add_initial_dem_parameters(alg) -> None:
     """INITIAL_DEM, INITIAL_DEM_HEIGHTS, INITIAL_DEM_MARGIN (the engine's InitialDEM)."""
     alg.add(QgsProcessingParameterRasterLayer(
-        "INITIAL_DEM", alg.tr("Coarse DEM for the heights (optional)"), optional=True), alg.tr(
+        "INITIAL_DEM", alg.tr("Coarse DEM for the heights"), optional=True), alg.tr(
         "Any DEM of the area (Copernicus GLO-30, SRTM, a national DEM), in any CRS, as CARS's initial "
         "elevation: the run searches the DEM's heights over the area instead of the RPCs' kilometre-wide "
         "range, and each tile the DEM's heights over its own footprint, widened by the margin. A DEM "
@@ -185,12 +186,12 @@ def read_initial_dem(alg, parameters, context):
 
 
 def add_view_parameters(alg, extent_help: str = "") -> None:
-    """INPUTS, EXTENT (``extent_help``: what it gives this algorithm), REFERENCE, BAND, MASKS,
-    METHOD, MODEL, DEVICE, HEIGHT_MIN, HEIGHT_MAX, INITIAL_DEM (and its heights and margin)."""
+    """INPUTS, EXTENT (``extent_help``: what it gives this algorithm), REFERENCE_VIEW, BAND, MASKS,
+    METHOD, WEIGHTS, DEVICE, HEIGHT_MIN, HEIGHT_MAX, INITIAL_DEM (and its heights and margin)."""
     add_inputs_parameter(alg)
     add_extent_parameter(alg, extent_help)
     alg.add(QgsProcessingParameterRasterLayer(
-        "REFERENCE", alg.tr("Reference view (optional)"), optional=True), alg.tr(
+        "REFERENCE_VIEW", alg.tr("Reference view"), optional=True), alg.tr(
         "The view whose geometry leads; default the most nadir one. Every view serves as reference in "
         "turn for the height maps."))
     add_band_parameter(alg)
@@ -199,7 +200,7 @@ def add_view_parameters(alg, extent_help: str = "") -> None:
         "METHOD", alg.tr("Matcher"), [alg.tr(m) for m in METHODS],
         defaultValue=ENGINE_METHODS.index(MatcherSettings().method)), method_help(alg))
     alg.add(QgsProcessingParameterFile(
-        "MODEL", alg.tr("Network weights (optional; default the shipped model)"),
+        "WEIGHTS", alg.tr("Network weights (default the shipped ones)"),
         QgsProcessingParameterFile.File, extension="pt", optional=True), alg.tr(
         "A .pt file from 'Train TC-SatMVS network' or an adapted model; default the shipped weights."),
         advanced=True)
@@ -218,32 +219,63 @@ def add_view_parameters(alg, extent_help: str = "") -> None:
 
 
 def add_adjust_parameter(alg) -> None:
-    """ADJUST: orient the views to each other before matching."""
-    alg.add(QgsProcessingParameterEnum(
-        "ADJUST", alg.tr("Orient the views first"), [alg.tr(a) for a in ADJUSTMENTS],
-        defaultValue=ENGINE_ADJUSTMENTS.index(OrientationSettings().adjust)), alg.tr(
+    """ORIENT, CORRECTION, ANCHOR: orient the views to each other before matching."""
+    alg.add(QgsProcessingParameterBoolean(
+        "ORIENT", alg.tr("Orient the views first"), defaultValue=OrientationSettings().adjust != "none"), alg.tr(
         "Tie points between the views and a block adjustment of their RPCs before matching, as s2p and "
         "CARS do: delivered RPCs point a few tenths of a pixel to pixels apart, which costs correlation "
-        "and puts each view's heights at another level."))
+        "and puts each view's heights at another level. Off: the RPCs as delivered."))
+    add_correction_parameters(alg, advanced=True)
+
+
+def add_correction_parameters(alg, advanced: bool = False) -> None:
+    """CORRECTION (the correction model) and ANCHOR (what holds the block): the same names and
+    numbers in every algorithm that orients views."""
+    default = OrientationSettings().adjust
     alg.add(QgsProcessingParameterEnum(
-        "ADJUST_DATUM", alg.tr("Orientation datum"), [alg.tr(d) for d in DATUMS],
-        defaultValue=ENGINE_DATUMS.index(OrientationSettings().datum)),
-        alg.tr(DATUM_HELP), advanced=True)
+        "CORRECTION", alg.tr("Correction of each view's RPC"), [alg.tr(c) for c in CORRECTIONS],
+        defaultValue=ENGINE_CORRECTIONS.index(default if default in ENGINE_CORRECTIONS else "shift")), alg.tr(
+        "Shift: a translation in image space per view (RPC bias compensation, as s2p and CARS); affine: "
+        "translation, scale and shear per view, for drifts across a long image."), advanced=advanced)
+    alg.add(QgsProcessingParameterEnum(
+        "ANCHOR", alg.tr("What holds the oriented views"), [alg.tr(a) for a in ANCHORS],
+        defaultValue=ENGINE_ANCHORS.index(OrientationSettings().anchor)), alg.tr(ANCHOR_HELP), advanced=True)
+
+
+def adjust_of(alg, parameters, context) -> str:
+    """The engine's ``OrientationSettings.adjust`` of ORIENT and CORRECTION."""
+    if not alg.parameterAsBool(parameters, "ORIENT", context):
+        return "none"
+    return ENGINE_CORRECTIONS[alg.parameterAsEnum(parameters, "CORRECTION", context)]
 
 
 def read_orientation_settings(alg, parameters, context) -> OrientationSettings:
-    """The engine's :class:`OrientationSettings` from ADJUST, ADJUST_DATUM, REFERENCE, HEIGHT_MIN,
-    HEIGHT_MAX, BAND, MASKS, EXTENT and INITIAL_DEM."""
-    ref = alg.parameterAsRasterLayer(parameters, "REFERENCE", context)
+    """The engine's :class:`OrientationSettings` from ORIENT, CORRECTION, ANCHOR, REFERENCE_VIEW,
+    HEIGHT_MIN, HEIGHT_MAX, BAND, MASKS, EXTENT, INITIAL_DEM and VERTICAL_DATUM."""
+    ref = alg.parameterAsRasterLayer(parameters, "REFERENCE_VIEW", context)
     heights = tuple(optional_number(alg, parameters, n, context) for n in ("HEIGHT_MIN", "HEIGHT_MAX"))
-    return OrientationSettings(adjust=ENGINE_ADJUSTMENTS[alg.parameterAsEnum(parameters, "ADJUST", context)],
-                               datum=ENGINE_DATUMS[alg.parameterAsEnum(parameters, "ADJUST_DATUM", context)],
+    return OrientationSettings(adjust=adjust_of(alg, parameters, context),
+                               anchor=ENGINE_ANCHORS[alg.parameterAsEnum(parameters, "ANCHOR", context)],
                                reference=ref.source().split("|")[0] if ref else None, height_range=heights,
                                band=alg.parameterAsInt(parameters, "BAND", context),
                                masks=read_masks_parameter(alg, parameters, context),
                                extent=read_extent_parameter(alg, parameters, context),
                                initial_dem=read_initial_dem(alg, parameters, context),
                                heights_datum=read_vertical_datum(alg, parameters, context))
+
+
+def _adjust_0_11(value) -> dict:
+    """ADJUST of 0.11 (0 none, 1 shift, 2 affine) as ORIENT and CORRECTION."""
+    v = int(float(value))
+    return {"ORIENT": v != 0, **({"CORRECTION": v - 1} if v in (1, 2) else {})}
+
+
+#: the 0.11 names of the DSM algorithms' parameters (BaseAlgorithm.RENAMED)
+DSM_RENAMED = {"MODEL": ("WEIGHTS", None), "REFERENCE": ("REFERENCE_VIEW", None),
+               "ADJUST": ("ORIENT and CORRECTION", _adjust_0_11), "ADJUST_DATUM": ("ANCHOR", None)}
+#: the 0.11 names of Adjust RPCs' parameters
+ADJUST_RENAMED = {"MODEL": ("CORRECTION", None), "REFERENCE": ("REFERENCE_VIEW", None),
+                  "DATUM": ("ANCHOR", None)}
 
 
 def add_adaptation_parameters(alg) -> None:
@@ -307,7 +339,7 @@ def add_output_grid_parameters(alg) -> None:
         "RESOLUTION", alg.tr("DSM resolution (m)"), QgsProcessingParameterNumber.Double, optional=True), alg.tr(
         "The DSM's cell in metres; default {} times the reference view's ground sampling distance.").format(
         f"{RESOLUTION_GSD:g}"))
-    alg.add(QgsProcessingParameterCrs("CRS", alg.tr("Output CRS (optional)"), optional=True), alg.tr(
+    alg.add(QgsProcessingParameterCrs("CRS", alg.tr("Output CRS"), optional=True), alg.tr(
         "The DSM's map CRS; default the UTM zone of the scene centre. Its heights: the vertical datum."))
     add_vertical_datum_parameter(alg, alg.tr(
         "The DSM's and the point cloud's heights, and the minimum and maximum heights typed here; the outputs' "
@@ -383,11 +415,11 @@ def add_vertical_datum_parameter(alg, what: str) -> None:
 
 def read_vertical_datum(alg, parameters, context) -> str:
     """The engine's vertical datum of VERTICAL_DATUM ("ellipsoid" where the algorithm has none)."""
-    from ..engine.vertical import VERTICAL_DATUMS as ENGINE_DATUMS
+    from ..engine.vertical import VERTICAL_DATUMS as ENGINE_VERTICAL
 
     if alg.parameterDefinition("VERTICAL_DATUM") is None:
         return "ellipsoid"
-    return ENGINE_DATUMS[alg.parameterAsEnum(parameters, "VERTICAL_DATUM", context)]
+    return ENGINE_VERTICAL[alg.parameterAsEnum(parameters, "VERTICAL_DATUM", context)]
 
 
 def add_height_maps_on_map_output(alg) -> None:
@@ -467,7 +499,7 @@ def read_grid_parameters(alg, parameters, context) -> dict:
 
 
 def read_matcher_parameters(alg, parameters, context):
-    """(the engine's MatcherSettings, adapted weights path or None) from METHOD, MODEL, DEVICE,
+    """(the engine's MatcherSettings, adapted weights path or None) from METHOD, WEIGHTS, DEVICE,
     ADAPT_ITERATIONS and OUTPUT_ADAPTED_MODEL."""
     from ..engine.pipeline.settings import MatcherSettings
 
@@ -476,6 +508,6 @@ def read_matcher_parameters(alg, parameters, context):
     settings = MatcherSettings(
         method=ENGINE_METHODS[alg.parameterAsEnum(parameters, "METHOD", context)],
         device=DEVICES[alg.parameterAsEnum(parameters, "DEVICE", context)],
-        model_path=alg.parameterAsFile(parameters, "MODEL", context) or None,
+        model_path=alg.parameterAsFile(parameters, "WEIGHTS", context) or None,
         adapt_iterations=alg.parameterAsInt(parameters, "ADAPT_ITERATIONS", context))
     return settings, adapted or None

@@ -116,7 +116,7 @@ def main() -> None:
     gt_dsm = rasterize_ground_truth(scene, meta, out / "dsm_from_true_heights.tif")
     for name, path in ((f"{matcher} DSM", dsm), ("DSM from the true height maps (the floor on this grid)", gt_dsm)):
         stem = "accuracy_report" if path == dsm else "accuracy_report_true_heights"
-        res = qgis_run(args.qgis_process, "tcsatmvs:dsmaccuracy", DSM=path, REFERENCE=scene / "dsm.tif",
+        res = qgis_run(args.qgis_process, "tcsatmvs:dsmaccuracy", DSM=path, REFERENCE_DSM=scene / "dsm.tif",
                        CLASSES=scene / "classes.tif", REGION=scene / "coverage.tif",
                        REGION_MIN=len(views), REFERENCE_RESAMPLING=0, COREGISTER="true",
                        EVALUATION_GRID=0,

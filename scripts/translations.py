@@ -21,7 +21,8 @@ ROOT = Path(__file__).resolve().parent.parent
 CONTEXT = "TCSatMVS"
 LOCALES = ("fr", "zh_CN")
 #: module-level tuples whose items are enum options passed through tr()
-OPTION_TUPLES = {"ADJUSTMENTS", "AGGREGATIONS", "CONVENTIONS", "DATUMS", "DEM_HEIGHTS", "DEVICES", "DIRECTIONS",
+OPTION_TUPLES = {"ADJUSTMENTS", "AGGREGATIONS", "ANCHORS", "CONVENTIONS", "CORRECTIONS", "DEM_HEIGHTS", "DEVICES",
+                 "DIRECTIONS",
                  "FIGURE_LABELS", "GRIDS", "METHODS", "MODELS", "REALISMS", "RESAMPLING_LABELS", "TERRAINS",
                  "VERTICAL_DATUMS", "VERTICAL_LABELS"}
 

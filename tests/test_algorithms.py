@@ -66,7 +66,8 @@ def test_help_and_defaults_are_the_engines(qgis_app):
     assert rec.parameterDefinition("FILL_HOLES").defaultValue() == fusion.fill_holes_cells == 0
     assert ENGINE_METHODS[rec.parameterDefinition("METHOD").defaultValue()] == MatcherSettings().method
     assert set(ENGINE_METHODS) == {*METHODS, "auto"}  # every matcher has a label
-    assert ADJUSTMENTS[rec.parameterDefinition("ADJUST").defaultValue()] == OrientationSettings().adjust == "shift"
+    assert rec.parameterDefinition("ORIENT").defaultValue() is True and OrientationSettings().adjust == "shift"
+    assert ADJUSTMENTS[1 + rec.parameterDefinition("CORRECTION").defaultValue()] == "shift"
     card = shipped_card()
     if card is not None and card.refine_from_gsd_m is not None:
         text = rec.parameterDefinition("METHOD").help()
@@ -325,7 +326,7 @@ def test_dsm_accuracy_algorithm(processing, tmp_path):
     ref = write(tmp_path / "ref.tif", surface(x, y), 2.0)
     dsm = write(tmp_path / "dsm.tif", surface(x - 2.0, y) + 0.5, 2.0)
     res = processing.run("tcsatmvs:dsmaccuracy", {
-        "DSM": dsm, "REFERENCE": ref, "COREGISTER": True, "EVALUATION_GRID": 0,
+        "DSM": dsm, "REFERENCE_DSM": ref, "COREGISTER": True, "EVALUATION_GRID": 0,
         "OUTPUT_HTML": str(tmp_path / "r.html"), "OUTPUT_JSON": str(tmp_path / "r.json"),
         "OUTPUT_DIFFERENCE": str(tmp_path / "diff.tif")})
     data = json.loads((tmp_path / "r.json").read_text())
@@ -448,11 +449,11 @@ def test_reconstruct_dsm_network_method_and_bad_weights(processing, tmp_path):
     bad = tmp_path / "broken.pt"
     bad.write_bytes(b"\x00" * 100)
     with pytest.raises(QgsProcessingException, match="broken.pt"):
-        processing.run("tcsatmvs:reconstructdsm", {"INPUTS": views, "METHOD": 1, "MODEL": str(bad),
+        processing.run("tcsatmvs:reconstructdsm", {"INPUTS": views, "METHOD": 1, "WEIGHTS": str(bad),
                                                    "OUTPUT": str(tmp_path / "x.tif")})
     assert not (tmp_path / "x.tif").exists()
     res = processing.run("tcsatmvs:reconstructdsm", {
-        "INPUTS": views, "METHOD": 1, "MODEL": SHIPPED_WEIGHTS, "DEVICE": 1, "RESOLUTION": 5.0,
+        "INPUTS": views, "METHOD": 1, "WEIGHTS": SHIPPED_WEIGHTS, "DEVICE": 1, "RESOLUTION": 5.0,
         "ADAPT_ITERATIONS": 2, "OUTPUT_ADAPTED_MODEL": str(tmp_path / "adapted.pt"),
         "OUTPUT": str(tmp_path / "dsm.tif")})
     summary = json.loads((tmp_path / "dsm.json").read_text())
@@ -520,13 +521,14 @@ def test_output_styles(processing, tmp_path):
 
 
 #: expert settings: under "Advanced parameters" wherever an algorithm has them
-EXPERT = {"MODEL", "DEVICE", "ADAPT_ITERATIONS", "OUTPUT_ADAPTED_MODEL", "MAX_MEMORY_GB", "MIN_CONFIDENCE",
+EXPERT = {"WEIGHTS", "CORRECTION", "ANCHOR", "DEVICE", "ADAPT_ITERATIONS", "OUTPUT_ADAPTED_MODEL", "MAX_MEMORY_GB",
+          "MIN_CONFIDENCE",
           "MIN_VIEWS", "SIGMAS", "LEARNING_RATE", "VAL_SAMPLES", "SELFSUP_WEIGHT", "PIXEL_CONVENTION",
           "EVALUATION_GRID", "REFERENCE_RESAMPLING", "REGION_MIN", "RPC_FILE"}
-#: names that mean something else in one algorithm: Adjust RPCs' MODEL is its correction model
-NOT_EXPERT_IN = {"tcsatmvs:adjustrpc": {"MODEL"}}
+#: expert elsewhere, the point of one algorithm: Adjust RPCs is about its correction
+NOT_EXPERT_IN = {"tcsatmvs:adjustrpc": {"CORRECTION"}}
 #: what every user sets: never hidden
-ESSENTIAL = {"INPUT", "INPUTS", "IMAGE", "DSM", "REFERENCE", "DATA", "OUTPUT", "OUTPUT_FOLDER", "HEIGHT_MAPS"}
+ESSENTIAL = {"INPUT", "INPUTS", "IMAGE", "DSM", "REFERENCE_DSM", "DATA", "OUTPUT", "OUTPUT_FOLDER", "HEIGHT_MAPS"}
 
 
 def test_help_is_short_rich_text_with_a_help_per_parameter(qgis_app):
@@ -589,19 +591,31 @@ def test_adjust_rpcs_writes_vrts_and_a_report(processing, mixed512, tmp_path):
     meta = json.loads((mixed512 / "scene.json").read_text())
     views = [str(mixed512 / v["file"]) for v in meta["view"]]
     out = tmp_path / "oriented"
-    res = processing.run("tcsatmvs:adjustrpc", {"INPUTS": views, "MODEL": 0, "OUTPUT_FOLDER": str(out)})
+    res = processing.run("tcsatmvs:adjustrpc", {"INPUTS": views, "CORRECTION": 0, "OUTPUT_FOLDER": str(out)})
     report = json.loads((out / "adjustment.json").read_text())
     assert [v["file"] for v in report["views"]] == [os.path.basename(v) for v in views]
-    assert report["reference"] == meta["view"][meta["nadir_view"]]["file"] and report["datum"] == "reference"
+    assert report["reference"] == meta["view"][meta["nadir_view"]]["file"] and report["anchor"] == "reference"
     assert sorted(os.path.basename(p) for p in res["VIEWS"]) == ["view_0.vrt", "view_1.vrt", "view_2.vrt"]
     for v, src in zip(report["views"], views):
         assert v["rms_after_px"] < 0.15 and v["tie_points"] > 100
         vrt = RPCModel.from_file(str(out / v["vrt"]))
         assert abs(vrt.samp_off - RPCModel.from_file(src).samp_off - v["parameters"]["a0"]) < 1e-9
-    # the mean datum: no view held, every one corrected, the relative orientation the same
-    res = processing.run("tcsatmvs:adjustrpc", {"INPUTS": views, "DATUM": 1, "OUTPUT_FOLDER": str(tmp_path / "mean")})
+    # the mean anchor: no view held, every one corrected, the relative orientation the same; given
+    # by its 0.11 name DATUM, which still works (with a warning) for this version
+    from qgis.core import QgsProcessingFeedback
+
+    class Feedback(QgsProcessingFeedback):
+        warnings = []
+
+        def pushWarning(self, text):  # noqa: N802
+            self.warnings.append(text)
+
+    fb = Feedback()
+    res = processing.run("tcsatmvs:adjustrpc", {"INPUTS": views, "DATUM": 1, "OUTPUT_FOLDER": str(tmp_path / "mean")},
+                         feedback=fb)
     mean = json.loads((tmp_path / "mean" / "adjustment.json").read_text())
-    assert mean["datum"] == "mean" and mean["reference"] is None
+    assert mean["anchor"] == "mean" and mean["reference"] is None
+    assert fb.warnings == ["DATUM is deprecated and goes in the next version: use ANCHOR"]
     for m, r in zip(mean["views"], report["views"]):
         assert m["rms_after_px"] == pytest.approx(r["rms_after_px"], abs=0.01)
     # a control point: the nadir view's centre at its true height

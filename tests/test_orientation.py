@@ -254,7 +254,7 @@ def test_the_mean_datum_leaves_less_of_random_pointing_errors(planted):
                 assert np.abs(gradient).max() < 1e-3 * np.abs(jac).max() * np.abs(theta).max(), gradient
     ref, mean = np.sqrt(np.mean(np.square(left["reference"]))), np.sqrt(np.mean(np.square(left["mean"])))
     assert mean < 0.8 * ref, (mean, ref)
-    with pytest.raises(PipelineError, match="datum must be one of reference, mean"):
+    with pytest.raises(PipelineError, match="anchor must be one of reference, mean"):
         adjust(views, tp, "shift", 0, datum="median")
 
 

@@ -44,7 +44,7 @@ from .tiepoints import TiePoints
 MODELS = ("shift", "affine")
 #: what holds the block without control points: the reference view fixed, or the corrections'
 #: minimum total size (the views' mean pointing)
-DATUMS = ("reference", "mean")
+ANCHORS = ("reference", "mean")
 #: parameters per view of each model
 N_PARAMS = {"shift": 2, "affine": 6}
 #: a priori spread of the corrections (pixels): a weak prior that keeps the normal equations
@@ -350,8 +350,8 @@ def adjust(views: Sequence[View], tp: TiePoints, model: str = "shift", reference
     """
     if model not in MODELS:
         raise PipelineError(f"the correction model must be one of {', '.join(MODELS)}; got {model!r}")
-    if datum not in DATUMS:
-        raise PipelineError(f"the datum must be one of {', '.join(DATUMS)}; got {datum!r}")
+    if datum not in ANCHORS:
+        raise PipelineError(f"the anchor must be one of {', '.join(ANCHORS)}; got {datum!r}")
     if len(views) < 2:
         raise PipelineError(f"orienting views needs at least two, got {len(views)}")
     if gcps:

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import os
+import warnings
 from typing import Callable, Optional, Sequence
 
 from ..atomic import atomic_folder
@@ -55,8 +56,9 @@ def _control_points(records: Sequence[dict], views, names: Sequence[str],
 def adjust_rpc_files(paths: Sequence[str], out_folder: str, model: str = "shift", reference: Optional[str] = None,
                      gcps: Sequence[dict] = (), height_range_m: Optional[tuple] = None,
                      progress: Optional[Callable[[float, str], None]] = None,
-                     is_canceled: Optional[Callable[[], bool]] = None, datum: str = "reference",
-                     band: int = 1, extent=None, dem=None, heights_datum: str = "ellipsoid") -> dict:
+                     is_canceled: Optional[Callable[[], bool]] = None, anchor: str = "reference",
+                     band: int = 1, extent=None, dem=None, heights_datum: str = "ellipsoid",
+                     datum: Optional[str] = None) -> dict:
     """Orient the views ``paths`` and write ``<name>.vrt`` per view and ``adjustment.json`` into
     ``out_folder`` (new or empty); returns the report.
 
@@ -75,9 +77,14 @@ def adjust_rpc_files(paths: Sequence[str], out_folder: str, model: str = "shift"
             into each whole view's RPC.
         dem: a coarse DEM (:class:`..dem.InitialDEM`): the tie points search its heights over
             the area, with its margin, instead of the RPCs' range.
-        datum: without control points, "reference" (held fixed) or "mean" (every view corrected,
+        datum: the 0.11 name of ``anchor``, for this version only (a DeprecationWarning).
+        anchor: without control points, "reference" (held fixed) or "mean" (every view corrected,
             the corrections smallest in total).
     """
+    if datum is not None:
+        warnings.warn("adjust_rpc_files(datum=...) is deprecated and goes in the next version: use anchor=...",
+                      DeprecationWarning, stacklevel=2)
+        anchor = datum
     progress = Progress.of(progress, is_canceled)
     if model not in MODELS:
         raise PipelineError(f"the correction model must be one of {', '.join(MODELS)}; got {model!r}")
@@ -98,7 +105,7 @@ def adjust_rpc_files(paths: Sequence[str], out_folder: str, model: str = "shift"
     if points:  # search the heights the control points span too
         heights = height_range(views, (min(heights[0], min(g.height for g in points) - 50.0),
                                        max(heights[1], max(g.height for g in points) + 50.0)))
-    o = orient_views(views, heights, model, ref, points, progress=progress.sub(0.0, 0.9), datum=datum)
+    o = orient_views(views, heights, model, ref, points, progress=progress.sub(0.0, 0.9), anchor=anchor)
     report = o.summary()
     for entry, name in zip(report["views"], names):
         entry["file"] = name

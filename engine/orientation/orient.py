@@ -7,7 +7,7 @@ from typing import Optional, Sequence
 from ..errors import PipelineError
 from ..progress import Progress
 from ..views import View
-from .adjustment import DATUMS, MODELS, Adjustment, GroundControlPoint, adjust
+from .adjustment import ANCHORS, MODELS, Adjustment, GroundControlPoint, adjust
 from .correction import corrected_rpc
 from .tiepoints import TiePointParams, TiePoints, find_tie_points
 
@@ -21,12 +21,13 @@ class Orientation:
     tie_points: TiePoints
 
     def summary(self) -> dict:
-        """The JSON-ready report: model, datum ("reference", "mean" or "gcps"), reference, and
+        """The JSON-ready report: model, anchor ("reference", "mean" or "gcps"; also under its
+        0.11 name "datum", for this version only), reference, and
         per view (in the views' order) its file, parameters, tie observations and residuals;
         control points' residuals."""
         a = self.adjustment
         reference = None if a.reference is None else self.views[a.reference].path
-        return {"model": a.model, "datum": a.datum, "reference": reference,
+        return {"model": a.model, "anchor": a.datum, "datum": a.datum, "reference": reference,
                 "tracks": self.tie_points.tracks, "rejected_observations": a.rejected,
                 "views": [{"file": v.path, "model": a.model, "parameters": p, "tie_points": n,
                            "rms_before_px": round(rb, 4), "rms_after_px": round(ra, 4), "max_after_px": round(mx, 4)}
@@ -37,19 +38,19 @@ class Orientation:
 
 def orient_views(views: Sequence[View], heights: tuple[float, float], model: str = "shift", reference: int = 0,
                  gcps: Sequence[GroundControlPoint] = (), params: TiePointParams = TiePointParams(),
-                 progress: Optional[Progress] = None, datum: str = "reference") -> Orientation:
+                 progress: Optional[Progress] = None, anchor: str = "reference") -> Orientation:
     """Tie points between every pair of ``views`` over the height range ``heights`` (m), the block
     adjustment (``model`` "shift" or "affine"; the view ``reference`` held fixed without control
-    points, ``datum`` "reference"; "mean": every view corrected, the corrections smallest in
+    points, ``anchor`` "reference"; "mean": every view corrected, the corrections smallest in
     total), and each view's RPC corrected (:func:`.correction.corrected_rpc`)."""
     if model not in MODELS:  # before the tie points' search
         raise PipelineError(f"the correction model must be one of {', '.join(MODELS)}; got {model!r}")
-    if datum not in DATUMS:
-        raise PipelineError(f"the datum must be one of {', '.join(DATUMS)}; got {datum!r}")
+    if anchor not in ANCHORS:
+        raise PipelineError(f"the anchor must be one of {', '.join(ANCHORS)}; got {anchor!r}")
     progress = progress or Progress()
     tp = find_tie_points(views, heights, params, progress.sub(0.0, 0.9))
     progress(0.9, f"block adjustment ({model}) of {tp.tracks} tie points")
-    a = adjust(views, tp, model, reference, gcps, datum)
+    a = adjust(views, tp, model, reference, gcps, anchor)
     out = [dataclasses.replace(v, rpc=corrected_rpc(v.rpc, a.model, p, (v.width, v.height), heights))
            for v, p in zip(views, a.parameters)]
     progress(1.0, "views oriented: tie residuals " + ", ".join(

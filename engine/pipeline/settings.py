@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 import numbers
+import warnings
 from typing import Optional
 
 from ..dem import InitialDEM
@@ -19,7 +20,7 @@ from ..extent import Extent
 from ..fusion.settings import FusionSettings, whole_number
 from ..matching import GCCCParams
 from ..network.settings import NetworkSettings
-from ..orientation.adjustment import DATUMS, MODELS
+from ..orientation.adjustment import ANCHORS, MODELS
 from ..vertical import check_vertical_datum
 from ..views import check_band
 
@@ -66,7 +67,7 @@ class OrientationSettings:
         adjust: "shift" (tie points and a block adjustment of the RPCs in image space, a shift per
             view, as s2p and CARS do), "affine" (an affine correction per view) or "none" (the RPCs
             as delivered).
-        datum: what holds the oriented block: "reference" (the reference view fixed) or "mean"
+        anchor: what holds the oriented block: "reference" (the reference view fixed) or "mean"
             (every view corrected, the corrections smallest in total: with independent pointing
             errors of like size, 1/√n as far off from the ground on average as one view held fixed).
         reference: the path of the view whose geometry leads (None = the most nadir); every view
@@ -91,7 +92,7 @@ class OrientationSettings:
     """
 
     adjust: str = "shift"
-    datum: str = "reference"
+    anchor: str = "reference"
     reference: Optional[str] = None
     height_range: Optional[tuple[Optional[float], Optional[float]]] = None
     band: int = 1
@@ -99,8 +100,15 @@ class OrientationSettings:
     extent: Optional[Extent] = None
     initial_dem: Optional[InitialDEM] = None
     heights_datum: str = "ellipsoid"
+    #: the 0.11 name of ``anchor``, accepted for this version only (a DeprecationWarning)
+    datum: Optional[str] = None
 
     def __post_init__(self) -> None:
+        if self.datum is not None:
+            warnings.warn("OrientationSettings(datum=...) is deprecated and goes in the next version: use "
+                          "anchor=...", DeprecationWarning, stacklevel=3)
+            object.__setattr__(self, "anchor", self.datum)
+            object.__setattr__(self, "datum", None)
         check_vertical_datum(self.heights_datum)
         if self.initial_dem is not None and not isinstance(self.initial_dem, InitialDEM):
             raise PipelineError(f"initial_dem must be an InitialDEM (path, heights, margin_m), "
@@ -109,8 +117,8 @@ class OrientationSettings:
             raise PipelineError(f"extent must be an Extent (xmin, ymin, xmax, ymax, crs), got {self.extent!r}")
         if self.adjust not in ADJUSTMENTS:
             raise PipelineError(f"adjust must be one of {', '.join(ADJUSTMENTS)}; got {self.adjust!r}")
-        if self.datum not in DATUMS:
-            raise PipelineError(f"the datum must be one of {', '.join(DATUMS)}; got {self.datum!r}")
+        if self.anchor not in ANCHORS:
+            raise PipelineError(f"the anchor must be one of {', '.join(ANCHORS)}; got {self.anchor!r}")
         check_band(self.band)
         if self.masks is not None:
             object.__setattr__(self, "masks", tuple(None if m in (None, "") else str(m) for m in self.masks))

@@ -125,7 +125,7 @@ def orient(views: Sequence[str], settings: OrientationSettings, ctx: RunContext,
     acquired = [acquisition_time(v.path) for v in ordered]
     t1 = time.perf_counter()
     if settings.adjust != "none":
-        o = orient_views(ordered, heights, settings.adjust, 0, progress=progress, datum=settings.datum)
+        o = orient_views(ordered, heights, settings.adjust, 0, progress=progress, anchor=settings.anchor)
         ordered, s.orientation = o.views, o.summary()
     s.record_views(ordered, windows=settings.extent is not None, height=0.5 * (heights[0] + heights[1]))
     record_times(s, acquired, progress)
