@@ -119,11 +119,12 @@ def main() -> None:
             (_, a), (_, b) = results
             fa, fb = _flatten(a["summary"]), _flatten(b["summary"])
             keys = [k for k in fa if k in fb and not k.startswith("provenance")]
-            worst = max(keys, key=lambda k: abs(fa[k] - fb[k]) / max(abs(fb[k]), 1e-9))
-            rel = abs(fa[worst] - fb[worst]) / max(abs(fb[worst]), 1e-9)
+            worst = max(keys, key=lambda k: abs(fa[k] - fb[k]))
+            big = [k for k in keys if abs(fb[k]) > 0.01]
+            rel = max(abs(fa[k] - fb[k]) / abs(fb[k]) for k in big)
             print(f"peak ratio {a['peak_gib'] / b['peak_gib']:.2f}, time ratio {a['seconds'] / b['seconds']:.2f}; "
-                  f"{len(keys)} figures compared, largest relative difference {rel:.1e} ({worst}: "
-                  f"{fa[worst]!r} against {fb[worst]!r})")
+                  f"{len(keys)} figures compared: largest difference {abs(fa[worst] - fb[worst]):.1e} ({worst}: "
+                  f"{fa[worst]!r} against {fb[worst]!r}), largest relative one {rel:.1e} among those above 0.01")
 
 
 if __name__ == "__main__":

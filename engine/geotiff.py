@@ -88,22 +88,24 @@ def write_geotiff(
 def geotiff_writer(path: str, width: int, height: int, rpc: Optional[dict] = None, nodata: Optional[float] = None,
                    geotransform: Optional[tuple] = None, wkt: Optional[str] = None,
                    atomic: bool = True, overviews: bool = False, bands: int = 1,
-                   dtype=np.float32, unit: Optional[str] = None,
-                   description: Optional[str] = None) -> Iterator[Callable[[np.ndarray, int, int], None]]:
+                   dtype=np.float32, unit: Optional[str] = None, description: Optional[str] = None,
+                   compress: bool = True) -> Iterator[Callable[[np.ndarray, int, int], None]]:
     """A float32 single-band GeoTIFF (tiled, DEFLATE) written window by window: yields
     ``write(block, row0, col0)``; NaN in a block becomes ``nodata`` where one is given (else NaN is
     the nodata value). Complete or absent at ``path`` (``atomic``; a work file may be written in
     place). Windows never written read as nodata. ``overviews``: internal overviews (average)
     built once every window is written (GDAL reads the raster for them block by block).
     ``bands`` > 1: blocks are (bands, rows, cols); ``dtype``: any of :func:`write_geotiff`'s;
-    ``unit`` ("metre") and ``description``: every band's unit type and description."""
+    ``unit`` ("metre") and ``description``: every band's unit type and description; ``compress``
+    False: no DEFLATE (a work raster read many times)."""
     from osgeo import gdal
 
     gdal.UseExceptions()
     ctx = atomic_output(path) if atomic else contextlib.nullcontext(path)
     with ctx as target:
         dtype = np.dtype(dtype)
-        opts = ["TILED=YES", "COMPRESS=DEFLATE", f"PREDICTOR={3 if dtype.kind == 'f' else 2}", "BIGTIFF=IF_SAFER"]
+        opts = ["TILED=YES", "BIGTIFF=IF_SAFER"] + (
+            ["COMPRESS=DEFLATE", f"PREDICTOR={3 if dtype.kind == 'f' else 2}"] if compress else [])
         if bands > 1:
             opts.append("INTERLEAVE=PIXEL" if dtype.itemsize == 1 else "INTERLEAVE=BAND")
         ds = gdal.GetDriverByName("GTiff").Create(target, int(width), int(height), int(bands), _GDAL_TYPES[dtype],

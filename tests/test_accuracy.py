@@ -231,11 +231,12 @@ def test_strips_give_the_whole_grids_figures(reference, tmp_path, monkeypatch):
     """Read in strips of 16 rows, with the order statistics refined over several passes, the
     figures (raw, per class, per slope bin, co-registered) are those of the same formulas on the
     whole grids in memory, and the difference raster is the whole one."""
-    from tcsatmvs.engine.accuracy import apply_shift, nuth_kaab, order_stats
+    from tcsatmvs.engine.accuracy import apply_shift, nuth_kaab, streamed
     from tcsatmvs.engine.accuracy.coregister import gradients
     from tcsatmvs.engine.accuracy.metrics import by_class, by_slope
+    from tcsatmvs.engine.accuracy.staged import BYTES_PER_CELL, STRIP_SHARE
 
-    monkeypatch.setattr(order_stats, "COLLECT", 500)
+    monkeypatch.setattr(streamed, "MIN_COLLECT", 500)
     folder, ref = reference
     x, y = grid_xy(2.0, (500, 500))
     rng = np.random.default_rng(5)
@@ -245,7 +246,8 @@ def test_strips_give_the_whole_grids_figures(reference, tmp_path, monkeypatch):
     dsm = write(tmp_path / "dsm.tif", z, 2.0)
     cls = np.where(x < X0 + 500, 1, 2).astype(np.float32)
     classes = write(tmp_path / "cls.tif", cls, 2.0, nodata=0)
-    settings = EvaluationSettings(classes=classes, class_names={1: "west"}, max_memory_gb=16 * 500 * 96 / 1024**3)
+    gb = 16 * 500 * BYTES_PER_CELL / STRIP_SHARE / 1024**3  # strips of 16 rows
+    settings = EvaluationSettings(classes=classes, class_names={1: "west"}, max_memory_gb=gb)
     ev = evaluate_dsm(dsm, ref, settings)
     assert ev.staged.rows_per_strip == 16
     est = gdal.Open(dsm).ReadAsArray().astype(np.float32)

@@ -10,15 +10,18 @@ the whole grids (medians and quantiles exact: :mod:`.streamed`).
 """
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import datetime
 import math
+import os
 from typing import Optional
 
 import numpy as np
 from scipy import ndimage
 
 from ..errors import MetricsError
+from ..geotiff import gdal_cache_limit
 from ..progress import Progress
 from .coregister import Samples, Shift, apply_shift, fit_shift, gradients, sample_ranks, usable_cells
 from .grids import open_raster, vertical_of
@@ -63,6 +66,8 @@ class Evaluation:
     shift: Optional[Shift]
     geotransform: tuple
     wkt: str
+    #: the memory bound it ran within (GiB): the difference raster is written within it too
+    max_memory_gb: float = 4.0
 
 
 @dataclasses.dataclass(frozen=True)
@@ -117,7 +122,9 @@ class _Strips:
             strip = {"r0": r0, "r1": r1, "reference": ref, "estimate": est, "tan_slope": tan_slope,
                      "aspect": aspect, "slope": np.degrees(np.arctan(tan_slope)).astype(np.float32),
                      "classes": st.read("classes", r0, r1).astype(np.int32) if st.classes else None}
-            if shift is not None:
+            if shift is not None and st.coregistered:
+                strip["coregistered"] = st.read("coregistered", r0, r1)
+            elif shift is not None:
                 reach = int(math.ceil(abs(shift.dy) / self.cell[1])) + 2
                 win = st.read("estimate", r0 - reach, r1 + reach)
                 a0 = r0 - max(0, r0 - reach)
@@ -190,8 +197,10 @@ def _strip_sampler(staged: Staged):
 
 
 def _thin_rows(a: np.ndarray, r0: int, step: int) -> np.ndarray:
+    """The strip's rows and columns of the whole grid's every ``step``-th, copied (a view would
+    hold the whole strip)."""
     first = (-r0) % step
-    return a[first::step, ::step]
+    return a[first::step, ::step].copy()
 
 
 def evaluate_dsm(dsm: str, reference: str, settings: EvaluationSettings = EvaluationSettings(),
@@ -200,8 +209,16 @@ def evaluate_dsm(dsm: str, reference: str, settings: EvaluationSettings = Evalua
     ``settings`` says (:class:`EvaluationSettings`), within ``settings.max_memory_gb``.
 
     ``progress``: a :class:`..progress.Progress` or a ``progress(fraction, message)`` callback; the
-    cancellation is asked between the strips (it raises InterruptedError).
+    cancellation is asked between the strips (it raises InterruptedError). GDAL's block cache is
+    held to an eighth of the memory bound meanwhile.
     """
+    if not settings.max_memory_gb > 0:
+        raise MetricsError(f"max_memory_gb must be positive, got {settings.max_memory_gb!r}")
+    with gdal_cache_limit(int(settings.max_memory_gb * 1024**3 / 8)):
+        return _evaluate(dsm, reference, settings, progress)
+
+
+def _evaluate(dsm: str, reference: str, settings: EvaluationSettings, progress) -> Evaluation:
     s = settings
     report = Progress.of(progress)
     for name, v in (("dsm_vertical", s.dsm_vertical), ("reference_vertical", s.reference_vertical)):
@@ -212,8 +229,6 @@ def evaluate_dsm(dsm: str, reference: str, settings: EvaluationSettings = Evalua
                            f"got {s.reference_resampling!r}")
     if s.grid not in ("dsm", "reference"):
         raise MetricsError(f"grid must be 'dsm' or 'reference'; got {s.grid!r}")
-    if not s.max_memory_gb > 0:
-        raise MetricsError(f"max_memory_gb must be positive, got {s.max_memory_gb!r}")
     est_r, ref_r = open_raster(dsm), open_raster(reference)
     dsm_vertical = vertical_of(est_r) if s.dsm_vertical == "auto" else s.dsm_vertical
     reference_vertical = vertical_of(ref_r) if s.reference_vertical == "auto" else s.reference_vertical
@@ -265,18 +280,23 @@ def evaluate_dsm(dsm: str, reference: str, settings: EvaluationSettings = Evalua
     co_counts = np.zeros(HISTOGRAM_BINS, np.int64) if shift is not None else None
     thin_c = []
     report(0.5, "co-registered metrics" if shift is not None else "histogram")
-    for strip in strips(shift):
-        report.check()
-        d = strip["estimate"] - strip["reference"]
-        raw_counts += np.histogram(d[np.isfinite(d)], bins=bins)[0]
-        if shift is None:
-            continue
-        groups = _groups(strip, staged.class_values, s.class_names)
-        for key, (dc, n_ref, n_est) in _differences(strip, "coregistered", groups).items():
-            comps.setdefault(key, Comparison()).add(dc, n_ref, n_est)
-        dc = strip["coregistered"] - strip["reference"]
-        co_counts += np.histogram(dc[np.isfinite(dc)], bins=bins)[0]
-        thin_c.append(_thin_rows(strip["coregistered"], strip["r0"], step))
+    with contextlib.ExitStack() as stack:
+        write_co = stack.enter_context(staged.writer("coregistered")) if shift is not None else None
+        for strip in strips(shift):
+            report.check()
+            d = strip["estimate"] - strip["reference"]
+            raw_counts += np.histogram(d[np.isfinite(d)], bins=bins)[0]
+            if shift is None:
+                continue
+            write_co(strip["coregistered"], strip["r0"], 0)  # later passes read it, not move it again
+            groups = _groups(strip, staged.class_values, s.class_names)
+            for key, (dc, n_ref, n_est) in _differences(strip, "coregistered", groups).items():
+                comps.setdefault(key, Comparison()).add(dc, n_ref, n_est)
+            dc = strip["coregistered"] - strip["reference"]
+            co_counts += np.histogram(dc[np.isfinite(dc)], bins=bins)[0]
+            thin_c.append(_thin_rows(strip["coregistered"], strip["r0"], step))
+    if shift is not None:
+        staged.coregistered = os.path.join(staged.folder, "coregistered.tif")
 
     report(0.6, "medians and quantiles")
 
@@ -289,7 +309,7 @@ def evaluate_dsm(dsm: str, reference: str, settings: EvaluationSettings = Evalua
                 out.update({k: v[0] for k, v in _differences(strip, "coregistered", groups).items()})
             yield out
 
-    figures = finish(comps, differences)
+    figures = finish(comps, differences, int(s.max_memory_gb * 1024**3))
     summary = _block(figures, "estimate", staged.classes is not None)
     if shift is not None:
         summary["coregistered"] = _block(figures, "coregistered", staged.classes is not None)
@@ -310,7 +330,7 @@ def evaluate_dsm(dsm: str, reference: str, settings: EvaluationSettings = Evalua
     report(0.7, "done")
     pictures = Pictures(np.concatenate(thin_e), np.concatenate(thin_r),
                         np.concatenate(thin_c) if thin_c else None, step, bins, raw_counts, co_counts)
-    return Evaluation(summary, pictures, staged, shift, target.geotransform, target.wkt)
+    return Evaluation(summary, pictures, staged, shift, target.geotransform, target.wkt, s.max_memory_gb)
 
 
 def _block(figures: dict, variant: str, with_classes: bool) -> dict:

@@ -22,10 +22,13 @@ COLLECT = 2_000_000
 
 class Selection:
     """The ``k``-th smallest (0-based) of the ``n`` values fed to it in each pass; ``lo``, ``hi``:
-    their range (all of them lie in it)."""
+    their range (all of them lie in it); ``collect``: the candidate set's size that is kept
+    (default :data:`COLLECT`)."""
 
-    def __init__(self, k: int, lo: float, hi: float, n: Optional[int] = None, key=None) -> None:
+    def __init__(self, k: int, lo: float, hi: float, n: Optional[int] = None, key=None,
+                 collect: Optional[int] = None) -> None:
         self.k, self.key = int(k), key
+        self.collect = COLLECT if collect is None else int(collect)
         self.levels: list[tuple[float, float, int]] = []  # (lo, hi, chosen bin)
         self.range = (float(lo), float(hi))
         self.below = 0           # values below the candidate set
@@ -38,7 +41,7 @@ class Selection:
         return self.value is not None
 
     def _collecting(self) -> bool:
-        return self.size is not None and self.size <= COLLECT
+        return self.size is not None and self.size <= self.collect
 
     def _reset(self) -> None:
         self._counts = np.zeros(BINS, np.int64)

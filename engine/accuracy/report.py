@@ -12,7 +12,7 @@ from typing import Callable, Optional
 import numpy as np
 
 from ..atomic import atomic_write_text
-from ..geotiff import geotiff_writer
+from ..geotiff import gdal_cache_limit, geotiff_writer
 from .evaluate import Evaluation
 from .figures import hillshade as _hillshade
 from .figures import png as _png
@@ -39,8 +39,9 @@ def write_difference(evaluation: Evaluation, path: str) -> None:
 
     st = evaluation.staged
     strips = _Strips(st, evaluation.geotransform[5] < 0)
-    with geotiff_writer(path, st.grid.width, st.grid.height, nodata=-9999.0, geotransform=evaluation.geotransform,
-                        wkt=evaluation.wkt, overviews=True, unit="metre") as write:
+    with gdal_cache_limit(int(evaluation.max_memory_gb * 1024**3 / 8)), geotiff_writer(
+            path, st.grid.width, st.grid.height, nodata=-9999.0, geotransform=evaluation.geotransform,
+            wkt=evaluation.wkt, overviews=True, unit="metre") as write:
         for strip in strips(evaluation.shift):
             est = strip["coregistered"] if evaluation.shift is not None else strip["estimate"]
             write(est - strip["reference"], strip["r0"], 0)

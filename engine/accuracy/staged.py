@@ -20,13 +20,20 @@ import numpy as np
 from ..geotiff import geotiff_writer, read_window
 from .grids import Grid, GridUndulation, Raster, read_on_grid, strip_grid
 
-#: working bytes of an evaluation cell in a strip (heights, slope, aspect, differences, masks)
-BYTES_PER_CELL = 96
+#: working bytes of an evaluation cell in a strip: heights, slope and aspect with their
+#: temporaries, the shift's resampling (float64 coordinates), the comparisons' masks and differences
+BYTES_PER_CELL = 256
+
+
+#: the share of the memory bound a strip's cells take (the rest: the co-registration's samples,
+#: the order statistics' candidate sets, the imports)
+STRIP_SHARE = 0.5
 
 
 def strip_rows(grid: Grid, max_memory_gb: float) -> int:
-    """Rows of a strip of ``grid`` within ``max_memory_gb`` (at least 16)."""
-    return max(16, int(max_memory_gb * 1024**3 / (BYTES_PER_CELL * max(1, grid.width))))
+    """Rows of a strip of ``grid`` whose cells take :data:`STRIP_SHARE` of ``max_memory_gb`` (at
+    least 16)."""
+    return max(16, int(STRIP_SHARE * max_memory_gb * 1024**3 / (BYTES_PER_CELL * max(1, grid.width))))
 
 
 @dataclasses.dataclass
@@ -40,10 +47,17 @@ class Staged:
     classes: Optional[str]
     rows_per_strip: int
     class_values: tuple[int, ...]
+    #: the co-registered DSM once a pass has written it (:meth:`writer`), else None
+    coregistered: Optional[str] = None
 
     def strips(self) -> Iterator[tuple[int, int]]:
         for r0 in range(0, self.grid.height, self.rows_per_strip):
             yield r0, min(self.grid.height, r0 + self.rows_per_strip)
+
+    def writer(self, name: str):
+        """A strip writer of a new work raster ``name`` on the grid (a context manager)."""
+        return geotiff_writer(os.path.join(self.folder, f"{name}.tif"), self.grid.width, self.grid.height,
+                              atomic=False, compress=False)
 
     def read(self, name: str, r0: int, r1: int) -> np.ndarray:
         """Rows [r0, r1) (clipped to the grid) of a work raster, NaN = none."""
@@ -62,11 +76,10 @@ def stage(est: Raster, ref: Raster, grid: Grid, max_memory_gb: float, reference_
     n_est = GridUndulation(grid, dsm_vertical) if dsm_vertical != "ellipsoid" else None
     n_ref = GridUndulation(grid, reference_vertical) if reference_vertical != "ellipsoid" else None
     values: set[int] = set()
-    with geotiff_writer(staged.estimate, grid.width, grid.height, atomic=False) as w_est, \
-            geotiff_writer(staged.reference, grid.width, grid.height, atomic=False) as w_ref:
+    with staged.writer("estimate") as w_est, staged.writer("reference") as w_ref:
         w_cls = None
         if classes is not None:
-            ctx = geotiff_writer(staged.classes, grid.width, grid.height, atomic=False)
+            ctx = staged.writer("classes")
             w_cls = ctx.__enter__()
         try:
             for r0, r1 in staged.strips():

@@ -7,13 +7,15 @@ rounding).
 """
 from __future__ import annotations
 
-from typing import Callable, Iterator
+from typing import Callable, Iterator, Optional
 
 import numpy as np
 
 from .metrics import KEYS
 from .order_stats import Selection, lerp, select_all
 
+#: the smallest candidate set kept, whatever the memory bound
+MIN_COLLECT = 100_000
 #: the share thresholds (m) of the figures
 SHARES = ("share_below_2m", "share_2_to_5m", "share_above_5m")
 
@@ -83,11 +85,14 @@ def _median(lo: float, hi: float) -> float:
     return float(np.mean(np.array([lo, hi], np.float32)))
 
 
-def finish(comparisons: dict, differences: Callable[[], Iterator[dict]]) -> dict:
+def finish(comparisons: dict, differences: Callable[[], Iterator[dict]], max_bytes: Optional[int] = None) -> dict:
     """{key: figures} of ``comparisons`` ({key: Comparison}, every strip added);
     ``differences()`` yields, strip by strip, {key: that strip's d (float32)} again (passes of
     the order statistics: the medians of d, the 90 % quantile of |d|, then the medians of
-    |d − median|)."""
+    |d − median|). ``max_bytes``: the memory bound, an eighth of which the candidate sets kept at
+    once may take (None: :data:`.order_stats.COLLECT` values each)."""
+    live = 4 * sum(1 for c in comparisons.values() if c.n)
+    collect = None if max_bytes is None else max(MIN_COLLECT, int(max_bytes / 8 / 8 / max(1, live)))
     first: list[Selection] = []
     for key, c in comparisons.items():
         if c.n == 0:
@@ -97,18 +102,21 @@ def finish(comparisons: dict, differences: Callable[[], Iterator[dict]]) -> dict
         q1 = int(np.floor(p))
         q2 = min(q1 + 1, c.n - 1)
         c.quantile_t = p - q1
-        first += [Selection(k, c.d_min, c.d_max, c.n, key=(key, "d", k)) for k in sorted({k1, k2})]
-        first += [Selection(k, 0.0, c.a_max, c.n, key=(key, "a", k)) for k in sorted({q1, q2})]
+        first += [Selection(k, c.d_min, c.d_max, c.n, key=(key, "d", k), collect=collect) for k in sorted({k1, k2})]
+        first += [Selection(k, 0.0, c.a_max, c.n, key=(key, "a", k), collect=collect) for k in sorted({q1, q2})]
     by_key = {}
 
     def blocks_for(selections, quantity):
         def gen():
             for strip in differences():
-                out = {}
+                out, cache = {}, {}
                 for s in selections:
                     key, kind, _ = s.key
-                    if key in strip and kind == quantity:
-                        out[s.key] = transform(key, kind, strip[key])
+                    if s.done or key not in strip or kind not in quantity:
+                        continue
+                    if (key, kind) not in cache:
+                        cache[(key, kind)] = transform(key, kind, strip[key])
+                    out[s.key] = cache[(key, kind)]
                 yield out
         return gen
 
@@ -119,8 +127,7 @@ def finish(comparisons: dict, differences: Callable[[], Iterator[dict]]) -> dict
             return np.abs(d)
         return np.abs(d - np.float32(by_key[key]["median"]))
 
-    select_all([s for s in first if s.key[1] == "d"], blocks_for(first, "d"))
-    select_all([s for s in first if s.key[1] == "a"], blocks_for(first, "a"))
+    select_all(first, blocks_for(first, ("d", "a")))
     values = {s.key: s.value for s in first}
     second: list[Selection] = []
     for key, c in comparisons.items():
@@ -134,9 +141,9 @@ def finish(comparisons: dict, differences: Callable[[], Iterator[dict]]) -> dict
         le90 = lerp(values[(key, "a", q1)], values[(key, "a", q2)], c.quantile_t)
         by_key[key] = {"median": med, "le90": le90}
         hi = max(abs(c.d_min - med), abs(c.d_max - med))
-        second += [Selection(k, 0.0, float(np.float32(hi) * np.float32(1.0001)) + 1e-6, c.n, key=(key, "e", k))
-                   for k in sorted({k1, k2})]
-    select_all(second, blocks_for(second, "e"))
+        top = float(np.float32(hi) * np.float32(1.0001)) + 1e-6
+        second += [Selection(k, 0.0, top, c.n, key=(key, "e", k), collect=collect) for k in sorted({k1, k2})]
+    select_all(second, blocks_for(second, ("e",)))
     values.update({s.key: s.value for s in second})
     out = {}
     for key, c in comparisons.items():
