@@ -165,8 +165,11 @@ def _dsm_pictures(summary: RunSummary) -> tuple[list[str], Optional[tuple]]:
             if name == "spread":
                 hi = np.nanpercentile(a, 98) if np.isfinite(a).any() else 1.0
                 im = ax.imshow(a, cmap=cmap, vmin=0, vmax=hi)
+            elif name == "filled":
+                im = ax.imshow(a, cmap=cmap, vmin=0, vmax=1)
+                ax.set_title(f"{title}: {100 * np.nanmean(a):.1f} %", fontsize=9)
             else:
-                im = ax.imshow(a, cmap=cmap)
+                im = ax.imshow(a, cmap=cmap, vmin=0)
             fig.colorbar(im, ax=ax, shrink=0.7)
         pics.append(png(fig))
     return pics, full_gt
@@ -213,7 +216,7 @@ def render(summary: RunSummary, command: Optional[str] = None, log: str = "",
     parts.append("<h2>Orientation</h2>")
     o = s.orientation
     if o:
-        parts.append(f"<p>Model <b>{_e(o.get('model'))}</b>, datum {_e(o.get('datum'))}, "
+        parts.append(f"<p>Model <b>{_e(o.get('model'))}</b>, held by {_e(o.get('anchor', o.get('datum')))}, "
                      f"{_e(o.get('tracks'))} tie-point tracks, {_e(o.get('rejected_observations'))} observations "
                      "rejected.</p>")
         parts.append(_table(["view", "tie points", "RMS before (px)", "RMS after (px)", "max after (px)",
