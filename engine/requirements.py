@@ -19,7 +19,7 @@ from .errors import EngineError
 #: module → (the PyPI name pip installs, what the engine needs it for by default)
 PACKAGES = {
     "torch": ("torch", "the matchers (GCCC and TC-SatMVS)"),
-    "laspy": ("laspy", "point clouds (LAS)"),
+    "laspy": ("laspy", "point clouds (LAS, and LAZ with lazrs)"),
     "distributed": ("dask distributed", "matching on a dask cluster"),
 }
 

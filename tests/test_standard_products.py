@@ -119,7 +119,7 @@ def test_a_point_cloud_name_is_checked_before_any_work(tmp_path, monkeypatch):
     import laspy
 
     monkeypatch.setattr(laspy.LazBackend, "detect_available", staticmethod(lambda: ()))
-    with pytest.raises(PipelineError, match="pip install lazrs"):
+    with pytest.raises(PipelineError, match=r"lazrs backend: install it with .*pip install.* lazrs"):
         check_points_path(str(tmp_path / "p.laz"))
     check_points_path(str(tmp_path / "p.las"))
 

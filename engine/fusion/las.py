@@ -35,8 +35,10 @@ def check_points_path(path: str, what: str = "point cloud") -> None:
         import laspy
 
         if not laspy.LazBackend.detect_available():
-            raise PipelineError(f"the {what} {path} is LAZ, which needs laspy's lazrs backend: "
-                                "pip install lazrs (or name the file .las)")
+            from ..requirements import install_command
+
+            raise PipelineError(f"the {what} {path} is LAZ, which needs laspy's lazrs backend: install it with "
+                                f"{install_command('lazrs')} (or name the file .las)")
 
 
 class ViewColours:
