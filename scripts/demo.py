@@ -103,13 +103,14 @@ def main() -> None:
 
     print("4. tcsatmvs:reconstructdsm on the three views, INPUTS repeated, the default (automatic) matcher")
     dsm = out / "dsm.tif"
-    qgis_run(args.qgis_process, "tcsatmvs:reconstructdsm", INPUTS=views, OUTPUT=dsm)
-    summary = json.loads(dsm.with_suffix(".json").read_text())
+    res = qgis_run(args.qgis_process, "tcsatmvs:reconstructdsm", INPUTS=views, OUTPUT=dsm,
+                   OUTPUT_POINTS=out / "points.laz", OUTPUT_QUALITY=out / "quality")
+    summary = json.loads(Path(res["results"]["OUTPUT_SUMMARY"]).read_text())
     matcher = {"gccc": "GCCC", "tcsatmvs": "TC-SatMVS", "tcsatmvs+gccc": "TC-SatMVS refining GCCC"}.get(
         summary["method"], summary["method"])
     print(f"  matcher {matcher} (chosen at the reference's {summary['reference_gsd_m']:.2f} m GSD)")
     print(f"  {dsm} ({summary['points']} points, {summary['resolution_m']:.2f} m cells, "
-          f"{sum(summary['timings_s'].values()):.0f} s)")
+          f"{sum(summary['timings_s'].values()):.0f} s); the run's report {res['results']['OUTPUT_REPORT']}")
 
     print("5. tcsatmvs:dsmaccuracy against the scene's 1.05 m ground truth (sampled bilinearly at the")
     print("   DSM's cell centres, where its cells estimate the surface), where all views see the ground")
