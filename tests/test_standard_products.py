@@ -195,3 +195,49 @@ def test_the_fusions_median_needs_no_torch(scene, tmp_path, monkeypatch):
     fused = fuse_rasters(rasters, str(tmp_path / "dsm.tif"), RES, CRS_OUT, 0.0, str(tmp_path / "work"),
                          FusionSettings(median_size=5), side=64)
     assert fused.median == 5 and fused.valid_cells > 0.5
+
+
+def test_typed_geoid_heights_are_made_ellipsoidal_and_a_geoid_dsm_is_read_as_such(scene, tmp_path):
+    """HEIGHT_MIN/MAX, a control point's height and an orthoimage's constant height given in EGM96
+    become ellipsoidal (N added); a DSM in EGM96 heights is sampled as ellipsoidal heights."""
+    from tcsatmvs.engine.orientation.files import _control_points
+    from tcsatmvs.engine.ortho.surface import Surface
+    from tcsatmvs.engine.views import prepare_run
+
+    views, maps = scene
+    paths = [v.path for v in views]
+    ring = np.concatenate([v.rpc.footprint(v.rpc.height_off, points_per_edge=4) for v in views])
+    n = undulation(ring[:, 0], ring[:, 1], "egm96")
+    ell = prepare_run(paths, heights=(100.0, 300.0)).heights
+    geo = prepare_run(paths, heights=(100.0, 300.0), heights_datum="egm96").heights
+    assert geo == pytest.approx((100.0 + n.min(), 300.0 + n.max())) and ell == (100.0, 300.0)
+    lon, lat = float(ring[0, 0]), float(ring[0, 1])
+    gcp = {"lon": lon, "lat": lat, "height": 150.0, "image": "view_0.tif", "col": 10.0, "row": 10.0}
+    [p] = _control_points([gcp], views, [f"view_{i}.tif" for i in range(3)], "egm96")
+    assert p.height == pytest.approx(150.0 + float(undulation(lon, lat, "egm96")), abs=1e-6)
+    # a DSM of this plugin in EGM96 heights, read back by the orthorectification's surface
+    (tmp_path / "e").mkdir(), (tmp_path / "g").mkdir()
+    _fuse(scene, tmp_path / "e")
+    _fuse(scene, tmp_path / "g", datum="egm96")
+    a, b = Surface(str(tmp_path / "e" / "dsm.tif")), Surface(str(tmp_path / "g" / "dsm.tif"))
+    assert b.datum == "egm96" and a.datum == "ellipsoid" and b.crs == CRS_OUT
+    x0, dx, _, y0, _, dy = a.geotransform
+    xs = x0 + dx * np.linspace(20, a.width - 20, 50)
+    ys = y0 + dy * np.linspace(20, a.height - 20, 50)
+    sa, sb = a.sample(xs, ys), b.sample(xs, ys)
+    ok = np.isfinite(sa) & np.isfinite(sb)
+    assert ok.sum() > 20 and np.abs(sa[ok] - sb[ok]).max() < 0.02
+
+
+def test_an_orthoimages_constant_geoid_height_is_made_ellipsoidal(scene, tmp_path):
+    from tcsatmvs.engine.ortho import OrthoSettings, orthorectify
+
+    views, _ = scene
+    v = views[1]
+    lon, lat = v.rpc.localize((v.width - 1) / 2, (v.height - 1) / 2, 150.0)
+    n = float(undulation(lon, lat, "egm96"))
+    orthorectify(v.path, str(tmp_path / "geo.tif"), settings=OrthoSettings(height=150.0, height_datum="egm96"))
+    orthorectify(v.path, str(tmp_path / "ell.tif"), settings=OrthoSettings(height=150.0 + n))
+    a, b = (gdal.Open(str(tmp_path / f)) for f in ("geo.tif", "ell.tif"))
+    assert a.GetGeoTransform() == pytest.approx(b.GetGeoTransform())
+    np.testing.assert_allclose(a.ReadAsArray().astype(float), b.ReadAsArray().astype(float), atol=1.0)
