@@ -128,3 +128,32 @@ def test_the_third_estimate_is_the_plain_networks(window):
     np.testing.assert_allclose(two.height[both], ((2 * r.height + g) / 3)[both], atol=1e-4)
     with pytest.raises(PipelineError, match=r"network_weight must lie in \[0, 1 − proposal_weight\]"):
         NetworkSettings(proposal="gccc", proposal_weight=0.7, network_weight=0.5)
+
+
+def test_the_plain_network_shares_the_refining_runs_first_stage(window):
+    """The refining weights froze the shipped features and stage 1: the third estimate takes the
+    refining run's first stage instead of computing its own, and the heights are those of the
+    two separate runs, to the bit; a network with other stage-1 weights computes its own."""
+    import torch
+
+    from tcsatmvs.engine.errors import EngineError
+    from tcsatmvs.engine.network.settings import NetworkSettings
+    from tcsatmvs.engine.pipeline.matchers import MatcherSpec, RefiningMatcher
+
+    ref, rpc, srcs, rpcs, heights = window
+    settings = NetworkSettings(proposal="gccc", proposal_weight=0.5, network_weight=0.25, network_from_gsd_m=0.0,
+                               probe_range=False)
+    try:
+        m = RefiningMatcher(MatcherSpec("tcsatmvs+gccc", "cpu", network=settings))
+    except EngineError as exc:  # no torch, no weights
+        pytest.skip(str(exc))
+    assert m._plain_shares_first_stage()
+    shared = m(ref, rpc, srcs, rpcs, heights)
+    m._plain_shares = False  # the two runs apart, as before the first stage was shared
+    apart = m(ref, rpc, srcs, rpcs, heights)
+    np.testing.assert_array_equal(shared.height, apart.height)
+    np.testing.assert_array_equal(shared.sigma, apart.sigma)
+    other = m._plain_model()
+    with torch.no_grad():
+        next(other.reg1.parameters()).add_(1e-3)
+    assert not other.shares_first_stage(m.model)

@@ -148,6 +148,15 @@ class TCSatMVS(nn.Module):
         Returns a dict: ``height`` (H, W) final heights, ``sigma`` and ``confidence`` (H, W),
         ``stage1`` {height, sigma, confidence} on the 1/4 grid.
         """
+        first = self.first_stage(images, rpcs, height_range)
+        return self.second_stage(first, stage2_planes, local_expectation, proposal)
+
+    def first_stage(self, images: Sequence[torch.Tensor], rpcs: Sequence[RPCModel],
+                    height_range: tuple[float, float]) -> dict:
+        """The features of every view and stage 1 (fronto-parallel planes over the whole range,
+        1/4 grid): what :meth:`second_stage` refines. Two models with the same features and
+        stage-1 weights (:meth:`shares_first_stage`) give the same result, which each one's stage 2
+        can take (the refining weights froze both)."""
         if len(images) < 2 or len(images) != len(rpcs):
             raise ValueError(f"need ≥ 2 views with one RPC each, got {len(images)} images, {len(rpcs)} RPCs")
         for k, img in enumerate(images):  # each view its own size; batch 1, one band
@@ -167,6 +176,18 @@ class TCSatMVS(nn.Module):
         warps1 = [PairWarp(rpcs[0], r, hw1, s1, lo - margin, hi + margin, dev) for r in rpcs[1:]]
         h1_planes = plane_heights(lo, hi, self.planes[0], hw1, dev)
         h1, sig1, conf1 = self._stage(self.reg1, coarse[0], coarse[1:], warps1, h1_planes, s1)
+        return {"fine": fine, "rpcs": list(rpcs), "range": (lo, hi), "full_hw": full_hw, "device": dev,
+                "stage1": {"height": h1, "sigma": sig1, "confidence": conf1}}
+
+    def second_stage(self, first: dict, stage2_planes: Optional[int] = None, local_expectation: Optional[int] = None,
+                     proposal: Optional[torch.Tensor] = None) -> dict:
+        """Stage 2 of :meth:`forward` on a :meth:`first_stage` result (its ``fine`` features, the
+        RPCs, the range), with this model's stage-2 weights."""
+        lo, hi = first["range"]
+        full_hw, dev, rpcs, fine = first["full_hw"], first["device"], first["rpcs"], first["fine"]
+        h1, sig1 = first["stage1"]["height"], first["stage1"]["sigma"]
+        s1 = STRIDES[0]
+        margin = 0.5 * (hi - lo)
         # stage 2: per-pixel planes over the union of neighbouring [h − λσ, h + λσ] (Eq. 9), full resolution
         step1 = (hi - lo) / max(self.planes[0] - 1, 1)
         floor = 0.5 * (self.planes[1] - 1) * step1 * self.ratio[1] / self.ratio[0]
@@ -187,8 +208,16 @@ class TCSatMVS(nn.Module):
         radius = CONFIDENCE_RADIUS * (n2 - 1) / max(self.planes[1] - 1, 1)
         h2, sig2, conf2 = self._stage(self.reg2, fine[0], fine[1:], warps2, h2_planes, 1, radius,
                                       local_expectation)
-        return {"height": h2, "sigma": sig2, "confidence": conf2,
-                "stage1": {"height": h1, "sigma": sig1, "confidence": conf1}}
+        return {"height": h2, "sigma": sig2, "confidence": conf2, "stage1": first["stage1"]}
+
+    def shares_first_stage(self, other: "TCSatMVS") -> bool:
+        """True when ``other`` has this model's configuration and features and stage-1 weights,
+        so that one :meth:`first_stage` serves both."""
+        if self.config != other.config:
+            return False
+        mine = {**self.features.state_dict(prefix="f."), **self.reg1.state_dict(prefix="r.")}
+        theirs = {**other.features.state_dict(prefix="f."), **other.reg1.state_dict(prefix="r.")}
+        return mine.keys() == theirs.keys() and all(torch.equal(mine[k], theirs[k]) for k in mine)
 
     # ------------------------------------------------------------ reporting
     def parameter_counts(self) -> dict[str, int]:

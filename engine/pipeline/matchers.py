@@ -166,6 +166,7 @@ class NetworkMatcher:
         self.device = resolve_device(spec.device)
         self.model, self.meta = load_model(spec.model_path, self.device)
         self._plain = None  # the plain network of ``network_weight``, loaded on first use
+        self._plain_shares = False  # … and whether its first stage is this model's
 
     def _narrow(self, ref_img, ref_rpc, src_imgs, src_rpcs, heights):
         from .height_probe import probe_height_range
@@ -191,25 +192,32 @@ class NetworkMatcher:
         save_model(self.model, path, meta)
 
     def __call__(self, ref_img, ref_rpc, src_imgs, src_rpcs, heights) -> MatchResult:
-        from ..network.inference import network_height_map
+        from ..network.inference import network_height_map, refined_and_plain_height_maps
 
         s = self.settings
         proposal = None
         if s.proposal == "gccc":  # the classical matcher proposes over the given range, the network refines
             proposal = gccc_proposal(ref_img, ref_rpc, src_imgs, src_rpcs, heights, self.device)
         heights = self._narrow(ref_img, ref_rpc, src_imgs, src_rpcs, heights)
-        h, c, sigma = network_height_map(self.model, ref_img, ref_rpc, src_imgs, src_rpcs, heights, self.device,
-                                         self.min_confidence, s.stage2_planes, s.local_expectation, with_sigma=True,
-                                         proposal=proposal)
         w_n = s.network_weight if s.network_weight and _gsd_at_least(ref_rpc, ref_img.shape, heights,
                                                                        s.network_from_gsd_m) else 0.0
+        plain = None
+        if proposal is not None and w_n and self._plain_shares_first_stage():
+            # the plain network's own heights over the same range, its features and stage 1 the
+            # refining run's (the refining weights froze them): one first stage for both
+            (h, c, sigma), plain = refined_and_plain_height_maps(
+                self.model, self._plain_model(), ref_img, ref_rpc, src_imgs, src_rpcs, heights, proposal,
+                self.device, self.min_confidence, s.stage2_planes, s.local_expectation)
+        else:
+            h, c, sigma = network_height_map(self.model, ref_img, ref_rpc, src_imgs, src_rpcs, heights, self.device,
+                                             self.min_confidence, s.stage2_planes, s.local_expectation,
+                                             with_sigma=True, proposal=proposal)
+            if proposal is not None and w_n:
+                plain = network_height_map(self._plain_model(), ref_img, ref_rpc, src_imgs, src_rpcs, heights,
+                                           self.device, self.min_confidence, s.stage2_planes, s.local_expectation)[0]
         if proposal is None or not (s.proposal_weight or w_n):
             return MatchResult(h, c, sigma)
-        others = [(s.proposal_weight, proposal)]
-        if w_n:  # the plain network's own heights over the same range
-            plain = network_height_map(self._plain_model(), ref_img, ref_rpc, src_imgs, src_rpcs, heights,
-                                       self.device, self.min_confidence, s.stage2_planes, s.local_expectation)[0]
-            others.append((w_n, plain))
+        others = [(s.proposal_weight, proposal)] + ([(w_n, plain)] if plain is not None else [])
         return MatchResult(weighted_heights(h, 1.0 - s.proposal_weight - w_n, others), c, sigma)  # below the
         # threshold the refined heights take the plain network's share
 
@@ -219,7 +227,13 @@ class NetworkMatcher:
             from ..network.weights import load_model
 
             self._plain = load_model(SHIPPED, self.device)[0]
+            self._plain_shares = self._plain.shares_first_stage(self.model)
         return self._plain
+
+    def _plain_shares_first_stage(self) -> bool:
+        """Whether the plain network's features and stage 1 are this model's (then computed once)."""
+        self._plain_model()
+        return self._plain_shares
 
 
 def _gsd_at_least(rpc, shape, heights, threshold: Optional[float]) -> bool:

@@ -1,0 +1,73 @@
+"""The default matcher's tile: the plain network's first stage shared with the refining run, or apart.
+
+Run: ``.venv/bin/python benchmarks/bench_default_tile.py [--gsd 2.1] [--repeats 3]``. A 384 x 768
+tile of a synthetic tri-view scene (``--gsd`` metres) through the matcher the card picks from
+0.75 m (GCCC proposes, the network refines, the plain network adds the third estimate): once with
+the plain network taking the refining run's features and stage 1 (this checkout), once computing
+its own (as 0.11 did), best of ``--repeats`` after a warm-up, in this one process; the heights
+of the two compared bit for bit, and the seconds of GCCC's proposal and of one network run beside.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "scripts"))
+from _package import import_package  # noqa: E402
+
+import_package()
+
+
+def best(fn, repeats: int) -> tuple[float, object]:
+    out = fn()  # warm-up
+    times = []
+    for _ in range(repeats):
+        t = time.perf_counter()
+        out = fn()
+        times.append(time.perf_counter() - t)
+    return min(times), out
+
+
+def main() -> None:
+    import numpy as np
+    import torch
+
+    from tcsatmvs.engine.network.inference import network_height_map
+    from tcsatmvs.engine.network.settings import NetworkSettings
+    from tcsatmvs.engine.pipeline.matchers import MatcherSpec, RefiningMatcher
+    from tcsatmvs.engine.pipeline.proposals import gccc_proposal
+    from tcsatmvs.engine.synthetic import make_scene
+    from tcsatmvs.engine.views import load_views
+
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--gsd", type=float, default=2.1)
+    ap.add_argument("--repeats", type=int, default=3)
+    args = ap.parse_args()
+    with tempfile.TemporaryDirectory() as tmp:
+        make_scene(tmp, seed=5, size=(384, 768), terrain="mixed", gsd=args.gsd)
+        meta = json.loads((Path(tmp) / "scene.json").read_text())
+        views = load_views([str(Path(tmp) / v["file"]) for v in meta["view"]])
+        k = meta["nadir_view"]
+        ref, srcs = views[k], [v for i, v in enumerate(views) if i != k]
+        imgs = (ref.read(), ref.rpc, [s.read() for s in srcs], [s.rpc for s in srcs], tuple(meta["height_range_m"]))
+        m = RefiningMatcher(MatcherSpec("tcsatmvs+gccc", "cpu", network=NetworkSettings(
+            proposal="gccc", proposal_weight=0.5, network_weight=0.25, network_from_gsd_m=0.0)))
+        print(f"tile 384 x 768 at {args.gsd} m GSD, torch threads {torch.get_num_threads()}, "
+              f"first stage shared: {m._plain_shares_first_stage()}", flush=True)
+        t_shared, shared = best(lambda: m(*imgs), args.repeats)
+        m._plain_shares = False
+        t_apart, apart = best(lambda: m(*imgs), args.repeats)
+        t_gccc, _ = best(lambda: gccc_proposal(*imgs), args.repeats)
+        t_net, _ = best(lambda: network_height_map(m.model, *imgs), args.repeats)
+        same = np.array_equal(shared.height, apart.height, equal_nan=True)
+        print(f"shared {t_shared:.2f} s, apart {t_apart:.2f} s: {t_shared / t_apart:.2f} x; heights identical: {same}")
+        print(f"beside: GCCC's proposal {t_gccc:.2f} s, one network run over the whole range {t_net:.2f} s")
+
+
+if __name__ == "__main__":
+    main()
