@@ -144,3 +144,28 @@ def test_fusion_block_by_block_equals_fusion_of_whole_maps(views, tmp_path):
                                   s.min_confidence, fusion, sigmas=sig, gsd=gsd)
     for path, f in zip(small.fused, fused):
         np.testing.assert_array_equal(read_window(path, 0, 10**6), f)
+
+
+@pytest.mark.slow
+def test_gcccs_dsm_is_the_same_whatever_the_threads_and_workers(views, tmp_path):
+    """GCCC (tie points, matching, fusion) gives the same DSM, byte for byte, in-process with 1, 2
+    and 3 torch threads and on a local cluster of two one-thread workers: no sum rounds by the
+    number of threads (the images' standardization is numpy's float64)."""
+    pytest.importorskip("distributed")
+    import torch
+
+    gccc = MatcherSettings(method="gccc", device="cpu")
+    threads = torch.get_num_threads()
+    dsms = {}
+    try:
+        for n in (1, 2, 3):
+            torch.set_num_threads(n)
+            reconstruct_dsm(views, str(tmp_path / f"t{n}.tif"), gccc, run=RunSettings(SMALL_TILES_GB))
+            dsms[n] = _dsm(tmp_path / f"t{n}.tif")
+    finally:
+        torch.set_num_threads(threads)
+    reconstruct_dsm(views, str(tmp_path / "local2.tif"), gccc, run=RunSettings(SMALL_TILES_GB, "local:2"))
+    dsms["local:2"] = _dsm(tmp_path / "local2.tif")
+    assert (dsms[1] > -9999).mean() > 0.6
+    for k in (2, 3, "local:2"):
+        np.testing.assert_array_equal(dsms[1], dsms[k], err_msg=str(k))

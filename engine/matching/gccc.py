@@ -185,8 +185,11 @@ def gccc_height_map(
         if not ok.all():  # unusable pixels take the mean: they never count (``valids``), nor spread NaN
             a = np.where(ok, a, np.float32(a[ok].mean()) if ok.any() else np.float32(0.0))
             usable = torch.as_tensor(ok.astype(np.float32), device=dev)
+        # the mean and spread in float64 by numpy: torch's parallel sums round by the number of
+        # threads, and a last-bit difference flips winner-take-all choices
+        mean, std = float(a.mean(dtype=np.float64)), float(a.std(dtype=np.float64, ddof=1)) if a.size > 1 else 0.0
         t = torch.as_tensor(a, device=dev)
-        return (t - t.mean()) / (t.std() + 1e-6), usable
+        return (t - np.float32(mean)) / np.float32(std + 1e-6), usable
 
     ref_t = tensor(ref_img)[0]
     pairs = [tensor(s) for s in src_imgs]

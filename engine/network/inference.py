@@ -29,8 +29,10 @@ def _tensors(ref_img: np.ndarray, src_imgs: Sequence[np.ndarray], device: str) -
         ok = np.isfinite(a)
         if not ok.all():
             a = np.where(ok, a, np.float32(a[ok].mean()) if ok.any() else np.float32(0.0))
+        # the mean and spread in float64 by numpy: torch's parallel sums round by the number of threads
+        mean, std = float(a.mean(dtype=np.float64)), float(a.std(dtype=np.float64, ddof=1)) if a.size > 1 else 0.0
         t = torch.as_tensor(a, device=dev)
-        return ((t - t.mean()) / (t.std() + 1e-8))[None, None]
+        return ((t - np.float32(mean)) / np.float32(std + 1e-8))[None, None]
 
     return [tensor(ref_img)] + [tensor(s) for s in src_imgs]
 
