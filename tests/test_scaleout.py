@@ -35,14 +35,15 @@ def test_a_local_cluster_of_two_workers_gives_the_in_process_result(views, tmp_p
     import torch
 
     net = MatcherSettings(method="tcsatmvs", device="cpu")
-    # the workers of local:2 share the cores, threads = cores // 2 each; torch's sums depend on its
-    # thread count (a few cells move by up to 2 cm between 1 and 2 threads), so match it here
+    # every tile runs on one torch thread, in-process and in a worker: the network's sums (oneDNN
+    # splits them by the thread count) are the same whatever this process's thread count
     threads = torch.get_num_threads()
-    torch.set_num_threads(max(1, (os.cpu_count() or 1) // 2))
+    torch.set_num_threads(3)
     try:
         here = reconstruct_dsm(views, str(tmp_path / "here.tif"), net, run=RunSettings(SMALL_TILES_GB))
     finally:
         torch.set_num_threads(threads)
+    assert torch.get_num_threads() == threads
     messages = []
     there = reconstruct_dsm(views, str(tmp_path / "there.tif"), net, run=RunSettings(SMALL_TILES_GB, "local:2"),
                             progress=lambda f, m: messages.append(m))
@@ -65,19 +66,19 @@ def test_a_canceled_run_resumes_from_its_finished_tiles(views, tmp_path):
     state = {"n": 0}
 
     def count_tiles(fraction, message):
-        state["n"] += "tile" in (message or "")
+        state["n"] += "matched" in (message or "")
 
     with pytest.raises(InterruptedError):
         reconstruct_dsm(views, str(tmp_path / "dsm.tif"), gccc, run=RunSettings(SMALL_TILES_GB, work_folder=str(work)),
                         progress=Progress(count_tiles, lambda: state["n"] >= 4))
-    finished = sorted(os.listdir(work / "tiles"))
-    assert len(finished) == 4 and not (tmp_path / "dsm.tif").exists()
+    finished = sorted(os.listdir(work / "tiles"))  # the four, and one that finished beside
+    assert 4 <= len(finished) <= 5 and not (tmp_path / "dsm.tif").exists()
     messages = []
     resumed = reconstruct_dsm(views, str(tmp_path / "dsm.tif"), gccc,
                               run=RunSettings(SMALL_TILES_GB, work_folder=str(work)),
                               progress=lambda f, m: messages.append(m))
-    assert any(m.startswith("4 of 9 tiles reused") for m in messages)
-    assert sum("tile" in m and "height map" in m for m in messages) == 5  # only the others matched
+    assert any(m.startswith(f"{len(finished)} of 9 tiles reused") for m in messages)
+    assert sum("matched (height map" in m for m in messages) == 9 - len(finished)  # only the others matched
     assert resumed.points == whole.points
     np.testing.assert_array_equal(_dsm(tmp_path / "dsm.tif"), _dsm(tmp_path / "whole.tif"))
     assert len(os.listdir(work / "tiles")) == 9  # a given work folder is the user's: kept

@@ -78,9 +78,10 @@ def open_client(scheduler: Optional[str]) -> Iterator:
     exe = python_executable()
     if os.path.abspath(exe) != os.path.abspath(sys.executable or ""):
         multiprocessing.set_executable(exe)  # inside QGIS: real Python workers, not QGIS again
+    # each task (a tile) runs on one thread, as in-process: a worker of k cores runs k tiles side by side
     threads = max(1, (os.cpu_count() or 1) // n)
-    env = {"OMP_NUM_THREADS": str(threads), "MKL_NUM_THREADS": str(threads), "TCSATMVS_PLUGIN_ROOT": PLUGIN_ROOT}
-    with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
+    env = {"OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1", "TCSATMVS_PLUGIN_ROOT": PLUGIN_ROOT}
+    with LocalCluster(n_workers=n, threads_per_worker=threads, processes=True, dashboard_address=None,
                       preload=[WORKER_SETUP], env=env, silence_logs=40) as cluster, Client(cluster) as client:
         yield client
 

@@ -16,6 +16,7 @@ from __future__ import annotations
 import dataclasses
 import importlib.util
 import os
+import threading
 from typing import Callable, ClassVar, Optional, Protocol, Sequence
 
 import numpy as np
@@ -167,6 +168,7 @@ class NetworkMatcher:
         self.model, self.meta = load_model(spec.model_path, self.device)
         self._plain = None  # the plain network of ``network_weight``, loaded on first use
         self._plain_shares = False  # … and whether its first stage is this model's
+        self._plain_lock = threading.Lock()
 
     def _narrow(self, ref_img, ref_rpc, src_imgs, src_rpcs, heights):
         from .height_probe import probe_height_range
@@ -222,12 +224,15 @@ class NetworkMatcher:
         # threshold the refined heights take the plain network's share
 
     def _plain_model(self):
-        """The shipped two-stage weights (loaded once): the third estimate of ``network_weight``."""
-        if self._plain is None:
-            from ..network.weights import load_model
+        """The shipped two-stage weights (loaded once, whichever tile thread asks first): the third
+        estimate of ``network_weight``."""
+        with self._plain_lock:
+            if self._plain is None:
+                from ..network.weights import load_model
 
-            self._plain = load_model(SHIPPED, self.device)[0]
-            self._plain_shares = self._plain.shares_first_stage(self.model)
+                plain = load_model(SHIPPED, self.device)[0]
+                self._plain_shares = plain.shares_first_stage(self.model)
+                self._plain = plain
         return self._plain
 
     def _plain_shares_first_stage(self) -> bool:

@@ -40,7 +40,7 @@ from .matchers import ADAPT, WEIGHTS, Matcher, MatcherSpec, is_auto, make_matche
 from .settings import MatcherSettings, OrientationSettings, RunSettings
 from .summary import RunSummary
 from .tile_tasks import WorkFolder, run_key, tile_tasks, tiles_to_rasters
-from .tiled_matching import estimate_all, tile_size_for_memory
+from .tiled_matching import estimate_all, tile_parallelism, tile_size_for_memory
 
 #: the share of :func:`estimate`'s progress the adaptation takes, and where matching starts without one
 ADAPT_SHARE, MATCH_START = 0.35 / 0.75, 0.01 / 0.75
@@ -249,8 +249,11 @@ def estimate(oriented: OrientedViews, matcher: Matcher, settings: MatcherSetting
         progress(0.0, f"matching on the dask cluster {client.scheduler.address} "
                       f"({len(client.scheduler_info().get('workers', {}))} workers)")
     matching = progress.sub(MATCH_START if s.adaptation is None else ADAPT_SHARE, 1.0)
+    parallel = tile_parallelism(ctx.settings.max_memory_gb, tile_hw, matcher.bytes_per_tile_pixel)
+    if client is None:
+        s.tiles_at_once = parallel
     estimate_all(views, heights, matcher, tile_hw, matching, work=work, client=client, spec=spec, tasks=tasks,
-                 assemble_maps=False)
+                 assemble_maps=False, parallel=parallel)
     progress.check()
 
     if maps_folder is None:

@@ -51,7 +51,8 @@ class RunSummary:
     corrections). The matching (:func:`.stages.estimate`):
     ``method``, ``method_automatic``, ``method_reason`` (the line naming the matcher and why),
     ``reference_gsd_m``, ``device``, ``min_confidence``,
-    ``adaptation``, ``tile_size`` (rows, cols), ``scheduler``, ``height_maps``, ``confidences``,
+    ``adaptation``, ``tile_size`` (rows, cols), ``tiles_at_once`` (in-process), ``scheduler``,
+    ``height_maps``, ``confidences``,
     ``sigmas``, ``height_maps_ortho``. The fusion (:func:`.stages.fuse`): ``points``, ``crs``,
     ``resolution_m``, ``aggregation``, ``median_size``, ``uncertainty_rescue``, ``dsm``,
     ``dsm_size`` (cols, rows), ``dsm_valid_cells`` (share 0–1), ``dsm_filled_cells`` (share
@@ -75,6 +76,7 @@ class RunSummary:
     adaptation: Optional[dict] = None
     orientation: Optional[dict] = None
     tile_size: Optional[list[int]] = None
+    tiles_at_once: Optional[int] = None
     scheduler: Optional[str] = None
     height_maps: Optional[list[str]] = None
     confidences: Optional[list[str]] = None

@@ -177,8 +177,15 @@ class WorkFolder:
 
 
 def run_tile_task(task: TileTask, spec: MatcherSpec, work_path: str) -> str:
-    """What a worker runs: match the tile with the process's matcher and save it in the work
-    folder ``work_path`` (returns the tile's file)."""
+    """What a worker runs: match the tile with the process's matcher, on one torch thread as
+    in-process matching does (the same sums, the same heights: a worker's threads run tiles side
+    by side instead), and save it in the work folder ``work_path`` (returns the tile's file)."""
+    try:
+        import torch
+
+        torch.set_num_threads(1)  # a worker process of ours: left so for its next tiles
+    except ImportError:
+        pass
     return WorkFolder(work_path).save(task, match_tile(task, cached_matcher(spec)))
 
 
