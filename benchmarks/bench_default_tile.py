@@ -6,6 +6,9 @@ tile of a synthetic tri-view scene (``--gsd`` metres) through the matcher the ca
 the plain network taking the refining run's features and stage 1 (this checkout), once computing
 its own (as 0.11 did), best of ``--repeats`` after a warm-up, in this one process; the heights
 of the two compared bit for bit, and the seconds of GCCC's proposal and of one network run beside.
+Then four such tiles, GCCC's and the default's: one after the other on the process's torch
+threads, two at once on one thread each (``tiled_matching.match_tiles``, as the pipeline runs
+them), and one after the other on one thread, the heights compared.
 """
 from __future__ import annotations
 
@@ -67,6 +70,38 @@ def main() -> None:
         same = np.array_equal(shared.height, apart.height, equal_nan=True)
         print(f"shared {t_shared:.2f} s, apart {t_apart:.2f} s: {t_shared / t_apart:.2f} x; heights identical: {same}")
         print(f"beside: GCCC's proposal {t_gccc:.2f} s, one network run over the whole range {t_net:.2f} s")
+        # four tiles one after the other on every core's torch threads, then two at once on one each
+        from tcsatmvs.engine.pipeline.matchers import make_matcher
+        from tcsatmvs.engine.progress import Progress
+
+        class Task:  # match_tiles runs match_tile(task, matcher): here the same tile four times
+            pass
+
+        import tcsatmvs.engine.pipeline.tiled_matching as tm
+
+        for name, matcher in (("GCCC", make_matcher("gccc", "cpu")), ("default", m)):
+            m._plain_shares = True
+            threads = torch.get_num_threads()
+            t = time.perf_counter()
+            seq = [matcher(*imgs) for _ in range(4)]
+            t_seq = time.perf_counter() - t
+            saved = tm.match_tile
+            tm.match_tile = lambda task, mt: mt(*imgs)
+            try:
+                t = time.perf_counter()
+                side = [a for _, a in tm.match_tiles([Task() for _ in range(4)], matcher, 2, Progress())]
+                t_side = time.perf_counter() - t
+                t = time.perf_counter()
+                one = [a for _, a in tm.match_tiles([Task() for _ in range(4)], matcher, 1, Progress())]
+                t_one = time.perf_counter() - t
+            finally:
+                tm.match_tile = saved
+            same = all(np.array_equal(a.height, b.height, equal_nan=True) for a, b in zip(side, one))
+            print(f"{name}, 4 tiles: one after the other on {threads} threads {t_seq:.1f} s, two at once on one "
+                  f"thread each {t_side:.1f} s ({t_side / t_seq:.2f} x), one after the other on one thread "
+                  f"{t_one:.1f} s; side by side = one by one: {same}; "
+                  f"{'' if np.array_equal(seq[0].height, side[0].height, equal_nan=True) else 'not '}"
+                  f"the same as on {threads} threads")
 
 
 if __name__ == "__main__":

@@ -103,12 +103,14 @@ def match_tiles(tasks: Sequence, matcher: Matcher, parallel: int, progress: Prog
 
 def estimate_height_map(ref: View, sources: Sequence[View], heights: tuple[float, float],
                         matcher: Matcher, tile_hw=TILE_HW,
-                        progress: Optional[Progress] = None) -> tuple[MatchResult, int]:
-    """(the full view's :class:`MatchResult`, number of tiles) of ``ref``, in-process.
+                        progress: Optional[Progress] = None, max_memory_gb: float = 4.0) -> tuple[MatchResult, int]:
+    """(the full view's :class:`MatchResult`, number of tiles) of ``ref``, in-process, tiles side by
+    side within ``max_memory_gb`` (:func:`tile_parallelism`).
 
     ``matcher``: a :mod:`.matchers` matcher (GCCC or the network), called on every tile."""
     tasks = [t for t in tile_tasks([ref, *sources], heights, tile_hw) if t.view_index == 0]
-    result = estimate_all([ref, *sources], heights, matcher, tile_hw, progress, tasks=tasks)
+    parallel = tile_parallelism(max_memory_gb, tile_hw, getattr(matcher, "bytes_per_tile_pixel", BYTES_PER_TILE_PIXEL))
+    result = estimate_all([ref, *sources], heights, matcher, tile_hw, progress, tasks=tasks, parallel=parallel)
     return result[0], len(tasks)
 
 
