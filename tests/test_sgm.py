@@ -4,7 +4,7 @@ import pytest
 
 torch = pytest.importorskip("torch")
 
-from tcsatmvs.engine.matching.sgm import _aggregate_columns, sgm  # noqa: E402
+from tcsatmvs.engine.matching.sgm import _aggregate_columns, sgm, sgm_by_direction  # noqa: E402
 
 
 def _reference_path(cost: np.ndarray, p1: float, p2: float) -> np.ndarray:
@@ -46,3 +46,15 @@ def test_a_noisy_surface_comes_back_smooth_and_its_step_stays():
     agg = sgm(torch.as_tensor(cost), 0.1, 0.6).argmin(0).numpy()
     assert (agg == truth).mean() > 0.85 > 0.3 > (raw == truth).mean()   # when written: 0.89, 0.24
     assert (agg[:, W // 2] - agg[:, W // 2 - 1] >= 7).mean() > 0.95
+
+
+def test_the_directions_aggregated_together_are_those_one_by_one():
+    """The six column scans and the two row scans batched (one Python loop each) give the values
+    of the eight directions aggregated one after the other, to the bit, holes included."""
+    g = torch.Generator().manual_seed(3)
+    for shape in ((8, 40, 57), (4, 3, 5), (6, 33, 2)):
+        cost = torch.rand(*shape, generator=g)
+        cost[:, 1, 1] = float("nan")
+        a, b = sgm(cost, 0.1, 0.6), sgm_by_direction(cost, 0.1, 0.6)
+        assert torch.equal(torch.isnan(a), torch.isnan(b))
+        assert torch.equal(torch.nan_to_num(a), torch.nan_to_num(b)), shape
