@@ -8,7 +8,8 @@ its own (as 0.11 did), best of ``--repeats`` after a warm-up, in this one proces
 of the two compared bit for bit, and the seconds of GCCC's proposal and of one network run beside.
 Then four such tiles, GCCC's and the default's: one after the other on the process's torch
 threads, two at once on one thread each (``tiled_matching.match_tiles``, as the pipeline runs
-them), and one after the other on one thread, the heights compared.
+them), and one after the other on one thread, the heights compared; and GCCC with its semi-global
+aggregation's directions batched or one by one.
 """
 from __future__ import annotations
 
@@ -70,6 +71,18 @@ def main() -> None:
         same = np.array_equal(shared.height, apart.height, equal_nan=True)
         print(f"shared {t_shared:.2f} s, apart {t_apart:.2f} s: {t_shared / t_apart:.2f} x; heights identical: {same}")
         print(f"beside: GCCC's proposal {t_gccc:.2f} s, one network run over the whole range {t_net:.2f} s")
+        # GCCC's semi-global aggregation: the directions batched (this checkout) or one by one
+        import tcsatmvs.engine.matching.sgm as sgm_module
+
+        batched = sgm_module.sgm
+        t_batched, h_batched = best(lambda: gccc_proposal(*imgs), args.repeats)
+        sgm_module.sgm = sgm_module.sgm_by_direction
+        try:
+            t_single, h_single = best(lambda: gccc_proposal(*imgs), args.repeats)
+        finally:
+            sgm_module.sgm = batched
+        print(f"GCCC with the SGM directions batched {t_batched:.2f} s, one by one {t_single:.2f} s "
+              f"({t_batched / t_single:.2f} x); identical: {np.array_equal(h_batched, h_single, equal_nan=True)}")
         # four tiles one after the other on every core's torch threads, then two at once on one each
         from tcsatmvs.engine.pipeline.matchers import make_matcher
         from tcsatmvs.engine.progress import Progress
