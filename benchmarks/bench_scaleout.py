@@ -3,8 +3,9 @@
 Run: ``.venv/bin/python benchmarks/bench_scaleout.py --size 512 --workers 2 [--method gccc]``.
 Prints each run's wall time (setup and the cluster's start included), the cluster's time as a
 ratio of the in-process one, and how far the two DSMs differ (cells valid in one only; the
-largest height difference). The in-process run uses PyTorch with the threads each worker gets
-(cores // workers), so that both sum in the same order; ``--threads`` overrides it. On a
+largest height difference). Since 0.12 every tile runs on one torch thread, in-process (tiles
+side by side, as many as cores and the memory bound hold) and in a worker, so the two DSMs are
+the same whatever ``--threads`` (the process's torch threads, default cores // workers). On a
 machine with as many cores as workers the cluster cannot be faster: it shows the overhead of
 tasks, workers loading the matcher and tiles through the work folder; the gain is on more
 machines (a scheduler address, ``--scheduler``).
@@ -67,7 +68,7 @@ def main() -> None:
         both = (a > -9999) & (b > -9999)
         print(f"scene {args.size}² {args.terrain} seed {args.seed}, {args.method}, tiles {tiles[0]} x {tiles[1]}, "
               f"{os.cpu_count()} cores")
-        print(f"in-process ({threads} torch threads): {t_here:.1f} s "
+        print(f"in-process ({here.get('tiles_at_once', 1)} tiles at once, one torch thread each): {t_here:.1f} s "
               f"(matching {here['timings_s']['height_maps']:.1f} s)")
         print(f"{scheduler}: {t_there:.1f} s (matching {there['timings_s']['height_maps']:.1f} s) = "
               f"{t_there / t_here:.2f} x in-process")
