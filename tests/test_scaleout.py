@@ -170,3 +170,20 @@ def test_gcccs_dsm_is_the_same_whatever_the_threads_and_workers(views, tmp_path)
     assert (dsms[1] > -9999).mean() > 0.6
     for k in (2, 3, "local:2"):
         np.testing.assert_array_equal(dsms[1], dsms[k], err_msg=str(k))
+
+
+def _worker_environment():
+    import os
+
+    return os.environ.get("MALLOC_TRIM_THRESHOLD_"), os.environ.get("OMP_NUM_THREADS")
+
+
+@pytest.mark.slow
+def test_local_workers_allocate_as_any_process():
+    """distributed's MALLOC_TRIM_THRESHOLD_ (which fixed glibc's mmap threshold and made a tile's
+    numpy arithmetic 5–10 × slower in a worker) is not set in our local workers; one OpenMP thread."""
+    pytest.importorskip("distributed")
+    from tcsatmvs.engine.pipeline.cluster import open_client
+
+    with open_client("local:1") as client:
+        assert client.submit(_worker_environment, pure=False).result() == (None, "1")

@@ -31,6 +31,11 @@ from .tile_tasks import TileTask, WorkFolder, run_tile_task
 
 WORKER_SETUP = os.path.join(os.path.dirname(os.path.abspath(__file__)), "worker_setup.py")
 PLUGIN_ROOT = os.path.dirname(os.path.dirname(os.path.dirname(WORKER_SETUP)))
+#: distributed starts its workers with MALLOC_TRIM_THRESHOLD_=65536, which also fixes glibc's mmap
+#: threshold at 128 KiB: every numpy temporary over it is then a fresh mapping whose pages fault
+#: in, and the RPC arithmetic of a tile (monomials, Newton steps, warps) ran 5–10 × slower in a
+#: worker (a GCCC tile 1.31 s against 0.46 s in-process); unset, the workers allocate as any process
+KEEP_MALLOC = "distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_"
 #: how long to wait for an existing scheduler, seconds
 CONNECT_TIMEOUT_S = 20
 
@@ -81,8 +86,11 @@ def open_client(scheduler: Optional[str]) -> Iterator:
     # each task (a tile) runs on one thread, as in-process: a worker of k cores runs k tiles side by side
     threads = max(1, (os.cpu_count() or 1) // n)
     env = {"OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1", "TCSATMVS_PLUGIN_ROOT": PLUGIN_ROOT}
-    with LocalCluster(n_workers=n, threads_per_worker=threads, processes=True, dashboard_address=None,
-                      preload=[WORKER_SETUP], env=env, silence_logs=40) as cluster, Client(cluster) as client:
+    import dask
+
+    with dask.config.set({KEEP_MALLOC: None}), \
+            LocalCluster(n_workers=n, threads_per_worker=threads, processes=True, dashboard_address=None,
+                         preload=[WORKER_SETUP], env=env, silence_logs=40) as cluster, Client(cluster) as client:
         yield client
 
 
