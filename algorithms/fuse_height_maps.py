@@ -104,4 +104,4 @@ class FuseHeightMapsAlgorithm(BaseAlgorithm):
             return {}
         style_on_load(context, out, DsmStyle)
         load_outputs(context, outputs)
-        return dsm_results(outputs, summary, out)
+        return dsm_results(outputs, out)

@@ -92,7 +92,7 @@ class ReconstructDsmAlgorithm(BaseAlgorithm):
         feedback.pushInfo(self.tr("{} points, {:.1f}% of the DSM cells valid, {} at {:.2f} m").format(
             summary.points, 100 * summary.dsm_valid_cells, summary.crs, summary.resolution_m))
         style_on_load(context, out, DsmStyle)
-        result = dsm_results(outputs, summary, out)
+        result = dsm_results(outputs, out)
         load_outputs(context, outputs)
         if maps:
             result["OUTPUT_HEIGHT_MAPS"] = maps

@@ -386,7 +386,7 @@ def read_dsm_outputs(alg, parameters, context) -> dict:
             "summary": given("OUTPUT_SUMMARY"), "report": given("OUTPUT_REPORT")}
 
 
-def dsm_results(outputs, summary, out: str) -> dict:
+def dsm_results(outputs, out: str) -> dict:
     """The algorithm's results for the DSM outputs that were written."""
     from ..engine.pipeline.run import report_path, summary_path
 

@@ -21,7 +21,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "scripts"))
-from _package import import_package  # noqa: E402
+from _package import checkout_revision, import_package  # noqa: E402
 
 import_package()
 
@@ -88,11 +88,7 @@ def main() -> None:
               f"MAX_MEMORY_GB {args.max_memory_gb}, median {args.median} x {args.median}", flush=True)
         runs = [("this checkout (block by block)", str(ROOT))]
         if args.peer_rev:
-            peer = Path(tmp) / "peer"
-            peer.mkdir()
-            archive = subprocess.run(["git", "-C", str(ROOT), "archive", args.peer_rev], capture_output=True,
-                                     check=True).stdout
-            subprocess.run(["tar", "-x", "-C", str(peer)], input=archive, check=True)
+            peer = checkout_revision(args.peer_rev, Path(tmp) / "peer")
             runs.append((f"peer {args.peer_rev} (whole maps in memory)", str(peer)))
         results = []
         for label, root in runs:

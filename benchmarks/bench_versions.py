@@ -22,7 +22,7 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "scripts"))
-from _package import import_package  # noqa: E402
+from _package import checkout_revision, import_package  # noqa: E402
 
 import_package()
 
@@ -49,11 +49,7 @@ def main() -> None:
     args = ap.parse_args()
     views = [str(Path(args.data) / "pleiades_triplet" / f"img_0{i}.tif") for i in (1, 2, 3)]
     with tempfile.TemporaryDirectory() as tmp:
-        peer = Path(tmp) / "peer"
-        peer.mkdir()
-        archive = subprocess.run(["git", "-C", str(ROOT), "archive", args.peer_rev], capture_output=True,
-                                 check=True).stdout
-        subprocess.run(["tar", "-x", "-C", str(peer)], input=archive, check=True)
+        peer = checkout_revision(args.peer_rev, Path(tmp) / "peer")
         for method in args.methods.split(","):
             runs = {}
             for label, root in (("this checkout", str(ROOT)), (f"peer {args.peer_rev}", str(peer))):

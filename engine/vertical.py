@@ -47,11 +47,14 @@ def horizontal_part(crs, datum: str):
     if said is not None and said != datum:
         raise PipelineError(f"the DSM's CRS {crs.name!r} holds {describe(said)} but the vertical datum asked is "
                             f"{describe(datum)}: give the map CRS alone, or the same datum")
+    return horizontal(crs)
+
+
+def horizontal(crs):
+    """The horizontal part of a pyproj CRS: a compound CRS's first, a 3-D CRS demoted, else itself."""
     if crs.is_compound:
         return crs.sub_crs_list[0]
-    if len(crs.axis_info) == 3:
-        return to_2d(crs)
-    return crs
+    return to_2d(crs) if len(crs.axis_info) == 3 else crs
 
 
 def to_2d(crs):
@@ -122,5 +125,5 @@ class UndulationGrid:
         return ndimage.map_coordinates(self.n, [fr, fc], order=1, mode="nearest")
 
 
-__all__ = ["VERTICAL_DATUMS", "check_vertical_datum", "describe", "horizontal_part", "to_2d", "product_crs",
-           "to_ellipsoidal", "range_to_ellipsoidal", "UndulationGrid"]
+__all__ = ["VERTICAL_DATUMS", "check_vertical_datum", "describe", "horizontal_part", "horizontal", "to_2d",
+           "product_crs", "to_ellipsoidal", "range_to_ellipsoidal", "UndulationGrid"]

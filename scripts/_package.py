@@ -15,3 +15,14 @@ def import_package():
 def preamble(root=ROOT) -> str:
     """Python source that registers ``root`` (a plugin folder) as ``tcsatmvs`` in a fresh interpreter."""
     return _CHECKOUT["preamble"](str(root))
+
+
+def checkout_revision(rev: str, dest: Path) -> Path:
+    """The files of commit ``rev`` of this repository written into the new folder ``dest`` (``git
+    archive``): an earlier version to run beside this checkout as a benchmark's peer."""
+    import subprocess
+
+    dest.mkdir()
+    archive = subprocess.run(["git", "-C", str(ROOT), "archive", rev], capture_output=True, check=True).stdout
+    subprocess.run(["tar", "-x", "-C", str(dest)], input=archive, check=True)
+    return dest

@@ -16,7 +16,7 @@ import numpy as np
 from ..errors import EngineError, MetricsError
 from ..geoid import geoid_of_crs
 from ..geotiff import open_dataset
-from ..vertical import UndulationGrid, to_2d
+from ..vertical import UndulationGrid, horizontal
 
 
 @dataclasses.dataclass
@@ -117,10 +117,7 @@ def horizontal_crs(grid: Grid):
     """The horizontal part of a grid's CRS (pyproj)."""
     from pyproj import CRS
 
-    crs = CRS.from_wkt(grid.wkt)
-    if crs.is_compound:
-        return crs.sub_crs_list[0]
-    return to_2d(crs) if len(crs.axis_info) == 3 else crs
+    return horizontal(CRS.from_wkt(grid.wkt))
 
 
 class GridUndulation:

@@ -80,6 +80,14 @@ def _median_ranks(n: int) -> tuple[int, int]:
     return (n - 1) // 2, n // 2
 
 
+def _quantile_ranks(n: int, q: float = 0.9) -> tuple[int, int, float]:
+    """(the two order statistics ``np.quantile``'s linear method takes for ``q`` of n values, the
+    weight of the second)."""
+    p = q * (n - 1)
+    lo = int(np.floor(p))
+    return lo, min(lo + 1, n - 1), p - lo
+
+
 def _median(lo: float, hi: float) -> float:
     """np.median of float32 values from its two middle order statistics (their float32 mean)."""
     return float(np.mean(np.array([lo, hi], np.float32)))
@@ -88,71 +96,59 @@ def _median(lo: float, hi: float) -> float:
 def finish(comparisons: dict, differences: Callable[[], Iterator[dict]], max_bytes: Optional[int] = None) -> dict:
     """{key: figures} of ``comparisons`` ({key: Comparison}, every strip added);
     ``differences()`` yields, strip by strip, {key: that strip's d (float32)} again (passes of
-    the order statistics: the medians of d, the 90 % quantile of |d|, then the medians of
+    the order statistics: the medians of d and the 90 % quantile of |d|, then the medians of
     |d − median|). ``max_bytes``: the memory bound, an eighth of which the candidate sets kept at
     once may take (None: :data:`.order_stats.COLLECT` values each)."""
-    live = 4 * sum(1 for c in comparisons.values() if c.n)
-    collect = None if max_bytes is None else max(MIN_COLLECT, int(max_bytes / 8 / 8 / max(1, live)))
-    first: list[Selection] = []
-    for key, c in comparisons.items():
-        if c.n == 0:
-            continue
-        k1, k2 = _median_ranks(c.n)
-        p = 0.9 * (c.n - 1)
-        q1 = int(np.floor(p))
-        q2 = min(q1 + 1, c.n - 1)
-        c.quantile_t = p - q1
-        first += [Selection(k, c.d_min, c.d_max, c.n, key=(key, "d", k), collect=collect) for k in sorted({k1, k2})]
-        first += [Selection(k, 0.0, c.a_max, c.n, key=(key, "a", k), collect=collect) for k in sorted({q1, q2})]
-    by_key = {}
+    live = {key: c for key, c in comparisons.items() if c.n}
+    collect = None if max_bytes is None else max(MIN_COLLECT, int(max_bytes / 8 / 8 / max(1, 4 * len(live))))
+    medians: dict = {}
 
-    def blocks_for(selections, quantity):
-        def gen():
-            for strip in differences():
-                out, cache = {}, {}
-                for s in selections:
-                    key, kind, _ = s.key
-                    if s.done or key not in strip or kind not in quantity:
-                        continue
-                    if (key, kind) not in cache:
-                        cache[(key, kind)] = transform(key, kind, strip[key])
-                    out[s.key] = cache[(key, kind)]
-                yield out
-        return gen
-
-    def transform(key, kind, d):
+    def values_of(key, kind, d):
         if kind == "d":
             return d
         if kind == "a":
             return np.abs(d)
-        return np.abs(d - np.float32(by_key[key]["median"]))
+        return np.abs(d - np.float32(medians[key]))
 
-    select_all(first, blocks_for(first, ("d", "a")))
-    values = {s.key: s.value for s in first}
-    second: list[Selection] = []
-    for key, c in comparisons.items():
-        if c.n == 0:
-            continue
+    def run(selections) -> dict:
+        def blocks():
+            for strip in differences():
+                out, cache = {}, {}
+                for s in selections:
+                    key, kind, _ = s.key
+                    if s.done or key not in strip:
+                        continue
+                    if (key, kind) not in cache:
+                        cache[(key, kind)] = values_of(key, kind, strip[key])
+                    out[s.key] = cache[(key, kind)]
+                yield out
+        select_all(selections, blocks)
+        return {s.key: s.value for s in selections}
+
+    first = []
+    for key, c in live.items():
+        q1, q2, _ = _quantile_ranks(c.n)
+        first += [Selection(k, c.d_min, c.d_max, c.n, key=(key, "d", k), collect=collect)
+                  for k in sorted(set(_median_ranks(c.n)))]
+        first += [Selection(k, 0.0, c.a_max, c.n, key=(key, "a", k), collect=collect) for k in sorted({q1, q2})]
+    values = run(first)
+    second, le90 = [], {}
+    for key, c in live.items():
         k1, k2 = _median_ranks(c.n)
-        med = _median(values[(key, "d", k1)], values[(key, "d", k2)])
-        p = 0.9 * (c.n - 1)
-        q1 = int(np.floor(p))
-        q2 = min(q1 + 1, c.n - 1)
-        le90 = lerp(values[(key, "a", q1)], values[(key, "a", q2)], c.quantile_t)
-        by_key[key] = {"median": med, "le90": le90}
-        hi = max(abs(c.d_min - med), abs(c.d_max - med))
-        top = float(np.float32(hi) * np.float32(1.0001)) + 1e-6
+        med = medians[key] = _median(values[(key, "d", k1)], values[(key, "d", k2)])
+        q1, q2, t = _quantile_ranks(c.n)
+        le90[key] = lerp(values[(key, "a", q1)], values[(key, "a", q2)], t)
+        top = float(np.float32(max(abs(c.d_min - med), abs(c.d_max - med))) * np.float32(1.0001)) + 1e-6
         second += [Selection(k, 0.0, top, c.n, key=(key, "e", k), collect=collect) for k in sorted({k1, k2})]
-    select_all(second, blocks_for(second, ("e",)))
-    values.update({s.key: s.value for s in second})
+    values.update(run(second))
     out = {}
     for key, c in comparisons.items():
-        if c.n == 0:
+        if key not in live:
             out[key] = c.result(None, None, None)
             continue
         k1, k2 = _median_ranks(c.n)
         nmad = float(1.4826 * _median(values[(key, "e", k1)], values[(key, "e", k2)]))
-        out[key] = c.result(by_key[key]["median"], nmad, by_key[key]["le90"])
+        out[key] = c.result(medians[key], nmad, le90[key])
     return out
 
 

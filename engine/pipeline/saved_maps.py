@@ -53,19 +53,22 @@ def summary_beside(height_maps: Sequence[str]) -> RunSummary:
         return RunSummary()
 
 
+def _lists_these(meta: RunSummary, height_maps: Sequence[str]) -> bool:
+    """Whether ``heightmaps.json`` lists these very height maps (in this order)."""
+    return [os.path.abspath(p) for p in meta.height_maps or []] == [os.path.abspath(p) for p in height_maps]
+
+
 def _listed_sigmas(meta: RunSummary, height_maps: Sequence[str]) -> Optional[list[str]]:
     """The σ rasters ``heightmaps.json`` lists when it lists these very height maps and they exist."""
     listed = meta.sigmas
-    same = [os.path.abspath(p) for p in meta.height_maps or []] == [os.path.abspath(p) for p in height_maps]
-    return listed if listed and same and all(os.path.exists(p) for p in listed) else None
+    return listed if listed and _lists_these(meta, height_maps) and all(os.path.exists(p) for p in listed) else None
 
 
 def _listed_image(meta: RunSummary, height_maps: Sequence[str], k: int, view: View) -> Optional[View]:
     """The image the ``k``-th height map was matched in, where ``heightmaps.json`` lists these very
     maps and the image (or its window) is there with the map's size: its colours go to the
     points; None otherwise."""
-    same = [os.path.abspath(p) for p in meta.height_maps or []] == [os.path.abspath(p) for p in height_maps]
-    if not same or k >= len(meta.views) or not os.path.exists(meta.views[k].path):
+    if not _lists_these(meta, height_maps) or k >= len(meta.views) or not os.path.exists(meta.views[k].path):
         return None
     record = meta.views[k]
     if record.size and list(record.size) != [view.width, view.height]:

@@ -151,8 +151,10 @@ def estimate_all(views: Sequence[View], heights: tuple[float, float], matcher: M
         run_on_cluster(client, pending, spec, work, progress, done, len(tasks))
     else:
         t0 = time.perf_counter()
-
-        def finished(n: int, task, arrays) -> None:
+        if pending:
+            progress(done / len(tasks), f"tile {done + 1} of {len(tasks)} (height map {pending[0].view_index + 1} "
+                                        f"of {len(views)}), {parallel} at a time")
+        for n, (task, arrays) in enumerate(match_tiles(pending, matcher, parallel, progress), start=1):
             if work is not None:
                 work.save(task, arrays)
             else:
@@ -160,12 +162,6 @@ def estimate_all(views: Sequence[View], heights: tuple[float, float], matcher: M
             left = time_left(time.perf_counter() - t0, n, len(pending))
             progress((done + n) / len(tasks), f"tile {done + n} of {len(tasks)} matched (height map "
                                               f"{task.view_index + 1} of {len(views)}){', ' + left if left else ''}")
-
-        if pending:
-            progress(done / len(tasks), f"tile {done + 1} of {len(tasks)} (height map {pending[0].view_index + 1} "
-                                        f"of {len(views)}), {parallel} at a time")
-        for n, (task, arrays) in enumerate(match_tiles(pending, matcher, parallel, progress), start=1):
-            finished(n, task, arrays)
         progress(1.0)
     progress.check()
     if not assemble_maps:
