@@ -75,18 +75,14 @@ def _pool(img, f: int):
 
 
 def _ncc(ref, warped, window: int):
-    """Window NCC of ``ref`` (1, H, W) with every plane of ``warped`` (K, H, W)."""
-    import torch.nn.functional as F
+    """Window NCC of ``ref`` (1, H, W) with every plane of ``warped`` (K, H, W); the windows'
+    means by shifted sums (:func:`.box.box_mean`)."""
+    from .box import box_mean
 
-    pad = window // 2
-
-    def box(x):
-        return F.avg_pool2d(x[:, None], window, 1, pad, count_include_pad=False)[:, 0]
-
-    mr, mw = box(ref), box(warped)
-    cov = box(ref * warped) - mr * mw
-    vr = (box(ref * ref) - mr * mr).clamp_min(1e-6)
-    vw = (box(warped * warped) - mw * mw).clamp_min(1e-6)
+    mr, mw = box_mean(ref, window), box_mean(warped, window)
+    cov = box_mean(ref * warped, window) - mr * mw
+    vr = (box_mean(ref * ref, window) - mr * mr).clamp_min(1e-6)
+    vw = (box_mean(warped * warped, window) - mw * mw).clamp_min(1e-6)
     return cov / (vr * vw).sqrt()
 
 

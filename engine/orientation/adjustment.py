@@ -87,6 +87,9 @@ class Adjustment:
     gcps: list[dict]
     #: "reference", "mean", or "gcps" (absolute: the control points hold the block)
     datum: str = "reference"
+    #: (T,) metres: the heights of the tracks kept, triangulated with the corrected RPCs
+    #: (ellipsoidal; None: not computed)
+    tie_heights: Optional[np.ndarray] = None
 
     def correction(self, view: int, col, row, size: tuple[int, int]):
         """(dcol, drow) pixels the model adds at the view's RPC image coordinates (col, row)."""
@@ -399,7 +402,7 @@ def adjust(views: Sequence[View], tp: TiePoints, model: str = "shift", reference
         mx.append(float(after[sel].max()) if sel.any() else float("nan"))
     gcp_res = _gcp_report(prob, gcps, gcp, theta) if gcps else []
     return Adjustment(model, None if all_free else reference, params, counts, rb, ra, mx, rejected, gcp_res,
-                      datum)
+                      datum, ground[:, 2].copy())
 
 
 def _drop_single(obs: dict, ground: np.ndarray, start: np.ndarray, before: np.ndarray):

@@ -230,7 +230,8 @@ def render(summary: RunSummary, command: Optional[str] = None, log: str = "",
     hr = s.height_range_m
     match = [("Matcher", _e(s.method)), ("Chosen", _e(s.method_reason or ("given" if not s.method_automatic else ""))),
              ("Reference GSD", _num(s.reference_gsd_m, "{:.3f} m")), ("Device", _e(s.device)),
-             ("Heights searched", f"{hr[0]:.1f} – {hr[1]:.1f} m (ellipsoidal)" if hr else "—"),
+             ("Heights searched", f"{hr[0]:.1f} – {hr[1]:.1f} m (ellipsoidal)" + (
+                 f", from the {_e(s.height_range_from)}" if s.height_range_from else "") if hr else "—"),
              ("Initial DEM", _e((s.initial_dem or {}).get("path", "—"))),
              ("Extent", _e((s.extent or {}).get("crs", "—"))), ("Tile", _e(s.tile_size or "—")),
              ("Scheduler", _e(s.scheduler or "in-process")), ("Adaptation", _e(s.adaptation or "—")),

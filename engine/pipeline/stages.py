@@ -109,6 +109,9 @@ def orient(views: Sequence[str], settings: OrientationSettings, ctx: RunContext,
     gsd = ground_sampling_distance(ordered[0], ordered[0].rpc.height_off)
     s = ctx.summary
     s.reference, s.height_range_m, s.reference_gsd_m = ordered[0].path, list(heights), round(gsd, 4)
+    given = settings.height_range or (None, None)
+    s.height_range_from = ("initial DEM" if prepared.dem is not None else
+                           "given" if given[0] is not None and given[1] is not None else "RPCs")
     s.band = settings.band
     if prepared.dem is not None:
         d = prepared.dem
@@ -124,13 +127,48 @@ def orient(views: Sequence[str], settings: OrientationSettings, ctx: RunContext,
     s.timings_s["setup"] = time.perf_counter() - t0
     acquired = [acquisition_time(v.path) for v in ordered]
     t1 = time.perf_counter()
+    tie_heights = None
     if settings.adjust != "none":
         o = orient_views(ordered, heights, settings.adjust, 0, progress=progress, anchor=settings.anchor)
         ordered, s.orientation = o.views, o.summary()
+        tie_heights = o.adjustment.tie_heights
+    heights = searched_heights(ordered, heights, settings.height_range, prepared.dem, tie_heights, s, progress)
     s.record_views(ordered, windows=settings.extent is not None, height=0.5 * (heights[0] + heights[1]))
     record_times(s, acquired, progress)
     s.timings_s["orientation"] = time.perf_counter() - t1
     return OrientedViews(list(ordered), heights, gsd, settings.extent, prepared.dem)
+
+
+def searched_heights(views, heights: tuple[float, float], given, dem, tie_heights, summary,
+                     progress: Progress) -> tuple[float, float]:
+    """The run's height range (m, ellipsoidal): ``heights`` (the given or the RPCs' range, or the
+    initial DEM's) unless a bound comes from the RPCs and the tie points narrow it
+    (:func:`..orientation.height_range.tie_point_range`; without an orientation the tie points
+    are searched for this alone: ``tie_heights`` None). Records the range and its source in
+    ``summary``."""
+    given = given or (None, None)
+    if dem is not None or (given[0] is not None and given[1] is not None):
+        return heights
+    from ..orientation.height_range import tie_point_range
+
+    if tie_heights is None:
+        from ..orientation import find_tie_points
+
+        try:
+            tie_heights = find_tie_points(views, heights, progress=progress.sub(0.0, 1.0)).height
+        except PipelineError:  # too little texture for tie points: the views are matched over the RPCs' range
+            tie_heights = None
+    kept = (heights[0] if given[0] is not None else None, heights[1] if given[1] is not None else None)
+    narrowed = tie_point_range(tie_heights, heights, kept)
+    if narrowed is None:
+        progress(1.0, f"heights {heights[0]:.1f}–{heights[1]:.1f} m (the RPCs'; too few tie points to narrow them)")
+        return heights
+    h = np.asarray(tie_heights, dtype=np.float64)
+    h = h[np.isfinite(h)]
+    progress(1.0, f"heights {narrowed[0]:.1f}–{narrowed[1]:.1f} m searched: {h.size} tie points at "
+                  f"{h.min():.1f}–{h.max():.1f} m with a margin (the RPCs' {heights[0]:.1f}–{heights[1]:.1f} m)")
+    summary.height_range_m, summary.height_range_from = list(narrowed), "tie points"
+    return narrowed
 
 
 def record_times(s, acquired, progress: Progress) -> None:

@@ -43,7 +43,8 @@ class ViewRecord:
 class RunSummary:
     """What a run did and made (paths, metres, seconds), field by field; None = does not apply.
 
-    The orientation (:func:`.stages.orient`): ``views``, ``reference``, ``height_range_m``,
+    The orientation (:func:`.stages.orient`): ``views``, ``reference``, ``height_range_m``
+    (and ``height_range_from``),
     ``band`` (the band matched, 0 = each view's mean), ``extent`` (the area of interest),
     ``initial_dem`` (its path, the geoid its heights were converted from, the margin, the tiles'
     ranges),
@@ -73,6 +74,9 @@ class RunSummary:
     device: Optional[str] = None
     min_confidence: Optional[float] = None
     height_range_m: Optional[list[float]] = None
+    #: where ``height_range_m`` came from: "given", "RPCs", "tie points" (their heights with a
+    #: margin, :func:`..orientation.height_range.tie_point_range`) or "initial DEM"
+    height_range_from: Optional[str] = None
     adaptation: Optional[dict] = None
     orientation: Optional[dict] = None
     tile_size: Optional[list[int]] = None

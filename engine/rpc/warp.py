@@ -28,8 +28,30 @@ def lagrange_weights(nodes, h):
     return w0, w1, w2
 
 
+#: lattice step (pixels) of the exact RPC evaluations; between them the mapping is interpolated
+#: bilinearly (at a fixed height the image-to-image mapping is smooth to ~1e-7 px / px², so the
+#: interpolation costs < 1e-5 px; the network's :class:`..network.warping.PairWarp` does the same)
+LATTICE = 8
+
+
+def _linear_interpolation_matrix(n: int, nodes: int) -> np.ndarray:
+    """(n, nodes) weights that interpolate values at ``nodes`` equally spaced positions over
+    0 … n − 1 (both ends included) linearly onto the n integer positions."""
+    x = np.arange(n, dtype=np.float64) * (nodes - 1) / max(n - 1, 1)
+    i = np.minimum(np.floor(x).astype(int), nodes - 2) if nodes > 1 else np.zeros(n, int)
+    f = x - i
+    m = np.zeros((n, nodes), dtype=np.float64)
+    m[np.arange(n), i] = 1.0 - f
+    if nodes > 1:
+        m[np.arange(n), i + 1] += f
+    return m
+
+
 class QuadraticWarp:
     """Source coordinates of a reference grid as quadratics in height.
+
+    The mapping is exact at three node heights on a lattice of every :data:`LATTICE`-th pixel
+    (the last row and column included) and bilinear between the lattice's pixels.
 
     Args:
         ref_rpc, src_rpc: the two RPCs (for the grids being matched, i.e. cropped/scaled).
@@ -40,8 +62,9 @@ class QuadraticWarp:
     def __init__(self, ref_rpc: RPCModel, src_rpc: RPCModel, shape: tuple[int, int],
                  h_lo: float, h_hi: float) -> None:
         rows, cols = shape
-        r, c = np.meshgrid(np.arange(rows, dtype=np.float64), np.arange(cols, dtype=np.float64),
-                           indexing="ij")
+        nr = min(rows, -(-(rows - 1) // LATTICE) + 1)
+        nc = min(cols, -(-(cols - 1) // LATTICE) + 1)
+        r, c = np.meshgrid(np.linspace(0, rows - 1, nr), np.linspace(0, cols - 1, nc), indexing="ij")
         self.nodes = np.array([h_lo, 0.5 * (h_lo + h_hi), h_hi], dtype=np.float64)
         qc, qr = [], []
         for h in self.nodes:
@@ -49,8 +72,9 @@ class QuadraticWarp:
             sc, sr = src_rpc.project(lon, lat, np.full_like(c, h))
             qc.append(sc)
             qr.append(sr)
-        self.qc = np.stack(qc).astype(np.float64)  # (3, rows, cols)
-        self.qr = np.stack(qr).astype(np.float64)
+        mr, mc = _linear_interpolation_matrix(rows, nr), _linear_interpolation_matrix(cols, nc)
+        self.qc = mr @ np.stack(qc).astype(np.float64) @ mc.T  # (3, rows, cols)
+        self.qr = mr @ np.stack(qr).astype(np.float64) @ mc.T
 
     def parallax_rate(self) -> float:
         """Median image displacement in the source per metre of height (pixels / m)."""
@@ -70,12 +94,21 @@ class QuadraticWarp:
         return col, row
 
     def torch(self, h, device=None):
-        """The same on torch tensors: ``h`` (..., rows, cols) → (col, row) float32 tensors."""
+        """The same on torch tensors: ``h`` (..., rows, cols) → (col, row) float32 tensors.
+
+        With the nodes equally spaced, q(t) = q1 + t (q2 − q0) / 2 + t² (q0 + q2 − 2 q1) / 2 for
+        t = (h − h1) / (h2 − h1): two coefficients a pixel in float32 (a few 1e-5 px at a
+        thousand pixels, what a float32 coordinate holds anyway)."""
         import torch
 
-        qc = torch.as_tensor(self.qc, dtype=torch.float64, device=device or h.device)
-        qr = torch.as_tensor(self.qr, dtype=torch.float64, device=device or h.device)
-        w = self.weights(h.to(torch.float64))
-        col = w[0] * qc[0] + w[1] * qc[1] + w[2] * qc[2]
-        row = w[0] * qr[0] + w[1] * qr[1] + w[2] * qr[2]
-        return col.to(torch.float32), row.to(torch.float32)
+        dev = device or h.device
+        if getattr(self, "_poly", None) is None or self._poly[0].device != torch.device(dev):
+            q = np.stack([self.qc, self.qr])  # (2, 3, rows, cols)
+            a, b = 0.5 * (q[:, 2] - q[:, 0]), 0.5 * (q[:, 0] + q[:, 2]) - q[:, 1]
+            self._poly = tuple(torch.as_tensor(v, dtype=torch.float32, device=dev) for v in (q[:, 1], a, b))
+        q1, a, b = self._poly
+        h1, half = float(self.nodes[1]), float(self.nodes[2] - self.nodes[1])
+        t = (h.to(torch.float32) - np.float32(h1)) / np.float32(half)
+        col = q1[0] + t * (a[0] + b[0] * t)
+        row = q1[1] + t * (a[1] + b[1] * t)
+        return col, row
