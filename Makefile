@@ -111,8 +111,9 @@ S2P_DEB := libtiff-dev libpng-dev libjpeg-dev libfftw3-dev libgdal-dev libgeotif
 	.s2p-venv/bin/pip install -q --disable-pip-version-check --no-deps --no-build-isolation s2p==1.0b25
 	@touch $@
 
-bench-peer: setup .cars-venv/.installed
+bench-peer: setup .cars-venv/.installed .s2p-venv/.installed
 	$(PY) benchmarks/bench_peer.py
+	$(PY) benchmarks/bench_synthetic_peers.py
 
 # Our matchers' own noise at 0.5, 1 and 2 m (three-cornered hat with CARS and s2p)
 bench-gsd: setup .cars-venv/.installed .s2p-venv/.installed

@@ -32,7 +32,7 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from peers import difference, on_grid_of, oriented_views, run_cars, timed  # noqa: E402
+from peers import difference, noise_table, on_grid_of, oriented_views, peer_ready, run_cars, run_s2p, timed  # noqa: E402
 
 
 def run_ours(views: list[str], out: str, resolution: float, method: str = "auto", adjust: str = "shift",
@@ -123,9 +123,29 @@ def dem_runs(name: str, views: list[str], heights, methods: list[str], resolutio
                   f"{100 * pa['within_1m']:.1f} → {100 * pb['within_1m']:.1f} %", flush=True)
 
 
+def hat_with_s2p(name: str, runs: list, cars_dsm: str, oriented: list[str], tmp: str, resolution: float,
+                 epsg: int, t_cars: float) -> None:
+    """s2p on the oriented views (beside CARS on the same views, ``cars_dsm``), then each of our
+    DSMs' own noise by the three-cornered hat with the two peers (σ²_ours = (N²_ours,cars +
+    N²_ours,s2p − N²_cars,s2p) / 2 over the cells every DSM covers, on CARS's grid), and the peers'."""
+    out = os.path.join(tmp, "s2p")
+    os.makedirs(out)
+    t_s2p, m_s2p, s2p_dsm = run_s2p(oriented, out, resolution, epsg)
+    ours = {f"{summary['method']} adjust={adjust}": path for adjust, path, _, _, summary in runs}
+    hat = noise_table(ours, {"cars": cars_dsm, "s2p": s2p_dsm}, cars_dsm)
+    print(f"{name}, own noise by the three-cornered hat with CARS and s2p on the oriented views (s2p "
+          f"{t_s2p:.1f} s {m_s2p:.2f} GiB, {t_s2p / t_cars:.2f} × CARS), over the {hat['cells']} cells every "
+          f"DSM covers: NMAD CARS − s2p {hat['nmad_cars_s2p']:.3f} m", flush=True)
+    for (adjust, _, t, _, summary), (m, h) in zip(runs, hat["methods"].items()):
+        print(f"  {m:30s} NMAD − CARS {h['nmad_cars']:.3f} m, − s2p {h['nmad_s2p']:.3f} m → own noise "
+              f"{h['sigma']:.3f} m (CARS {h['sigma_cars']:.3f} m, s2p {h['sigma_s2p']:.3f} m); covers "
+              f"{100 * h['covers_peers']:.1f} % of the peers' common cells; {t / t_cars:.2f} × CARS's time, "
+              f"{t / t_s2p:.2f} × s2p's", flush=True)
+
+
 def real_scene(name: str, views: list[str], heights, methods: list[str], adjusts: list[str],
                resolution: float, peers: list[str], pairs: bool, datums: list[str] = ("reference",),
-               model=None, initial_dem=None) -> None:
+               model=None, initial_dem=None, s2p: bool = True) -> None:
     with tempfile.TemporaryDirectory() as tmp:
         if initial_dem:
             dem, cars_dsm = initial_dem, None
@@ -159,10 +179,12 @@ def real_scene(name: str, views: list[str], heights, methods: list[str], adjusts
         inputs = {"delivered": views}
         if "oriented" in peers or pairs:
             inputs["oriented"] = oriented_views(views, os.path.join(tmp, "oriented"))
+        cars_dsms = {}
         for peer in peers:
             out = os.path.join(tmp, f"cars_{peer}")
             os.makedirs(out)
             t_cars, m_cars, cars_dsm = run_cars(inputs[peer], out, resolution, epsg, mid)
+            cars_dsms[peer] = cars_dsm
             print(f"{name}, {resolution:g} m cells, our DSMs against CARS's on the {peer} RPCs; CARS "
                   f"{t_cars:.1f} s {m_cars:.2f} GiB", flush=True)
             for adjust, ours, t, m, summary in runs:
@@ -174,6 +196,8 @@ def real_scene(name: str, views: list[str], heights, methods: list[str], adjusts
                       f"within 1 m {100 * a['within_1m']:.1f} % ({100 * a['within_1m_about_median']:.1f} % about "
                       f"the median), covers {100 * a['covers_peer']:.1f} % of CARS's cells, Nuth & Kääb shift "
                       f"({sh['dx']:+.2f}, {sh['dy']:+.2f}, {sh['dz']:+.2f}) m over {a['cells']} cells", flush=True)
+        if s2p and "oriented" in cars_dsms:
+            hat_with_s2p(name, runs, cars_dsms["oriented"], inputs["oriented"], tmp, resolution, epsg, t_cars)
         if pairs and len(views) > 2:
             for tag in ("delivered", "oriented"):
                 cars_pairs(inputs[tag], tmp, tag, resolution, epsg, mid)
@@ -196,9 +220,12 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=101)
     ap.add_argument("--skip-synthetic", action="store_true")
     ap.add_argument("--skip-real", action="store_true")
-    ap.add_argument("--methods", default="gccc,tcsatmvs+gccc+blend", help="our matchers on the real views "
-                    "(comma-separated: auto, gccc, tcsatmvs, tcsatmvs+gccc (the network refining GCCC's heights, "
-                    "its heights alone), tcsatmvs+gccc+blend (the mean of both: the default matcher))")
+    ap.add_argument("--no-s2p", action="store_true",
+                    help="on the real views, CARS only (no s2p, no three-cornered hat)")
+    ap.add_argument("--methods", default="auto,gccc", help="our matchers on the real views "
+                    "(comma-separated; default auto (the defaults), gccc: auto, gccc, tcsatmvs, tcsatmvs+gccc "
+                    "(the network refining GCCC's heights, its heights alone), tcsatmvs+gccc+blend (the mean of "
+                    "both))")
     ap.add_argument("--adjust", default="shift", help="our orientation: none, shift (default) or affine; "
                     "comma-separated to compare them on the real views in one run")
     ap.add_argument("--datum", default="reference",
@@ -248,16 +275,18 @@ def main() -> None:
     triplet = sorted((data / "pleiades_triplet").glob("img_*.tif"))
     methods = args.methods.split(",")
     scenes = args.scenes.split(",")
+    s2p = not args.no_s2p and peer_ready("s2p")
+    if not args.no_s2p and not s2p:
+        print("s2p is not installed (make .s2p-venv/.installed): CARS only", flush=True)
     if len(triplet) == 3 and "triplet" in scenes:  # img_02 is the reference
         real_scene("Pléiades triplet", [str(triplet[1]), str(triplet[0]), str(triplet[2])], None, methods,
                    args.adjust.split(","), 0.5, args.peer.split(","), args.peer_pairs, args.datum.split(","),
-                   args.model, args.initial_dem)
+                   args.model, args.initial_dem, s2p)
     pair = sorted((data / "pleiades_pair").glob("img_*.tif"))
-    if len(pair) == 2 and "pair" in scenes:
-        real_scene("Pléiades pair", [str(p) for p in pair], None if args.initial_dem else (2200.0, 2450.0), methods,
+    if len(pair) == 2 and "pair" in scenes:  # no range given either: the tie points' heights, as a user's run
+        real_scene("Pléiades pair", [str(p) for p in pair], None, methods,
                    args.adjust.split(","), 0.5, args.peer.split(","), args.peer_pairs, args.datum.split(","),
-                   args.model, args.initial_dem)
-
+                   args.model, args.initial_dem, s2p)
 
 if __name__ == "__main__":
     main()

@@ -45,7 +45,7 @@ from tcsatmvs.engine.rpc.model import RPCModel  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from matcher_specs import matcher_settings, parse_methods, weights_of  # noqa: E402
-from peers import nmad, on_one_grid, oriented_views, peer_ready, run_peer, three_cornered_hat  # noqa: E402
+from peers import noise_table, oriented_views, peer_ready, run_peer  # noqa: E402
 
 gdal.UseExceptions()
 
@@ -62,25 +62,6 @@ def resample_views(views: list[str], f: float, folder: str) -> list[str]:
         o.SetMetadata(rpc.to_gdal_metadata(), "RPC")
         o = None
         out.append(dst)
-    return out
-
-
-def noise_table(ours: dict[str, str], peers: dict[str, str], grid_of: str) -> dict:
-    """Pairwise NMADs and three-cornered-hat noise of each of ``ours`` (method → DSM) with the two
-    ``peers`` (name → DSM), over the cells where every DSM has a height, on ``grid_of``'s grid;
-    with the share of the peers' common cells each of ours covers."""
-    grids = on_one_grid({**ours, **peers}, grid_of)
-    ok = np.logical_and.reduce([np.isfinite(v) for v in grids.values()])
-    both = np.logical_and.reduce([np.isfinite(grids[k]) for k in peers])
-    pa, pb = peers
-    n_peers = nmad(grids[pa], grids[pb], ok)
-    out = {"cells": int(ok.sum()), f"nmad_{pa}_{pb}": n_peers, "methods": {}}
-    for m in ours:
-        na, nb = nmad(grids[m], grids[pa], ok), nmad(grids[m], grids[pb], ok)
-        out["methods"][m] = {f"nmad_{pa}": na, f"nmad_{pb}": nb, "sigma": three_cornered_hat(na, nb, n_peers),
-                             f"sigma_{pa}": three_cornered_hat(na, n_peers, nb),
-                             f"sigma_{pb}": three_cornered_hat(nb, n_peers, na),
-                             "covers_peers": float(np.isfinite(grids[m][both]).mean()) if both.any() else float("nan")}
     return out
 
 
@@ -109,7 +90,12 @@ def main() -> None:
     ap.add_argument("--scales", default="1,0.5,0.25", help="block-averaging factors, comma-separated "
                     "(0.5: 2 × 2 pixels averaged)")
     ap.add_argument("--cell", type=float, default=1.0, help="DSM cell size in GSDs, ours and the peers' (default 1)")
-    ap.add_argument("--heights", default="50,330", help="height range MIN,MAX in metres")
+    ap.add_argument("--heights", default="50,330", help="height range MIN,MAX in metres; 'none': our runs search "
+                    "what a run without HEIGHT_MIN/HEIGHT_MAX searches (the tie points' heights with a margin), "
+                    "the peers' flat initial elevation stays at the middle of 50-330 m")
+    ap.add_argument("--score", action="append", default=[], metavar="NAME=DSM",
+                    help="also score this DSM of the views as delivered (made elsewhere, e.g. by another "
+                         "checkout) in the GSD 1 three-cornered hat; repeatable")
     ap.add_argument("--model", default=None, help="network weights (default: the shipped ones)")
     ap.add_argument("--methods", default="gccc,tcsatmvs",
                     help="matchers, comma-separated: gccc, tcsatmvs, tcsatmvs+adapt (the network adapted "
@@ -138,7 +124,9 @@ def main() -> None:
                                  if getattr(args, k) is not None}, probe_range=not args.no_probe)
     try:
         scales = [float(s) for s in args.scales.split(",")]
-        lo, hi = (float(v) for v in args.heights.split(","))
+        ours_range = None if args.heights == "none" else tuple(float(v) for v in args.heights.split(","))
+        lo, hi = ours_range or (50.0, 330.0)
+        scored = dict(item.split("=", 1) for item in args.score)
     except ValueError:
         sys.exit(f"bench_real_gsd: --scales {args.scales!r} / --heights {args.heights!r}: numbers expected")
     methods = parse_methods(args.methods, "bench_real_gsd")
@@ -157,7 +145,8 @@ def main() -> None:
         sys.exit(f"bench_real_gsd: peer(s) {', '.join(missing)} not installed: run "
                  "make .cars-venv/.installed .s2p-venv/.installed (or --peers none)")
     print(f"{len(views)} views from {args.data} (reference {Path(views[0]).name}), {args.gsd:g} m, heights "
-          f"{lo:g}-{hi:g} m, cells {args.cell:g} GSD; network: stage-2 planes {network.stage2_planes}, "
+          f"{'as a run without a range' if ours_range is None else f'{lo:g}-{hi:g} m'}, cells {args.cell:g} GSD; "
+          f"network: stage-2 planes {network.stage2_planes}, "
           f"height probe {'on' if network.probe_range else 'off'}, min confidence {network.min_confidence:g}; "
           f"peers {', '.join(peers) or 'none'}", flush=True)
     report = {"data": args.data, "views": [Path(v).name for v in views], "cell_gsd": args.cell,
@@ -178,7 +167,7 @@ def main() -> None:
                 t = time.perf_counter()
                 matcher = matcher_settings(method, args.model, network, args.adapt)
                 s = reconstruct_dsm(vs, out, matcher, FusionSettings(resolution=cell),
-                                    OrientationSettings(height_range=(lo, hi))).to_dict()
+                                    OrientationSettings(height_range=ours_range)).to_dict()
                 dt = time.perf_counter() - t
                 r = open_raster(out)
                 cover = float(np.mean(np.isfinite(read_on_grid(r, r.grid))))
@@ -193,6 +182,8 @@ def main() -> None:
                                           "consistent": [v["consistent"] for v in s["views"]]}
                 dsms[method] = out
                 epsg = int(s["crs"].split(":")[1])  # the peers write in our DSM's CRS
+            if f == 1:
+                dsms.update(scored)
             if peers:
                 oriented = oriented_views(vs, os.path.join(folder, "oriented"))
                 found = {}
@@ -218,8 +209,10 @@ def main() -> None:
                         print(f"    {m}: NMAD − cars {h['nmad_cars']:.3f} m, − s2p {h['nmad_s2p']:.3f} m → own noise "
                               f"{h['sigma']:.3f} m ({h['sigma'] / ref:.2f} × GCCC's; cars {h['sigma_cars']:.3f}, "
                               f"s2p {h['sigma_s2p']:.3f} m); covers {100 * h['covers_peers']:.1f} % of the peers' "
-                              f"common cells; {row['methods'][m]['seconds'] / row['peers']['cars']['seconds']:.2f}"
-                              " × CARS's time", flush=True)
+                              "common cells" + (
+                                  f"; {row['methods'][m]['seconds'] / row['peers']['cars']['seconds']:.2f} × CARS's "
+                                  "time" if m in row["methods"] else " (scored as given)"),
+                              flush=True)
             report["scales"].append(row)
     if args.json:
         Path(args.json).write_text(json.dumps(report, indent=2))

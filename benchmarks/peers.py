@@ -185,6 +185,25 @@ def three_cornered_hat(n_ab: float, n_ac: float, n_bc: float) -> float:
     return math.sqrt(v) if v >= 0 else math.nan
 
 
+def noise_table(ours: dict[str, str], peers: dict[str, str], grid_of: str) -> dict:
+    """Pairwise NMADs and three-cornered-hat noise of each of ``ours`` (method → DSM) with the two
+    ``peers`` (name → DSM), over the cells where every DSM has a height, on ``grid_of``'s grid;
+    with the share of the peers' common cells each of ours covers."""
+    grids = on_one_grid({**ours, **peers}, grid_of)
+    ok = np.logical_and.reduce([np.isfinite(v) for v in grids.values()])
+    both = np.logical_and.reduce([np.isfinite(grids[k]) for k in peers])
+    pa, pb = peers
+    n_peers = nmad(grids[pa], grids[pb], ok)
+    out = {"cells": int(ok.sum()), f"nmad_{pa}_{pb}": n_peers, "methods": {}}
+    for m in ours:
+        na, nb = nmad(grids[m], grids[pa], ok), nmad(grids[m], grids[pb], ok)
+        out["methods"][m] = {f"nmad_{pa}": na, f"nmad_{pb}": nb, "sigma": three_cornered_hat(na, nb, n_peers),
+                             f"sigma_{pa}": three_cornered_hat(na, n_peers, nb),
+                             f"sigma_{pb}": three_cornered_hat(nb, n_peers, na),
+                             "covers_peers": float(np.isfinite(grids[m][both]).mean()) if both.any() else float("nan")}
+    return out
+
+
 def coarse_dem(dsm: str, out: str, cell_deg: float = 1.0 / 3600) -> str:
     """A stand-in for Copernicus GLO-30 made from a peer's DSM ``dsm`` (ellipsoidal heights): the
     mean over cells of ``cell_deg`` degrees (1″, GLO-30's grid), in EPSG:4326, as EGM96 geoid

@@ -202,8 +202,12 @@ def test_the_default_orientation_mends_the_dsm_of_biased_views(planted, mixed512
                           EvaluationSettings(**region)).summary
         return ev["coregistered"]["mae"], s
 
-    unbiased, _ = mae([v.path for v in truth], "unbiased", adjust="none")
+    unbiased, plain = mae([v.path for v in truth], "unbiased", adjust="none")
     adjusted, summary = mae(biased, "adjusted")
+    lo, hi = meta["height_range_m"]
+    for s in (plain, summary):  # with and without an orientation: the tie points' heights with a margin
+        assert s.height_range_from == "tie points"
+        assert s.height_range_m[0] <= lo and hi <= s.height_range_m[1]
     raw, _ = mae(biased, "raw", adjust="none")
     assert adjusted <= 1.05 * unbiased < raw, (unbiased, adjusted, raw)
     o = summary.orientation
@@ -282,3 +286,19 @@ def test_an_extent_orients_in_its_windows_and_corrects_the_whole_views(planted, 
         vrt, original = RPCModel.from_file(str(tmp_path / "part" / p["vrt"])), RPCModel.from_file(src)
         assert vrt.samp_off - original.samp_off == pytest.approx(p["parameters"]["a0"], abs=1e-9)
         assert vrt.line_off - original.line_off == pytest.approx(p["parameters"]["b0"], abs=1e-9)
+
+
+def test_the_tie_points_bound_the_heights_searched():
+    """The tie points' lowest and highest heights widened by a quarter of their span (50 m at
+    least), inside the RPCs' range; a given bound stays; too few tie points, or no narrowing:
+    None (the RPCs' range stays)."""
+    from tcsatmvs.engine.orientation.height_range import tie_point_range
+
+    h = np.linspace(100.0, 300.0, 50)
+    assert tie_point_range(h, (0.0, 1000.0)) == pytest.approx((50.0, 350.0))
+    assert tie_point_range(np.linspace(100.0, 110.0, 50), (0.0, 1000.0)) == pytest.approx((50.0, 160.0))
+    assert tie_point_range(h, (80.0, 1000.0)) == pytest.approx((80.0, 350.0))
+    assert tie_point_range(h, (0.0, 1000.0), (None, 900.0)) == pytest.approx((50.0, 900.0))
+    assert tie_point_range(np.append(h, np.nan), (0.0, 1000.0)) == pytest.approx((50.0, 350.0))
+    assert tie_point_range(h[:19], (0.0, 1000.0)) is None
+    assert tie_point_range(h, (60.0, 340.0)) is None and tie_point_range(None, (0.0, 1.0)) is None

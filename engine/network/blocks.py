@@ -89,4 +89,4 @@ class ConvGRUCell(nn.Module):
             h = x.new_zeros(x.shape[0], self.hidden, x.shape[2], x.shape[3])
         z, r = torch.sigmoid(self.gates(torch.cat([x, h], 1))).chunk(2, 1)
         c = torch.tanh(self.cand(torch.cat([x, r * h], 1)))
-        return (1 - z) * h + z * c
+        return z * (c - h) + h  # (1 − z) h + z c with a product fewer; z first: the result takes its layout

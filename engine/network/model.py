@@ -123,7 +123,8 @@ class TCSatMVS(nn.Module):
             for d in range(heights.shape[0]):
                 hd = heights[d:d + 1]
                 warped, inside = zip(*(w.sample(f, hd, stride) for w, f in zip(warps, src_feats)))
-                yield variance_cost(ref_feat, warped, inside)
+                # channels-last, the regularizer's layout (:class:`.regularization.RecurrentRegularizer`)
+                yield variance_cost(ref_feat, warped, inside).contiguous(memory_format=torch.channels_last)
         logits = reg(planes())[0]                                    # (D, H, W)
         return regress(logits, heights, radius, local)
 

@@ -31,6 +31,10 @@ class RecurrentRegularizer(nn.Module):
         self.up1 = ShuffleUp(b2, b1, groups=2)
         self.fuse1 = conv_relu(2 * b1, b1, groups=2)
         self.out = nn.Conv2d(b1, 1, 3, 1, 1)
+        # its convolutions have 8-64 channels over whole planes: oneDNN runs them on channels-last
+        # tensors without reordering each input and output (1.4 x faster a plane on the CPU); the
+        # weights keep this layout when loaded (load_state_dict copies into them)
+        self.to(memory_format=torch.channels_last)
 
     def forward(self, planes) -> torch.Tensor:
         """``planes``: an iterable of cost maps (B, cin, H, W), one per height plane (a generator

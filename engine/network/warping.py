@@ -73,18 +73,38 @@ class PairWarp:
         row = w0 * self.qr[0] + w1 * self.qr[1] + w2 * self.qr[2]
         return col, row
 
+    def _grid_polynomial(self, stride: int, hs: int, ws: int) -> tuple[torch.Tensor, ...]:
+        """(g1, a, b), each (2, rows, cols) float32: the grid_sample coordinates (x, y) of the
+        source pixels in a feature map of stride ``stride`` and size (hs, ws) as
+        g(t) = g1 + t (a + b t), t = (h − h1) / (h2 − h1) (the nodes equally spaced), cached."""
+        key = (stride, hs, ws)
+        cache = self.__dict__.setdefault("_grids", {})
+        if key not in cache:
+            q = torch.stack([self.qc, self.qr])  # (2, 3, rows, cols) float64
+            scale = torch.tensor([2.0 / (stride * max(ws - 1, 1)), 2.0 / (stride * max(hs - 1, 1))],
+                                 dtype=q.dtype, device=q.device)
+            g = q * scale[:, None, None, None] - 1.0
+            cache[key] = (g[:, 1].float(), (0.5 * (g[:, 2] - g[:, 0])).float(),
+                          (0.5 * (g[:, 0] + g[:, 2]) - g[:, 1]).float())
+        return cache[key]
+
     def sample(self, features: torch.Tensor, h: torch.Tensor, stride: int) -> tuple[torch.Tensor, torch.Tensor]:
         """Warp ``features`` (1, C, Hs, Ws) of stride ``stride`` to the planes ``h`` (D, rows, cols).
 
-        Returns (warped (D, C, rows, cols), inside (D, 1, rows, cols) bool).
+        The sampling coordinates are the quadratics of :meth:`source_pixels` in float32, in
+        grid_sample's normalized units (a few 1e-5 px, the resolution of a float32 grid
+        coordinate anyway). Returns (warped (D, C, rows, cols), inside (D, 1, rows, cols) bool).
         """
-        col, row = self.source_pixels(h)
         hs, ws = features.shape[-2:]
-        x = col / stride
-        y = row / stride
-        inside = (x >= -0.5) & (x <= ws - 0.5) & (y >= -0.5) & (y <= hs - 0.5) & torch.isfinite(x)
-        gx = 2.0 * x / max(ws - 1, 1) - 1.0
-        gy = 2.0 * y / max(hs - 1, 1) - 1.0
+        g1, a, b = self._grid_polynomial(stride, hs, ws)
+        h1, half = self.nodes[1], self.nodes[2] - self.nodes[1]
+        t = (h.to(torch.float32) - h1) / half
+        gx = g1[0] + t * (a[0] + b[0] * t)
+        gy = g1[1] + t * (a[1] + b[1] * t)
+        # inside: the source pixel within half a pixel of the feature map's outer centres
+        x_lo, x_hi = -1.0 / max(ws - 1, 1) - 1.0, (2.0 * ws - 1.0) / max(ws - 1, 1) - 1.0
+        y_lo, y_hi = -1.0 / max(hs - 1, 1) - 1.0, (2.0 * hs - 1.0) / max(hs - 1, 1) - 1.0
+        inside = (gx >= x_lo) & (gx <= x_hi) & (gy >= y_lo) & (gy <= y_hi) & torch.isfinite(gx) & torch.isfinite(gy)
         grid = torch.stack([gx, gy], -1).nan_to_num(-2.0).to(features.dtype)  # (D, rows, cols, 2)
         d = grid.shape[0]
         warped = F.grid_sample(features.expand(d, -1, -1, -1), grid, mode="bilinear",

@@ -48,12 +48,26 @@ def cores(starts: Sequence[int], length: int, size: int) -> list[tuple[int, int]
     return out
 
 
+def balanced_windows(size: int, longest: int, overlap: float) -> tuple[int, list[int]]:
+    """(length, starts) of the fewest windows of at most ``longest`` pixels covering [0, size)
+    that overlap by at least ``overlap`` × ``longest`` pixels, all of one length and spread
+    evenly: a 1,028-px side in windows of up to 768 px is two of 533 px, not two of 768 that
+    overlap by 508 (the work of a tile grows with its area, the overlap is done twice)."""
+    if size <= longest:
+        return size, [0]
+    o = max(1, int(round(overlap * longest)))
+    n = -(-(size - o) // (longest - o))  # windows needed
+    length = min(longest, -(-(size + (n - 1) * o) // n))
+    step = (size - length) / (n - 1)
+    return length, [int(round(i * step)) for i in range(n)]
+
+
 def make_tiles(width: int, height: int, tile_hw: tuple[int, int], overlap: float = 0.05) -> list[Tile]:
-    """Tiles of ``tile_hw`` (rows, cols) covering a width x height image, overlapping by
-    ``overlap``; an image smaller than a tile is one tile."""
-    th, tw = min(tile_hw[0], height), min(tile_hw[1], width)
-    rs = crop_windows(height, th, overlap)
-    cs = crop_windows(width, tw, overlap)
+    """Tiles of at most ``tile_hw`` (rows, cols), as few as cover a width x height image with an
+    overlap of at least ``overlap`` of ``tile_hw``, all of one size and spread evenly
+    (:func:`balanced_windows`); an image smaller than a tile is one tile."""
+    th, rs = balanced_windows(height, tile_hw[0], overlap)
+    tw, cs = balanced_windows(width, tile_hw[1], overlap)
     tiles = []
     for r, rc in zip(rs, cores(rs, th, height)):
         for c, cc in zip(cs, cores(cs, tw, width)):
