@@ -202,12 +202,8 @@ def test_the_default_orientation_mends_the_dsm_of_biased_views(planted, mixed512
                           EvaluationSettings(**region)).summary
         return ev["coregistered"]["mae"], s
 
-    unbiased, plain = mae([v.path for v in truth], "unbiased", adjust="none")
+    unbiased, _ = mae([v.path for v in truth], "unbiased", adjust="none")
     adjusted, summary = mae(biased, "adjusted")
-    lo, hi = meta["height_range_m"]
-    for s in (plain, summary):  # with and without an orientation: the tie points' heights with a margin
-        assert s.height_range_from == "tie points"
-        assert s.height_range_m[0] <= lo and hi <= s.height_range_m[1]
     raw, _ = mae(biased, "raw", adjust="none")
     assert adjusted <= 1.05 * unbiased < raw, (unbiased, adjusted, raw)
     o = summary.orientation
@@ -289,16 +285,63 @@ def test_an_extent_orients_in_its_windows_and_corrects_the_whole_views(planted, 
 
 
 def test_the_tie_points_bound_the_heights_searched():
-    """The tie points' lowest and highest heights widened by a quarter of their span (50 m at
-    least), inside the RPCs' range; a given bound stays; too few tie points, or no narrowing:
-    None (the RPCs' range stays)."""
+    """The tie points' 1st and 99th percentiles of height widened by half their span (100 m at
+    least), inside the RPCs' range: a blunder of a two-view track (no residual tells it) does not
+    stretch it; a given bound stays; too few tie points, or no narrowing: None (the RPCs' range
+    stays)."""
     from tcsatmvs.engine.orientation.height_range import tie_point_range
 
-    h = np.linspace(100.0, 300.0, 50)
-    assert tie_point_range(h, (0.0, 1000.0)) == pytest.approx((50.0, 350.0))
-    assert tie_point_range(np.linspace(100.0, 110.0, 50), (0.0, 1000.0)) == pytest.approx((50.0, 160.0))
-    assert tie_point_range(h, (80.0, 1000.0)) == pytest.approx((80.0, 350.0))
-    assert tie_point_range(h, (0.0, 1000.0), (None, 900.0)) == pytest.approx((50.0, 900.0))
-    assert tie_point_range(np.append(h, np.nan), (0.0, 1000.0)) == pytest.approx((50.0, 350.0))
+    h = np.linspace(100.0, 300.0, 101)
+    assert tie_point_range(h, (0.0, 1000.0)) == pytest.approx((2.0, 398.0))  # 102–298 m ± 100 m
+    assert tie_point_range(np.append(h, 900.0), (0.0, 1000.0))[1] < 420.0  # one blunder
+    assert tie_point_range(np.linspace(100.0, 110.0, 101), (0.0, 1000.0)) == pytest.approx((0.1, 209.9))
+    assert tie_point_range(h, (80.0, 1000.0)) == pytest.approx((80.0, 398.0))
+    assert tie_point_range(h, (0.0, 1000.0), (None, 900.0)) == pytest.approx((2.0, 900.0))
+    assert tie_point_range(np.append(h, np.nan), (0.0, 1000.0)) == pytest.approx((2.0, 398.0))
     assert tie_point_range(h[:19], (0.0, 1000.0)) is None
-    assert tie_point_range(h, (60.0, 340.0)) is None and tie_point_range(None, (0.0, 1.0)) is None
+    assert tie_point_range(h, (10.0, 390.0)) is None and tie_point_range(None, (0.0, 1.0)) is None
+
+
+def _widened(path, out, height_scale):
+    """A copy of the view ``path`` whose RPC serves HEIGHT_OFF ± ``height_scale`` m (as delivered
+    RPCs do, a kilometre and more) and maps every point as the original does: the height is
+    normalised by the new scale, so each coefficient of a monomial with H^e takes (new / old)^e."""
+    from tcsatmvs.engine.rpc import RPCModel
+
+    rpc = RPCModel.from_file(path)
+    k = height_scale / rpc.height_scale
+    e = np.array([0, 0, 0, 1, 0, 1, 1, 0, 0, 2, 1, 0, 0, 2, 0, 0, 2, 1, 1, 3])  # H's power, RPC00B order
+    wide = RPCModel(**{a: getattr(rpc, a) for a in (
+        "line_off", "samp_off", "lat_off", "long_off", "height_off", "line_scale", "samp_scale", "lat_scale",
+        "long_scale")}, height_scale=height_scale, image_size=rpc.image_size,
+        **{a: getattr(rpc, a) * k ** e for a in ("line_num", "line_den", "samp_num", "samp_den")})
+    return _write(out, path, wide)
+
+
+def test_a_run_without_a_range_searches_the_tie_points_heights(planted, mixed512, tmp_path):
+    """Views whose RPCs serve ±1 km: without HEIGHT_MIN/HEIGHT_MAX the run searches the tie
+    points' heights with a margin, with or without an orientation (the tie points are then
+    searched for the range alone), the scene's heights inside; the DSM is as good as that of a
+    run given the scene's range."""
+    from tcsatmvs.engine.accuracy import EvaluationSettings, evaluate_dsm
+    from tcsatmvs.engine.pipeline import MatcherSettings, OrientationSettings, reconstruct_dsm
+    from tcsatmvs.engine.rpc import RPCModel
+
+    _, truth, meta = planted
+    lo, hi = meta["height_range_m"]
+    views = [_widened(_crop(t.path, tmp_path / f"crop_{Path(t.path).name}"), tmp_path / f"wide_{Path(t.path).name}",
+                      1000.0) for t in truth]
+    rpc = RPCModel.from_file(views[0])
+    assert rpc.height_range[1] - rpc.height_range[0] == pytest.approx(2000.0)
+    region = EvaluationSettings(region=str(mixed512 / "coverage.tif"), region_min=3, coregister=False)
+    mae = {}
+    for name, o in (("none", OrientationSettings("none")), ("shift", OrientationSettings("shift")),
+                    ("given", OrientationSettings("none", height_range=(lo - 20, hi + 20)))):
+        s = reconstruct_dsm(views, str(tmp_path / f"{name}.tif"), MatcherSettings("gccc"), orientation=o)
+        mae[name] = evaluate_dsm(str(tmp_path / f"{name}.tif"), str(mixed512 / "dsm.tif"), region).summary["mae"]
+        if name == "given":
+            assert s.height_range_from == "given"
+            continue
+        assert s.height_range_from == "tie points"
+        assert s.height_range_m[0] <= lo and hi <= s.height_range_m[1] < s.height_range_m[0] + 400
+    assert mae["none"] <= 1.1 * mae["given"] and mae["shift"] <= 1.1 * mae["given"], mae

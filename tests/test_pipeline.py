@@ -16,7 +16,6 @@ from tcsatmvs.engine.progress import Progress
 from tcsatmvs.engine.rpc.warp import QuadraticWarp
 from tcsatmvs.engine.rpc.windows import cores, make_tiles
 from tcsatmvs.engine.synthetic import make_scene
-from tcsatmvs.engine.views import load_views
 
 
 @pytest.fixture(scope="module")
@@ -136,11 +135,6 @@ def test_end_to_end_small_scene(scene, tmp_path):
     dsm = str(tmp_path / "dsm.tif")
     s = reconstruct_dsm(views, dsm, outputs=Outputs(points=str(tmp_path / "p.las"), height_maps=str(tmp_path / "maps")))
     assert s.reference == views[meta["nadir_view"]] and s.points > 10000
-    # no range given: the tie points' heights with a margin, the scene's inside, narrower than the RPCs'
-    lo, hi = meta["height_range_m"]
-    rpc_lo, rpc_hi = load_views([views[0]])[0].rpc.height_range
-    assert s.height_range_from == "tie points" and s.height_range_m[0] <= lo and hi <= s.height_range_m[1]
-    assert s.height_range_m[1] - s.height_range_m[0] < 0.8 * (rpc_hi - rpc_lo)
     assert all(0.0 <= v.rescued < 0.1 for v in s.views)  # pixels only the σ rescue kept
     ds = gdal.Open(dsm)
     assert ds.GetRasterBand(1).GetNoDataValue() == -9999.0 and "UTM" in ds.GetProjection()

@@ -4,9 +4,11 @@ A view's RPC covers HEIGHT_OFF ± HEIGHT_SCALE, often a kilometre or more (40–
 Provence triplet, whose ground lies between about 50 and 330 m), and searching all of it makes
 every tile read larger source windows and sweep more planes. The tie points the orientation
 finds are ground points seen by the views (hundreds over a scene, textured ground and roofs
-alike): their lowest and highest heights, widened by a margin for what they miss (tall, thin
-objects, hidden valley floors), bound the surface as s2p's and CARS's sparse matches bound
-their disparity ranges. Too few tie points: the RPCs' range stays.
+alike): their 1st and 99th percentiles of height, widened by a margin for what they miss (tall,
+thin objects, hidden valley floors), bound the surface as s2p's and CARS's sparse matches bound
+their disparity ranges. Percentiles, not the extremes: a track seen by two views only has no
+residual that tells a wrong match along the epipolar line, and one such blunder would stretch
+the range by hundreds of metres. Too few tie points: the RPCs' range stays.
 
 Heights in metres above the ellipsoid.
 """
@@ -16,16 +18,18 @@ from typing import Optional
 
 import numpy as np
 
-#: the margin each side, as a share of the tie points' span, and at least MARGIN_MIN_M
-MARGIN_SHARE = 0.25
-MARGIN_MIN_M = 50.0
+#: the tie points' heights taken as the surface's extent (percentiles)
+PERCENTILES = (1.0, 99.0)
+#: the margin each side, as a share of that extent, and at least MARGIN_MIN_M
+MARGIN_SHARE = 0.5
+MARGIN_MIN_M = 100.0
 #: fewer tie points than this (finite heights): keep the RPCs' range
 MIN_TIE_POINTS = 20
 
 
 def tie_point_range(tie_heights: Optional[np.ndarray], within: tuple[float, float],
                     given: Optional[tuple] = None) -> Optional[tuple[float, float]]:
-    """(lo, hi) metres: the tie points' lowest and highest heights widened by
+    """(lo, hi) metres: the tie points' :data:`PERCENTILES` of height widened by
     max(MARGIN_SHARE × their span, MARGIN_MIN_M) each side, inside ``within`` (the RPCs'
     range); a bound of ``given`` (lo, hi; None = not given) stays as given. None when there are
     fewer than MIN_TIE_POINTS heights or the range would not be narrower than ``within``."""
@@ -35,7 +39,7 @@ def tie_point_range(tie_heights: Optional[np.ndarray], within: tuple[float, floa
     h = h[np.isfinite(h)]
     if h.size < MIN_TIE_POINTS:
         return None
-    t_lo, t_hi = float(h.min()), float(h.max())
+    t_lo, t_hi = (float(v) for v in np.percentile(h, PERCENTILES))
     margin = max(MARGIN_SHARE * (t_hi - t_lo), MARGIN_MIN_M)
     lo, hi = max(within[0], t_lo - margin), min(within[1], t_hi + margin)
     given = given or (None, None)

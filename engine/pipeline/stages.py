@@ -149,7 +149,7 @@ def searched_heights(views, heights: tuple[float, float], given, dem, tie_height
     given = given or (None, None)
     if dem is not None or (given[0] is not None and given[1] is not None):
         return heights
-    from ..orientation.height_range import tie_point_range
+    from ..orientation.height_range import PERCENTILES, tie_point_range
 
     if tie_heights is None:
         from ..orientation import find_tie_points
@@ -165,8 +165,9 @@ def searched_heights(views, heights: tuple[float, float], given, dem, tie_height
         return heights
     h = np.asarray(tie_heights, dtype=np.float64)
     h = h[np.isfinite(h)]
-    progress(1.0, f"heights {narrowed[0]:.1f}–{narrowed[1]:.1f} m searched: {h.size} tie points at "
-                  f"{h.min():.1f}–{h.max():.1f} m with a margin (the RPCs' {heights[0]:.1f}–{heights[1]:.1f} m)")
+    p_lo, p_hi = np.percentile(h, PERCENTILES)
+    progress(1.0, f"heights {narrowed[0]:.1f}–{narrowed[1]:.1f} m searched: {h.size} tie points, 98 % of them at "
+                  f"{p_lo:.1f}–{p_hi:.1f} m, with a margin (the RPCs' {heights[0]:.1f}–{heights[1]:.1f} m)")
     summary.height_range_m, summary.height_range_from = list(narrowed), "tie points"
     return narrowed
 
