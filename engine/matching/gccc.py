@@ -49,6 +49,10 @@ class GCCCParams:
     #: ``refine_step_px`` of parallax either side of the estimate, move it to the score's maximum
     refine_iterations: int = 0
     refine_step_px: float = 0.15
+    #: Gauss–Newton steps of least-squares matching along the rays after the finest level (SAT-PP's
+    #: last stage, :mod:`.lsm`; 0 = none), each at most ``lsm_step_px`` pixels of parallax
+    lsm_iterations: int = 0
+    lsm_step_px: float = 0.5
     #: semi-global aggregation of the cost 1 − SNCC over 8 directions at every level (sgm.py): P1
     #: for a step of one plane between neighbours, P2 for a larger jump; 0, 0 = none. Chosen on the
     #: real triplet against CARS and checked on a synthetic scene (docs/orientation.md)
@@ -246,6 +250,12 @@ def gccc_height_map(
         height, conf = _refine_continuous(ref_l, srcs_l, warps, height, conf, window,
                                           params.refine_step_px / max(px_per_m, 1e-9), params.refine_iterations,
                                           valids_l)
+    if params.lsm_iterations > 0:
+        from .lsm import lsm_refine
+
+        height, kept, score = lsm_refine(ref_l, srcs_l, warps, height, window, params.lsm_iterations,
+                                         params.lsm_step_px, valids_l)
+        conf = torch.where(kept, score, conf)
     valid = (conf > params.min_score) & interior
     out = torch.where(valid, height, torch.full_like(height, float("nan")))
     return out.cpu().numpy().astype(np.float32), conf.cpu().numpy().astype(np.float32)

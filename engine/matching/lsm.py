@@ -34,11 +34,10 @@ from .box import box_mean
 
 def _sample(img, col, row, mode: str):
     """``img`` (h, w) at the float pixels (col, row) (H, W), border-padded."""
+    import torch
     import torch.nn.functional as F
 
     rows, cols = img.shape
-    import torch
-
     grid = torch.stack([2 * col / max(cols - 1, 1) - 1, 2 * row / max(rows - 1, 1) - 1], -1)[None]
     return F.grid_sample(img[None, None], grid, mode=mode, padding_mode="border", align_corners=True)[0, 0]
 
@@ -54,8 +53,8 @@ def _gradients(img):
 def lsm_refine(ref, sources: Sequence, warps: Sequence, height, window: int, iterations: int,
                max_step_px: float = 0.5, valids: Optional[Sequence] = None):
     """``height`` (H, W, NaN = none) refined by ``iterations`` Gauss–Newton steps of the module's
-    least squares; → (height, kept) with ``kept`` (H, W) bool: the pixels whose refined height
-    was taken (the others keep the given one). ``warps``: the sweep's
+    least squares; → (height, kept, score): ``kept`` (H, W) bool, the pixels whose refined height
+    was taken (the others keep the given one), ``score`` the SNCC at the refined height. ``warps``: the sweep's
     :class:`..rpc.warp.QuadraticWarp` of each source; ``valids``: per source None or its usable
     pixels as a float tensor."""
     import torch
@@ -97,4 +96,4 @@ def lsm_refine(ref, sources: Sequence, warps: Sequence, height, window: int, ite
     before = _sweep(ref, sources, warps, h0[None], window, mode="bicubic", valids=valids)[0]
     after = _sweep(ref, sources, warps, h[None], window, mode="bicubic", valids=valids)[0]
     kept = finite & (after >= before)
-    return torch.where(kept, h, height), kept
+    return torch.where(kept, h, height), kept, after

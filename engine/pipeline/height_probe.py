@@ -39,7 +39,7 @@ NARROW_IF_BELOW = 0.5
 MIN_VALID_SHARE = 0.05
 #: the probe's GCCC: two levels, no semi-global aggregation, SNCC threshold 0.5 (the network's
 #: search ranges were measured with it so; its percentiles already discard stray matches)
-PROBE_PARAMS = GCCCParams(levels=2, sgm_p1=0.0, sgm_p2=0.0, min_score=0.5)
+PROBE_PARAMS = GCCCParams(levels=2, sgm_p1=0.0, sgm_p2=0.0, min_score=0.5, lsm_iterations=0)
 
 
 def downsample(img: np.ndarray, f: int) -> np.ndarray:

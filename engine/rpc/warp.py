@@ -112,3 +112,14 @@ class QuadraticWarp:
         col = q1[0] + t * (a[0] + b[0] * t)
         row = q1[1] + t * (a[1] + b[1] * t)
         return col, row
+
+    def torch_with_rate(self, h, device=None):
+        """(col, row, ∂col/∂h, ∂row/∂h) of :meth:`torch` at heights ``h``: the source pixels
+        and how fast they move along the ray (pixels per metre), float32 tensors."""
+        import torch
+
+        col, row = self.torch(h, device)
+        _, a, b = self._poly
+        h1, half = float(self.nodes[1]), float(self.nodes[2] - self.nodes[1])
+        t = (h.to(torch.float32) - np.float32(h1)) / np.float32(half)
+        return col, row, (a[0] + 2 * b[0] * t) / np.float32(half), (a[1] + 2 * b[1] * t) / np.float32(half)
