@@ -61,6 +61,9 @@ def geoid_of_crs(crs) -> str | None:
                 return "egm96"
             if "EGM2008" in name or "EGM08" in name:
                 return "egm2008"
+            axis = part.axis_info[0].name.lower() if part.axis_info else ""
+            if "ellipsoidal" in axis or "ellipsoidal" in part.name.lower():
+                return "ellipsoid"  # a vertical CRS of ellipsoidal heights, as CARS writes its DSMs'
             raise PipelineError(f"the vertical CRS {part.name!r} is none this plugin converts (EGM96, EGM2008 "
                                 "geoid heights or WGS84 ellipsoidal heights): say which heights the DEM holds")
     if len(crs.axis_info) == 3 and "ellipsoidal" in crs.axis_info[2].name.lower():

@@ -61,6 +61,13 @@ def test_the_egm96_undulation_is_projs():
     assert geoid_of_crs(CRS.from_user_input("EPSG:32631+5773")) == "egm96"
     assert geoid_of_crs(CRS.from_user_input("EPSG:4979")) == "ellipsoid"
     assert geoid_of_crs(CRS.from_user_input("EPSG:32631")) is None
+    # CARS's DSMs: the map CRS compounded with a vertical CRS of WGS 84 ellipsoidal heights
+    cars = CRS.from_wkt(f'COMPOUNDCRS["EPSG:32631 + WGS84 ellipsoidal height", {CRS("EPSG:32631").to_wkt()}, '
+                        'VERTCRS["WGS 84 ellipsoidal height", VDATUM["WGS 84"], CS[vertical,1], '
+                        'AXIS["ellipsoidal height (h)", up], LENGTHUNIT["metre", 1, ID["EPSG", 9001]]]]')
+    assert geoid_of_crs(cars) == "ellipsoid"
+    with pytest.raises(PipelineError, match="NAVD88"):
+        geoid_of_crs(CRS.from_user_input("EPSG:26918+5703"))
 
 
 def test_a_geoid_dem_narrows_each_tile_and_leaves_the_dsm(scene):
