@@ -39,6 +39,7 @@ import_package()
 from osgeo import gdal  # noqa: E402
 
 from tcsatmvs.engine.accuracy.grids import open_raster, read_on_grid  # noqa: E402
+from tcsatmvs.engine.matching import GCCCParams  # noqa: E402
 from tcsatmvs.engine.pipeline import FusionSettings, NetworkSettings, OrientationSettings, reconstruct_dsm  # noqa: E402
 from tcsatmvs.engine.rpc.geodesy import utm_epsg  # noqa: E402
 from tcsatmvs.engine.rpc.model import RPCModel  # noqa: E402
@@ -110,6 +111,8 @@ def main() -> None:
                     "no height (default the pipeline's, NetworkSettings.min_confidence)")
     ap.add_argument("--no-probe", action="store_true", help="network: search the given range as it is, "
                     "without the reduced-resolution GCCC probe of the tile's heights (NetworkSettings.probe_range)")
+    ap.add_argument("--lsm-iterations", type=int, help="GCCC (and GCCC's proposals): least-squares steps along "
+                    "the rays after its finest level (GCCCParams.lsm_iterations; default: GCCC's default)")
     ap.add_argument("--json", help="write every figure to this JSON file")
     ap.add_argument("--keep", help="folder keeping our DSMs (scale_<f>/<method>.tif, '@' and '/' in a method's "
                     "name as '_') for later analysis")
@@ -165,7 +168,8 @@ def main() -> None:
             for method in (methods if f in asked else []):
                 out = os.path.join(folder, f"dsm_{len(dsms)}.tif")
                 t = time.perf_counter()
-                matcher = matcher_settings(method, args.model, network, args.adapt)
+                matcher = matcher_settings(method, args.model, network, args.adapt, None if args.lsm_iterations is None
+                                           else GCCCParams(lsm_iterations=args.lsm_iterations))
                 s = reconstruct_dsm(vs, out, matcher, FusionSettings(resolution=cell),
                                     OrientationSettings(height_range=ours_range)).to_dict()
                 dt = time.perf_counter() - t

@@ -4,7 +4,7 @@ Run: ``.venv/bin/python benchmarks/bench_scene_model.py [--workers 2] [--side 40
 Pléiades triplet of ``../shared/data`` is reconstructed with the defaults on a local cluster of
 ``--workers`` worker processes (the pipeline's own local cluster, its scheduler's address given
 to ``reconstruct_dsm``), while a second client records the scheduler's task stream
-(``distributed.Client.get_task_stream``): every task's compute time by kind (the tiles' matching,
+(``distributed.get_task_stream``): every task's compute time by kind (the tiles' matching,
 the fusion's consistency blocks), the bytes each tile task reads (its reference tile and source
 windows, from the task itself) and writes (its ``.npz`` in the work folder), and the stages the
 client runs itself (orientation, the median, the rasterization: the run summary's timings and
@@ -60,6 +60,29 @@ def stage_seconds(log: str) -> dict:
     return {a: b - t for (a, t), (_, b) in zip(marks, marks[1:]) if t is not None and b is not None}
 
 
+def read_bytes_per_tile_pixel(paths, summary: dict) -> float:
+    """Bytes a tile task reads from the views (its reference tile and each source's window over
+    the run's height range, at each file's sample size) per reference tile pixel."""
+    from osgeo import gdal
+
+    from tcsatmvs.engine.pipeline.tile_tasks import source_window, tile_tasks
+    from tcsatmvs.engine.views import load_views
+
+    views = load_views([v["path"] for v in summary["views"]])
+    size = {v.path: gdal.GetDataTypeSize(gdal.Open(v.path).GetRasterBand(1).DataType) // 8 for v in views}
+    heights = tuple(summary["height_range_m"])
+    total = ref_px = 0
+    for task in tile_tasks(views, heights, tuple(summary["tile_size"])):
+        ref, srcs = task.ref.view(), [s.view() for s in task.sources]
+        ref_px += task.tile.h * task.tile.w
+        total += task.tile.h * task.tile.w * size[ref.path]
+        for src in srcs:
+            win = source_window(ref, src, task.tile, heights)
+            if win is not None:
+                total += win[2] * win[3] * size[src.path]
+    return total / max(ref_px, 1)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--workers", type=int, default=2, help="worker processes of the measured run (default 2)")
@@ -69,6 +92,7 @@ def main() -> None:
     args = ap.parse_args()
 
     import numpy as np
+    from distributed import get_task_stream
 
     from tcsatmvs.engine.pipeline import RunSettings, reconstruct_dsm
     from tcsatmvs.engine.pipeline.cluster import open_client
@@ -84,7 +108,7 @@ def main() -> None:
             if message:
                 lines.append(f"{time.perf_counter() - t0:.2f} {message}")
 
-        with client.get_task_stream() as stream:
+        with get_task_stream(client=client) as stream:
             t0 = time.perf_counter()
             s = reconstruct_dsm(views, os.path.join(tmp, "dsm.tif"),
                                 run=RunSettings(scheduler=client.scheduler.address,
@@ -112,24 +136,25 @@ def main() -> None:
     }
     s_per_tile_px = measured["tile_task_s"]["sum"] / tile_px
     s_per_block_px = measured["block_task_s_sum"] / view_px
-    client_per_px = (stages.get("median", 0.0) + stages.get("rasterization", 0.0) + stages.get("writing", 0.0)) / view_px
+    scaled = ("median", "rasterization", "writing")
+    client_per_px = sum(stages.get(k, 0.0) for k in scaled) / view_px
     fixed = s["timings_s"].get("setup", 0.0) + s["timings_s"].get("orientation", 0.0)
+    read_per_px = read_bytes_per_tile_pixel(views, s)
+    written_per_px = (measured["tile_written_bytes_mean"] or 0.0) / (tile_px / max(len(tiles), 1))
+    measured.update(read_bytes_per_tile_pixel=read_per_px, written_bytes_per_tile_pixel=written_per_px)
     # the full scene: three views of side² pixels, the default tile bound
     full_tiles = make_tiles(args.side, args.side, TILE_HW)
     n_tasks = 3 * len(full_tiles)
-    full_tile_px = 3 * sum(t.h * t.w for t in full_tiles)
     full_view_px = 3 * args.side ** 2
-    t_tile = s_per_tile_px * full_tiles[0].h * full_tiles[0].w
-    read_bytes = 2.0 * (full_tiles[0].h * full_tiles[0].w) * 3.2  # uint16 tile + two source windows (~1.1 x each)
-    written = (measured["tile_written_bytes_mean"] or 12.0 * t_tile) * (full_tiles[0].h * full_tiles[0].w) / (
-        tile_px / max(len(tiles), 1))
+    px = full_tiles[0].h * full_tiles[0].w
+    t_tile = s_per_tile_px * px
     rows = []
     for n in (1, 2, 8, 32, 128):
         match = math.ceil(n_tasks / n) * t_tile + n_tasks * args.task_overhead_ms / 1000.0
         consistency = s_per_block_px * full_view_px / n
         client = client_per_px * full_view_px
         total = fixed + match + consistency + client
-        rate = n * (read_bytes + written) / t_tile
+        rate = n * (read_per_px + written_per_px) * px / t_tile
         rows.append({"workers": n, "matching_s": match, "consistency_s": consistency, "client_s": client,
                      "total_s": total, "work_folder_mb_per_s": rate / 1e6})
     print(f"measured: the real triplet, defaults, local:{args.workers}: {wall:.1f} s; {len(tiles)} tile tasks "
@@ -145,7 +170,8 @@ def main() -> None:
     print("| --- | --- | --- | --- | --- | --- |")
     for r in rows:
         print(f"| {r['workers']} | {r['matching_s'] / 3600:.2f} h | {r['consistency_s'] / 3600:.2f} h | "
-              f"{r['client_s'] / 3600:.2f} h | **{r['total_s'] / 3600:.2f} h** | {r['work_folder_mb_per_s']:.0f} MB/s |")
+              f"{r['client_s'] / 3600:.2f} h | **{r['total_s'] / 3600:.2f} h** | "
+              f"{r['work_folder_mb_per_s']:.0f} MB/s |")
     if args.json:
         Path(args.json).write_text(json.dumps({"measured": measured, "predicted": rows, "side": args.side}, indent=2))
 

@@ -38,10 +38,10 @@ def weights_of(method: str, model: Optional[str] = None) -> Optional[str]:
 
 
 def matcher_settings(method: str, model: Optional[str] = None, network: Optional[NetworkSettings] = None,
-                     adapt: int = 0) -> MatcherSettings:
+                     adapt: int = 0, gccc=None) -> MatcherSettings:
     """The settings of ``method`` (``model``: the weights without @WEIGHTS; ``network``: the
     network's inference settings, its proposal set by the method; ``adapt``: iterations of
-    ``tcsatmvs+adapt``)."""
+    ``tcsatmvs+adapt``; ``gccc``: GCCC's parameters, its own and its proposals' (None: defaults))."""
     base = method.partition("@")[0]
     parts = base.split("+")
     refine = "gccc" in parts[1:]
@@ -49,4 +49,4 @@ def matcher_settings(method: str, model: Optional[str] = None, network: Optional
     network = dataclasses.replace(network or NetworkSettings(), proposal="gccc" if refine else None,
                                   proposal_weight=weights[0], network_weight=weights[1])
     return MatcherSettings("tcsatmvs+gccc" if refine else parts[0], model_path=weights_of(method, model),
-                           adapt_iterations=adapt if base.endswith("+adapt") else 0, network=network)
+                           adapt_iterations=adapt if base.endswith("+adapt") else 0, network=network, gccc=gccc)

@@ -163,6 +163,7 @@ class NetworkMatcher:
         from ..network.weights import load_model
 
         self.settings = spec.network or NetworkSettings()
+        self.gccc_params = spec.params  # GCCC's, where it proposes (None: its defaults)
         self.min_confidence = self.settings.min_confidence
         self.device = resolve_device(spec.device)
         self.model, self.meta = load_model(spec.model_path, self.device)
@@ -199,7 +200,7 @@ class NetworkMatcher:
         s = self.settings
         proposal = None
         if s.proposal == "gccc":  # the classical matcher proposes over the given range, the network refines
-            proposal = gccc_proposal(ref_img, ref_rpc, src_imgs, src_rpcs, heights, self.device)
+            proposal = gccc_proposal(ref_img, ref_rpc, src_imgs, src_rpcs, heights, self.device, self.gccc_params)
         heights = self._narrow(ref_img, ref_rpc, src_imgs, src_rpcs, heights)
         w_n = s.network_weight if s.network_weight and _gsd_at_least(ref_rpc, ref_img.shape, heights,
                                                                        s.network_from_gsd_m) else 0.0

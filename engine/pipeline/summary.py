@@ -52,7 +52,8 @@ class RunSummary:
     corrections). The matching (:func:`.stages.estimate`):
     ``method``, ``method_automatic``, ``method_reason`` (the line naming the matcher and why),
     ``reference_gsd_m``, ``device``, ``min_confidence``,
-    ``adaptation``, ``tile_size`` (rows, cols: the bound; each view's tiles are of one size within it, :func:`..rpc.windows.make_tiles`), ``tiles_at_once`` (in-process), ``scheduler``,
+    ``adaptation``, ``tile_size`` (rows, cols: the bound; each view's tiles are of one size within
+    it, :func:`..rpc.windows.make_tiles`), ``tiles_at_once`` (in-process), ``scheduler``,
     ``height_maps``, ``confidences``,
     ``sigmas``, ``height_maps_ortho``. The fusion (:func:`.stages.fuse`): ``points``, ``crs``,
     ``resolution_m``, ``aggregation``, ``median_size``, ``uncertainty_rescue``, ``dsm``,
