@@ -12,9 +12,11 @@ view, 2 workers) and s2p 1.0b25 (its defaults, 2 processes), every DSM with cell
 GSDs in the scene's UTM zone.
 
 Each DSM is scored against the truth where all views see the ground (the truth sampled
-bilinearly at the DSM's cell centres): NMAD, MAE and completeness as they are, and NMAD after
-Nuth & Kääb co-registration (the pointing errors move every DSM by a datum of its own); the
-ratio of our NMAD to the better peer's (issue 38 asks at most 0.8) and the times. ``--json``
+bilinearly at the DSM's cell centres): NMAD, MAE and completeness as they are, NMAD after
+Nuth & Kääb co-registration (the pointing errors move every DSM by a datum of its own), and NMAD
+over the cells every DSM covers (s2p keeps about half the cells of a mountain scene, the easier
+half: its NMAD over its own cells is not comparable with that of a DSM that keeps them all); the
+ratios of our NMADs to the better peer's (issue 38 asks at most 0.8) and the times. ``--json``
 keeps every figure.
 """
 from __future__ import annotations
@@ -51,6 +53,27 @@ def score(dsm: str, scene: Path, n_views: int) -> dict:
             "co_nmad": s["coregistered"]["nmad"], "shift": s["shift"]}
 
 
+def common_cells(dsms: dict[str, str], scene: Path, n_views: int) -> dict:
+    """NMAD (m) of each DSM against the truth over the cells every DSM covers where all views see
+    the ground (a pipeline that keeps half the cells is scored on the cells the others keep too),
+    on the first DSM's grid: the truth bilinear at its cell centres, the others by nearest cell."""
+    import numpy as np
+
+    from tcsatmvs.engine.accuracy.grids import open_raster, read_on_grid
+
+    grid = open_raster(next(iter(dsms.values()))).grid
+    truth = read_on_grid(open_raster(str(scene / "dsm.tif")), grid, "bilinear")
+    seen = read_on_grid(open_raster(str(scene / "coverage.tif")), grid, "near") >= n_views
+    on = {k: read_on_grid(open_raster(p), grid, "near") for k, p in dsms.items()}
+    region = seen & np.isfinite(truth)
+    ok = region & np.logical_and.reduce([np.isfinite(v) for v in on.values()])
+    out = {"cells": int(ok.sum()), "region_cells": int(region.sum()), "nmad": {}}
+    for k, v in on.items():
+        d = (v - truth)[ok]
+        out["nmad"][k] = float(1.4826 * np.median(np.abs(d - np.median(d)))) if d.size else float("nan")
+    return out
+
+
 def run_scene(terrain: str, seed: int, args, tmp: Path) -> dict:
     """One scene: made, reconstructed by ours and the peers, each DSM scored."""
     from tcsatmvs.engine.synthetic import make_scene
@@ -64,16 +87,25 @@ def run_scene(terrain: str, seed: int, args, tmp: Path) -> dict:
     epsg = int(meta["crs"].split(":")[1])
     cell = args.cell * args.gsd
     heights = tuple(meta["height_range_m"])
-    runs = {}
+    runs, dsms = {}, {}
     for method in args.methods.split(","):
         out = str(scene / f"ours_{method}.tif")
         wall, peak = run_ours(views, out, cell, method)
+        dsms[f"ours ({method})"] = out
         runs[f"ours ({method})"] = {"seconds": wall, "peak_gib": peak, **score(out, scene, len(views))}
     for peer in args.peers.split(","):
         wall, peak, dsm = run_peer(peer, views, str(scene / peer), cell, epsg, heights)
+        dsms[peer] = dsm
         runs[peer] = {"seconds": wall, "peak_gib": peak, **score(dsm, scene, len(views))}
+    if args.keep:
+        kept = Path(args.keep, f"{terrain}_{seed}")
+        kept.mkdir(parents=True, exist_ok=True)
+        from osgeo import gdal
+
+        for name, path in dsms.items():
+            gdal.Translate(str(kept / (name.replace(" ", "_").replace("(", "").replace(")", "") + ".tif")), path)
     return {"terrain": terrain, "seed": seed, "size": args.size, "gsd_m": args.gsd, "cell_m": cell,
-            "heights_m": list(heights), "runs": runs}
+            "heights_m": list(heights), "runs": runs, "common": common_cells(dsms, scene, len(views))}
 
 
 def print_scene(r: dict, peers: list[str]) -> None:
@@ -81,12 +113,17 @@ def print_scene(r: dict, peers: list[str]) -> None:
           f"heights {r['heights_m'][0]:.0f}-{r['heights_m'][1]:.0f} m, scored where all views see the ground:")
     best_peer = min((r["runs"][p] for p in peers), key=lambda x: x["nmad"])
     best_peer_co = min(r["runs"][p]["co_nmad"] for p in peers)
+    common = r["common"]["nmad"]
+    best_common = min(common[p] for p in peers)
     for name, x in r["runs"].items():
         ratio = "" if name in peers else (f"  ({x['nmad'] / best_peer['nmad']:.2f} × the better peer's NMAD, "
-                                          f"{x['co_nmad'] / best_peer_co:.2f} × co-registered)")
-        print(f"  {name:22s} NMAD {x['nmad']:.3f} m, co-registered {x['co_nmad']:.3f} m, MAE {x['mae']:.3f} m, "
-              f"completeness {100 * x['completeness']:.1f} %, {x['seconds']:.1f} s, {x['peak_gib']:.2f} GiB{ratio}",
-              flush=True)
+                                          f"{x['co_nmad'] / best_peer_co:.2f} × co-registered, "
+                                          f"{common[name] / best_common:.2f} × on the common cells)")
+        print(f"  {name:22s} NMAD {x['nmad']:.3f} m, co-registered {x['co_nmad']:.3f} m, on the common cells "
+              f"{common[name]:.3f} m, MAE {x['mae']:.3f} m, completeness {100 * x['completeness']:.1f} %, "
+              f"{x['seconds']:.1f} s, {x['peak_gib']:.2f} GiB{ratio}", flush=True)
+    print(f"  (common cells: {r['common']['cells']} of the {r['common']['region_cells']} where all views see "
+          "the ground)", flush=True)
 
 
 def main() -> None:
@@ -98,6 +135,7 @@ def main() -> None:
     ap.add_argument("--methods", default="auto", help="our matchers, comma-separated (default auto: the defaults)")
     ap.add_argument("--peers", default="cars,s2p", help="cars, s2p or both (default)")
     ap.add_argument("--json", help="write every figure to this JSON file")
+    ap.add_argument("--keep", help="folder keeping every DSM (<terrain>_<seed>/<pipeline>.tif)")
     args = ap.parse_args()
     peers = [p for p in args.peers.split(",") if p]
     missing = [p for p in peers if not peer_ready(p)]
@@ -118,8 +156,10 @@ def main() -> None:
     for name in ours:
         ratios = [r["runs"][name]["nmad"] / min(r["runs"][p]["nmad"] for p in peers) for r in results]
         co = [r["runs"][name]["co_nmad"] / min(r["runs"][p]["co_nmad"] for p in peers) for r in results]
+        cc = [r["common"]["nmad"][name] / min(r["common"]["nmad"][p] for p in peers) for r in results]
         print(f"{name}: NMAD {' / '.join(f'{v:.2f}' for v in ratios)} × the better peer's "
-              f"(co-registered {' / '.join(f'{v:.2f}' for v in co)})", flush=True)
+              f"(co-registered {' / '.join(f'{v:.2f}' for v in co)}; on the common cells "
+              f"{' / '.join(f'{v:.2f}' for v in cc)})", flush=True)
     if args.json:
         Path(args.json).write_text(json.dumps(results, indent=2))
 
