@@ -163,7 +163,7 @@ class NetworkMatcher:
         from ..network.weights import load_model
 
         self.settings = spec.network or NetworkSettings()
-        self.gccc_params = spec.params  # GCCC's, where it proposes (None: its defaults)
+        self.gccc_params = spec.gccc  # GCCC's, where it proposes (None: its defaults)
         self.min_confidence = self.settings.min_confidence
         self.device = resolve_device(spec.device)
         self.model, self.meta = load_model(spec.model_path, self.device)
