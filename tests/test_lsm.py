@@ -40,8 +40,8 @@ def realistic(tmp_path_factory):
 
 def test_the_least_squares_step_brings_the_heights_closer_to_the_truth(realistic):
     """One Gauss–Newton step along the rays after the sweep: the heights' NMAD against the truth
-    falls (by 5 % or more on this scene: 0.261 → 0.244 m when written), the pixels with a height do not become fewer, and it
-    changes nothing with 0 steps."""
+    falls (by 5 % or more on this scene: 0.261 → 0.244 m when written), the pixels with a height
+    do not become fewer, and 0 steps change nothing."""
     imgs, rpcs, truth, seen, heights = realistic
     torch.set_num_threads(1)
 
