@@ -209,12 +209,14 @@ def add_view_parameters(alg, extent_help: str = "") -> None:
         "auto: a CUDA GPU when PyTorch sees one, else the CPU."), advanced=True)
     alg.add(QgsProcessingParameterNumber(
         "HEIGHT_MIN", alg.tr("Minimum height (m)"), QgsProcessingParameterNumber.Double, optional=True), alg.tr(
-        "The lowest surface height to search, metres in the vertical datum; default the coarse DEM's, else the RPCs' "
-        "(HEIGHT_OFF − HEIGHT_SCALE, the highest over the views). A tight range is faster and safer."))
+        "The lowest surface height to search, metres in the vertical datum; default the coarse DEM's, else the tie "
+        "points' (their 1st percentile less half their spread, at least 100 m), within the RPCs' (HEIGHT_OFF − "
+        "HEIGHT_SCALE, the highest over the views). A tight range is faster and safer."))
     alg.add(QgsProcessingParameterNumber(
         "HEIGHT_MAX", alg.tr("Maximum height (m)"), QgsProcessingParameterNumber.Double, optional=True), alg.tr(
-        "The highest surface height to search, metres in the vertical datum; default the coarse DEM's, else the "
-        "RPCs' (HEIGHT_OFF + HEIGHT_SCALE, the lowest over the views)."))
+        "The highest surface height to search, metres in the vertical datum; default the coarse DEM's, else the tie "
+        "points' (their 99th percentile plus half their spread, at least 100 m), within the RPCs' (HEIGHT_OFF + "
+        "HEIGHT_SCALE, the lowest over the views)."))
     add_initial_dem_parameters(alg)
 
 

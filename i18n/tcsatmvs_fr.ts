@@ -1580,13 +1580,13 @@
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="295"/>
-        <source>The lowest surface height to search, metres in the vertical datum; default the coarse DEM's, else the RPCs' (HEIGHT_OFF − HEIGHT_SCALE, the highest over the views). A tight range is faster and safer.</source>
-        <translation>La plus basse hauteur de surface à chercher, en mètres dans le référentiel vertical ; par défaut celle du MNT grossier, sinon celle des RPC (HEIGHT_OFF − HEIGHT_SCALE, la plus haute sur les vues). Une plage étroite est plus rapide et plus sûre.</translation>
+        <source>The lowest surface height to search, metres in the vertical datum; default the coarse DEM's, else the tie points' (their 1st percentile less half their spread, at least 100 m), within the RPCs' (HEIGHT_OFF − HEIGHT_SCALE, the highest over the views). A tight range is faster and safer.</source>
+        <translation>La plus basse hauteur de surface à chercher, en mètres dans le référentiel vertical ; par défaut celle du MNT grossier, sinon celle des points de liaison (leur 1er centile moins la moitié de leur étendue, au moins 100 m), dans la plage des RPC (HEIGHT_OFF − HEIGHT_SCALE, la plus haute sur les vues). Une plage étroite est plus rapide et plus sûre.</translation>
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="296"/>
-        <source>The highest surface height to search, metres in the vertical datum; default the coarse DEM&apos;s, else the RPCs&apos; (HEIGHT_OFF + HEIGHT_SCALE, the lowest over the views).</source>
-        <translation>La plus haute hauteur de surface à chercher, en mètres dans le référentiel vertical ; par défaut celle du MNT grossier, sinon celle des RPC (HEIGHT_OFF + HEIGHT_SCALE, la plus basse sur les vues).</translation>
+        <source>The highest surface height to search, metres in the vertical datum; default the coarse DEM&apos;s, else the tie points&apos; (their 99th percentile plus half their spread, at least 100 m), within the RPCs&apos; (HEIGHT_OFF + HEIGHT_SCALE, the lowest over the views).</source>
+        <translation>La plus haute hauteur de surface à chercher, en mètres dans le référentiel vertical ; par défaut celle du MNT grossier, sinon celle des points de liaison (leur 99e centile plus la moitié de leur étendue, au moins 100 m), dans la plage des RPC (HEIGHT_OFF + HEIGHT_SCALE, la plus basse sur les vues).</translation>
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="301"/>

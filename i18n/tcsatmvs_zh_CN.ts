@@ -1580,13 +1580,13 @@
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="295"/>
-        <source>The lowest surface height to search, metres in the vertical datum; default the coarse DEM's, else the RPCs' (HEIGHT_OFF − HEIGHT_SCALE, the highest over the views). A tight range is faster and safer.</source>
-        <translation>要搜索的最低地表高程，按所选高程基准的米数；默认取粗 DEM 的，否则取 RPC 的（HEIGHT_OFF − HEIGHT_SCALE，各视图中的最大值）。范围越窄越快越可靠。</translation>
+        <source>The lowest surface height to search, metres in the vertical datum; default the coarse DEM's, else the tie points' (their 1st percentile less half their spread, at least 100 m), within the RPCs' (HEIGHT_OFF − HEIGHT_SCALE, the highest over the views). A tight range is faster and safer.</source>
+        <translation>要搜索的最低地表高程，按所选高程基准的米数；默认取粗 DEM 的，否则取连接点的（其第 1 百分位数减去其跨度的一半，至少 100 m），并限于 RPC 的范围（HEIGHT_OFF − HEIGHT_SCALE，各视图中的最大值）。范围越窄越快越可靠。</translation>
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="296"/>
-        <source>The highest surface height to search, metres in the vertical datum; default the coarse DEM&apos;s, else the RPCs&apos; (HEIGHT_OFF + HEIGHT_SCALE, the lowest over the views).</source>
-        <translation>要搜索的最高地表高程，按所选高程基准的米数；默认取粗 DEM 的，否则取 RPC 的（HEIGHT_OFF + HEIGHT_SCALE，各视图中的最小值）。</translation>
+        <source>The highest surface height to search, metres in the vertical datum; default the coarse DEM&apos;s, else the tie points&apos; (their 99th percentile plus half their spread, at least 100 m), within the RPCs&apos; (HEIGHT_OFF + HEIGHT_SCALE, the lowest over the views).</source>
+        <translation>要搜索的最高地表高程，按所选高程基准的米数；默认取粗 DEM 的，否则取连接点的（其第 99 百分位数加上其跨度的一半，至少 100 m），并限于 RPC 的范围（HEIGHT_OFF + HEIGHT_SCALE，各视图中的最小值）。</translation>
     </message>
     <message>
         <location filename="../build/i18n/strings.py" line="301"/>

@@ -24,6 +24,7 @@ import numpy as np
 from ..rpc import RPCModel
 from ..rpc.geodesy import ground_sampling_distance, odd_pixels_spanning
 from ..rpc.warp import QuadraticWarp
+from .sweep import sweep
 
 
 @dataclasses.dataclass
@@ -76,50 +77,6 @@ def _pool(img, f: int):
     import torch.nn.functional as F
 
     return F.avg_pool2d(img[None, None], f, f, ceil_mode=True)[0, 0] if f > 1 else img
-
-
-def _ncc(ref, warped, window: int):
-    """Window NCC of ``ref`` (1, H, W) with every plane of ``warped`` (K, H, W); the windows'
-    means by shifted sums (:func:`.box.box_mean`)."""
-    from .box import box_mean
-
-    mr, mw = box_mean(ref, window), box_mean(warped, window)
-    cov = box_mean(ref * warped, window) - mr * mw
-    vr = (box_mean(ref * ref, window) - mr * mr).clamp_min(1e-6)
-    vw = (box_mean(warped * warped, window) - mw * mw).clamp_min(1e-6)
-    return cov / (vr * vw).sqrt()
-
-
-def _sweep(ref, sources, warps, heights, window: int, chunk: int = 8, mode: str = "bilinear", valids=None):
-    """SNCC of every plane: ``heights`` (K, H, W) → scores (K, H, W) (−1 where no source sees);
-    the sources sampled by ``mode`` ("bilinear" or "bicubic"); ``valids``: per source None or a
-    (rows, cols) float tensor, 1 where the source may be used (a source whose pixel there is
-    nodata or masked does not count for that hypothesis)."""
-    import torch
-    import torch.nn.functional as F
-
-    k_all = heights.shape[0]
-    out = torch.empty_like(heights, dtype=torch.float32)
-    for k0 in range(0, k_all, chunk):
-        h = heights[k0:k0 + chunk]
-        total = torch.zeros(h.shape, dtype=torch.float32, device=h.device)
-        count = torch.zeros_like(total)
-        for s, (src, warp) in enumerate(zip(sources, warps)):
-            col, row = warp.torch(h)
-            rows_s, cols_s = src.shape
-            inside = (col >= -0.5) & (col <= cols_s - 0.5) & (row >= -0.5) & (row <= rows_s - 0.5)
-            grid = torch.stack([2 * col / max(cols_s - 1, 1) - 1, 2 * row / max(rows_s - 1, 1) - 1], -1)
-            warped = F.grid_sample(src[None, None].expand(h.shape[0], 1, rows_s, cols_s), grid,
-                                   mode=mode, padding_mode="border", align_corners=True)[:, 0]
-            if valids is not None and valids[s] is not None:
-                usable = F.grid_sample(valids[s][None, None].expand(h.shape[0], 1, rows_s, cols_s), grid,
-                                       mode="nearest", padding_mode="zeros", align_corners=True)[:, 0]
-                inside = inside & (usable > 0.5)
-            score = _ncc(ref[None], warped, window)
-            total += torch.where(inside, score, torch.zeros_like(score))
-            count += inside.to(torch.float32)
-        out[k0:k0 + chunk] = torch.where(count > 0, total / count.clamp_min(1), torch.full_like(total, -1.0))
-    return out
 
 
 def _parabola_peak(sm, s0, sp, limit: float):
@@ -232,7 +189,7 @@ def gccc_height_map(
             offsets = torch.linspace(-half, half, params.fine_planes, device=dev)
             heights = (centre[None] + offsets[:, None, None]).clamp(h_lo, h_hi)
         coarse_metres_per_px = metres_per_px
-        scores = _sweep(ref_l, srcs_l, warps, heights, window, valids=valids_l)
+        scores = sweep(ref_l, srcs_l, warps, heights, window, valids=valids_l)
         if params.sgm_p1 > 0 or params.sgm_p2 > 0:
             from .sgm import sgm
 
@@ -272,12 +229,12 @@ def _refine_continuous(ref, sources, warps, height, conf, window: int, step_m: f
     best = conf.clone()
     for _ in range(iterations):
         hs = torch.stack([h - step_m, h, h + step_m])
-        s = _sweep(ref, sources, warps, hs, window, mode="bicubic", valids=valids)
+        s = sweep(ref, sources, warps, hs, window, mode="bicubic", valids=valids)
         sm, s0, sp = s[0], s[1], s[2]
         offset = _parabola_peak(sm, s0, sp, 2.0)
         h = h + offset * step_m
         best = s0
-    final = _sweep(ref, sources, warps, h[None], window, mode="bicubic", valids=valids)[0]
+    final = sweep(ref, sources, warps, h[None], window, mode="bicubic", valids=valids)[0]
     better = final >= best - 1e-3
     return torch.where(better, h, height), torch.where(better, final, conf)
 

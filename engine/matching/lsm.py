@@ -30,6 +30,7 @@ from __future__ import annotations
 from typing import Optional, Sequence
 
 from .box import box_mean
+from .sweep import sweep
 
 
 def _sample(img, col, row, mode: str):
@@ -58,8 +59,6 @@ def lsm_refine(ref, sources: Sequence, warps: Sequence, height, window: int, ite
     :class:`..rpc.warp.QuadraticWarp` of each source; ``valids``: per source None or its usable
     pixels as a float tensor."""
     import torch
-
-    from .gccc import _sweep
 
     finite = torch.isfinite(height)
     h0 = torch.where(finite, height, torch.zeros_like(height))
@@ -93,7 +92,7 @@ def lsm_refine(ref, sources: Sequence, warps: Sequence, height, window: int, ite
         step = torch.where(den > 1e-12, num / den.clamp_min(1e-12), torch.zeros_like(num))
         h = h + torch.where(finite & (rate > 0), torch.maximum(torch.minimum(step, limit), -limit),
                             torch.zeros_like(step))
-    before = _sweep(ref, sources, warps, h0[None], window, mode="bicubic", valids=valids)[0]
-    after = _sweep(ref, sources, warps, h[None], window, mode="bicubic", valids=valids)[0]
+    before = sweep(ref, sources, warps, h0[None], window, mode="bicubic", valids=valids)[0]
+    after = sweep(ref, sources, warps, h[None], window, mode="bicubic", valids=valids)[0]
     kept = finite & (after >= before)
     return torch.where(kept, h, height), kept, after
