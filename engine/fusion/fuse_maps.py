@@ -17,6 +17,7 @@ Pixel convention RPC native; heights metres; rasters float32, NaN (or their noda
 """
 from __future__ import annotations
 
+import concurrent.futures
 import contextlib
 import dataclasses
 import math
@@ -158,6 +159,27 @@ def fuse_block(job: BlockJob) -> tuple[np.ndarray, int, int, float, float]:
     return fused, int(keep.sum()), int(saved.sum()), float(fk.min()), float(fk.max())
 
 
+def fusion_threads() -> int:
+    """Blocks fused side by side in-process: one a core."""
+    return max(1, os.cpu_count() or 1)
+
+
+def consistency_side(maps: Sequence[MapRasters], side: int, client) -> int:
+    """The consistency blocks' side: in-process, ``side`` shared by the blocks that run side by
+    side (the memory bound holds for all of them) and halved (down to 256) until there are two
+    blocks a thread, so that the threads end together; on a cluster, ``side``. The blocks do not
+    change the result (each pixel is filtered alone)."""
+    if client is not None:
+        return side
+    threads = fusion_threads()
+    if threads <= 1:
+        return side
+    s = max(256, int(side / math.sqrt(threads)) // 256 * 256)
+    while s > 256 and sum(1 for m in maps for _ in blocks(m.view.height, m.view.width, s)) < 2 * threads:
+        s //= 2
+    return s
+
+
 def run_block_task(job: BlockJob, path: str) -> tuple[int, int, float, float]:
     """What a worker runs: :func:`fuse_block`, its array saved to ``path`` (.npy, atomically)."""
     fused, kept, saved, lo, hi = fuse_block(job)
@@ -171,10 +193,18 @@ def _run_blocks(jobs: Sequence[BlockJob], client, work: str, progress: Progress)
     """(job, (fused array, kept, saved, lo, hi)) of every job as it is done, in-process or as the
     tasks of ``client`` (their arrays through ``work``/blocks; a cancellation cancels them)."""
     if client is None:
-        for n, job in enumerate(jobs):
-            progress.check()
-            progress(n / max(len(jobs), 1))
-            yield job, fuse_block(job)
+        # the blocks side by side (numpy releases the GIL in its arithmetic), yielded in order
+        threads = min(fusion_threads(), len(jobs))
+        pool = concurrent.futures.ThreadPoolExecutor(threads) if threads > 1 else None
+        results = pool.map(fuse_block, jobs) if pool else map(fuse_block, jobs)
+        try:
+            for n, (job, out) in enumerate(zip(jobs, results)):
+                progress.check()
+                progress(n / max(len(jobs), 1))
+                yield job, out
+        finally:
+            if pool:
+                pool.shutdown(cancel_futures=True)
         return
     from distributed import as_completed
 
@@ -238,9 +268,12 @@ def _fuse_rasters(maps, out_dsm, resolution, out_crs, min_confidence, work, fusi
               "sigma_factor": fusion.rescue_sigma_factor} if rescue_on else None
     stage = progress.sub(0.1, 0.5)
     sigmas = tuple(m.sigma for m in maps) if rescue_on else None
+    for v in views:  # fitted once here, not by every block's thread
+        v.rpc.fitted_inverse()
+    side_c = consistency_side(maps, side, client)
     jobs = [BlockJob(i, b, tuple(views), tuple(heights), mr.confidence, sigmas, float(min_confidence), fusion,
                      float(max_own_sigma))
-            for i, mr in enumerate(maps) for b in blocks(mr.view.height, mr.view.width, side)]
+            for i, mr in enumerate(maps) for b in blocks(mr.view.height, mr.view.width, side_c)]
     fused_paths = [os.path.join(work, f"fused_v{i}.tif") for i in range(len(views))]
     kept, saved, lo, hi = ([0] * len(views), [0] * len(views), [np.inf] * len(views), [-np.inf] * len(views))
     with contextlib.ExitStack() as stack:

@@ -8,7 +8,9 @@ whose coarse-to-fine pyramid sweeps the whole range only at its coarsest level, 
 (docs/network.md, "The search range"). So before the network runs, GCCC matches the tile with
 the views downsampled (cheap: a quarter of the pixels at factor 2) over the given range, and
 the network searches the heights it found, widened by a margin, when they are much narrower
-than the range given.
+than the range given. Where GCCC proposes and the network refines, the proposal (GCCC at full
+resolution over the given range) is taken on the probe's grid instead, and no probe runs
+(:func:`surface_range`).
 
 Shapes: images (rows, cols), any numeric type; heights metres (ellipsoidal); pixel convention
 RPC native.
@@ -64,7 +66,17 @@ def probe_height_range(ref_img: np.ndarray, ref_rpc: RPCModel, src_imgs: Sequenc
     rpc_f = 1.0 / factor
     h, _ = gccc_height_map(ref, ref_rpc.scale(rpc_f), srcs, [r.scale(rpc_f) for r in src_rpcs], (lo, hi),
                            params or PROBE_PARAMS, device)
-    h = nan_median_filter(h, MEDIAN)
+    return surface_range(h, (lo, hi))
+
+
+def surface_range(h: np.ndarray, height_range: tuple[float, float]) -> tuple[float, float]:
+    """The probe's rule on a height map ``h`` (metres, NaN = none) of the tile searched over
+    ``height_range``: its :data:`PROBE_PERCENTILES` after a :data:`MEDIAN` median, plus margins,
+    within the range; the range itself when ``h`` has too few heights or the narrowed range is not
+    much narrower. GCCC's full-resolution proposal answers the probe's question where the
+    network refines it (:class:`.matchers.RefiningMatcher`)."""
+    lo, hi = (float(v) for v in height_range)
+    h = nan_median_filter(np.asarray(h, dtype=np.float32), MEDIAN)
     v = h[np.isfinite(h)]
     if v.size < MIN_VALID_SHARE * h.size:
         return lo, hi

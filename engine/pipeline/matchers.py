@@ -201,7 +201,12 @@ class NetworkMatcher:
         proposal = None
         if s.proposal == "gccc":  # the classical matcher proposes over the given range, the network refines
             proposal = gccc_proposal(ref_img, ref_rpc, src_imgs, src_rpcs, heights, self.device, self.gccc_params)
-        heights = self._narrow(ref_img, ref_rpc, src_imgs, src_rpcs, heights)
+        if proposal is not None and s.probe_range:  # GCCC searched the given range already, at full resolution
+            from .height_probe import PROBE_FACTOR, surface_range
+
+            heights = surface_range(proposal[::PROBE_FACTOR, ::PROBE_FACTOR], heights)  # on the probe's grid
+        else:
+            heights = self._narrow(ref_img, ref_rpc, src_imgs, src_rpcs, heights)
         w_n = s.network_weight if s.network_weight and _gsd_at_least(ref_rpc, ref_img.shape, heights,
                                                                        s.network_from_gsd_m) else 0.0
         plain = None

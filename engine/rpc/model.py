@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import copy
 import dataclasses
+import threading
 import warnings
 from typing import Any, Optional, Sequence
 
@@ -38,6 +39,9 @@ MAX_STEP = 0.5
 FIT_GRID_TOLERANCE_PX = 1e-6
 FIT_GRID_MAX_ITERATIONS = 60
 
+
+#: serializes the fit of a model's inverse (:meth:`RPCModel.fitted_inverse`) between threads; re-entrant
+_FIT_LOCK = threading.RLock()
 
 @dataclasses.dataclass
 class InverseRPC:
@@ -444,9 +448,13 @@ class RPCModel:
         which keeps the fit well conditioned also for crops whose pixels lie
         far from LINE_OFF / SAMP_OFF.
         """
-        if self._fitted_inverse_done:
-            return self._fitted_inverse
-        self._fitted_inverse_done = True
+        with _FIT_LOCK:  # threads of one process (tiles, fusion blocks) fit it once; the others wait
+            if self._fitted_inverse_done:
+                return self._fitted_inverse
+            self._fitted_inverse_done = True  # the fit's own Newton start does not recurse into it
+            return self._fit_inverse()
+
+    def _fit_inverse(self) -> Optional[InverseRPC]:
         c, r, z = self._virtual_grid()
         x = (c - self.samp_off) / self.samp_scale
         y = (r - self.line_off) / self.line_scale
