@@ -1,7 +1,10 @@
-"""The peer, side by side: CARS (CNES) and our GCCC pipeline on the same views.
+"""The peers, side by side: CARS (CNES) and s2p (CMLA) beside our pipeline on the same views.
 
-Run: ``make bench-peer`` (it makes ``.cars-venv`` with ``pip install cars``, never touching the
-plugin's venv).  On a synthetic scene both DSMs are scored against the ground truth (where all
+Run: ``make bench-peer`` (it makes ``.cars-venv`` with ``pip install cars`` and ``.s2p-venv``
+with s2p built against Debian's libraries, never touching the plugin's venv; then it runs
+``bench_synthetic_peers.py``). On the real views s2p runs on the oriented views beside CARS, and
+each of our DSMs' own noise comes from the three-cornered hat with the two (``--no-s2p``: CARS
+only).  On a synthetic scene both DSMs are scored against the ground truth (where all
 views see the ground, the truth sampled bilinearly at each DSM's cell centres: both estimate the
 surface there, CARS by a Gaussian-weighted mean of its points, as our default); on the real
 Pléiades views the two DSMs are compared with each other.  Wall time

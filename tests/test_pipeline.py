@@ -35,6 +35,12 @@ def test_tiles_cover_the_image_exactly_once():
             count[a:b, c:d] += 1
         assert (count == 1).all()
     assert cores([0, 730], 768, 1498) == [(0, 749), (749, 1498)]
+    # the fewest tiles within the bound, of one size, spread evenly: a 1,028 x 1,040 view in six
+    # tiles of 360 x 533 (not 384 x 768 overlapping by 508 columns), overlapping by ≥ 5 % of the bound
+    tiles = make_tiles(1028, 1040, TILE_HW)
+    assert len(tiles) == 6 and {(t.h, t.w) for t in tiles} == {(360, 533)}
+    assert sorted({t.c0 for t in tiles}) == [0, 495] and sorted({t.r0 for t in tiles}) == [0, 340, 680]
+    assert make_tiles(700, 300, TILE_HW)[0].w == 700 and len(make_tiles(700, 300, TILE_HW)) == 1
     assert tile_size_for_memory(0.5) < tile_size_for_memory(8)
 
 

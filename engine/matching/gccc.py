@@ -9,7 +9,8 @@ stereo pair is processed alone.  Coarse to fine over an image pyramid: the
 coarsest level sweeps the whole height range, every finer level searches a
 narrow band around the upsampled coarser result; a parabola through the best
 score and its neighbours refines the height below the plane spacing; the best
-SNCC is the confidence.
+SNCC is the confidence. Optionally (``lsm_iterations``, off by default: docs/mpgc.md) least-squares
+steps along the rays end it, as SAT-PP's matching ends (:mod:`.lsm`).
 
 Shapes: images (rows, cols) float32; heights in metres (ellipsoidal); pixel
 convention RPC native ((0, 0) = centre of the top-left pixel).
