@@ -268,8 +268,6 @@ def _fuse_rasters(maps, out_dsm, resolution, out_crs, min_confidence, work, fusi
               "sigma_factor": fusion.rescue_sigma_factor} if rescue_on else None
     stage = progress.sub(0.1, 0.5)
     sigmas = tuple(m.sigma for m in maps) if rescue_on else None
-    for v in views:  # fitted once here, not by every block's thread
-        v.rpc.fitted_inverse()
     side_c = consistency_side(maps, side, client)
     jobs = [BlockJob(i, b, tuple(views), tuple(heights), mr.confidence, sigmas, float(min_confidence), fusion,
                      float(max_own_sigma))

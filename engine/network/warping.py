@@ -24,10 +24,7 @@ import torch
 import torch.nn.functional as F
 
 from ..rpc import RPCModel
-from ..rpc.warp import lagrange_weights
-
-#: lattice step (grid pixels) of the exact RPC evaluations
-LATTICE = 8
+from ..rpc.warp import lagrange_weights, lattice_nodes, quadratic_coefficients
 
 
 class PairWarp:
@@ -45,10 +42,10 @@ class PairWarp:
                  h_lo: float, h_hi: float, device: torch.device) -> None:
         rows, cols = grid_hw
         # the exact mapping is evaluated on a lattice of every LATTICE-th grid pixel (last row and
-        # column included) and interpolated bilinearly: at a fixed height the image-to-image
-        # mapping is smooth to ~1e-7 px / px², so this costs < 1e-5 px (checked by the tests)
-        nr = min(rows, -(-(rows - 1) // LATTICE) + 1)
-        nc = min(cols, -(-(cols - 1) // LATTICE) + 1)
+        # column included, :func:`..rpc.warp.lattice_nodes`) and interpolated bilinearly: at a fixed
+        # height the image-to-image mapping is smooth to ~1e-7 px / px², so this costs < 1e-5 px
+        # (checked by the tests)
+        nr, nc = lattice_nodes(rows), lattice_nodes(cols)
         r = torch.linspace(0, rows - 1, nr, dtype=torch.float64, device=device) * stride
         c = torch.linspace(0, cols - 1, nc, dtype=torch.float64, device=device) * stride
         r, c = torch.meshgrid(r, c, indexing="ij")
@@ -84,8 +81,7 @@ class PairWarp:
             scale = torch.tensor([2.0 / (stride * max(ws - 1, 1)), 2.0 / (stride * max(hs - 1, 1))],
                                  dtype=q.dtype, device=q.device)
             g = q * scale[:, None, None, None] - 1.0
-            cache[key] = (g[:, 1].float(), (0.5 * (g[:, 2] - g[:, 0])).float(),
-                          (0.5 * (g[:, 0] + g[:, 2]) - g[:, 1]).float())
+            cache[key] = tuple(v.float() for v in quadratic_coefficients(g))
         return cache[key]
 
     def sample(self, features: torch.Tensor, h: torch.Tensor, stride: int) -> tuple[torch.Tensor, torch.Tensor]:

@@ -27,19 +27,29 @@ MARGIN_MIN_M = 100.0
 MIN_TIE_POINTS = 20
 
 
-def tie_point_range(tie_heights: Optional[np.ndarray], within: tuple[float, float],
-                    given: Optional[tuple] = None) -> Optional[tuple[float, float]]:
-    """(lo, hi) metres: the tie points' :data:`PERCENTILES` of height widened by
-    max(MARGIN_SHARE × their span, MARGIN_MIN_M) each side, inside ``within`` (the RPCs'
-    range); a bound of ``given`` (lo, hi; None = not given) stays as given. None when there are
-    fewer than MIN_TIE_POINTS heights or the range would not be narrower than ``within``."""
+def tie_extent(tie_heights: Optional[np.ndarray]) -> Optional[tuple[int, float, float]]:
+    """(count, lo, hi): how many tie points have a height and their :data:`PERCENTILES` (m);
+    None when fewer than MIN_TIE_POINTS do."""
     if tie_heights is None:
         return None
     h = np.asarray(tie_heights, dtype=np.float64)
     h = h[np.isfinite(h)]
     if h.size < MIN_TIE_POINTS:
         return None
-    t_lo, t_hi = (float(v) for v in np.percentile(h, PERCENTILES))
+    t_lo, t_hi = np.percentile(h, PERCENTILES)
+    return int(h.size), float(t_lo), float(t_hi)
+
+
+def tie_point_range(tie_heights: Optional[np.ndarray], within: tuple[float, float],
+                    given: Optional[tuple] = None) -> Optional[tuple[float, float]]:
+    """(lo, hi) metres: the tie points' :data:`PERCENTILES` of height (:func:`tie_extent`) widened
+    by max(MARGIN_SHARE × their span, MARGIN_MIN_M) each side, inside ``within`` (the RPCs'
+    range); a bound of ``given`` (lo, hi; None = not given) stays as given. None when there are
+    fewer than MIN_TIE_POINTS heights or the range would not be narrower than ``within``."""
+    extent = tie_extent(tie_heights)
+    if extent is None:
+        return None
+    _, t_lo, t_hi = extent
     margin = max(MARGIN_SHARE * (t_hi - t_lo), MARGIN_MIN_M)
     lo, hi = max(within[0], t_lo - margin), min(within[1], t_hi + margin)
     given = given or (None, None)

@@ -149,7 +149,7 @@ def searched_heights(views, heights: tuple[float, float], given, dem, tie_height
     given = given or (None, None)
     if dem is not None or (given[0] is not None and given[1] is not None):
         return heights
-    from ..orientation.height_range import PERCENTILES, tie_point_range
+    from ..orientation.height_range import tie_extent, tie_point_range
 
     if tie_heights is None:
         from ..orientation import find_tie_points
@@ -161,12 +161,10 @@ def searched_heights(views, heights: tuple[float, float], given, dem, tie_height
     kept = (heights[0] if given[0] is not None else None, heights[1] if given[1] is not None else None)
     narrowed = tie_point_range(tie_heights, heights, kept)
     if narrowed is None:
-        progress(1.0, f"heights {heights[0]:.1f}–{heights[1]:.1f} m (the RPCs'; too few tie points to narrow them)")
+        progress(1.0, f"heights {heights[0]:.1f}–{heights[1]:.1f} m (the RPCs'; the tie points do not narrow them)")
         return heights
-    h = np.asarray(tie_heights, dtype=np.float64)
-    h = h[np.isfinite(h)]
-    p_lo, p_hi = np.percentile(h, PERCENTILES)
-    progress(1.0, f"heights {narrowed[0]:.1f}–{narrowed[1]:.1f} m searched: {h.size} tie points, 98 % of them at "
+    n, p_lo, p_hi = tie_extent(tie_heights)
+    progress(1.0, f"heights {narrowed[0]:.1f}–{narrowed[1]:.1f} m searched: {n} tie points, 98 % of them at "
                   f"{p_lo:.1f}–{p_hi:.1f} m, with a margin (the RPCs' {heights[0]:.1f}–{heights[1]:.1f} m)")
     summary.height_range_m, summary.height_range_from = list(narrowed), "tie points"
     return narrowed

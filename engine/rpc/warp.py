@@ -34,6 +34,19 @@ def lagrange_weights(nodes, h):
 LATTICE = 8
 
 
+def lattice_nodes(n: int) -> int:
+    """Lattice positions (every :data:`LATTICE`-th, the last included) along a side of ``n``
+    pixels; ``n`` itself where the lattice would not be coarser."""
+    return min(n, -(-(n - 1) // LATTICE) + 1)
+
+
+def quadratic_coefficients(q):
+    """(q1, a, b) of q(t) = q1 + t (a + b t) through the values ``q[..., k, :, :]`` at t = −1, 0, +1
+    (k = 0, 1, 2: the nodes equally spaced; numpy or torch)."""
+    q0, q1, q2 = q[..., 0, :, :], q[..., 1, :, :], q[..., 2, :, :]
+    return q1, 0.5 * (q2 - q0), 0.5 * (q0 + q2) - q1
+
+
 def _linear_interpolation_matrix(n: int, nodes: int) -> np.ndarray:
     """(n, nodes) weights that interpolate values at ``nodes`` equally spaced positions over
     0 … n − 1 (both ends included) linearly onto the n integer positions."""
@@ -62,8 +75,7 @@ class QuadraticWarp:
     def __init__(self, ref_rpc: RPCModel, src_rpc: RPCModel, shape: tuple[int, int],
                  h_lo: float, h_hi: float) -> None:
         rows, cols = shape
-        nr = min(rows, -(-(rows - 1) // LATTICE) + 1)
-        nc = min(cols, -(-(cols - 1) // LATTICE) + 1)
+        nr, nc = lattice_nodes(rows), lattice_nodes(cols)
         r, c = np.meshgrid(np.linspace(0, rows - 1, nr), np.linspace(0, cols - 1, nc), indexing="ij")
         self.nodes = np.array([h_lo, 0.5 * (h_lo + h_hi), h_hi], dtype=np.float64)
         qc, qr = [], []
@@ -99,27 +111,25 @@ class QuadraticWarp:
         With the nodes equally spaced, q(t) = q1 + t (q2 − q0) / 2 + t² (q0 + q2 − 2 q1) / 2 for
         t = (h − h1) / (h2 − h1): two coefficients a pixel in float32 (a few 1e-5 px at a
         thousand pixels, what a float32 coordinate holds anyway)."""
-        import torch
-
-        dev = device or h.device
-        if getattr(self, "_poly", None) is None or self._poly[0].device != torch.device(dev):
-            q = np.stack([self.qc, self.qr])  # (2, 3, rows, cols)
-            a, b = 0.5 * (q[:, 2] - q[:, 0]), 0.5 * (q[:, 0] + q[:, 2]) - q[:, 1]
-            self._poly = tuple(torch.as_tensor(v, dtype=torch.float32, device=dev) for v in (q[:, 1], a, b))
-        q1, a, b = self._poly
-        h1, half = float(self.nodes[1]), float(self.nodes[2] - self.nodes[1])
-        t = (h.to(torch.float32) - np.float32(h1)) / np.float32(half)
-        col = q1[0] + t * (a[0] + b[0] * t)
-        row = q1[1] + t * (a[1] + b[1] * t)
+        col, row, _, _ = self._quadratics(h, device)
         return col, row
 
     def torch_with_rate(self, h, device=None):
         """(col, row, ∂col/∂h, ∂row/∂h) of :meth:`torch` at heights ``h``: the source pixels
         and how fast they move along the ray (pixels per metre), float32 tensors."""
+        col, row, t, (_, a, b) = self._quadratics(h, device)
+        half = np.float32(self.nodes[2] - self.nodes[1])
+        return col, row, (a[0] + 2 * b[0] * t) / half, (a[1] + 2 * b[1] * t) / half
+
+    def _quadratics(self, h, device):
+        """(col, row, t, (q1, a, b)) at heights ``h``: the float32 coefficients
+        (:func:`quadratic_coefficients`, on the device, cached) and t = (h − h1) / (h2 − h1)."""
         import torch
 
-        col, row = self.torch(h, device)
-        _, a, b = self._poly
-        h1, half = float(self.nodes[1]), float(self.nodes[2] - self.nodes[1])
-        t = (h.to(torch.float32) - np.float32(h1)) / np.float32(half)
-        return col, row, (a[0] + 2 * b[0] * t) / np.float32(half), (a[1] + 2 * b[1] * t) / np.float32(half)
+        dev = device or h.device
+        if getattr(self, "_poly", None) is None or self._poly[0].device != torch.device(dev):
+            q = np.stack([self.qc, self.qr])  # (2, 3, rows, cols)
+            self._poly = tuple(torch.as_tensor(v, dtype=torch.float32, device=dev) for v in quadratic_coefficients(q))
+        q1, a, b = self._poly
+        t = (h.to(torch.float32) - np.float32(self.nodes[1])) / np.float32(self.nodes[2] - self.nodes[1])
+        return q1[0] + t * (a[0] + b[0] * t), q1[1] + t * (a[1] + b[1] * t), t, self._poly
