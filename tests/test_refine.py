@@ -157,3 +157,22 @@ def test_the_plain_network_shares_the_refining_runs_first_stage(window):
     with torch.no_grad():
         next(other.reg1.parameters()).add_(1e-3)
     assert not other.shares_first_stage(m.model)
+
+
+def test_gcccs_window_and_the_proposals_window(monkeypatch):
+    """GCCC's own heights take a window spanning WINDOW_GROUND_M (5 px at 0.5 m, 7 px at 0.3 m,
+    never below 5 px); a proposal's GCCC the window the network's stage 2 was trained on (9 px at
+    0.5 m), unless the run sets a window or its extent, which the proposal then keeps."""
+    from tcsatmvs.engine.matching import GCCCParams, window_for_gsd
+    from tcsatmvs.engine.matching.gccc import PROPOSAL_WINDOW_GROUND_M
+    from tcsatmvs.engine.pipeline import proposals
+
+    assert [window_for_gsd(g) for g in (0.3, 0.5, 0.7, 1.0, 2.1)] == [7, 5, 5, 5, 5]
+    assert [window_for_gsd(g, PROPOSAL_WINDOW_GROUND_M) for g in (0.3, 0.5, 0.7, 1.0, 2.1)] == [15, 9, 5, 5, 5]
+    seen = []
+    monkeypatch.setattr(proposals, "gccc_height_map", lambda *a: (seen.append(a[5]), (None, None))[1])
+    for given in (None, GCCCParams(sgm_p1=0.2), GCCCParams(window=7), GCCCParams(window_ground_m=3.0)):
+        proposals.gccc_proposal(None, None, [], [], (0.0, 1.0), "cpu", given)
+    assert [(p.window, p.window_ground_m) for p in seen] == [
+        (None, PROPOSAL_WINDOW_GROUND_M), (None, PROPOSAL_WINDOW_GROUND_M), (7, None), (None, 3.0)]
+    assert seen[1].sgm_p1 == 0.2  # the run's other parameters stay

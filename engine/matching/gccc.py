@@ -28,6 +28,24 @@ from ..rpc.warp import QuadraticWarp
 from .sweep import sweep
 
 
+#: ground extent (m) of GCCC's automatic correlation window, and its smallest size in pixels: 5 px
+#: from Pléiades' 0.5 m to ZY-3's 2.1 m (7 px at 0.3 m). With the semi-global aggregation a 5-px
+#: window is more precise than a 9-px one at 0.5 m, on realistic scenes against the truth and on the
+#: real triplet (docs/precision.md)
+WINDOW_GROUND_M = 2.5
+#: the same for GCCC's heights as the refining network's proposal (``..pipeline.proposals``): the
+#: window its stage 2 was trained on (9 px at 0.5 m, 5 px from 1 m); a narrower one there moves the
+#: default matcher's DSM off the peers on the real triplet (docs/precision.md)
+PROPOSAL_WINDOW_GROUND_M = 4.5
+MIN_WINDOW = 5
+
+
+def window_for_gsd(gsd: float, ground_m: float = WINDOW_GROUND_M) -> int:
+    """Odd correlation window (pixels) spanning about ``ground_m`` metres at ``gsd`` metres a
+    pixel, at least MIN_WINDOW."""
+    return odd_pixels_spanning(ground_m, gsd, MIN_WINDOW)
+
+
 @dataclasses.dataclass
 class GCCCParams:
     """Matching parameters (defaults tuned on synthetic scenes of other seeds than the tests';
@@ -42,6 +60,9 @@ class GCCCParams:
     max_planes: int = 512
     fine_planes: int = 15      # hypotheses per pixel at the finer levels
     window: Optional[int] = None  # correlation window (pixels, odd); None: from the GSD (window_for_gsd)
+    #: the ground extent (m) that a window from the GSD spans; None: WINDOW_GROUND_M (GCCC's own
+    #: heights; a proposal's are given PROPOSAL_WINDOW_GROUND_M)
+    window_ground_m: Optional[float] = None
     band: float = 2.0          # finer search half-width, in pixels of parallax at the coarser level
     #: SNCC below this: no height. SGM's regularized heights and the consistency filter after them
     #: let a lower threshold keep ground a stricter one drops (docs/pipeline-design.md, "Decisions")
@@ -62,16 +83,6 @@ class GCCCParams:
     sgm_p2: float = 0.6
 
 
-#: ground extent (m) of the automatic correlation window, and its smallest size in pixels (5 px up
-#: to ZY-3's 2.1 m, 9 px at Pléiades' 0.5 m): a wider window speckles less on sub-metre views and
-#: blurs more at 2.1 m, so the window follows the GSD (docs/pipeline.md)
-WINDOW_GROUND_M = 4.5
-MIN_WINDOW = 5
-
-
-def window_for_gsd(gsd: float) -> int:
-    """Odd correlation window (pixels) spanning about WINDOW_GROUND_M, at least MIN_WINDOW."""
-    return odd_pixels_spanning(WINDOW_GROUND_M, gsd, MIN_WINDOW)
 
 
 def _pool(img, f: int):
@@ -156,7 +167,8 @@ def gccc_height_map(
     if window is None:
         rows, cols = np.shape(ref_img)
         window = window_for_gsd(ground_sampling_distance(ref_rpc, (cols - 1) / 2, (rows - 1) / 2,
-                                                         0.5 * (h_lo + h_hi)))
+                                                         0.5 * (h_lo + h_hi)),
+                                params.window_ground_m or WINDOW_GROUND_M)
     margin = 0.05 * (h_hi - h_lo)
     height = conf = None
     coarse_metres_per_px = None  # metres of height per pixel of parallax at the previous level

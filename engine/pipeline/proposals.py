@@ -9,16 +9,30 @@ from __future__ import annotations
 
 from typing import Optional
 
+import dataclasses
+
 import numpy as np
 
 from ..matching import GCCCParams, gccc_height_map
+from ..matching.gccc import PROPOSAL_WINDOW_GROUND_M
+
+
+def proposal_params(params: Optional[GCCCParams] = None) -> GCCCParams:
+    """GCCC's parameters for a proposal: the run's, with the window from the GSD spanning
+    PROPOSAL_WINDOW_GROUND_M (the window stage 2 was trained on) unless the run sets a window or
+    its extent."""
+    params = params or GCCCParams()
+    if params.window is None and params.window_ground_m is None:
+        params = dataclasses.replace(params, window_ground_m=PROPOSAL_WINDOW_GROUND_M)
+    return params
 
 
 def gccc_proposal(ref_img: np.ndarray, ref_rpc, src_imgs, src_rpcs, heights: tuple[float, float],
                   device: str = "cpu", params: Optional[GCCCParams] = None) -> np.ndarray:
     """GCCC's (rows, cols) heights of the reference window (metres, NaN where its SNCC is below its
-    threshold) over ``heights``: the proposal of one tile or training sample. RPC convention."""
-    h, _ = gccc_height_map(ref_img, ref_rpc, src_imgs, src_rpcs, tuple(heights), params or GCCCParams(), device)
+    threshold) over ``heights``: the proposal of one tile or training sample (``proposal_params``).
+    RPC convention."""
+    h, _ = gccc_height_map(ref_img, ref_rpc, src_imgs, src_rpcs, tuple(heights), proposal_params(params), device)
     return h
 
 
