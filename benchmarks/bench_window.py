@@ -7,10 +7,15 @@ by default tuning seeds: never those ``bench_synthetic_peers.py`` scores) is mad
 ``realism="real"`` (``--no-jitter``: the same scene without the attitude jitter, which no
 pipeline can undo from three along-track views), three views. Ours runs with the defaults and,
 for each of ``--windows``, GCCCParams(window=N) for GCCC and for the proposal the refining
-network starts from (``default``: the window from the GSD, ``window_for_gsd``); s2p with its
+network starts from (``default``: the windows from the GSD, ``window_for_gsd``: GCCC's own 2.5 m,
+a proposal's 4.5 m); s2p with its
 defaults. Each DSM (cells of ``--cell`` GSDs) is scored against the truth where all views see the
 ground: NMAD and completeness as they are, then over the cells every DSM covers, all of them and
 by the truth's land cover (trees, with their steep crowns, dominate a mountain scene's error).
+``--matcher gccc`` runs GCCC alone instead of the defaults. ``--hat --peers cars,s2p`` runs the
+peers on the views oriented by our Adjust RPCs (as ``bench_peer.py`` does on the real views) and
+prints each of ours' own noise by the three-cornered hat beside its NMAD to the truth, and the
+correlation of the three pipelines' errors: what the hat of the real views can and cannot see.
 """
 from __future__ import annotations
 
@@ -72,12 +77,12 @@ def common_by_class(dsms: dict[str, str], scene: Path, n_views: int) -> dict:
     return out
 
 
-def run_ours(views: list[str], out: str, cell: float, window) -> float:
+def run_ours(views: list[str], out: str, cell: float, window, matcher: str = "auto") -> float:
     from tcsatmvs.engine.matching import GCCCParams
     from tcsatmvs.engine.pipeline import FusionSettings, MatcherSettings, reconstruct_dsm
 
     t = time.perf_counter()
-    reconstruct_dsm(views, out, MatcherSettings("auto", gccc=None if window is None else GCCCParams(window=window)),
+    reconstruct_dsm(views, out, MatcherSettings(matcher, gccc=None if window is None else GCCCParams(window=window)),
                     FusionSettings(resolution=cell))
     return time.perf_counter() - t
 
@@ -98,21 +103,58 @@ def run_scene(terrain: str, seed: int, args, tmp: Path) -> dict:
     for w in args.windows.split(","):
         name = f"window {w}"
         out = str(scene / f"ours_{w}.tif")
-        seconds = run_ours(views, out, cell, None if w == "default" else int(w))
+        seconds = run_ours(views, out, cell, None if w == "default" else int(w), args.matcher)
         dsms[name] = out
         runs[name] = {"seconds": seconds, **score(out, scene, len(views))}
+    peer_views = views
+    if args.hat:  # the peers on the views oriented as ours are (bench_peer.py's protocol): one datum
+        from peers import oriented_views
+
+        peer_views = oriented_views(views, str(scene / "oriented"))
     for peer in [p for p in args.peers.split(",") if p != "none"]:
-        wall, _, dsm = run_peer(peer, views, str(scene / peer), cell, int(meta["crs"].split(":")[1]),
+        wall, _, dsm = run_peer(peer, peer_views, str(scene / peer), cell, int(meta["crs"].split(":")[1]),
                                 tuple(meta["height_range_m"]))
         dsms[peer] = dsm
         runs[peer] = {"seconds": wall, **score(dsm, scene, len(views))}
-    return {"terrain": terrain, "seed": seed, "jitter": not args.no_jitter, "runs": runs,
-            "common": common_by_class(dsms, scene, len(views))}
+    out = {"terrain": terrain, "seed": seed, "jitter": not args.no_jitter, "runs": runs,
+           "common": common_by_class(dsms, scene, len(views))}
+    if args.hat:
+        out["hat"] = hat_and_correlation(dsms, scene, len(views))
+    return out
+
+
+def hat_and_correlation(dsms: dict[str, str], scene: Path, n_views: int) -> dict:
+    """On the cells every DSM covers: each of ours' own noise by the three-cornered hat with CARS
+    and s2p (σ² = (N²_ours,cars + N²_ours,s2p − N²_cars,s2p) / 2, N the pairwise NMADs), against its
+    NMAD to the truth; and the correlation of the errors against the truth (each DSM co-registered
+    onto it, clipped to ±3 m about their medians): how much of them the pipelines share."""
+    import numpy as np
+
+    from tcsatmvs.engine.accuracy.coregister import apply_shift, nuth_kaab
+    from tcsatmvs.engine.accuracy.grids import open_raster, read_on_grid
+
+    grid = open_raster(next(iter(dsms.values()))).grid
+    truth = read_on_grid(open_raster(str(scene / "dsm.tif")), grid, "bilinear")
+    seen = read_on_grid(open_raster(str(scene / "coverage.tif")), grid, "near") >= n_views
+    on = {k: read_on_grid(open_raster(p), grid, "near") for k, p in dsms.items()}
+    moved = {k: apply_shift(v, nuth_kaab(np.where(seen, v, np.nan), truth, grid.cell), grid.cell) for k, v in on.items()}
+    ok = seen & np.isfinite(truth) & np.logical_and.reduce([np.isfinite(v) for v in moved.values()])
+    cs = nmad((moved["cars"] - moved["s2p"])[ok])
+    err = {k: np.clip((v - truth)[ok] - np.median((v - truth)[ok]), -3.0, 3.0) for k, v in moved.items()}
+    out = {"cells": int(ok.sum()), "cars_s2p": cs, "ours": {},
+           "correlation": {f"{a}~{b}": float(np.corrcoef(err[a], err[b])[0, 1])
+                           for i, a in enumerate(err) for b in list(err)[i + 1:]}}
+    for k in [k for k in moved if k.startswith("window")]:
+        a, b = nmad((moved[k] - moved["cars"])[ok]), nmad((moved[k] - moved["s2p"])[ok])
+        out["ours"][k] = {"hat": float(np.sqrt(max(0.0, (a * a + b * b - cs * cs) / 2))),
+                          "truth": nmad((moved[k] - truth)[ok])}
+    return out
 
 
 def print_scene(r: dict) -> None:
     common = r["common"]
-    peer = next((k for k in r["runs"] if not k.startswith("window")), None)
+    peers = [k for k in r["runs"] if not k.startswith("window")]
+    peer = min(peers, key=lambda k: common["nmad"][k]) if peers else None  # the better peer on the common cells
     print(f"{r['terrain']} seed {r['seed']}{'' if r['jitter'] else ', no jitter'}: "
           f"{common['cells']} cells every DSM covers", flush=True)
     for name, x in r["runs"].items():
@@ -125,6 +167,11 @@ def print_scene(r: dict) -> None:
     for cls, c in common["by_class"].items():
         print(f"    {cls:12s} ({c['cells']:6d} cells) " +
               ", ".join(f"{k} {v:.3f}" for k, v in c["nmad"].items()), flush=True)
+    if "hat" in r:
+        h = r["hat"]
+        print(f"  three-cornered hat on the {h['cells']} cells every DSM covers, each co-registered: " +
+              ", ".join(f"{k} {v['hat']:.3f} m (truth {v['truth']:.3f} m)" for k, v in h["ours"].items()), flush=True)
+        print("  errors' correlation: " + ", ".join(f"{k} {v:.2f}" for k, v in h["correlation"].items()), flush=True)
 
 
 def main() -> None:
@@ -136,8 +183,14 @@ def main() -> None:
     ap.add_argument("--cell", type=float, default=2.5, help="DSM cell in GSDs (default 2.5)")
     ap.add_argument("--peers", default="s2p", help="s2p, cars, both or none (default s2p)")
     ap.add_argument("--no-jitter", action="store_true", help="scenes without the attitude jitter")
+    ap.add_argument("--matcher", default="auto", help="our matcher: auto (the defaults) or gccc (default auto)")
+    ap.add_argument("--hat", action="store_true", help="CARS and s2p on the views oriented by our Adjust RPCs, "
+                    "and each of ours' own noise by the three-cornered hat beside its NMAD to the truth, with "
+                    "the errors' correlation (needs --peers cars,s2p)")
     ap.add_argument("--json", help="write every figure to this JSON file")
     args = ap.parse_args()
+    if args.hat and set(args.peers.split(",")) != {"cars", "s2p"}:
+        sys.exit("--hat needs --peers cars,s2p")
     for p in [p for p in args.peers.split(",") if p != "none"]:
         if not peer_ready(p):
             sys.exit(f"{p} is not installed: make .{p}-venv/.installed, or --peers none")
