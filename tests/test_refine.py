@@ -162,7 +162,8 @@ def test_the_plain_network_shares_the_refining_runs_first_stage(window):
 def test_gcccs_window_and_the_proposals_window(monkeypatch):
     """GCCC's own heights take a window spanning WINDOW_GROUND_M (5 px at 0.5 m, 7 px at 0.3 m,
     never below 5 px); a proposal's GCCC the window the network's stage 2 was trained on (9 px at
-    0.5 m), unless the run sets a window or its extent, which the proposal then keeps."""
+    0.5 m), unless the run sets a window or its extent, which the proposal then keeps; the height
+    probe the proposals' extent, as its ranges were measured with."""
     from tcsatmvs.engine.matching import GCCCParams, window_for_gsd
     from tcsatmvs.engine.matching.gccc import PROPOSAL_WINDOW_GROUND_M
     from tcsatmvs.engine.pipeline import proposals
@@ -176,3 +177,6 @@ def test_gcccs_window_and_the_proposals_window(monkeypatch):
     assert [(p.window, p.window_ground_m) for p in seen] == [
         (None, PROPOSAL_WINDOW_GROUND_M), (None, PROPOSAL_WINDOW_GROUND_M), (7, None), (None, 3.0)]
     assert seen[1].sgm_p1 == 0.2  # the run's other parameters stay
+    from tcsatmvs.engine.pipeline.height_probe import PROBE_PARAMS
+
+    assert PROBE_PARAMS.window is None and PROBE_PARAMS.window_ground_m == PROPOSAL_WINDOW_GROUND_M  # the probe too

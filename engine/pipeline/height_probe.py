@@ -23,6 +23,7 @@ import numpy as np
 
 from ..fusion.median import nan_median_filter
 from ..matching import GCCCParams, gccc_height_map
+from ..matching.gccc import PROPOSAL_WINDOW_GROUND_M
 from ..rpc import RPCModel
 
 #: resolution factor of the probe (2: a quarter of the pixels)
@@ -39,9 +40,11 @@ MIN_MARGIN_M = 25.0
 NARROW_IF_BELOW = 0.5
 #: fewer probe pixels with a height than this share of the probe: keep the given range
 MIN_VALID_SHARE = 0.05
-#: the probe's GCCC: two levels, no semi-global aggregation, SNCC threshold 0.5 (the network's
-#: search ranges were measured with it so; its percentiles already discard stray matches)
-PROBE_PARAMS = GCCCParams(levels=2, sgm_p1=0.0, sgm_p2=0.0, min_score=0.5, lsm_iterations=0)
+#: the probe's GCCC: two levels, no semi-global aggregation, SNCC threshold 0.5, its window
+#: spanning the proposals' 4.5 m (the network's search ranges were measured with it so; its
+#: percentiles already discard stray matches)
+PROBE_PARAMS = GCCCParams(levels=2, sgm_p1=0.0, sgm_p2=0.0, min_score=0.5, lsm_iterations=0,
+                          window_ground_m=PROPOSAL_WINDOW_GROUND_M)
 
 
 def downsample(img: np.ndarray, f: int) -> np.ndarray:
