@@ -172,7 +172,8 @@ def main() -> None:
                 t = time.perf_counter()
                 gccc = {k: v for k, v in (("lsm_iterations", args.lsm_iterations), ("window", args.window))
                         if v is not None}
-                matcher = matcher_settings(method, args.model, network, args.adapt, GCCCParams(**gccc) if gccc else None)
+                matcher = matcher_settings(method, args.model, network, args.adapt,
+                                           GCCCParams(**gccc) if gccc else None)
                 s = reconstruct_dsm(vs, out, matcher, FusionSettings(resolution=cell),
                                     OrientationSettings(height_range=ours_range)).to_dict()
                 dt = time.perf_counter() - t

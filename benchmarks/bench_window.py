@@ -137,7 +137,8 @@ def hat_and_correlation(dsms: dict[str, str], scene: Path, n_views: int) -> dict
     truth = read_on_grid(open_raster(str(scene / "dsm.tif")), grid, "bilinear")
     seen = read_on_grid(open_raster(str(scene / "coverage.tif")), grid, "near") >= n_views
     on = {k: read_on_grid(open_raster(p), grid, "near") for k, p in dsms.items()}
-    moved = {k: apply_shift(v, nuth_kaab(np.where(seen, v, np.nan), truth, grid.cell), grid.cell) for k, v in on.items()}
+    moved = {k: apply_shift(v, nuth_kaab(np.where(seen, v, np.nan), truth, grid.cell), grid.cell)
+             for k, v in on.items()}
     ok = seen & np.isfinite(truth) & np.logical_and.reduce([np.isfinite(v) for v in moved.values()])
     cs = nmad((moved["cars"] - moved["s2p"])[ok])
     err = {k: np.clip((v - truth)[ok] - np.median((v - truth)[ok]), -3.0, 3.0) for k, v in moved.items()}

@@ -27,7 +27,6 @@ from ..rpc.geodesy import ground_sampling_distance, odd_pixels_spanning
 from ..rpc.warp import QuadraticWarp
 from .sweep import sweep
 
-
 #: ground extent (m) of GCCC's automatic correlation window, and its smallest size in pixels: 5 px
 #: from Pléiades' 0.5 m to ZY-3's 2.1 m (7 px at 0.3 m). With the semi-global aggregation a 5-px
 #: window is more precise than a 9-px one at 0.5 m, on realistic scenes against the truth and on the

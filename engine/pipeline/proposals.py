@@ -7,9 +7,8 @@ SNCC, :mod:`..matching.gccc`) become stage 2's centres (:meth:`..network.model.T
 """
 from __future__ import annotations
 
-from typing import Optional
-
 import dataclasses
+from typing import Optional
 
 import numpy as np
 
