@@ -82,8 +82,6 @@ class GCCCParams:
     sgm_p2: float = 0.6
 
 
-
-
 def _pool(img, f: int):
     import torch.nn.functional as F
 
