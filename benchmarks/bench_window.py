@@ -33,47 +33,53 @@ from _package import import_package  # noqa: E402
 
 import_package()
 from bench_synthetic_peers import score  # noqa: E402
-from peers import peer_ready, run_peer  # noqa: E402
+from peers import nmad, peer_ready, run_peer, three_cornered_hat  # noqa: E402
 
 #: tuning scenes: seeds of no training set, test or scored benchmark
 SCENES = "mountains:6101,mixed:6101,mountains:6102,mixed:6102"
 
 
-def nmad(d) -> float:
-    import numpy as np
-
-    return float(1.4826 * np.median(np.abs(d - np.median(d)))) if d.size else float("nan")
-
-
-def common_by_class(dsms: dict[str, str], scene: Path, n_views: int) -> dict:
-    """NMAD (m) of each DSM against the truth over the cells every DSM covers where all views see
-    the ground, all of them and per land-cover class of the truth (on the first DSM's grid), and
-    over the cells every DSM covers once each is moved by its own Nuth & Kääb shift onto the truth
-    (what is left without the plan offset that the reference view's pointing error gives every
-    pipeline alike)."""
+def on_truth_grid(dsms: dict[str, str], scene: Path, n_views: int) -> dict:
+    """The scene's truth (bilinear), land cover and where all ``n_views`` views see the ground,
+    and each DSM (nearest cell) as it is and moved by its own Nuth & Kääb shift onto the truth, all
+    on the first DSM's grid: read and co-registered once for every figure of the scene."""
     import numpy as np
 
     from tcsatmvs.engine.accuracy.coregister import apply_shift, nuth_kaab
     from tcsatmvs.engine.accuracy.grids import open_raster, read_on_grid
 
-    meta = json.loads((scene / "scene.json").read_text())
     grid = open_raster(next(iter(dsms.values()))).grid
     truth = read_on_grid(open_raster(str(scene / "dsm.tif")), grid, "bilinear")
-    classes = read_on_grid(open_raster(str(scene / "classes.tif")), grid, "near")
     seen = read_on_grid(open_raster(str(scene / "coverage.tif")), grid, "near") >= n_views
     on = {k: read_on_grid(open_raster(p), grid, "near") for k, p in dsms.items()}
-    ok = seen & np.isfinite(truth) & np.logical_and.reduce([np.isfinite(v) for v in on.values()])
-    names = {int(k): v for k, v in meta["classes"].items()}
-    out = {"cells": int(ok.sum()), "nmad": {k: nmad((v - truth)[ok]) for k, v in on.items()}, "by_class": {}}
-    cell = grid.cell
-    moved = {k: apply_shift(v, nuth_kaab(np.where(seen, v, np.nan), truth, cell), cell) for k, v in on.items()}
-    ok_moved = seen & np.isfinite(truth) & np.logical_and.reduce([np.isfinite(v) for v in moved.values()])
-    out["coregistered"] = {"cells": int(ok_moved.sum()), "nmad": {k: nmad((v - truth)[ok_moved])
-                                                                  for k, v in moved.items()}}
-    for c, name in names.items():
-        m = ok & (classes == c)
+    moved = {k: apply_shift(v, nuth_kaab(np.where(seen, v, np.nan), truth, grid.cell), grid.cell)
+             for k, v in on.items()}
+    return {"truth": truth, "seen": seen & np.isfinite(truth), "on": on, "moved": moved,
+            "classes": read_on_grid(open_raster(str(scene / "classes.tif")), grid, "near")}
+
+
+def everywhere(region, arrays: dict):
+    """``region`` where every array of ``arrays`` has a height."""
+    import numpy as np
+
+    return region & np.logical_and.reduce([np.isfinite(v) for v in arrays.values()])
+
+
+def common_by_class(g: dict, class_names: dict) -> dict:
+    """NMAD (m) of each DSM against the truth over the cells every DSM covers where all views see
+    the ground (``g``: :func:`on_truth_grid`), all of them and per land-cover class of the truth
+    (``class_names``: value → name), and over the cells every DSM covers once each is moved by its
+    own shift (what is left without the plan offset that the reference view's pointing error gives
+    every pipeline alike)."""
+    truth, on, moved = g["truth"], g["on"], g["moved"]
+    ok, ok_moved = everywhere(g["seen"], on), everywhere(g["seen"], moved)
+    out = {"cells": int(ok.sum()), "nmad": {k: nmad(v, truth, ok) for k, v in on.items()}, "by_class": {},
+           "coregistered": {"cells": int(ok_moved.sum()), "nmad": {k: nmad(v, truth, ok_moved)
+                                                                   for k, v in moved.items()}}}
+    for c, name in class_names.items():
+        m = ok & (g["classes"] == c)
         if m.sum() >= 500:
-            out["by_class"][name] = {"cells": int(m.sum()), "nmad": {k: nmad((v - truth)[m]) for k, v in on.items()}}
+            out["by_class"][name] = {"cells": int(m.sum()), "nmad": {k: nmad(v, truth, m) for k, v in on.items()}}
     return out
 
 
@@ -116,39 +122,32 @@ def run_scene(terrain: str, seed: int, args, tmp: Path) -> dict:
                                 tuple(meta["height_range_m"]))
         dsms[peer] = dsm
         runs[peer] = {"seconds": wall, **score(dsm, scene, len(views))}
+    g = on_truth_grid(dsms, scene, len(views))
     out = {"terrain": terrain, "seed": seed, "jitter": not args.no_jitter, "runs": runs,
-           "common": common_by_class(dsms, scene, len(views))}
+           "common": common_by_class(g, {int(k): v for k, v in meta["classes"].items()})}
     if args.hat:
-        out["hat"] = hat_and_correlation(dsms, scene, len(views))
+        out["hat"] = hat_and_correlation(g)
     return out
 
 
-def hat_and_correlation(dsms: dict[str, str], scene: Path, n_views: int) -> dict:
-    """On the cells every DSM covers: each of ours' own noise by the three-cornered hat with CARS
-    and s2p (σ² = (N²_ours,cars + N²_ours,s2p − N²_cars,s2p) / 2, N the pairwise NMADs), against its
-    NMAD to the truth; and the correlation of the errors against the truth (each DSM co-registered
-    onto it, clipped to ±3 m about their medians): how much of them the pipelines share."""
+def hat_and_correlation(g: dict) -> dict:
+    """On the cells every DSM covers, each co-registered (``g``: :func:`on_truth_grid`): each of
+    ours' own noise by the three-cornered hat with CARS and s2p (``peers.three_cornered_hat``)
+    against its NMAD to the truth; and the correlation of the errors against the truth (clipped to
+    ±3 m about their medians): how much of them the pipelines share."""
     import numpy as np
 
-    from tcsatmvs.engine.accuracy.coregister import apply_shift, nuth_kaab
-    from tcsatmvs.engine.accuracy.grids import open_raster, read_on_grid
-
-    grid = open_raster(next(iter(dsms.values()))).grid
-    truth = read_on_grid(open_raster(str(scene / "dsm.tif")), grid, "bilinear")
-    seen = read_on_grid(open_raster(str(scene / "coverage.tif")), grid, "near") >= n_views
-    on = {k: read_on_grid(open_raster(p), grid, "near") for k, p in dsms.items()}
-    moved = {k: apply_shift(v, nuth_kaab(np.where(seen, v, np.nan), truth, grid.cell), grid.cell)
-             for k, v in on.items()}
-    ok = seen & np.isfinite(truth) & np.logical_and.reduce([np.isfinite(v) for v in moved.values()])
-    cs = nmad((moved["cars"] - moved["s2p"])[ok])
+    truth, moved = g["truth"], g["moved"]
+    ok = everywhere(g["seen"], moved)
+    cs = nmad(moved["cars"], moved["s2p"], ok)
     err = {k: np.clip((v - truth)[ok] - np.median((v - truth)[ok]), -3.0, 3.0) for k, v in moved.items()}
     out = {"cells": int(ok.sum()), "cars_s2p": cs, "ours": {},
            "correlation": {f"{a}~{b}": float(np.corrcoef(err[a], err[b])[0, 1])
                            for i, a in enumerate(err) for b in list(err)[i + 1:]}}
     for k in [k for k in moved if k.startswith("window")]:
-        a, b = nmad((moved[k] - moved["cars"])[ok]), nmad((moved[k] - moved["s2p"])[ok])
-        out["ours"][k] = {"hat": float(np.sqrt(max(0.0, (a * a + b * b - cs * cs) / 2))),
-                          "truth": nmad((moved[k] - truth)[ok])}
+        out["ours"][k] = {"hat": three_cornered_hat(nmad(moved[k], moved["cars"], ok), nmad(moved[k], moved["s2p"], ok),
+                                                    cs),
+                          "truth": nmad(moved[k], truth, ok)}
     return out
 
 
