@@ -5,7 +5,8 @@ Run: ``.venv/bin/python benchmarks/bench_window.py`` (s2p once ``.s2p-venv`` exi
 .s2p-venv/.installed``; ``--peers none`` without it). Each scene of ``--scenes`` (terrain:seed;
 by default tuning seeds: never those ``bench_synthetic_peers.py`` scores) is made at 0.5 m with
 ``realism="real"`` (``--no-jitter``: the same scene without the attitude jitter, which no
-pipeline can undo from three along-track views), three views. Ours runs with the defaults and,
+pipeline can undo from three along-track views; ``--jitter``: only part of it, see
+:data:`JITTER_MODES`), three views. Ours runs with the defaults and,
 for each of ``--windows``, GCCCParams(window=N) for GCCC and for the proposal the refining
 network starts from (``default``: the windows from the GSD, ``window_for_gsd``: GCCC's own 2.5 m,
 a proposal's 4.5 m); s2p with its
@@ -37,6 +38,13 @@ from peers import nmad, peer_ready, run_peer, three_cornered_hat  # noqa: E402
 
 #: tuning scenes: seeds of no training set, test or scored benchmark
 SCENES = "mountains:6101,mixed:6101,mountains:6102,mixed:6102"
+#: which attitude jitter the scene's views get: "all" (realism="real"'s, the default), "none",
+#: only its "col" (across-track) or "row" (along-track) axis; or the first side view's row jitter
+#: J(r) alone on both side views and none on the nadir one: "sym" (+J, +J: the two pairs' heights
+#: disagree, which the views' redundancy shows) or "anti" (+J, −J: the side views' row parallax
+#: per metre has opposite signs, so this is a height error J/p that every view agrees on, which no
+#: tie point or matcher can tell from relief)
+JITTER_MODES = ("all", "none", "col", "row", "sym", "anti")
 
 
 def on_truth_grid(dsms: dict[str, str], scene: Path, n_views: int) -> dict:
@@ -83,6 +91,26 @@ def common_by_class(g: dict, class_names: dict) -> dict:
     return out
 
 
+def jitter_of_mode(mode: str):
+    """``engine.synthetic.pointing.attitude_jitter`` reduced to ``mode`` (:data:`JITTER_MODES`),
+    for :func:`..synthetic.scene.make_scene` to call in the views' order (0, 1, 2; the middle one
+    nadir); the description it records stays the full draw's."""
+    import numpy as np
+
+    from tcsatmvs.engine.synthetic.pointing import attitude_jitter
+
+    drawn = []
+
+    def jitter(rng, realism, rows):
+        (dcol, drow), parts = attitude_jitter(rng, realism, rows)
+        drawn.append(drow)
+        if mode in ("col", "row"):
+            return (dcol * (mode == "col"), drow * (mode == "row")), parts
+        sign = {0: 1.0, 1: 0.0, 2: 1.0 if mode == "sym" else -1.0}[len(drawn) - 1]
+        return (np.zeros_like(dcol), drawn[0] * sign), parts
+    return jitter
+
+
 def run_ours(views: list[str], out: str, cell: float, window, matcher: str = "auto") -> float:
     from tcsatmvs.engine.matching import GCCCParams
     from tcsatmvs.engine.pipeline import FusionSettings, MatcherSettings, reconstruct_dsm
@@ -94,15 +122,25 @@ def run_ours(views: list[str], out: str, cell: float, window, matcher: str = "au
 
 
 def run_scene(terrain: str, seed: int, args, tmp: Path) -> dict:
+    import tcsatmvs.engine.synthetic.scene as scene_module
     from tcsatmvs.engine.synthetic import make_scene
     from tcsatmvs.engine.synthetic.realism import Realism
 
     scene = tmp / f"{terrain}_{seed}"
-    realism = Realism(jitter_px=0.0) if args.no_jitter else "real"
-    make_scene(str(scene), seed=seed, size=(args.size, args.size), terrain=terrain, gsd=0.5, realism=realism)
+    realism = Realism(jitter_px=0.0) if args.jitter == "none" else "real"
+    drawn = scene_module.attitude_jitter
+    if args.jitter not in ("all", "none"):
+        scene_module.attitude_jitter = jitter_of_mode(args.jitter)
+    try:
+        make_scene(str(scene), seed=seed, size=(args.size, args.size), terrain=terrain, gsd=0.5, realism=realism)
+    finally:
+        scene_module.attitude_jitter = drawn
     meta = json.loads((scene / "scene.json").read_text())
     views = [str(scene / v["file"]) for v in meta["view"]]
     nadir = meta["nadir_view"]
+    if args.jitter in ("sym", "anti") and (len(views), nadir) != (3, 1):
+        sys.exit(f"--jitter {args.jitter} needs three views, the middle one nadir; the scene has {len(views)}, "
+                 f"nadir view {nadir}")
     views = [views[nadir]] + [v for i, v in enumerate(views) if i != nadir]
     cell = args.cell * 0.5
     runs, dsms = {}, {}
@@ -123,7 +161,7 @@ def run_scene(terrain: str, seed: int, args, tmp: Path) -> dict:
         dsms[peer] = dsm
         runs[peer] = {"seconds": wall, **score(dsm, scene, len(views))}
     g = on_truth_grid(dsms, scene, len(views))
-    out = {"terrain": terrain, "seed": seed, "jitter": not args.no_jitter, "runs": runs,
+    out = {"terrain": terrain, "seed": seed, "jitter": args.jitter, "runs": runs,
            "common": common_by_class(g, {int(k): v for k, v in meta["classes"].items()})}
     if args.hat:
         out["hat"] = hat_and_correlation(g)
@@ -155,7 +193,7 @@ def print_scene(r: dict) -> None:
     common = r["common"]
     peers = [k for k in r["runs"] if not k.startswith("window")]
     peer = min(peers, key=lambda k: common["nmad"][k]) if peers else None  # the better peer on the common cells
-    print(f"{r['terrain']} seed {r['seed']}{'' if r['jitter'] else ', no jitter'}: "
+    print(f"{r['terrain']} seed {r['seed']}{'' if r['jitter'] == 'all' else ', jitter ' + r['jitter']}: "
           f"{common['cells']} cells every DSM covers", flush=True)
     for name, x in r["runs"].items():
         ratio = f" ({common['nmad'][name] / common['nmad'][peer]:.3f} × {peer})" if peer and peer != name else ""
@@ -182,7 +220,10 @@ def main() -> None:
     ap.add_argument("--size", type=int, default=1024, help="view size, pixels (default 1024)")
     ap.add_argument("--cell", type=float, default=2.5, help="DSM cell in GSDs (default 2.5)")
     ap.add_argument("--peers", default="s2p", help="s2p, cars, both or none (default s2p)")
-    ap.add_argument("--no-jitter", action="store_true", help="scenes without the attitude jitter")
+    ap.add_argument("--jitter", default="all", choices=JITTER_MODES, help="the views' attitude jitter: all "
+                    "(default), none, col or row alone, sym or anti (one row jitter on both side views, "
+                    "the pairs disagreeing or a height error: JITTER_MODES)")
+    ap.add_argument("--no-jitter", action="store_const", dest="jitter", const="none", help="--jitter none")
     ap.add_argument("--matcher", default="auto", help="our matcher: auto (the defaults) or gccc (default auto)")
     ap.add_argument("--hat", action="store_true", help="CARS and s2p on the views oriented by our Adjust RPCs, "
                     "and each of ours' own noise by the three-cornered hat beside its NMAD to the truth, with "
