@@ -48,7 +48,8 @@ def test_the_summary_has_the_times_and_a_multi_date_set_is_warned(real_images, t
         lines = []
         ctx = RunContext(RunSettings(), str(tmp_path / "work"))
         first = write_dimap_product(str(tmp_path / f"p1_{len(list(tmp_path.iterdir()))}"), a)
-        orient([first, second], OrientationSettings(adjust="none"), ctx,
+        # the pair's heights given: the tie-point search for a range (tens of seconds here) is not this test's
+        orient([first, second], OrientationSettings(adjust="none", height_range=(2200.0, 2450.0)), ctx,
                Progress(lambda f, m: lines.append(m)))
         return ctx.summary, [m for m in lines if m]
 

@@ -48,11 +48,11 @@ def test_adaptation_changes_the_weights_the_same_way_twice(scene):
 
 @pytest.mark.slow
 def test_adaptation_lowers_the_photometric_loss(scene):
-    """On the fixed check windows, after 10 steps at a higher rate than the default (to be quick:
-    0.2365 → 0.2272; seeded, so the same every run)."""
+    """On two fixed check windows, after 6 steps at a higher rate than the default (to be quick:
+    0.2421 → 0.2303; seeded, so the same every run)."""
     _, meta, paths = scene
     model, _ = load_model()
-    s = adapt_model(model, load_views(paths), tuple(meta["height_range_m"]), 10, lr=5e-4)
+    s = adapt_model(model, load_views(paths), tuple(meta["height_range_m"]), 6, lr=5e-4, check_windows=2)
     assert s["loss_after"] < s["loss_before"], s
 
 

@@ -60,7 +60,8 @@ def test_the_summary_says_which_band_ran(three_bands, tmp_path):
     lines = []
     ctx = RunContext(RunSettings(), str(tmp_path))
     oriented = orient([ms, other],
-                      OrientationSettings(adjust="none", band=0), ctx, Progress(lambda f, m: lines.append(m)))
+                      OrientationSettings(adjust="none", band=0, height_range=(2200.0, 2450.0)), ctx,
+                      Progress(lambda f, m: lines.append(m)))
     assert ctx.summary.band == 0 and ctx.summary.to_dict()["band"] == 0
     assert "matching the mean of each view's bands" in lines
     assert {v.band for v in oriented.views} == {0}

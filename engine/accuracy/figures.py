@@ -9,12 +9,15 @@ import numpy as np
 
 
 def png(fig) -> str:
-    """A matplotlib Figure as a PNG data URI (the page opens offline)."""
+    """A matplotlib Figure as a PNG data URI (the page opens offline). A figure with a layout
+    engine (``layout="constrained"``) is saved as laid out; another is cropped to its content
+    (``bbox_inches="tight"``, which draws the figure twice: a quarter of a report's figure time)."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
     FigureCanvasAgg(fig)
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=100, bbox_inches="tight")
+    tight = {} if fig.get_layout_engine() is not None else {"bbox_inches": "tight"}
+    fig.savefig(buf, format="png", dpi=100, **tight)
     return "data:image/png;base64," + base64.b64encode(buf.getvalue()).decode("ascii")
 
 
