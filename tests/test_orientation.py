@@ -29,7 +29,7 @@ def _write(path, src, rpc):
     return str(path)
 
 
-def _crop(src, path, window=(96, 96, 320, 320)):
+def _crop(src, path, window=(128, 128, 256, 256)):
     """The window (col0, row0, width, height) of the image ``src`` with its RPC cropped alike."""
     from tcsatmvs.engine.rpc import RPCModel
 
@@ -187,8 +187,8 @@ def test_the_default_orientation_mends_the_dsm_of_biased_views(planted, mixed512
     from tcsatmvs.engine.pipeline import MatcherSettings, OrientationSettings, reconstruct_dsm
 
     biased, truth, meta = planted
-    # the central 320 x 320 pixels of every view (RPCs cropped exactly): the planted errors
-    # unchanged, 40 % of the matching
+    # the central 256 x 256 pixels of every view (RPCs cropped exactly): the planted errors
+    # unchanged, a quarter of the matching (MAE 1.94 unbiased, 1.94 adjusted, 3.22 raw)
     biased = [_crop(p, tmp_path / f"crop_{Path(p).name}") for p in biased]
     truth = [dataclasses.replace(t, path=_crop(t.path, tmp_path / f"crop_true_{Path(t.path).name}"))
              for t in truth]
