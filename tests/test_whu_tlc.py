@@ -20,14 +20,12 @@ from tcsatmvs.engine.datasets.whu_tlc import folder_order
 from tcsatmvs.engine.errors import DatasetError
 from tcsatmvs.engine.rpc import RPCModel
 from tcsatmvs.engine.rpc.windows import crop_windows
-from tcsatmvs.engine.synthetic import make_scene
 
 
 @pytest.fixture(scope="module")
-def scene(tmp_path_factory):
-    out = tmp_path_factory.mktemp("whu") / "scene"
-    make_scene(str(out), seed=21, size=(800, 420), terrain="hills")
-    return out
+def scene(whu):
+    """The session's 800 x 420 px synthetic urban scene (the one conftest's ``whu`` set is cut from)."""
+    return whu.parent / "scene"
 
 
 def test_pfm_round_trip_bottom_up_little_endian(tmp_path):
