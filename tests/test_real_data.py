@@ -9,7 +9,7 @@ from tcsatmvs.engine.rpc import RPCModel
 gdal.UseExceptions()
 
 
-def crop_views(paths, out, size=352, margin=96):
+def crop_views(paths, out, size=256, margin=96):
     """Centre crops: the reference (img_02) and the others around its centre's projection."""
     ref = RPCModel.from_file(str(paths[1]))
     w, h = ref.image_size
