@@ -43,8 +43,10 @@ SCENES = "mountains:6101,mixed:6101,mountains:6102,mixed:6102"
 #: J(r) alone on both side views and none on the nadir one: "sym" (+J, +J: the two pairs' heights
 #: disagree, which the views' redundancy shows) or "anti" (+J, −J: the side views' row parallax
 #: per metre has opposite signs, so this is a height error J/p that every view agrees on, which no
-#: tie point or matcher can tell from relief)
-JITTER_MODES = ("all", "none", "col", "row", "sym", "anti")
+#: tie point or matcher can tell from relief); "unobservable": the drawn jitter with its observable
+#: half removed, what a perfect correction of the side views' rows from their disagreement would
+#: leave (±(J0 − J2)/2 on the side views, none on the nadir one, the across-track part as drawn)
+JITTER_MODES = ("all", "none", "col", "row", "sym", "anti", "unobservable")
 
 
 def on_truth_grid(dsms: dict[str, str], scene: Path, n_views: int) -> dict:
@@ -91,21 +93,34 @@ def common_by_class(g: dict, class_names: dict) -> dict:
     return out
 
 
-def jitter_of_mode(mode: str):
+def jitter_of_mode(mode: str, seed: int):
     """``engine.synthetic.pointing.attitude_jitter`` reduced to ``mode`` (:data:`JITTER_MODES`),
-    for :func:`..synthetic.scene.make_scene` to call in the views' order (0, 1, 2; the middle one
-    nadir); the description it records stays the full draw's."""
+    for :func:`..synthetic.scene.make_scene` (``seed``) to call in the views' order (0, 1, 2; the
+    middle one nadir); the description it records stays the full draw's."""
     import numpy as np
 
-    from tcsatmvs.engine.synthetic.pointing import attitude_jitter
+    from tcsatmvs.engine.synthetic.pointing import attitude_jitter, pointing_error
 
     drawn = []
+
+    def draw_of(view: int, realism, rows: int) -> np.ndarray:
+        """View ``view``'s row jitter as make_scene draws it (its realism stream: the pointing
+        error, then the jitter), checked against the draw itself where both exist."""
+        rng = np.random.default_rng([int(seed), 8, view])
+        pointing_error(rng, realism)
+        return attitude_jitter(rng, realism, rows)[0][1]
 
     def jitter(rng, realism, rows):
         (dcol, drow), parts = attitude_jitter(rng, realism, rows)
         drawn.append(drow)
         if mode in ("col", "row"):
             return (dcol * (mode == "col"), drow * (mode == "row")), parts
+        if mode == "unobservable":
+            view = len(drawn) - 1
+            j0, j2 = draw_of(0, realism, rows), draw_of(2, realism, rows)
+            if view != 1 and not np.array_equal(drow, j0 if view == 0 else j2):
+                sys.exit("make_scene no longer draws the jitter as bench_window.jitter_of_mode replays it")
+            return (dcol, {0: 0.5, 1: 0.0, 2: -0.5}[view] * (j0 - j2)), parts
         sign = {0: 1.0, 1: 0.0, 2: 1.0 if mode == "sym" else -1.0}[len(drawn) - 1]
         return (np.zeros_like(dcol), drawn[0] * sign), parts
     return jitter
@@ -130,7 +145,7 @@ def run_scene(terrain: str, seed: int, args, tmp: Path) -> dict:
     realism = Realism(jitter_px=0.0) if args.jitter == "none" else "real"
     drawn = scene_module.attitude_jitter
     if args.jitter not in ("all", "none"):
-        scene_module.attitude_jitter = jitter_of_mode(args.jitter)
+        scene_module.attitude_jitter = jitter_of_mode(args.jitter, seed)
     try:
         make_scene(str(scene), seed=seed, size=(args.size, args.size), terrain=terrain, gsd=0.5, realism=realism)
     finally:
@@ -138,7 +153,7 @@ def run_scene(terrain: str, seed: int, args, tmp: Path) -> dict:
     meta = json.loads((scene / "scene.json").read_text())
     views = [str(scene / v["file"]) for v in meta["view"]]
     nadir = meta["nadir_view"]
-    if args.jitter in ("sym", "anti") and (len(views), nadir) != (3, 1):
+    if args.jitter in ("sym", "anti", "unobservable") and (len(views), nadir) != (3, 1):
         sys.exit(f"--jitter {args.jitter} needs three views, the middle one nadir; the scene has {len(views)}, "
                  f"nadir view {nadir}")
     views = [views[nadir]] + [v for i, v in enumerate(views) if i != nadir]
@@ -222,7 +237,8 @@ def main() -> None:
     ap.add_argument("--peers", default="s2p", help="s2p, cars, both or none (default s2p)")
     ap.add_argument("--jitter", default="all", choices=JITTER_MODES, help="the views' attitude jitter: all "
                     "(default), none, col or row alone, sym or anti (one row jitter on both side views, "
-                    "the pairs disagreeing or a height error: JITTER_MODES)")
+                    "the pairs disagreeing or a height error), unobservable (the drawn one less its "
+                    "observable half): JITTER_MODES")
     ap.add_argument("--no-jitter", action="store_const", dest="jitter", const="none", help="--jitter none")
     ap.add_argument("--matcher", default="auto", help="our matcher: auto (the defaults) or gccc (default auto)")
     ap.add_argument("--hat", action="store_true", help="CARS and s2p on the views oriented by our Adjust RPCs, "
