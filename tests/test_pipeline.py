@@ -21,7 +21,7 @@ from tcsatmvs.engine.synthetic import make_scene
 @pytest.fixture(scope="module")
 def scene(tmp_path_factory):
     out = tmp_path_factory.mktemp("pipe") / "scene"
-    make_scene(str(out), seed=41, size=(320, 320), terrain="mixed")
+    make_scene(str(out), seed=41, size=(256, 256), terrain="mixed")
     meta = json.loads((out / "scene.json").read_text())
     return out, meta, [str(out / v["file"]) for v in meta["view"]]
 
