@@ -17,7 +17,7 @@ from tcsatmvs.engine.views import load_views
 @pytest.fixture(scope="module")
 def scene(tmp_path_factory):
     out = tmp_path_factory.mktemp("adapt") / "scene"
-    make_scene(str(out), seed=48, size=(256, 320), terrain="mixed")
+    make_scene(str(out), seed=48, size=(256, 256), terrain="mixed")
     meta = json.loads((out / "scene.json").read_text())
     return out, meta, [str(out / v["file"]) for v in meta["view"]]
 
@@ -49,7 +49,7 @@ def test_adaptation_changes_the_weights_the_same_way_twice(scene):
 @pytest.mark.slow
 def test_adaptation_lowers_the_photometric_loss(scene):
     """On two fixed check windows, after 6 steps at a higher rate than the default (to be quick:
-    0.2421 → 0.2303; seeded, so the same every run)."""
+    0.2632 → 0.2458; seeded, so the same every run)."""
     _, meta, paths = scene
     model, _ = load_model()
     s = adapt_model(model, load_views(paths), tuple(meta["height_range_m"]), 6, lr=5e-4, check_windows=2)
