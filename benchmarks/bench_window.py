@@ -80,7 +80,9 @@ def common_by_class(g: dict, class_names: dict) -> dict:
     the ground (``g``: :func:`on_truth_grid`), all of them and per land-cover class of the truth
     (``class_names``: value → name), and over the cells every DSM covers once each is moved by its
     own shift (what is left without the plan offset that the reference view's pointing error gives
-    every pipeline alike)."""
+    every pipeline alike); and by :func:`building_edges`, with each DSM's median error there."""
+    import numpy as np
+
     truth, on, moved = g["truth"], g["on"], g["moved"]
     ok, ok_moved = everywhere(g["seen"], on), everywhere(g["seen"], moved)
     out = {"cells": int(ok.sum()), "nmad": {k: nmad(v, truth, ok) for k, v in on.items()}, "by_class": {},
@@ -90,7 +92,28 @@ def common_by_class(g: dict, class_names: dict) -> dict:
         m = ok & (g["classes"] == c)
         if m.sum() >= 500:
             out["by_class"][name] = {"cells": int(m.sum()), "nmad": {k: nmad(v, truth, m) for k, v in on.items()}}
+    for name, m in building_edges(g["classes"], class_names).items():
+        m = ok & m
+        if m.sum() >= 500:
+            d = {k: (v - truth)[m] for k, v in on.items()}
+            out["by_class"][name] = {"cells": int(m.sum()), "nmad": {k: nmad(v, truth, m) for k, v in on.items()},
+                                     "median": {k: float(np.median(x)) for k, x in d.items()}}
     return out
+
+
+def building_edges(classes, class_names: dict, cells: int = 2) -> dict:
+    """Where a height step is: the buildings' cells more than ``cells`` cells inside a roof
+    ("roof interior"), those at most ``cells`` in ("roof rim") and the other cells at most
+    ``cells`` cells out ("beside a building": a DSM that fattens its buildings is high there)."""
+    from scipy import ndimage
+
+    codes = [c for c, n in class_names.items() if n == "building"]
+    if not codes:
+        return {}
+    b = classes == codes[0]
+    inside, outside = ndimage.distance_transform_edt(b), ndimage.distance_transform_edt(~b)
+    return {"roof interior": b & (inside > cells), "roof rim": b & (inside <= cells),
+            "beside a building": ~b & (outside <= cells)}
 
 
 def jitter_of_mode(mode: str, seed: int):
@@ -218,8 +241,10 @@ def print_scene(r: dict) -> None:
               f"cells {common['nmad'][name]:.3f} m{ratio}, each co-registered {co[name]:.3f} m{co_ratio}, "
               f"{x['seconds']:.1f} s", flush=True)
     for cls, c in common["by_class"].items():
+        median = c.get("median")
         print(f"    {cls:12s} ({c['cells']:6d} cells) " +
-              ", ".join(f"{k} {v:.3f}" for k, v in c["nmad"].items()), flush=True)
+              ", ".join(f"{k} {v:.3f}" + (f" (median {median[k]:+.2f} m)" if median else "")
+                        for k, v in c["nmad"].items()), flush=True)
     if "hat" in r:
         h = r["hat"]
         print(f"  three-cornered hat on the {h['cells']} cells every DSM covers, each co-registered: " +
