@@ -113,6 +113,8 @@ def main() -> None:
                     "without the reduced-resolution GCCC probe of the tile's heights (NetworkSettings.probe_range)")
     ap.add_argument("--lsm-iterations", type=int, help="GCCC (and GCCC's proposals): least-squares steps along "
                     "the rays after its finest level (GCCCParams.lsm_iterations; default: GCCC's default)")
+    ap.add_argument("--pair-combination", choices=("mean", "soft"), help="GCCC (and GCCC's proposals): how the "
+                    "views' NCC are combined (GCCCParams.pair_combination; default mean)")
     ap.add_argument("--window", type=int, help="GCCC (and GCCC's proposals): the correlation window, pixels, odd "
                     "(GCCCParams.window; default: from the GSD)")
     ap.add_argument("--json", help="write every figure to this JSON file")
@@ -170,8 +172,8 @@ def main() -> None:
             for method in (methods if f in asked else []):
                 out = os.path.join(folder, f"dsm_{len(dsms)}.tif")
                 t = time.perf_counter()
-                gccc = {k: v for k, v in (("lsm_iterations", args.lsm_iterations), ("window", args.window))
-                        if v is not None}
+                gccc = {k: v for k, v in (("lsm_iterations", args.lsm_iterations), ("window", args.window),
+                                          ("pair_combination", args.pair_combination)) if v is not None}
                 matcher = matcher_settings(method, args.model, network, args.adapt,
                                            GCCCParams(**gccc) if gccc else None)
                 s = reconstruct_dsm(vs, out, matcher, FusionSettings(resolution=cell),

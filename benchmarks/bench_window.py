@@ -149,12 +149,15 @@ def jitter_of_mode(mode: str, seed: int):
     return jitter
 
 
-def run_ours(views: list[str], out: str, cell: float, window, matcher: str = "auto") -> float:
+def run_ours(views: list[str], out: str, cell: float, window, matcher: str = "auto",
+             pair_combination: str = "mean") -> float:
     from tcsatmvs.engine.matching import GCCCParams
     from tcsatmvs.engine.pipeline import FusionSettings, MatcherSettings, reconstruct_dsm
 
+    gccc = {k: v for k, v in (("window", window), ("pair_combination", pair_combination))
+            if v is not None and v != "mean"}
     t = time.perf_counter()
-    reconstruct_dsm(views, out, MatcherSettings(matcher, gccc=None if window is None else GCCCParams(window=window)),
+    reconstruct_dsm(views, out, MatcherSettings(matcher, gccc=GCCCParams(**gccc) if gccc else None),
                     FusionSettings(resolution=cell))
     return time.perf_counter() - t
 
@@ -185,7 +188,7 @@ def run_scene(terrain: str, seed: int, args, tmp: Path) -> dict:
     for w in args.windows.split(","):
         name = f"window {w}"
         out = str(scene / f"ours_{w}.tif")
-        seconds = run_ours(views, out, cell, None if w == "default" else int(w), args.matcher)
+        seconds = run_ours(views, out, cell, None if w == "default" else int(w), args.matcher, args.pair_combination)
         dsms[name] = out
         runs[name] = {"seconds": seconds, **score(out, scene, len(views))}
     peer_views = views
@@ -265,6 +268,8 @@ def main() -> None:
                     "the pairs disagreeing or a height error), unobservable (the drawn one less its "
                     "observable half): JITTER_MODES")
     ap.add_argument("--no-jitter", action="store_const", dest="jitter", const="none", help="--jitter none")
+    ap.add_argument("--pair-combination", default="mean", choices=("mean", "soft"), help="GCCC's combination "
+                    "of the views' NCC (GCCCParams.pair_combination; with the defaults, the proposals' too)")
     ap.add_argument("--matcher", default="auto", help="our matcher: auto (the defaults) or gccc (default auto)")
     ap.add_argument("--hat", action="store_true", help="CARS and s2p on the views oriented by our Adjust RPCs, "
                     "and each of ours' own noise by the three-cornered hat beside its NMAD to the truth, with "

@@ -25,7 +25,7 @@ import numpy as np
 from ..rpc import RPCModel
 from ..rpc.geodesy import ground_sampling_distance, odd_pixels_spanning
 from ..rpc.warp import QuadraticWarp
-from .sweep import sweep
+from .sweep import COMBINATIONS, sweep
 
 #: ground extent (m) of GCCC's automatic correlation window, and its smallest size in pixels: 5 px
 #: from Pléiades' 0.5 m to ZY-3's 2.1 m (7 px at 0.3 m). With the semi-global aggregation a 5-px
@@ -80,6 +80,9 @@ class GCCCParams:
     #: real triplet against CARS and checked on a synthetic scene (docs/orientation.md)
     sgm_p1: float = 0.1
     sgm_p2: float = 0.6
+    #: how the views' NCC of a height are combined (``sweep.COMBINATIONS``): "mean" (SNCC, SAT-PP)
+    #: or "soft" (the better view leads where they disagree: docs/precision.md, "Buildings")
+    pair_combination: str = "mean"
 
 
 def _pool(img, f: int):
@@ -141,6 +144,9 @@ def gccc_height_map(
     h_lo, h_hi = (float(v) for v in height_range)
     if not h_hi > h_lo:
         raise ValueError(f"empty height range [{h_lo}, {h_hi}]")
+    if params.pair_combination not in COMBINATIONS:
+        raise ValueError(f"GCCC's pair_combination must be one of {', '.join(COMBINATIONS)}; "
+                         f"got {params.pair_combination!r}")
     dev = torch.device(device)
 
     def tensor(a):
@@ -199,7 +205,7 @@ def gccc_height_map(
             offsets = torch.linspace(-half, half, params.fine_planes, device=dev)
             heights = (centre[None] + offsets[:, None, None]).clamp(h_lo, h_hi)
         coarse_metres_per_px = metres_per_px
-        scores = sweep(ref_l, srcs_l, warps, heights, window, valids=valids_l)
+        scores = sweep(ref_l, srcs_l, warps, heights, window, valids=valids_l, combine=params.pair_combination)
         if params.sgm_p1 > 0 or params.sgm_p2 > 0:
             from .sgm import sgm
 
@@ -216,7 +222,7 @@ def gccc_height_map(
     if params.refine_iterations > 0:
         height, conf = _refine_continuous(ref_l, srcs_l, warps, height, conf, window,
                                           params.refine_step_px / max(px_per_m, 1e-9), params.refine_iterations,
-                                          valids_l)
+                                          valids_l, params.pair_combination)
     if params.lsm_iterations > 0:
         from .lsm import lsm_refine
 
@@ -229,7 +235,7 @@ def gccc_height_map(
 
 
 def _refine_continuous(ref, sources, warps, height, conf, window: int, step_m: float, iterations: int,
-                       valids=None):
+                       valids=None, combine: str = "mean"):
     """Newton steps towards the maximum of the continuous SNCC(h) at every pixel: the score on
     bicubic samples at h − δ, h, h + δ (δ = ``step_m`` metres), the step of the parabola through
     them, at most δ · 2 each time. Pixels whose score falls keep their height (→ (height, conf))."""
@@ -239,12 +245,12 @@ def _refine_continuous(ref, sources, warps, height, conf, window: int, step_m: f
     best = conf.clone()
     for _ in range(iterations):
         hs = torch.stack([h - step_m, h, h + step_m])
-        s = sweep(ref, sources, warps, hs, window, mode="bicubic", valids=valids)
+        s = sweep(ref, sources, warps, hs, window, mode="bicubic", valids=valids, combine=combine)
         sm, s0, sp = s[0], s[1], s[2]
         offset = _parabola_peak(sm, s0, sp, 2.0)
         h = h + offset * step_m
         best = s0
-    final = sweep(ref, sources, warps, h[None], window, mode="bicubic", valids=valids)[0]
+    final = sweep(ref, sources, warps, h[None], window, mode="bicubic", valids=valids, combine=combine)[0]
     better = final >= best - 1e-3
     return torch.where(better, h, height), torch.where(better, final, conf)
 

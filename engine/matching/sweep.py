@@ -20,13 +20,24 @@ def ncc(ref, warped, window: int):
     return cov / (vr * vw).sqrt()
 
 
-def sweep(ref, sources, warps, heights, window: int, chunk: int = 8, mode: str = "bilinear", valids=None):
+#: how the sources' NCC of one hypothesis are combined: "mean" (SNCC, SAT-PP) or "soft" (weighted
+#: by softmax(NCC / SOFT_TEMPERATURE) over the sources that see it: where the pairs disagree, as
+#: where a building hides the ground from one view, the better one leads; where they agree, all count)
+COMBINATIONS = ("mean", "soft")
+SOFT_TEMPERATURE = 0.1
+
+
+def sweep(ref, sources, warps, heights, window: int, chunk: int = 8, mode: str = "bilinear", valids=None,
+          combine: str = "mean"):
     """SNCC of every plane: ``heights`` (K, H, W) → scores (K, H, W) (−1 where no source sees);
     the sources sampled by ``mode`` ("bilinear" or "bicubic"); ``valids``: per source None or a
     (rows, cols) float tensor, 1 where the source may be used (a source whose pixel there is
-    nodata or masked does not count for that hypothesis)."""
+    nodata or masked does not count for that hypothesis); ``combine``: :data:`COMBINATIONS`."""
     import torch
     import torch.nn.functional as F
+
+    if combine not in COMBINATIONS:
+        raise ValueError(f"the sources' combination must be one of {', '.join(COMBINATIONS)}; got {combine!r}")
 
     k_all = heights.shape[0]
     out = torch.empty_like(heights, dtype=torch.float32)
@@ -34,6 +45,8 @@ def sweep(ref, sources, warps, heights, window: int, chunk: int = 8, mode: str =
         h = heights[k0:k0 + chunk]
         total = torch.zeros(h.shape, dtype=torch.float32, device=h.device)
         count = torch.zeros_like(total)
+        peak = torch.full_like(total, -1.0)     # "soft": the best score so far (a stable softmax) …
+        weights = torch.zeros_like(total)      # … and the sum of exp((score − peak) / T)
         for s, (src, warp) in enumerate(zip(sources, warps)):
             col, row = warp.torch(h)
             rows_s, cols_s = src.shape
@@ -46,7 +59,16 @@ def sweep(ref, sources, warps, heights, window: int, chunk: int = 8, mode: str =
                                        mode="nearest", padding_mode="zeros", align_corners=True)[:, 0]
                 inside = inside & (usable > 0.5)
             score = ncc(ref[None], warped, window)
-            total += torch.where(inside, score, torch.zeros_like(score))
+            if combine == "mean":
+                total += torch.where(inside, score, torch.zeros_like(score))
+            else:  # running softmax-weighted sum, rescaled whenever the peak rises
+                new_peak = torch.where(inside, torch.maximum(peak, score), peak)
+                rescale = torch.exp((peak - new_peak) / SOFT_TEMPERATURE)
+                w = torch.where(inside, torch.exp((score - new_peak) / SOFT_TEMPERATURE), torch.zeros_like(score))
+                total = total * rescale + w * score
+                weights = weights * rescale + w
+                peak = new_peak
             count += inside.to(torch.float32)
-        out[k0:k0 + chunk] = torch.where(count > 0, total / count.clamp_min(1), torch.full_like(total, -1.0))
+        norm = count if combine == "mean" else weights
+        out[k0:k0 + chunk] = torch.where(count > 0, total / norm.clamp_min(1e-30), torch.full_like(total, -1.0))
     return out
