@@ -124,14 +124,16 @@ def jitter_of_mode(mode: str, seed: int):
 
     from tcsatmvs.engine.synthetic.pointing import attitude_jitter, pointing_error
 
-    drawn = []
+    drawn, side = [], {}
 
     def draw_of(view: int, realism, rows: int) -> np.ndarray:
         """View ``view``'s row jitter as make_scene draws it (its realism stream: the pointing
-        error, then the jitter), checked against the draw itself where both exist."""
-        rng = np.random.default_rng([int(seed), 8, view])
-        pointing_error(rng, realism)
-        return attitude_jitter(rng, realism, rows)[0][1]
+        error, then the jitter; replayed once), checked against the draw itself where both exist."""
+        if view not in side:
+            rng = np.random.default_rng([int(seed), 8, view])
+            pointing_error(rng, realism)
+            side[view] = attitude_jitter(rng, realism, rows)[0][1]
+        return side[view]
 
     def jitter(rng, realism, rows):
         (dcol, drow), parts = attitude_jitter(rng, realism, rows)

@@ -45,8 +45,9 @@ def sweep(ref, sources, warps, heights, window: int, chunk: int = 8, mode: str =
         h = heights[k0:k0 + chunk]
         total = torch.zeros(h.shape, dtype=torch.float32, device=h.device)
         count = torch.zeros_like(total)
-        peak = torch.full_like(total, -1.0)     # "soft": the best score so far (a stable softmax) …
-        weights = torch.zeros_like(total)      # … and the sum of exp((score − peak) / T)
+        if combine == "soft":
+            peak = torch.full_like(total, -1.0)  # the best score so far (a stable softmax) …
+            weights = torch.zeros_like(total)   # … and the sum of exp((score − peak) / T)
         for s, (src, warp) in enumerate(zip(sources, warps)):
             col, row = warp.torch(h)
             rows_s, cols_s = src.shape
