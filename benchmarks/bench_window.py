@@ -21,11 +21,13 @@ correlation of the three pipelines' errors: what the hat of the real views can a
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import Optional
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -151,13 +153,34 @@ def jitter_of_mode(mode: str, seed: int):
     return jitter
 
 
+def gccc_overrides(text: str) -> dict:
+    """``"levels=2,band=3"`` → {"levels": 2, "band": 3.0}: GCCCParams fields, each value of its
+    default's type; an unknown field or a bad value exits with its name."""
+    from tcsatmvs.engine.matching import GCCCParams
+
+    fields = {f.name: f for f in dataclasses.fields(GCCCParams)}
+    out = {}
+    for item in filter(None, (t.strip() for t in text.split(","))):
+        name, _, value = item.partition("=")
+        if name not in fields or not value:
+            sys.exit(f"--gccc: {item!r} is not NAME=VALUE with NAME one of {', '.join(fields)}")
+        default = getattr(GCCCParams(), name)
+        kind = type(default) if default is not None else (int if name == "window" else float)
+        try:
+            out[name] = None if value == "None" else kind(value)
+        except ValueError:
+            sys.exit(f"--gccc: {name} needs a {kind.__name__}, got {value!r}")
+    return out
+
+
 def run_ours(views: list[str], out: str, cell: float, window, matcher: str = "auto",
-             pair_combination: str = "mean") -> float:
+             pair_combination: str = "mean", overrides: Optional[dict] = None) -> float:
     from tcsatmvs.engine.matching import GCCCParams
     from tcsatmvs.engine.pipeline import FusionSettings, MatcherSettings, reconstruct_dsm
 
     gccc = {k: v for k, v in (("window", window), ("pair_combination", pair_combination))
             if v is not None and v != "mean"}
+    gccc.update(overrides or {})
     t = time.perf_counter()
     reconstruct_dsm(views, out, MatcherSettings(matcher, gccc=GCCCParams(**gccc) if gccc else None),
                     FusionSettings(resolution=cell))
@@ -190,7 +213,8 @@ def run_scene(terrain: str, seed: int, args, tmp: Path) -> dict:
     for w in args.windows.split(","):
         name = f"window {w}"
         out = str(scene / f"ours_{w}.tif")
-        seconds = run_ours(views, out, cell, None if w == "default" else int(w), args.matcher, args.pair_combination)
+        seconds = run_ours(views, out, cell, None if w == "default" else int(w), args.matcher, args.pair_combination,
+                           args.gccc)
         dsms[name] = out
         runs[name] = {"seconds": seconds, **score(out, scene, len(views))}
     peer_views = views
@@ -204,7 +228,7 @@ def run_scene(terrain: str, seed: int, args, tmp: Path) -> dict:
         dsms[peer] = dsm
         runs[peer] = {"seconds": wall, **score(dsm, scene, len(views))}
     g = on_truth_grid(dsms, scene, len(views))
-    out = {"terrain": terrain, "seed": seed, "jitter": args.jitter, "runs": runs,
+    out = {"terrain": terrain, "seed": seed, "jitter": args.jitter, "gccc": args.gccc, "runs": runs,
            "common": common_by_class(g, {int(k): v for k, v in meta["classes"].items()})}
     if args.hat:
         out["hat"] = hat_and_correlation(g)
@@ -272,6 +296,8 @@ def main() -> None:
     ap.add_argument("--no-jitter", action="store_const", dest="jitter", const="none", help="--jitter none")
     ap.add_argument("--pair-combination", default="mean", choices=("mean", "soft"), help="GCCC's combination "
                     "of the views' NCC (GCCCParams.pair_combination; with the defaults, the proposals' too)")
+    ap.add_argument("--gccc", default="", help="more GCCCParams fields, NAME=VALUE comma-separated "
+                    "(e.g. levels=2,band=3)")
     ap.add_argument("--matcher", default="auto", help="our matcher: auto (the defaults) or gccc (default auto)")
     ap.add_argument("--hat", action="store_true", help="CARS and s2p on the views oriented by our Adjust RPCs, "
                     "and each of ours' own noise by the three-cornered hat beside its NMAD to the truth, with "
@@ -280,6 +306,7 @@ def main() -> None:
     args = ap.parse_args()
     if args.hat and set(args.peers.split(",")) != {"cars", "s2p"}:
         sys.exit("--hat needs --peers cars,s2p")
+    args.gccc = gccc_overrides(args.gccc)
     for p in [p for p in args.peers.split(",") if p != "none"]:
         if not peer_ready(p):
             sys.exit(f"{p} is not installed: make .{p}-venv/.installed, or --peers none")
