@@ -114,7 +114,7 @@ def main() -> None:
     ap.add_argument("--lsm-iterations", type=int, help="GCCC (and GCCC's proposals): least-squares steps along "
                     "the rays after its finest level (GCCCParams.lsm_iterations; default: GCCC's default)")
     ap.add_argument("--pair-combination", choices=("mean", "soft"), help="GCCC (and GCCC's proposals): how the "
-                    "views' NCC are combined (GCCCParams.pair_combination; default mean)")
+                    "views' NCC are combined (GCCCParams.pair_combination; unset: GCCC's mean, the proposals' soft)")
     ap.add_argument("--window", type=int, help="GCCC (and GCCC's proposals): the correlation window, pixels, odd "
                     "(GCCCParams.window; default: from the GSD)")
     ap.add_argument("--json", help="write every figure to this JSON file")

@@ -174,12 +174,11 @@ def gccc_overrides(text: str) -> dict:
 
 
 def run_ours(views: list[str], out: str, cell: float, window, matcher: str = "auto",
-             pair_combination: str = "mean", overrides: Optional[dict] = None) -> float:
+             pair_combination: Optional[str] = None, overrides: Optional[dict] = None) -> float:
     from tcsatmvs.engine.matching import GCCCParams
     from tcsatmvs.engine.pipeline import FusionSettings, MatcherSettings, reconstruct_dsm
 
-    gccc = {k: v for k, v in (("window", window), ("pair_combination", pair_combination))
-            if v is not None and v != "mean"}
+    gccc = {k: v for k, v in (("window", window), ("pair_combination", pair_combination)) if v is not None}
     gccc.update(overrides or {})
     t = time.perf_counter()
     reconstruct_dsm(views, out, MatcherSettings(matcher, gccc=GCCCParams(**gccc) if gccc else None),
@@ -294,8 +293,9 @@ def main() -> None:
                     "the pairs disagreeing or a height error), unobservable (the drawn one less its "
                     "observable half): JITTER_MODES")
     ap.add_argument("--no-jitter", action="store_const", dest="jitter", const="none", help="--jitter none")
-    ap.add_argument("--pair-combination", default="mean", choices=("mean", "soft"), help="GCCC's combination "
-                    "of the views' NCC (GCCCParams.pair_combination; with the defaults, the proposals' too)")
+    ap.add_argument("--pair-combination", choices=("mean", "soft"), help="GCCC's combination of the views' "
+                    "NCC (GCCCParams.pair_combination; with the defaults, the proposals' too; unset: "
+                    "GCCC's mean, the proposals' soft)")
     ap.add_argument("--gccc", default="", help="more GCCCParams fields, NAME=VALUE comma-separated "
                     "(e.g. levels=2,band=3)")
     ap.add_argument("--matcher", default="auto", help="our matcher: auto (the defaults) or gccc (default auto)")

@@ -61,6 +61,17 @@ def test_gccc_names_a_bad_combination():
     from tcsatmvs.engine.matching import GCCCParams
     from tcsatmvs.engine.matching.gccc import gccc_height_map
 
-    assert GCCCParams().pair_combination == "mean"  # SNCC stays the default
+    assert GCCCParams().pair_combination is None  # GCCC's own heights: the mean (SNCC)
     with pytest.raises(ValueError, match="pair_combination must be one of mean, soft; got 'best'"):
         gccc_height_map(np.zeros((8, 8), np.float32), None, [], [], (0.0, 10.0), GCCCParams(pair_combination="best"))
+
+
+def test_gccc_keeps_the_mean_and_proposals_combine_softly():
+    """Unset, a proposal's views are combined softly; a run that sets a combination keeps it in
+    its proposals."""
+    from tcsatmvs.engine.matching import GCCCParams
+    from tcsatmvs.engine.pipeline.proposals import proposal_params
+
+    assert proposal_params().pair_combination == "soft"
+    assert proposal_params(GCCCParams(pair_combination="mean")).pair_combination == "mean"
+    assert proposal_params(GCCCParams(pair_combination="soft")).pair_combination == "soft"

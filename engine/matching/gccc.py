@@ -36,6 +36,12 @@ WINDOW_GROUND_M = 2.5
 #: window its stage 2 was trained on (9 px at 0.5 m, 5 px from 1 m); a narrower one there moves the
 #: default matcher's DSM off the peers on the real triplet (docs/precision.md)
 PROPOSAL_WINDOW_GROUND_M = 4.5
+#: how the views' NCC are combined for a proposal (``sweep.COMBINATIONS``): softly, the view that
+#: sees leading where they disagree; the default matcher's DSM is 1.5–2.8 % closer to the truth on
+#: three of the four tuning scenes (1.0 % further on the fourth) and its own noise on the real
+#: triplet 0.274 m against 0.295 m with the mean (docs/precision.md, "The soft combination …").
+#: GCCC's own heights keep the mean: there the soft one's gain is mixed
+PROPOSAL_PAIR_COMBINATION = "soft"
 MIN_WINDOW = 5
 
 
@@ -81,8 +87,9 @@ class GCCCParams:
     sgm_p1: float = 0.1
     sgm_p2: float = 0.6
     #: how the views' NCC of a height are combined (``sweep.COMBINATIONS``): "mean" (SNCC, SAT-PP)
-    #: or "soft" (the better view leads where they disagree: docs/precision.md, "Buildings")
-    pair_combination: str = "mean"
+    #: or "soft" (the better view leads where they disagree: docs/precision.md, "Buildings");
+    #: None: "mean" for GCCC's own heights, PROPOSAL_PAIR_COMBINATION for a proposal's
+    pair_combination: Optional[str] = None
 
 
 def _pool(img, f: int):
@@ -144,7 +151,8 @@ def gccc_height_map(
     h_lo, h_hi = (float(v) for v in height_range)
     if not h_hi > h_lo:
         raise ValueError(f"empty height range [{h_lo}, {h_hi}]")
-    if params.pair_combination not in COMBINATIONS:
+    combine = "mean" if params.pair_combination is None else params.pair_combination
+    if combine not in COMBINATIONS:
         raise ValueError(f"GCCC's pair_combination must be one of {', '.join(COMBINATIONS)}; "
                          f"got {params.pair_combination!r}")
     dev = torch.device(device)
@@ -205,7 +213,7 @@ def gccc_height_map(
             offsets = torch.linspace(-half, half, params.fine_planes, device=dev)
             heights = (centre[None] + offsets[:, None, None]).clamp(h_lo, h_hi)
         coarse_metres_per_px = metres_per_px
-        scores = sweep(ref_l, srcs_l, warps, heights, window, valids=valids_l, combine=params.pair_combination)
+        scores = sweep(ref_l, srcs_l, warps, heights, window, valids=valids_l, combine=combine)
         if params.sgm_p1 > 0 or params.sgm_p2 > 0:
             from .sgm import sgm
 
@@ -222,7 +230,7 @@ def gccc_height_map(
     if params.refine_iterations > 0:
         height, conf = _refine_continuous(ref_l, srcs_l, warps, height, conf, window,
                                           params.refine_step_px / max(px_per_m, 1e-9), params.refine_iterations,
-                                          valids_l, params.pair_combination)
+                                          valids_l, combine)
     if params.lsm_iterations > 0:
         from .lsm import lsm_refine
 

@@ -13,16 +13,18 @@ from typing import Optional
 import numpy as np
 
 from ..matching import GCCCParams, gccc_height_map
-from ..matching.gccc import PROPOSAL_WINDOW_GROUND_M
+from ..matching.gccc import PROPOSAL_PAIR_COMBINATION, PROPOSAL_WINDOW_GROUND_M
 
 
 def proposal_params(params: Optional[GCCCParams] = None) -> GCCCParams:
     """GCCC's parameters for a proposal: the run's, with the window from the GSD spanning
     PROPOSAL_WINDOW_GROUND_M (the window stage 2 was trained on) unless the run sets a window or
-    its extent."""
+    its extent, and the views combined by PROPOSAL_PAIR_COMBINATION unless the run sets one."""
     params = params or GCCCParams()
     if params.window is None and params.window_ground_m is None:
         params = dataclasses.replace(params, window_ground_m=PROPOSAL_WINDOW_GROUND_M)
+    if params.pair_combination is None:
+        params = dataclasses.replace(params, pair_combination=PROPOSAL_PAIR_COMBINATION)
     return params
 
 
