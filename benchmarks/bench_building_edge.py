@@ -26,27 +26,17 @@ from _package import import_package  # noqa: E402
 import_package()
 
 
-def read(path: Path):
-    """(array float64 with nodata as NaN, GDAL dataset)."""
-    import numpy as np
-    from osgeo import gdal
-
-    ds = gdal.Open(str(path))
-    a = ds.ReadAsArray().astype(np.float64)
-    nodata = ds.GetRasterBand(1).GetNoDataValue()
-    if nodata is not None:
-        a[a == nodata] = np.nan
-    return a, ds
-
-
 def building_pixels(scene: Path, meta: dict, view, truth):
     """(rows, cols) bool: the nadir pixels whose true ground point is a building in classes.tif."""
     import numpy as np
     from pyproj import Transformer
     from scipy import ndimage
 
-    classes, ds = read(scene / "classes.tif")
-    gt = ds.GetGeoTransform()
+    from tcsatmvs.engine.accuracy.grids import open_raster
+    from tcsatmvs.engine.geotiff import read_window
+
+    path = str(scene / "classes.tif")
+    classes, gt = read_window(path, 0, 1 << 30), open_raster(path).grid.geotransform
     code = next(int(k) for k, v in meta["classes"].items() if v == "building")
     rows, cols = np.mgrid[0:truth.shape[0], 0:truth.shape[1]]
     lon, lat = view.rpc.localize(cols.ravel().astype(float), rows.ravel().astype(float),
@@ -58,31 +48,22 @@ def building_pixels(scene: Path, meta: dict, view, truth):
 
 
 def side_ncc(views, ref: int, sides: list, heights, window: int, height_range):
-    """Each side view's window NCC with the reference at every plane of ``heights`` (P, rows, cols)."""
+    """Each side view's window NCC with the reference at every plane of ``heights`` (P, rows, cols),
+    as GCCC's sweep scores it with that view alone (−1 where the view does not see)."""
     import numpy as np
     import torch
-    import torch.nn.functional as F
 
-    from tcsatmvs.engine.matching.sweep import ncc
+    from tcsatmvs.engine.matching.sweep import sweep
     from tcsatmvs.engine.rpc.warp import QuadraticWarp
 
     def standard(a):
         return torch.as_tensor(((a - a.mean()) / a.std()).astype(np.float32))
 
     ref_t = standard(views[ref].read().astype(np.float64))
-    shape = tuple(ref_t.shape)
     h = torch.as_tensor(heights.astype(np.float32))
-    out = []
-    for s in sides:
-        src = standard(views[s].read().astype(np.float64))
-        col, row = QuadraticWarp(views[ref].rpc, views[s].rpc, shape, height_range[0] - 5,
-                                 height_range[1] + 5).torch(h)
-        rs, cs = src.shape
-        grid = torch.stack([2 * col / (cs - 1) - 1, 2 * row / (rs - 1) - 1], -1)
-        warped = F.grid_sample(src[None, None].expand(h.shape[0], 1, rs, cs), grid, align_corners=True,
-                               padding_mode="border")[:, 0]
-        out.append(ncc(ref_t[None], warped, window).numpy())
-    return out
+    return [sweep(ref_t, [standard(views[s].read().astype(np.float64))],
+                  [QuadraticWarp(views[ref].rpc, views[s].rpc, tuple(ref_t.shape), height_range[0] - 5,
+                                 height_range[1] + 5)], h, window).numpy() for s in sides]
 
 
 def main() -> None:
@@ -95,7 +76,10 @@ def main() -> None:
     import numpy as np
     from scipy import ndimage
 
+    from tcsatmvs.engine.geotiff import read_window
     from tcsatmvs.engine.matching import GCCCParams, gccc_height_map
+    from tcsatmvs.engine.matching.gccc import window_for_gsd
+    from tcsatmvs.engine.rpc.geodesy import ground_sampling_distance
     from tcsatmvs.engine.synthetic import make_scene
     from tcsatmvs.engine.synthetic.realism import Realism
     from tcsatmvs.engine.views import load_views
@@ -108,13 +92,15 @@ def main() -> None:
         views = load_views([str(scene / v["file"]) for v in meta["view"]])
         ref = int(meta["nadir_view"])
         sides = [i for i in range(len(views)) if i != ref]
-        truth = read(scene / meta["view"][ref]["height_map"])[0]
+        truth = read_window(str(scene / meta["view"][ref]["height_map"]), 0, 1 << 30, dtype=np.float64)
         lo, hi = meta["height_range_m"]
         params = GCCCParams(window=args.window) if args.window else GCCCParams()
         height, _ = gccc_height_map(views[ref].read(), views[ref].rpc, [views[i].read() for i in sides],
                                     [views[i].rpc for i in sides], (lo, hi), params)
         building = building_pixels(scene, meta, views[ref], truth)
-        window = args.window or 5
+        rows, cols = truth.shape  # the window GCCC took: from the GSD at the view's centre, as gccc_height_map
+        window = args.window or window_for_gsd(ground_sampling_distance(views[ref].rpc, (cols - 1) / 2,
+                                                                        (rows - 1) / 2, 0.5 * (lo + hi)))
         fill = np.where(np.isfinite(truth), truth, np.nanmedian(truth))
         scores = side_ncc(views, ref, sides, np.stack([fill, np.where(np.isfinite(height), height, fill)]),
                           window, (lo, hi))
@@ -125,12 +111,13 @@ def main() -> None:
     for k in (1, 2, 3, 4, 6, 8):
         ring = (out > k - 1) & (out <= k) & np.isfinite(height) & np.isfinite(truth)
         fat = ring & (err > 3)
-        cells = " | ".join(f"view {s}: {np.median(sc[0][fat]):.2f} at the truth, {np.median(sc[1][fat]):.2f} at GCCC's"
-                           for s, sc in zip(sides, scores)) if fat.any() else ""
-        mean_t = np.median(np.mean([sc[0][fat] for sc in scores], 0)) if fat.any() else float("nan")
-        mean_o = np.median(np.mean([sc[1][fat] for sc in scores], 0)) if fat.any() else float("nan")
-        print(f"  {k} px out: {ring.sum():6d} px, {100 * fat.sum() / max(ring.sum(), 1):4.1f} % > 3 m high; "
-              f"their NCC {cells}; SNCC {mean_t:.2f} at the truth, {mean_o:.2f} at GCCC's")
+        line = f"  {k} px out: {ring.sum():6d} px, {100 * fat.sum() / max(ring.sum(), 1):4.1f} % > 3 m high"
+        if fat.any():
+            views_ncc = " | ".join(f"view {s}: {np.median(sc[0][fat]):.2f} at the truth, "
+                                   f"{np.median(sc[1][fat]):.2f} at GCCC's" for s, sc in zip(sides, scores))
+            sncc = [np.median(np.mean([sc[p][fat] for sc in scores], 0)) for p in (0, 1)]
+            line += f"; their NCC {views_ncc}; SNCC {sncc[0]:.2f} at the truth, {sncc[1]:.2f} at GCCC's"
+        print(line)
 
 
 if __name__ == "__main__":

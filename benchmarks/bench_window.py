@@ -27,7 +27,7 @@ import sys
 import tempfile
 import time
 from pathlib import Path
-from typing import Optional
+from typing import Optional, get_args, get_type_hints
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -158,14 +158,15 @@ def gccc_overrides(text: str) -> dict:
     default's type; an unknown field or a bad value exits with its name."""
     from tcsatmvs.engine.matching import GCCCParams
 
-    fields = {f.name: f for f in dataclasses.fields(GCCCParams)}
+    hints = get_type_hints(GCCCParams)  # Optional[X] → X: the type a value is read as
+    kinds = {f.name: next(t for t in (get_args(hints[f.name]) or (hints[f.name],)) if t is not type(None))
+             for f in dataclasses.fields(GCCCParams)}
     out = {}
     for item in filter(None, (t.strip() for t in text.split(","))):
         name, _, value = item.partition("=")
-        if name not in fields or not value:
-            sys.exit(f"--gccc: {item!r} is not NAME=VALUE with NAME one of {', '.join(fields)}")
-        default = getattr(GCCCParams(), name)
-        kind = type(default) if default is not None else (int if name == "window" else float)
+        if name not in kinds or not value:
+            sys.exit(f"--gccc: {item!r} is not NAME=VALUE with NAME one of {', '.join(kinds)}")
+        kind = kinds[name]
         try:
             out[name] = None if value == "None" else kind(value)
         except ValueError:
